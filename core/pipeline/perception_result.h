@@ -1,0 +1,38 @@
+#pragma once
+// Everything one frame of perception yields for later stages and the console. Plain values;
+// safe to copy to another thread.
+#include <string>
+#include <vector>
+
+#include "core/interest/interest_report.h"
+#include "core/maps/person_candidate.h"
+#include "core/maps/plan_view_maps.h"
+#include "core/tracking/track.h"
+
+namespace heed::core {
+
+struct FaceCrop {
+  int track_id = -1;      // -1 if the face belongs to a candidate not yet tracked
+  int candidate_index = -1;
+  cv::Rect rect;          // in the image (px)
+  cv::Mat bgr;            // the crop (copy)
+};
+
+struct StageTimings {     // ms
+  double stereo = 0, projection = 0, candidates = 0, faces = 0, tracking = 0, attention = 0,
+         total = 0;
+};
+
+struct PerceptionResult {
+  long frame = 0;
+  double stamp = 0;
+  PlanViewMaps maps;
+  std::vector<PersonCandidate> candidates;
+  std::vector<Track> tracks;
+  std::vector<FaceCrop> faces;
+  std::vector<TrackEvent> events;
+  std::vector<InterestReport> interest;  // one per confirmed track
+  StageTimings timings;
+};
+
+}  // namespace heed::core

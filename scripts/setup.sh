@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages heed needs (only those missing), then configures and
+# builds Release into build/. Sourced by demo.sh and test.sh; works from any directory.
+set -euo pipefail
+HEED_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export HEED_ROOT
+
+HEED_PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config git
+  qt6-base-dev qt6-charts-dev libgl-dev
+  libopencv-dev opencv-data libeigen3-dev
+  libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libzstd-dev
+  libfuzzylite-dev fuzzylite
+  python3-skimage python-matplotlib-data
+  xvfb xauth nodejs npm
+)
+
+missing=()
+for p in "${HEED_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "heed: installing missing packages: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR="${HEED_BUILD_DIR:-$HEED_ROOT/build}"
+export BUILD_DIR
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/heed-ccache}"
+cmake -S "$HEED_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DHEED_SHARED_DATA="${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" >/dev/null
+cmake --build "$BUILD_DIR" -j"$(nproc)"

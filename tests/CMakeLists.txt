@@ -1,0 +1,28 @@
+# One Qt Test executable per tests/<layer>/tst_<unit>.cpp, registered with CTest.
+function(heed_add_tests layer)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/tst_*.cpp)
+  foreach(src ${tests})
+    get_filename_component(unit ${src} NAME_WE)
+    set(target ${layer}_${unit})
+    add_executable(${target} ${src})
+    set_target_properties(${target} PROPERTIES AUTOMOC ON
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    target_link_libraries(${target} PRIVATE heed_warnings Qt6::Test ${ARGN})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE
+      HEED_SHARED_DATA="${HEED_SHARED_DATA}"
+      HEED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      HEED_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    add_test(NAME ${layer}.${unit} COMMAND ${target})
+    set_tests_properties(${layer}.${unit} PROPERTIES
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600 LABELS ${layer})
+  endforeach()
+endfunction()
+
+heed_add_tests(core heed_core)
+heed_add_tests(net heed_net heed_core)
+heed_add_tests(robot heed_robot heed_net heed_core)
+heed_add_tests(app heed_robot heed_net heed_core)
+if(HEED_BUILD_CONSOLE AND TARGET heed_widgets)
+  heed_add_tests(widgets heed_widgets heed_core Qt6::Widgets)
+endif()

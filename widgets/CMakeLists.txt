@@ -1,0 +1,6 @@
+file(GLOB_RECURSE HEED_WIDGET_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(HEED_WIDGET_SRCS)
+  heed_library(heed_widgets widgets)
+  set_target_properties(heed_widgets PROPERTIES AUTOMOC ON)
+  target_link_libraries(heed_widgets PUBLIC heed_core Qt6::Widgets)
+endif()
