@@ -5,4 +5,4 @@ source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/setup.sh"
 if [ -x "$BUILD_DIR/bin/heed-console" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then
   exec "$BUILD_DIR/bin/heed-console" --demo "$@"
 fi
-exec "$BUILD_DIR/bin/heed-bench" --data "${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" "$@"
+exec "$BUILD_DIR/bin/heed-bench" perception --data "${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" "$@"
