@@ -1,0 +1,29 @@
+#pragma once
+// Optimal assignment (Hungarian / Kuhn–Munkres with potentials, O(n²·m) ≤ O(N³)) for the
+// joint track–candidate association of SPEC §7. Rectangular matrices are fine; a cost that
+// is +inf or NaN marks a forbidden pair (outside the gate), never returned.
+// Semantics: among the assignments that use only allowed pairs, pick one with the largest
+// number of pairs and, among those, the smallest total cost.
+// A HungarianSolver keeps its workspace (no allocation once sized); one per thread.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace heed::core {
+
+class HungarianSolver {
+ public:
+  // row_to_col[r] = column assigned to row r, or −1. Returns the total cost of the pairs.
+  double solve(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col);
+
+ private:
+  std::vector<double> a_;  // square working matrix, row-major, 1-based padding
+  std::vector<double> u_, v_, minv_;
+  std::vector<int> p_, way_;
+  std::vector<char> used_;
+};
+
+// Convenience wrapper with a temporary solver.
+double solveAssignment(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col);
+
+}  // namespace heed::core

@@ -1,0 +1,91 @@
+#pragma once
+// Multi-person tracker (SPEC §7): one constant-velocity Kalman filter per track in odom,
+// association by the paper's position + colour likelihood S with the gate θv, solved jointly
+// for all tracks and candidates (Hungarian on −log S), tentative → confirmed (face seen) →
+// lost → dropped, colour model blending and PersonDetected / PersonTracked / PersonLost events.
+//
+// The likelihood of candidate i for track t is
+//   S = exp(−½(dx²/p_x² + dy²/p_y² + B²/σc²)) / ((2π)^{3/2} p_x p_y σc)
+// with (p_x, p_y) the predicted standard deviations of the track's *measured* position, i.e.
+// the square roots of the diagonal of the innovation covariance P̂ + r²·I. Including r² keeps
+// p ≥ r (0.1 m by default), so the normaliser stays bounded for a well-converged track, and
+// the gate S > θv is a Mahalanobis gate whose radius shrinks as p grows: with θv = 0.5 and
+// σc = 0.3, a track with p_x·p_y > 1/((2π)^{3/2}·σc·θv) ≈ 0.42 m² (p ≈ 0.65 m) can no longer
+// match anything. A new track therefore starts with position variance r² (what one
+// measurement tells) and velocity standard deviation initial_velocity_sigma (0.5 m/s): at
+// 10 Hz its first predicted p is ≈ 0.15 m and the gate radius ≈ 0.37 m; at 4 Hz p ≈ 0.2 m
+// and the radius ≈ 0.45 m (enough for walking speed), and colour may add to the distance.
+// A missing colour model (candidate or track) makes the colour term uninformative (B = 0).
+//
+// Not thread-safe: one tracker per pipeline, called from one thread.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/result.h"
+#include "core/maps/person_candidate.h"
+#include "core/tracking/hungarian.h"
+#include "core/tracking/kalman_filter.h"
+#include "core/tracking/track.h"
+
+namespace heed::core {
+
+struct TrackerOptions {
+  double q2 = 0.01;         // process noise variance per second (Q = q²·dt·I)
+  double r2 = 0.01;         // measurement variance (R = r²·I), m²
+  double sigma_c = 0.3;     // σc of the colour term
+  double gate = 0.5;        // θv: a pair is valid only if S > θv
+  double drop_after = 2.0;  // s unseen before a track is dropped
+  double max_sigma = 1.0;   // m; a track whose position σ exceeds it is dropped
+  bool require_face = true; // false: every track is confirmed at once (no face check)
+  double color_update = 0.1;            // λc
+  double initial_velocity_sigma = 0.5;  // m/s, velocity std of a new track
+  Status validate() const;
+};
+
+class MultiPersonTracker {
+ public:
+  // `options` should have passed validate(); create() checks it and says what is wrong.
+  explicit MultiPersonTracker(const TrackerOptions& options = {});
+  static Result<MultiPersonTracker> create(const TrackerOptions& options);
+
+  // One frame at `stamp` (s, monotonic). `events` is cleared and receives this frame's events:
+  // PersonDetected when a track is confirmed, PersonTracked for every confirmed track still
+  // alive (matched or predicted), PersonLost when a confirmed track is dropped. A stamp that
+  // is not finite or goes backwards is treated as dt = 0 (no prediction).
+  void update(double stamp, const std::vector<PersonCandidate>& candidates,
+              std::vector<TrackEvent>& events);
+  // The same, and also fills Track::base of every track (predicted ones included) from the
+  // robot pose in odom (x, y, θ).
+  void update(double stamp, const std::vector<PersonCandidate>& candidates,
+              std::vector<TrackEvent>& events, const Eigen::Vector3d& robot_pose_odom);
+
+  const std::vector<Track>& tracks() const { return tracks_; }
+  // Attention / interest are written by later stages onto the tracks they read.
+  std::vector<Track>& mutableTracks() { return tracks_; }
+  const TrackerOptions& options() const { return options_; }
+  void reset();
+
+  // The association likelihood S of a candidate for a track whose state has been predicted.
+  double likelihood(const Track& track, const PersonCandidate& candidate) const;
+
+ private:
+  bool isPerson(const Track& t) const;  // confirmed once (face seen, or no face required)
+  void run(double stamp, const std::vector<PersonCandidate>& candidates,
+           std::vector<TrackEvent>& events, const Eigen::Vector3d* pose);
+
+  TrackerOptions options_;
+  KalmanFilter kf_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+  double last_stamp_ = 0;
+  bool has_stamp_ = false;
+  // Per-frame workspace (reused).
+  Eigen::MatrixXd cost_;
+  std::vector<int> row_to_col_;
+  std::vector<char> cand_used_;
+  std::vector<Eigen::Vector2d> predicted_;
+  HungarianSolver solver_;
+};
+
+}  // namespace heed::core
