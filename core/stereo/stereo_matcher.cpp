@@ -1,0 +1,108 @@
+#include "core/stereo/stereo_matcher.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace heed::core {
+
+namespace {
+int cvMode(SgbmMode m) {
+  switch (m) {
+    case SgbmMode::Hh: return cv::StereoSGBM::MODE_HH;
+    case SgbmMode::Sgbm3Way: return cv::StereoSGBM::MODE_SGBM_3WAY;
+    case SgbmMode::Hh4: return cv::StereoSGBM::MODE_HH4;
+    case SgbmMode::Sgbm: break;
+  }
+  return cv::StereoSGBM::MODE_SGBM;
+}
+
+Status checkImage(const cv::Mat& m, const char* which) {
+  if (m.empty()) return makeError(std::string("stereo: the ") + which + " image is empty");
+  if (m.type() != CV_8UC1 && m.type() != CV_8UC3)
+    return makeError(std::string("stereo: the ") + which +
+                     " image must be 8-bit grey or BGR (CV_8UC1 or CV_8UC3), got type " +
+                     std::to_string(m.type()));
+  return {};
+}
+}  // namespace
+
+StereoMatcher::StereoMatcher(const StereoOptions& options) : options_(options) {
+  sgbm_ = makeSgbm(options_, options_.grey ? 1 : 3);
+}
+
+Result<StereoMatcher> StereoMatcher::create(const StereoOptions& options) {
+  if (auto s = options.validate(); !s) return s.error();
+  return StereoMatcher(options);
+}
+
+cv::Ptr<cv::StereoSGBM> StereoMatcher::makeSgbm(const StereoOptions& o, int channels) {
+  const int area = o.block_size * o.block_size;
+  const int p1 = o.p1 > 0 ? o.p1 : 8 * channels * area;
+  const int p2 = o.p2 > 0 ? o.p2 : 32 * channels * area;
+  return cv::StereoSGBM::create(o.min_disparity, o.num_disparities, o.block_size, p1, p2,
+                                o.disp12_max_diff, o.pre_filter_cap, o.uniqueness_ratio,
+                                o.speckle_window_size, o.speckle_range, cvMode(o.mode));
+}
+
+Status StereoMatcher::computeDisparity(const cv::Mat& left, const cv::Mat& right,
+                                       cv::Mat& disparity16) {
+  if (auto s = checkImage(left, "left"); !s) return s;
+  if (auto s = checkImage(right, "right"); !s) return s;
+  if (left.size() != right.size())
+    return makeError("stereo: left and right images differ in size (" +
+                     std::to_string(left.cols) + "x" + std::to_string(left.rows) + " vs " +
+                     std::to_string(right.cols) + "x" + std::to_string(right.rows) + ")");
+  if (left.type() != right.type())
+    return makeError("stereo: left and right images differ in type (one grey, one colour)");
+  if (left.cols <= options_.num_disparities + options_.min_disparity)
+    return makeError("stereo: the image (" + std::to_string(left.cols) +
+                     " px wide) must be wider than num_disparities (" +
+                     std::to_string(options_.num_disparities) + ")");
+  const cv::Mat* l = &left;
+  const cv::Mat* r = &right;
+  if (options_.grey && left.channels() == 3) {
+    cv::cvtColor(left, grey_left_, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(right, grey_right_, cv::COLOR_BGR2GRAY);
+    l = &grey_left_;
+    r = &grey_right_;
+  } else if (!options_.grey && left.channels() == 1) {
+    cv::cvtColor(left, grey_left_, cv::COLOR_GRAY2BGR);
+    cv::cvtColor(right, grey_right_, cv::COLOR_GRAY2BGR);
+    l = &grey_left_;
+    r = &grey_right_;
+  }
+  sgbm_->compute(*l, *r, disparity16);
+  return {};
+}
+
+void StereoMatcher::disparityToDepth(const cv::Mat& disparity16, const StereoCalibration& calib,
+                                     cv::Mat& depth, int min_disparity) {
+  depth.create(disparity16.size(), CV_32FC1);
+  const double fb = calib.left.fx * calib.baseline;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int invalid_below = min_disparity * 16;
+  for (int v = 0; v < disparity16.rows; ++v) {
+    const short* d = disparity16.ptr<short>(v);
+    float* z = depth.ptr<float>(v);
+    for (int u = 0; u < disparity16.cols; ++u) {
+      const double disp = d[u] * (1.0 / 16.0) + calib.doffs;
+      // SGBM marks invalid pixels with (min_disparity − 1)·16; a non-positive total
+      // disparity has no finite depth either.
+      z[u] = (d[u] >= invalid_below && disp > 0) ? static_cast<float>(fb / disp) : nan;
+    }
+  }
+}
+
+Status StereoMatcher::computeDepth(const cv::Mat& left, const cv::Mat& right,
+                                   const StereoCalibration& calib, cv::Mat& depth) {
+  if (auto s = calib.validate(); !s) return s;
+  if (auto s = computeDisparity(left, right, disparity_); !s) return s;
+  disparityToDepth(disparity_, calib, depth, options_.min_disparity);
+  return {};
+}
+
+}  // namespace heed::core
