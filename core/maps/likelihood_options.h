@@ -7,12 +7,15 @@ namespace heed::core {
 struct LikelihoodOptions {
   double zeta_r = 0.6;  // region side ζ_R (m)
   // μo, σo: occupancy of a person's region (m²). O is the fronto-parallel area each pixel
-  // covers, so OR is the visible surface of what stands in the region between h_min and
-  // the top: a person 0.40–0.50 m wide and 1.6–1.85 m tall shows (1.6−0.5 … 1.85−0.5) m ×
-  // 0.40–0.50 m, with a narrower head and arms at the sides: 0.45–0.65 m² facing the camera,
-  // 0.35–0.45 m² side-on, less when partly hidden. μo = 0.45 and σo = 0.25 keep a whole
-  // and a half-hidden person within one σ; calibrate both from labelled runs.
-  double mu_o = 0.45;
+  // covers, so OR is the visible surface of what stands in the region above h_min = 0.5 m.
+  // A person 0.40–0.50 m wide and 1.6–1.85 m tall facing the camera shows about
+  // 0.45 m × (1.75 − 0.5) m ≈ 0.56 m², less the narrower head (≈ 0.06 m²): ≈ 0.5 m²;
+  // side-on (≈ 0.3 m deep) ≈ 0.35 m²; half hidden behind someone ≈ 0.25 m². μo = 0.5 and
+  // σo = 0.25 put all of these within 1σ, while a thin post or a far panel (OR ≲ 0.1 m²)
+  // falls beyond 1.6σ. On the five-people Kinect frame the five people have OR 0.35–0.75 m²
+  // (L ≥ 0.55) and the best non-person region 0.1 m² (L ≈ 0.26, below θ_min = 0.4).
+  // Calibrate both from labelled runs.
+  double mu_o = 0.5;
   double sigma_o = 0.25;
   double mu_h = 1.5;    // m
   double sigma_h = 0.5; // m

@@ -17,6 +17,8 @@ struct PersonCandidate {
   cv::Rect bbox;                // image bounding box of its points (px)
   ColorModel color;             // of the pixels whose points fall in its region
   cv::Rect head_roi;            // projected head ROI (px), empty if outside the image
+  double head_width = 0;        // m, width of the top head_band of its points (0 = unknown)
+  bool head_sized = false;      // head_width within the head limits: worth a face check
   bool face = false;            // a face was verified in the head ROI this frame
   cv::Rect face_rect;           // image coordinates of the face (px)
 };

@@ -1,0 +1,355 @@
+#include "core/maps/candidate_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <limits>
+#include <string>
+
+namespace heed::core {
+
+// How candidates are found
+// ------------------------
+// SPEC §4's greedy loop: take the cell c* of maximum L; stop below θ_min; record a candidate;
+// suppress L over R(c*); repeat. On its own, the suppression region (ζ_R = 0.6 m) merges two
+// people standing closer than ~0.4 m, and a single region straddling two people puts one
+// candidate between them.
+//
+// The rule added here: people are told apart by their heads. A *head peak* is a local
+// maximum of the height map H over a square of half-side head_peak_radius, between
+// min_head_height and max_head_height high (a maximum at the top of the height band h_max
+// is something cut off by the band, e.g. a wall, not a head). Two peaks are the same person when they are closer than min_head_separation (two
+// heads cannot be closer than a head's width) or when, walking the straight segment between
+// them on H (each sample the max of its 3×3 cells, to bridge single empty cells), the
+// lowest point (the saddle) is less than saddle_drop below the lower peak: within one
+// person, heights fall monotonically from the crown to the shoulders, whereas between two
+// heads they drop to shoulder height or to the floor. The surviving peaks are the distinct
+// heads; each map cell belongs to its nearest distinct head within ζ_R/2, or to none.
+//
+// Each greedy step then anchors c* to the highest unclaimed head inside R(c*) and keeps
+// only the region's cells that belong to that head (or to none): the candidate's position
+// is the O-weighted centroid of those cells, re-centred refine_iterations times (mean
+// shift, so a maximum at a person's edge still yields the person's centre), its OR and HR
+// are summed / maximised over them, and only those cells are suppressed — the neighbour's
+// cells stay available to the next step. A cell counts for one candidate at most. A region holding only heads claimed already is a
+// part of a person found before: it is suppressed without a new candidate. A region with no
+// head at all (e.g. a person shorter than min_head_height) behaves exactly as in SPEC §4.
+// A single person has one distinct head, so the rule never splits one person.
+
+namespace {
+constexpr int kNone = -1;
+constexpr int kRejected = -2;  // a head whose cells did not make a candidate
+}
+
+Status CandidateOptions::validate() const {
+  if (auto s = likelihood.validate(); !s) return makeError("candidates: " + s.message());
+  if (!std::isfinite(theta_min) || theta_min < 0 || theta_min > 1)
+    return makeError("candidates: theta_min must be in [0, 1] (got " + std::to_string(theta_min) +
+                     ")");
+  if (max_candidates < 1 || max_candidates > 250)
+    return makeError("candidates: max_candidates must be in [1, 250] (got " +
+                     std::to_string(max_candidates) + ")");
+  for (double v : {head_peak_radius, min_head_height, max_head_height, saddle_drop, min_head_separation,
+                   head_box_width, head_box_height, head_roi_scale, head_band, head_width_min,
+                   head_width_max})
+    if (!std::isfinite(v) || v < 0)
+      return makeError("candidates: head parameters must be finite and >= 0");
+  if (head_peak_radius <= 0) return makeError("candidates: head_peak_radius must be > 0 m");
+  if (max_head_height <= min_head_height)
+    return makeError("candidates: max_head_height must exceed min_head_height");
+  if (refine_iterations < 0 || refine_iterations > 20)
+    return makeError("candidates: refine_iterations must be in [0, 20]");
+  if (head_box_width <= 0 || head_box_height <= 0)
+    return makeError("candidates: the head box must have a positive width and height");
+  if (head_roi_scale < 1) return makeError("candidates: head_roi_scale must be >= 1");
+  if (head_width_min > head_width_max)
+    return makeError("candidates: head_width_min must not exceed head_width_max");
+  if (auto s = color.validate(); !s) return makeError("candidates: " + s.message());
+  return {};
+}
+
+Result<CandidateDetector> CandidateDetector::create(const CandidateOptions& options) {
+  if (auto s = options.validate(); !s) return s.error();
+  auto l = LikelihoodMap::create(options.likelihood);
+  if (!l) return l.error();
+  return CandidateDetector(options, std::move(*l));
+}
+
+double CandidateDetector::saddle(const cv::Mat& h, cv::Point a, cv::Point b) const {
+  const int steps = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  float lowest = std::numeric_limits<float>::infinity();
+  for (int i = 0; i <= steps; ++i) {
+    const double t = steps > 0 ? static_cast<double>(i) / steps : 0.0;
+    const int x = static_cast<int>(std::lround(a.x + t * (b.x - a.x)));
+    const int y = static_cast<int>(std::lround(a.y + t * (b.y - a.y)));
+    float m = -std::numeric_limits<float>::infinity();
+    for (int yy = std::max(0, y - 1); yy <= std::min(h.rows - 1, y + 1); ++yy)
+      for (int xx = std::max(0, x - 1); xx <= std::min(h.cols - 1, x + 1); ++xx)
+        m = std::max(m, h.at<float>(yy, xx));
+    lowest = std::min(lowest, m);
+  }
+  return lowest;
+}
+
+void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
+  peaks_.clear();
+  heads_.clear();
+  head_height_.clear();
+  const int rh = std::max(1, static_cast<int>(std::lround(options_.head_peak_radius / cell)));
+  ops_.regionMax(height, 2 * rh + 1, peak_max_);
+  const float hmin = static_cast<float>(options_.min_head_height);
+  const float hmax = static_cast<float>(options_.max_head_height);
+  for (int y = 0; y < height.rows; ++y) {
+    const float* h = height.ptr<float>(y);
+    const float* m = peak_max_.ptr<float>(y);
+    for (int x = 0; x < height.cols; ++x)
+      if (h[x] >= hmin && h[x] <= hmax && h[x] >= m[x]) peaks_.emplace_back(x, y);
+  }
+  std::stable_sort(peaks_.begin(), peaks_.end(), [&](const cv::Point& a, const cv::Point& b) {
+    return height.at<float>(a) > height.at<float>(b);
+  });
+  const double sep2 = std::pow(options_.min_head_separation / cell, 2);
+  const double reach2 = std::pow(options_.likelihood.zeta_r / cell, 2);
+  for (const cv::Point& q : peaks_) {
+    const float hq = height.at<float>(q);
+    bool distinct = true;
+    for (const cv::Point& p : heads_) {
+      const double d2 = std::pow(p.x - q.x, 2) + std::pow(p.y - q.y, 2);
+      if (d2 < sep2 || (d2 <= reach2 && hq - saddle(height, p, q) < options_.saddle_drop)) {
+        distinct = false;
+        break;
+      }
+    }
+    if (distinct) {
+      heads_.push_back(q);
+      head_height_.push_back(hq);
+    }
+  }
+}
+
+int CandidateDetector::nearestHead(int row, int col) const {
+  int best = kNone;
+  double best_d2 = 0;
+  for (int i : near_heads_) {
+    const double d2 = std::pow(heads_[i].x - col, 2) + std::pow(heads_[i].y - row, 2);
+    if (best == kNone || d2 < best_d2) {
+      best = i;
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
+                               std::vector<PersonCandidate>& out) {
+  likelihood_.compute(maps);
+  const cv::Mat& occ = maps.occupancy;
+  const cv::Mat& hgt = maps.height;
+  const int rows = occ.rows, cols = occ.cols;
+  const double cell = maps.grid.cell;
+  const int r = likelihood_.windowCells(cell) / 2;
+  maps.likelihood.copyTo(work_l_);
+  if (options_.separate_heads)
+    findHeads(hgt, cell);
+  else
+    heads_.clear(), head_height_.clear();
+  head_owner_.assign(heads_.size(), kNone);
+  cell_label_.create(rows, cols, CV_16SC1);
+  cell_label_.setTo(kNone);
+  const double own2 = static_cast<double>(r) * r;  // a cell belongs to a head within ζ_R/2
+
+  // Which head a cell belongs to: its nearest head in near_heads_ if within ζ_R/2.
+  auto owner = [&](int y, int x) {
+    const int h = nearestHead(y, x);
+    if (h == kNone) return kNone;
+    const double d2 = std::pow(heads_[h].x - x, 2) + std::pow(heads_[h].y - y, 2);
+    return d2 <= own2 ? h : kNone;
+  };
+  auto gatherNear = [&](cv::Point c) {
+    near_heads_.clear();
+    for (int i = 0; i < static_cast<int>(heads_.size()); ++i)
+      if (std::abs(heads_[i].x - c.x) <= 3 * r && std::abs(heads_[i].y - c.y) <= 3 * r)
+        near_heads_.push_back(i);
+  };
+
+  int n = 0;
+  while (n < options_.max_candidates) {
+    double best = 0;
+    cv::Point c;
+    cv::minMaxLoc(work_l_, nullptr, &best, nullptr, &c);
+    if (best < options_.theta_min) break;
+    gatherNear(c);
+    int anchor = kNone;
+    bool claimed_inside = false;
+    for (int i : near_heads_) {
+      if (std::abs(heads_[i].x - c.x) > r || std::abs(heads_[i].y - c.y) > r) continue;
+      if (head_owner_[i] != kNone) {
+        claimed_inside = true;
+      } else if (anchor == kNone || head_height_[i] > head_height_[anchor]) {
+        anchor = i;
+      }
+    }
+    // Cells of a window that this step owns: those of the anchor head or of no head.
+    // Cells already given to a candidate are never counted twice.
+    auto mine = [&](int y, int x) {
+      if (cell_label_.at<short>(y, x) != kNone) return false;
+      const int o = owner(y, x);
+      return o == kNone || o == anchor;
+    };
+    auto suppress = [&](cv::Point centre, bool also_claimed) {
+      for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y)
+        for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x) {
+          const int o = owner(y, x);
+          if (o == kNone || o == anchor || (also_claimed && head_owner_[o] != kNone))
+            work_l_.at<float>(y, x) = 0;
+        }
+      work_l_.at<float>(c) = 0;  // always progress
+    };
+    if (anchor == kNone && claimed_inside) {  // part of a person found already
+      suppress(c, true);
+      continue;
+    }
+    // O-weighted centroid over the owned cells of R(centre), re-centred (mean shift).
+    cv::Point centre = c;
+    double mr = c.y, mc = c.x, sum_o = 0;
+    for (int it = 0; it <= options_.refine_iterations; ++it) {
+      double sr = 0, sc = 0, so = 0;
+      for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y) {
+        const float* o = occ.ptr<float>(y);
+        for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x)
+          if (o[x] > 0 && mine(y, x)) {
+            sr += o[x] * y;
+            sc += o[x] * x;
+            so += o[x];
+          }
+      }
+      if (so <= 0) break;
+      mr = sr / so;
+      mc = sc / so;
+      sum_o = so;
+      const cv::Point next(static_cast<int>(std::lround(mc)), static_cast<int>(std::lround(mr)));
+      if (next == centre) break;
+      centre = next;
+    }
+    // OR, HR over the final owned region; label its cells for the image pass.
+    double orv = 0;
+    float hrv = static_cast<float>(hgt.at<float>(centre));
+    for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y)
+      for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x)
+        if (mine(y, x)) {
+          orv += occ.at<float>(y, x);
+          hrv = std::max(hrv, hgt.at<float>(y, x));
+        }
+    const double lv = likelihood_.likelihood(orv, hrv);
+    suppress(c, false);
+    suppress(centre, false);
+    const bool accepted = sum_o > 0 && lv >= options_.theta_min;
+    if (anchor != kNone) head_owner_[anchor] = accepted ? n : kRejected;
+    if (!accepted) continue;  // its own cells are not a person
+    for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y)
+      for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x)
+        if (cell_label_.at<short>(y, x) == kNone && mine(y, x))
+          cell_label_.at<short>(y, x) = static_cast<short>(n);
+    if (static_cast<int>(out.size()) <= n) out.emplace_back();
+    PersonCandidate& cand = out[static_cast<size_t>(n)];
+    cand.base = maps.grid.cellCentre(mr, mc);
+    cand.odom = cand.base;
+    cand.occupancy_region = orv;
+    cand.height_region = hrv;
+    cand.likelihood = lv;
+    cand.distance = (cand.base - camera_xy).norm();
+    cand.bbox = cv::Rect();
+    cand.head_roi = cv::Rect();
+    cand.face = false;
+    cand.face_rect = cv::Rect();
+    cand.head_width = 0;
+    cand.head_sized = false;
+    cand.color.bins.assign(cand.color.bins.size(), 0.0f);
+    ++n;
+  }
+  out.resize(static_cast<size_t>(n));
+}
+
+cv::Rect CandidateDetector::headRoi(const Eigen::Vector2d& base, double top,
+                                    const PinholeIntrinsics& k,
+                                    const Eigen::Isometry3d& camera_to_base) const {
+  const Eigen::Vector3d cam = camera_to_base.translation();
+  Eigen::Vector2d dir = base - cam.head<2>();
+  if (dir.norm() < 1e-6) return {};
+  dir.normalize();
+  const Eigen::Vector2d perp(-dir.y(), dir.x());
+  const Eigen::Isometry3d to_cam = camera_to_base.inverse();
+  const double hw = 0.5 * options_.head_box_width;
+  double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
+  for (double side : {-hw, hw})
+    for (double z : {top, top - options_.head_box_height}) {
+      const Eigen::Vector2d xy = base + side * perp;
+      const Eigen::Vector3d p = to_cam * Eigen::Vector3d(xy.x(), xy.y(), z);
+      if (p.z() < 0.05) return {};  // behind or at the camera
+      const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
+  const double cu = 0.5 * (u0 + u1), cv_ = 0.5 * (v0 + v1);
+  const double w = (u1 - u0) * options_.head_roi_scale, h = (v1 - v0) * options_.head_roi_scale;
+  const double x0 = std::max(0.0, cu - 0.5 * w), y0 = std::max(0.0, cv_ - 0.5 * h);
+  const double x1 = std::min<double>(k.width, cu + 0.5 * w);
+  const double y1 = std::min<double>(k.height, cv_ + 0.5 * h);
+  if (x1 - x0 < 1 || y1 - y0 < 1) return {};
+  const int ix0 = static_cast<int>(std::floor(x0)), iy0 = static_cast<int>(std::floor(y0));
+  return {ix0, iy0, static_cast<int>(std::ceil(x1)) - ix0, static_cast<int>(std::ceil(y1)) - iy0};
+}
+
+void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, double depth_scale,
+                                 const cv::Mat& pixel_cells, const cv::Mat& pixel_heights,
+                                 const PinholeIntrinsics& k,
+                                 const Eigen::Isometry3d& camera_to_base,
+                                 std::vector<PersonCandidate>& cands) {
+  const int n = static_cast<int>(cands.size());
+  if (n == 0 || pixel_cells.empty() || cell_label_.empty()) return;
+  const int big = std::numeric_limits<int>::max();
+  stats_.assign(static_cast<size_t>(n), PixelStats{big, big, -1, -1, big, -1, 0, 0.0});
+  pixel_label_.create(pixel_cells.size(), CV_8UC1);
+  pixel_label_.setTo(255);
+  const short* lab = cell_label_.ptr<short>();
+  const bool is16 = depth.type() == CV_16UC1;
+  for (int v = 0; v < pixel_cells.rows; ++v) {
+    const int* cells = pixel_cells.ptr<int>(v);
+    const float* hts = pixel_heights.ptr<float>(v);
+    unsigned char* pl = pixel_label_.ptr<unsigned char>(v);
+    for (int u = 0; u < pixel_cells.cols; ++u) {
+      if (cells[u] < 0) continue;
+      const int c = lab[cells[u]];
+      if (c < 0 || c >= n) continue;
+      pl[u] = static_cast<unsigned char>(c);
+      PixelStats& s = stats_[static_cast<size_t>(c)];
+      s.u0 = std::min(s.u0, u), s.u1 = std::max(s.u1, u);
+      s.v0 = std::min(s.v0, v), s.v1 = std::max(s.v1, v);
+      if (hts[u] >= cands[static_cast<size_t>(c)].height_region - options_.head_band) {
+        s.hu0 = std::min(s.hu0, u), s.hu1 = std::max(s.hu1, u);
+        s.hz += is16 ? depth.at<unsigned short>(v, u) * depth_scale : depth.at<float>(v, u);
+        ++s.hn;
+      }
+    }
+  }
+  const bool colour = !bgr.empty() && bgr.type() == CV_8UC3 && bgr.size() == pixel_cells.size();
+  if (colour) mask_.create(pixel_cells.size(), CV_8UC1);
+  for (int i = 0; i < n; ++i) {
+    PersonCandidate& cand = cands[static_cast<size_t>(i)];
+    const PixelStats& s = stats_[static_cast<size_t>(i)];
+    cand.head_roi = headRoi(cand.base, cand.height_region, k, camera_to_base);
+    if (s.u1 < 0) continue;  // no pixel (built from points)
+    cand.bbox = cv::Rect(s.u0, s.v0, s.u1 - s.u0 + 1, s.v1 - s.v0 + 1);
+    if (s.hn > 0) {
+      cand.head_width = (s.hu1 - s.hu0 + 1) * (s.hz / s.hn) / k.fx;
+      cand.head_sized = cand.head_width >= options_.head_width_min &&
+                        cand.head_width <= options_.head_width_max;
+    }
+    if (colour) {
+      cv::Mat m = mask_(cand.bbox);
+      cv::compare(pixel_label_(cand.bbox), cv::Scalar(i), m, cv::CMP_EQ);
+      computeColorModel(bgr(cand.bbox), m, options_.color, cand.color);
+    }
+  }
+}
+
+}  // namespace heed::core

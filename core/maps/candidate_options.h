@@ -1,0 +1,34 @@
+#pragma once
+// Options of the candidate stage (SPEC §4, §5 head ROI): likelihood map, greedy extraction,
+// the head-peak rule that separates people standing closer than ζ_R, and what is measured
+// in the image for each candidate. Plain value.
+#include "core/color/color_model.h"
+#include "core/common/result.h"
+#include "core/maps/likelihood_options.h"
+
+namespace heed::core {
+
+struct CandidateOptions {
+  LikelihoodOptions likelihood;
+  double theta_min = 0.4;      // θ_min: stop when the best remaining L is below
+  int max_candidates = 32;     // hard cap per frame (≤ 250)
+  // Head peaks: how people closer than ζ_R are told apart (rule in candidate_detector.cpp).
+  bool separate_heads = true;
+  double head_peak_radius = 0.15;     // m
+  double min_head_height = 1.1;       // m, lower maxima are not heads
+  double max_head_height = 2.25;      // m, keep below PlanViewOptions::h_max (cut-off tops)
+  double saddle_drop = 0.15;          // m, a second head stands this much above the saddle
+  double min_head_separation = 0.25;  // m, two heads are never closer (head width ~0.2 m)
+  int refine_iterations = 3;          // O-weighted centroid re-centring steps
+  // Head ROI (SPEC §5): a box head_box_width × head_box_height whose top is at HR.
+  double head_box_width = 0.25;   // m
+  double head_box_height = 0.30;  // m
+  double head_roi_scale = 1.3;
+  double head_band = 0.20;        // m, top slice of the candidate's points measured as head
+  double head_width_min = 0.10;   // m
+  double head_width_max = 0.35;   // m
+  ColorModelOptions color;
+  Status validate() const;
+};
+
+}  // namespace heed::core
