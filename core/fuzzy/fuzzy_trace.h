@@ -16,6 +16,7 @@ struct InputTrace {
   std::string variable;
   double value = 0;
   bool in_range = true;  // false: value was NaN or outside the range (clamped, flagged)
+  double used = 0;       // value the terms saw: clamped into the range when lock-range is on
   std::vector<TermDegree> terms;
 };
 

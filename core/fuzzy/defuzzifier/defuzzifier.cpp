@@ -1,0 +1,242 @@
+#include "core/fuzzy/defuzzifier/defuzzifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/fuzzy/term/term.h"
+
+namespace heed::core::fuzzy {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// fuzzylite's macheps: Bisector and the maxima compare samples with this tolerance, and so do
+// we, so that plateaus of nearly equal samples are found the same way.
+constexpr double kTolerance = 1e-6;
+bool eq(double a, double b) { return a == b || std::abs(a - b) < kTolerance; }
+bool gt(double a, double b) { return !eq(a, b) && a > b; }
+bool lt(double a, double b) { return !eq(a, b) && a < b; }
+
+}  // namespace
+
+const char* toString(DefuzzifierType t) {
+  switch (t) {
+    case DefuzzifierType::Centroid: return "Centroid";
+    case DefuzzifierType::Bisector: return "Bisector";
+    case DefuzzifierType::MeanOfMaximum: return "MeanOfMaximum";
+    case DefuzzifierType::SmallestOfMaximum: return "SmallestOfMaximum";
+    case DefuzzifierType::LargestOfMaximum: return "LargestOfMaximum";
+  }
+  return "?";
+}
+
+std::optional<DefuzzifierType> parseDefuzzifier(const std::string& n) {
+  for (auto t : {DefuzzifierType::Centroid, DefuzzifierType::Bisector,
+                 DefuzzifierType::MeanOfMaximum, DefuzzifierType::SmallestOfMaximum,
+                 DefuzzifierType::LargestOfMaximum}) {
+    if (n == toString(t)) return t;
+  }
+  return std::nullopt;
+}
+
+double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x) {
+  double mu = 0.0;
+  for (const Activation& a : acts) {
+    mu = apply(aggregation, mu, apply(a.implication, a.term->membership(x), a.degree));
+  }
+  return mu;
+}
+
+double sampledDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, SNorm agg,
+                        double minimum, double maximum) {
+  if (acts.empty() || !std::isfinite(minimum + maximum) || d.resolution <= 0) return kNaN;
+  const int n = d.resolution;
+  const double dx = (maximum - minimum) / n;
+  auto sample = [&](double x) { return aggregatedMembership(acts, agg, x); };
+  switch (d.type) {
+    case DefuzzifierType::Centroid: {
+      double area = 0, moment = 0;
+      for (int i = 0; i < n; ++i) {
+        const double x = minimum + (i + 0.5) * dx;
+        const double y = sample(x);
+        moment += y * x;
+        area += y;
+      }
+      return area > 0 ? moment / area : kNaN;
+    }
+    case DefuzzifierType::Bisector: {
+      // fuzzylite 6: grow the smaller side's area from either end until the samples meet,
+      // then interpolate by the inverse areas.
+      int left = 0, right = 0;
+      double left_area = 0, right_area = 0, x_left = minimum, x_right = maximum;
+      for (int counter = n; counter > 0; --counter) {
+        if (!gt(left_area, right_area)) {
+          x_left = minimum + (left + 0.5) * dx;
+          left_area += sample(x_left);
+          ++left;
+        } else {
+          x_right = maximum - (right + 0.5) * dx;
+          right_area += sample(x_right);
+          ++right;
+        }
+      }
+      const double total = left_area + right_area;
+      return total > 0 ? (left_area * x_right + right_area * x_left) / total : kNaN;
+    }
+    case DefuzzifierType::MeanOfMaximum:
+    case DefuzzifierType::SmallestOfMaximum:
+    case DefuzzifierType::LargestOfMaximum: {
+      double ymax = -1.0, x_smallest = minimum, x_largest = maximum;
+      bool same_plateau = false;
+      for (int i = 0; i < n; ++i) {
+        const double x = minimum + (i + 0.5) * dx;
+        const double y = sample(x);
+        if (gt(y, ymax)) {
+          ymax = y;
+          x_smallest = x;
+          x_largest = x;
+          same_plateau = true;
+        } else if (eq(y, ymax)) {
+          if (d.type == DefuzzifierType::LargestOfMaximum || same_plateau) x_largest = x;
+        } else if (lt(y, ymax)) {
+          same_plateau = false;
+        }
+      }
+      if (!(ymax > 0)) return kNaN;
+      if (d.type == DefuzzifierType::SmallestOfMaximum) return x_smallest;
+      if (d.type == DefuzzifierType::LargestOfMaximum) return x_largest;
+      return 0.5 * (x_smallest + x_largest);
+    }
+  }
+  return kNaN;
+}
+
+void CentroidScratch::reserve(size_t k) {
+  breaks.reserve(4 * k + 2);
+  splits.reserve(2 + k + 3 * k * (k > 0 ? k - 1 : 0) / 2 + 4);
+  lines.reserve(2 * k);
+}
+
+bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation) {
+  if (aggregation != SNorm::Maximum) return false;
+  for (const Activation& a : acts) {
+    if (!a.term->piecewiseLinear()) return false;
+  }
+  return true;
+}
+
+namespace {
+
+void addVertices(const Term& t, std::vector<double>& out) {
+  std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Triangle>) {
+          out.insert(out.end(), {s.a, s.b, s.c});
+        } else if constexpr (std::is_same_v<S, Trapezoid>) {
+          out.insert(out.end(), {s.a, s.b, s.c, s.d});
+        } else if constexpr (std::is_same_v<S, Rectangle> || std::is_same_v<S, Ramp>) {
+          out.insert(out.end(), {s.start, s.end});
+        }
+      },
+      t.shape);
+}
+
+// Crossing of two lines given by their values (p0, p1) and (q0, q1) at the ends of [x0, x1].
+void addCrossing(double p0, double p1, double q0, double q1, double x0, double x1,
+                 std::vector<double>& splits) {
+  const double d0 = p0 - q0, d1 = p1 - q1;
+  if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) {
+    const double t = d0 / (d0 - d1);
+    splits.push_back(x0 + t * (x1 - x0));
+  }
+}
+
+}  // namespace
+
+double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
+                     CentroidScratch& s) {
+  if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return kNaN;
+  s.breaks.clear();
+  s.breaks.push_back(minimum);
+  s.breaks.push_back(maximum);
+  for (const Activation& a : acts) {
+    const size_t from = s.breaks.size();
+    addVertices(*a.term, s.breaks);
+    // keep only finite vertices strictly inside the range
+    size_t w = from;
+    for (size_t i = from; i < s.breaks.size(); ++i) {
+      const double v = s.breaks[i];
+      if (std::isfinite(v) && v > minimum && v < maximum) s.breaks[w++] = v;
+    }
+    s.breaks.resize(w);
+  }
+  std::sort(s.breaks.begin(), s.breaks.end());
+  s.breaks.erase(std::unique(s.breaks.begin(), s.breaks.end()), s.breaks.end());
+
+  const size_t k = acts.size();
+  double area = 0, moment = 0;
+  for (size_t b = 0; b + 1 < s.breaks.size(); ++b) {
+    const double x0 = s.breaks[b], x1 = s.breaks[b + 1];
+    const double len = x1 - x0;
+    if (!(len > 0)) continue;
+    // Each term is linear inside (x0, x1): recover its line from two interior samples, so a
+    // jump at a vertex (Rectangle) is seen from the inside. Store the implied g_k's line.
+    s.lines.clear();
+    bool any = false;
+    for (const Activation& a : acts) {
+      const double ta = a.term->membership(x0 + 0.25 * len);
+      const double tb = a.term->membership(x0 + 0.75 * len);
+      double v0 = 1.5 * ta - 0.5 * tb, v1 = 1.5 * tb - 0.5 * ta;  // line values at x0, x1
+      if (a.implication == TNorm::AlgebraicProduct) {
+        v0 *= a.degree;
+        v1 *= a.degree;
+      }
+      s.lines.push_back(v0);
+      s.lines.push_back(v1);
+      any = any || ta > 0 || tb > 0;
+    }
+    if (!any) continue;
+    s.splits.clear();
+    s.splits.push_back(x0);
+    s.splits.push_back(x1);
+    for (size_t i = 0; i < k; ++i) {
+      const bool clip_i = acts[i].implication == TNorm::Minimum;
+      const double p0 = s.lines[2 * i], p1 = s.lines[2 * i + 1], wi = acts[i].degree;
+      if (clip_i) addCrossing(p0, p1, wi, wi, x0, x1, s.splits);
+      for (size_t j = i + 1; j < k; ++j) {
+        const bool clip_j = acts[j].implication == TNorm::Minimum;
+        const double q0 = s.lines[2 * j], q1 = s.lines[2 * j + 1], wj = acts[j].degree;
+        addCrossing(p0, p1, q0, q1, x0, x1, s.splits);
+        if (clip_j) addCrossing(p0, p1, wj, wj, x0, x1, s.splits);
+        if (clip_i) addCrossing(wi, wi, q0, q1, x0, x1, s.splits);
+      }
+    }
+    std::sort(s.splits.begin(), s.splits.end());
+    auto f = [&](double x) {  // the aggregated set on [x0, x1] from the lines
+      const double t = (x - x0) / len;
+      double mu = 0;
+      for (size_t i = 0; i < k; ++i) {
+        double g = s.lines[2 * i] + t * (s.lines[2 * i + 1] - s.lines[2 * i]);
+        if (acts[i].implication == TNorm::Minimum) g = std::min(g, acts[i].degree);
+        mu = std::max(mu, g);
+      }
+      return mu;
+    };
+    double xa = s.splits[0], fa = f(xa);
+    for (size_t i = 1; i < s.splits.size(); ++i) {
+      const double xb = s.splits[i];
+      const double fb = f(xb);
+      const double h = xb - xa;
+      if (h > 0) {
+        area += 0.5 * (fa + fb) * h;
+        moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
+      }
+      xa = xb;
+      fa = fb;
+    }
+  }
+  return area > 0 ? moment / area : kNaN;
+}
+
+}  // namespace heed::core::fuzzy
