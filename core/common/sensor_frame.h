@@ -21,6 +21,10 @@ struct SensorFrame {
   RgbdCalibration rgbd;
   PtuAngles ptu;
   Pose2D odom_pose;  // robot pose in odom at stamp
+  // When set, the camera pose used instead of mount · pan · tilt (e.g. from a ground-plane
+  // fit of a fixed camera); the PTU angles are then still range-checked but not applied.
+  bool has_camera_pose = false;
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
 
   const cv::Mat& image() const { return kind == FrameKind::Stereo ? left : color; }
   const PinholeIntrinsics& intrinsics() const {

@@ -1,0 +1,32 @@
+#pragma once
+// All parameters of the perception pipeline: one validated options struct per stage, the
+// camera mount and the PTU limits. Plain value; validate() names the offending field.
+#include <string>
+
+#include "core/common/result.h"
+#include "core/faces/face_verifier.h"
+#include "core/geometry/frames.h"
+#include "core/maps/candidate_options.h"
+#include "core/maps/plan_view_maps.h"
+#include "core/stereo/stereo_options.h"
+#include "core/tracking/multi_person_tracker.h"
+
+namespace heed::core {
+
+struct PerceptionOptions {
+  StereoOptions stereo;
+  PlanViewOptions plan_view;
+  CandidateOptions candidates;
+  FaceVerifierOptions faces;
+  bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
+  bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
+  TrackerOptions tracker;
+  CameraMount mount;
+  PtuLimits ptu_limits;
+  // The map frame turns with the camera's heading (the PTU pan), so that the field of view
+  // stays inside the map's extent (SPEC §3).
+  bool map_follows_camera = true;
+  Status validate() const;
+};
+
+}  // namespace heed::core

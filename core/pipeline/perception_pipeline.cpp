@@ -1,0 +1,219 @@
+#include "core/pipeline/perception_pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+namespace heed::core {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+std::string sizeText(const cv::Mat& m) {
+  return std::to_string(m.cols) + "x" + std::to_string(m.rows);
+}
+Status prefixed(const char* field, const Status& s) {
+  if (s) return s;
+  return makeError(std::string("options.") + field + ": " + s.message());
+}
+}  // namespace
+
+Status PerceptionOptions::validate() const {
+  if (auto s = prefixed("stereo", stereo.validate()); !s) return s;
+  if (auto s = prefixed("plan_view", plan_view.validate()); !s) return s;
+  if (auto s = prefixed("candidates", candidates.validate()); !s) return s;
+  if (verify_faces)
+    if (auto s = prefixed("faces", faces.validate()); !s) return s;
+  if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
+  if (auto s = prefixed("mount", mount.validate()); !s) return s;
+  const auto& l = ptu_limits;
+  if (!(std::isfinite(l.pan_min) && std::isfinite(l.pan_max) && l.pan_min < l.pan_max &&
+        std::isfinite(l.tilt_min) && std::isfinite(l.tilt_max) && l.tilt_min < l.tilt_max))
+    return makeError("options.ptu_limits: need finite pan_min < pan_max and tilt_min < tilt_max");
+  if (candidates.max_head_height > plan_view.h_max)
+    return makeError("options.candidates.max_head_height must not exceed plan_view.h_max");
+  return {};
+}
+
+PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m,
+                                       PlanViewBuilder b, CandidateDetector d,
+                                       std::optional<FaceVerifier> f)
+    : options_(o),
+      matcher_(std::move(m)),
+      builder_(std::move(b)),
+      detector_(std::move(d)),
+      faces_(std::move(f)),
+      tracker_(o.tracker) {}
+
+Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o) {
+  if (auto s = o.validate(); !s) return s.error();
+  auto m = StereoMatcher::create(o.stereo);
+  if (!m) return m.error();
+  auto b = PlanViewBuilder::create(o.plan_view);
+  if (!b) return b.error();
+  auto d = CandidateDetector::create(o.candidates);
+  if (!d) return d.error();
+  std::optional<FaceVerifier> f;
+  if (o.verify_faces) {
+    auto fv = FaceVerifier::create(o.faces);
+    if (!fv) return makeError("face verification: " + fv.message());
+    f.emplace(std::move(*fv));
+  }
+  return PerceptionPipeline(o, std::move(*m), std::move(*b), std::move(*d), std::move(f));
+}
+
+Eigen::Isometry3d PerceptionPipeline::cameraPose(const SensorFrame& frame) const {
+  return frame.has_camera_pose ? frame.camera_to_base : cameraToBase(options_.mount, frame.ptu);
+}
+
+Status PerceptionPipeline::checkFrame(const SensorFrame& f) const {
+  if (!std::isfinite(f.stamp)) return makeError("frame: the timestamp is not finite");
+  if (!std::isfinite(f.odom_pose.x) || !std::isfinite(f.odom_pose.y) ||
+      !std::isfinite(f.odom_pose.theta))
+    return makeError("frame: the robot pose is not finite");
+  if (auto s = options_.ptu_limits.check(f.ptu); !s) return makeError("frame: " + s.message());
+  if (f.has_camera_pose && !f.camera_to_base.matrix().allFinite())
+    return makeError("frame: the camera pose is not finite");
+  if (f.kind == FrameKind::Stereo) {
+    if (auto s = f.stereo.validate(); !s) return makeError("frame: " + s.message());
+    if (f.left.empty() || f.right.empty())
+      return makeError(std::string("frame: the ") + (f.left.empty() ? "left" : "right") +
+                       " stereo image is empty");
+    for (const cv::Mat* m : {&f.left, &f.right})
+      if (m->type() != CV_8UC1 && m->type() != CV_8UC3)
+        return makeError("frame: stereo images must be 8-bit grey or BGR (CV_8UC1/CV_8UC3), got "
+                         "type " + std::to_string(m->type()));
+    if (f.left.size() != f.right.size())
+      return makeError("frame: the left (" + sizeText(f.left) + ") and right (" +
+                       sizeText(f.right) + ") stereo images differ in size");
+    if (f.left.type() != f.right.type())
+      return makeError("frame: the left and right stereo images differ in type");
+    const auto& k = f.stereo.left;
+    if (f.left.cols != k.width || f.left.rows != k.height)
+      return makeError("frame: the stereo images are " + sizeText(f.left) +
+                       " but the calibration is for " + std::to_string(k.width) + "x" +
+                       std::to_string(k.height));
+    return {};
+  }
+  if (auto s = f.rgbd.validate(); !s) return makeError("frame: " + s.message());
+  if (f.color.empty()) return makeError("frame: the colour image is empty");
+  if (f.depth.empty()) return makeError("frame: the depth image is empty");
+  if (f.color.type() != CV_8UC3 && f.color.type() != CV_8UC1)
+    return makeError("frame: the colour image must be 8-bit BGR (CV_8UC3) or grey, got type " +
+                     std::to_string(f.color.type()));
+  if (f.depth.type() != CV_16UC1 && f.depth.type() != CV_32FC1)
+    return makeError("frame: the depth image must be CV_16UC1 (× depth_scale m) or CV_32FC1 (m), "
+                     "got type " + std::to_string(f.depth.type()));
+  if (f.color.size() != f.depth.size())
+    return makeError("frame: the colour (" + sizeText(f.color) + ") and depth (" +
+                     sizeText(f.depth) + ") images differ in size");
+  const auto& k = f.rgbd.intrinsics;
+  if (f.depth.cols != k.width || f.depth.rows != k.height)
+    return makeError("frame: the images are " + sizeText(f.depth) +
+                     " but the intrinsics are for " + std::to_string(k.width) + "x" +
+                     std::to_string(k.height));
+  return {};
+}
+
+Result<PerceptionResult> PerceptionPipeline::process(const SensorFrame& frame) {
+  PerceptionResult r;
+  if (auto s = process(frame, r); !s) return s.error();
+  return r;
+}
+
+Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) {
+  const auto t_start = Clock::now();
+  if (auto s = checkFrame(f); !s) return s;
+  StageTimings tm;
+
+  // Depth.
+  const cv::Mat* depth = &f.depth;
+  double depth_scale = f.rgbd.depth_scale;
+  const PinholeIntrinsics& k = f.intrinsics();
+  if (f.kind == FrameKind::Stereo) {
+    const auto t0 = Clock::now();
+    if (auto s = matcher_.computeDepth(f.left, f.right, f.stereo, stereo_depth_); !s)
+      return makeError("frame: " + s.message());
+    depth = &stereo_depth_;
+    depth_scale = 1.0;
+    tm.stereo = msSince(t0);
+  }
+
+  // Plan-view maps in a frame turned with the camera's heading.
+  auto t0 = Clock::now();
+  const Eigen::Isometry3d cam = cameraPose(f);
+  double yaw = 0;
+  if (options_.map_follows_camera) {
+    const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
+    if (std::hypot(fwd.x(), fwd.y()) > 1e-6) yaw = std::atan2(fwd.y(), fwd.x());
+  }
+  if (auto s = builder_.build(*depth, depth_scale, k, cam, yaw, out.maps); !s)
+    return makeError("frame: " + s.message());
+  tm.projection = msSince(t0);
+
+  // Likelihood and candidates.
+  t0 = Clock::now();
+  detector_.detect(out.maps, cam.translation().head<2>(), out.candidates);
+  const cv::Mat& image = f.image();
+  detector_.describe(image.type() == CV_8UC3 ? image : cv::Mat(), *depth, depth_scale,
+                     builder_.pixelCells(), builder_.pixelHeights(), k, cam, out.candidates);
+  for (auto& c : out.candidates) {
+    const Eigen::Vector2d p = baseToOdom2D(f.odom_pose, c.base);
+    c.odom = p;
+  }
+  tm.candidates = msSince(t0);
+
+  // Face verification on head-sized candidates only.
+  t0 = Clock::now();
+  out.faces.clear();
+  if (faces_) {
+    const cv::Mat* grey = &image;
+    if (image.channels() == 3) {
+      cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
+      grey = &grey_;
+    }
+    for (size_t i = 0; i < out.candidates.size(); ++i) {
+      PersonCandidate& c = out.candidates[i];
+      if (!c.head_sized || c.head_roi.empty()) continue;
+      const auto face = faces_->verify(*grey, c.head_roi, c.distance, k.fx);
+      if (!face) continue;
+      c.face = true;
+      c.face_rect = *face;
+      FaceCrop crop;
+      crop.candidate_index = static_cast<int>(i);
+      crop.rect = *face;
+      if (options_.copy_face_crops) crop.bgr = image(*face & cv::Rect(0, 0, image.cols, image.rows)).clone();
+      out.faces.push_back(std::move(crop));
+    }
+  }
+  tm.faces = msSince(t0);
+
+  // Tracking in odom.
+  t0 = Clock::now();
+  tracker_.update(f.stamp, out.candidates, out.events,
+                  Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
+  out.tracks = tracker_.tracks();
+  for (auto& crop : out.faces)
+    for (const auto& t : out.tracks)
+      if (t.matched && t.candidate_index == crop.candidate_index) crop.track_id = t.id;
+  tm.tracking = msSince(t0);
+
+  out.interest.clear();
+  out.frame = frame_count_++;
+  out.stamp = f.stamp;
+  last_depth_ = *depth;
+  tm.total = msSince(t_start);
+  out.timings = tm;
+  return {};
+}
+
+void PerceptionPipeline::reset() {
+  tracker_.reset();
+  frame_count_ = 0;
+}
+
+}  // namespace heed::core

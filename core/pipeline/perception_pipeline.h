@@ -1,0 +1,63 @@
+#pragma once
+// PerceptionPipeline: one sensor frame (stereo or RGB-D, with its stamp, PTU angles and robot
+// pose) → depth → plan-view maps → likelihood → person candidates (bbox, colour, head ROI) →
+// face verification → multi-person tracking, with per-stage timings (SPEC §2–7).
+// No globals: several pipelines can run side by side, each used from one thread at a time.
+// A bad frame returns an error and leaves the pipeline's state (tracks) untouched.
+#include <optional>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "core/common/result.h"
+#include "core/common/sensor_frame.h"
+#include "core/faces/face_verifier.h"
+#include "core/maps/candidate_detector.h"
+#include "core/maps/plan_view_builder.h"
+#include "core/pipeline/perception_options.h"
+#include "core/pipeline/perception_result.h"
+#include "core/stereo/stereo_matcher.h"
+#include "core/tracking/multi_person_tracker.h"
+
+namespace heed::core {
+
+class PerceptionPipeline {
+ public:
+  // Validates the options and loads the face cascade (a missing file is an error here).
+  static Result<PerceptionPipeline> create(const PerceptionOptions& options = {});
+
+  // One frame. Returns a fresh result (its maps are not shared with the pipeline).
+  Result<PerceptionResult> process(const SensorFrame& frame);
+  // One frame into `out`, reusing its buffers: after warm-up no per-frame allocation on the
+  // hot path. out.maps are rewritten in place at the next call: clone them to keep them.
+  Status process(const SensorFrame& frame, PerceptionResult& out);
+
+  // Checks a frame without processing it (what process() would refuse, and why).
+  Status checkFrame(const SensorFrame& frame) const;
+  // camera optical frame → base_link used for a frame.
+  Eigen::Isometry3d cameraPose(const SensorFrame& frame) const;
+
+  void reset();  // forget all tracks
+  const PerceptionOptions& options() const { return options_; }
+  const std::vector<Track>& tracks() const { return tracker_.tracks(); }
+  // Last frame's intermediate images (for display and tests): depth (CV_32FC1 m for stereo,
+  // the input depth for RGB-D), disparity (stereo, CV_16SC1 ×16).
+  const cv::Mat& depth() const { return last_depth_; }
+  const cv::Mat& disparity() const { return matcher_.disparity(); }
+  const CandidateDetector& candidateDetector() const { return detector_; }
+  const PlanViewBuilder& planViewBuilder() const { return builder_; }
+
+ private:
+  PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m, PlanViewBuilder b,
+                     CandidateDetector d, std::optional<FaceVerifier> f);
+  PerceptionOptions options_;
+  StereoMatcher matcher_;
+  PlanViewBuilder builder_;
+  CandidateDetector detector_;
+  std::optional<FaceVerifier> faces_;
+  MultiPersonTracker tracker_;
+  long frame_count_ = 0;
+  cv::Mat stereo_depth_, last_depth_, grey_;
+};
+
+}  // namespace heed::core
