@@ -76,14 +76,17 @@ class Parser {
   int errorColumn() const { return error_column_; }
 
  private:
-  // antecedent := primary ((and|or) primary)*, left-assoc, equal precedence
-  Result<int> antecedent(Rule& rule) {
-    auto left = primary(rule);
+  // antecedent := conjunction (or conjunction)*; conjunction := primary (and primary)*
+  Result<int> antecedent(Rule& rule) { return binary(rule, "or"); }
+
+  Result<int> binary(Rule& rule, const char* op) {
+    const bool is_and = std::string(op) == "and";
+    auto left = is_and ? primary(rule) : binary(rule, "and");
     if (!left) return left;
     int node = *left;
-    while (!atEnd() && (peek().text == "and" || peek().text == "or")) {
-      const bool is_and = next().text == "and";
-      auto right = primary(rule);
+    while (!atEnd() && peek().text == op) {
+      next();
+      auto right = is_and ? primary(rule) : binary(rule, "and");
       if (!right) return right;
       RuleNode n;
       n.kind = is_and ? RuleNode::Kind::And : RuleNode::Kind::Or;

@@ -1,10 +1,10 @@
 #pragma once
 // Parses FLL rule text against an engine's variables:
 //   if <antecedent> then <output> is [hedges] <term> [and …] [with <weight>]
-//   antecedent := proposition | ( antecedent ) | antecedent and|or antecedent
+//   antecedent := proposition | ( antecedent ) | antecedent and antecedent | … or …
 //   proposition := <input> is [hedges] <term> | <input> is [hedges] any
-// `and` and `or` have equal precedence and group left to right, as in fuzzylite 6
-// ("a or b and c" is "(a or b) and c"); use parentheses to say otherwise.
+// `and` binds tighter than `or`, both group left to right — as fuzzylite 6 evaluates them
+// ("a and b or c" is "(a and b) or c", checked against its CLI); parentheses override.
 // Stateless; thread-safe.
 #include <span>
 #include <string>

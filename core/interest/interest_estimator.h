@@ -1,0 +1,49 @@
+#pragma once
+// InterestEstimator (SPEC §9, fuzzy paper §V-B): for every Confirmed track, Distance = |base|,
+// Angle = atan2(y, x) in degrees (+ = left) and the track's FaceAttention go through the
+// interest rule base (resources/fuzzy/interest.fll by default); the crisp Interest is stored
+// in Track::interest and an InterestReport with the full trace is appended.
+//
+// No attention evidence yet (Track::attention < 0): the person is evaluated with Attention at
+// the peak of the rule base's "Medium" attention term (0.5 in interest.fll), i.e. neither
+// looking at the robot nor away, and the report says attention_known = false. This keeps such
+// a person ranked by position alone — nearer and more central is more interesting — instead
+// of silently scoring 0 or full interest.
+//
+// Threading: evaluate() is const and may run on any thread while another edits system();
+// each call works on one engine snapshot with a thread_local Workspace.
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/fuzzy/fuzzy_system.h"
+#include "core/interest/interest_report.h"
+#include "core/tracking/track.h"
+
+namespace heed::core {
+
+class InterestEstimator {
+ public:
+  static std::string defaultPath();  // HEED_RESOURCES_DIR/fuzzy/interest.fll
+  static Result<InterestEstimator> fromFile(const std::string& fll_path);
+  static Result<InterestEstimator> fromText(const std::string& fll);
+
+  void evaluate(std::vector<Track>& tracks, std::vector<InterestReport>& out) const;
+  // One person, without a track: the inputs and the trace.
+  InterestReport evaluateOne(double x, double y, double attention) const;
+
+  fuzzy::FuzzySystem& system() { return system_; }
+  const fuzzy::FuzzySystem& system() const { return system_; }
+
+  // The rule base must provide inputs Distance, Angle, Attention and output Interest; every
+  // edit through system() is checked against this too.
+  static Status requirement(const fuzzy::Engine& engine);
+  // Attention used when there is no evidence: the "Medium" attention term's peak.
+  static double neutralAttention(const fuzzy::Engine& engine);
+
+ private:
+  explicit InterestEstimator(fuzzy::FuzzySystem system) : system_(std::move(system)) {}
+  fuzzy::FuzzySystem system_;
+};
+
+}  // namespace heed::core
