@@ -97,6 +97,29 @@ void StereoMatcher::disparityToDepth(const cv::Mat& disparity16, const StereoCal
   }
 }
 
+void StereoMatcher::disparityToPoints(const cv::Mat& disparity, const StereoCalibration& calib,
+                                      cv::Mat& points) {
+  CV_Assert(disparity.type() == CV_32FC1);
+  points.create(disparity.size(), CV_32FC3);
+  const auto& k = calib.left;
+  const double fb = k.fx * calib.baseline;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < disparity.rows; ++v) {
+    const float* d = disparity.ptr<float>(v);
+    cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < disparity.cols; ++u) {
+      const double disp = static_cast<double>(d[u]) + calib.doffs;
+      if (!std::isfinite(disp) || disp <= 0) {
+        p[u] = cv::Vec3f(nan, nan, nan);
+        continue;
+      }
+      const double z = fb / disp;
+      p[u] = cv::Vec3f(static_cast<float>((u - k.cx) * z / k.fx),
+                       static_cast<float>((v - k.cy) * z / k.fy), static_cast<float>(z));
+    }
+  }
+}
+
 Status StereoMatcher::computeDepth(const cv::Mat& left, const cv::Mat& right,
                                    const StereoCalibration& calib, cv::Mat& depth) {
   if (auto s = calib.validate(); !s) return s;

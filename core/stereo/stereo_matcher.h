@@ -25,6 +25,11 @@ class StereoMatcher {
   // Depth (CV_32FC1, m) from a 16× fixed point disparity; invalid pixels → NaN.
   static void disparityToDepth(const cv::Mat& disparity16, const StereoCalibration& calib,
                                cv::Mat& depth, int min_disparity = 0);
+  // 3-D points (CV_32FC3, camera optical frame, m) of a disparity in pixels (CV_32FC1, e.g.
+  // a ground truth; non-finite or d + doffs ≤ 0 → NaN): Z = fx·B/(d + doffs),
+  // X = (u − cx)·Z/fx, Y = (v − cy)·Z/fy.
+  static void disparityToPoints(const cv::Mat& disparity, const StereoCalibration& calib,
+                                cv::Mat& points);
   // Both steps; `depth` is reused.
   Status computeDepth(const cv::Mat& left, const cv::Mat& right, const StereoCalibration& calib,
                       cv::Mat& depth);

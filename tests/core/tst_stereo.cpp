@@ -1,0 +1,221 @@
+// Stereo stage on the real Middlebury "Motorcycle" pair: disparity quality against the
+// ground truth and against plain OpenCV SGBM with the same settings, metric reprojection of
+// the ground truth, both working sizes, and bad input.
+#include <QtTest>
+
+#include <cmath>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/geometry/camera_model.h"
+#include "core/stereo/stereo_matcher.h"
+
+using namespace heed::core;
+
+namespace {
+struct Pair {
+  cv::Mat left, right, gt;
+  StereoCalibration calib;
+  int ndisp = 0;
+};
+
+bool loadPair(Pair& p) {
+  const std::string dir = std::string(HEED_SHARED_DATA) + "/stereo/motorcycle/";
+  p.left = cv::imread(dir + "left.png", cv::IMREAD_COLOR);
+  p.right = cv::imread(dir + "right.png", cv::IMREAD_COLOR);
+  p.gt = cv::imread(dir + "disp0GT.pfm", cv::IMREAD_UNCHANGED);
+  auto c = loadMiddleburyCalib(dir + "calib.txt");
+  if (p.left.empty() || p.right.empty() || p.gt.empty() || !c) return false;
+  p.calib = c->calib;
+  p.ndisp = c->ndisp;
+  return true;
+}
+
+// Bad-2px rate (%) over the pixels with a finite ground truth: a pixel is bad when the
+// estimate is missing or more than 2 px off.
+double bad2(const cv::Mat& disp16, const cv::Mat& gt, double* valid_fraction = nullptr) {
+  long total = 0, bad = 0, have = 0;
+  for (int v = 0; v < gt.rows; ++v)
+    for (int u = 0; u < gt.cols; ++u) {
+      const float g = gt.at<float>(v, u);
+      if (!std::isfinite(g)) continue;
+      ++total;
+      const short d = disp16.at<short>(v, u);
+      if (d < 0) {
+        ++bad;
+        continue;
+      }
+      ++have;
+      if (std::abs(d / 16.0 - g) > 2.0) ++bad;
+    }
+  if (valid_fraction) *valid_fraction = total ? static_cast<double>(have) / total : 0;
+  return total ? 100.0 * bad / total : 100.0;
+}
+
+// The pair scaled to w×h with its calibration and ground truth (scaled along x and y).
+Pair scaled(const Pair& p, int w, int h) {
+  Pair s;
+  const double sx = static_cast<double>(w) / p.left.cols, sy = static_cast<double>(h) / p.left.rows;
+  cv::resize(p.left, s.left, {w, h}, 0, 0, cv::INTER_AREA);
+  cv::resize(p.right, s.right, {w, h}, 0, 0, cv::INTER_AREA);
+  cv::resize(p.gt, s.gt, {w, h}, 0, 0, cv::INTER_NEAREST);
+  s.gt *= sx;
+  s.calib = p.calib;
+  s.calib.left.fx *= sx;
+  s.calib.left.cx = (p.calib.left.cx + 0.5) * sx - 0.5;
+  s.calib.left.fy *= sy;
+  s.calib.left.cy = (p.calib.left.cy + 0.5) * sy - 0.5;
+  s.calib.left.width = w;
+  s.calib.left.height = h;
+  s.calib.doffs *= sx;
+  s.ndisp = static_cast<int>(std::ceil(p.ndisp * sx / 16.0)) * 16;
+  return s;
+}
+}  // namespace
+
+class TestStereo : public QObject {
+  Q_OBJECT
+  Pair pair_;
+  bool have_ = false;
+
+ private slots:
+  void initTestCase() { have_ = loadPair(pair_); }
+
+  void motorcycle_bad2px_withinOnePointOfPlainSgbm() {
+    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    StereoOptions o;
+    o.num_disparities = pair_.ndisp;
+    auto m = StereoMatcher::create(o);
+    QVERIFY(m.ok());
+    cv::Mat ours;
+    QVERIFY(m->computeDisparity(pair_.left, pair_.right, ours).ok());
+    // Plain OpenCV, the way a user calls it on the colour images, same settings.
+    cv::Mat plain_colour, plain_grey, gl, gr;
+    StereoMatcher::makeSgbm(o, 3)->compute(pair_.left, pair_.right, plain_colour);
+    cv::cvtColor(pair_.left, gl, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(pair_.right, gr, cv::COLOR_BGR2GRAY);
+    StereoMatcher::makeSgbm(o, 1)->compute(gl, gr, plain_grey);
+    double valid = 0;
+    const double b_ours = bad2(ours, pair_.gt, &valid);
+    const double b_colour = bad2(plain_colour, pair_.gt);
+    const double b_grey = bad2(plain_grey, pair_.gt);
+    qInfo("motorcycle 741x500, ndisp %d, block %d: bad-2px ours %.2f%% (%.1f%% of GT pixels "
+          "matched), plain SGBM colour %.2f%%, plain SGBM grey %.2f%%",
+          o.num_disparities, o.block_size, b_ours, 100 * valid, b_colour, b_grey);
+    QVERIFY2(std::abs(b_ours - b_colour) <= 1.0, "more than 1 point from plain SGBM");
+    QCOMPARE(b_ours, b_grey);  // the stage is SGBM on grey, nothing hidden
+    QVERIFY(b_ours < 30.0);
+  }
+
+  void motorcycle_groundTruthReprojection_matchesFormula() {
+    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    const auto& c = pair_.calib;
+    cv::Mat pts;
+    StereoMatcher::disparityToPoints(pair_.gt, c, pts);
+    // OpenCV's own reprojection with the equivalent Q (cx_right = cx_left + doffs).
+    cv::Mat q = (cv::Mat_<double>(4, 4) << 1, 0, 0, -c.left.cx, 0, 1, 0, -c.left.cy, 0, 0, 0,
+                 c.left.fx, 0, 0, 1.0 / c.baseline, c.doffs / c.baseline);
+    cv::Mat cvpts;
+    cv::reprojectImageTo3D(pair_.gt, cvpts, q, false, CV_32F);
+    double worst = 0, worst_cv = 0;
+    long n = 0;
+    for (int v = 0; v < pair_.gt.rows; ++v)
+      for (int u = 0; u < pair_.gt.cols; ++u) {
+        const float d = pair_.gt.at<float>(v, u);
+        if (!std::isfinite(d)) {
+          QVERIFY(std::isnan(pts.at<cv::Vec3f>(v, u)[2]));
+          continue;
+        }
+        const double z = c.left.fx * c.baseline / (d + c.doffs);
+        const double x = (u - c.left.cx) * z / c.left.fx, y = (v - c.left.cy) * z / c.left.fy;
+        const cv::Vec3f p = pts.at<cv::Vec3f>(v, u);
+        const double scale = std::sqrt(x * x + y * y + z * z);
+        worst = std::max({worst, std::abs(p[0] - x) / scale, std::abs(p[1] - y) / scale,
+                          std::abs(p[2] - z) / z});
+        const cv::Vec3f o = cvpts.at<cv::Vec3f>(v, u);
+        worst_cv = std::max(worst_cv, std::abs(o[2] - z) / z);
+        ++n;
+      }
+    qInfo("reprojected %ld ground-truth pixels: worst relative error %.2e (OpenCV Q: %.2e)", n,
+          worst, worst_cv);
+    QVERIFY(n > 300000);
+    QVERIFY(worst <= 1e-6);
+    QVERIFY(worst_cv <= 1e-5);
+  }
+
+  void workingSizes_320x240and640x480_giveMetricDepth_data() {
+    QTest::addColumn<int>("w");
+    QTest::addColumn<int>("h");
+    QTest::newRow("320x240") << 320 << 240;
+    QTest::newRow("640x480") << 640 << 480;
+  }
+  void workingSizes_320x240and640x480_giveMetricDepth() {
+    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    QFETCH(int, w);
+    QFETCH(int, h);
+    const Pair s = scaled(pair_, w, h);
+    StereoOptions o;
+    o.num_disparities = s.ndisp;
+    auto m = StereoMatcher::create(o);
+    QVERIFY(m.ok());
+    cv::Mat depth;
+    QVERIFY(m->computeDepth(s.left, s.right, s.calib, depth).ok());
+    QCOMPARE(depth.size(), cv::Size(w, h));
+    cv::Mat plain, gl, gr;
+    cv::cvtColor(s.left, gl, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(s.right, gr, cv::COLOR_BGR2GRAY);
+    StereoMatcher::makeSgbm(o, 3)->compute(s.left, s.right, plain);
+    const double b_ours = bad2(m->disparity(), s.gt), b_plain = bad2(plain, s.gt);
+    std::vector<double> rel;
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const float g = s.gt.at<float>(v, u), z = depth.at<float>(v, u);
+        if (std::isfinite(g) && std::isfinite(z))
+          rel.push_back(std::abs(z - s.calib.depthFromDisparity(g)) / s.calib.depthFromDisparity(g));
+      }
+    std::nth_element(rel.begin(), rel.begin() + rel.size() / 2, rel.end());
+    qInfo("%dx%d: bad-2px ours %.2f%%, plain SGBM %.2f%%, median depth error %.2f%% over %zu px",
+          w, h, b_ours, b_plain, 100 * rel[rel.size() / 2], rel.size());
+    QVERIFY(std::abs(b_ours - b_plain) <= 1.0);
+    QVERIFY(rel.size() > static_cast<size_t>(w * h / 2));
+    QVERIFY(rel[rel.size() / 2] < 0.05);
+  }
+
+  void badInput_saysWhatIsWrong() {
+    auto m = StereoMatcher::create({});
+    QVERIFY(m.ok());
+    cv::Mat d, grey(240, 320, CV_8UC1, cv::Scalar(0));
+    auto empty = m->computeDisparity(cv::Mat(), grey, d);
+    QVERIFY(!empty.ok() && empty.message().find("left image is empty") != std::string::npos);
+    auto size = m->computeDisparity(grey, cv::Mat(200, 320, CV_8UC1, cv::Scalar(0)), d);
+    QVERIFY(!size.ok() && size.message().find("differ in size") != std::string::npos);
+    auto type = m->computeDisparity(cv::Mat(240, 320, CV_32FC1, cv::Scalar(0)), grey, d);
+    QVERIFY(!type.ok() && type.message().find("8-bit") != std::string::npos);
+    auto narrow = m->computeDisparity(cv::Mat(240, 40, CV_8UC1), cv::Mat(240, 40, CV_8UC1), d);
+    QVERIFY(!narrow.ok() && narrow.message().find("wider") != std::string::npos);
+    // The next good pair works.
+    QVERIFY(m->computeDisparity(grey, grey, d).ok());
+    QCOMPARE(d.size(), grey.size());
+  }
+
+  void options_invalid_areRefusedWithReason() {
+    StereoOptions o;
+    o.num_disparities = 50;
+    auto a = StereoMatcher::create(o);
+    QVERIFY(!a.ok() && a.message().find("multiple of 16") != std::string::npos);
+    o = {};
+    o.block_size = 4;
+    auto b = StereoMatcher::create(o);
+    QVERIFY(!b.ok() && b.message().find("block_size") != std::string::npos);
+    o = {};
+    o.p1 = 100;
+    o.p2 = 50;
+    auto c = StereoMatcher::create(o);
+    QVERIFY(!c.ok() && c.message().find("p2") != std::string::npos);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestStereo)
+#include "tst_stereo.moc"
