@@ -1,0 +1,142 @@
+// heed's engine against fuzzylite 6 (Debian libfuzzylite-dev) on the same FLL files: the
+// same crisp outputs within 1e-3 over ≥ 2,000 inputs spread over the ranges, with fuzzylite's
+// centroid at a fine resolution (issue 3, SPEC §9). Also: fuzzylite reads heed's export.
+#include <QtTest>
+
+#include <fl/Headers.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "core/fuzzy/engine.h"
+#include "core/fuzzy/fll/fll_exporter.h"
+#include "core/fuzzy/fll/fll_importer.h"
+
+using namespace heed::core::fuzzy;
+
+namespace {
+
+std::string resource(const char* name) {
+  return std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/" + name;
+}
+
+std::unique_ptr<fl::Engine> fuzzylite(const std::string& fll, int resolution) {
+  std::unique_ptr<fl::Engine> e(fl::FllImporter().fromString(fll));
+  for (std::size_t i = 0; i < e->numberOfOutputVariables(); ++i) {
+    auto* d = dynamic_cast<fl::IntegralDefuzzifier*>(e->getOutputVariable(i)->getDefuzzifier());
+    if (d && resolution > 0) d->setResolution(resolution);
+  }
+  return e;
+}
+
+std::vector<std::vector<double>> spreadInputs(const Engine& e, int n, unsigned seed) {
+  // Half on a regular sweep of every input together, half uniform at random.
+  std::mt19937 rng(seed);
+  std::vector<std::vector<double>> rows;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> row;
+    for (size_t k = 0; k < e.inputCount(); ++k) {
+      const auto& v = e.spec().inputs[k];
+      static constexpr double kTurns[] = {1, 7, 31, 97};  // a Lissajous sweep of the box
+      const double u = i < n / 2 ? std::fmod((i + 0.5) / (n / 2) * kTurns[k % 4], 1.0)
+                                 : std::uniform_real_distribution<double>(0, 1)(rng);
+      row.push_back(v.minimum + u * (v.maximum - v.minimum));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double maxDifference(const Engine& ours, fl::Engine& theirs, const std::vector<std::vector<double>>& rows,
+                     std::vector<double>* worst_input = nullptr) {
+  Workspace ws(ours);
+  std::vector<double> out(ours.outputCount());
+  double worst = 0;
+  for (const auto& row : rows) {
+    ours.evaluate(row, out, ws);
+    for (size_t k = 0; k < row.size(); ++k) theirs.getInputVariable(k)->setValue(row[k]);
+    theirs.process();
+    for (size_t o = 0; o < out.size(); ++o) {
+      const double d = std::abs(out[o] - theirs.getOutputVariable(o)->getValue());
+      if (!(d <= worst)) {  // NaN counts as worst
+        worst = std::isnan(d) ? INFINITY : d;
+        if (worst_input) *worst_input = row;
+      }
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+class TstFuzzyliteAgreement : public QObject {
+  Q_OBJECT
+ private slots:
+  void agreement_fineResolution_within1e3_data() { files(); }
+  void agreement_fineResolution_within1e3();
+  void agreement_sameMidpointMethod_sameResolution_within1e5_data() { files(); }
+  void agreement_sameMidpointMethod_sameResolution_within1e5();
+  void fuzzylite_readsHeedExport_sameResults_data() { files(); }
+  void fuzzylite_readsHeedExport_sameResults();
+
+ private:
+  void files();
+};
+
+void TstFuzzyliteAgreement::files() {
+  QTest::addColumn<QString>("file");
+  QTest::newRow("interest") << "interest.fll";
+  QTest::newRow("align_robot_to_ptu") << "align_robot_to_ptu.fll";
+}
+
+void TstFuzzyliteAgreement::agreement_fineResolution_within1e3() {
+  QFETCH(QString, file);
+  const std::string text = *readTextFile(resource(file.toStdString().c_str()));
+  auto ours = importFll(text);  // exact centroid
+  QVERIFY2(ours.ok(), ours.ok() ? "" : ours.message().c_str());
+  auto theirs = fuzzylite(text, 20000);
+  const auto rows = spreadInputs(*ours, 2400, 7);
+  std::vector<double> at;
+  const double worst = maxDifference(*ours, *theirs, rows, &at);
+  qInfo("%s: %zu inputs, max |heed − fuzzylite(resolution 20000)| = %.3g", qPrintable(file),
+        rows.size(), worst);
+  QVERIFY2(worst <= 1e-3, qPrintable(QString("max diff %1").arg(worst)));
+}
+
+void TstFuzzyliteAgreement::agreement_sameMidpointMethod_sameResolution_within1e5() {
+  QFETCH(QString, file);
+  const std::string text = *readTextFile(resource(file.toStdString().c_str()));
+  BuildOptions mid;
+  mid.exact_centroid = false;  // the file's resolution, fuzzylite's midpoint samples
+  auto ours = importFll(text, mid);
+  QVERIFY(ours.ok());
+  auto theirs = fuzzylite(text, 0);
+  const auto rows = spreadInputs(*ours, 2400, 11);
+  const double worst = maxDifference(*ours, *theirs, rows);
+  qInfo("%s: same method and resolution, max |diff| = %.3g", qPrintable(file), worst);
+  QVERIFY(worst <= 1e-5);  // fuzzylite compares with a 1e-6 tolerance inside its terms
+}
+
+void TstFuzzyliteAgreement::fuzzylite_readsHeedExport_sameResults() {
+  QFETCH(QString, file);
+  const std::string text = *readTextFile(resource(file.toStdString().c_str()));
+  auto ours = importFll(text);
+  QVERIFY(ours.ok());
+  auto original = fuzzylite(text, 0);
+  auto exported = fuzzylite(exportFll(ours->spec()), 0);
+  QCOMPARE(exported->numberOfRuleBlocks(), original->numberOfRuleBlocks());
+  QCOMPARE(exported->getRuleBlock(0)->numberOfRules(), original->getRuleBlock(0)->numberOfRules());
+  for (const auto& row : spreadInputs(*ours, 500, 5)) {
+    for (size_t k = 0; k < row.size(); ++k) {
+      original->getInputVariable(k)->setValue(row[k]);
+      exported->getInputVariable(k)->setValue(row[k]);
+    }
+    original->process();
+    exported->process();
+    QCOMPARE(exported->getOutputVariable(0)->getValue(), original->getOutputVariable(0)->getValue());
+  }
+}
+
+QTEST_APPLESS_MAIN(TstFuzzyliteAgreement)
+#include "tst_fuzzylite_agreement.moc"
