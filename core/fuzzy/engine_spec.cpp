@@ -22,6 +22,8 @@ std::string Diagnostic::toString() const {
     s = "line " + std::to_string(line);
     if (column > 0) s += ", column " + std::to_string(column);
     s += ": ";
+  } else if (column > 0) {
+    s = "column " + std::to_string(column) + ": ";
   }
   return s + message;
 }
