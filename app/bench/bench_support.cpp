@@ -273,9 +273,10 @@ std::string Table::str() const {
 void printGoals(std::ostream& os, const std::vector<Goal>& goals, const std::string& title) {
   Table t({"goal", "measured", "limit", "result"}, title);
   for (const auto& g : goals) {
-    t.addRow({g.name, formatNumber(g.measured) + " " + g.unit,
-              std::string(g.higher_is_better ? ">= " : "<= ") + formatNumber(g.limit) + " " +
-                  g.unit,
+    const int decimals = g.unit.empty() ? 0 : 2;  // unitless goals are counts
+    t.addRow({g.name, formatNumber(g.measured, decimals) + " " + g.unit,
+              std::string(g.higher_is_better ? ">= " : "<= ") + formatNumber(g.limit, decimals) +
+                  " " + g.unit,
               g.met() ? "met" : "NOT MET"});
   }
   t.print(os);

@@ -1,0 +1,586 @@
+// heed-bench perception: per-stage cost of the perception pipeline (SPEC §12, issue 2) on one
+// core, at 320x240 and 640x480, against the number of people, the cell size and the region
+// size; allocations per frame after warm-up; peak resident memory; optionally the real
+// frames of the shared data folder. Prints a table beside the papers' figures (or --json).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/bench/bench_support.h"
+#include "app/bench/synthetic_scene.h"
+#include "app/common/command_registry.h"
+#include "core/maps/likelihood_map.h"
+#include "core/pipeline/perception_pipeline.h"
+
+namespace heed::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using core::PerceptionOptions;
+using core::PerceptionPipeline;
+using core::PerceptionResult;
+using core::SensorFrame;
+
+const char* kUsage =
+    "usage: heed-bench perception [--frames N] [--quick] [--data DIR] [--json]\n"
+    "                             [--save-frames DIR]\n"
+    "  Times every stage of the perception pipeline on one core (cv::setNumThreads(1)):\n"
+    "  median and p95 over N frames (default 200) after a warm-up, at 320x240 and 640x480,\n"
+    "  against people in view (1, 3, 10), cell size (0.01, 0.03, 0.05 m) and region size\n"
+    "  zeta_R (0.3, 0.6, 0.9 m); allocations per frame after warm-up; peak RSS.\n"
+    "  Frames are synthesised (ray-cast textured people, floor and walls); --data DIR (the\n"
+    "  shared data folder) also times rgbd/five_people and stereo/motorcycle.\n"
+    "  --quick: 40 frames per run (fewer than the 200 the budgets are stated for).\n"
+    "  --save-frames DIR: write the first synthetic frame of each scene as PNG and exit.\n";
+
+constexpr int kWarmup = 10;
+
+// ---- one run -------------------------------------------------------------------------------
+
+struct Samples {
+  std::vector<double> stereo, projection, candidates, faces, tracking, total;
+  std::vector<double> non_stereo;         // total − stereo
+  std::vector<double> non_stereo_faces;   // total − stereo − faces
+  std::vector<double> allocations, alloc_bytes;
+  double candidates_per_frame = 0, faces_per_frame = 0, detected_fraction = -1;
+  int frames = 0;
+};
+
+struct RunSpec {
+  std::string name;
+  int people = 3;
+  double cell = 0.03, zeta_r = 0.6;
+  bool verify_faces = true;
+};
+
+PerceptionOptions optionsFor(const RunSpec& spec) {
+  PerceptionOptions o;
+  o.plan_view.grid.cell = spec.cell;
+  o.candidates.likelihood.zeta_r = spec.zeta_r;
+  o.verify_faces = spec.verify_faces;
+  return o;
+}
+
+// Runs kWarmup + frames frames; the frame source returns frame i and (optionally) the
+// true people positions for a detection sanity check.
+template <typename FrameFn, typename TruthFn>
+core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames, FrameFn frameAt,
+                                  TruthFn truthAt) {
+  auto pipeline = PerceptionPipeline::create(options);
+  if (!pipeline) return pipeline.error();
+  PerceptionResult out;
+  Samples s;
+  long detected = 0, expected = 0;
+  for (int i = 0; i < kWarmup + frames; ++i) {
+    const SensorFrame frame = frameAt(i);
+    AllocationScope scope;
+    if (auto st = pipeline->process(frame, out); !st) return st.error();
+    const AllocationCounts a = scope.count();
+    if (i < kWarmup) continue;
+    const auto& t = out.timings;
+    s.stereo.push_back(t.stereo);
+    s.projection.push_back(t.projection);
+    s.candidates.push_back(t.candidates);
+    s.faces.push_back(t.faces);
+    s.tracking.push_back(t.tracking);
+    s.total.push_back(t.total);
+    s.non_stereo.push_back(t.total - t.stereo);
+    s.non_stereo_faces.push_back(t.total - t.stereo - t.faces);
+    s.allocations.push_back(static_cast<double>(a.allocations));
+    s.alloc_bytes.push_back(static_cast<double>(a.bytes));
+    s.candidates_per_frame += static_cast<double>(out.candidates.size());
+    s.faces_per_frame += static_cast<double>(out.faces.size());
+    for (const auto& p : truthAt(i)) {
+      ++expected;
+      for (const auto& c : out.candidates)
+        if (std::hypot(c.base.x() - p.x, c.base.y() - p.y) < 0.3) { ++detected; break; }
+    }
+  }
+  s.frames = frames;
+  s.candidates_per_frame /= std::max(frames, 1);
+  s.faces_per_frame /= std::max(frames, 1);
+  if (expected > 0) s.detected_fraction = static_cast<double>(detected) / expected;
+  return s;
+}
+
+// Allocations of each stage, found by calling the stages one by one as
+// PerceptionPipeline::process does (the pipeline reports times, not allocations).
+struct StageAllocations {
+  double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0;
+  int frames = 0;
+};
+
+core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
+                                                  const SyntheticScene& scene, int frames) {
+  auto matcher = core::StereoMatcher::create(o.stereo);
+  auto builder = core::PlanViewBuilder::create(o.plan_view);
+  auto detector = core::CandidateDetector::create(o.candidates);
+  auto faces = core::FaceVerifier::create(o.faces);
+  if (!matcher || !builder || !detector || !faces)
+    return core::makeError("cannot create the pipeline stages");
+  core::MultiPersonTracker tracker(o.tracker);
+  core::PlanViewMaps maps;
+  std::vector<core::PersonCandidate> candidates;
+  std::vector<core::TrackEvent> events;
+  cv::Mat depth, grey;
+  StageAllocations a;
+  for (int i = 0; i < kWarmup + frames; ++i) {
+    const SensorFrame f = scene.frame(i);
+    const bool measure = i >= kWarmup;
+    auto count = [&](double& into, auto&& fn) {
+      AllocationScope scope;
+      fn();
+      if (measure) into += static_cast<double>(scope.count().allocations);
+    };
+    const auto& k = f.intrinsics();
+    const Eigen::Isometry3d cam = core::cameraToBase(o.mount, f.ptu);
+    const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
+    const double yaw = std::atan2(fwd.y(), fwd.x());
+    count(a.stereo, [&] { (void)matcher->computeDepth(f.left, f.right, f.stereo, depth); });
+    count(a.projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
+    count(a.detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
+    count(a.describe, [&] {
+      detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k,
+                         cam, candidates);
+    });
+    count(a.faces, [&] {
+      cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
+      for (auto& c : candidates)
+        if (c.head_sized && !c.head_roi.empty())
+          c.face = faces->verify(grey, c.head_roi, c.distance, k.fx).has_value();
+    });
+    count(a.tracking, [&] {
+      tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
+    });
+  }
+  const double n = std::max(frames, 1);
+  for (double* v : {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking})
+    *v /= n;
+  a.frames = frames;
+  return a;
+}
+
+const std::vector<SyntheticPersonTruth> kNoTruth;
+
+core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& scene, int frames) {
+  return runPipeline(
+      optionsFor(spec), frames, [&](int i) { return scene.frame(i); },
+      [&](int i) -> const std::vector<SyntheticPersonTruth>& { return scene.truth(i); });
+}
+
+// ---- JSON / table helpers ------------------------------------------------------------------
+
+JsonValue samplesJson(const Samples& s) {
+  JsonValue o = JsonValue::object();
+  JsonValue st = JsonValue::object();
+  st.set("stereo", toJson(computeStats(s.stereo)));
+  st.set("projection", toJson(computeStats(s.projection)));
+  st.set("candidates", toJson(computeStats(s.candidates)));
+  st.set("faces", toJson(computeStats(s.faces)));
+  st.set("tracking", toJson(computeStats(s.tracking)));
+  st.set("non_stereo", toJson(computeStats(s.non_stereo)));
+  st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
+  st.set("total", toJson(computeStats(s.total)));
+  o.set("frames", s.frames);
+  o.set("warmup_frames", kWarmup);
+  o.set("stages_ms", st);
+  const TimingStats a = computeStats(s.allocations);
+  o.set("allocations_per_frame", JsonValue::object()
+                                     .set("mean", a.mean)
+                                     .set("max", a.max)
+                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean));
+  o.set("candidates_per_frame", s.candidates_per_frame);
+  o.set("faces_per_frame", s.faces_per_frame);
+  if (s.detected_fraction >= 0) o.set("people_detected_fraction", s.detected_fraction);
+  return o;
+}
+
+std::string med(const std::vector<double>& v) { return formatNumber(computeStats(v).median, 3); }
+std::string p95(const std::vector<double>& v) { return formatNumber(computeStats(v).p95, 3); }
+double medianOf(const std::vector<double>& v) { return computeStats(v).median; }
+
+// ---- real frames ---------------------------------------------------------------------------
+
+std::optional<SensorFrame> loadFivePeople(const fs::path& dir, std::string& why) {
+  const fs::path d = dir / "rgbd" / "five_people";
+  cv::Mat color = cv::imread((d / "color.png").string(), cv::IMREAD_COLOR);
+  cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  cv::FileStorage meta((d / "meta.yaml").string(), cv::FileStorage::READ);
+  if (color.empty() || depth.empty() || !meta.isOpened()) {
+    why = "not found in " + d.string();
+    return std::nullopt;
+  }
+  SensorFrame f;
+  f.kind = core::FrameKind::Rgbd;
+  f.color = color;
+  f.depth = depth;
+  cv::FileNode k = meta["intrinsics"];
+  f.rgbd.intrinsics.fx = static_cast<double>(k["fx"]);
+  f.rgbd.intrinsics.fy = static_cast<double>(k["fy"]);
+  f.rgbd.intrinsics.cx = static_cast<double>(k["cx"]);
+  f.rgbd.intrinsics.cy = static_cast<double>(k["cy"]);
+  f.rgbd.intrinsics.width = color.cols;
+  f.rgbd.intrinsics.height = color.rows;
+  f.rgbd.depth_scale = static_cast<double>(k["depth_scale"]);
+  std::vector<double> plane;
+  meta["ground_plane"]["coefficients"] >> plane;
+  if (plane.size() != 4) {
+    why = "meta.yaml has no ground_plane.coefficients";
+    return std::nullopt;
+  }
+  f.has_camera_pose = true;
+  f.camera_to_base =
+      core::cameraToBaseFromGroundPlane(Eigen::Vector4d(plane[0], plane[1], plane[2], plane[3]));
+  return f;
+}
+
+std::optional<SensorFrame> loadMotorcycle(const fs::path& dir, int& ndisp, std::string& why) {
+  const fs::path d = dir / "stereo" / "motorcycle";
+  cv::Mat left = cv::imread((d / "left.png").string(), cv::IMREAD_COLOR);
+  cv::Mat right = cv::imread((d / "right.png").string(), cv::IMREAD_COLOR);
+  auto calib = core::loadMiddleburyCalib((d / "calib.txt").string());
+  if (left.empty() || right.empty() || !calib) {
+    why = calib ? "not found in " + d.string() : calib.message();
+    return std::nullopt;
+  }
+  SensorFrame f;
+  f.kind = core::FrameKind::Stereo;
+  f.left = left;
+  f.right = right;
+  f.stereo = calib->calib;
+  ndisp = calib->ndisp;
+  return f;
+}
+
+// ---- the command ---------------------------------------------------------------------------
+
+int runPerception(const std::vector<std::string>& args) {
+  ArgParser parser({"--json", "--quick", "--help", "-h"}, {"--frames", "--data", "--save-frames"});
+  if (!parser.parse(args)) {
+    std::cerr << "heed-bench perception: " << parser.error() << "\n" << kUsage;
+    return 2;
+  }
+  if (parser.has("--help") || parser.has("-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  int frames = 0;
+  if (!parser.intValue("--frames", parser.has("--quick") ? 40 : 200, frames) || frames < 1) {
+    std::cerr << "heed-bench perception: "
+              << (parser.error().empty() ? "--frames must be at least 1" : parser.error()) << "\n";
+    return 2;
+  }
+  const bool json = parser.has("--json");
+  const std::string data_dir = parser.value("--data");
+  if (!data_dir.empty() && !fs::is_directory(data_dir)) {
+    std::cerr << "heed-bench perception: --data " << data_dir << " is not a folder\n";
+    return 2;
+  }
+  cv::setNumThreads(1);  // one core, as the budgets are stated
+  const std::string face = SyntheticScene::findFacePhoto();
+  auto scene = [&](int w, int h, int people, bool stereo) {
+    SyntheticSceneOptions o;
+    o.width = w;
+    o.height = h;
+    o.people = people;
+    o.stereo = stereo;
+    o.face_image_path = face;
+    return SyntheticScene::make(o);
+  };
+
+  if (parser.has("--save-frames")) {
+    const fs::path out = parser.value("--save-frames");
+    fs::create_directories(out);
+    for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
+      const SyntheticScene s = scene(w, h, 3, true);
+      const SensorFrame f = s.frame(0);
+      const std::string tag = std::to_string(w) + "x" + std::to_string(h);
+      cv::imwrite((out / ("synthetic_" + tag + "_left.png")).string(), f.left);
+      cv::imwrite((out / ("synthetic_" + tag + "_right.png")).string(), f.right);
+    }
+    std::cout << "wrote synthetic frames to " << out.string() << "\n";
+    return 0;
+  }
+
+  Stopwatch wall;
+  JsonValue report = JsonValue::object();
+  report.set("command", "heed-bench perception");
+  report.set("threads", 1);
+  report.set("opencv_threads", cv::getNumThreads());
+  report.set("frames_per_run", frames);
+  report.set("warmup_frames", kWarmup);
+  report.set("face_photo", face);
+  auto fail = [](const std::string& what, const std::string& msg) {
+    std::cerr << "heed-bench perception: " << what << ": " << msg << "\n";
+    return 1;
+  };
+
+  // 1. Resolutions, stereo, 3 people, default options.
+  RunSpec base{"stereo 3 people", 3, 0.03, 0.6, true};
+  std::vector<std::pair<std::string, Samples>> resolution;
+  for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
+    const SyntheticScene s = scene(w, h, 3, true);
+    auto r = runSynthetic(base, s, frames);
+    if (!r) return fail("stereo run", r.message());
+    resolution.emplace_back(std::to_string(w) + "x" + std::to_string(h), std::move(*r));
+  }
+  const double rss_after_640 = peakRssMb();
+  StageAllocations stage_allocs;
+  {
+    const SyntheticScene s = scene(320, 240, 3, true);
+    auto a = allocationsByStage(optionsFor(base), s, std::min(frames, 50));
+    if (!a) return fail("allocations by stage", a.message());
+    stage_allocs = *a;
+  }
+
+  // 2. People in view (RGB-D frames: stereo excluded), 320x240.
+  std::vector<std::pair<int, Samples>> people;
+  for (int n : {1, 3, 10}) {
+    const SyntheticScene s = scene(320, 240, n, false);
+    RunSpec spec{"people", n, 0.03, 0.6, true};
+    auto r = runSynthetic(spec, s, frames);
+    if (!r) return fail("people run", r.message());
+    people.emplace_back(n, std::move(*r));
+  }
+  // 3. Cell size and 4. region size, RGB-D 320x240, 3 people, without face verification
+  // (it does not depend on either).
+  const SyntheticScene rgbd3 = scene(320, 240, 3, false);
+  std::vector<std::pair<double, Samples>> cells;
+  for (double c : {0.01, 0.03, 0.05}) {
+    auto r = runSynthetic(RunSpec{"cell", 3, c, 0.6, false}, rgbd3, frames);
+    if (!r) return fail("cell-size run", r.message());
+    cells.emplace_back(c, std::move(*r));
+  }
+  struct ZetaResult { double zeta; int window; std::vector<double> likelihood; Samples run; };
+  std::vector<ZetaResult> zetas;
+  core::PlanViewMaps maps;
+  {
+    auto p = PerceptionPipeline::create(optionsFor(base));
+    if (!p) return fail("pipeline", p.message());
+    PerceptionResult out;
+    if (auto st = p->process(rgbd3.frame(0), out); !st) return fail("frame", st.message());
+    maps = out.maps;
+  }
+  for (double z : {0.3, 0.6, 0.9}) {
+    core::LikelihoodOptions lo;
+    lo.zeta_r = z;
+    auto lm = core::LikelihoodMap::create(lo);
+    if (!lm) return fail("likelihood map", lm.message());
+    ZetaResult zr{z, lm->windowCells(maps.grid.cell), {}, {}};
+    zr.likelihood = timeRuns([&] { lm->compute(maps); }, std::max(frames, 200), kWarmup);
+    auto r = runSynthetic(RunSpec{"zeta", 3, 0.03, z, false}, rgbd3, frames);
+    if (!r) return fail("region-size run", r.message());
+    zr.run = std::move(*r);
+    zetas.push_back(std::move(zr));
+  }
+
+  // 5. Real frames.
+  std::vector<std::pair<std::string, Samples>> real;
+  std::vector<std::string> real_notes;
+  if (!data_dir.empty()) {
+    std::string why;
+    if (auto f = loadFivePeople(data_dir, why)) {
+      auto r = runPipeline(optionsFor(base), frames, [&](int i) {
+        SensorFrame g = *f;
+        g.stamp = i * 0.1;
+        return g;
+      }, [](int) -> const std::vector<SyntheticPersonTruth>& { return kNoTruth; });
+      if (!r) return fail("rgbd/five_people", r.message());
+      real.emplace_back("rgbd/five_people 640x480", std::move(*r));
+    } else {
+      real_notes.push_back("rgbd/five_people " + why);
+    }
+    int ndisp = 64;
+    if (auto f = loadMotorcycle(data_dir, ndisp, why)) {
+      PerceptionOptions o = optionsFor(base);
+      o.stereo.num_disparities = ndisp;
+      auto r = runPipeline(o, frames, [&](int i) {
+        SensorFrame g = *f;
+        g.stamp = i * 0.1;
+        return g;
+      }, [](int) -> const std::vector<SyntheticPersonTruth>& { return kNoTruth; });
+      if (!r) return fail("stereo/motorcycle", r.message());
+      real.emplace_back("stereo/motorcycle 741x500", std::move(*r));
+    } else {
+      real_notes.push_back("stereo/motorcycle " + why);
+    }
+  }
+  const double rss = peakRssMb();
+
+  // Goals (issue 2, SPEC §12).
+  const Samples& r320 = resolution[0].second;
+  const Samples& r640 = resolution[1].second;
+  const double per_person =
+      (medianOf(people[2].second.non_stereo_faces) - medianOf(people[0].second.non_stereo_faces)) / 9.0;
+  const double zeta_ratio = medianOf(zetas[2].likelihood) / medianOf(zetas[0].likelihood);
+  double max_alloc = 0;
+  for (const auto* s : {&r320, &r640}) max_alloc = std::max(max_alloc, computeStats(s->allocations).max);
+  std::vector<Goal> goals = {
+      {"everything but stereo, 320x240, median", medianOf(r320.non_stereo), 2.0, "ms"},
+      {"everything but stereo, 640x480, median", medianOf(r640.non_stereo), 5.0, "ms"},
+      {"with stereo, 320x240, median", medianOf(r320.total), 15.0, "ms"},
+      {"with stereo, 640x480, median", medianOf(r640.total), 40.0, "ms"},
+      {"likelihood time zeta_R 0.9 / 0.3", zeta_ratio, 1.2, "x"},
+      {"each extra person (1 -> 10, without faces)", per_person, 0.2, "ms"},
+      {"allocations per frame after warm-up (max)", max_alloc, 0.0, ""},
+      {"peak RSS after the 640x480 runs", rss_after_640, 200.0, "MiB"},
+  };
+
+  if (json) {
+    JsonValue res = JsonValue::object();
+    for (const auto& [name, s] : resolution) res.set(name, samplesJson(s));
+    report.set("stereo_3_people", res);
+    report.set("allocations_by_stage_320x240", JsonValue::object()
+                                                   .set("frames", stage_allocs.frames)
+                                                   .set("stereo", stage_allocs.stereo)
+                                                   .set("projection", stage_allocs.projection)
+                                                   .set("likelihood_candidates", stage_allocs.detect)
+                                                   .set("candidate_description", stage_allocs.describe)
+                                                   .set("faces", stage_allocs.faces)
+                                                   .set("tracking", stage_allocs.tracking));
+    JsonValue pj = JsonValue::array();
+    for (const auto& [n, s] : people) pj.push(samplesJson(s).set("people", n));
+    report.set("people_rgbd_320x240", pj);
+    report.set("extra_person_ms", per_person);
+    JsonValue cj = JsonValue::array();
+    for (const auto& [c, s] : cells) cj.push(samplesJson(s).set("cell_m", c));
+    report.set("cell_size_rgbd_320x240", cj);
+    JsonValue zj = JsonValue::array();
+    for (const auto& z : zetas)
+      zj.push(samplesJson(z.run)
+                  .set("zeta_r_m", z.zeta)
+                  .set("window_cells", z.window)
+                  .set("likelihood_only_ms", toJson(computeStats(z.likelihood))));
+    report.set("region_size_rgbd_320x240", zj);
+    JsonValue rj = JsonValue::array();
+    for (const auto& [name, s] : real) rj.push(samplesJson(s).set("name", name));
+    report.set("real_frames", rj);
+    JsonValue notes = JsonValue::array();
+    for (const auto& n : real_notes) notes.push(n);
+    report.set("real_frames_missing", notes);
+    report.set("papers", JsonValue::object()
+                             .set("stereo_ms_320x240", 120.0)
+                             .set("detection_tracking_ms_320x240", 100.0)
+                             .set("rate_hz", 4.0));
+    JsonValue gj = JsonValue::array();
+    for (const auto& g : goals) gj.push(toJson(g));
+    report.set("goals", gj);
+    report.set("peak_rss_mb", rss);
+    report.set("peak_rss_after_640x480_mb", rss_after_640);
+    report.set("wall_time_s", wall.elapsedMs() / 1000.0);
+    std::cout << report.dump() << "\n";
+    return 0;
+  }
+
+  std::ostream& os = std::cout;
+  os << "heed-bench perception: one core (cv::setNumThreads(1)), " << frames
+     << " frames per run after " << kWarmup << " warm-up frames; median / p95 in ms.\n"
+     << "Synthetic scene: ray-cast people (legs, torso, head"
+     << (face.empty() ? "" : " with a face photo") << ") walking 1.8-5.2 m away on a textured "
+     << "floor between textured walls; SGBM 64 disparities, cell 0.03 m, zeta_R 0.6 m.\n\n";
+  {
+    Table t({"stage (stereo, 3 people)", "320x240 med", "p95", "640x480 med", "p95",
+             "paper 320x240"},
+            "Per stage");
+    auto row = [&](const char* name, auto member, const std::string& paper) {
+      t.addRow({name, med(r320.*member), p95(r320.*member), med(r640.*member),
+                p95(r640.*member), paper});
+    };
+    row("stereo (SGBM + depth)", &Samples::stereo, "120");
+    row("projection + maps", &Samples::projection, "");
+    row("likelihood + candidates", &Samples::candidates, "");
+    row("face verification", &Samples::faces, "");
+    row("tracking", &Samples::tracking, "");
+    t.addSeparator();
+    row("everything but stereo", &Samples::non_stereo, "100");
+    row("everything but stereo and faces", &Samples::non_stereo_faces, "");
+    row("total", &Samples::total, "220");
+    t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / medianOf(r320.total), 1), "",
+              formatNumber(1000.0 / medianOf(r640.total), 1), "", "4"});
+    t.addRow({"allocations / frame (mean, max)",
+              formatNumber(computeStats(r320.allocations).mean, 1) + ", " +
+                  formatNumber(computeStats(r320.allocations).max, 0), "",
+              formatNumber(computeStats(r640.allocations).mean, 1) + ", " +
+                  formatNumber(computeStats(r640.allocations).max, 0), "", ""});
+    t.addRow({"candidates / faces per frame",
+              formatNumber(r320.candidates_per_frame, 1) + " / " + formatNumber(r320.faces_per_frame, 1), "",
+              formatNumber(r640.candidates_per_frame, 1) + " / " + formatNumber(r640.faces_per_frame, 1), "", ""});
+    t.addRow({"people found (candidate < 0.3 m)", formatNumber(100 * r320.detected_fraction, 1) + "%",
+              "", formatNumber(100 * r640.detected_fraction, 1) + "%", "", ""});
+    t.print(os);
+    os << "allocations per frame by stage (320x240, stages called one by one): stereo "
+       << formatNumber(stage_allocs.stereo, 1) << ", projection "
+       << formatNumber(stage_allocs.projection, 1) << ", likelihood + candidates "
+       << formatNumber(stage_allocs.detect, 1) << ", candidate bbox/colour "
+       << formatNumber(stage_allocs.describe, 1) << ", faces " << formatNumber(stage_allocs.faces, 1)
+       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << "\n";
+  }
+  os << "\n";
+  {
+    Table t({"people (RGB-D 320x240)", "no stereo, no faces", "p95", "faces", "candidates/frame",
+             "found"},
+            "Cost against people in view");
+    for (const auto& [n, s] : people)
+      t.addRow({std::to_string(n), med(s.non_stereo_faces), p95(s.non_stereo_faces), med(s.faces),
+                formatNumber(s.candidates_per_frame, 1), formatNumber(100 * s.detected_fraction, 1) + "%"});
+    t.addRow({"per extra person (1 -> 10)", formatNumber(per_person, 3), "", "", "", ""});
+    t.print(os);
+  }
+  os << "\n";
+  {
+    Table t({"cell (RGB-D 320x240, 3 people)", "map cells", "projection", "candidates",
+             "no stereo", "p95"},
+            "Cost against cell size (no face verification)");
+    for (const auto& [c, s] : cells) {
+      core::PlanViewGeometry g;
+      g.cell = c;
+      t.addRow({formatNumber(c, 2) + " m", std::to_string(g.rows() * g.cols()), med(s.projection),
+                med(s.candidates), med(s.non_stereo), p95(s.non_stereo)});
+    }
+    t.print(os);
+  }
+  os << "\n";
+  {
+    Table t({"zeta_R (RGB-D 320x240, 3 people)", "window", "likelihood only", "p95",
+             "candidates stage", "no stereo"},
+            "Cost against region size (no face verification)");
+    for (const auto& z : zetas)
+      t.addRow({formatNumber(z.zeta, 1) + " m", std::to_string(z.window) + " cells",
+                med(z.likelihood), p95(z.likelihood), med(z.run.candidates),
+                med(z.run.non_stereo)});
+    t.print(os);
+  }
+  if (!data_dir.empty()) {
+    os << "\n";
+    Table t({"real frame", "stereo", "projection", "candidates", "faces", "tracking", "total",
+             "p95 total", "cands"},
+            "Real frames (" + data_dir + ")");
+    for (const auto& [name, s] : real)
+      t.addRow({name, med(s.stereo), med(s.projection), med(s.candidates), med(s.faces),
+                med(s.tracking), med(s.total), p95(s.total), formatNumber(s.candidates_per_frame, 1)});
+    t.print(os);
+    for (const auto& n : real_notes) os << "  skipped: " << n << "\n";
+  }
+  os << "\n";
+  printGoals(os, goals, "Goals (issue 2; SPEC §12)");
+  os << "\npeak RSS " << formatNumber(rss, 1) << " MiB (whole process, including the "
+     << "rendered synthetic frames); wall time " << formatNumber(wall.elapsedMs() / 1000.0, 1)
+     << " s\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace heed::bench
+
+HEED_COMMAND("perception",
+             "per-stage timing, allocations and memory of the perception pipeline (one core)",
+             heed::bench::runPerception);
