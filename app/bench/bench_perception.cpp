@@ -294,6 +294,7 @@ int runPerception(const std::vector<std::string>& args) {
     o.people = people;
     o.stereo = stereo;
     o.face_image_path = face;
+    o.frames = std::min(o.frames, frames + kWarmup);  // tiny runs render fewer frames
     return SyntheticScene::make(o);
   };
 

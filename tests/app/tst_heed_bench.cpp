@@ -1,0 +1,170 @@
+// Smoke test of `heed-bench perception`: runs the tool with a tiny frame count and checks the
+// shape of its JSON report and of its table, and that bad options are refused. Timings are
+// not asserted (they belong to the benchmark, not to tests).
+#include <QtTest/QtTest>
+
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+
+namespace {
+
+QString benchPath() { return QString(HEED_BINARY_DIR) + "/bin/heed-bench"; }
+
+struct Run {
+  int exit_code = -1;
+  QByteArray out, err;
+};
+
+Run runBench(const QStringList& args) {
+  QProcess p;
+  p.start(benchPath(), args);
+  Run r;
+  if (!p.waitForFinished(300000)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = "timed out";
+    return r;
+  }
+  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = p.readAllStandardOutput();
+  r.err = p.readAllStandardError();
+  return r;
+}
+
+bool isStats(const QJsonValue& v, int count) {
+  const QJsonObject o = v.toObject();
+  for (const char* k : {"median", "p95", "mean", "min", "max"})
+    if (!o.value(k).isDouble() || o.value(k).toDouble() < 0) return false;
+  return o.value("count").toInt() == count;
+}
+
+bool isRun(const QJsonValue& v, int frames) {
+  const QJsonObject o = v.toObject();
+  const QJsonObject st = o.value("stages_ms").toObject();
+  for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking", "total",
+                        "non_stereo", "non_stereo_without_faces"})
+    if (!isStats(st.value(k), frames)) return false;
+  return o.value("frames").toInt() == frames &&
+         o.value("allocations_per_frame").toObject().value("mean").isDouble() &&
+         o.value("candidates_per_frame").isDouble();
+}
+
+}  // namespace
+
+class TestHeedBench : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY2(QFileInfo::exists(benchPath()),
+             qPrintable("heed-bench not built at " + benchPath() + " (build the heed-bench target)"));
+  }
+
+  void perceptionJson_tinyRun_reportHasEveryStageSweepAndGoal() {
+    QStringList args = {"perception", "--frames", "3", "--json"};
+    const bool with_data = QDir(QString(HEED_SHARED_DATA) + "/rgbd/five_people").exists() &&
+                           QDir(QString(HEED_SHARED_DATA) + "/stereo/motorcycle").exists();
+    if (with_data) args << "--data" << QString(HEED_SHARED_DATA);
+    const Run r = runBench(args);
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    QJsonParseError perr;
+    const QJsonDocument doc = QJsonDocument::fromJson(r.out, &perr);
+    QVERIFY2(perr.error == QJsonParseError::NoError, qPrintable(perr.errorString()));
+    const QJsonObject o = doc.object();
+
+    QCOMPARE(o.value("threads").toInt(), 1);
+    QCOMPARE(o.value("opencv_threads").toInt(), 1);
+    QCOMPARE(o.value("frames_per_run").toInt(), 3);
+
+    const QJsonObject res = o.value("stereo_3_people").toObject();
+    QVERIFY(isRun(res.value("320x240"), 3));
+    QVERIFY(isRun(res.value("640x480"), 3));
+    const QJsonObject by_stage = o.value("allocations_by_stage_320x240").toObject();
+    for (const char* k : {"stereo", "projection", "likelihood_candidates", "faces", "tracking"})
+      QVERIFY2(by_stage.value(k).isDouble(), k);
+
+    const QJsonArray people = o.value("people_rgbd_320x240").toArray();
+    QCOMPARE(people.size(), 3);
+    QCOMPARE(people[0].toObject().value("people").toInt(), 1);
+    QCOMPARE(people[1].toObject().value("people").toInt(), 3);
+    QCOMPARE(people[2].toObject().value("people").toInt(), 10);
+    for (const auto& p : people) QVERIFY(isRun(p, 3));
+    QVERIFY(o.value("extra_person_ms").isDouble());
+
+    const QJsonArray cells = o.value("cell_size_rgbd_320x240").toArray();
+    QCOMPARE(cells.size(), 3);
+    QCOMPARE(cells[0].toObject().value("cell_m").toDouble(), 0.01);
+    QCOMPARE(cells[2].toObject().value("cell_m").toDouble(), 0.05);
+    const QJsonArray zetas = o.value("region_size_rgbd_320x240").toArray();
+    QCOMPARE(zetas.size(), 3);
+    QCOMPARE(zetas[0].toObject().value("zeta_r_m").toDouble(), 0.3);
+    QCOMPARE(zetas[2].toObject().value("zeta_r_m").toDouble(), 0.9);
+    // The window grows with zeta_R (0.3 m / 0.03 m cells = 11 cells, odd, centred).
+    QVERIFY(zetas[0].toObject().value("window_cells").toInt() <
+            zetas[2].toObject().value("window_cells").toInt());
+    QVERIFY(zetas[1].toObject().value("likelihood_only_ms").toObject().value("median").isDouble());
+
+    const QJsonObject papers = o.value("papers").toObject();
+    QCOMPARE(papers.value("stereo_ms_320x240").toDouble(), 120.0);
+    QCOMPARE(papers.value("detection_tracking_ms_320x240").toDouble(), 100.0);
+    QCOMPARE(papers.value("rate_hz").toDouble(), 4.0);
+
+    const QJsonArray goals = o.value("goals").toArray();
+    QCOMPARE(goals.size(), 8);
+    for (const auto& g : goals) {
+      const QJsonObject go = g.toObject();
+      QVERIFY(!go.value("name").toString().isEmpty());
+      QVERIFY(go.value("measured").isDouble());
+      QVERIFY(go.value("limit").isDouble());
+      QVERIFY(go.value("met").isBool());
+      const bool lower = !go.value("higher_is_better").toBool();
+      QCOMPARE(go.value("met").toBool(), lower ? go.value("measured").toDouble() <=
+                                                     go.value("limit").toDouble()
+                                               : go.value("measured").toDouble() >=
+                                                     go.value("limit").toDouble());
+    }
+    QVERIFY(o.value("peak_rss_mb").toDouble() > 0);
+
+    const QJsonArray real = o.value("real_frames").toArray();
+    if (with_data) {
+      QCOMPARE(real.size(), 2);
+      for (const auto& x : real) QVERIFY(isRun(x, 3));
+      QVERIFY(o.value("real_frames_missing").toArray().isEmpty());
+    } else {
+      QCOMPARE(real.size(), 0);
+    }
+  }
+
+  void perceptionTable_tinyRun_printsStagesPapersAndGoals() {
+    const Run r = runBench({"perception", "--frames", "2"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QString out = QString::fromUtf8(r.out);
+    for (const char* s : {"cv::setNumThreads(1)", "Per stage", "stereo (SGBM + depth)",
+                          "face verification", "paper 320x240", "Cost against people in view",
+                          "Cost against cell size", "Cost against region size",
+                          "Goals", "peak RSS"})
+      QVERIFY2(out.contains(s), s);
+    QVERIFY(out.contains("met"));
+  }
+
+  void perception_badOptions_refusedWithReason() {
+    Run r = runBench({"perception", "--frames", "x"});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains("option --frames needs an integer, got 'x'"), r.err.constData());
+    r = runBench({"perception", "--frames", "0"});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains("--frames must be at least 1"), r.err.constData());
+    r = runBench({"perception", "--bogus"});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains("unknown option '--bogus'"), r.err.constData());
+    r = runBench({"perception", "--data", "no/such/folder"});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains("--data no/such/folder is not a folder"), r.err.constData());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestHeedBench)
+#include "tst_heed_bench.moc"
