@@ -18,27 +18,34 @@ namespace heed::core {
 // The rule added here: people are told apart by their heads. A *head peak* is a local
 // maximum of the height map H over a square of half-side head_peak_radius, between
 // min_head_height and max_head_height high (a maximum at the top of the height band h_max
-// is something cut off by the band, e.g. a wall, not a head). Two peaks are the same person when they are closer than min_head_separation (two
-// heads cannot be closer than a head's width) or when, walking the straight segment between
-// them on H (each sample the max of its 3×3 cells, to bridge single empty cells), the
-// lowest point (the saddle) is less than saddle_drop below the lower peak: within one
-// person, heights fall monotonically from the crown to the shoulders, whereas between two
-// heads they drop to shoulder height or to the floor. The surviving peaks are the distinct
-// heads; each map cell belongs to its nearest distinct head within ζ_R/2, or to none.
+// is something cut off by the band, e.g. a wall, not a head). Taking peaks from the highest
+// down, a lower peak q is the same person as a higher head when they are closer than
+// min_head_separation (two heads cannot be closer than a head's width) or when q's
+// "mountain" is joined to a higher
+// head without dropping more than saddle_drop below q: an 8-connected path of cells of
+// H ≥ H(q) − saddle_drop from q reaches the higher head within ζ_R (a prominence test).
+// Within one person, heights fall gradually from the crown to the shoulders, whereas
+// between two heads they drop to shoulder height or to the floor. The path follows the
+// visible surface (a person's plan view is an arc), so it does not cross the empty inside
+// of the arc as a straight chord would. The surviving peaks are the distinct
+// heads (a flat top counts as one head at its centre); each map cell belongs to its
+// nearest distinct head within ζ_R/2 + head_peak_radius, or to none.
 //
 // Each greedy step then anchors c* to the highest unclaimed head inside R(c*) and keeps
 // only the region's cells that belong to that head (or to none): the candidate's position
 // is the O-weighted centroid of those cells, re-centred refine_iterations times (mean
 // shift, so a maximum at a person's edge still yields the person's centre), its OR and HR
 // are summed / maximised over them, and only those cells are suppressed — the neighbour's
-// cells stay available to the next step. A cell counts for one candidate at most. A region holding only heads claimed already is a
-// part of a person found before: it is suppressed without a new candidate. A region with no
+// cells stay available to the next step. A cell counts for one candidate at most. A region
+// holding only heads claimed already is a part of a person found before: it is suppressed
+// without a new candidate. A region with no
 // head at all (e.g. a person shorter than min_head_height) behaves exactly as in SPEC §4.
 // A single person has one distinct head, so the rule never splits one person.
 
 namespace {
 constexpr int kNone = -1;
 constexpr int kRejected = -2;  // a head whose cells did not make a candidate
+constexpr float kPlateau = 0.02f;  // m: maxima this close to a head's top are its plateau
 }
 
 Status CandidateOptions::validate() const {
@@ -75,20 +82,36 @@ Result<CandidateDetector> CandidateDetector::create(const CandidateOptions& opti
   return CandidateDetector(options, std::move(*l));
 }
 
-double CandidateDetector::saddle(const cv::Mat& h, cv::Point a, cv::Point b) const {
-  const int steps = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
-  float lowest = std::numeric_limits<float>::infinity();
-  for (int i = 0; i <= steps; ++i) {
-    const double t = steps > 0 ? static_cast<double>(i) / steps : 0.0;
-    const int x = static_cast<int>(std::lround(a.x + t * (b.x - a.x)));
-    const int y = static_cast<int>(std::lround(a.y + t * (b.y - a.y)));
-    float m = -std::numeric_limits<float>::infinity();
-    for (int yy = std::max(0, y - 1); yy <= std::min(h.rows - 1, y + 1); ++yy)
-      for (int xx = std::max(0, x - 1); xx <= std::min(h.cols - 1, x + 1); ++xx)
-        m = std::max(m, h.at<float>(yy, xx));
-    lowest = std::min(lowest, m);
+bool CandidateDetector::joinsHead(const cv::Mat& h, cv::Point q, float level, int radius) {
+  // Flood fill (8-connected) from q over cells with H ≥ level, inside the square of side
+  // 2·radius+1 around q; true if it reaches a head accepted so far.
+  const int cols = h.cols;
+  if (visit_.size() != h.total()) visit_.assign(h.total(), 0), stamp_ = 0;
+  if (++stamp_ == 0) std::fill(visit_.begin(), visit_.end(), 0), stamp_ = 1;
+  head_cell_.clear();
+  for (const cv::Point& p : heads_)
+    if (std::abs(p.x - q.x) <= radius && std::abs(p.y - q.y) <= radius) head_cell_.push_back(p);
+  if (head_cell_.empty()) return false;
+  const int x0 = std::max(0, q.x - radius), x1 = std::min(cols - 1, q.x + radius);
+  const int y0 = std::max(0, q.y - radius), y1 = std::min(h.rows - 1, q.y + radius);
+  stack_.clear();
+  stack_.push_back(q.y * cols + q.x);
+  visit_[static_cast<size_t>(q.y * cols + q.x)] = stamp_;
+  while (!stack_.empty()) {
+    const int i = stack_.back();
+    stack_.pop_back();
+    const int y = i / cols, x = i % cols;
+    for (const cv::Point& p : head_cell_)
+      if (p.x == x && p.y == y) return true;
+    for (int yy = std::max(y0, y - 1); yy <= std::min(y1, y + 1); ++yy)
+      for (int xx = std::max(x0, x - 1); xx <= std::min(x1, x + 1); ++xx) {
+        const int j = yy * cols + xx;
+        if (visit_[static_cast<size_t>(j)] == stamp_ || h.at<float>(yy, xx) < level) continue;
+        visit_[static_cast<size_t>(j)] = stamp_;
+        stack_.push_back(j);
+      }
   }
-  return lowest;
+  return false;
 }
 
 void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
@@ -109,22 +132,28 @@ void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
     return height.at<float>(a) > height.at<float>(b);
   });
   const double sep2 = std::pow(options_.min_head_separation / cell, 2);
-  const double reach2 = std::pow(options_.likelihood.zeta_r / cell, 2);
+  const int reach = static_cast<int>(std::lround(options_.likelihood.zeta_r / cell));
+  plateau_.clear();
   for (const cv::Point& q : peaks_) {
     const float hq = height.at<float>(q);
-    bool distinct = true;
-    for (const cv::Point& p : heads_) {
-      const double d2 = std::pow(p.x - q.x, 2) + std::pow(p.y - q.y, 2);
-      if (d2 < sep2 || (d2 <= reach2 && hq - saddle(height, p, q) < options_.saddle_drop)) {
-        distinct = false;
-        break;
+    int near = kNone;  // an accepted head closer than min_head_separation
+    for (int i = 0; i < static_cast<int>(heads_.size()) && near == kNone; ++i)
+      if (std::pow(heads_[i].x - q.x, 2) + std::pow(heads_[i].y - q.y, 2) < sep2) near = i;
+    if (near != kNone) {
+      if (hq >= head_height_[near] - kPlateau) {  // a flat top: the head sits at its centre
+        auto& pl = plateau_[static_cast<size_t>(near)];
+        pl[0] += q.x, pl[1] += q.y, pl[2] += 1;
       }
+      continue;
     }
-    if (distinct) {
-      heads_.push_back(q);
-      head_height_.push_back(hq);
-    }
+    if (joinsHead(height, q, hq - static_cast<float>(options_.saddle_drop), reach)) continue;
+    heads_.push_back(q);
+    head_height_.push_back(hq);
+    plateau_.push_back({static_cast<double>(q.x), static_cast<double>(q.y), 1});
   }
+  for (size_t i = 0; i < heads_.size(); ++i)
+    heads_[i] = cv::Point(static_cast<int>(std::lround(plateau_[i][0] / plateau_[i][2])),
+                          static_cast<int>(std::lround(plateau_[i][1] / plateau_[i][2])));
 }
 
 int CandidateDetector::nearestHead(int row, int col) const {
@@ -156,7 +185,10 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
   head_owner_.assign(heads_.size(), kNone);
   cell_label_.create(rows, cols, CV_16SC1);
   cell_label_.setTo(kNone);
-  const double own2 = static_cast<double>(r) * r;  // a cell belongs to a head within ζ_R/2
+  // A cell belongs to its nearest head within ζ_R/2 + head_peak_radius: a body extends
+  // ζ_R/2 around its axis and the crown lies within head_peak_radius of that axis.
+  const double own = r + options_.head_peak_radius / cell;
+  const double own2 = own * own;
 
   // Which head a cell belongs to: its nearest head in near_heads_ if within ζ_R/2.
   auto owner = [&](int y, int x) {
@@ -168,7 +200,7 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
   auto gatherNear = [&](cv::Point c) {
     near_heads_.clear();
     for (int i = 0; i < static_cast<int>(heads_.size()); ++i)
-      if (std::abs(heads_[i].x - c.x) <= 3 * r && std::abs(heads_[i].y - c.y) <= 3 * r)
+      if (std::abs(heads_[i].x - c.x) <= 4 * r && std::abs(heads_[i].y - c.y) <= 4 * r)
         near_heads_.push_back(i);
   };
 

@@ -2,6 +2,7 @@
 // CandidateDetector (SPEC §4): likelihood map → person candidates with sub-cell position,
 // OR, HR, L; then, in the image, each candidate's bounding box, colour model, head ROI and
 // head width. Scratch buffers are reused between frames. Not thread-safe: one per pipeline.
+#include <array>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -49,7 +50,7 @@ class CandidateDetector {
   CandidateDetector(const CandidateOptions& o, LikelihoodMap l)
       : options_(o), likelihood_(std::move(l)) {}
   void findHeads(const cv::Mat& height, double cell);
-  double saddle(const cv::Mat& height, cv::Point a, cv::Point b) const;
+  bool joinsHead(const cv::Mat& height, cv::Point q, float level, int radius);
   int nearestHead(int row, int col) const;
 
   CandidateOptions options_;
@@ -58,8 +59,13 @@ class CandidateDetector {
   cv::Mat work_l_, peak_max_, cell_label_, pixel_label_, mask_;
   std::vector<cv::Point> peaks_, heads_;
   std::vector<float> head_height_;
+  std::vector<std::array<double, 3>> plateau_;  // Σx, Σy, n of a head's flat top
   std::vector<int> head_owner_;  // candidate index that claimed the head, −1 = free
   std::vector<int> near_heads_;
+  std::vector<unsigned> visit_;
+  unsigned stamp_ = 0;
+  std::vector<int> stack_;
+  std::vector<cv::Point> head_cell_;
   struct PixelStats {
     int u0, v0, u1, v1, hu0, hu1, hn;
     double hz;
