@@ -27,6 +27,7 @@ struct PersonTruth {
   bool looking_at_robot = false;   // the script says the head turns to the robot camera
   bool wants_to_interact = false;  // label from the script (may change along the path)
   bool walking = false;        // moving (not paused)
+  bool present = true;         // in the world (false before the script's start time)
 };
 
 // What one camera frame shows of a person (left image for stereo, colour for RGB-D).
@@ -66,5 +67,12 @@ struct FrameTruth {
                                     // colour image, 0 where nothing was hit
   cv::Mat ids;                      // CV_8UC1, 0 = background, 1 + person id otherwise
 };
+
+// The scenario's coordinates are the odom frame as it was at the start (odometry starts at the
+// true start pose). A drifting odometry moves its frame away from the world; this maps a world
+// point into the frame the robot's own odometry (and so its tracker) uses now.
+inline Eigen::Vector2d toDriftingOdom(const WorldTruth& w, const Eigen::Vector2d& p_world) {
+  return core::baseToOdom2D(w.odom_pose, core::odomToBase2D(w.robot_pose, p_world));
+}
 
 }  // namespace heed::robot::sim

@@ -52,14 +52,16 @@ struct BoxSpec {
 
 enum class Facing { Path, Robot, Away, Angle };
 
+// Everything a waypoint says (speed, facing, look, interact) holds on the way TO it and while
+// pausing there.
 struct Waypoint {
   Eigen::Vector2d pos{0, 0};  // m in odom
-  double speed = 1.0;         // m/s on the way TO this waypoint
+  double speed = 1.0;         // m/s on the way to this waypoint
   double pause = 0;           // s standing here after arriving
-  Facing facing = Facing::Path;   // body orientation while walking to / standing here
+  Facing facing = Facing::Path;   // body orientation (Path: along the motion)
   double facing_angle = 0;        // rad in odom, for Facing::Angle
-  bool look_at_robot = false;     // head turns to the robot camera
-  int interact = -1;              // wants-to-interact from here on: -1 unchanged, 0, 1
+  bool look_at_robot = false;     // head turns to the robot camera (inherited from the last waypoint)
+  int interact = -1;              // wants-to-interact: -1 = as before, 0, 1
   int line = 0;
 };
 

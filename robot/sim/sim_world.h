@@ -86,7 +86,8 @@ class SimWorld {
   Scenario scenario_;
   uint64_t seed_;
   std::vector<SonarPose> sonar_poses_;
-  mutable std::mutex mutex_;
+  mutable std::mutex mutex_;         // world state
+  mutable std::mutex render_mutex_;  // renderer buffers (taken after mutex_ is released)
   std::unique_ptr<WorldState> state_;
   std::unique_ptr<SceneRenderer> renderer_;
   std::deque<FrameTruth> frame_truths_;

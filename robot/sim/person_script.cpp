@@ -1,0 +1,80 @@
+#include "robot/sim/person_script.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace heed::robot::sim {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+double turnTowards(double from, double to, double max_step) {
+  const double d = wrap(to - from);
+  return wrap(from + std::clamp(d, -max_step, max_step));
+}
+}  // namespace
+
+PersonScript::PersonScript(const PersonSpec& spec) : spec_(&spec) {
+  s_.pos = spec.start;
+  s_.body_yaw = s_.head_yaw = spec.start_facing;
+  s_.interact = spec.interact;
+  s_.look = spec.look_at_robot;
+}
+
+const Waypoint* PersonScript::active() const {
+  if (pausing_ || finished_) return last_;
+  return next_ < spec_->path.size() ? &spec_->path[next_] : last_;
+}
+
+void PersonScript::advance(double t, double dt, const Eigen::Vector2d& camera_xy) {
+  const auto& path = spec_->path;
+  s_.present = t >= spec_->start_time;
+  s_.vel.setZero();
+  s_.walking = false;
+  if (!s_.present || path.empty()) return;
+  double motion_yaw = s_.body_yaw;
+  if (pausing_) {
+    pause_left_ -= dt;
+    if (pause_left_ <= 0) pausing_ = false;
+  } else if (!finished_) {
+    const Waypoint& w = path[next_];
+    const Eigen::Vector2d to = w.pos - s_.pos;
+    const double dist = to.norm(), step = w.speed * dt;
+    if (dist > 1e-9) motion_yaw = std::atan2(to.y(), to.x());
+    if (dist <= step) {
+      s_.vel = to / dt;
+      s_.pos = w.pos;
+      s_.phase += dist / 0.7 * kPi;
+      last_ = &w;
+      if (w.pause > 0) { pausing_ = true; pause_left_ = w.pause; }
+      if (++next_ >= path.size()) {
+        if (spec_->loop && path.size() > 1) next_ = 0;
+        else finished_ = true;
+      }
+    } else {
+      s_.vel = to / dist * w.speed;
+      s_.pos += to / dist * step;
+      s_.phase += step / 0.7 * kPi;  // one stride (two steps) per 1.4 m
+      s_.walking = true;
+    }
+  }
+  const Waypoint* a = active();
+  if (a) {
+    s_.look = a->look_at_robot;
+    if (a->interact >= 0) s_.interact = a->interact == 1;
+  }
+  const Eigen::Vector2d to_cam = camera_xy - s_.pos;
+  const double cam_yaw = std::atan2(to_cam.y(), to_cam.x());
+  double want = s_.body_yaw;
+  const Facing f = a ? a->facing : Facing::Path;
+  if (f == Facing::Path) { if (s_.walking) want = motion_yaw; }
+  else if (f == Facing::Robot) want = cam_yaw;
+  else if (f == Facing::Away) want = cam_yaw + kPi;
+  else want = a->facing_angle;
+  s_.body_yaw = turnTowards(s_.body_yaw, want, 4.0 * dt);
+  double head_want = s_.body_yaw;
+  if (s_.look) head_want = s_.body_yaw + std::clamp(wrap(cam_yaw - s_.body_yaw), -1.4, 1.4);
+  s_.head_yaw = turnTowards(s_.head_yaw, head_want, 6.0 * dt);
+  if (!s_.walking) s_.phase = std::round(s_.phase / kPi) * kPi;  // feet together when standing
+}
+
+}  // namespace heed::robot::sim

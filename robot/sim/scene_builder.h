@@ -1,0 +1,36 @@
+#pragma once
+// SceneBuilder: turns a Scenario into renderer materials and primitives — the static scenery
+// once, each person's body (legs, torso, shoulders, arms, neck, head) every frame from the
+// person's state. Not shared between threads.
+#include <vector>
+
+#include "core/common/result.h"
+#include "robot/sim/person_script.h"
+#include "robot/sim/primitive.h"
+#include "robot/sim/scenario.h"
+#include "robot/sim/scene_renderer.h"
+
+namespace heed::robot::sim {
+
+// Body geometry of a person, for the ground truth (face box) and the renderer.
+struct BodyDims {
+  double s = 1, w = 1, height = 1.75;
+  double head_cz = 0, head_rx = 0, head_ry = 0, head_rz = 0;
+  double face_top = 0, face_chin = 0;  // z of brow line and chin (world, absolute)
+};
+BodyDims bodyDims(const PersonSpec& p);
+
+class SceneBuilder {
+ public:
+  // Loads textures and faces into the renderer; errors name the file.
+  core::Status build(const Scenario& sc, SceneRenderer& renderer);
+  const std::vector<Primitive>& scenery() const { return scenery_; }
+  void addPerson(int id, const PersonSpec& spec, const PersonState& st, std::vector<Primitive>& out) const;
+
+ private:
+  struct PersonMaterials { int16_t legs, torso, shoulders, arms, neck, head; };
+  std::vector<Primitive> scenery_;
+  std::vector<PersonMaterials> people_;
+};
+
+}  // namespace heed::robot::sim
