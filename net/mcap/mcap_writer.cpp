@@ -207,12 +207,12 @@ struct McapWriter::Impl {
       m::put64(s, g.length);
       m::endRecord(s, at);
     }
-    const auto at = m::beginRecord(s, m::kFooter);
+    m::put8(s, m::kFooter);
+    m::put64(s, 8 + 8 + 4);  // the footer's length is fixed; the CRC below covers it
     m::put64(s, summary_start);
     m::put64(s, offsets_start);
     const std::uint32_t crc = detail::crc32(0, s.data(), s.size());
     m::put32(s, crc);
-    m::endRecord(s, at);
     s.append(m::kMagic, 8);
     return put(s, false);
   }

@@ -1,0 +1,217 @@
+// SessionRecorder → MCAP → RecordingReader / SensorFrameReplay: what was recorded comes back,
+// Foxglove mirror channels are present, a killed recorder leaves a readable file. Also writes
+// the session used by the official TypeScript reader check (net.mcap_js).
+#include <QtTest>
+
+#include <csignal>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "net/net_fixtures.h"
+#include "net/protocol.h"
+#include "net/record/recording_reader.h"
+#include "net/record/session_recorder.h"
+
+using namespace heed;
+
+namespace {
+constexpr int kFrames = 30, kLogs = 5;
+
+void writeExpected(const std::string& path, const std::map<std::string, std::pair<std::string, int>>& c) {
+  std::ofstream f(path);
+  f << "{\"channels\": {";
+  bool first = true;
+  for (const auto& [topic, v] : c) {
+    f << (first ? "" : ", ") << "\"" << topic << "\": {\"schema\": \"" << v.first
+      << "\", \"count\": " << v.second << "}";
+    first = false;
+  }
+  f << "}}\n";
+}
+}  // namespace
+
+class TestRecorder : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  std::string session_;
+
+ private slots:
+  void initTestCase() {
+    // The session lives in the build tree so that the TypeScript check can read it after us.
+    const std::string out = std::string(HEED_BINARY_DIR) + "/tests/net_mcap_js";
+    QVERIFY(QDir().mkpath(QString::fromStdString(out)));
+    session_ = out + "/session.mcap";
+    net::SessionRecorderOptions o;
+    o.queue_capacity = 4 * kFrames;
+    net::SessionRecorder rec(o);
+    auto st = rec.open(session_);
+    QVERIFY2(st.ok(), st.ok() ? "" : st.message().c_str());
+    for (int i = 0; i < kFrames; ++i) {
+      const double t = 100.0 + i / 30.0;
+      QVERIFY(rec.writeSensorFrame(test::stereoFrame(t, i)));
+      QVERIFY(rec.writePerception(test::perceptionResult(i, t)));
+      net::RobotState rs;
+      rs.stamp = t;
+      rs.pose = {0.01 * i, 0, 0};
+      QVERIFY(rec.writeRobotState(rs));
+    }
+    for (int i = 0; i < kLogs; ++i)
+      QVERIFY(rec.writeLog(100.0 + i * 0.1, net::LogLevel::Info, "log line " + std::to_string(i)));
+    QVERIFY(rec.writeEvent({100.5, "tracker", "PersonDetected", "person 10 detected", 10, {}}));
+    QVERIFY2(rec.close().ok(), rec.stats().last_error.c_str());
+    const auto s = rec.stats();
+    QCOMPARE(s.dropped, std::uint64_t(0));
+    QCOMPARE(s.written, s.queued);
+    writeExpected(out + "/session.expected.json",
+                  {{"heed/sensor_frame", {"heed.v1.SensorFrame", kFrames}},
+                   {"heed/image", {"heed.v1.CameraImage", kFrames}},
+                   {"heed/perception", {"heed.v1.Perception", kFrames}},
+                   {"heed/maps", {"heed.v1.PlanViewMaps", kFrames}},
+                   {"heed/faces", {"heed.v1.FaceCrops", kFrames}},
+                   {"heed/robot_state", {"heed.v1.RobotState", kFrames}},
+                   {"heed/log", {"heed.v1.Log", kLogs}},
+                   {"heed/event", {"heed.v1.Event", 1}},
+                   {"/foxglove/image", {"foxglove.CompressedImage", kFrames}},
+                   {"/foxglove/maps", {"foxglove.Grid", kFrames}},
+                   {"/foxglove/tracks", {"foxglove.SceneUpdate", kFrames}},
+                   {"/foxglove/log", {"foxglove.Log", kLogs}},
+                   {"/tf", {"foxglove.FrameTransform", 2 * kFrames}}});
+  }
+
+  void recording_listsEveryChannel_withCounts() {
+    auto r = net::RecordingReader::open(session_);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
+    QVERIFY((*r)->warnings().empty());
+    QCOMPARE((*r)->channels().size(), std::size_t(13));
+    QCOMPARE((*r)->count(net::topics::kSensorFrame), std::uint64_t(kFrames));
+    QCOMPARE((*r)->count("/foxglove/maps"), std::uint64_t(kFrames));
+    QCOMPARE((*r)->count("/tf"), std::uint64_t(2 * kFrames));
+    QCOMPARE((*r)->startTime(), 100.0);
+    QVERIFY(std::abs((*r)->endTime() - (100.0 + (kFrames - 1) / 30.0)) < 1e-6);
+    bool foxglove_schema = false;
+    for (const auto& c : (*r)->channels()) foxglove_schema |= c.schema == "foxglove.SceneUpdate";
+    QVERIFY(foxglove_schema);
+  }
+
+  void recordedPerception_comesBackWithMaps() {
+    auto r = net::RecordingReader::open(session_);
+    QVERIFY(r.ok());
+    auto p = (*r)->readPerception(true);
+    QVERIFY2(p.ok(), p.ok() ? "" : p.message().c_str());
+    QCOMPARE(p->size(), std::size_t(kFrames));
+    const auto want = test::perceptionResult(7, 100.0 + 7 / 30.0);
+    const auto& got = (*p)[7];
+    QCOMPARE(got.frame, 7L);
+    QCOMPARE(got.tracks.size(), want.tracks.size());
+    QVERIFY(got.tracks[0].x == want.tracks[0].x);
+    QCOMPARE(got.maps.likelihood.size(), want.maps.likelihood.size());
+    QVERIFY(cv::norm(got.maps.likelihood, want.maps.likelihood, cv::NORM_INF) < 1e-3);
+    QCOMPARE((*r)->readLogs().size(), std::size_t(kLogs));
+  }
+
+  void stepReplay_givesTheRecordedFramesExactly() {
+    net::SensorFrameReplayOptions o;
+    o.stepped = true;
+    auto rp = net::SensorFrameReplay::open(session_, o);
+    QVERIFY2(rp.ok(), rp.ok() ? "" : rp.message().c_str());
+    QCOMPARE((*rp)->frameCount(), std::size_t(kFrames));
+    int i = 0;
+    while (auto f = (*rp)->next()) {
+      const auto want = test::stereoFrame(100.0 + i / 30.0, i);
+      QCOMPARE(f->stamp, want.stamp);
+      QCOMPARE(cv::norm(f->left, want.left, cv::NORM_INF), 0.0);
+      QCOMPARE(f->odom_pose.x, want.odom_pose.x);
+      ++i;
+    }
+    QCOMPARE(i, kFrames);
+    (*rp)->seek(20 / 30.0 - 1e-6);
+    auto f = (*rp)->next();
+    QVERIFY(f);
+    QCOMPARE(f->stamp, 100.0 + 20 / 30.0);
+  }
+
+  void loopedReplay_keepsTimeMovingForward() {
+    net::SensorFrameReplayOptions o;
+    o.speed = 0;
+    o.loop = true;
+    auto rp = net::SensorFrameReplay::open(session_, o);
+    QVERIFY(rp.ok());
+    double last = -1;
+    for (int i = 0; i < 2 * kFrames + 5; ++i) {
+      auto f = (*rp)->next();
+      QVERIFY(f);
+      QVERIFY2(f->stamp > last, qPrintable(QString("frame %1: %2 after %3").arg(i).arg(f->stamp).arg(last)));
+      last = f->stamp;
+    }
+  }
+
+  void replayOptions_negativeSpeed_saysWhy() {
+    net::SensorFrameReplayOptions o;
+    o.speed = -1;
+    auto rp = net::SensorFrameReplay::open(session_, o);
+    QVERIFY(!rp.ok());
+    QVERIFY(QString::fromStdString(rp.message()).contains("speed"));
+  }
+
+  void fullQueue_dropsAndCounts() {
+    net::SessionRecorderOptions o;
+    o.queue_capacity = 1;
+    net::SessionRecorder rec(o);
+    QVERIFY(rec.open((dir_.path() + "/drops.mcap").toStdString()).ok());
+    int accepted = 0;
+    for (int i = 0; i < 50; ++i) accepted += rec.writeSensorFrame(test::stereoFrame(i, i)) ? 1 : 0;
+    QVERIFY(rec.close().ok());
+    const auto s = rec.stats();
+    QCOMPARE(s.queued, std::uint64_t(accepted));
+    QCOMPARE(s.queued + s.dropped, std::uint64_t(50));
+    QCOMPARE(s.written, s.queued);
+    QVERIFY(!rec.writeSensorFrame(test::stereoFrame(0)));  // closed
+  }
+
+  void killedRecorder_leavesAFileReadableToTheLastSecond() {
+    const std::string path = (dir_.path() + "/killed.mcap").toStdString();
+    int fds[2];
+    QVERIFY(::pipe(fds) == 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::close(fds[0]);
+      net::SessionRecorder rec;
+      if (!rec.open(path)) ::_exit(1);
+      for (int i = 0;; ++i) {
+        core::SensorFrame f = test::stereoFrame(i * 0.01, 0);
+        rec.writeSensorFrame(f);
+        double t = f.stamp;
+        if (::write(fds[1], &t, sizeof t) != sizeof t) ::_exit(2);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // a 100 Hz producer
+      }
+    }
+    ::close(fds[1]);
+    double last_sent = 0;
+    // Let it record ~3 s of frames (counted by the frames it reports), then kill -9.
+    while (last_sent < 3.0) QVERIFY(::read(fds[0], &last_sent, sizeof last_sent) == sizeof last_sent);
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    ::close(fds[0]);
+    auto r = net::RecordingReader::open(path);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
+    QVERIFY(!(*r)->mcap().hasSummary());
+    QVERIFY(!(*r)->warnings().empty());
+    double last_read = -1;
+    int n = 0;
+    while (auto f = (*r)->nextSensorFrame()) {
+      last_read = f->stamp;
+      ++n;
+    }
+    QVERIFY(n > 0);
+    // Chunks reach the OS every second; allow for the recorder thread's queue on a busy machine.
+    QVERIFY2(last_sent - last_read <= 2.0,
+             qPrintable(QString("sent up to %1 s, recovered up to %2 s").arg(last_sent).arg(last_read)));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestRecorder)
+#include "tst_recorder.moc"
