@@ -6,6 +6,7 @@
 #include "core/common/result.h"
 #include "core/faces/face_verifier.h"
 #include "core/geometry/frames.h"
+#include "core/interest/interest_estimator.h"
 #include "core/maps/candidate_options.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/stereo/stereo_options.h"
@@ -21,6 +22,8 @@ struct PerceptionOptions {
   bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
   bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
   TrackerOptions tracker;
+  bool estimate_interest = true;  // fuzzy interest (SPEC §9) of every confirmed track
+  std::string interest_file = InterestEstimator::defaultPath();  // FLL rule base
   CameraMount mount;
   PtuLimits ptu_limits;
   // The map frame turns with the camera's heading (the PTU pan), so that the field of view

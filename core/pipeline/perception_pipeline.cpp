@@ -30,6 +30,8 @@ Status PerceptionOptions::validate() const {
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
   if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
   if (auto s = prefixed("mount", mount.validate()); !s) return s;
+  if (estimate_interest && interest_file.empty())
+    return makeError("options.interest_file: empty (give the FLL rule base of the interest)");
   const auto& l = ptu_limits;
   if (!(std::isfinite(l.pan_min) && std::isfinite(l.pan_max) && l.pan_min < l.pan_max &&
         std::isfinite(l.tilt_min) && std::isfinite(l.tilt_max) && l.tilt_min < l.tilt_max))
@@ -41,13 +43,15 @@ Status PerceptionOptions::validate() const {
 
 PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m,
                                        PlanViewBuilder b, CandidateDetector d,
-                                       std::optional<FaceVerifier> f)
+                                       std::optional<FaceVerifier> f,
+                                       std::optional<InterestEstimator> i)
     : options_(o),
       matcher_(std::move(m)),
       builder_(std::move(b)),
       detector_(std::move(d)),
       faces_(std::move(f)),
-      tracker_(o.tracker) {}
+      tracker_(o.tracker),
+      interest_(std::move(i)) {}
 
 Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o) {
   if (auto s = o.validate(); !s) return s.error();
@@ -63,7 +67,14 @@ Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o
     if (!fv) return makeError("face verification: " + fv.message());
     f.emplace(std::move(*fv));
   }
-  return PerceptionPipeline(o, std::move(*m), std::move(*b), std::move(*d), std::move(f));
+  std::optional<InterestEstimator> interest;
+  if (o.estimate_interest) {
+    auto ie = InterestEstimator::fromFile(o.interest_file);
+    if (!ie) return makeError("interest: " + ie.message());
+    interest.emplace(std::move(*ie));
+  }
+  return PerceptionPipeline(o, std::move(*m), std::move(*b), std::move(*d), std::move(f),
+                            std::move(interest));
 }
 
 Eigen::Isometry3d PerceptionPipeline::cameraPose(const SensorFrame& frame) const {
@@ -196,13 +207,18 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   t0 = Clock::now();
   tracker_.update(f.stamp, out.candidates, out.events,
                   Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
+  tm.tracking = msSince(t0);
+
+  // Interest of the confirmed tracks (written onto the tracks).
+  t0 = Clock::now();
+  out.interest.clear();
+  if (interest_) interest_->evaluate(tracker_.mutableTracks(), out.interest);
+  tm.interest = msSince(t0);
+
   out.tracks = tracker_.tracks();
   for (auto& crop : out.faces)
     for (const auto& t : out.tracks)
       if (t.matched && t.candidate_index == crop.candidate_index) crop.track_id = t.id;
-  tm.tracking = msSince(t0);
-
-  out.interest.clear();
   out.frame = frame_count_++;
   out.stamp = f.stamp;
   last_depth_ = *depth;

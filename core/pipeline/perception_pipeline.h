@@ -1,7 +1,8 @@
 #pragma once
 // PerceptionPipeline: one sensor frame (stereo or RGB-D, with its stamp, PTU angles and robot
 // pose) → depth → plan-view maps → likelihood → person candidates (bbox, colour, head ROI) →
-// face verification → multi-person tracking, with per-stage timings (SPEC §2–7).
+// face verification → multi-person tracking → fuzzy interest, with per-stage timings
+// (SPEC §2–7, §9).
 // No globals: several pipelines can run side by side, each used from one thread at a time.
 // A bad frame returns an error and leaves the pipeline's state (tracks) untouched.
 #include <optional>
@@ -12,6 +13,7 @@
 #include "core/common/result.h"
 #include "core/common/sensor_frame.h"
 #include "core/faces/face_verifier.h"
+#include "core/interest/interest_estimator.h"
 #include "core/maps/candidate_detector.h"
 #include "core/maps/plan_view_builder.h"
 #include "core/pipeline/perception_options.h"
@@ -46,16 +48,20 @@ class PerceptionPipeline {
   const cv::Mat& disparity() const { return matcher_.disparity(); }
   const CandidateDetector& candidateDetector() const { return detector_; }
   const PlanViewBuilder& planViewBuilder() const { return builder_; }
+  // The interest rule base in use (nullptr when estimate_interest is off), e.g. to edit it.
+  InterestEstimator* interestEstimator() { return interest_ ? &*interest_ : nullptr; }
 
  private:
   PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m, PlanViewBuilder b,
-                     CandidateDetector d, std::optional<FaceVerifier> f);
+                     CandidateDetector d, std::optional<FaceVerifier> f,
+                     std::optional<InterestEstimator> i);
   PerceptionOptions options_;
   StereoMatcher matcher_;
   PlanViewBuilder builder_;
   CandidateDetector detector_;
   std::optional<FaceVerifier> faces_;
   MultiPersonTracker tracker_;
+  std::optional<InterestEstimator> interest_;
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
 };

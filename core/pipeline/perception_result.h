@@ -21,6 +21,7 @@ struct FaceCrop {
 struct StageTimings {     // ms
   double stereo = 0, projection = 0, candidates = 0, faces = 0, tracking = 0, attention = 0,
          total = 0;
+  double interest = 0;  // fuzzy interest of the confirmed tracks
 };
 
 struct PerceptionResult {
