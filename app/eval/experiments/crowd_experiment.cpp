@@ -1,0 +1,159 @@
+// The crowd experiment: people walking freely; CLEAR-MOT and identity metrics of the tracker
+// against ground truth on the floor.
+#include <chrono>
+#include <cmath>
+
+#include "app/eval/experiments/experiments.h"
+#include "core/metrics/mot_accumulator.h"
+#include "core/metrics/mot_distances.h"
+
+namespace heed::app::eval {
+
+namespace {
+
+constexpr double kGate = 0.5;          // m
+constexpr double kMinVisible = 0.25;   // a person counts when at least this much is unoccluded
+
+struct CrowdRun {
+  core::MotMetrics all, confirmed;
+  long frames = 0, gt_frames = 0;
+  std::string error;
+};
+
+// Whether a base_link point falls on the plan-view grid of the frame.
+bool onMap(const core::PlanViewGeometry& g, const Eigen::Vector2d& p) {
+  int r = 0, c = 0;
+  return g.toCell(p, r, c);
+}
+
+}  // namespace
+
+ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc, const RunSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentReport rep;
+  rep.scenario = sc.name;
+  rep.experiment = sc.experiment;
+  rep.title = "crowd — CLEAR-MOT and identity metrics";
+  rep.protocol =
+      "ground truth = people in the image, >= 25 % unoccluded and on the plan-view map, at their body "
+      "centre; hypotheses = the tracker's Tentative + Confirmed tracks (Lost = predicted ones excluded), "
+      "at Track::base; Euclidean floor distance in base_link, gate 0.5 m, matching as py-motmetrics; "
+      "a hypothesis within 0.5 m of a person who does not count (hidden, off the map) is ignored, not a "
+      "false positive; PTU as the scenario sets it; every camera frame";
+  const auto runs = plannedRuns(sc, settings);
+  std::vector<CrowdRun> slots(runs.size());
+  std::vector<std::function<void()>> tasks;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    tasks.push_back([&, i] {
+      CrowdRun& cr = slots[i];
+      core::MotAccumulator acc_all, acc_conf;
+      RunHooks hooks = ptuHooks(ptuPolicyFor(sc), sc);
+      std::vector<long> gt_ids, hyp_all, hyp_conf;
+      std::vector<cv::Point2d> gt_pos, pos_all, pos_conf;
+      std::vector<Eigen::Vector2d> ignored;
+      std::string run_error;
+      hooks.after = [&](const FrameContext& f) {
+        gt_ids.clear();
+        gt_pos.clear();
+        ignored.clear();
+        const auto& people = f.truth.world.people;
+        for (size_t k = 0; k < people.size(); ++k) {
+          const auto& p = people[k];
+          if (!p.present) continue;
+          const bool in_view = k < f.truth.views.size() && f.truth.views[k].in_view;
+          const bool counts = in_view && f.truth.views[k].visible_fraction >= kMinVisible &&
+                              onMap(f.result.maps.grid, p.pos_base);
+          if (counts) {
+            gt_ids.push_back(p.id);
+            gt_pos.emplace_back(p.pos_base.x(), p.pos_base.y());
+          } else {
+            ignored.push_back(p.pos_base);
+          }
+        }
+        if (!gt_ids.empty()) cr.gt_frames++;
+        hyp_all.clear();
+        hyp_conf.clear();
+        pos_all.clear();
+        pos_conf.clear();
+        for (const auto& t : f.result.tracks) {
+          if (t.state == core::TrackState::Lost) continue;
+          // Near a person who does not count (and no counted one): ignore.
+          bool near_counted = false, near_ignored = false;
+          for (const auto& g : gt_pos) near_counted |= std::hypot(g.x - t.base.x(), g.y - t.base.y()) <= kGate;
+          for (const auto& g : ignored) near_ignored |= (g - t.base).norm() <= kGate;
+          if (near_ignored && !near_counted) continue;
+          hyp_all.push_back(t.id);
+          pos_all.emplace_back(t.base.x(), t.base.y());
+          if (t.state == core::TrackState::Confirmed) {
+            hyp_conf.push_back(t.id);
+            pos_conf.emplace_back(t.base.x(), t.base.y());
+          }
+        }
+        auto st = acc_all.update(f.index, gt_ids, hyp_all, core::euclideanDistanceMatrix(gt_pos, pos_all, kGate));
+        if (st) st = acc_conf.update(f.index, gt_ids, hyp_conf, core::euclideanDistanceMatrix(gt_pos, pos_conf, kGate));
+        if (!st) {
+          run_error = "metrics: " + st.message();
+          return false;
+        }
+        return true;
+      };
+      auto out = simulateRun(path, runs[i], settings, hooks, 1, 4.0);
+      if (!out) {
+        cr.error = out.message();
+        return;
+      }
+      if (!run_error.empty()) {
+        cr.error = run_error;
+        return;
+      }
+      cr.frames = out->frames;
+      cr.all = acc_all.computeMetrics();
+      cr.confirmed = acc_conf.computeMetrics();
+    });
+  }
+  const auto thrown = runParallel(settings.jobs, tasks);
+  std::vector<core::MotMetrics> all, conf;
+  std::string first_error;
+  for (size_t i = 0; i < slots.size(); ++i) {
+    const std::string err = !thrown[i].empty() ? thrown[i] : slots[i].error;
+    if (!err.empty()) {
+      if (first_error.empty()) first_error = err;
+      continue;
+    }
+    rep.runs++;
+    rep.frames += slots[i].frames;
+    all.push_back(slots[i].all);
+    conf.push_back(slots[i].confirmed);
+  }
+  if (rep.runs == 0) {
+    rep.status = "error";
+    rep.message = first_error.empty() ? "no runs" : first_error;
+    rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
+  }
+  const core::MotMetrics a = core::combineMotMetrics(all), c = core::combineMotMetrics(conf);
+  Table t;
+  t.name = "mot";
+  t.title = "CLEAR-MOT / identity metrics (floor, 0.5 m gate)";
+  t.columns = {"tracks", "MOTA %", "MOTP (m)", "IDF1 %", "IDSW", "Frag", "MT", "PT", "ML", "FP", "FN",
+               "Prec %", "Rec %", "GT", "objects"};
+  auto row = [](const std::string& name, const core::MotMetrics& m) {
+    return std::vector<Value>{Value::str(name), Value::num(100 * m.mota, 1), Value::num(m.motp, 3),
+                              Value::num(100 * m.idf1, 1), Value::num(m.num_switches, 0),
+                              Value::num(m.num_fragmentations, 0), Value::num(m.mostly_tracked, 0),
+                              Value::num(m.partially_tracked, 0), Value::num(m.mostly_lost, 0),
+                              Value::num(m.num_false_positives, 0), Value::num(m.num_misses, 0),
+                              Value::num(100 * m.precision, 1), Value::num(100 * m.recall, 1),
+                              Value::num(m.num_objects, 0), Value::num(m.num_unique_objects, 0)};
+  };
+  t.rows.push_back(row("tentative+confirmed", a));
+  t.rows.push_back(row("confirmed only", c));
+  t.notes.push_back("MOTP = mean floor position error of the matches (lower is better); GT = person-frames "
+                    "scored; SPEC §11 sets no number for these");
+  if (!first_error.empty()) t.notes.push_back("failed runs: " + first_error);
+  rep.tables.push_back(std::move(t));
+  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace heed::app::eval

@@ -1,0 +1,106 @@
+#include "app/eval/experiments/distance_runs.h"
+
+#include <cmath>
+#include <mutex>
+
+#include "app/eval/experiments/experiments.h"
+
+namespace heed::app::eval {
+
+void DistanceTally::add(const DistanceTally& o) {
+  frames += o.frames;
+  success += o.success;
+  candidate += o.candidate;
+  excluded += o.excluded;
+  false_candidates += o.false_candidates;
+  processed += o.processed;
+  errors.insert(errors.end(), o.errors.begin(), o.errors.end());
+  face_px_sum += o.face_px_sum;
+  ms_sum += o.ms_sum;
+}
+
+long countFalseCandidates(const core::PerceptionResult& r, const robot::sim::FrameTruth& t) {
+  long n = 0;
+  for (const auto& c : r.candidates) {
+    bool near = false;
+    for (const auto& p : t.world.people)
+      if (p.present && (c.base - p.pos_base).norm() <= kCandidateGate) near = true;
+    n += !near;
+  }
+  return n;
+}
+
+DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::Scenario& sc,
+                                     const RunSettings& settings, const PersonScorer& scorer, int stride) {
+  const auto runs = plannedRuns(sc, settings);
+  struct RunSlot {
+    DistanceTally tally;
+    double d = 0;
+    std::string subject;
+    std::string error;
+    long frames = 0;
+  };
+  std::vector<RunSlot> slots(runs.size());
+  std::vector<std::function<void()>> tasks;
+  std::mutex log_mutex;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    tasks.push_back([&, i] {
+      RunSlot& slot = slots[i];
+      const auto& params = runs[i];
+      slot.d = paramNumber(params, "d");
+      if (!std::isfinite(slot.d)) slot.d = paramNumber(sc.params, "d");
+      slot.subject = paramText(params, "subject");
+      RunHooks hooks = ptuHooks("fixate", sc);
+      hooks.after = [&](const FrameContext& f) {
+        slot.tally.processed++;
+        slot.tally.ms_sum += f.process_ms;
+        slot.tally.false_candidates += countFalseCandidates(f.result, f.truth);
+        for (size_t k = 0; k < f.truth.world.people.size() && k < f.truth.views.size(); ++k) {
+          const auto& p = f.truth.world.people[k];
+          if (!p.present) continue;
+          const PersonFrameScore s = scorer(f, p, f.truth.views[k]);
+          if (!s.counted) {
+            slot.tally.excluded++;
+            continue;
+          }
+          slot.tally.frames++;
+          slot.tally.success += s.success;
+          slot.tally.candidate += s.candidate;
+          if (s.error >= 0) slot.tally.errors.push_back(s.error);
+          slot.tally.face_px_sum += s.face_px;
+        }
+        return true;
+      };
+      auto out = simulateRun(path, params, settings, hooks, stride);
+      if (!out) {
+        slot.error = out.message();
+        return;
+      }
+      slot.frames = out->frames;
+      if (settings.verbose) {
+        std::lock_guard lock(log_mutex);
+        std::fprintf(stderr, "  %s d=%s subject=%s: %ld frames, %ld/%ld\n", sc.name.c_str(),
+                     paramText(params, "d").c_str(), slot.subject.c_str(), out->frames, slot.tally.success,
+                     slot.tally.frames);
+      }
+    });
+  }
+  const auto thrown = runParallel(settings.jobs, tasks);
+  DistanceSweepResult r;
+  for (size_t i = 0; i < slots.size(); ++i) {
+    std::string err = !thrown[i].empty() ? thrown[i] : slots[i].error;
+    if (!err.empty()) {
+      std::string where;
+      for (const auto& [k, v] : runs[i]) where += (where.empty() ? "" : " ") + k + "=" + v;
+      r.errors.push_back("run " + where + ": " + err);
+      continue;
+    }
+    r.runs++;
+    r.frames += slots[i].frames;
+    r.by_distance[slots[i].d].add(slots[i].tally);
+    r.by_subject[slots[i].subject][slots[i].d].add(slots[i].tally);
+  }
+  return r;
+}
+
+}  // namespace heed::app::eval

@@ -1,0 +1,158 @@
+#pragma once
+// Shared machinery of `heed-eval run` and `heed-eval calibrate`: run settings, the report
+// tables every experiment fills (printed as text or JSON), the per-run simulation loop
+// (SimWorld render → PerceptionPipeline → scoring callback), PTU policies driven from ground
+// truth, and a small thread pool for independent runs.
+// Threading: a RunSettings / ExperimentReport is a plain value. runParallel() calls each task
+// on one of its threads; tasks must not share a SimWorld or a PerceptionPipeline.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/pipeline/perception_options.h"
+#include "core/pipeline/perception_result.h"
+#include "robot/sim/ground_truth.h"
+#include "robot/sim/scenario.h"
+#include "robot/sim/sim_world.h"
+
+namespace heed::net {
+class SessionRecorder;
+}
+
+namespace heed::app::eval {
+
+// What the user asked for on the command line (shared by every experiment of one call).
+struct RunSettings {
+  int jobs = 1;                 // parallel runs
+  uint64_t seed = 0;            // 0 = the scenario's own seed (+ run parameters)
+  bool quick = false;           // smoke test: a few seconds per run, few runs
+  double seconds = 0;           // > 0: cap on simulated seconds per run
+  robot::sim::ScenarioParams set;  // fixed parameters (removed from the sweeps)
+  // Likelihood / candidate overrides (negative = keep the perception default).
+  double mu_o = -1, sigma_o = -1, theta_min = -1;
+  // --record: the first run that starts records its frames and results here (then the
+  // flag is taken; other runs are not recorded).
+  std::shared_ptr<net::SessionRecorder> recorder;
+  std::shared_ptr<std::atomic<bool>> record_taken;
+  bool verbose = false;         // progress on stderr
+};
+
+// One cell of a report table: a number (NaN prints as "–" / null) or a text.
+struct Value {
+  bool is_number = true;
+  double number = 0;
+  std::string text;
+  int precision = 1;
+  static Value num(double v, int precision = 1) { return Value{true, v, {}, precision}; }
+  static Value str(std::string s) { return Value{false, 0, std::move(s), 0}; }
+};
+
+struct Table {
+  std::string name;   // JSON key, e.g. "by_distance"
+  std::string title;  // printed heading
+  std::vector<std::string> columns;
+  std::vector<std::vector<Value>> rows;
+  std::vector<std::string> notes;  // printed under the table
+};
+
+struct GoalCheck {
+  std::string what;      // "detection @3 m"
+  double measured = 0;
+  std::string unit;      // "%", "ms"
+  std::string goal;      // "≥ 98 %"
+  bool met = false;
+};
+
+struct ExperimentReport {
+  std::string scenario;    // scenario name
+  std::string experiment;  // table1 … / interest / mot
+  std::string title;       // human heading
+  std::string status = "ok";  // "ok", "skipped", "error"
+  std::string message;     // why skipped / what failed
+  std::string protocol;    // how it was measured (PTU policy, gates, counted frames)
+  std::vector<Table> tables;
+  std::vector<GoalCheck> goals;
+  long runs = 0, frames = 0;
+  double wall_seconds = 0;
+};
+
+// A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.
+core::Result<std::string> resolveScenario(const std::string& arg);
+
+// The runs to make for a scenario: its sweeps with settings.set removed, reduced for --quick
+// (first and last value of the first sweep, first value of the others).
+std::vector<robot::sim::ScenarioParams> plannedRuns(const robot::sim::Scenario& scenario,
+                                                    const RunSettings& settings);
+
+// Perception options for a scenario's camera: mount from the scenario, disparity range wide
+// enough for 0.6 m at its focal length, plus the settings' likelihood overrides.
+core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenario,
+                                             const RunSettings& settings);
+
+// One processed frame, handed to an experiment's scoring callback.
+struct FrameContext {
+  const robot::sim::FrameTruth& truth;
+  const core::SensorFrame& frame;
+  const core::PerceptionResult& result;
+  robot::sim::SimWorld& world;
+  long index = 0;        // processed frame number in this run
+  double process_ms = 0; // wall time of PerceptionPipeline::process
+};
+
+// Called before each render (to drive the PTU / robot from the truth) and after each
+// processed frame (to score). Returning false from after() ends the run early.
+struct RunHooks {
+  std::function<void(robot::sim::SimWorld&, const robot::sim::WorldTruth&)> before;
+  std::function<bool(const FrameContext&)> after;
+};
+
+struct RunOutcome {
+  long frames = 0;
+  double sim_seconds = 0;
+};
+
+// Loads the scenario with `params`, creates a pipeline, and steps it: render, process, score,
+// advance by `stride` camera periods, until the scenario (or settings.seconds / --quick cap)
+// ends. `recorder` (may be null) receives the sensor frames and results.
+core::Result<RunOutcome> simulateRun(const std::string& path, const robot::sim::ScenarioParams& params,
+                                     const RunSettings& settings, const RunHooks& hooks,
+                                     int stride = 1, double quick_seconds = 2.0,
+                                     net::SessionRecorder* recorder = nullptr,
+                                     const core::PerceptionOptions* options = nullptr);
+
+// PTU policy "fixate": pan at the person's true direction (from the PTU axis), tilt so that
+// the person's [0.5 m, top] span is centred in the image, raised if needed until the top of
+// the head (+0.15 m) is inside it. Clamped to the PTU limits.
+core::PtuAngles fixateAngles(const robot::sim::Scenario& scenario, const robot::sim::PersonTruth& p);
+
+// Nearest element to `p` among `pts` within `gate` (m); −1 if none.
+int nearestWithin(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& pts, double gate);
+
+// Runs tasks[i] for every i on `jobs` threads; a task's exception becomes its error text.
+std::vector<std::string> runParallel(int jobs, const std::vector<std::function<void()>>& tasks);
+
+// Param value as a number (NaN if absent / not a number).
+double paramNumber(const robot::sim::ScenarioParams& p, const std::string& key);
+std::string paramText(const robot::sim::ScenarioParams& p, const std::string& key);
+
+// Printing.
+std::string formatReportText(const ExperimentReport& r);
+std::string formatReportsJson(const std::vector<ExperimentReport>& reports, double total_seconds);
+std::string jsonString(const std::string& s);
+std::string jsonNumber(double v);
+std::string fixed(double v, int precision);
+
+// Statistics.
+double median(std::vector<double> v);
+double mean(const std::vector<double>& v);
+double stddev(const std::vector<double>& v);
+// Area under the ROC curve of scores vs labels (Mann–Whitney, ties count ½); NaN if a class
+// is empty.
+double auroc(const std::vector<double>& scores, const std::vector<bool>& labels);
+
+}  // namespace heed::app::eval

@@ -1,0 +1,47 @@
+#pragma once
+// The experiments `heed-eval run` knows (multi-agent paper §6, SPEC §11), one function per
+// table, each running all the runs of one scenario and returning its report.
+// Threading: each function may start settings.jobs threads of its own; call one at a time.
+#include <string>
+
+#include "app/eval/experiments/eval_common.h"
+
+namespace heed::app::eval {
+
+// Table I: % of frames with a person candidate within 0.5 m of the person, by distance.
+ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::sim::Scenario& sc,
+                                         const RunSettings& settings);
+// Table II: % of frames with a face verified on the person's candidate, by distance.
+ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::Scenario& sc,
+                                    const RunSettings& settings);
+// Table III: Look For Person — time from < 2 m to a confirmed track, PTU sweeping.
+ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Scenario& sc,
+                                  const RunSettings& settings);
+// Interest: rank of the interested person over time, AUROC of interest vs the label.
+ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario& sc,
+                             const RunSettings& settings);
+// Crowd: CLEAR-MOT and identity metrics on the floor with a 0.5 m gate.
+ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc,
+                          const RunSettings& settings);
+
+// Dispatch on Scenario::experiment (or the scenario's name): tables IV / V are reported as
+// skipped until the skills exist; an unknown experiment is an "error" report.
+ExperimentReport runExperiment(const std::string& path, const robot::sim::Scenario& sc,
+                               const RunSettings& settings);
+
+// The PTU policy each experiment uses, shared with `heed-eval calibrate` so that it fits on
+// the frames `run` scores: "fixate" (tables I/II: on the true person), "sweep" (table III:
+// Inspect-Around-like pan back and forth), "scenario" (as the scenario file sets it).
+std::string ptuPolicyFor(const robot::sim::Scenario& sc);
+// Hooks that drive the PTU by that policy (before() only).
+RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc);
+
+// Inspect-Around-like sweep of Table III.
+struct SweepOptions {
+  double amplitude_deg = 60;   // pan between −amplitude and +amplitude
+  double speed_deg_s = 120;    // pan speed
+  double tilt_deg = 5;         // fixed tilt while sweeping
+};
+SweepOptions defaultSweep();
+
+}  // namespace heed::app::eval

@@ -1,0 +1,229 @@
+// The interest experiment: three people (one approaches looking at the robot, one walks past,
+// one stands near with their back turned); the first must get the highest interest.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "app/eval/experiments/experiments.h"
+#include "core/interest/interest_estimator.h"
+
+namespace heed::app::eval {
+
+namespace {
+
+constexpr double kGate = 0.5;
+constexpr double kBin = 2.0;  // s, timeline bins
+
+struct Bin {
+  long tracked = 0, first = 0;
+  std::map<std::string, std::vector<double>> interest;  // person → interests in the bin
+};
+
+struct InterestRun {
+  long frames = 0;
+  long interested_in_view = 0, interested_tracked = 0, ranked_first = 0, ranked_first_in_view = 0;
+  std::vector<double> scores;
+  std::vector<bool> labels;
+  std::map<int, Bin> bins;
+  std::map<std::string, std::vector<double>> per_person;
+  bool pipeline_interest = false;
+  std::string error;
+};
+
+// Greedy one-to-one match of confirmed tracks to present people by floor distance.
+std::vector<int> matchTracks(const std::vector<const core::Track*>& tracks,
+                             const std::vector<robot::sim::PersonTruth>& people) {
+  struct Pair {
+    double d;
+    size_t t, p;
+  };
+  std::vector<Pair> pairs;
+  for (size_t t = 0; t < tracks.size(); ++t)
+    for (size_t p = 0; p < people.size(); ++p) {
+      if (!people[p].present) continue;
+      const double d = (tracks[t]->base - people[p].pos_base).norm();
+      if (d <= kGate) pairs.push_back({d, t, p});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::vector<int> person_of(tracks.size(), -1);
+  std::vector<char> used(people.size(), 0);
+  for (const auto& pr : pairs) {
+    if (person_of[pr.t] >= 0 || used[pr.p]) continue;
+    person_of[pr.t] = static_cast<int>(pr.p);
+    used[pr.p] = 1;
+  }
+  return person_of;
+}
+
+}  // namespace
+
+ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario& sc,
+                             const RunSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentReport rep;
+  rep.scenario = sc.name;
+  rep.experiment = sc.experiment;
+  rep.title = "interest — who wants to interact";
+  auto estimator = core::InterestEstimator::fromFile(core::InterestEstimator::defaultPath());
+  if (!estimator) {
+    rep.status = "error";
+    rep.message = "interest rule base: " + estimator.message();
+    return rep;
+  }
+  const auto runs = plannedRuns(sc, settings);
+  std::vector<InterestRun> slots(runs.size());
+  std::vector<std::function<void()>> tasks;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    tasks.push_back([&, i] {
+      InterestRun& ir = slots[i];
+      RunHooks hooks = ptuHooks(ptuPolicyFor(sc), sc);
+      std::vector<core::Track> tracks;
+      std::vector<core::InterestReport> reports;
+      hooks.after = [&](const FrameContext& f) {
+        const auto& people = f.truth.world.people;
+        // Interest per confirmed track: the pipeline's when it reports it, else the default
+        // rule base evaluated here on its tracks.
+        std::map<int, double> interest;
+        for (const auto& r : f.result.interest) interest[r.track_id] = r.interest;
+        if (!f.result.interest.empty()) {
+          ir.pipeline_interest = true;
+        } else {
+          tracks = f.result.tracks;
+          reports.clear();
+          estimator->evaluate(tracks, reports);
+          for (const auto& r : reports) interest[r.track_id] = r.interest;
+        }
+        std::vector<const core::Track*> confirmed;
+        for (const auto& t : f.result.tracks)
+          if (t.state == core::TrackState::Confirmed && interest.count(t.id)) confirmed.push_back(&t);
+        const std::vector<int> person_of = matchTracks(confirmed, people);
+        // The interested person(s) this frame.
+        for (size_t p = 0; p < people.size(); ++p) {
+          if (!people[p].present || !people[p].wants_to_interact) continue;
+          const bool in_view = p < f.truth.views.size() && f.truth.views[p].in_view;
+          if (in_view) ir.interested_in_view++;
+          int mine = -1;
+          for (size_t k = 0; k < confirmed.size(); ++k)
+            if (person_of[k] == static_cast<int>(p)) mine = static_cast<int>(k);
+          Bin& bin = ir.bins[static_cast<int>(std::floor(f.truth.world.stamp / kBin))];
+          if (mine < 0) continue;
+          ir.interested_tracked++;
+          bin.tracked++;
+          const double mine_i = interest[confirmed[mine]->id];
+          bool first = true;
+          for (size_t k = 0; k < confirmed.size(); ++k)
+            if (static_cast<int>(k) != mine && interest[confirmed[k]->id] >= mine_i) first = false;
+          if (first) {
+            ir.ranked_first++;
+            bin.first++;
+            if (in_view) ir.ranked_first_in_view++;
+          }
+        }
+        for (size_t k = 0; k < confirmed.size(); ++k) {
+          if (person_of[k] < 0) continue;
+          const auto& p = people[person_of[k]];
+          const double v = interest[confirmed[k]->id];
+          ir.scores.push_back(v);
+          ir.labels.push_back(p.wants_to_interact);
+          ir.per_person[p.name].push_back(v);
+          ir.bins[static_cast<int>(std::floor(f.truth.world.stamp / kBin))].interest[p.name].push_back(v);
+        }
+        return true;
+      };
+      auto out = simulateRun(path, runs[i], settings, hooks, 1, 4.0);
+      if (!out) ir.error = out.message();
+      else ir.frames = out->frames;
+    });
+  }
+  const auto thrown = runParallel(settings.jobs, tasks);
+
+  InterestRun all;
+  std::string first_error;
+  for (size_t i = 0; i < slots.size(); ++i) {
+    const std::string err = !thrown[i].empty() ? thrown[i] : slots[i].error;
+    if (!err.empty()) {
+      if (first_error.empty()) first_error = err;
+      continue;
+    }
+    const auto& s = slots[i];
+    rep.runs++;
+    rep.frames += s.frames;
+    all.interested_in_view += s.interested_in_view;
+    all.interested_tracked += s.interested_tracked;
+    all.ranked_first += s.ranked_first;
+    all.ranked_first_in_view += s.ranked_first_in_view;
+    all.scores.insert(all.scores.end(), s.scores.begin(), s.scores.end());
+    all.labels.insert(all.labels.end(), s.labels.begin(), s.labels.end());
+    all.pipeline_interest = all.pipeline_interest || s.pipeline_interest;
+    for (const auto& [k, b] : s.bins) {
+      Bin& dst = all.bins[k];
+      dst.tracked += b.tracked;
+      dst.first += b.first;
+      for (const auto& [n, v] : b.interest) dst.interest[n].insert(dst.interest[n].end(), v.begin(), v.end());
+    }
+    for (const auto& [n, v] : s.per_person) all.per_person[n].insert(all.per_person[n].end(), v.begin(), v.end());
+  }
+  rep.protocol =
+      std::string("PTU as the scenario sets it; confirmed tracks matched one-to-one to people within 0.5 m "
+                  "(floor, nearest first); interest from ") +
+      (all.pipeline_interest ? "the pipeline's InterestReports"
+                             : "the default interest rule base evaluated by heed-eval on the pipeline's "
+                               "tracks (the pipeline reports none yet; attention as the tracks carry it)") +
+      "; AUROC over (frame, matched confirmed track) samples against wants-to-interact";
+
+  const double first_pct = all.interested_tracked ? 100.0 * all.ranked_first / all.interested_tracked : NAN;
+  const double first_view_pct = all.interested_in_view ? 100.0 * all.ranked_first_in_view / all.interested_in_view : NAN;
+  const double area = auroc(all.scores, all.labels);
+  Table s;
+  s.name = "summary";
+  s.title = "interested person ranked first among confirmed tracks";
+  s.columns = {"measure", "value"};
+  s.rows.push_back({Value::str("frames interested person in view"), Value::num(all.interested_in_view, 0)});
+  s.rows.push_back({Value::str("frames interested person tracked (confirmed)"), Value::num(all.interested_tracked, 0)});
+  s.rows.push_back({Value::str("ranked first, % of tracked frames"), Value::num(first_pct, 1)});
+  s.rows.push_back({Value::str("ranked first, % of in-view frames"), Value::num(first_view_pct, 1)});
+  s.rows.push_back({Value::str("AUROC interest vs wants-to-interact"), Value::num(area, 3)});
+  s.rows.push_back({Value::str("samples (frame x track)"), Value::num(static_cast<double>(all.scores.size()), 0)});
+  if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
+  rep.tables.push_back(std::move(s));
+
+  Table pp;
+  pp.name = "per_person";
+  pp.title = "interest per person (frames tracked as confirmed)";
+  pp.columns = {"person", "frames", "mean", "median"};
+  for (const auto& [n, v] : all.per_person)
+    pp.rows.push_back({Value::str(n), Value::num(static_cast<double>(v.size()), 0), Value::num(mean(v), 3),
+                       Value::num(median(v), 3)});
+  rep.tables.push_back(std::move(pp));
+
+  Table tl;
+  tl.name = "timeline";
+  tl.title = "over time (" + fixed(kBin, 0) + " s bins): % ranked first, mean interest per person";
+  tl.columns = {"t (s)", "first %"};
+  std::vector<std::string> names;
+  for (const auto& p : sc.people) names.push_back(p.name);
+  for (const auto& n : names) tl.columns.push_back(n);
+  for (const auto& [k, b] : all.bins) {
+    std::vector<Value> row{Value::str(fixed(k * kBin, 0) + "–" + fixed((k + 1) * kBin, 0)),
+                           Value::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
+    for (const auto& n : names) {
+      auto it = b.interest.find(n);
+      row.push_back(Value::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
+    }
+    tl.rows.push_back(std::move(row));
+  }
+  rep.tables.push_back(std::move(tl));
+  // Not in SPEC §11: our own bar for "the first must get the highest interest".
+  rep.goals.push_back({"ranked first (own target)", first_pct, "%", "≥ 90 %", first_pct >= 90});
+  rep.goals.push_back({"AUROC x100 (own target)", 100 * area, "", "≥ 90", 100 * area >= 90});
+  if (rep.runs == 0) {
+    rep.status = "error";
+    rep.message = first_error.empty() ? "no runs" : first_error;
+  }
+  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace heed::app::eval

@@ -1,0 +1,109 @@
+// Table I of the multi-agent paper: person candidates detected at a fixed distance.
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "app/eval/experiments/distance_runs.h"
+#include "app/eval/experiments/experiments.h"
+
+namespace heed::app::eval {
+
+namespace {
+
+const std::map<double, double> kPaperTable1 = {{1.0, 95.3}, {1.5, 94.1}, {2.0, 94.2}, {2.5, 85.3},
+                                               {3.0, 83.2}, {3.5, 80.1}, {4.0, 68.4}};
+
+// SPEC §11: ≥ 98 % to 3 m, ≥ 95 % @ 4 m, ≥ 90 % @ 5 m (no goal stated in between).
+double goalTable1(double d) {
+  if (d <= 3.0 + 1e-9) return 98.0;
+  if (std::abs(d - 4.0) < 1e-9) return 95.0;
+  if (std::abs(d - 5.0) < 1e-9) return 90.0;
+  return std::nan("");
+}
+
+double lookup(const std::map<double, double>& m, double d) {
+  for (const auto& [k, v] : m)
+    if (std::abs(k - d) < 1e-6) return v;
+  return std::nan("");
+}
+
+// Counted frames: the person is present, some of them is in the image and at least half of
+// them is unoccluded (the paper's camera looked at the walking person).
+bool countedForCandidates(const robot::sim::PersonView& v) { return v.in_view && v.visible_fraction >= 0.5; }
+
+}  // namespace
+
+ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::sim::Scenario& sc,
+                                         const RunSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ExperimentReport rep;
+  rep.scenario = sc.name;
+  rep.experiment = sc.experiment;
+  rep.title = "Table I — person candidates at distance";
+  rep.protocol =
+      "one person walks at distance d, facing every way; PTU fixates the true person (pan at their "
+      "direction, tilt so the head top is in the image); a frame counts when the person is in the "
+      "image and >= 50 % unoccluded; success = a candidate within 0.5 m (floor, base_link) of the "
+      "person's body centre; every 2nd camera frame at 15 Hz is processed";
+  auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& v) {
+    PersonFrameScore s;
+    s.counted = countedForCandidates(v);
+    double best = kCandidateGate + 1;
+    for (const auto& c : f.result.candidates) best = std::min(best, (c.base - p.pos_base).norm());
+    s.candidate = s.success = best <= kCandidateGate;
+    if (s.success) s.error = best;
+    return s;
+  };
+  const DistanceSweepResult res = runDistanceSweep(path, sc, settings, scorer, 2);
+  rep.runs = res.runs;
+  rep.frames = res.frames;
+
+  Table t;
+  t.name = "by_distance";
+  t.title = "candidate within 0.5 m, by distance (all subjects)";
+  t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "false cand./frame",
+               "median err (m)", "excluded", "ms/frame"};
+  for (const auto& [d, tally] : res.by_distance) {
+    const double pct = tally.frames ? 100.0 * tally.success / tally.frames : std::nan("");
+    const double goal = goalTable1(d);
+    std::string met = "–";
+    if (std::isfinite(goal)) {
+      met = pct >= goal ? "met" : "NOT MET";
+      rep.goals.push_back({"candidate @" + fixed(d, 1) + " m", pct, "%", "≥ " + fixed(goal, 0) + " %", pct >= goal});
+    }
+    t.rows.push_back({Value::num(d, 1), Value::num(tally.frames, 0), Value::num(pct, 1),
+                      Value::num(lookup(kPaperTable1, d), 1), Value::num(goal, 0), Value::str(met),
+                      Value::num(tally.processed ? double(tally.false_candidates) / tally.processed : std::nan(""), 2),
+                      Value::num(median(tally.errors), 3), Value::num(tally.excluded, 0),
+                      Value::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
+  }
+  t.notes.push_back("paper: 4 people, 15 fps colour-with-depth, 1021–1121 frames per distance");
+  rep.tables.push_back(std::move(t));
+
+  Table s;
+  s.name = "by_subject";
+  s.title = "candidate % by subject and distance";
+  s.columns = {"subject"};
+  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(fixed(d, 1) + " m");
+  for (const auto& [subject, by_d] : res.by_subject) {
+    std::vector<Value> row{Value::str(subject.empty() ? "-" : subject)};
+    for (const auto& [d, unused] : res.by_distance) {
+      auto it = by_d.find(d);
+      row.push_back(Value::num(it != by_d.end() && it->second.frames
+                                   ? 100.0 * it->second.success / it->second.frames
+                                   : std::nan(""),
+                               1));
+    }
+    s.rows.push_back(std::move(row));
+  }
+  rep.tables.push_back(std::move(s));
+  if (!res.errors.empty()) {
+    rep.status = res.runs ? "ok" : "error";
+    rep.message = res.errors.front() + (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
+    rep.tables.front().notes.push_back("failed runs: " + rep.message);
+  }
+  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace heed::app::eval
