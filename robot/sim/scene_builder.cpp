@@ -202,10 +202,10 @@ void SceneBuilder::addPerson(int id, const PersonSpec& spec, const PersonState& 
     out.push_back(makePrim(Shape::Cylinder, lx, ly, leg_top / 2, yaw, 0.075f * s, 0.07f * s * w, leg_top / 2,
                            m.legs, pid, Part::Leg));
   }
-  const float t0 = 0.46f * h, t1 = 0.80f * h;
+  const float t0 = 0.46f * h, t1 = 0.795f * h;
   out.push_back(makePrim(Shape::Cylinder, x, y, (t0 + t1) / 2, yaw, 0.115f * s * w, 0.16f * s * w,
                          (t1 - t0) / 2, m.torso, pid, Part::Torso));
-  out.push_back(makePrim(Shape::Ellipsoid, x, y, t1, yaw, 0.115f * s * w, 0.19f * s * w, 0.055f * s,
+  out.push_back(makePrim(Shape::Ellipsoid, x, y, t1, yaw, 0.115f * s * w, 0.2f * s * w, 0.075f * s,
                          m.shoulders, pid, Part::Shoulders));
   const float a0 = 0.45f * h, a1 = 0.79f * h;
   for (int side = -1; side <= 1; side += 2) {
@@ -215,7 +215,7 @@ void SceneBuilder::addPerson(int id, const PersonSpec& spec, const PersonState& 
                            m.arms, pid, Part::Arm));
   }
   const float n1 = static_cast<float>(b.head_cz - 0.6 * b.head_rz);
-  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.05f * s, 0.05f * s, (n1 - t1) / 2,
+  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.055f * s, 0.05f * s, (n1 - t1) / 2,
                          m.neck, pid, Part::Neck));
   out.push_back(makePrim(Shape::Ellipsoid, x, y, static_cast<float>(b.head_cz), static_cast<float>(st.head_yaw),
                          static_cast<float>(b.head_rx), static_cast<float>(b.head_ry),
