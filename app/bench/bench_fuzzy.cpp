@@ -2,8 +2,9 @@
 // on the same FLL files and the same inputs, side by side in one run (issue 3: ≥ 10× the rate
 // of fuzzylite at the same or better accuracy).
 //
+// Both rates come from the median time of a run over all inputs (fuzzylite's t1…tN).
 // Accuracy of both is measured against a reference computed independently of heed's exact
-// integration: heed's midpoint-rule centroid (fuzzylite's method) at 20,000 samples.
+// integration: heed's midpoint-rule centroid (fuzzylite's method) at 50,000 samples.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,7 @@ using core::fuzzy::Workspace;
 struct FuzzyliteRun {
   bool ok = false;
   std::string error;
-  double mean_ns_per_run = 0;
+  double median_ns_per_run = 0;  // one run = every input row once
   long evaluations = 0;
   std::vector<double> outputs;  // first output of each row, 12 decimals
 };
@@ -71,7 +72,7 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
   std::getline(lines, values);
   const auto h = splitTabs(header), v = splitTabs(values);
   // The accuracy columns are empty without expected outputs, so values shift left of
-  // "units": read "evaluations" by position and "mean(t)" relative to "nanoseconds".
+  // "units": read "evaluations" by position and the times relative to "nanoseconds".
   size_t ev = 0, units = 0;
   for (size_t i = 0; i < h.size(); ++i) {
     if (h[i] == "evaluations") ev = i;
@@ -84,7 +85,10 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
     return r;
   }
   r.evaluations = std::stol(v[ev]);
-  r.mean_ns_per_run = std::stod(v[units + 2]);
+  // Per-run times t1…tN follow sum, mean and sd: take their median, as for heed.
+  std::vector<double> t;
+  for (size_t i = units + 4; i < v.size(); ++i) t.push_back(std::stod(v[i]));
+  r.median_ns_per_run = t.empty() ? std::stod(v[units + 2]) : percentile(t, 50);
   runCommand("fuzzylite -i " + q + fll + q + " -of fld -d " + q + fld + q + " -o " + q + out_fld + q +
                  " -decimals 12 -dheader false -dinputs false 2>&1",
              status);
@@ -168,9 +172,9 @@ int run(const std::vector<std::string>& args) {
     const double allocs = static_cast<double>(scope.count().allocations) / n;
     const double heed_rate = n / (plain.median * 1e-3), trace_rate = n / (traced.median * 1e-3);
 
-    // Reference: the midpoint rule at 20,000 samples.
+    // Reference: the midpoint rule at 50,000 samples.
     core::fuzzy::EngineSpec fine = e.spec();
-    for (auto& o : fine.outputs) o.defuzzifier.resolution = 20000;
+    for (auto& o : fine.outputs) o.defuzzifier.resolution = 50000;
     auto ref = Engine::build(fine, BuildOptions{.exact_centroid = false});
     Workspace rws(*ref);
     std::vector<double> reference(static_cast<size_t>(n));
@@ -185,7 +189,7 @@ int run(const std::vector<std::string>& args) {
       heed_err = std::max(heed_err, std::abs(ours[static_cast<size_t>(i)] - reference[static_cast<size_t>(i)]));
       if (fl.ok) fl_err = std::max(fl_err, std::abs(fl.outputs[static_cast<size_t>(i)] - reference[static_cast<size_t>(i)]));
     }
-    const double fl_rate = fl.ok ? fl.evaluations / (fl.mean_ns_per_run * 1e-9) : NAN;
+    const double fl_rate = fl.ok ? fl.evaluations / (fl.median_ns_per_run * 1e-9) : NAN;
     const double ratio = heed_rate / fl_rate;
     table.addRow({name, std::to_string(e.ruleCount()), formatNumber(heed_rate, 0), formatNumber(trace_rate, 0),
                   fl.ok ? formatNumber(fl_rate, 0) : "n/a", fl.ok ? formatNumber(ratio, 1) + "x" : "n/a",
@@ -224,7 +228,7 @@ int run(const std::vector<std::string>& args) {
     std::cout << json.dump() << "\n";
   } else {
     table.print(std::cout);
-    std::cout << "errors: max |output − midpoint reference at 20000 samples| over the inputs; fuzzylite "
+    std::cout << "errors: max |output − midpoint reference at 50000 samples| over the inputs; fuzzylite "
                  "uses the file's resolution, heed integrates piecewise-linear centroids exactly.\n\n";
     printGoals(std::cout, goals, "goals");
   }
