@@ -8,3 +8,8 @@ if(TARGET core_tst_fuzzylite_agreement)
                     "(apt install libfuzzylite-dev)")
   endif()
 endif()
+
+# The heed-fuzzy CLI test (tests/app) runs the tool: build it first.
+if(TARGET app_tst_heed_fuzzy AND TARGET heed-fuzzy)
+  add_dependencies(app_tst_heed_fuzzy heed-fuzzy)
+endif()
