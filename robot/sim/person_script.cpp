@@ -32,18 +32,26 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector2d& camera_xy
   s_.walking = false;
   if (!s_.present || path.empty()) return;
   double motion_yaw = s_.body_yaw;
-  if (pausing_) {
-    pause_left_ -= dt;
-    if (pause_left_ <= 0) pausing_ = false;
-  } else if (!finished_) {
+  // Spend dt exactly: pauses, arrivals and the walk after them within one step.
+  const Eigen::Vector2d start = s_.pos;
+  double left = dt;
+  for (size_t guard = 0; left > 1e-12 && guard < path.size() + 4; ++guard) {
+    if (pausing_) {
+      const double used = std::min(left, pause_left_);
+      pause_left_ -= used;
+      left -= used;
+      if (pause_left_ <= 1e-12) pausing_ = false;
+      continue;
+    }
+    if (finished_) break;
     const Waypoint& w = path[next_];
     const Eigen::Vector2d to = w.pos - s_.pos;
-    const double dist = to.norm(), step = w.speed * dt;
+    const double dist = to.norm();
     if (dist > 1e-9) motion_yaw = std::atan2(to.y(), to.x());
-    if (dist <= step) {
-      s_.vel = to / dt;
+    const double need = dist / w.speed;
+    if (need <= left) {
       s_.pos = w.pos;
-      s_.phase += dist / 0.7 * kPi;
+      left -= need;
       last_ = &w;
       if (w.pause > 0) { pausing_ = true; pause_left_ = w.pause; }
       if (++next_ >= path.size()) {
@@ -51,12 +59,14 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector2d& camera_xy
         else finished_ = true;
       }
     } else {
-      s_.vel = to / dist * w.speed;
-      s_.pos += to / dist * step;
-      s_.phase += step / 0.7 * kPi;  // one stride (two steps) per 1.4 m
+      s_.pos += to / dist * (w.speed * left);
+      left = 0;
       s_.walking = true;
     }
   }
+  const Eigen::Vector2d moved = s_.pos - start;
+  s_.vel = moved / dt;
+  s_.phase += moved.norm() / 0.7 * kPi;  // one stride (two steps) per 1.4 m
   const Waypoint* a = active();
   if (a) {
     s_.look = a->look_at_robot;
