@@ -104,9 +104,24 @@ inline double hit(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3
   return t > 0 ? t : inf;
 }
 
-// Renders depth (CV_32FC1, camera z in m, 0 = no return) and BGR (background grey 40).
+// A fixed 3-D texture (2.5 cm cubes of random brightness 0.55–1.0), the same from every
+// viewpoint, so that a stereo matcher finds correspondences on the rendered surfaces.
+inline double texture(const Eigen::Vector3d& p) {
+  const auto q = [](double v) { return static_cast<long long>(std::floor(v * 40.0)); };
+  unsigned long long h = static_cast<unsigned long long>(q(p.x()) * 73856093LL ^
+                                                         q(p.y()) * 19349663LL ^
+                                                         q(p.z()) * 83492791LL);
+  h ^= h >> 13;
+  h *= 0x5bd1e995ULL;
+  h ^= h >> 15;
+  return 0.55 + 0.45 * static_cast<double>(h % 1000) / 999.0;
+}
+
+// Renders depth (CV_32FC1, camera z in m, 0 = no return) and BGR (background grey 40);
+// `textured` modulates each surface's colour by texture().
 inline void render(const std::vector<Shape>& shapes, const core::PinholeIntrinsics& k,
-                   const Eigen::Isometry3d& camera_to_base, cv::Mat& depth, cv::Mat& bgr) {
+                   const Eigen::Isometry3d& camera_to_base, cv::Mat& depth, cv::Mat& bgr,
+                   bool textured = false) {
   depth.create(k.height, k.width, CV_32FC1);
   bgr.create(k.height, k.width, CV_8UC3);
   const Eigen::Vector3d o = camera_to_base.translation();
@@ -122,7 +137,15 @@ inline void render(const std::vector<Shape>& shapes, const core::PinholeIntrinsi
         if (t < best) best = t, which = &s;
       }
       depth.at<float>(v, u) = which ? static_cast<float>(best) : 0.0f;
-      bgr.at<cv::Vec3b>(v, u) = which ? which->bgr : cv::Vec3b(40, 40, 40);
+      cv::Vec3b colour(40, 40, 40);
+      if (which) {
+        colour = which->bgr;
+        if (textured) {
+          const double t = texture(o + best * d);
+          for (int c = 0; c < 3; ++c) colour[c] = cv::saturate_cast<uchar>(colour[c] * t);
+        }
+      }
+      bgr.at<cv::Vec3b>(v, u) = colour;
     }
 }
 
