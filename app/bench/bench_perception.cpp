@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "app/bench/bench_support.h"
 #include "app/bench/synthetic_scene.h"
 #include "app/common/command_registry.h"
+#include "core/interest/interest_estimator.h"
 #include "core/maps/likelihood_map.h"
 #include "core/pipeline/perception_pipeline.h"
 
@@ -47,9 +49,10 @@ constexpr int kWarmup = 10;
 // ---- one run -------------------------------------------------------------------------------
 
 struct Samples {
-  std::vector<double> stereo, projection, candidates, faces, tracking, total;
+  std::vector<double> stereo, projection, candidates, faces, tracking, interest, total;
   std::vector<double> non_stereo;         // total − stereo
   std::vector<double> non_stereo_faces;   // total − stereo − faces
+  std::vector<double> cpu_total;          // thread CPU time of process()
   std::vector<double> allocations, alloc_bytes;
   double candidates_per_frame = 0, faces_per_frame = 0, detected_fraction = -1;
   int frames = 0;
@@ -83,7 +86,9 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames, 
   for (int i = 0; i < kWarmup + frames; ++i) {
     const SensorFrame frame = frameAt(i);
     AllocationScope scope;
+    CpuStopwatch cpu;
     if (auto st = pipeline->process(frame, out); !st) return st.error();
+    const double cpu_ms = cpu.elapsedMs();
     const AllocationCounts a = scope.count();
     if (i < kWarmup) continue;
     const auto& t = out.timings;
@@ -92,7 +97,9 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames, 
     s.candidates.push_back(t.candidates);
     s.faces.push_back(t.faces);
     s.tracking.push_back(t.tracking);
+    s.interest.push_back(t.attention + t.interest);
     s.total.push_back(t.total);
+    s.cpu_total.push_back(cpu_ms);
     s.non_stereo.push_back(t.total - t.stereo);
     s.non_stereo_faces.push_back(t.total - t.stereo - t.faces);
     s.allocations.push_back(static_cast<double>(a.allocations));
@@ -115,7 +122,8 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames, 
 // Allocations of each stage, found by calling the stages one by one as
 // PerceptionPipeline::process does (the pipeline reports times, not allocations).
 struct StageAllocations {
-  double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0;
+  double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0,
+         interest = 0;
   int frames = 0;
 };
 
@@ -125,12 +133,15 @@ core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
   auto builder = core::PlanViewBuilder::create(o.plan_view);
   auto detector = core::CandidateDetector::create(o.candidates);
   auto faces = core::FaceVerifier::create(o.faces);
-  if (!matcher || !builder || !detector || !faces)
+  auto interest = core::InterestEstimator::fromFile(o.interest_file);
+  if (!matcher || !builder || !detector || !faces || !interest)
     return core::makeError("cannot create the pipeline stages");
   core::MultiPersonTracker tracker(o.tracker);
   core::PlanViewMaps maps;
   std::vector<core::PersonCandidate> candidates;
   std::vector<core::TrackEvent> events;
+  std::vector<core::InterestReport> reports;
+  std::vector<cv::Mat> crops;
   cv::Mat depth, grey;
   StageAllocations a;
   for (int i = 0; i < kWarmup + frames; ++i) {
@@ -154,16 +165,22 @@ core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
     });
     count(a.faces, [&] {
       cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
-      for (auto& c : candidates)
-        if (c.head_sized && !c.head_roi.empty())
-          c.face = faces->verify(grey, c.head_roi, c.distance, k.fx).has_value();
+      crops.clear();
+      for (auto& c : candidates) {
+        if (!c.head_sized || c.head_roi.empty()) continue;
+        const auto face = faces->verify(grey, c.head_roi, c.distance, k.fx);
+        c.face = face.has_value();
+        if (face && o.copy_face_crops) crops.push_back(f.left(*face).clone());
+      }
     });
     count(a.tracking, [&] {
       tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
     });
+    count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
   }
   const double n = std::max(frames, 1);
-  for (double* v : {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking})
+  for (double* v :
+       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.interest})
     *v /= n;
   a.frames = frames;
   return a;
@@ -187,9 +204,11 @@ JsonValue samplesJson(const Samples& s) {
   st.set("candidates", toJson(computeStats(s.candidates)));
   st.set("faces", toJson(computeStats(s.faces)));
   st.set("tracking", toJson(computeStats(s.tracking)));
+  st.set("attention_interest", toJson(computeStats(s.interest)));
   st.set("non_stereo", toJson(computeStats(s.non_stereo)));
   st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
   st.set("total", toJson(computeStats(s.total)));
+  st.set("total_thread_cpu", toJson(computeStats(s.cpu_total)));
   o.set("frames", s.frames);
   o.set("warmup_frames", kWarmup);
   o.set("stages_ms", st);
@@ -320,6 +339,9 @@ int runPerception(const std::vector<std::string>& args) {
   report.set("frames_per_run", frames);
   report.set("warmup_frames", kWarmup);
   report.set("face_photo", face);
+  report.set("load_average_at_start", loadAverage());
+  report.set("online_cpus", onlineCpus());
+  const double load_start = loadAverage();
   auto fail = [](const std::string& what, const std::string& msg) {
     std::cerr << "heed-bench perception: " << what << ": " << msg << "\n";
     return 1;
@@ -344,13 +366,24 @@ int runPerception(const std::vector<std::string>& args) {
   }
 
   // 2. People in view (RGB-D frames: stereo excluded), 320x240.
-  std::vector<std::pair<int, Samples>> people;
+  // Each count runs with face verification (its cost grows per candidate) and without (the
+  // per-person goal excludes face detection).
+  std::vector<std::pair<int, Samples>> people, people_nofaces;
   for (int n : {1, 3, 10}) {
     const SyntheticScene s = scene(320, 240, n, false);
-    RunSpec spec{"people", n, 0.03, 0.6, true};
-    auto r = runSynthetic(spec, s, frames);
+    auto r = runSynthetic(RunSpec{"people", n, 0.03, 0.6, true}, s, frames);
     if (!r) return fail("people run", r.message());
     people.emplace_back(n, std::move(*r));
+    r = runSynthetic(RunSpec{"people", n, 0.03, 0.6, false}, s, frames);
+    if (!r) return fail("people run", r.message());
+    people_nofaces.emplace_back(n, std::move(*r));
+  }
+  Samples rgbd640;  // everything but stereo at 640x480, for the CPU-time goal
+  {
+    const SyntheticScene s = scene(640, 480, 3, false);
+    auto r = runSynthetic(base, s, frames);
+    if (!r) return fail("RGB-D 640x480 run", r.message());
+    rgbd640 = std::move(*r);
   }
   // 3. Cell size and 4. region size, RGB-D 320x240, 3 people, without face verification
   // (it does not depend on either).
@@ -361,7 +394,12 @@ int runPerception(const std::vector<std::string>& args) {
     if (!r) return fail("cell-size run", r.message());
     cells.emplace_back(c, std::move(*r));
   }
-  struct ZetaResult { double zeta; int window; std::vector<double> likelihood; Samples run; };
+  struct ZetaResult {
+    double zeta;
+    int window;
+    std::vector<double> likelihood, likelihood_cpu;
+    Samples run;
+  };
   std::vector<ZetaResult> zetas;
   core::PlanViewMaps maps;
   {
@@ -376,8 +414,15 @@ int runPerception(const std::vector<std::string>& args) {
     lo.zeta_r = z;
     auto lm = core::LikelihoodMap::create(lo);
     if (!lm) return fail("likelihood map", lm.message());
-    ZetaResult zr{z, lm->windowCells(maps.grid.cell), {}, {}};
-    zr.likelihood = timeRuns([&] { lm->compute(maps); }, std::max(frames, 200), kWarmup);
+    ZetaResult zr{z, lm->windowCells(maps.grid.cell), {}, {}, {}};
+    for (int i = 0; i < kWarmup; ++i) lm->compute(maps);
+    for (int i = 0; i < std::max(frames, 200); ++i) {
+      Stopwatch w;
+      CpuStopwatch c;
+      lm->compute(maps);
+      zr.likelihood_cpu.push_back(c.elapsedMs());
+      zr.likelihood.push_back(w.elapsedMs());
+    }
     auto r = runSynthetic(RunSpec{"zeta", 3, 0.03, z, false}, rgbd3, frames);
     if (!r) return fail("region-size run", r.message());
     zr.run = std::move(*r);
@@ -420,20 +465,37 @@ int runPerception(const std::vector<std::string>& args) {
   // Goals (issue 2, SPEC §12).
   const Samples& r320 = resolution[0].second;
   const Samples& r640 = resolution[1].second;
-  const double per_person =
-      (medianOf(people[2].second.non_stereo_faces) - medianOf(people[0].second.non_stereo_faces)) / 9.0;
+  const double per_person = (medianOf(people_nofaces[2].second.non_stereo) -
+                             medianOf(people_nofaces[0].second.non_stereo)) / 9.0;
+  const double per_person_cpu = (medianOf(people_nofaces[2].second.cpu_total) -
+                                 medianOf(people_nofaces[0].second.cpu_total)) / 9.0;
   const double zeta_ratio = medianOf(zetas[2].likelihood) / medianOf(zetas[0].likelihood);
+  const double zeta_ratio_cpu =
+      medianOf(zetas[2].likelihood_cpu) / medianOf(zetas[0].likelihood_cpu);
   double max_alloc = 0;
   for (const auto* s : {&r320, &r640}) max_alloc = std::max(max_alloc, computeStats(s->allocations).max);
+  auto goal = [](std::string name, double wall, double limit, std::string unit, double cpu) {
+    Goal g{std::move(name), wall, limit, std::move(unit)};
+    g.measured_cpu = cpu;
+    return g;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // CPU columns: "everything but stereo" is the thread CPU time of whole RGB-D frames of the
+  // same scene (exact depth, no matching).
   std::vector<Goal> goals = {
-      {"everything but stereo, 320x240, median", medianOf(r320.non_stereo), 2.0, "ms"},
-      {"everything but stereo, 640x480, median", medianOf(r640.non_stereo), 5.0, "ms"},
-      {"with stereo, 320x240, median", medianOf(r320.total), 15.0, "ms"},
-      {"with stereo, 640x480, median", medianOf(r640.total), 40.0, "ms"},
-      {"likelihood time zeta_R 0.9 / 0.3", zeta_ratio, 1.2, "x"},
-      {"each extra person (1 -> 10, without faces)", per_person, 0.2, "ms"},
-      {"allocations per frame after warm-up (max)", max_alloc, 0.0, ""},
-      {"peak RSS after the 640x480 runs", rss_after_640, 200.0, "MiB"},
+      goal("everything but stereo, 320x240, median", medianOf(r320.non_stereo), 2.0, "ms",
+           medianOf(people[1].second.cpu_total)),
+      goal("everything but stereo, 640x480, median", medianOf(r640.non_stereo), 5.0, "ms",
+           medianOf(rgbd640.cpu_total)),
+      goal("with stereo, 320x240, median", medianOf(r320.total), 15.0, "ms",
+           medianOf(r320.cpu_total)),
+      goal("with stereo, 640x480, median", medianOf(r640.total), 40.0, "ms",
+           medianOf(r640.cpu_total)),
+      goal("likelihood time zeta_R 0.9 / 0.3", zeta_ratio, 1.2, "x", zeta_ratio_cpu),
+      goal("each extra person (1 -> 10, no face detection)", per_person, 0.2, "ms",
+           per_person_cpu),
+      goal("allocations per frame after warm-up (max)", max_alloc, 0.0, "", nan),
+      goal("peak RSS after the 640x480 runs", rss_after_640, 200.0, "MiB", nan),
   };
 
   if (json) {
@@ -447,11 +509,17 @@ int runPerception(const std::vector<std::string>& args) {
                                                    .set("likelihood_candidates", stage_allocs.detect)
                                                    .set("candidate_description", stage_allocs.describe)
                                                    .set("faces", stage_allocs.faces)
-                                                   .set("tracking", stage_allocs.tracking));
+                                                   .set("tracking", stage_allocs.tracking)
+                                                   .set("interest", stage_allocs.interest));
     JsonValue pj = JsonValue::array();
     for (const auto& [n, s] : people) pj.push(samplesJson(s).set("people", n));
     report.set("people_rgbd_320x240", pj);
+    JsonValue pn = JsonValue::array();
+    for (const auto& [n, s] : people_nofaces) pn.push(samplesJson(s).set("people", n));
+    report.set("people_rgbd_320x240_without_faces", pn);
     report.set("extra_person_ms", per_person);
+    report.set("extra_person_cpu_ms", per_person_cpu);
+    report.set("rgbd_3_people_640x480", samplesJson(rgbd640));
     JsonValue cj = JsonValue::array();
     for (const auto& [c, s] : cells) cj.push(samplesJson(s).set("cell_m", c));
     report.set("cell_size_rgbd_320x240", cj);
@@ -460,7 +528,8 @@ int runPerception(const std::vector<std::string>& args) {
       zj.push(samplesJson(z.run)
                   .set("zeta_r_m", z.zeta)
                   .set("window_cells", z.window)
-                  .set("likelihood_only_ms", toJson(computeStats(z.likelihood))));
+                  .set("likelihood_only_ms", toJson(computeStats(z.likelihood)))
+                  .set("likelihood_only_cpu_ms", toJson(computeStats(z.likelihood_cpu))));
     report.set("region_size_rgbd_320x240", zj);
     JsonValue rj = JsonValue::array();
     for (const auto& [name, s] : real) rj.push(samplesJson(s).set("name", name));
@@ -478,6 +547,7 @@ int runPerception(const std::vector<std::string>& args) {
     report.set("peak_rss_mb", rss);
     report.set("peak_rss_after_640x480_mb", rss_after_640);
     report.set("wall_time_s", wall.elapsedMs() / 1000.0);
+    report.set("load_average_at_end", loadAverage());
     std::cout << report.dump() << "\n";
     return 0;
   }
@@ -487,7 +557,15 @@ int runPerception(const std::vector<std::string>& args) {
      << " frames per run after " << kWarmup << " warm-up frames; median / p95 in ms.\n"
      << "Synthetic scene: ray-cast people (legs, torso, head"
      << (face.empty() ? "" : " with a face photo") << ") walking 1.8-5.2 m away on a textured "
-     << "floor between textured walls; SGBM 64 disparities, cell 0.03 m, zeta_R 0.6 m.\n\n";
+     << "floor between textured walls; SGBM 64 disparities, cell 0.03 m, zeta_R 0.6 m.\n";
+  {
+    const double load = std::max(load_start, loadAverage());
+    os << "Load average " << formatNumber(load, 1) << " on " << onlineCpus() << " CPUs";
+    if (load > onlineCpus() - 0.5)
+      os << ": the machine is busy, so wall times include waiting for a core; thread CPU "
+            "times are given beside them";
+    os << ".\n\n";
+  }
   {
     Table t({"stage (stereo, 3 people)", "320x240 med", "p95", "640x480 med", "p95",
              "paper 320x240"},
@@ -501,10 +579,12 @@ int runPerception(const std::vector<std::string>& args) {
     row("likelihood + candidates", &Samples::candidates, "");
     row("face verification", &Samples::faces, "");
     row("tracking", &Samples::tracking, "");
+    row("face attention + fuzzy interest", &Samples::interest, "");
     t.addSeparator();
     row("everything but stereo", &Samples::non_stereo, "100");
     row("everything but stereo and faces", &Samples::non_stereo_faces, "");
     row("total", &Samples::total, "220");
+    row("total, thread CPU time", &Samples::cpu_total, "");
     t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / medianOf(r320.total), 1), "",
               formatNumber(1000.0 / medianOf(r640.total), 1), "", "4"});
     t.addRow({"allocations / frame (mean, max)",
@@ -523,17 +603,24 @@ int runPerception(const std::vector<std::string>& args) {
        << formatNumber(stage_allocs.projection, 1) << ", likelihood + candidates "
        << formatNumber(stage_allocs.detect, 1) << ", candidate bbox/colour "
        << formatNumber(stage_allocs.describe, 1) << ", faces " << formatNumber(stage_allocs.faces, 1)
-       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << "\n";
+       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << ", interest "
+       << formatNumber(stage_allocs.interest, 1) << "\n";
   }
   os << "\n";
   {
-    Table t({"people (RGB-D 320x240)", "no stereo, no faces", "p95", "faces", "candidates/frame",
-             "found"},
+    Table t({"people (RGB-D 320x240)", "no face detection", "p95", "CPU", "with faces",
+             "faces stage", "candidates/frame", "found"},
             "Cost against people in view");
-    for (const auto& [n, s] : people)
-      t.addRow({std::to_string(n), med(s.non_stereo_faces), p95(s.non_stereo_faces), med(s.faces),
-                formatNumber(s.candidates_per_frame, 1), formatNumber(100 * s.detected_fraction, 1) + "%"});
-    t.addRow({"per extra person (1 -> 10)", formatNumber(per_person, 3), "", "", "", ""});
+    for (std::size_t i = 0; i < people.size(); ++i) {
+      const Samples& s = people_nofaces[i].second;
+      const Samples& f = people[i].second;
+      t.addRow({std::to_string(people[i].first), med(s.non_stereo), p95(s.non_stereo),
+                med(s.cpu_total), med(f.non_stereo), med(f.faces),
+                formatNumber(s.candidates_per_frame, 1),
+                formatNumber(100 * s.detected_fraction, 1) + "%"});
+    }
+    t.addRow({"per extra person (1 -> 10)", formatNumber(per_person, 3), "",
+              formatNumber(per_person_cpu, 3), "", "", "", ""});
     t.print(os);
   }
   os << "\n";
@@ -551,23 +638,25 @@ int runPerception(const std::vector<std::string>& args) {
   }
   os << "\n";
   {
-    Table t({"zeta_R (RGB-D 320x240, 3 people)", "window", "likelihood only", "p95",
+    Table t({"zeta_R (RGB-D 320x240, 3 people)", "window", "likelihood only", "p95", "CPU",
              "candidates stage", "no stereo"},
             "Cost against region size (no face verification)");
     for (const auto& z : zetas)
       t.addRow({formatNumber(z.zeta, 1) + " m", std::to_string(z.window) + " cells",
-                med(z.likelihood), p95(z.likelihood), med(z.run.candidates),
+                med(z.likelihood), p95(z.likelihood), med(z.likelihood_cpu), med(z.run.candidates),
                 med(z.run.non_stereo)});
     t.print(os);
   }
   if (!data_dir.empty()) {
     os << "\n";
-    Table t({"real frame", "stereo", "projection", "candidates", "faces", "tracking", "total",
-             "p95 total", "cands"},
+    Table t({"real frame", "stereo", "projection", "candidates", "faces", "tracking",
+             "interest", "total",
+             "p95 total", "CPU total", "cands"},
             "Real frames (" + data_dir + ")");
     for (const auto& [name, s] : real)
       t.addRow({name, med(s.stereo), med(s.projection), med(s.candidates), med(s.faces),
-                med(s.tracking), med(s.total), p95(s.total), formatNumber(s.candidates_per_frame, 1)});
+                med(s.tracking), med(s.interest), med(s.total), p95(s.total), med(s.cpu_total),
+                formatNumber(s.candidates_per_frame, 1)});
     t.print(os);
     for (const auto& n : real_notes) os << "  skipped: " << n << "\n";
   }

@@ -15,6 +15,9 @@
 #include <numeric>
 #include <sstream>
 
+#include <time.h>
+#include <unistd.h>
+
 // ---- allocation counting ------------------------------------------------------------------
 // The C allocation entry points are interposed (the executable's definitions win over libc's
 // for every shared library, OpenCV included) and forward to glibc's own implementations.
@@ -176,6 +179,24 @@ TimingStats computeStats(std::vector<double> samples) {
   return s;
 }
 
+double threadCpuMs() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double l = -1;
+  if (in) in >> l;
+  return in ? l : -1;
+}
+
+int onlineCpus() {
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
 std::vector<double> timeRuns(const std::function<void()>& fn, int runs, int warmup) {
   for (int i = 0; i < warmup; ++i) fn();
   std::vector<double> ms;
@@ -271,13 +292,24 @@ std::string Table::str() const {
 }
 
 void printGoals(std::ostream& os, const std::vector<Goal>& goals, const std::string& title) {
-  Table t({"goal", "measured", "limit", "result"}, title);
+  bool cpu = false;
+  for (const auto& g : goals) cpu = cpu || g.measured_cpu == g.measured_cpu;
+  std::vector<std::string> headers = {"goal", "measured", "limit", "result"};
+  if (cpu) headers = {"goal", "measured (wall)", "limit", "result", "CPU time", "result (CPU)"};
+  Table t(headers, title);
   for (const auto& g : goals) {
     const int decimals = g.unit.empty() ? 0 : 2;  // unitless goals are counts
-    t.addRow({g.name, formatNumber(g.measured, decimals) + " " + g.unit,
-              std::string(g.higher_is_better ? ">= " : "<= ") + formatNumber(g.limit, decimals) +
-                  " " + g.unit,
-              g.met() ? "met" : "NOT MET"});
+    std::vector<std::string> row = {
+        g.name, formatNumber(g.measured, decimals) + " " + g.unit,
+        std::string(g.higher_is_better ? ">= " : "<= ") + formatNumber(g.limit, decimals) + " " +
+            g.unit,
+        g.met() ? "met" : "NOT MET"};
+    if (cpu) {
+      const bool has = g.measured_cpu == g.measured_cpu;
+      row.push_back(has ? formatNumber(g.measured_cpu, decimals) + " " + g.unit : "");
+      row.push_back(has ? (g.metCpu() ? "met" : "NOT MET") : "");
+    }
+    t.addRow(row);
   }
   t.print(os);
 }
@@ -423,6 +455,10 @@ JsonValue toJson(const Goal& g) {
   o.set("unit", g.unit);
   o.set("higher_is_better", g.higher_is_better);
   o.set("met", g.met());
+  if (g.measured_cpu == g.measured_cpu) {
+    o.set("measured_cpu", g.measured_cpu);
+    o.set("met_cpu", g.metCpu());
+  }
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,6 +37,23 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+// CPU time consumed by the calling thread (CLOCK_THREAD_CPUTIME_ID), in milliseconds. Unlike
+// wall time it does not grow while the thread waits for a core on a loaded machine.
+double threadCpuMs();
+
+class CpuStopwatch {
+ public:
+  CpuStopwatch() : start_(threadCpuMs()) {}
+  double elapsedMs() const { return threadCpuMs() - start_; }
+
+ private:
+  double start_;
+};
+
+// 1-minute load average (/proc/loadavg; -1 if unknown) and the number of online CPUs.
+double loadAverage();
+int onlineCpus();
 
 // Summary of a set of samples (any unit; the benchmarks use ms). Percentiles use linear
 // interpolation between order statistics (numpy's default), so the median of an even count
@@ -90,7 +108,14 @@ struct Goal {
   double limit = 0;
   std::string unit;        // "ms", "x", "MiB"
   bool higher_is_better = false;
+  // Optional second measurement in thread CPU time (NaN when not measured), shown beside
+  // the wall-clock one so that results on a loaded machine can be judged.
+  double measured_cpu = std::numeric_limits<double>::quiet_NaN();
   bool met() const { return higher_is_better ? measured >= limit : measured <= limit; }
+  bool metCpu() const {
+    return measured_cpu == measured_cpu &&
+           (higher_is_better ? measured_cpu >= limit : measured_cpu <= limit);
+  }
 };
 
 // ---- formatting ---------------------------------------------------------------------------
@@ -112,7 +137,8 @@ class Table {
   std::vector<std::vector<std::string>> rows_;  // an empty row is a separator
 };
 
-// Prints goals as a table: goal, measured, limit, met / NOT MET.
+// Prints goals as a table: goal, measured, limit, met / NOT MET (and the CPU-time columns
+// when any goal has measured_cpu).
 void printGoals(std::ostream& os, const std::vector<Goal>& goals, const std::string& title);
 
 // A small JSON value for machine output (objects keep insertion order). Non-finite numbers
@@ -157,7 +183,7 @@ class JsonValue {
 };
 
 JsonValue toJson(const TimingStats& s);  // {count, median, p95, mean, min, max, stddev}
-JsonValue toJson(const Goal& g);         // {name, measured, limit, unit, met}
+JsonValue toJson(const Goal& g);  // {name, measured, limit, unit, met[, measured_cpu, met_cpu]}
 
 // ---- arguments ----------------------------------------------------------------------------
 

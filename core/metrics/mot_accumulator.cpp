@@ -1,5 +1,7 @@
 #include "core/metrics/mot_accumulator.h"
 
+#include "core/metrics/mot_distances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -215,6 +217,23 @@ Status MotAccumulator::update(long frame, const std::vector<long>& gt_ids,
     if (!hyp_used_[j]) record(frame, MotEventType::FalsePositive, -1, hyp_ids[j], std::nan(""));
   for (long o : gt_ids) last_occurrence_[o] = frame;
   return {};
+}
+
+Status MotAccumulator::updateWithPositions(long frame, const std::vector<long>& gt_ids,
+                                           const std::vector<cv::Point2d>& gt_positions,
+                                           const std::vector<long>& hyp_ids,
+                                           const std::vector<cv::Point2d>& hyp_positions,
+                                           double max_distance) {
+  if (gt_ids.size() != gt_positions.size() || hyp_ids.size() != hyp_positions.size())
+    return makeError("MOT frame " + std::to_string(frame) +
+                     ": every id needs one position (objects " + std::to_string(gt_ids.size()) +
+                     " ids, " + std::to_string(gt_positions.size()) + " positions; hypotheses " +
+                     std::to_string(hyp_ids.size()) + " ids, " +
+                     std::to_string(hyp_positions.size()) + " positions)");
+  if (!(max_distance > 0) || !std::isfinite(max_distance))
+    return makeError("MOT max distance must be positive and finite");
+  return update(frame, gt_ids, hyp_ids,
+                euclideanDistanceMatrix(gt_positions, hyp_positions, max_distance));
 }
 
 MotMetrics MotAccumulator::computeMetrics() const {

@@ -23,6 +23,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <opencv2/core/types.hpp>
+
 #include "core/common/result.h"
 #include "core/metrics/mot_metrics.h"
 
@@ -50,6 +52,14 @@ class MotAccumulator {
   // and not negative. On error nothing is recorded.
   Status update(long frame, const std::vector<long>& gt_ids, const std::vector<long>& hyp_ids,
                 const std::vector<double>& distances);
+
+  // Convenience for floor positions (m): Euclidean distance, pairs farther than
+  // max_distance may not be matched; MOTP is then the mean position error in metres.
+  Status updateWithPositions(long frame, const std::vector<long>& gt_ids,
+                             const std::vector<cv::Point2d>& gt_positions,
+                             const std::vector<long>& hyp_ids,
+                             const std::vector<cv::Point2d>& hyp_positions,
+                             double max_distance = 0.5);
 
   MotMetrics computeMetrics() const;
 

@@ -44,8 +44,9 @@ bool isStats(const QJsonValue& v, int count) {
 bool isRun(const QJsonValue& v, int frames) {
   const QJsonObject o = v.toObject();
   const QJsonObject st = o.value("stages_ms").toObject();
-  for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking", "total",
-                        "non_stereo", "non_stereo_without_faces"})
+  for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking",
+                        "attention_interest", "total", "total_thread_cpu", "non_stereo",
+                        "non_stereo_without_faces"})
     if (!isStats(st.value(k), frames)) return false;
   return o.value("frames").toInt() == frames &&
          o.value("allocations_per_frame").toObject().value("mean").isDouble() &&
@@ -83,7 +84,8 @@ class TestHeedBench : public QObject {
     QVERIFY(isRun(res.value("320x240"), 3));
     QVERIFY(isRun(res.value("640x480"), 3));
     const QJsonObject by_stage = o.value("allocations_by_stage_320x240").toObject();
-    for (const char* k : {"stereo", "projection", "likelihood_candidates", "faces", "tracking"})
+    for (const char* k :
+         {"stereo", "projection", "likelihood_candidates", "faces", "tracking", "interest"})
       QVERIFY2(by_stage.value(k).isDouble(), k);
 
     const QJsonArray people = o.value("people_rgbd_320x240").toArray();
@@ -92,6 +94,8 @@ class TestHeedBench : public QObject {
     QCOMPARE(people[1].toObject().value("people").toInt(), 3);
     QCOMPARE(people[2].toObject().value("people").toInt(), 10);
     for (const auto& p : people) QVERIFY(isRun(p, 3));
+    QCOMPARE(o.value("people_rgbd_320x240_without_faces").toArray().size(), 3);
+    QVERIFY(isRun(o.value("rgbd_3_people_640x480"), 3));
     QVERIFY(o.value("extra_person_ms").isDouble());
 
     const QJsonArray cells = o.value("cell_size_rgbd_320x240").toArray();
@@ -120,6 +124,7 @@ class TestHeedBench : public QObject {
       QVERIFY(go.value("measured").isDouble());
       QVERIFY(go.value("limit").isDouble());
       QVERIFY(go.value("met").isBool());
+      if (go.contains("measured_cpu")) QVERIFY(go.value("met_cpu").isBool());
       const bool lower = !go.value("higher_is_better").toBool();
       QCOMPARE(go.value("met").toBool(), lower ? go.value("measured").toDouble() <=
                                                      go.value("limit").toDouble()

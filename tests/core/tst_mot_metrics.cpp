@@ -169,7 +169,11 @@ class TestMotMetrics : public QObject {
 
   void floorPositions_beyondGate_countAsMissAndFalsePositive() {
     MotAccumulator acc;
-    QVERIFY(acc.update(0, {1}, {1}, euclideanDistanceMatrix({{0, 0}}, {{0.6, 0}}, 0.5)).ok());
+    QVERIFY(acc.updateWithPositions(0, {1}, {{0, 0}}, {1}, {{0.6, 0}}, 0.5).ok());
+    const Status bad = acc.updateWithPositions(1, {1, 2}, {{0, 0}}, {}, {}, 0.5);
+    QVERIFY(!bad);
+    QVERIFY2(bad.message().find("every id needs one position") != std::string::npos,
+             bad.message().c_str());
     const MotMetrics m = acc.computeMetrics();
     QCOMPARE(m.num_misses, 1L);
     QCOMPARE(m.num_false_positives, 1L);
