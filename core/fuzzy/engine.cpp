@@ -13,6 +13,10 @@ namespace heed::core::fuzzy {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// A rule triggers its consequents only when it fires above fuzzylite's macheps (1e-6), as in
+// fuzzylite 6 (Rule::trigger uses Op::isGt(degree, 0)); otherwise a sigmoid tail of 1e-8
+// turned into 1e-4 by a consequent's `somewhat` would activate a set fuzzylite leaves empty.
+constexpr double kFiringThreshold = 1e-6;
 
 bool validName(const std::string& n) {
   if (n.empty()) return false;
@@ -246,7 +250,7 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
       ws.rule_firing_[ri] = firing;
       if (trace) trace->rules[ri] = {r.text, firing};
       ++ri;
-      if (!(firing > 0.0)) continue;
+      if (!(firing > kFiringThreshold)) continue;
       for (const Consequent& c : r.consequents) {
         const OutputVariable& out = spec_.outputs[c.output];
         if (!out.enabled) continue;
