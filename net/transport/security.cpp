@@ -67,8 +67,8 @@ core::Result<CurveKeyPair> loadKeyPair(const std::string& path) {
   int n = 0;
   while (std::getline(f, line)) {
     ++n;
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
+    line = trim(line);  // Z85 keys may contain '#': only whole lines are comments
+    if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     std::string what, key;
     s >> what >> key;
@@ -89,8 +89,8 @@ core::Result<std::vector<std::string>> loadAuthorizedKeys(const std::string& pat
   int n = 0;
   while (std::getline(f, line)) {
     ++n;
-    line = trim(line.substr(0, line.find('#')));
-    if (line.empty()) continue;
+    line = trim(line);  // Z85 keys may contain '#': only whole lines are comments
+    if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     std::string key;
     s >> key;

@@ -16,11 +16,12 @@ struct CurveKeyPair {
 };
 
 core::Result<CurveKeyPair> generateCurveKeyPair();
-// Key files: "public <Z85>" and "secret <Z85>" lines ('#' starts a comment). The secret file
+// Key files: "public <Z85>" and "secret <Z85>" lines (lines starting with '#' are comments). The secret file
 // is written with mode 0600. A public-only file is written next to it as `path + ".pub"`.
 core::Status saveKeyPair(const std::string& path, const CurveKeyPair& pair);
 core::Result<CurveKeyPair> loadKeyPair(const std::string& path);
-// One Z85 public key per line (optionally "public <key>", or followed by a name); '#' comments.
+// One Z85 public key per line (optionally "public <key>", or followed by a name); lines
+// starting with '#' are comments.
 core::Result<std::vector<std::string>> loadAuthorizedKeys(const std::string& path);
 
 // True for tcp://127.x.x.x, tcp://localhost, tcp://[::1], ipc:// and inproc:// endpoints.
