@@ -201,7 +201,7 @@ RuleBlock: minimum
   auto rows = spreadInputs(*ours, 2000, 23);
   Workspace ws(*ours);
   std::vector<double> out(ours->outputCount());
-  std::vector<double> worst(out.size(), 0.0);
+  std::vector<double> worst(ours->outputCount());  // zeros
   for (const auto& row : rows) {
     ours->evaluate(row, out, ws);
     for (size_t k = 0; k < row.size(); ++k) theirs->getInputVariable(k)->setValue(row[k]);
