@@ -436,13 +436,7 @@ core::Result<std::vector<core::FaceCrop>> decodeFaceCrops(std::string_view bytes
     f.candidate_index = p.candidate_index();
     f.rect = fromPb(p.rect());
     if (!p.jpeg().empty()) {
-      cv::Mat buf(1, static_cast<int>(p.jpeg().size()), CV_8UC1,
-                  const_cast<char*>(p.jpeg().data()));
-      try {
-        f.bgr = cv::imdecode(buf, cv::IMREAD_COLOR);
-      } catch (const cv::Exception&) {
-        f.bgr.release();
-      }
+      f.bgr = detail::safeImdecode(p.jpeg(), cv::IMREAD_COLOR, 0, 0, 2048);
       if (f.bgr.empty())
         return core::makeError("FaceCrops: the crop of track " + std::to_string(f.track_id) +
                                " is not a decodable JPEG");

@@ -116,23 +116,12 @@ core::Result<std::string> encodeCameraImage(const cv::Mat& image, double stamp, 
 core::Result<CameraImage> decodeCameraImage(std::string_view bytes) {
   heed::v1::CameraImage m;
   if (auto st = detail::parse(m, bytes, "CameraImage"); !st) return st.error();
-  heed::v1::Image img;
-  img.set_encoding(heed::v1::Image::JPEG);
-  img.set_width(m.width());
-  img.set_height(m.height());
-  img.set_channels(3);
-  img.set_element_type(heed::v1::Image::U8);
   CameraImage out;
   out.stamp = m.header().stamp();
   out.frame = static_cast<long>(m.header().frame());
   if (m.jpeg().empty()) return core::makeError("CameraImage: no JPEG data");
-  cv::Mat buf(1, static_cast<int>(m.jpeg().size()), CV_8UC1, const_cast<char*>(m.jpeg().data()));
-  try {
-    out.bgr = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    out.bgr.release();
-  }
-  if (out.bgr.empty()) return core::makeError("CameraImage: the JPEG does not decode");
+  out.bgr = detail::safeImdecode(m.jpeg(), cv::IMREAD_UNCHANGED, m.width(), m.height());
+  if (out.bgr.empty()) return core::makeError("CameraImage: the JPEG does not decode to the declared size");
   if (out.bgr.cols != m.width() || out.bgr.rows != m.height())
     return core::makeError("CameraImage: JPEG size differs from the declared size");
   out.jpeg = m.jpeg();

@@ -112,6 +112,46 @@ core::Status encodeImage(const cv::Mat& m, ImageCodecKind codec, int quality, in
   return {};
 }
 
+bool compressedImageSize(std::string_view d, int& w, int& h) {
+  const auto* p = reinterpret_cast<const unsigned char*>(d.data());
+  const std::size_t n = d.size();
+  if (n >= 24 && std::memcmp(p, "\x89PNG\r\n\x1a\n", 8) == 0 && std::memcmp(p + 12, "IHDR", 4) == 0) {
+    w = static_cast<int>((p[16] << 24) | (p[17] << 16) | (p[18] << 8) | p[19]);
+    h = static_cast<int>((p[20] << 24) | (p[21] << 16) | (p[22] << 8) | p[23]);
+    return true;
+  }
+  if (n < 4 || p[0] != 0xFF || p[1] != 0xD8) return false;
+  std::size_t i = 2;
+  while (i + 9 < n) {
+    if (p[i] != 0xFF) return false;
+    const unsigned marker = p[i + 1];
+    if (marker == 0xFF) { ++i; continue; }
+    const std::size_t len = (p[i + 2] << 8) | p[i + 3];
+    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (sof) {
+      h = (p[i + 5] << 8) | p[i + 6];
+      w = (p[i + 7] << 8) | p[i + 8];
+      return true;
+    }
+    if (len < 2) return false;
+    i += 2 + len;
+  }
+  return false;
+}
+
+cv::Mat safeImdecode(std::string_view data, int flags, int expected_w, int expected_h, int max_side) {
+  int w = 0, h = 0;
+  if (!compressedImageSize(data, w, h)) return {};
+  if (w <= 0 || h <= 0 || w > max_side || h > max_side) return {};
+  if (expected_w > 0 && (w != expected_w || h != expected_h)) return {};
+  try {
+    cv::Mat buf(1, static_cast<int>(data.size()), CV_8UC1, const_cast<char*>(data.data()));
+    return cv::imdecode(buf, flags);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+}
+
 core::Result<cv::Mat> decodeImage(const heed::v1::Image& img, const char* what) {
   const std::string w(what);
   if (img.encoding() == heed::v1::Image::ENCODING_UNSPECIFIED && img.data().empty())
@@ -131,10 +171,13 @@ core::Result<cv::Mat> decodeImage(const heed::v1::Image& img, const char* what) 
   }
   const int type = CV_MAKETYPE(depth, img.channels());
   if (img.encoding() == heed::v1::Image::RAW_ZSTD) {
-    cv::Mat m(img.height(), img.width(), type);
+    const std::size_t bytes = static_cast<std::size_t>(img.width()) * img.height() *
+                              CV_ELEM_SIZE(type);
+    if (bytes > (512u << 20)) return core::makeError(w + ": raw image larger than 512 MB");
     std::string raw;
-    auto st = zstdDecompressExact(img.data(), m.total() * m.elemSize(), raw);
+    auto st = zstdDecompressExact(img.data(), bytes, raw);
     if (!st) return core::makeError(w + ": " + st.message());
+    cv::Mat m(img.height(), img.width(), type);
     std::memcpy(m.data, raw.data(), raw.size());
     return m;
   }
@@ -142,14 +185,8 @@ core::Result<cv::Mat> decodeImage(const heed::v1::Image& img, const char* what) 
     return core::makeError(w + ": unknown image encoding");
   const std::string& d = img.data();
   if (d.empty()) return core::makeError(w + ": image has no data");
-  cv::Mat m;
-  try {
-    cv::Mat buf(1, static_cast<int>(d.size()), CV_8UC1, const_cast<char*>(d.data()));
-    m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return core::makeError(w + ": image does not decode (" + e.what() + ")");
-  }
-  if (m.empty()) return core::makeError(w + ": image does not decode");
+  cv::Mat m = safeImdecode(d, cv::IMREAD_UNCHANGED, img.width(), img.height(), kMaxImageSide);
+  if (m.empty()) return core::makeError(w + ": image does not decode to the declared size");
   if (m.rows != img.height() || m.cols != img.width() || m.type() != type)
     return core::makeError(w + ": decoded image " + std::to_string(m.cols) + "x" +
                            std::to_string(m.rows) + " differs from the declared " +

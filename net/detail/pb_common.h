@@ -57,6 +57,13 @@ enum class ImageCodecKind { Png, Jpeg, RawZstd };
 // Empty Mat → empty Image. Falls back to lossless when the codec cannot hold the depth.
 core::Status encodeImage(const cv::Mat& m, ImageCodecKind codec, int quality, int level,
                          heed::v1::Image* out);
+// Width and height from a PNG or JPEG header without decoding it; false if not found.
+bool compressedImageSize(std::string_view data, int& width, int& height);
+// cv::imdecode after checking the header's size (≤ max_side, and equal to the expected size
+// when expected_w > 0): damaged input must not make the decoder allocate gigabytes.
+cv::Mat safeImdecode(std::string_view data, int flags, int expected_w, int expected_h,
+                     int max_side = 8192);
+
 // Empty Image → empty Mat. Checks the decoded size and type against the declared ones.
 core::Result<cv::Mat> decodeImage(const heed::v1::Image& img, const char* what);
 

@@ -31,6 +31,12 @@ core::Result<std::string> zstdDecompress(std::string_view data, std::size_t max_
 }
 
 core::Status zstdDecompressExact(std::string_view data, std::size_t size, std::string& out) {
+  // Check the frame's own size before allocating: damaged input must not cost gigabytes.
+  const unsigned long long declared = ZSTD_getFrameContentSize(data.data(), data.size());
+  if (declared == ZSTD_CONTENTSIZE_ERROR) return core::makeError("zstd: not a zstd frame");
+  if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != size)
+    return core::makeError("zstd frame holds " + std::to_string(declared) + " bytes, expected " +
+                           std::to_string(size));
   out.resize(size);
   const std::size_t n = ZSTD_decompress(out.data(), out.size(), data.data(), data.size());
   if (ZSTD_isError(n)) return core::makeError(std::string("zstd: ") + ZSTD_getErrorName(n));
