@@ -128,8 +128,11 @@ void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
     for (int x = 0; x < height.cols; ++x)
       if (h[x] >= hmin && h[x] <= hmax && h[x] >= m[x]) peaks_.emplace_back(x, y);
   }
-  std::stable_sort(peaks_.begin(), peaks_.end(), [&](const cv::Point& a, const cv::Point& b) {
-    return height.at<float>(a) > height.at<float>(b);
+  // Highest first, ties in scan order (std::sort with a total order: no allocation).
+  std::sort(peaks_.begin(), peaks_.end(), [&](const cv::Point& a, const cv::Point& b) {
+    const float ha = height.at<float>(a), hb = height.at<float>(b);
+    if (ha != hb) return ha > hb;
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
   });
   const double sep2 = std::pow(options_.min_head_separation / cell, 2);
   const int reach = static_cast<int>(std::lround(options_.likelihood.zeta_r / cell));
@@ -156,19 +159,6 @@ void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
                           static_cast<int>(std::lround(plateau_[i][1] / plateau_[i][2])));
 }
 
-int CandidateDetector::nearestHead(int row, int col) const {
-  int best = kNone;
-  double best_d2 = 0;
-  for (int i : near_heads_) {
-    const double d2 = std::pow(heads_[i].x - col, 2) + std::pow(heads_[i].y - row, 2);
-    if (best == kNone || d2 < best_d2) {
-      best = i;
-      best_d2 = d2;
-    }
-  }
-  return best;
-}
-
 void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
                                std::vector<PersonCandidate>& out) {
   likelihood_.compute(maps);
@@ -190,31 +180,51 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
   const double own = r + options_.head_peak_radius / cell;
   const double own2 = own * own;
 
-  // Which head a cell belongs to: its nearest head in near_heads_ if within ζ_R/2.
-  auto owner = [&](int y, int x) {
-    const int h = nearestHead(y, x);
-    if (h == kNone) return kNone;
-    const double d2 = std::pow(heads_[h].x - x, 2) + std::pow(heads_[h].y - y, 2);
-    return d2 <= own2 ? h : kNone;
-  };
-  auto gatherNear = [&](cv::Point c) {
-    near_heads_.clear();
-    for (int i = 0; i < static_cast<int>(heads_.size()); ++i)
-      if (std::abs(heads_[i].x - c.x) <= 4 * r && std::abs(heads_[i].y - c.y) <= 4 * r)
-        near_heads_.push_back(i);
-  };
+  // Which head each cell belongs to: its nearest head within `own` (painted once per frame).
+  owner_map_.create(rows, cols, CV_16SC1);
+  owner_map_.setTo(kNone);
+  owner_d2_.create(rows, cols, CV_32FC1);
+  owner_d2_.setTo(std::numeric_limits<float>::infinity());
+  const int own_cells = static_cast<int>(std::ceil(own));
+  for (int i = 0; i < static_cast<int>(heads_.size()); ++i) {
+    const cv::Point h = heads_[i];
+    for (int y = std::max(0, h.y - own_cells); y <= std::min(rows - 1, h.y + own_cells); ++y)
+      for (int x = std::max(0, h.x - own_cells); x <= std::min(cols - 1, h.x + own_cells); ++x) {
+        const float d2 = static_cast<float>((h.x - x) * (h.x - x) + (h.y - y) * (h.y - y));
+        if (d2 <= own2 && d2 < owner_d2_.at<float>(y, x)) {
+          owner_d2_.at<float>(y, x) = d2;
+          owner_map_.at<short>(y, x) = static_cast<short>(i);
+        }
+      }
+  }
+  auto owner = [&](int y, int x) { return static_cast<int>(owner_map_.at<short>(y, x)); };
+
+  // Visiting the cells with L ≥ θ_min from the highest L down, skipping suppressed ones, is
+  // the greedy "take the maximum, suppress, repeat" without rescanning the map each time.
+  order_.clear();
+  for (int y = 0; y < rows; ++y) {
+    const float* l = work_l_.ptr<float>(y);
+    for (int x = 0; x < cols; ++x)
+      if (l[x] >= options_.theta_min && l[x] > 0) order_.push_back(y * cols + x);
+  }
+  const float* lbase = work_l_.ptr<float>();
+  std::sort(order_.begin(), order_.end(), [lbase](int a, int b) {
+    return lbase[a] != lbase[b] ? lbase[a] > lbase[b] : a < b;  // ties in scan order
+  });
+  constexpr float kSuppressed = -1.0f;
 
   int n = 0;
-  while (n < options_.max_candidates) {
-    double best = 0;
-    cv::Point c;
-    cv::minMaxLoc(work_l_, nullptr, &best, nullptr, &c);
-    if (best < options_.theta_min) break;
-    gatherNear(c);
+  for (size_t next = 0; next < order_.size() && n < options_.max_candidates; ++next) {
+    const int idx = order_[next];
+    if (work_l_.ptr<float>()[idx] == kSuppressed) continue;
+    const cv::Point c(idx % cols, idx / cols);
+    near_heads_.clear();
+    for (int i = 0; i < static_cast<int>(heads_.size()); ++i)
+      if (std::abs(heads_[i].x - c.x) <= r && std::abs(heads_[i].y - c.y) <= r)
+        near_heads_.push_back(i);
     int anchor = kNone;
     bool claimed_inside = false;
     for (int i : near_heads_) {
-      if (std::abs(heads_[i].x - c.x) > r || std::abs(heads_[i].y - c.y) > r) continue;
       if (head_owner_[i] != kNone) {
         claimed_inside = true;
       } else if (anchor == kNone || head_height_[i] > head_height_[anchor]) {
@@ -233,9 +243,9 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
         for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x) {
           const int o = owner(y, x);
           if (o == kNone || o == anchor || (also_claimed && head_owner_[o] != kNone))
-            work_l_.at<float>(y, x) = 0;
+            work_l_.at<float>(y, x) = kSuppressed;
         }
-      work_l_.at<float>(c) = 0;  // always progress
+      work_l_.at<float>(c) = kSuppressed;  // always progress
     };
     if (anchor == kNone && claimed_inside) {  // part of a person found already
       suppress(c, true);

@@ -51,12 +51,12 @@ class CandidateDetector {
       : options_(o), likelihood_(std::move(l)) {}
   void findHeads(const cv::Mat& height, double cell);
   bool joinsHead(const cv::Mat& height, cv::Point q, float level, int radius);
-  int nearestHead(int row, int col) const;
 
   CandidateOptions options_;
   LikelihoodMap likelihood_;
   RegionOps ops_;
-  cv::Mat work_l_, peak_max_, cell_label_, pixel_label_, mask_;
+  cv::Mat work_l_, peak_max_, cell_label_, pixel_label_, mask_, owner_map_, owner_d2_;
+  std::vector<int> order_;
   std::vector<cv::Point> peaks_, heads_;
   std::vector<float> head_height_;
   std::vector<std::array<double, 3>> plateau_;  // Σx, Σy, n of a head's flat top
