@@ -8,4 +8,4 @@ box table1 x=5.8 y=2.9 sx=1.4 sy=0.8 sz=0.74 color=#8a6a48 texture=gravel.png sc
 box cupboard x=-1.5 y=3.3 sx=0.6 sy=1.2 sz=1.9 color=#6a7a8a texture=grass.png scale=1.2
 box table2 x=-0.6 y=-3.4 sx=1.6 sy=0.8 sz=0.74 color=#9a7a58 texture=gravel.png scale=0.8
 coatstand coats x=6.4 y=-3.4 height=1.8
-light ambient=0.55 directional=0.5 azimuth=30 elevation=55
+light ambient=0.6 directional=0.5 azimuth=200 elevation=50

@@ -25,7 +25,8 @@ const Waypoint* PersonScript::active() const {
   return next_ < spec_->path.size() ? &spec_->path[next_] : last_;
 }
 
-void PersonScript::advance(double t, double dt, const Eigen::Vector2d& camera_xy) {
+void PersonScript::advance(double t, double dt, const Eigen::Vector3d& camera) {
+  const Eigen::Vector2d camera_xy = camera.head<2>();
   const auto& path = spec_->path;
   s_.present = t >= spec_->start_time;
   s_.vel.setZero();
@@ -84,6 +85,11 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector2d& camera_xy
   double head_want = s_.body_yaw;
   if (s_.look) head_want = s_.body_yaw + std::clamp(wrap(cam_yaw - s_.body_yaw), -1.4, 1.4);
   s_.head_yaw = turnTowards(s_.head_yaw, head_want, 6.0 * dt);
+  // Someone looking at the camera also tilts the head towards it (eyes ≈ 0.1 m below the top).
+  double pitch_want = 0;
+  if (s_.look)
+    pitch_want = std::clamp(std::atan2(camera.z() - (spec_->height - 0.1), std::max(0.3, to_cam.norm())), -0.6, 0.4);
+  s_.head_pitch += std::clamp(pitch_want - s_.head_pitch, -2.0 * dt, 2.0 * dt);
   if (!s_.walking) s_.phase = std::round(s_.phase / kPi) * kPi;  // feet together when standing
 }
 

@@ -10,6 +10,7 @@ namespace heed::robot::sim {
 struct PersonState {
   Eigen::Vector2d pos{0, 0}, vel{0, 0};
   double body_yaw = 0, head_yaw = 0;
+  double head_pitch = 0;   // rad, + = looking up (towards a camera above the eyes)
   double phase = 0;        // gait phase (rad), advances with the distance walked
   bool present = false, walking = false, look = false, interact = false;
 };
@@ -17,9 +18,9 @@ struct PersonState {
 class PersonScript {
  public:
   explicit PersonScript(const PersonSpec& spec);
-  // Advance to time t (t grows by dt). camera_xy: where the robot's camera is (for facing
+  // Advance to time t (t grows by dt). camera: where the robot's camera is (for facing
   // "robot" and heads looking at it).
-  void advance(double t, double dt, const Eigen::Vector2d& camera_xy);
+  void advance(double t, double dt, const Eigen::Vector3d& camera);
   const PersonState& state() const { return s_; }
 
  private:

@@ -21,6 +21,7 @@ struct Primitive {
   float cs = 1, sn = 0;          // cos / sin of the yaw about z
   float hx = 0, hy = 0, hz = 0;  // half sizes / radii (cylinder: rx, ry, half height)
   float up = 1;                  // plane: +1 normal up (floor), −1 down (ceiling)
+  float pitch = 0;               // head: face tilt (rad, + = looking up); texture only
 };
 
 struct Hit {

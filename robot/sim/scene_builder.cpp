@@ -160,7 +160,7 @@ core::Status SceneBuilder::build(const Scenario& sc, SceneRenderer& r) {
     arms.band_height = 0.09f;
     pm.arms = static_cast<int16_t>(r.addMaterial(arms));
     RenderMaterial neck;
-    neck.bgr = skin;
+    neck.bgr = skin * 0.85f;  // in the shadow of the chin
     neck.texture = cloth;
     neck.texels_per_m = 1024.f;
     neck.contrast = 0.08f;
@@ -214,12 +214,14 @@ void SceneBuilder::addPerson(int id, const PersonSpec& spec, const PersonState& 
     out.push_back(makePrim(Shape::Cylinder, ax, ay, (a0 + a1) / 2, yaw, 0.048f * s, 0.042f * s, (a1 - a0) / 2,
                            m.arms, pid, Part::Arm));
   }
-  const float n1 = static_cast<float>(b.head_cz - 0.6 * b.head_rz);
-  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.055f * s, 0.05f * s, (n1 - t1) / 2,
+  // The neck ends inside the head, narrower than the jaw so that it never covers the chin.
+  const float n1 = static_cast<float>(b.head_cz - 0.75 * b.head_rz);
+  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.042f * s, 0.048f * s, (n1 - t1) / 2,
                          m.neck, pid, Part::Neck));
   out.push_back(makePrim(Shape::Ellipsoid, x, y, static_cast<float>(b.head_cz), static_cast<float>(st.head_yaw),
                          static_cast<float>(b.head_rx), static_cast<float>(b.head_ry),
                          static_cast<float>(b.head_rz), m.head, pid, Part::Head));
+  out.back().pitch = static_cast<float>(st.head_pitch);
 }
 
 }  // namespace heed::robot::sim

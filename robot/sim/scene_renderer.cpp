@@ -9,6 +9,20 @@ namespace {
 constexpr int kTile = 16;
 constexpr float kNear = 0.02f, kFar = 100.f;
 constexpr size_t kNoiseTable = 1 << 18;
+
+// Normalised head coordinates with the face tilted by the head's pitch (x forward, z up).
+inline void faceCoords(const Primitive& p, const Hit& h, float& xn, float& yn, float& zn) {
+  const float x = h.lx / p.hx, z = h.lz / p.hz;
+  const float c = std::cos(p.pitch), s = std::sin(p.pitch);
+  xn = c * x + s * z;
+  zn = -s * x + c * z;
+  yn = h.ly / p.hy;
+}
+inline bool onFace(const Primitive& p, const Hit& h) {
+  float xn, yn, zn;
+  faceCoords(p, h, xn, yn, zn);
+  return xn > 0.3f && zn < 0.633f && zn > -0.88f;
+}
 }  // namespace
 
 int SceneRenderer::addTexture(Texture t) {
@@ -87,8 +101,10 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
   const float wz = h.lz + (p.shape == Shape::Plane ? 0.f : p.cz);
 
   float base[3] = {m.bgr.x(), m.bgr.y(), m.bgr.z()};
+  bool photo = false;  // the face photo carries its own shading: light it evenly
   if (m.head) {
-    const float xn = h.lx / p.hx, yn = h.ly / p.hy, zn = h.lz / p.hz;
+    float xn, yn, zn;
+    faceCoords(p, h, xn, yn, zn);
     const float kTop = 0.633f, kChin = -0.88f;
     bool hair = zn > 0.74f || (xn < -0.1f && zn > -0.45f) || (xn < 0.3f && zn > 0.35f);
     if (!hair && xn > 0.3f && m.face_texture >= 0) {
@@ -100,6 +116,7 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
         const float u = 0.5f + 0.5f * yn * (m.face_flip ? -1.f : 1.f);
         const float tpm = tex.width() / (2 * p.hy);
         tex.sample(u * tex.width(), v * tex.height(), footprint * tpm, base, false);
+        photo = true;
         base[0] *= m.tint.x(); base[1] *= m.tint.y(); base[2] *= m.tint.z();
       } else {
         base[0] = m.skin_bgr.x(); base[1] = m.skin_bgr.y(); base[2] = m.skin_bgr.z();
@@ -151,8 +168,9 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
       for (int c = 0; c < 3; ++c) base[c] *= 1.f + m.contrast * (g[c] / mean - 1.f);
     }
   }
-  const float ndl = std::max(0.f, n[0] * light.direction.x() + n[1] * light.direction.y() +
-                                      n[2] * light.direction.z());
+  const float ndl = photo ? 0.5f
+                          : std::max(0.f, n[0] * light.direction.x() + n[1] * light.direction.y() +
+                                              n[2] * light.direction.z());
   const float l = light.brightness * (light.ambient + light.directional * ndl);
   for (int c = 0; c < 3; ++c) out[c] = base[c] * l;
 }
@@ -207,10 +225,7 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
             if (!intersect(p, o, d, kNear, track ? kFar : best, h)) continue;
             if (track) {
               seen |= 1ULL << p.person;
-              if (p.part == Part::Head && h.lx / p.hx > 0.3f) {
-                const float zn = h.lz / p.hz;
-                if (zn < 0.633f && zn > -0.88f) face_seen |= 1ULL << p.person;
-              }
+              if (p.part == Part::Head && onFace(p, h)) face_seen |= 1ULL << p.person;
             }
             if (h.t < best) { best = h.t; bi = idx; bh = h; }
           }
@@ -227,10 +242,8 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
             out.ids.at<uint8_t>(v, u) = static_cast<uint8_t>(pid >= 0 && pid < 255 ? pid + 1 : 0);
             if (pid >= 0 && pid < people) {
               ++out.visible[pid];
-              if (face_seen & (1ULL << pid) && prims[bi].part == Part::Head) {
-                const float zn = bh.lz / prims[bi].hz;
-                if (bh.lx / prims[bi].hx > 0.3f && zn < 0.633f && zn > -0.88f) ++out.face_visible[pid];
-              }
+              if (face_seen & (1ULL << pid) && prims[bi].part == Part::Head && onFace(prims[bi], bh))
+                ++out.face_visible[pid];
             }
             for (int q = 0; q < people && seen; ++q) {
               if (seen & (1ULL << q)) ++out.unoccluded[q];

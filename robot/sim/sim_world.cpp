@@ -64,7 +64,8 @@ core::Status SimWorld::init() {
   s.ptu_speed = scenario_.robot.ptu_speed;
   for (const auto& p : scenario_.people) s.scripts.emplace_back(p);
   // Put everyone in place for t = 0.
-  const Eigen::Vector2d cam(s.pose.x, s.pose.y);
+  const Eigen::Vector3d cam =
+      core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu).translation();
   for (auto& sc : s.scripts) sc.advance(0, 1e-6, cam);
   return {};
 }
@@ -109,7 +110,7 @@ void SimWorld::stepOnce(double dt) {
   s.time += dt;
   const Eigen::Vector3d cam =
       core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu).translation();
-  for (auto& sc : s.scripts) sc.advance(s.time, dt, cam.head<2>());
+  for (auto& sc : s.scripts) sc.advance(s.time, dt, cam);
   // Collisions of the footprint with scenery reaching below 0.5 m and with people.
   bool hit = false;
   const double r = L.radius;

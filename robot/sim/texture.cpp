@@ -35,7 +35,9 @@ Texture Texture::fromImage(const cv::Mat& bgr) {
 
 void Texture::sample(float u, float v, float texels_per_pixel, float out[3], bool wrap) const {
   int li = 0;
-  if (texels_per_pixel > 1.4142f) li = std::min(std::ilogb(texels_per_pixel * 1.4142f), static_cast<int>(levels_.size()) - 1);
+  // floor(log2): the sharper of the two nearest levels (a camera's optics blur less than a
+  // coarse mip level would).
+  if (texels_per_pixel >= 2.f) li = std::min(std::ilogb(texels_per_pixel), static_cast<int>(levels_.size()) - 1);
   const cv::Mat& m = levels_[li];
   const float s = 1.0f / static_cast<float>(1 << li);
   const float x = u * s - 0.5f, y = v * s - 0.5f;
