@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "core/maps/mat_fill.h"
+
 namespace heed::core {
 
 // How candidates are found
@@ -174,7 +176,7 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
     heads_.clear(), head_height_.clear();
   head_owner_.assign(heads_.size(), kNone);
   cell_label_.create(rows, cols, CV_16SC1);
-  cell_label_.setTo(kNone);
+  fillMat(cell_label_, static_cast<short>(kNone));
   // A cell belongs to its nearest head within ζ_R/2 + head_peak_radius: a body extends
   // ζ_R/2 around its axis and the crown lies within head_peak_radius of that axis.
   const double own = r + options_.head_peak_radius / cell;
@@ -182,9 +184,9 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
 
   // Which head each cell belongs to: its nearest head within `own` (painted once per frame).
   owner_map_.create(rows, cols, CV_16SC1);
-  owner_map_.setTo(kNone);
+  fillMat(owner_map_, static_cast<short>(kNone));
   owner_d2_.create(rows, cols, CV_32FC1);
-  owner_d2_.setTo(std::numeric_limits<float>::infinity());
+  fillMat(owner_d2_, std::numeric_limits<float>::infinity());
   const int own_cells = static_cast<int>(std::ceil(own));
   for (int i = 0; i < static_cast<int>(heads_.size()); ++i) {
     const cv::Point h = heads_[i];
@@ -351,7 +353,7 @@ void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, doubl
   const int big = std::numeric_limits<int>::max();
   stats_.assign(static_cast<size_t>(n), PixelStats{big, big, -1, -1, big, -1, 0, 0.0});
   pixel_label_.create(pixel_cells.size(), CV_8UC1);
-  pixel_label_.setTo(255);
+  fillMat(pixel_label_, static_cast<unsigned char>(255));
   const short* lab = cell_label_.ptr<short>();
   const bool is16 = depth.type() == CV_16UC1;
   for (int v = 0; v < pixel_cells.rows; ++v) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/maps/mat_fill.h"
+
 namespace heed::core {
 
 namespace {
@@ -63,8 +65,8 @@ void PlanViewBuilder::reset(PlanViewMaps& maps, double yaw) const {
   const int rows = maps.grid.rows(), cols = maps.grid.cols();
   maps.occupancy.create(rows, cols, CV_32FC1);
   maps.height.create(rows, cols, CV_32FC1);
-  maps.occupancy.setTo(0);
-  maps.height.setTo(options_.h_min);
+  fillMat(maps.occupancy, 0.0f);
+  fillMat(maps.height, static_cast<float>(options_.h_min));
 }
 
 Status PlanViewBuilder::build(const cv::Mat& depth, double depth_scale,
