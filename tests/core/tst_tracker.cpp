@@ -1,0 +1,283 @@
+// Multi-person tracker (SPEC §7) on synthetic candidates at 10 Hz: crossings keep identities
+// (by colour and motion, even with identical position noise), a person hidden 1 s is kept and
+// re-associated, one hidden 2.5 s is dropped with PersonLost, a face-less column never
+// becomes a person, ten people are tracked at once.
+#include <QtTest>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "core/tracking/multi_person_tracker.h"
+
+using namespace heed::core;
+
+namespace {
+constexpr double kDt = 0.1;
+
+ColorModel clothes(int b, int g, int r) {
+  ColorModel m;
+  cv::Mat img(20, 10, CV_8UC3, cv::Scalar(b, g, r));
+  // A little texture so the model is not a single bin.
+  img(cv::Rect(0, 15, 10, 5)).setTo(cv::Scalar(40, 40, 40));
+  computeColorModel(img, cv::Mat(), {}, m);
+  return m;
+}
+
+PersonCandidate candidate(const Eigen::Vector2d& p, const ColorModel& c, bool face = true) {
+  PersonCandidate k;
+  k.odom = p;
+  k.base = p;
+  k.color = c;
+  k.face = face;
+  k.height_region = 1.7;
+  k.distance = p.norm();
+  k.bbox = cv::Rect(int(100 * p.y()) + 160, 40, 30, 150);
+  k.head_roi = cv::Rect(k.bbox.x, 40, 30, 36);
+  return k;
+}
+
+int trackNearest(const MultiPersonTracker& t, const Eigen::Vector2d& p) {
+  int id = -1;
+  double best = 1e9;
+  for (const Track& tr : t.tracks())
+    if ((tr.x.head<2>() - p).norm() < best) best = (tr.x.head<2>() - p).norm(), id = tr.id;
+  return id;
+}
+
+int count(const std::vector<TrackEvent>& ev, TrackEventType type) {
+  return int(std::count_if(ev.begin(), ev.end(), [&](const TrackEvent& e) { return e.type == type; }));
+}
+
+const Track* byId(const MultiPersonTracker& t, int id) {
+  for (const Track& tr : t.tracks())
+    if (tr.id == id) return &tr;
+  return nullptr;
+}
+}  // namespace
+
+class TestTracker : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void options_defaults_valid_andBadOnesExplained() {
+    QVERIFY(TrackerOptions{}.validate().ok());
+    TrackerOptions o;
+    o.gate = 100;  // above the best possible S with r² = 0.01, σc = 0.3 (≈ 21.2)
+    QVERIFY(o.validate().message().find("can never be passed") != std::string::npos);
+    o = {};
+    o.r2 = -1;
+    QVERIFY(o.validate().message().find("r2") != std::string::npos);
+    o = {};
+    o.color_update = 2;
+    QVERIFY(o.validate().message().find("color_update") != std::string::npos);
+    QVERIFY(!MultiPersonTracker::create(o).ok());
+  }
+
+  void crossing_differentClothes_keepIds() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel red = clothes(30, 30, 200), blue = clothes(200, 60, 20);
+    std::mt19937 rng(1);
+    std::normal_distribution<double> n(0.0, 0.03);
+    int id_a = -1, id_b = -1;
+    for (int k = 0; k <= 40; ++k) {  // 4 s, paths cross at (2, 0) at t = 2 s
+      const double s = k / 40.0;
+      const Eigen::Vector2d a(1 + 2 * s, -1.5 + 3 * s), b(1 + 2 * s, 1.5 - 3 * s);
+      t.update(k * kDt, {candidate(a + Eigen::Vector2d(n(rng), n(rng)), red),
+                         candidate(b + Eigen::Vector2d(n(rng), n(rng)), blue)}, ev);
+      if (k == 0) {
+        QCOMPARE(count(ev, TrackEventType::PersonDetected), 2);
+        id_a = t.tracks()[0].id;
+        id_b = t.tracks()[1].id;
+      }
+      QCOMPARE(int(t.tracks().size()), 2);
+      // Each person's candidate (index 0 = A) is matched to that person's track.
+      QCOMPARE(byId(t, id_a)->candidate_index, 0);
+      QCOMPARE(byId(t, id_b)->candidate_index, 1);
+      QCOMPARE(count(ev, TrackEventType::PersonTracked), 2);
+    }
+    // Well after the crossing the estimates sit on the right people.
+    QCOMPARE(trackNearest(t, {3.0, 1.5}), id_a);
+    QCOMPARE(trackNearest(t, {3.0, -1.5}), id_b);
+    QVERIFY(id_a != id_b);
+  }
+
+  // Both people get the very same noise draw each frame, and they pass within 5 cm of each
+  // other; what tells them apart is their motion and colour.
+  void crossing_sameNoiseDifferentColours_keepIds() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel green = clothes(40, 180, 40), yellow = clothes(30, 200, 220);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n(0.0, 0.05);
+    int id_a = -1, id_b = -1;
+    for (int k = 0; k <= 50; ++k) {
+      const double s = k / 50.0;
+      const Eigen::Vector2d a(2.0 + 0.6 * s, -1.2 + 2.4 * s), b(2.6 - 0.6 * s, -1.2 + 2.4 * s);
+      const Eigen::Vector2d e(n(rng), n(rng));
+      // Order swapped every other frame: the tracker may not rely on candidate order.
+      std::vector<PersonCandidate> c{candidate(a + e, green), candidate(b + e, yellow)};
+      if (k % 2) std::swap(c[0], c[1]);
+      t.update(k * kDt, c, ev);
+      if (k == 0) {
+        id_a = trackNearest(t, a);
+        id_b = trackNearest(t, b);
+      }
+      QCOMPARE(int(t.tracks().size()), 2);
+      const int ia = k % 2 ? 1 : 0;  // index of A's candidate this frame
+      QCOMPARE(byId(t, id_a)->candidate_index, ia);
+      QCOMPARE(byId(t, id_b)->candidate_index, 1 - ia);
+    }
+    QVERIFY(bhattacharyya(byId(t, id_a)->color, green) < bhattacharyya(byId(t, id_a)->color, yellow));
+  }
+
+  void hiddenOneSecond_keptPredicted_reassociatedSameId() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel c = clothes(120, 40, 160);
+    int id = -1;
+    double max_sigma = 0;
+    for (int k = 0; k <= 60; ++k) {
+      const Eigen::Vector2d p(1.5 + 0.05 * k, 0.5 - 0.02 * k);  // 0.54 m/s
+      const bool hidden = k > 20 && k <= 30;                    // 1 s behind someone
+      std::vector<PersonCandidate> cands;
+      if (!hidden) cands.push_back(candidate(p, c, k == 0));    // face only at first sight
+      t.update(k * kDt, cands, ev);
+      QCOMPARE(int(t.tracks().size()), 1);
+      if (k == 0) id = t.tracks()[0].id;
+      const Track& tr = t.tracks()[0];
+      QCOMPARE(tr.id, id);
+      QCOMPARE(count(ev, TrackEventType::PersonLost), 0);
+      QCOMPARE(count(ev, TrackEventType::PersonTracked), 1);
+      const TrackEvent& e = ev.back();
+      QCOMPARE(e.matched, !hidden);
+      if (hidden) {
+        QCOMPARE(tr.state, TrackState::Lost);
+        QCOMPARE(tr.candidate_index, -1);
+        QVERIFY((tr.x.head<2>() - p).norm() < 0.15);  // the prediction follows the walk
+        max_sigma = std::max(max_sigma, e.sigma);
+      } else {
+        QCOMPARE(tr.state, TrackState::Confirmed);
+      }
+    }
+    qInfo("largest sigma while hidden 1 s: %.3f m", max_sigma);
+    QVERIFY(max_sigma > 0.1 && max_sigma < 0.65);
+  }
+
+  void hiddenTwoAndHalfSeconds_droppedWithPersonLost() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel c = clothes(120, 40, 160);
+    int lost = 0, id = -1;
+    double lost_at = -1;
+    for (int k = 0; k <= 60; ++k) {
+      const Eigen::Vector2d p(2.0, 0.3);
+      const bool hidden = k > 10 && k <= 35;  // 2.5 s
+      std::vector<PersonCandidate> cands;
+      if (!hidden) cands.push_back(candidate(p, c, true));
+      t.update(k * kDt, cands, ev);
+      if (k == 0) id = t.tracks()[0].id;
+      for (const TrackEvent& e : ev)
+        if (e.type == TrackEventType::PersonLost) {
+          ++lost;
+          lost_at = e.stamp;
+          QCOMPARE(e.track_id, id);
+        }
+    }
+    QCOMPARE(lost, 1);
+    QVERIFY(lost_at > 1.0 + 2.0 - 1e-9 && lost_at < 1.0 + 2.0 + 0.15);  // unseen > 2 s
+    QCOMPARE(int(t.tracks().size()), 1);
+    QVERIFY(t.tracks()[0].id != id);  // came back as a new person
+  }
+
+  void facelessColumn_neverConfirmed_untilAFaceIsSeen() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel coat = clothes(20, 30, 60);
+    for (int k = 0; k < 100; ++k) {
+      t.update(k * kDt, {candidate({3.0, -1.0}, coat, false)}, ev);
+      QCOMPARE(int(t.tracks().size()), 1);
+      QCOMPARE(t.tracks()[0].state, TrackState::Tentative);
+      QVERIFY(!t.tracks()[0].face_seen);
+      QVERIFY(ev.empty());  // no PersonDetected, no PersonTracked for a non-person
+    }
+    const int id = t.tracks()[0].id;
+    // A tentative track is kept so that a face found later confirms it (same id).
+    t.update(100 * kDt, {candidate({3.0, -1.0}, coat, true)}, ev);
+    QCOMPARE(t.tracks()[0].id, id);
+    QCOMPARE(t.tracks()[0].state, TrackState::Confirmed);
+    QVERIFY(t.tracks()[0].face_this_frame);
+    QCOMPARE(count(ev, TrackEventType::PersonDetected), 1);
+    t.update(101 * kDt, {candidate({3.0, -1.0}, coat, false)}, ev);
+    QCOMPARE(t.tracks()[0].state, TrackState::Confirmed);  // no face needed any more
+    QVERIFY(!t.tracks()[0].face_this_frame);
+  }
+
+  void requireFaceOff_confirmsAtOnce() {
+    TrackerOptions o;
+    o.require_face = false;
+    MultiPersonTracker t(o);
+    std::vector<TrackEvent> ev;
+    t.update(0, {candidate({2, 0}, clothes(1, 2, 3), false)}, ev);
+    QCOMPARE(t.tracks()[0].state, TrackState::Confirmed);
+    QCOMPARE(count(ev, TrackEventType::PersonDetected), 1);
+  }
+
+  void tenPeople_allTrackedWithStableIds() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    std::mt19937 rng(10);
+    std::normal_distribution<double> n(0.0, 0.03);
+    std::uniform_real_distribution<double> v(-0.6, 0.6);
+    std::vector<Eigen::Vector2d> pos, vel;
+    std::vector<ColorModel> col;
+    for (int i = 0; i < 10; ++i) {
+      pos.emplace_back(1.5 + 0.8 * (i % 5), -2.0 + 1.2 * (i / 5) * 3.0);
+      vel.emplace_back(v(rng), v(rng) * 0.3);
+      col.push_back(clothes(25 * i, 255 - 20 * i, (90 * i) % 256));
+    }
+    std::map<int, int> id_of;  // person → track id
+    for (int k = 0; k < 50; ++k) {
+      std::vector<PersonCandidate> c;
+      for (int i = 0; i < 10; ++i)
+        c.push_back(candidate(pos[size_t(i)] + k * kDt * vel[size_t(i)] +
+                                  Eigen::Vector2d(n(rng), n(rng)), col[size_t(i)], true));
+      t.update(k * kDt, c, ev);
+      QCOMPARE(int(t.tracks().size()), 10);
+      QCOMPARE(count(ev, TrackEventType::PersonTracked), 10);
+      for (const Track& tr : t.tracks()) {
+        QVERIFY(tr.matched);
+        const int person = tr.candidate_index;
+        if (k == 0) id_of[person] = tr.id;
+        QCOMPARE(tr.id, id_of[person]);
+      }
+    }
+  }
+
+  void badInput_nanCandidateAndTimeGoingBack_noCrash() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    t.update(1.0, {candidate({std::nan(""), 0.0}, {}, true)}, ev);
+    QVERIFY(t.tracks().empty());
+    t.update(1.1, {candidate({2.0, 0.0}, {}, true)}, ev);
+    QCOMPARE(int(t.tracks().size()), 1);
+    t.update(0.5, {candidate({2.0, 0.0}, {}, true)}, ev);  // stamp went back: dt = 0
+    QCOMPARE(int(t.tracks().size()), 1);
+    QVERIFY(t.tracks()[0].matched);
+    t.reset();
+    QVERIFY(t.tracks().empty());
+  }
+
+  void predictedTrack_basePositionFromRobotPose() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    t.update(0.0, {candidate({3.0, 1.0}, {}, true)}, ev);
+    // Robot at (1, 1) facing +y: the person 2 m ahead (x) → base (0, −2).
+    t.update(0.1, {}, ev, Eigen::Vector3d(1.0, 1.0, M_PI / 2));
+    QVERIFY((t.tracks()[0].base - Eigen::Vector2d(0.0, -2.0)).norm() < 1e-9);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestTracker)
+#include "tst_tracker.moc"
