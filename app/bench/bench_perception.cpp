@@ -7,19 +7,17 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "app/bench/bench_support.h"
+#include "app/bench/perception_runs.h"
 #include "app/bench/synthetic_scene.h"
 #include "app/common/command_registry.h"
-#include "core/interest/interest_estimator.h"
 #include "core/maps/likelihood_map.h"
 #include "core/pipeline/perception_pipeline.h"
 
@@ -41,249 +39,21 @@ const char* kUsage =
     "  zeta_R (0.3, 0.6, 0.9 m); allocations per frame after warm-up; peak RSS.\n"
     "  Frames are synthesised (ray-cast textured people, floor and walls); --data DIR (the\n"
     "  shared data folder) also times rgbd/five_people and stereo/motorcycle.\n"
+    "  --scenario FILE: simulator scenario also timed at 320x240 and 640x480 (default\n"
+    "  resources/scenarios/crowd.scn; 'none' skips it).\n"
     "  --quick: 40 frames per run (fewer than the 200 the budgets are stated for).\n"
     "  --save-frames DIR: write the first synthetic frame of each scene as PNG and exit.\n";
 
-constexpr int kWarmup = 10;
-
-// ---- one run -------------------------------------------------------------------------------
-
-struct Samples {
-  std::vector<double> stereo, projection, candidates, faces, tracking, interest, total;
-  std::vector<double> non_stereo;         // total − stereo
-  std::vector<double> non_stereo_faces;   // total − stereo − faces
-  std::vector<double> cpu_total;          // thread CPU time of process()
-  std::vector<double> allocations, alloc_bytes;
-  double candidates_per_frame = 0, faces_per_frame = 0, detected_fraction = -1;
-  int frames = 0;
-};
-
-struct RunSpec {
-  std::string name;
-  int people = 3;
-  double cell = 0.03, zeta_r = 0.6;
-  bool verify_faces = true;
-};
-
-PerceptionOptions optionsFor(const RunSpec& spec) {
-  PerceptionOptions o;
-  o.plan_view.grid.cell = spec.cell;
-  o.candidates.likelihood.zeta_r = spec.zeta_r;
-  o.verify_faces = spec.verify_faces;
-  return o;
-}
-
-// Runs kWarmup + frames frames; the frame source returns frame i and (optionally) the
-// true people positions for a detection sanity check.
-template <typename FrameFn, typename TruthFn>
-core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames, FrameFn frameAt,
-                                  TruthFn truthAt) {
-  auto pipeline = PerceptionPipeline::create(options);
-  if (!pipeline) return pipeline.error();
-  PerceptionResult out;
-  Samples s;
-  long detected = 0, expected = 0;
-  for (int i = 0; i < kWarmup + frames; ++i) {
-    const SensorFrame frame = frameAt(i);
-    AllocationScope scope;
-    CpuStopwatch cpu;
-    if (auto st = pipeline->process(frame, out); !st) return st.error();
-    const double cpu_ms = cpu.elapsedMs();
-    const AllocationCounts a = scope.count();
-    if (i < kWarmup) continue;
-    const auto& t = out.timings;
-    s.stereo.push_back(t.stereo);
-    s.projection.push_back(t.projection);
-    s.candidates.push_back(t.candidates);
-    s.faces.push_back(t.faces);
-    s.tracking.push_back(t.tracking);
-    s.interest.push_back(t.attention + t.interest);
-    s.total.push_back(t.total);
-    s.cpu_total.push_back(cpu_ms);
-    s.non_stereo.push_back(t.total - t.stereo);
-    s.non_stereo_faces.push_back(t.total - t.stereo - t.faces);
-    s.allocations.push_back(static_cast<double>(a.allocations));
-    s.alloc_bytes.push_back(static_cast<double>(a.bytes));
-    s.candidates_per_frame += static_cast<double>(out.candidates.size());
-    s.faces_per_frame += static_cast<double>(out.faces.size());
-    for (const auto& p : truthAt(i)) {
-      ++expected;
-      for (const auto& c : out.candidates)
-        if (std::hypot(c.base.x() - p.x, c.base.y() - p.y) < 0.3) { ++detected; break; }
-    }
-  }
-  s.frames = frames;
-  s.candidates_per_frame /= std::max(frames, 1);
-  s.faces_per_frame /= std::max(frames, 1);
-  if (expected > 0) s.detected_fraction = static_cast<double>(detected) / expected;
-  return s;
-}
-
-// Allocations of each stage, found by calling the stages one by one as
-// PerceptionPipeline::process does (the pipeline reports times, not allocations).
-struct StageAllocations {
-  double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0,
-         interest = 0;
-  int frames = 0;
-};
-
-core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
-                                                  const SyntheticScene& scene, int frames) {
-  auto matcher = core::StereoMatcher::create(o.stereo);
-  auto builder = core::PlanViewBuilder::create(o.plan_view);
-  auto detector = core::CandidateDetector::create(o.candidates);
-  auto faces = core::FaceVerifier::create(o.faces);
-  auto interest = core::InterestEstimator::fromFile(o.interest_file);
-  if (!matcher || !builder || !detector || !faces || !interest)
-    return core::makeError("cannot create the pipeline stages");
-  core::MultiPersonTracker tracker(o.tracker);
-  core::PlanViewMaps maps;
-  std::vector<core::PersonCandidate> candidates;
-  std::vector<core::TrackEvent> events;
-  std::vector<core::InterestReport> reports;
-  std::vector<cv::Mat> crops;
-  cv::Mat depth, grey;
-  StageAllocations a;
-  for (int i = 0; i < kWarmup + frames; ++i) {
-    const SensorFrame f = scene.frame(i);
-    const bool measure = i >= kWarmup;
-    auto count = [&](double& into, auto&& fn) {
-      AllocationScope scope;
-      fn();
-      if (measure) into += static_cast<double>(scope.count().allocations);
-    };
-    const auto& k = f.intrinsics();
-    const Eigen::Isometry3d cam = core::cameraToBase(o.mount, f.ptu);
-    const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
-    const double yaw = std::atan2(fwd.y(), fwd.x());
-    count(a.stereo, [&] { (void)matcher->computeDepth(f.left, f.right, f.stereo, depth); });
-    count(a.projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
-    count(a.detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
-    count(a.describe, [&] {
-      detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k,
-                         cam, candidates);
-    });
-    count(a.faces, [&] {
-      cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
-      crops.clear();
-      for (auto& c : candidates) {
-        if (!c.head_sized || c.head_roi.empty()) continue;
-        const auto face = faces->verify(grey, c.head_roi, c.distance, k.fx);
-        c.face = face.has_value();
-        if (face && o.copy_face_crops) crops.push_back(f.left(*face).clone());
-      }
-    });
-    count(a.tracking, [&] {
-      tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
-    });
-    count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
-  }
-  const double n = std::max(frames, 1);
-  for (double* v :
-       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.interest})
-    *v /= n;
-  a.frames = frames;
-  return a;
-}
-
-const std::vector<SyntheticPersonTruth> kNoTruth;
-
-core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& scene, int frames) {
-  return runPipeline(
-      optionsFor(spec), frames, [&](int i) { return scene.frame(i); },
-      [&](int i) -> const std::vector<SyntheticPersonTruth>& { return scene.truth(i); });
-}
-
-// ---- JSON / table helpers ------------------------------------------------------------------
-
-JsonValue samplesJson(const Samples& s) {
-  JsonValue o = JsonValue::object();
-  JsonValue st = JsonValue::object();
-  st.set("stereo", toJson(computeStats(s.stereo)));
-  st.set("projection", toJson(computeStats(s.projection)));
-  st.set("candidates", toJson(computeStats(s.candidates)));
-  st.set("faces", toJson(computeStats(s.faces)));
-  st.set("tracking", toJson(computeStats(s.tracking)));
-  st.set("attention_interest", toJson(computeStats(s.interest)));
-  st.set("non_stereo", toJson(computeStats(s.non_stereo)));
-  st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
-  st.set("total", toJson(computeStats(s.total)));
-  st.set("total_thread_cpu", toJson(computeStats(s.cpu_total)));
-  o.set("frames", s.frames);
-  o.set("warmup_frames", kWarmup);
-  o.set("stages_ms", st);
-  const TimingStats a = computeStats(s.allocations);
-  o.set("allocations_per_frame", JsonValue::object()
-                                     .set("mean", a.mean)
-                                     .set("max", a.max)
-                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean));
-  o.set("candidates_per_frame", s.candidates_per_frame);
-  o.set("faces_per_frame", s.faces_per_frame);
-  if (s.detected_fraction >= 0) o.set("people_detected_fraction", s.detected_fraction);
-  return o;
-}
+constexpr int kWarmup = kWarmupFrames;
 
 std::string med(const std::vector<double>& v) { return formatNumber(computeStats(v).median, 3); }
 std::string p95(const std::vector<double>& v) { return formatNumber(computeStats(v).p95, 3); }
 double medianOf(const std::vector<double>& v) { return computeStats(v).median; }
 
-// ---- real frames ---------------------------------------------------------------------------
-
-std::optional<SensorFrame> loadFivePeople(const fs::path& dir, std::string& why) {
-  const fs::path d = dir / "rgbd" / "five_people";
-  cv::Mat color = cv::imread((d / "color.png").string(), cv::IMREAD_COLOR);
-  cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_UNCHANGED);
-  cv::FileStorage meta((d / "meta.yaml").string(), cv::FileStorage::READ);
-  if (color.empty() || depth.empty() || !meta.isOpened()) {
-    why = "not found in " + d.string();
-    return std::nullopt;
-  }
-  SensorFrame f;
-  f.kind = core::FrameKind::Rgbd;
-  f.color = color;
-  f.depth = depth;
-  cv::FileNode k = meta["intrinsics"];
-  f.rgbd.intrinsics.fx = static_cast<double>(k["fx"]);
-  f.rgbd.intrinsics.fy = static_cast<double>(k["fy"]);
-  f.rgbd.intrinsics.cx = static_cast<double>(k["cx"]);
-  f.rgbd.intrinsics.cy = static_cast<double>(k["cy"]);
-  f.rgbd.intrinsics.width = color.cols;
-  f.rgbd.intrinsics.height = color.rows;
-  f.rgbd.depth_scale = static_cast<double>(k["depth_scale"]);
-  std::vector<double> plane;
-  meta["ground_plane"]["coefficients"] >> plane;
-  if (plane.size() != 4) {
-    why = "meta.yaml has no ground_plane.coefficients";
-    return std::nullopt;
-  }
-  f.has_camera_pose = true;
-  f.camera_to_base =
-      core::cameraToBaseFromGroundPlane(Eigen::Vector4d(plane[0], plane[1], plane[2], plane[3]));
-  return f;
-}
-
-std::optional<SensorFrame> loadMotorcycle(const fs::path& dir, int& ndisp, std::string& why) {
-  const fs::path d = dir / "stereo" / "motorcycle";
-  cv::Mat left = cv::imread((d / "left.png").string(), cv::IMREAD_COLOR);
-  cv::Mat right = cv::imread((d / "right.png").string(), cv::IMREAD_COLOR);
-  auto calib = core::loadMiddleburyCalib((d / "calib.txt").string());
-  if (left.empty() || right.empty() || !calib) {
-    why = calib ? "not found in " + d.string() : calib.message();
-    return std::nullopt;
-  }
-  SensorFrame f;
-  f.kind = core::FrameKind::Stereo;
-  f.left = left;
-  f.right = right;
-  f.stereo = calib->calib;
-  ndisp = calib->ndisp;
-  return f;
-}
-
 // ---- the command ---------------------------------------------------------------------------
 
 int runPerception(const std::vector<std::string>& args) {
-  ArgParser parser({"--json", "--quick", "--help", "-h"}, {"--frames", "--data", "--save-frames"});
+  ArgParser parser({"--json", "--quick", "--help", "-h"}, {"--frames", "--data", "--save-frames", "--scenario"});
   if (!parser.parse(args)) {
     std::cerr << "heed-bench perception: " << parser.error() << "\n" << kUsage;
     return 2;
@@ -439,7 +209,7 @@ int runPerception(const std::vector<std::string>& args) {
         SensorFrame g = *f;
         g.stamp = i * 0.1;
         return g;
-      }, [](int) -> const std::vector<SyntheticPersonTruth>& { return kNoTruth; });
+      });
       if (!r) return fail("rgbd/five_people", r.message());
       real.emplace_back("rgbd/five_people 640x480", std::move(*r));
     } else {
@@ -453,11 +223,32 @@ int runPerception(const std::vector<std::string>& args) {
         SensorFrame g = *f;
         g.stamp = i * 0.1;
         return g;
-      }, [](int) -> const std::vector<SyntheticPersonTruth>& { return kNoTruth; });
+      });
       if (!r) return fail("stereo/motorcycle", r.message());
       real.emplace_back("stereo/motorcycle 741x500", std::move(*r));
     } else {
       real_notes.push_back("stereo/motorcycle " + why);
+    }
+  }
+  // 6. Simulator frames.
+  std::string scenario_path = parser.value("--scenario", std::string(HEED_RESOURCES_DIR) +
+                                                             "/scenarios/crowd.scn");
+  std::vector<std::pair<std::string, Samples>> sim;
+  std::vector<double> sim_render_ms;
+  std::string sim_note;
+  if (scenario_path != "none") {
+    if (!fs::exists(scenario_path)) {
+      sim_note = "scenario " + scenario_path + " not found";
+    } else {
+      // 640x480 rendering costs ~4x the pipeline's non-stereo work: fewer frames there.
+      for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
+        double render_ms = 0;
+        auto r = runSimulator(scenario_path, w, h, w > 320 ? std::min(frames, 60) : frames,
+                              render_ms);
+        if (!r) return fail("simulator run", r.message());
+        sim.emplace_back(std::to_string(w) + "x" + std::to_string(h), std::move(*r));
+        sim_render_ms.push_back(render_ms);
+      }
     }
   }
   const double rss = peakRssMb();
@@ -537,6 +328,15 @@ int runPerception(const std::vector<std::string>& args) {
     JsonValue notes = JsonValue::array();
     for (const auto& n : real_notes) notes.push(n);
     report.set("real_frames_missing", notes);
+    JsonValue sj = JsonValue::array();
+    for (std::size_t i = 0; i < sim.size(); ++i)
+      sj.push(samplesJson(sim[i].second)
+                  .set("name", sim[i].first)
+                  .set("render_ms_mean", sim_render_ms[i]));
+    report.set("simulator", JsonValue::object()
+                                .set("scenario", scenario_path)
+                                .set("runs", sj)
+                                .set("note", sim_note));
     report.set("papers", JsonValue::object()
                              .set("stereo_ms_320x240", 120.0)
                              .set("detection_tracking_ms_320x240", 100.0)
@@ -649,19 +449,38 @@ int runPerception(const std::vector<std::string>& args) {
   }
   if (!data_dir.empty()) {
     os << "\n";
-    Table t({"real frame", "stereo", "projection", "candidates", "faces", "tracking",
+    Table t({"real frame", "frames", "stereo", "projection", "candidates", "faces", "tracking",
              "interest", "total",
              "p95 total", "CPU total", "cands"},
             "Real frames (" + data_dir + ")");
     for (const auto& [name, s] : real)
-      t.addRow({name, med(s.stereo), med(s.projection), med(s.candidates), med(s.faces),
+      t.addRow({name, std::to_string(s.frames), med(s.stereo), med(s.projection),
+                med(s.candidates), med(s.faces),
                 med(s.tracking), med(s.interest), med(s.total), p95(s.total), med(s.cpu_total),
                 formatNumber(s.candidates_per_frame, 1)});
     t.print(os);
     for (const auto& n : real_notes) os << "  skipped: " << n << "\n";
   }
+  if (!sim.empty() || !sim_note.empty()) {
+    os << "\n";
+    Table t({"simulator (stereo)", "frames", "stereo", "projection", "candidates", "faces", "tracking",
+             "no stereo", "total", "p95 total", "CPU total", "found"},
+            "Simulator frames (" + fs::path(scenario_path).filename().string() + ")");
+    for (const auto& [name, s] : sim)
+      t.addRow({name, std::to_string(s.frames), med(s.stereo), med(s.projection),
+                med(s.candidates), med(s.faces),
+                med(s.tracking), med(s.non_stereo), med(s.total), p95(s.total),
+                med(s.cpu_total),
+                s.detected_fraction >= 0 ? formatNumber(100 * s.detected_fraction, 1) + "%" : "-"});
+    t.print(os);
+    for (std::size_t i = 0; i < sim.size(); ++i)
+      os << "  " << sim[i].first << ": simulator rendering " << formatNumber(sim_render_ms[i], 1)
+         << " ms per frame (not timed); found = visible people (> 50 %) with a candidate "
+            "within 0.3 m\n";
+    if (!sim_note.empty()) os << "  skipped: " << sim_note << "\n";
+  }
   os << "\n";
-  printGoals(os, goals, "Goals (issue 2; SPEC §12)");
+  printGoals(os, goals, "Goals (issue 2; SPEC §12; synthetic frames)");
   os << "\npeak RSS " << formatNumber(rss, 1) << " MiB (whole process, including the "
      << "rendered synthetic frames); wall time " << formatNumber(wall.elapsedMs() / 1000.0, 1)
      << " s\n";

@@ -133,6 +133,18 @@ class TestHeedBench : public QObject {
     }
     QVERIFY(o.value("peak_rss_mb").toDouble() > 0);
 
+    const QJsonObject sim = o.value("simulator").toObject();
+    if (QFileInfo::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/crowd.scn")) {
+      const QJsonArray runs = sim.value("runs").toArray();
+      QCOMPARE(runs.size(), 2);
+      for (const auto& x : runs) {
+        QVERIFY(isRun(x, 3));
+        QVERIFY(x.toObject().value("render_ms_mean").toDouble() > 0);
+      }
+    } else {
+      QVERIFY(!sim.value("note").toString().isEmpty());
+    }
+
     const QJsonArray real = o.value("real_frames").toArray();
     if (with_data) {
       QCOMPARE(real.size(), 2);

@@ -1,0 +1,277 @@
+#include "app/bench/perception_runs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/interest/interest_estimator.h"
+#include "robot/sim/sim_world.h"
+
+namespace heed::bench {
+
+namespace fs = std::filesystem;
+using core::PerceptionOptions;
+using core::PerceptionPipeline;
+using core::PerceptionResult;
+using core::SensorFrame;
+
+namespace {
+
+// Simulator frames rendered on the fly (outside the timed and counted region).
+struct SimSource {
+  std::shared_ptr<robot::sim::SimWorld> world;
+  robot::sim::CameraSpec camera;
+  std::vector<SyntheticPersonTruth> truth;
+  double render_ms = 0;
+  int rendered = 0;
+  std::string error;
+
+  SensorFrame next() {
+    world->step(1.0 / camera.rate);
+    Stopwatch w;
+    auto r = world->render(camera);
+    render_ms += w.elapsedMs();
+    ++rendered;
+    truth.clear();
+    if (!r) {
+      error = r.message();
+      return {};
+    }
+    for (std::size_t i = 0; i < r->truth.views.size(); ++i) {
+      const auto& v = r->truth.views[i];
+      const auto& p = r->truth.world.people[i];
+      if (v.in_view && v.visible_fraction > 0.5 && p.present)
+        truth.push_back({p.id, p.pos_base.x(), p.pos_base.y()});
+    }
+    return r->frame;
+  }
+};
+
+}  // namespace
+
+// ---- one run -------------------------------------------------------------------------------
+
+PerceptionOptions optionsFor(const RunSpec& spec) {
+  PerceptionOptions o;
+  o.plan_view.grid.cell = spec.cell;
+  o.candidates.likelihood.zeta_r = spec.zeta_r;
+  o.verify_faces = spec.verify_faces;
+  return o;
+}
+
+// Runs kWarmupFrames + frames frames; the frame source returns frame i and (optionally) the
+// true people positions for a detection sanity check.
+core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames,
+                                  const FrameSource& frameAt, const TruthSource& truthAt) {
+  auto pipeline = PerceptionPipeline::create(options);
+  if (!pipeline) return pipeline.error();
+  PerceptionResult out;
+  Samples s;
+  long detected = 0, expected = 0;
+  for (int i = 0; i < kWarmupFrames + frames; ++i) {
+    const SensorFrame frame = frameAt(i);
+    AllocationScope scope;
+    CpuStopwatch cpu;
+    if (auto st = pipeline->process(frame, out); !st) return st.error();
+    const double cpu_ms = cpu.elapsedMs();
+    const AllocationCounts a = scope.count();
+    if (i < kWarmupFrames) continue;
+    const auto& t = out.timings;
+    s.stereo.push_back(t.stereo);
+    s.projection.push_back(t.projection);
+    s.candidates.push_back(t.candidates);
+    s.faces.push_back(t.faces);
+    s.tracking.push_back(t.tracking);
+    s.interest.push_back(t.attention + t.interest);
+    s.total.push_back(t.total);
+    s.cpu_total.push_back(cpu_ms);
+    s.non_stereo.push_back(t.total - t.stereo);
+    s.non_stereo_faces.push_back(t.total - t.stereo - t.faces);
+    s.allocations.push_back(static_cast<double>(a.allocations));
+    s.alloc_bytes.push_back(static_cast<double>(a.bytes));
+    s.candidates_per_frame += static_cast<double>(out.candidates.size());
+    s.faces_per_frame += static_cast<double>(out.faces.size());
+    if (!truthAt) continue;
+    for (const auto& p : truthAt(i)) {
+      ++expected;
+      for (const auto& c : out.candidates)
+        if (std::hypot(c.base.x() - p.x, c.base.y() - p.y) < 0.3) { ++detected; break; }
+    }
+  }
+  s.frames = frames;
+  s.candidates_per_frame /= std::max(frames, 1);
+  s.faces_per_frame /= std::max(frames, 1);
+  if (expected > 0) s.detected_fraction = static_cast<double>(detected) / expected;
+  return s;
+}
+
+core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
+                                                  const SyntheticScene& scene, int frames) {
+  auto matcher = core::StereoMatcher::create(o.stereo);
+  auto builder = core::PlanViewBuilder::create(o.plan_view);
+  auto detector = core::CandidateDetector::create(o.candidates);
+  auto faces = core::FaceVerifier::create(o.faces);
+  auto interest = core::InterestEstimator::fromFile(o.interest_file);
+  if (!matcher || !builder || !detector || !faces || !interest)
+    return core::makeError("cannot create the pipeline stages");
+  core::MultiPersonTracker tracker(o.tracker);
+  core::PlanViewMaps maps;
+  std::vector<core::PersonCandidate> candidates;
+  std::vector<core::TrackEvent> events;
+  std::vector<core::InterestReport> reports;
+  std::vector<cv::Mat> crops;
+  cv::Mat depth, grey;
+  StageAllocations a;
+  for (int i = 0; i < kWarmupFrames + frames; ++i) {
+    const SensorFrame f = scene.frame(i);
+    const bool measure = i >= kWarmupFrames;
+    auto count = [&](double& into, auto&& fn) {
+      AllocationScope scope;
+      fn();
+      if (measure) into += static_cast<double>(scope.count().allocations);
+    };
+    const auto& k = f.intrinsics();
+    const Eigen::Isometry3d cam = core::cameraToBase(o.mount, f.ptu);
+    const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
+    const double yaw = std::atan2(fwd.y(), fwd.x());
+    count(a.stereo, [&] { (void)matcher->computeDepth(f.left, f.right, f.stereo, depth); });
+    count(a.projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
+    count(a.detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
+    count(a.describe, [&] {
+      detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k,
+                         cam, candidates);
+    });
+    count(a.faces, [&] {
+      cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
+      crops.clear();
+      for (auto& c : candidates) {
+        if (!c.head_sized || c.head_roi.empty()) continue;
+        const auto face = faces->verify(grey, c.head_roi, c.distance, k.fx);
+        c.face = face.has_value();
+        if (face && o.copy_face_crops) crops.push_back(f.left(*face).clone());
+      }
+    });
+    count(a.tracking, [&] {
+      tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
+    });
+    count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
+  }
+  const double n = std::max(frames, 1);
+  for (double* v :
+       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.interest})
+    *v /= n;
+  a.frames = frames;
+  return a;
+}
+
+core::Result<Samples> runSimulator(const std::string& scenario_path, int width, int height,
+                                   int frames, double& render_ms) {
+  auto world = robot::sim::SimWorld::load(scenario_path);
+  if (!world) return world.error();
+  SimSource src{*world, (*world)->scenario().camera, {}, 0, 0, {}};
+  src.camera.width = width;
+  src.camera.height = height;
+  PerceptionOptions o;
+  o.mount = src.camera.mount;
+  auto r = runPipeline(
+      o, frames, [&](int) { return src.next(); },
+      [&](int) -> const std::vector<SyntheticPersonTruth>& { return src.truth; });
+  if (!src.error.empty()) return core::makeError("simulator: " + src.error);
+  render_ms = src.rendered > 0 ? src.render_ms / src.rendered : 0;
+  return r;
+}
+
+core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& scene, int frames) {
+  return runPipeline(
+      optionsFor(spec), frames, [&](int i) { return scene.frame(i); },
+      [&](int i) -> const std::vector<SyntheticPersonTruth>& { return scene.truth(i); });
+}
+
+// ---- JSON / table helpers ------------------------------------------------------------------
+
+JsonValue samplesJson(const Samples& s) {
+  JsonValue o = JsonValue::object();
+  JsonValue st = JsonValue::object();
+  st.set("stereo", toJson(computeStats(s.stereo)));
+  st.set("projection", toJson(computeStats(s.projection)));
+  st.set("candidates", toJson(computeStats(s.candidates)));
+  st.set("faces", toJson(computeStats(s.faces)));
+  st.set("tracking", toJson(computeStats(s.tracking)));
+  st.set("attention_interest", toJson(computeStats(s.interest)));
+  st.set("non_stereo", toJson(computeStats(s.non_stereo)));
+  st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
+  st.set("total", toJson(computeStats(s.total)));
+  st.set("total_thread_cpu", toJson(computeStats(s.cpu_total)));
+  o.set("frames", s.frames);
+  o.set("warmup_frames", kWarmupFrames);
+  o.set("stages_ms", st);
+  const TimingStats a = computeStats(s.allocations);
+  o.set("allocations_per_frame", JsonValue::object()
+                                     .set("mean", a.mean)
+                                     .set("max", a.max)
+                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean));
+  o.set("candidates_per_frame", s.candidates_per_frame);
+  o.set("faces_per_frame", s.faces_per_frame);
+  if (s.detected_fraction >= 0) o.set("people_detected_fraction", s.detected_fraction);
+  return o;
+}
+
+// ---- real frames ---------------------------------------------------------------------------
+
+std::optional<SensorFrame> loadFivePeople(const std::string& data_dir, std::string& why) {
+  const fs::path dir(data_dir);
+  const fs::path d = dir / "rgbd" / "five_people";
+  cv::Mat color = cv::imread((d / "color.png").string(), cv::IMREAD_COLOR);
+  cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_UNCHANGED);
+  cv::FileStorage meta((d / "meta.yaml").string(), cv::FileStorage::READ);
+  if (color.empty() || depth.empty() || !meta.isOpened()) {
+    why = "not found in " + d.string();
+    return std::nullopt;
+  }
+  SensorFrame f;
+  f.kind = core::FrameKind::Rgbd;
+  f.color = color;
+  f.depth = depth;
+  cv::FileNode k = meta["intrinsics"];
+  f.rgbd.intrinsics.fx = static_cast<double>(k["fx"]);
+  f.rgbd.intrinsics.fy = static_cast<double>(k["fy"]);
+  f.rgbd.intrinsics.cx = static_cast<double>(k["cx"]);
+  f.rgbd.intrinsics.cy = static_cast<double>(k["cy"]);
+  f.rgbd.intrinsics.width = color.cols;
+  f.rgbd.intrinsics.height = color.rows;
+  f.rgbd.depth_scale = static_cast<double>(k["depth_scale"]);
+  std::vector<double> plane;
+  meta["ground_plane"]["coefficients"] >> plane;
+  if (plane.size() != 4) {
+    why = "meta.yaml has no ground_plane.coefficients";
+    return std::nullopt;
+  }
+  f.has_camera_pose = true;
+  f.camera_to_base =
+      core::cameraToBaseFromGroundPlane(Eigen::Vector4d(plane[0], plane[1], plane[2], plane[3]));
+  return f;
+}
+
+std::optional<SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndisp, std::string& why) {
+  const fs::path dir(data_dir);
+  const fs::path d = dir / "stereo" / "motorcycle";
+  cv::Mat left = cv::imread((d / "left.png").string(), cv::IMREAD_COLOR);
+  cv::Mat right = cv::imread((d / "right.png").string(), cv::IMREAD_COLOR);
+  auto calib = core::loadMiddleburyCalib((d / "calib.txt").string());
+  if (left.empty() || right.empty() || !calib) {
+    why = calib ? "not found in " + d.string() : calib.message();
+    return std::nullopt;
+  }
+  SensorFrame f;
+  f.kind = core::FrameKind::Stereo;
+  f.left = left;
+  f.right = right;
+  f.stereo = calib->calib;
+  ndisp = calib->ndisp;
+  return f;
+}
+
+}  // namespace heed::bench
