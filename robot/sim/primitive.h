@@ -22,6 +22,19 @@ struct Primitive {
   float hx = 0, hy = 0, hz = 0;  // half sizes / radii (cylinder: rx, ry, half height)
   float up = 1;                  // plane: +1 normal up (floor), −1 down (ceiling)
   float pitch = 0;               // head: face tilt (rad, + = looking up); texture only
+  // Derived by finish(): reciprocal sizes and whether the yaw is a multiple of 90°.
+  float ihx = 0, ihy = 0, ihz = 0;
+  bool aligned = false, swap_xy = false;
+  float sx = 1, sy = 1;  // aligned: local x = sx·world (x or y), local y = sy·world (y or x)
+  void finish() {
+    ihx = hx > 0 ? 1.f / hx : 0.f;
+    ihy = hy > 0 ? 1.f / hy : 0.f;
+    ihz = hz > 0 ? 1.f / hz : 0.f;
+    aligned = std::abs(sn) < 1e-6f || std::abs(cs) < 1e-6f;
+    swap_xy = std::abs(cs) < 1e-6f;
+    if (!swap_xy) { sx = cs > 0 ? 1.f : -1.f; sy = sx; }
+    else { sx = sn > 0 ? 1.f : -1.f; sy = -sx; }  // local x = sn·y, local y = −sn·x
+  }
 };
 
 struct Hit {
@@ -31,12 +44,13 @@ struct Hit {
   uint8_t face = 0;              // box: 0 = ±x, 1 = ±y, 2 = ±z; cylinder: 0 side, 2 cap
 };
 
-// Ray o + t·d (world frame), t in (t_min, t_max). Returns true and the nearest hit.
-inline bool intersect(const Primitive& p, const float o[3], const float d[3], float t_min,
-                      float t_max, Hit& h) {
+// Ray o + t·d (world frame), t in (t_min, t_max); inv_d = 1/d per axis (may be ±inf).
+// Returns true and the nearest hit.
+inline bool intersect(const Primitive& p, const float o[3], const float d[3], const float inv_d[3],
+                      float t_min, float t_max, Hit& h) {
   if (p.shape == Shape::Plane) {
     if (std::abs(d[2]) < 1e-9f) return false;
-    const float t = (p.cz - o[2]) / d[2];
+    const float t = (p.cz - o[2]) * inv_d[2];
     if (t <= t_min || t >= t_max) return false;
     h.t = t;
     h.lx = o[0] + t * d[0];
@@ -54,12 +68,22 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], fl
     float t0 = t_min, t1 = t_max;
     int axis = -1;
     const float os[3] = {lox, loy, loz}, ds[3] = {ldx, ldy, ldz}, hs[3] = {p.hx, p.hy, p.hz};
+    float invs[3];
+    if (p.aligned) {  // walls and most furniture: no division per ray
+      invs[0] = p.sx * (p.swap_xy ? inv_d[1] : inv_d[0]);
+      invs[1] = p.sy * (p.swap_xy ? inv_d[0] : inv_d[1]);
+      invs[2] = inv_d[2];
+    } else {
+      invs[0] = 1.0f / ldx;
+      invs[1] = 1.0f / ldy;
+      invs[2] = inv_d[2];
+    }
     for (int a = 0; a < 3; ++a) {
       if (std::abs(ds[a]) < 1e-12f) {
         if (os[a] < -hs[a] || os[a] > hs[a]) return false;
         continue;
       }
-      const float inv = 1.0f / ds[a];
+      const float inv = invs[a];
       float ta = (-hs[a] - os[a]) * inv, tb = (hs[a] - os[a]) * inv;
       if (ta > tb) std::swap(ta, tb);
       if (ta > t0) { t0 = ta; axis = a; }
@@ -77,7 +101,7 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], fl
   }
   if (p.shape == Shape::Cylinder) {
     // Scale x, y so the cross-section is the unit circle.
-    const float ax = lox / p.hx, ay = loy / p.hy, bx = ldx / p.hx, by = ldy / p.hy;
+    const float ax = lox * p.ihx, ay = loy * p.ihy, bx = ldx * p.ihx, by = ldy * p.ihy;
     float best = t_max;
     bool hit = false;
     const float A = bx * bx + by * by;
@@ -92,14 +116,14 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], fl
             best = t; hit = true;
             h.face = 0;
             const float hx = ax + t * bx, hy = ay + t * by;
-            h.nx = hx / p.hx; h.ny = hy / p.hy; h.nz = 0;
+            h.nx = hx * p.ihx; h.ny = hy * p.ihy; h.nz = 0;
           }
         }
       }
     }
     if (std::abs(ldz) > 1e-12f) {  // caps
       const float zc = ldz > 0 ? -p.hz : p.hz;
-      const float t = (zc - loz) / ldz;
+      const float t = (zc - loz) * inv_d[2];
       if (t > t_min && t < best) {
         const float x = ax + t * bx, y = ay + t * by;
         if (x * x + y * y <= 1) {
@@ -115,8 +139,8 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], fl
     return true;
   }
   // Ellipsoid.
-  const float ax = lox / p.hx, ay = loy / p.hy, az = loz / p.hz;
-  const float bx = ldx / p.hx, by = ldy / p.hy, bz = ldz / p.hz;
+  const float ax = lox * p.ihx, ay = loy * p.ihy, az = loz * p.ihz;
+  const float bx = ldx * p.ihx, by = ldy * p.ihy, bz = ldz * p.ihz;
   const float A = bx * bx + by * by + bz * bz, B = ax * bx + ay * by + az * bz,
               C = ax * ax + ay * ay + az * az - 1;
   const float disc = B * B - A * C;
@@ -125,7 +149,7 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], fl
   if (t <= t_min || t >= t_max) return false;
   h.t = t;
   h.lx = lox + t * ldx; h.ly = loy + t * ldy; h.lz = loz + t * ldz;
-  h.nx = h.lx / (p.hx * p.hx); h.ny = h.ly / (p.hy * p.hy); h.nz = h.lz / (p.hz * p.hz);
+  h.nx = h.lx * p.ihx * p.ihx; h.ny = h.ly * p.ihy * p.ihy; h.nz = h.lz * p.ihz * p.ihz;
   h.face = 0;
   return true;
 }

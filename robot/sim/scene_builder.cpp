@@ -20,6 +20,7 @@ Primitive makePrim(Shape shape, float cx, float cy, float cz, float yaw, float h
   p.material = material;
   p.person = person;
   p.part = part;
+  p.finish();
   return p;
 }
 

@@ -215,6 +215,7 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
         for (int u = tx * kTile; u < ue; ++u) {
           const Eigen::Vector3f dv = col_dirs_[u] + row_dirs_[v];
           const float d[3] = {dv.x(), dv.y(), dv.z()};
+          const float inv_d[3] = {1.f / d[0], 1.f / d[1], 1.f / d[2]};
           float best = kFar;
           int bi = -1;
           Hit bh, h;
@@ -222,7 +223,7 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
           for (int idx : list) {
             const Primitive& p = prims[idx];
             const bool track = truth && p.person >= 0;
-            if (!intersect(p, o, d, kNear, track ? kFar : best, h)) continue;
+            if (!intersect(p, o, d, inv_d, kNear, track ? kFar : best, h)) continue;
             if (track) {
               seen |= 1ULL << p.person;
               if (p.part == Part::Head && onFace(p, h)) face_seen |= 1ULL << p.person;

@@ -214,9 +214,10 @@ SonarScan SimWorld::sonars() const {
       const double a = pose.theta + sp.angle + scan.beam_width * (k / (kRays - 1.0) - 0.5);
       const float of[3] = {static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(sp.z)};
       const float d[3] = {static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.f};
+      const float inv_d[3] = {1.f / d[0], 1.f / d[1], 1.f / d[2]};
       Hit h;
       for (const auto& p : prims)
-        if (intersect(p, of, d, 0.01f, static_cast<float>(best), h)) best = h.t;
+        if (intersect(p, of, d, inv_d, 0.01f, static_cast<float>(best), h)) best = h.t;
     }
     double r = best + scenario_.robot.sonar_noise * g(rng);
     scan.ranges.push_back(std::clamp(r, 0.02, scan.max_range));

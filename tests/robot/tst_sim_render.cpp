@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -188,16 +189,23 @@ class TestSimRender : public QObject {
       CameraSpec cam = w->scenario().camera;
       cam.width = size.first;
       cam.height = size.second;
-      std::vector<double> ms;
+      std::vector<double> ms, cpu;
+      auto cpuMs = [] {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+      };
       for (int i = 0; i < 10; ++i) {
         QElapsedTimer t;
         t.start();
+        const double c0 = cpuMs();
         auto f = w->render(cam);
+        cpu.push_back(cpuMs() - c0);
         ms.push_back(t.nsecsElapsed() / 1e6);
         QVERIFY(f.ok());
       }
-      qInfo("stereo pair %dx%d with ground truth: median %.1f ms (wall clock, this machine's load included)",
-            size.first, size.second, median(ms));
+      qInfo("stereo pair %dx%d with ground truth: median %.1f ms CPU, %.1f ms wall (benchmark: heed-bench sim)",
+            size.first, size.second, median(cpu), median(ms));
     }
   }
 };
