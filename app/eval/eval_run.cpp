@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 constexpr const char* kUsage =
     "usage: heed-eval run SCENARIO... [--json] [--jobs N] [--seed S] [--quick] [--record FILE.mcap]\n"
     "                     [--seconds S] [--set NAME=VALUE]... [--mu-o M2] [--sigma-o M2]\n"
-    "                     [--theta-min L] [--verbose]\n"
+    "                     [--theta-min L] [--ptu scenario|fixate] [--sweep-speed DEG_S]\n"
+    "                     [--sweep-amplitude DEG] [--sweep-tilt DEG] [--dump DIR] [--verbose]\n"
     "  SCENARIO   a .scn file or the name of a shipped scenario (candidates-at-distance,\n"
     "             faces-at-distance, look-for-person, face-person, follow-person, interest,\n"
     "             crowd); 'all' runs every shipped scenario that has an experiment\n"
@@ -35,7 +36,11 @@ constexpr const char* kUsage =
     "  --record   write the first run's sensor frames and perception to an MCAP file\n"
     "  --seconds  cap the simulated seconds of each run\n"
     "  --set      fix a scenario parameter (e.g. --set d=2.5 --set subject=1); it is no longer swept\n"
-    "  --mu-o, --sigma-o, --theta-min  override the likelihood's μo, σo (m²) and θ_min\n";
+    "  --mu-o, --sigma-o, --theta-min  override the likelihood's μo, σo (m²) and θ_min\n"
+    "  --ptu      Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate'\n"
+    "             (PTU follows the true person)\n"
+    "  --dump DIR Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR\n"
+    "  --sweep-*  Table III's Inspect-Around-like sweep (default ±60° at 120°/s, tilt 10°)\n";
 
 int fail(const std::string& message) {
   std::cerr << "heed-eval run: " << message << "\n";
@@ -99,6 +104,21 @@ int runCommand(const std::vector<std::string>& args) {
     } else if (a == "--mu-o" || a == "--sigma-o" || a == "--theta-min") {
       if (!value(v) || !parseNumber(v, x) || x <= 0) return fail(a + " needs a positive number");
       (a == "--mu-o" ? settings.mu_o : a == "--sigma-o" ? settings.sigma_o : settings.theta_min) = x;
+    } else if (a == "--dump") {
+      if (!value(settings.dump_dir)) return fail("--dump needs a directory");
+      std::error_code ec;
+      fs::create_directories(settings.dump_dir, ec);
+      if (ec) return fail("--dump: cannot create '" + settings.dump_dir + "': " + ec.message());
+    } else if (a == "--ptu") {
+      if (!value(v) || (v != "scenario" && v != "fixate")) return fail("--ptu needs 'scenario' or 'fixate'");
+      settings.ptu = v;
+    } else if (a == "--sweep-speed" || a == "--sweep-amplitude" || a == "--sweep-tilt") {
+      if (!value(v) || !parseNumber(v, x)) return fail(a + " needs a number (degrees, degrees/s)");
+      if (a == "--sweep-speed" && !(x > 0 && x <= 139)) return fail("--sweep-speed must be in (0, 139] °/s");
+      if (a == "--sweep-amplitude" && !(x >= 0 && x <= 139)) return fail("--sweep-amplitude must be in [0, 139]°");
+      if (a == "--sweep-tilt" && !(x > -47 && x < 31)) return fail("--sweep-tilt must be in (-47, 31)°");
+      (a == "--sweep-speed" ? settings.sweep_speed_deg_s
+                            : a == "--sweep-amplitude" ? settings.sweep_amplitude_deg : settings.sweep_tilt_deg) = x;
     } else if (a == "--set") {
       if (!value(v) || v.find('=') == std::string::npos || v.front() == '=')
         return fail("--set needs NAME=VALUE, e.g. --set d=2.5");

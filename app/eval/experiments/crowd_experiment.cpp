@@ -47,7 +47,7 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
     tasks.push_back([&, i] {
       CrowdRun& cr = slots[i];
       core::MotAccumulator acc_all, acc_conf;
-      RunHooks hooks = ptuHooks(ptuPolicyFor(sc), sc);
+      RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
       std::vector<long> gt_ids, hyp_all, hyp_conf;
       std::vector<cv::Point2d> gt_pos, pos_all, pos_conf;
       std::vector<Eigen::Vector2d> ignored;

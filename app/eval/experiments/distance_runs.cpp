@@ -1,7 +1,11 @@
 #include "app/eval/experiments/distance_runs.h"
 
 #include <cmath>
+#include <fstream>
 #include <mutex>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "app/eval/experiments/experiments.h"
 
@@ -50,7 +54,8 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
       slot.d = paramNumber(params, "d");
       if (!std::isfinite(slot.d)) slot.d = paramNumber(sc.params, "d");
       slot.subject = paramText(params, "subject");
-      RunHooks hooks = ptuHooks("fixate", sc);
+      int dumped = 0;
+      RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
       hooks.after = [&](const FrameContext& f) {
         slot.tally.processed++;
         slot.tally.ms_sum += f.process_ms;
@@ -65,6 +70,28 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
           }
           slot.tally.frames++;
           slot.tally.success += s.success;
+          if (!s.success && !settings.dump_dir.empty() && dumped < 10) {
+            ++dumped;
+            std::string tag = sc.name;
+            for (const auto& [pk, pv] : params) tag += "_" + pk + pv;
+            tag += "_f" + std::to_string(f.index);
+            cv::Mat img = f.frame.image().clone();
+            for (const auto& c : f.result.candidates) {
+              cv::rectangle(img, c.bbox, {0, 255, 0});
+              if (!c.head_roi.empty()) cv::rectangle(img, c.head_roi, {255, 255, 0});
+            }
+            cv::rectangle(img, f.truth.views[k].bbox, {0, 0, 255});
+            if (!f.truth.views[k].face_box.empty()) cv::rectangle(img, f.truth.views[k].face_box, {255, 0, 255});
+            cv::imwrite(settings.dump_dir + "/" + tag + ".png", img);
+            std::ofstream log(settings.dump_dir + "/" + tag + ".txt");
+            log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance
+                << " visible " << f.truth.views[k].visible_fraction << " face_px " << f.truth.views[k].face_size_px
+                << " ptu " << f.frame.ptu.pan << " " << f.frame.ptu.tilt << "\n";
+            for (const auto& c : f.result.candidates)
+              log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR " << c.height_region
+                  << " L " << c.likelihood << " head_sized " << c.head_sized << " head_w " << c.head_width
+                  << " face " << c.face << "\n";
+          }
           slot.tally.candidate += s.candidate;
           if (s.error >= 0) slot.tally.errors.push_back(s.error);
           slot.tally.face_px_sum += s.face_px;

@@ -40,6 +40,14 @@ struct RunSettings {
   std::shared_ptr<net::SessionRecorder> recorder;
   std::shared_ptr<std::atomic<bool>> record_taken;
   bool verbose = false;         // progress on stderr
+  // PTU policy of Tables I/II: "scenario" (still camera as the scenario sets it, as the
+  // paper's) or "fixate" (on the true person). Empty = the experiment's default.
+  std::string ptu;
+  // --dump DIR: Tables I/II write the left image and a line of numbers of (up to 10 per run)
+  // failed frames there, for looking into misses.
+  std::string dump_dir;
+  // Table III's Inspect-Around-like sweep.
+  double sweep_amplitude_deg = 60, sweep_speed_deg_s = 120, sweep_tilt_deg = 10;
 };
 
 // One cell of a report table: a number (NaN prints as "–" / null) or a text.

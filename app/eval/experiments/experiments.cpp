@@ -27,37 +27,42 @@ const robot::sim::PersonTruth* fixationTarget(const robot::sim::WorldTruth& w) {
 }
 }  // namespace
 
-SweepOptions defaultSweep() { return SweepOptions{}; }
-
-std::string ptuPolicyFor(const robot::sim::Scenario& sc) {
+std::string ptuPolicyFor(const robot::sim::Scenario& sc, const RunSettings& settings) {
   const std::string& e = sc.experiment;
-  if (e == "table1" || e == "table2" || sc.name == "candidates-at-distance" || sc.name == "faces-at-distance")
-    return "fixate";
   if (e == "table3" || sc.name == "look-for-person") return "sweep";
+  if (e == "table1" || e == "table2" || sc.name == "candidates-at-distance" || sc.name == "faces-at-distance")
+    return settings.ptu.empty() ? "scenario" : settings.ptu;
   return "scenario";
 }
 
-RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc) {
+std::string ptuPolicyText(const std::string& policy) {
+  if (policy == "fixate")
+    return "PTU fixates the true person (pan at their direction, tilt so the head top is in the image)";
+  if (policy == "sweep") return "PTU sweeps back and forth";
+  return "camera still, PTU as the scenario sets it (the person stays in its field of view)";
+}
+
+RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, const RunSettings& settings) {
   RunHooks h;
   if (policy == "fixate") {
     h.before = [sc](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
       if (const auto* p = fixationTarget(t)) (void)w.setPtuTarget(fixateAngles(sc, *p));
     };
   } else if (policy == "sweep") {
-    const SweepOptions o = defaultSweep();
     auto dir = std::make_shared<int>(1);
     auto started = std::make_shared<bool>(false);
-    h.before = [o, dir, started](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
+    const double a = settings.sweep_amplitude_deg * kDeg, tilt = settings.sweep_tilt_deg * kDeg;
+    const double speed = settings.sweep_speed_deg_s * kDeg;
+    h.before = [a, tilt, speed, dir, started](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
       if (!*started) {
         robot::PtuSpeed s;
-        s.pan = o.speed_deg_s * kDeg;
+        s.pan = speed;
         (void)w.setPtuSpeed(s);
         *started = true;
       }
-      const double a = o.amplitude_deg * kDeg;
       if (*dir > 0 && t.ptu.pan >= a - 0.5 * kDeg) *dir = -1;
       else if (*dir < 0 && t.ptu.pan <= -a + 0.5 * kDeg) *dir = 1;
-      (void)w.setPtuTarget(core::PtuAngles{*dir * a, o.tilt_deg * kDeg});
+      (void)w.setPtuTarget(core::PtuAngles{*dir * a, tilt});
     };
   }
   return h;

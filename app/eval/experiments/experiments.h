@@ -32,16 +32,11 @@ ExperimentReport runExperiment(const std::string& path, const robot::sim::Scenar
 // The PTU policy each experiment uses, shared with `heed-eval calibrate` so that it fits on
 // the frames `run` scores: "fixate" (tables I/II: on the true person), "sweep" (table III:
 // Inspect-Around-like pan back and forth), "scenario" (as the scenario file sets it).
-std::string ptuPolicyFor(const robot::sim::Scenario& sc);
-// Hooks that drive the PTU by that policy (before() only).
-RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc);
-
-// Inspect-Around-like sweep of Table III.
-struct SweepOptions {
-  double amplitude_deg = 60;   // pan between −amplitude and +amplitude
-  double speed_deg_s = 120;    // pan speed
-  double tilt_deg = 5;         // fixed tilt while sweeping
-};
-SweepOptions defaultSweep();
+// Tables I/II default to "scenario" (a still camera, as the paper's); settings.ptu overrides.
+std::string ptuPolicyFor(const robot::sim::Scenario& sc, const RunSettings& settings);
+// The policy in words, for the protocol line.
+std::string ptuPolicyText(const std::string& policy);
+// Hooks that drive the PTU by that policy (before() only). Make one per run: they keep state.
+RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, const RunSettings& settings);
 
 }  // namespace heed::app::eval

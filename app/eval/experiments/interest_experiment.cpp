@@ -78,7 +78,7 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   for (size_t i = 0; i < runs.size(); ++i) {
     tasks.push_back([&, i] {
       InterestRun& ir = slots[i];
-      RunHooks hooks = ptuHooks(ptuPolicyFor(sc), sc);
+      RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
       std::vector<core::Track> tracks;
       std::vector<core::InterestReport> reports;
       hooks.after = [&](const FrameContext& f) {

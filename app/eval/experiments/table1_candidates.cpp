@@ -41,10 +41,10 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   rep.experiment = sc.experiment;
   rep.title = "Table I — person candidates at distance";
   rep.protocol =
-      "one person walks at distance d, facing every way; PTU fixates the true person (pan at their "
-      "direction, tilt so the head top is in the image); a frame counts when the person is in the "
-      "image and >= 50 % unoccluded; success = a candidate within 0.5 m (floor, base_link) of the "
-      "person's body centre; every 2nd camera frame at 15 Hz is processed";
+      "one person walks on an arc at distance d, facing every way; " + ptuPolicyText(ptuPolicyFor(sc, settings)) +
+      "; a frame counts when the person is in the image and >= 50 % unoccluded; success = a candidate "
+      "within 0.5 m (floor, base_link) of the person's body centre; every 2nd camera frame at 15 Hz is "
+      "processed";
   auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& v) {
     PersonFrameScore s;
     s.counted = countedForCandidates(v);

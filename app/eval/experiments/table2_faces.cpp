@@ -47,8 +47,8 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
   rep.experiment = sc.experiment;
   rep.title = "Table II — faces at distance";
   rep.protocol =
-      "one person walks at distance d looking at the camera; PTU fixates the true person (tilt so the "
-      "head top is in the image); a frame counts when the person is in the image and their face is "
+      "one person walks on an arc at distance d looking at the camera; " +
+      ptuPolicyText(ptuPolicyFor(sc, settings)) + "; a frame counts when the person is in the image and their face is "
       "turned to the camera (< 45°) and >= 50 % unoccluded; success = a candidate within 0.5 m of the "
       "person with a verified face whose centre lies on the true face box; every camera frame at 15 Hz";
   const int width = sc.camera.width, height = sc.camera.height;

@@ -32,15 +32,14 @@ struct LookRun {
 ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Scenario& sc,
                                   const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SweepOptions sw = defaultSweep();
   ExperimentReport rep;
   rep.scenario = sc.name;
   rep.experiment = sc.experiment;
   rep.title = "Table III — Look For Person";
   rep.protocol =
       "a person approaches from within ±60° of the robot heading; the PTU sweeps (Inspect-Around-like: "
-      "pan between ±" + fixed(sw.amplitude_deg, 0) + "° at " + fixed(sw.speed_deg_s, 0) + "°/s, tilt " +
-      fixed(sw.tilt_deg, 0) + "°); time = from the person's floor distance to the robot first dropping "
+      "pan between ±" + fixed(settings.sweep_amplitude_deg, 0) + "° at " + fixed(settings.sweep_speed_deg_s, 0) +
+      "°/s, tilt " + fixed(settings.sweep_tilt_deg, 0) + "°); time = from the person's floor distance to the robot first dropping "
       "below 2 m (interpolated between frames) to the first frame with a confirmed track within 0.5 m of "
       "them that is itself nearer than 2 m, plus that frame's processing time; detected before 2 m counts "
       "from the first frame nearer than 2 m; 15 Hz camera";
@@ -52,7 +51,7 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
       LookRun& lr = slots[i];
       lr.subject = paramText(runs[i], "subject");
       lr.run = paramText(runs[i], "run");
-      RunHooks hooks = ptuHooks("sweep", sc);
+      RunHooks hooks = ptuHooks("sweep", sc, settings);
       double prev_d = -1, prev_t = 0;
       hooks.after = [&](const FrameContext& f) {
         const double stamp = f.truth.world.stamp;

@@ -1,0 +1,450 @@
+// heed-eval calibrate SCENARIO… : fits the likelihood's μo, σo (SPEC §4) and the face
+// attention area A_f (SPEC §8) from the simulator's ground truth — the papers tuned them by
+// hand — and prints them with the option fields they go into.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/common/command_registry.h"
+#include "app/eval/experiments/experiments.h"
+#include "core/maps/candidate_detector.h"
+#include "core/maps/region_ops.h"
+
+namespace {
+
+using namespace heed::app::eval;
+namespace sim = heed::robot::sim;
+namespace core = heed::core;
+
+constexpr const char* kUsage =
+    "usage: heed-eval calibrate SCENARIO... [--jobs N] [--seed S] [--quick] [--seconds S]\n"
+    "                           [--set NAME=VALUE]... [--stride K] [--max-frames N] [--json]\n"
+    "  Runs the scenarios (PTU as `heed-eval run` drives it) and fits from ground truth:\n"
+    "  - μo, σo: OR (m²) of the region at the true person positions (mean / standard deviation),\n"
+    "    and the pair that maximises candidate detection F1 (real CandidateDetector, θ_min of the\n"
+    "    options, 0.5 m gate) over a grid;\n"
+    "  - A_f: N_skin · Z² / (fx · fy) at frontal faces nearer than 2.5 m (SPEC §8).\n"
+    "  --stride K      camera periods between sampled frames (default 3)\n"
+    "  --max-frames N  frames kept for the F1 grid (default 240)\n";
+
+constexpr double kGate = 0.5;
+constexpr double kNearRadius = 0.2;   // m, OR is taken as its maximum this close to the true centre
+constexpr double kClear = 0.8;        // m, a non-person region is this far from every person
+constexpr double kSkinTau = 24.0;     // H–S distance (both scaled to 0…255) of a skin pixel
+constexpr double kSkinNear = 2.5;     // m, skin model built only nearer (SPEC §8)
+
+int fail(const std::string& m) {
+  std::cerr << "heed-eval calibrate: " << m << "\n";
+  return 2;
+}
+
+struct StoredFrame {
+  core::PlanViewMaps maps;  // occupancy and height (owned copies)
+  Eigen::Vector2d camera_xy{0, 0};
+  std::vector<Eigen::Vector2d> counted, others;  // true positions (base_link)
+};
+
+struct Samples {
+  std::vector<double> or_person, hr_person, or_clear, hr_clear, face_area;
+  std::vector<StoredFrame> frames;
+  long runs = 0, processed = 0;
+  std::vector<std::string> errors;
+  void add(Samples&& o) {
+    auto cat = [](std::vector<double>& a, const std::vector<double>& b) { a.insert(a.end(), b.begin(), b.end()); };
+    cat(or_person, o.or_person);
+    cat(hr_person, o.hr_person);
+    cat(or_clear, o.or_clear);
+    cat(hr_clear, o.hr_clear);
+    cat(face_area, o.face_area);
+    for (auto& f : o.frames) frames.push_back(std::move(f));
+    runs += o.runs;
+    processed += o.processed;
+    errors.insert(errors.end(), o.errors.begin(), o.errors.end());
+  }
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+// SPEC §8 skin count: median (H, S) of the face's pixels (too dark / too bright ones
+// discarded, hue circular), then the head-ROI pixels within kSkinTau of it.
+int skinPixels(const cv::Mat& bgr, const cv::Rect& face, const cv::Rect& roi) {
+  const cv::Rect img(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect f = face & img, r = roi & img;
+  if (f.area() < 16 || r.empty()) return -1;
+  cv::Mat hsv_f, hsv_r;
+  cv::cvtColor(bgr(f), hsv_f, cv::COLOR_BGR2HSV_FULL);
+  cv::cvtColor(bgr(r), hsv_r, cv::COLOR_BGR2HSV_FULL);
+  std::vector<double> cx, cy, s;
+  for (int y = 0; y < hsv_f.rows; ++y)
+    for (int x = 0; x < hsv_f.cols; ++x) {
+      const cv::Vec3b p = hsv_f.at<cv::Vec3b>(y, x);
+      if (p[2] < 0.2 * 255 || p[2] > 0.95 * 255) continue;
+      const double a = p[0] * 2 * CV_PI / 256.0;
+      cx.push_back(std::cos(a));
+      cy.push_back(std::sin(a));
+      s.push_back(p[1]);
+    }
+  if (s.size() < 16) return -1;
+  // Circular median approximated by the direction of the median cosine / sine.
+  const double h = std::atan2(median(cy), median(cx));
+  const double h255 = (h < 0 ? h + 2 * CV_PI : h) * 256.0 / (2 * CV_PI);
+  const double s_med = median(s);
+  int n = 0;
+  for (int y = 0; y < hsv_r.rows; ++y)
+    for (int x = 0; x < hsv_r.cols; ++x) {
+      const cv::Vec3b p = hsv_r.at<cv::Vec3b>(y, x);
+      if (p[2] < 0.2 * 255 || p[2] > 0.95 * 255) continue;
+      double dh = std::abs(p[0] - h255);
+      dh = std::min(dh, 256.0 - dh);
+      if (std::hypot(dh, p[1] - s_med) <= kSkinTau) ++n;
+    }
+  return n;
+}
+
+Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::ScenarioParams& params,
+                  const RunSettings& settings, int stride) {
+  Samples out;
+  core::RegionOps ops;
+  const core::PerceptionOptions opts = perceptionOptionsFor(sc, settings);
+  const int k = core::RegionOps::windowCells(opts.candidates.likelihood.zeta_r, opts.plan_view.grid.cell);
+  cv::Mat or_map, hr_map;
+  RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
+  hooks.after = [&](const FrameContext& f) {
+    ++out.processed;
+    const auto& maps = f.result.maps;
+    ops.regionSum(maps.occupancy, k, or_map);
+    ops.regionMax(maps.height, k, hr_map);
+    const auto& g = maps.grid;
+    const int rad = std::max(1, static_cast<int>(std::round(kNearRadius / g.cell)));
+    StoredFrame sf;
+    std::vector<Eigen::Vector2d> present;
+    for (size_t i = 0; i < f.truth.world.people.size(); ++i) {
+      const auto& p = f.truth.world.people[i];
+      if (!p.present) continue;
+      present.push_back(p.pos_base);
+      const auto& v = f.truth.views[i];
+      int row = 0, col = 0;
+      const bool counted = v.in_view && v.visible_fraction >= 0.5 && g.toCell(p.pos_base, row, col);
+      (counted ? sf.counted : sf.others).push_back(p.pos_base);
+      if (counted) {
+        double best = 0, best_h = 0;
+        for (int r = std::max(0, row - rad); r <= std::min(or_map.rows - 1, row + rad); ++r)
+          for (int c = std::max(0, col - rad); c <= std::min(or_map.cols - 1, col + rad); ++c) {
+            if ((r - row) * (r - row) + (c - col) * (c - col) > rad * rad) continue;
+            if (or_map.at<float>(r, c) > best) {
+              best = or_map.at<float>(r, c);
+              best_h = hr_map.at<float>(r, c);
+            }
+          }
+        out.or_person.push_back(best);
+        out.hr_person.push_back(best_h);
+      }
+      // Attention area: a frontal face verified on this person, nearer than 2.5 m.
+      if (counted && v.face_visible && p.looking_at_robot && v.camera_distance < kSkinNear &&
+          f.frame.image().type() == CV_8UC3) {
+        for (const auto& c : f.result.candidates) {
+          if (!c.face || (c.base - p.pos_base).norm() > kGate) continue;
+          const int skin = skinPixels(f.frame.image(), c.face_rect, c.head_roi);
+          const auto& kk = f.frame.intrinsics();
+          if (skin > 0) out.face_area.push_back(skin * v.camera_distance * v.camera_distance / (kk.fx * kk.fy));
+          break;
+        }
+      }
+    }
+    // The strongest region away from everyone.
+    double clear_or = 0, clear_hr = 0;
+    for (int r = 0; r < or_map.rows; ++r)
+      for (int c = 0; c < or_map.cols; ++c) {
+        const float v = or_map.at<float>(r, c);
+        if (v <= clear_or) continue;
+        const Eigen::Vector2d pos = g.cellCentre(r, c);
+        bool near = false;
+        for (const auto& p : present) near |= (p - pos).norm() < kClear;
+        if (near) continue;
+        clear_or = v;
+        clear_hr = hr_map.at<float>(r, c);
+      }
+    out.or_clear.push_back(clear_or);
+    out.hr_clear.push_back(clear_hr);
+    {
+      sf.maps.grid = g;
+      sf.maps.occupancy = maps.occupancy.clone();
+      sf.maps.height = maps.height.clone();
+      sf.camera_xy = heed::core::cameraToBase(opts.mount, f.frame.ptu).translation().head<2>();
+      out.frames.push_back(std::move(sf));
+    }
+    return true;
+  };
+  auto r = simulateRun(path, params, settings, hooks, stride, 3.0, nullptr, &opts);
+  if (!r) out.errors.push_back(r.message());
+  else out.runs = 1;
+  return out;
+}
+
+struct F1 {
+  double mu = 0, sigma = 0, f1 = 0, precision = 0, recall = 0, margin = -1;
+};
+
+F1 scoreDetector(const std::vector<StoredFrame>& frames, core::CandidateOptions o, double mu, double sigma) {
+  o.likelihood.mu_o = mu;
+  o.likelihood.sigma_o = sigma;
+  F1 s{mu, sigma};
+  auto det = core::CandidateDetector::create(o);
+  if (!det) return s;
+  long tp = 0, fp = 0, fn = 0;
+  std::vector<core::PersonCandidate> cands;
+  for (const auto& f : frames) {
+    core::PlanViewMaps m;
+    m.grid = f.maps.grid;
+    m.occupancy = f.maps.occupancy;
+    m.height = f.maps.height;
+    det->detect(m, f.camera_xy, cands);
+    std::vector<char> used(cands.size(), 0);
+    for (const auto& p : f.counted) {
+      int best = -1;
+      double bd = kGate;
+      for (size_t i = 0; i < cands.size(); ++i)
+        if (!used[i] && (cands[i].base - p).norm() <= bd) {
+          bd = (cands[i].base - p).norm();
+          best = static_cast<int>(i);
+        }
+      if (best >= 0) {
+        used[best] = 1;
+        ++tp;
+      } else {
+        ++fn;
+      }
+    }
+    for (size_t i = 0; i < cands.size(); ++i) {
+      if (used[i]) continue;
+      bool near_other = false;
+      for (const auto& p : f.others) near_other |= (cands[i].base - p).norm() <= kGate;
+      for (const auto& p : f.counted) near_other |= (cands[i].base - p).norm() <= kGate;  // duplicate
+      fp += !near_other;
+    }
+  }
+  s.precision = tp + fp ? double(tp) / (tp + fp) : NAN;
+  s.recall = tp + fn ? double(tp) / (tp + fn) : NAN;
+  s.f1 = tp ? 2.0 * tp / (2.0 * tp + fp + fn) : 0;
+  return s;
+}
+
+double likelihood(double or_v, double hr, const core::LikelihoodOptions& l) {
+  const double a = (or_v - l.mu_o) / l.sigma_o, b = (hr - l.mu_h) / l.sigma_h;
+  return std::exp(-0.5 * (a * a + b * b));
+}
+
+int calibrateCommand(const std::vector<std::string>& args) {
+  RunSettings settings;
+  std::vector<std::string> names;
+  bool json = false;
+  int stride = 3, max_frames = 240;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto number = [&](double lo, double& out) {
+      if (i + 1 >= args.size()) return false;
+      try {
+        out = std::stod(args[++i]);
+      } catch (...) {
+        return false;
+      }
+      return std::isfinite(out) && out >= lo;
+    };
+    double x = 0;
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--quick") {
+      settings.quick = true;
+    } else if (a == "--verbose") {
+      settings.verbose = true;
+    } else if (a == "--jobs") {
+      if (!number(1, x) || x > 64) return fail("--jobs needs a number of threads in 1…64");
+      settings.jobs = static_cast<int>(x);
+    } else if (a == "--seed") {
+      if (!number(1, x)) return fail("--seed needs a positive whole number");
+      settings.seed = static_cast<uint64_t>(x);
+    } else if (a == "--seconds") {
+      if (!number(1e-3, settings.seconds)) return fail("--seconds needs a positive number");
+    } else if (a == "--stride") {
+      if (!number(1, x) || x > 100) return fail("--stride needs a whole number in 1…100");
+      stride = static_cast<int>(x);
+    } else if (a == "--max-frames") {
+      if (!number(1, x)) return fail("--max-frames needs a positive number");
+      max_frames = static_cast<int>(x);
+    } else if (a == "--set") {
+      if (i + 1 >= args.size() || args[i + 1].find('=') == std::string::npos)
+        return fail("--set needs NAME=VALUE");
+      const std::string v = args[++i];
+      settings.set[v.substr(0, v.find('='))] = v.substr(v.find('=') + 1);
+    } else if (!a.empty() && a[0] == '-') {
+      return fail("unknown option '" + a + "'\n" + kUsage);
+    } else {
+      names.push_back(a);
+    }
+  }
+  if (names.empty()) return fail(std::string("no scenario given\n") + kUsage);
+  std::vector<std::pair<std::string, sim::Scenario>> loaded;
+  for (const auto& n : names) {
+    auto path = resolveScenario(n);
+    if (!path) return fail(path.message());
+    auto sc = sim::loadScenario(*path, settings.set);
+    if (!sc) return fail(sc.message());
+    loaded.emplace_back(*path, std::move(*sc));
+  }
+  if (settings.jobs > 1) cv::setNumThreads(1);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // Every run of every scenario, in parallel.
+  std::vector<std::function<void()>> tasks;
+  std::vector<Samples> parts;
+  size_t total_runs = 0;
+  for (const auto& [path, sc] : loaded) total_runs += plannedRuns(sc, settings).size();
+  parts.resize(total_runs);
+  size_t slot = 0;
+  for (const auto& [path, sc] : loaded)
+    for (const auto& params : plannedRuns(sc, settings)) {
+      const size_t s = slot++;
+      tasks.push_back([&, s, params, p = &path, scp = &sc] { parts[s] = sampleRun(*p, *scp, params, settings, stride); });
+    }
+  const auto thrown = runParallel(settings.jobs, tasks);
+  Samples all;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (!thrown[i].empty()) all.errors.push_back(thrown[i]);
+    all.add(std::move(parts[i]));
+  }
+  if (all.or_person.empty())
+    return fail("no person was ever in view" + (all.errors.empty() ? std::string() : ": " + all.errors.front()));
+  // Keep at most max_frames frames for the grid, evenly spread.
+  if (static_cast<int>(all.frames.size()) > max_frames) {
+    std::vector<StoredFrame> kept;
+    const double step = double(all.frames.size()) / max_frames;
+    for (int i = 0; i < max_frames; ++i) kept.push_back(std::move(all.frames[static_cast<size_t>(i * step)]));
+    all.frames = std::move(kept);
+  }
+
+  // Moment fit and the F1 grid.
+  const core::PerceptionOptions defaults = perceptionOptionsFor(loaded.front().second, RunSettings{});
+  const double mu_m = mean(all.or_person), sigma_m = stddev(all.or_person);
+  // Coarse grid, then a finer one around its best.
+  auto search = [&](const std::vector<std::pair<double, double>>& grid) {
+    std::vector<F1> scores(grid.size());
+    std::vector<std::function<void()>> grid_tasks;
+    for (size_t i = 0; i < grid.size(); ++i)
+      grid_tasks.push_back([&, i] { scores[i] = scoreDetector(all.frames, defaults.candidates, grid[i].first, grid[i].second); });
+    runParallel(settings.jobs, grid_tasks);
+    return scores;
+  };
+  std::vector<std::pair<double, double>> coarse;
+  for (double mu = 0.15; mu <= 0.751; mu += 0.1)
+    for (double sg = 0.08; sg <= 0.401; sg += 0.08) coarse.emplace_back(mu, sg);
+  std::vector<F1> scores = search(coarse);
+  const F1 coarse_best = *std::max_element(scores.begin(), scores.end(), [](const F1& a, const F1& b) { return a.f1 < b.f1; });
+  std::vector<std::pair<double, double>> fine;
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j) {
+      const double mu = coarse_best.mu + 0.025 * i, sg = coarse_best.sigma + 0.02 * j;
+      if (mu > 0.02 && sg > 0.02 && (i || j)) fine.emplace_back(mu, sg);
+    }
+  for (const F1& f : search(fine)) scores.push_back(f);
+  const F1 current = scoreDetector(all.frames, defaults.candidates, defaults.candidates.likelihood.mu_o,
+                                   defaults.candidates.likelihood.sigma_o);
+  const F1 moments = scoreDetector(all.frames, defaults.candidates, mu_m, std::max(0.02, sigma_m));
+  // Best F1; among (near-)ties the largest margin between the 5th percentile of L at people
+  // and the 95th percentile of the strongest clear region's L.
+  double best_f1 = 0;
+  for (const auto& s : scores) best_f1 = std::max(best_f1, s.f1);
+  F1 best;
+  for (auto& s : scores) {
+    if (s.f1 < best_f1 - 0.002) continue;
+    core::LikelihoodOptions l = defaults.candidates.likelihood;
+    l.mu_o = s.mu;
+    l.sigma_o = s.sigma;
+    std::vector<double> lp, lc;
+    for (size_t i = 0; i < all.or_person.size(); ++i) lp.push_back(likelihood(all.or_person[i], all.hr_person[i], l));
+    for (size_t i = 0; i < all.or_clear.size(); ++i) lc.push_back(likelihood(all.or_clear[i], all.hr_clear[i], l));
+    s.margin = quantile(lp, 0.05) - quantile(lc, 0.95);
+    if (s.margin > best.margin) best = s;
+  }
+  const double af_med = median(all.face_area);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::ostringstream o;
+  if (json) {
+    o << "{\n  \"runs\": " << all.runs << ", \"frames\": " << all.processed << ", \"person_frames\": "
+      << all.or_person.size() << ", \"grid_frames\": " << all.frames.size() << ", \"wall_seconds\": " << jsonNumber(secs)
+      << ",\n  \"or_person\": {\"mean\": " << jsonNumber(mu_m) << ", \"std\": " << jsonNumber(sigma_m)
+      << ", \"p5\": " << jsonNumber(quantile(all.or_person, 0.05)) << ", \"p50\": " << jsonNumber(quantile(all.or_person, 0.5))
+      << ", \"p95\": " << jsonNumber(quantile(all.or_person, 0.95)) << "},\n  \"hr_person\": {\"mean\": "
+      << jsonNumber(mean(all.hr_person)) << ", \"std\": " << jsonNumber(stddev(all.hr_person))
+      << "},\n  \"or_clear\": {\"p50\": " << jsonNumber(quantile(all.or_clear, 0.5)) << ", \"p95\": "
+      << jsonNumber(quantile(all.or_clear, 0.95)) << ", \"p99\": " << jsonNumber(quantile(all.or_clear, 0.99))
+      << "},\n  \"moments\": {\"mu_o\": " << jsonNumber(mu_m) << ", \"sigma_o\": " << jsonNumber(sigma_m)
+      << ", \"f1\": " << jsonNumber(moments.f1) << "},\n  \"f1_fit\": {\"mu_o\": " << jsonNumber(best.mu)
+      << ", \"sigma_o\": " << jsonNumber(best.sigma) << ", \"f1\": " << jsonNumber(best.f1) << ", \"precision\": "
+      << jsonNumber(best.precision) << ", \"recall\": " << jsonNumber(best.recall) << "},\n  \"current\": {\"mu_o\": "
+      << jsonNumber(current.mu) << ", \"sigma_o\": " << jsonNumber(current.sigma) << ", \"f1\": " << jsonNumber(current.f1)
+      << "},\n  \"face_area\": {\"samples\": " << all.face_area.size() << ", \"median\": " << jsonNumber(af_med)
+      << ", \"p25\": " << jsonNumber(quantile(all.face_area, 0.25)) << ", \"p75\": "
+      << jsonNumber(quantile(all.face_area, 0.75)) << "},\n  \"errors\": [";
+    for (size_t i = 0; i < all.errors.size(); ++i) o << (i ? ", " : "") << jsonString(all.errors[i]);
+    o << "]\n}\n";
+  } else {
+    o << "calibration from " << all.runs << " runs, " << all.processed << " frames (every " << stride
+      << " camera periods), " << all.or_person.size() << " person-frames in view; " << fixed(secs, 1) << " s\n\n";
+    o << "likelihood (SPEC §4), OR = occupancy of the " << fixed(defaults.candidates.likelihood.zeta_r, 1)
+      << " m region (m²):\n";
+    o << "  at the true person positions: mean " << fixed(mu_m, 3) << ", std " << fixed(sigma_m, 3) << ", p5 "
+      << fixed(quantile(all.or_person, 0.05), 3) << ", median " << fixed(quantile(all.or_person, 0.5), 3) << ", p95 "
+      << fixed(quantile(all.or_person, 0.95), 3) << "; HR mean " << fixed(mean(all.hr_person), 2) << " m, std "
+      << fixed(stddev(all.hr_person), 2) << " m\n";
+    o << "  strongest region >= " << fixed(kClear, 1) << " m from everyone, per frame: median "
+      << fixed(quantile(all.or_clear, 0.5), 3) << ", p95 " << fixed(quantile(all.or_clear, 0.95), 3) << ", p99 "
+      << fixed(quantile(all.or_clear, 0.99), 3) << "\n";
+    o << "  candidate detection F1 (CandidateDetector, θ_min " << fixed(defaults.candidates.theta_min, 2) << ", "
+      << all.frames.size() << " frames, 0.5 m gate):\n";
+    auto line = [&](const std::string& what, const F1& s) {
+      o << "    " << what << "μo " << fixed(s.mu, 3) << "  σo " << fixed(s.sigma, 3) << "  F1 " << fixed(s.f1, 3)
+        << "  precision " << fixed(s.precision, 3) << "  recall " << fixed(s.recall, 3) << "\n";
+    };
+    line("current defaults    ", current);
+    line("moment fit          ", moments);
+    line("best F1 (grid search) ", best);
+    o << "  → put into PerceptionOptions::candidates.likelihood (core/maps/likelihood_options.h):\n"
+      << "      mu_o = " << fixed(best.mu, 2) << ";  sigma_o = " << fixed(best.sigma, 2) << ";\n"
+      << "    try it first: heed-eval run SCENARIO --mu-o " << fixed(best.mu, 2) << " --sigma-o " << fixed(best.sigma, 2)
+      << "\n\n";
+    o << "face attention area A_f (SPEC §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
+      << " verified frontal faces nearer than " << fixed(kSkinNear, 1) << " m:\n";
+    o << "  N_skin · Z² / (fx·fy): median " << fixed(af_med, 4) << " m², p25 " << fixed(quantile(all.face_area, 0.25), 4)
+      << ", p75 " << fixed(quantile(all.face_area, 0.75), 4) << " (SPEC guess 0.025)\n";
+    o << "  skin count as SPEC §8 (median H–S of the face, V in [0.2, 0.95], H–S distance ≤ " << fixed(kSkinTau, 0)
+      << " on 0…255 scales, head ROI)\n"
+      << "  → put into the face attention options' A_f (the attention stage is not in PerceptionOptions yet)\n";
+    for (const auto& e : all.errors) o << "  failed run: " << e << "\n";
+  }
+  std::cout << o.str();
+  return all.errors.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+HEED_COMMAND("calibrate", "fit the likelihood's μo, σo and the attention area A_f from simulated ground truth",
+             calibrateCommand);

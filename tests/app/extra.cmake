@@ -1,0 +1,4 @@
+# The heed-eval tests (tests/app) run the tool: build it first.
+if(TARGET app_tst_heed_eval_run AND TARGET heed-eval)
+  add_dependencies(app_tst_heed_eval_run heed-eval)
+endif()

@@ -1,0 +1,182 @@
+// `heed-eval run` and `heed-eval calibrate` on the shipped scenarios, through the real binary in
+// --quick mode: the structure of the JSON report, detection rates that are rates and sane on
+// the simulator, identical tables with one or two threads, skipped skill experiments, and the
+// refusal of bad input with a message. Timings are not asserted.
+#include <QtTest/QtTest>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+
+namespace {
+
+QString evalPath() { return QString(HEED_BINARY_DIR) + "/bin/heed-eval"; }
+
+struct Run {
+  int exit_code = -1;
+  QByteArray out, err;
+};
+
+Run runEval(const QStringList& args) {
+  QProcess p;
+  p.start(evalPath(), args);
+  Run r;
+  if (!p.waitForFinished(600000)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = "timed out";
+    return r;
+  }
+  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = p.readAllStandardOutput();
+  r.err = p.readAllStandardError();
+  return r;
+}
+
+// The single experiment of a --json run.
+QJsonObject onlyExperiment(const Run& r) {
+  QJsonParseError e;
+  const QJsonDocument doc = QJsonDocument::fromJson(r.out, &e);
+  if (e.error != QJsonParseError::NoError) return {};
+  const QJsonArray ex = doc.object().value("experiments").toArray();
+  return ex.size() == 1 ? ex.at(0).toObject() : QJsonObject();
+}
+
+int column(const QJsonObject& table, const QString& name) {
+  const QJsonArray cols = table.value("columns").toArray();
+  for (int i = 0; i < cols.size(); ++i)
+    if (cols.at(i).toString() == name) return i;
+  return -1;
+}
+
+}  // namespace
+
+class TestHeedEvalRun : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY2(QFile::exists(evalPath()), "heed-eval is not built (build the heed-eval target first)");
+    QVERIFY2(QFile::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/candidates-at-distance.scn"),
+             "the shipped scenarios are missing from resources/scenarios");
+  }
+
+  void candidates_quickRunAtTwoMetres_tableWithSaneRate() {
+    const Run r = runEval({"run", "candidates-at-distance", "--quick", "--set", "d=2", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("experiment").toString(), QString("table1"));
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    QVERIFY(ex.value("frames").toInt() > 0);
+    const QJsonObject t = ex.value("tables").toObject().value("by_distance").toObject();
+    const int d = column(t, "d (m)"), frames = column(t, "frames"), ours = column(t, "ours %"),
+              paper = column(t, "paper %");
+    QVERIFY(d >= 0 && frames >= 0 && ours >= 0 && paper >= 0);
+    const QJsonArray rows = t.value("rows").toArray();
+    QCOMPARE(rows.size(), 1);
+    const QJsonArray row = rows.at(0).toArray();
+    QCOMPARE(row.at(d).toDouble(), 2.0);
+    QCOMPARE(row.at(paper).toDouble(), 94.2);  // the paper's Table I at 200 cm
+    QVERIFY(row.at(frames).toInt() > 0);
+    const double rate = row.at(ours).toDouble() / 100.0;
+    QVERIFY2(rate >= 0.0 && rate <= 1.0, qPrintable(QString::number(rate)));
+    // A lone person 2 m in front of a still camera: most frames must show a candidate.
+    QVERIFY2(rate >= 0.5, qPrintable(QString("candidate rate at 2 m: %1").arg(rate)));
+    // Each goal carries its measured value and a verdict.
+    const QJsonArray goals = ex.value("goals").toArray();
+    QCOMPARE(goals.size(), 1);
+    QCOMPARE(goals.at(0).toObject().value("goal").toString(), QString("≥ 98 %"));
+    QVERIFY(goals.at(0).toObject().value("met").isBool());
+  }
+
+  void faces_quickRunAtOneMetre_faceRateAndFaceSize() {
+    const Run r = runEval({"run", "faces-at-distance", "--quick", "--set", "d=1", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("experiment").toString(), QString("table2"));
+    const QJsonObject t = ex.value("tables").toObject().value("by_distance").toObject();
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    const double rate = row.at(column(t, "ours %")).toDouble() / 100.0;
+    QVERIFY2(rate >= 0.0 && rate <= 1.0, qPrintable(QString::number(rate)));
+    // A 0.15 m face at 1 m with a 60° lens at 320 px wide is about 40 px wide.
+    const double face_px = row.at(column(t, "face px")).toDouble();
+    QVERIFY2(face_px > 25 && face_px < 60, qPrintable(QString::number(face_px)));
+    QCOMPARE(row.at(column(t, "paper %")).toDouble(), 95.2);
+  }
+
+  void candidates_twoJobs_sameTableAsOne() {
+    const QStringList args = {"run", "candidates-at-distance", "--quick", "--json"};
+    const Run one = runEval(args + QStringList{"--jobs", "1"});
+    const Run two = runEval(args + QStringList{"--jobs", "2"});
+    QVERIFY2(one.exit_code == 0 && two.exit_code == 0, (one.err + two.err).constData());
+    const QJsonObject a = onlyExperiment(one).value("tables").toObject().value("by_distance").toObject();
+    const QJsonObject b = onlyExperiment(two).value("tables").toObject().value("by_distance").toObject();
+    const QJsonArray ra = a.value("rows").toArray(), rb = b.value("rows").toArray();
+    QCOMPARE(ra.size(), 2);  // --quick: first and last distance
+    QCOMPARE(rb.size(), ra.size());
+    const int ms = column(a, "ms/frame");
+    for (int i = 0; i < ra.size(); ++i) {
+      QJsonArray x = ra.at(i).toArray(), y = rb.at(i).toArray();
+      x.removeAt(ms);
+      y.removeAt(ms);
+      QCOMPARE(x, y);
+    }
+  }
+
+  void facePerson_withoutSkills_skippedWithReason() {
+    const Run r = runEval({"run", "face-person", "--quick", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("skipped"));
+    QVERIFY(ex.value("message").toString().contains("needs skills"));
+  }
+
+  void unknownScenario_refused_namingIt() {
+    const Run r = runEval({"run", "no-such-scenario"});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY(r.err.contains("no-such-scenario"));
+    QVERIFY(r.err.contains("candidates-at-distance"));  // lists what exists
+  }
+
+  void badOptions_refused_withReason_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("jobs 0") << QStringList{"run", "crowd", "--jobs", "0"} << "--jobs";
+    QTest::newRow("set without =") << QStringList{"run", "crowd", "--set", "d"} << "NAME=VALUE";
+    QTest::newRow("undeclared param") << QStringList{"run", "crowd", "--set", "d=2"} << "not declared";
+    QTest::newRow("unknown option") << QStringList{"run", "crowd", "--fast"} << "unknown option '--fast'";
+    QTest::newRow("no scenario") << QStringList{"run"} << "no scenario";
+    QTest::newRow("ptu policy") << QStringList{"run", "crowd", "--ptu", "up"} << "--ptu";
+  }
+  void badOptions_refused_withReason() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const Run r = runEval(args);
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+  }
+
+  void calibrate_quick_fitsAndNamesTheOptionFields() {
+    const Run r = runEval({"calibrate", "candidates-at-distance", "--quick", "--set", "d=2", "--max-frames", "10"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QString out = QString::fromUtf8(r.out);
+    QVERIFY(out.contains("candidates.likelihood"));
+    QVERIFY(out.contains("mu_o = "));
+    QVERIFY(out.contains("sigma_o = "));
+    const Run j = runEval({"calibrate", "candidates-at-distance", "--quick", "--set", "d=2", "--max-frames", "10",
+                           "--json"});
+    QVERIFY2(j.exit_code == 0, j.err.constData());
+    const QJsonObject o = QJsonDocument::fromJson(j.out).object();
+    const double mu = o.value("f1_fit").toObject().value("mu_o").toDouble();
+    const double sigma = o.value("f1_fit").toObject().value("sigma_o").toDouble();
+    QVERIFY2(mu > 0 && mu < 2 && sigma > 0 && sigma < 1, j.out.constData());
+    // A person's region at 2 m holds some tenths of a square metre of visible surface.
+    const double or_mean = o.value("or_person").toObject().value("mean").toDouble();
+    QVERIFY2(or_mean > 0.05 && or_mean < 1.5, qPrintable(QString::number(or_mean)));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestHeedEvalRun)
+#include "tst_heed_eval_run.moc"
