@@ -50,6 +50,7 @@ struct McapReader::Impl {
   std::vector<Loc> scanned;  // every message location, when the file was scanned
   std::uint64_t t0 = 0, t1 = 0, count = 0;
   std::vector<std::string> warnings;
+  std::map<std::string, std::map<std::string, std::string>> metadata;
   std::vector<Loc> locs;
   std::size_t cursor = 0;
   long cached = -1;
@@ -92,6 +93,16 @@ struct McapReader::Impl {
     if (!c.ok || channel_at.count(ch.id)) return;
     channel_at[ch.id] = channel_list.size();
     channel_list.push_back(std::move(ch));
+  }
+  void addMetadata(m::Cursor& c) {
+    const std::string name(c.str());
+    m::Cursor mc{c.str()};
+    std::map<std::string, std::string> values;
+    while (mc.ok && mc.left() > 0) {
+      std::string k(mc.str()), v(mc.str());
+      if (mc.ok) values[k] = v;
+    }
+    if (c.ok) metadata[name] = std::move(values);
   }
   void resolveSchemas() {
     for (auto& ch : channel_list) {
@@ -212,6 +223,19 @@ struct McapReader::Impl {
         }
         ck.index_length = b.u64();
         if (b.ok) chunks.push_back(std::move(ck));
+      } else if (op == m::kMetadataIndex) {
+        const auto off = b.u64();
+        const auto len = b.u64();
+        std::string rec;
+        if (b.ok && len >= 9 && len < (64u << 20) && readAt(off, len, rec)) {
+          m::Cursor r{rec};
+          if (r.u8() == m::kMetadata && r.u64() == len - 9) {
+            m::Cursor body{r.rest()};
+            addMetadata(body);
+          } else {
+            warn("metadata at " + at(off) + ": not a metadata record; skipped");
+          }
+        }
       } else if (op == m::kStatistics) {
         count = b.u64();
         b.u16(); b.u32(); b.u32(); b.u32(); b.u32();
@@ -268,13 +292,14 @@ struct McapReader::Impl {
           parseChunkRecords(i, rec, &scanned);
           if (scanned.size() > before) ++good;
         }
-      } else if (op == m::kSchema || op == m::kChannel) {
+      } else if (op == m::kSchema || op == m::kChannel || op == m::kMetadata) {
         if (len < kMaxChunk && readAt(pos + 9, len, rec)) {
           m::Cursor b{rec};
-          if (op == m::kSchema) addSchema(b); else addChannel(b);
+          if (op == m::kSchema) addSchema(b);
+          else if (op == m::kChannel) addChannel(b);
+          else addMetadata(b);
         }
-      } else if (op == m::kHeader || op == m::kMessageIndex || op == m::kAttachment ||
-                 op == m::kMetadata) {
+      } else if (op == m::kHeader || op == m::kMessageIndex || op == m::kAttachment) {
         // not needed to read messages
       } else if (op == m::kMessage) {
         warn("message at " + at(pos) + " outside a chunk: not supported, skipped");
@@ -413,6 +438,7 @@ core::Result<std::unique_ptr<McapReader>> McapReader::open(const std::string& pa
   }
   I.summary = I.readSummary();
   if (!I.summary) {
+    I.metadata.clear();
     I.channel_list.clear();
     I.channel_at.clear();
     I.schemas.clear();
@@ -439,6 +465,9 @@ std::uint64_t McapReader::endTime() const { return impl_->t1; }
 std::uint64_t McapReader::messageCount() const { return impl_->count; }
 bool McapReader::hasSummary() const { return impl_->summary; }
 std::string McapReader::library() const { return impl_->library; }
+const std::map<std::string, std::map<std::string, std::string>>& McapReader::metadata() const {
+  return impl_->metadata;
+}
 const std::vector<std::string>& McapReader::warnings() const { return impl_->warnings; }
 void McapReader::select(const McapReadOptions& options) { impl_->select(options); }
 std::optional<McapMessage> McapReader::next() { return impl_->next(); }

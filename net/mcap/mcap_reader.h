@@ -58,6 +58,8 @@ class McapReader {
   std::uint64_t messageCount() const;
   bool hasSummary() const;            // false: the file was scanned (e.g. cut off)
   std::string library() const;        // Header.library of the writer
+  // Metadata records by name (e.g. the settings of the run that was recorded).
+  const std::map<std::string, std::map<std::string, std::string>>& metadata() const;
   // Problems met so far, each with its byte offset ("chunk at offset 1234: CRC mismatch ...").
   const std::vector<std::string>& warnings() const;
 

@@ -53,6 +53,8 @@ struct McapWriter::Impl {
   std::chrono::steady_clock::time_point chunk_opened;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;
   std::vector<ChunkIndex> chunk_indexes;
+  struct MetadataIndex { std::uint64_t offset, length; std::string name; };
+  std::vector<MetadataIndex> metadata_indexes;
   std::string scratch, compressed;
   McapWriterStats stats;
   std::uint64_t t_min = ~0ull, t_max = 0;
@@ -170,7 +172,7 @@ struct McapWriter::Impl {
       m::put16(s, static_cast<std::uint16_t>(schemas.size()));
       m::put32(s, static_cast<std::uint32_t>(channels.size()));
       m::put32(s, 0);
-      m::put32(s, 0);
+      m::put32(s, static_cast<std::uint32_t>(metadata_indexes.size()));
       m::put32(s, static_cast<std::uint32_t>(chunk_indexes.size()));
       m::put64(s, stats.messages ? t_min : 0);
       m::put64(s, stats.messages ? t_max : 0);
@@ -196,6 +198,15 @@ struct McapWriter::Impl {
         m::putStr(s, o.zstd_level > 0 ? "zstd" : "");
         m::put64(s, ci.compressed);
         m::put64(s, ci.uncompressed);
+        m::endRecord(s, at);
+      }
+    });
+    group(m::kMetadataIndex, [&] {
+      for (const auto& mi : metadata_indexes) {
+        const auto at = m::beginRecord(s, m::kMetadataIndex);
+        m::put64(s, mi.offset);
+        m::put64(s, mi.length);
+        m::putStr(s, mi.name);
         m::endRecord(s, at);
       }
     });
@@ -291,6 +302,22 @@ core::Status McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time,
   I.stats.message_bytes += data.size();
   if (I.chunk.size() >= I.o.chunk_size) return I.flushChunk();
   return flushIfDue();
+}
+
+core::Status McapWriter::writeMetadata(const std::string& name,
+                                       const std::map<std::string, std::string>& values) {
+  auto& I = *impl_;
+  if (I.closed) return core::makeError("MCAP writer is closed");
+  if (auto st = I.flushChunk(); !st) return st;  // metadata may not sit inside a chunk
+  std::string rec;
+  const auto at = m::beginRecord(rec, m::kMetadata);
+  m::putStr(rec, name);
+  m::putMap(rec, values);
+  m::endRecord(rec, at);
+  const std::uint64_t offset = I.pos;
+  if (auto st = I.put(rec, true); !st) return st;
+  I.metadata_indexes.push_back({offset, rec.size(), name});
+  return {};
 }
 
 core::Status McapWriter::flushIfDue() {

@@ -49,6 +49,9 @@ class McapWriter {
   // Times in ns. publish_time 0 = log_time. sequence 0 = per-channel counter.
   core::Status write(std::uint16_t channel_id, std::uint64_t log_time, std::string_view data,
                      std::uint64_t publish_time = 0, std::uint32_t sequence = 0);
+  // A Metadata record (between chunks; indexed in the summary), e.g. the run's settings.
+  core::Status writeMetadata(const std::string& name,
+                             const std::map<std::string, std::string>& values);
   // Closes the open chunk if it is older than chunk_max_duration (call from an idle loop).
   core::Status flushIfDue();
   core::Status flush();  // closes the open chunk now

@@ -38,6 +38,10 @@ std::uint64_t RecordingReader::count(const std::string& topic) const {
   const auto* c = mcap_->channelByTopic(topic);
   return c ? c->message_count : 0;
 }
+std::map<std::string, std::string> RecordingReader::metadata(const std::string& name) const {
+  auto it = mcap_->metadata().find(name);
+  return it == mcap_->metadata().end() ? std::map<std::string, std::string>{} : it->second;
+}
 std::vector<std::string> RecordingReader::warnings() const {
   auto w = mcap_->warnings();
   w.insert(w.end(), decode_warnings_.begin(), decode_warnings_.end());

@@ -4,6 +4,7 @@
 // order. Undecodable messages are skipped and reported in warnings() with their time.
 // Threading: one thread at a time.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,8 @@ class RecordingReader {
   double startTime() const;  // s
   double endTime() const;    // s
   std::uint64_t count(const std::string& topic) const;
+  // A metadata record written with SessionRecorder::writeMetadata (empty if absent).
+  std::map<std::string, std::string> metadata(const std::string& name) const;
   // The reader's warnings (damaged chunks, missing summary) and undecodable messages.
   std::vector<std::string> warnings() const;
 

@@ -38,8 +38,12 @@ core::Status SessionRecorderOptions::validate() const {
 }
 
 struct SessionRecorder::Impl {
+  struct Metadata {
+    std::string name;
+    std::map<std::string, std::string> values;
+  };
   using Item = std::variant<core::SensorFrame, core::PerceptionResult, RobotState, EventMessage,
-                            LogMessage>;
+                            LogMessage, Metadata>;
   SessionRecorderOptions o;
   mutable std::mutex mu;
   std::condition_variable cv;
@@ -142,6 +146,8 @@ struct SessionRecorder::Impl {
     return put("/foxglove/log", foxglove::Log::descriptor(), l.stamp, detail::foxgloveLog(l));
   }
 
+  core::Status write(const Metadata& m) { return writer->writeMetadata(m.name, m.values); }
+
   void run() {
     std::deque<std::pair<Item, std::size_t>> batch;
     while (true) {
@@ -223,6 +229,10 @@ bool SessionRecorder::writePerception(const core::PerceptionResult& r) {
 }
 bool SessionRecorder::writeRobotState(const RobotState& s) { return impl_->push(s, 256); }
 bool SessionRecorder::writeEvent(const EventMessage& e) { return impl_->push(e, 256); }
+bool SessionRecorder::writeMetadata(const std::string& name,
+                                    const std::map<std::string, std::string>& values) {
+  return impl_->push(Impl::Metadata{name, values}, 256);
+}
 bool SessionRecorder::writeLog(const LogMessage& l) { return impl_->push(l, l.message.size()); }
 bool SessionRecorder::writeLog(double stamp, LogLevel level, const std::string& message,
                                const std::string& name) {

@@ -7,6 +7,7 @@
 // own thread. A chunk reaches the OS at least every mcap.chunk_max_duration (1 s), so a
 // kill -9 loses at most about the last second.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -59,6 +60,9 @@ class SessionRecorder {
   bool writeLog(const LogMessage& log);
   bool writeLog(double stamp, LogLevel level, const std::string& message,
                 const std::string& name = "heed");
+  // Settings of the recorded run (e.g. "heed.run": scenario, options) as an MCAP Metadata
+  // record, so that a replay can rebuild them.
+  bool writeMetadata(const std::string& name, const std::map<std::string, std::string>& values);
   // Drains the queue, writes the summary and closes the file. Idempotent.
   core::Status close();
   SessionRecorderStats stats() const;

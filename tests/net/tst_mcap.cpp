@@ -32,6 +32,7 @@ std::vector<std::uint64_t> writeSample(const std::string& path, int zstd_level) 
   const std::uint16_t ch[3] = {(*w)->addChannel(s, "a", "json"), (*w)->addChannel(s, "b", "json"),
                                (*w)->addChannel(0, "c", "raw", {{"k", "v"}})};
   std::vector<std::uint64_t> ends;
+  (void)(*w)->writeMetadata("run", {{"scenario", "interest"}});
   for (int i = 0; i < 60; ++i) {
     auto st = (*w)->write(ch[i % 3], 1'000'000'000ull + i * 10'000'000ull, payload(i));
     if (!st) qFatal("%s", st.message().c_str());
@@ -66,6 +67,7 @@ class TestMcap : public QObject {
     QVERIFY(rd.hasSummary());
     QVERIFY(rd.warnings().empty());
     QCOMPARE(rd.library(), std::string("heed"));
+    QCOMPARE(rd.metadata().at("run").at("scenario"), std::string("interest"));
     QCOMPARE(rd.channels().size(), std::size_t(3));
     QCOMPARE(rd.messageCount(), std::uint64_t(60));
     QCOMPARE(rd.startTime(), 1'000'000'000ull);
@@ -111,6 +113,7 @@ class TestMcap : public QObject {
     QVERIFY(!(*r)->hasSummary());
     QCOMPARE((*r)->messageCount(), std::uint64_t(40));
     QCOMPARE((*r)->channels().size(), std::size_t(3));
+    QCOMPARE((*r)->metadata().at("run").at("scenario"), std::string("interest"));
     const auto& w = (*r)->warnings();
     QVERIFY(!w.empty());
     const QString all_w = QString::fromStdString(w.front() + "|" + w.back());

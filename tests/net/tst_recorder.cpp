@@ -62,6 +62,7 @@ class TestRecorder : public QObject {
     for (int i = 0; i < kLogs; ++i)
       QVERIFY(rec.writeLog(100.0 + i * 0.1, net::LogLevel::Info, "log line " + std::to_string(i)));
     QVERIFY(rec.writeEvent({100.5, "tracker", "PersonDetected", "person 10 detected", 10, {}}));
+    QVERIFY(rec.writeMetadata("heed.run", {{"scenario", "interest"}, {"seed", "7"}}));
     QVERIFY2(rec.close().ok(), rec.stats().last_error.c_str());
     const auto s = rec.stats();
     QCOMPARE(s.dropped, std::uint64_t(0));
@@ -92,6 +93,8 @@ class TestRecorder : public QObject {
     QCOMPARE((*r)->count("/tf"), std::uint64_t(2 * kFrames));
     QCOMPARE((*r)->startTime(), 100.0);
     QVERIFY(std::abs((*r)->endTime() - (100.0 + (kFrames - 1) / 30.0)) < 1e-6);
+    QCOMPARE((*r)->metadata("heed.run").at("scenario"), std::string("interest"));
+    QVERIFY((*r)->metadata("absent").empty());
     bool foxglove_schema = false;
     for (const auto& c : (*r)->channels()) foxglove_schema |= c.schema == "foxglove.SceneUpdate";
     QVERIFY(foxglove_schema);
@@ -181,6 +184,7 @@ class TestRecorder : public QObject {
       ::close(fds[0]);
       net::SessionRecorder rec;
       if (!rec.open(path)) ::_exit(1);
+      rec.writeMetadata("heed.run", {{"mode", "kill"}});
       for (int i = 0;; ++i) {
         core::SensorFrame f = test::stereoFrame(i * 0.01, 0);
         rec.writeSensorFrame(f);
@@ -200,6 +204,7 @@ class TestRecorder : public QObject {
     QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
     QVERIFY(!(*r)->mcap().hasSummary());
     QVERIFY(!(*r)->warnings().empty());
+    QCOMPARE((*r)->metadata("heed.run").at("mode"), std::string("kill"));
     double last_read = -1;
     int n = 0;
     while (auto f = (*r)->nextSensorFrame()) {
