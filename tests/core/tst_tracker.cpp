@@ -274,7 +274,7 @@ class TestTracker : public QObject {
     std::vector<TrackEvent> ev;
     t.update(0.0, {candidate({3.0, 1.0}, {}, true)}, ev);
     // Robot at (1, 1) facing +y: the person 2 m ahead (x) → base (0, −2).
-    t.update(0.1, {}, ev, Eigen::Vector3d(1.0, 1.0, M_PI / 2));
+    t.update(0.1, {}, ev, Eigen::Vector3d(1.0, 1.0, 1.5707963267948966));
     QVERIFY((t.tracks()[0].base - Eigen::Vector2d(0.0, -2.0)).norm() < 1e-9);
   }
 };
