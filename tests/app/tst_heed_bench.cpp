@@ -156,7 +156,7 @@ class TestHeedBench : public QObject {
   }
 
   void perceptionTable_tinyRun_printsStagesPapersAndGoals() {
-    const Run r = runBench({"perception", "--frames", "2"});
+    const Run r = runBench({"perception", "--frames", "2", "--scenario", "none"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QString out = QString::fromUtf8(r.out);
     for (const char* s : {"cv::setNumThreads(1)", "Per stage", "stereo (SGBM + depth)",
