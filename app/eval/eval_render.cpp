@@ -114,6 +114,9 @@ int run(const std::vector<std::string>& args) {
   } else {
     write("color", f.color);
     write("depth_mm", f.depth);
+    cv::Mat m;
+    f.depth.convertTo(m, CV_32FC1, f.depth.type() == CV_16UC1 ? f.rgbd.depth_scale : 1.0);
+    write("depth_vis", depthVis(m, 8.0));
   }
   write("depth_truth_vis", depthVis(frame->truth.depth, 8.0));
   cv::Mat ids;

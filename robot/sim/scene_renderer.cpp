@@ -88,7 +88,7 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
   const RenderMaterial& m = materials_[p.material];
   // World normal.
   float ln[3] = {h.nx, h.ny, h.nz};
-  if (p.shape == Shape::Ellipsoid) {
+  if (p.shape == Shape::Ellipsoid || p.shape == Shape::Cylinder) {  // gradients: normalise
     const float s = 1.0f / std::sqrt(ln[0] * ln[0] + ln[1] * ln[1] + ln[2] * ln[2] + 1e-20f);
     ln[0] *= s; ln[1] *= s; ln[2] *= s;
   }

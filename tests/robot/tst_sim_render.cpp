@@ -77,7 +77,7 @@ class TestSimRender : public QObject {
     }
     QVERIFY(frames >= 6);
     qInfo("subject %d %s: face found in %d of %d frames at 1 m", subject, qPrintable(size), found, frames);
-    QVERIFY2(4 * found >= 3 * frames, qPrintable(QString("%1 of %2").arg(found).arg(frames)));
+    QVERIFY2(found >= frames - 1, qPrintable(QString("%1 of %2").arg(found).arg(frames)));
   }
 
   void sgbm_recoversRenderedDepth_atTwoMetres() {
