@@ -132,6 +132,48 @@ class TestTracker : public QObject {
     QVERIFY(bhattacharyya(byId(t, id_a)->color, green) < bhattacharyya(byId(t, id_a)->color, yellow));
   }
 
+  // They walk towards each other, stand side by side 4 cm apart for 1 s (same noise draw
+  // for both: the motion model forgets where they came from), then walk on past each other.
+  // Right after they part, position alone favours swapping the two; colour keeps them apart.
+  // The same scene with identical clothes does swap them: colour is what decides.
+  void crossing_pauseSideBySide_colourDecides() {
+    for (const bool same_clothes : {false, true}) {
+      MultiPersonTracker t;
+      std::vector<TrackEvent> ev;
+      const ColorModel green = clothes(40, 180, 40);
+      const ColorModel other = same_clothes ? green : clothes(200, 60, 20);
+      std::mt19937 rng(3);
+      std::normal_distribution<double> n(0.0, 0.03);
+      auto path = [](double t, double side) {  // side −1: from the right, +1: from the left
+        double y;
+        if (t < 1.5) y = side * (-1.5 + 0.98 * t);   // 0.98 m/s towards the middle
+        else if (t < 2.5) y = side * -0.02;          // stand 1 s, 4 cm apart
+        else y = side * (-0.02 + 0.98 * (t - 2.5));  // and walk on
+        return Eigen::Vector2d(2.0, y);
+      };
+      int id_a = -1, id_b = -1;
+      bool swapped = false;
+      for (int k = 0; k <= 40; ++k) {
+        const double tk = k * kDt;
+        const Eigen::Vector2d e(n(rng), n(rng));
+        t.update(tk, {candidate(path(tk, 1) + e, green), candidate(path(tk, -1) + e, other)}, ev);
+        QCOMPARE(int(t.tracks().size()), 2);
+        if (k == 0) {
+          id_a = t.tracks()[0].id;
+          id_b = t.tracks()[1].id;
+        }
+        if (byId(t, id_a)->candidate_index != 0) swapped = true;
+      }
+      if (same_clothes) {
+        QVERIFY2(swapped, "with identical clothes the scene is meant to be ambiguous");
+      } else {
+        QVERIFY2(!swapped, "ids swapped although the clothes differ");
+        QCOMPARE(trackNearest(t, path(4.0, 1)), id_a);
+        QCOMPARE(trackNearest(t, path(4.0, -1)), id_b);
+      }
+    }
+  }
+
   void hiddenOneSecond_keptPredicted_reassociatedSameId() {
     MultiPersonTracker t;
     std::vector<TrackEvent> ev;
