@@ -26,8 +26,8 @@ Status TrackerOptions::validate() const {
     return bad("color_update (lambda_c) must be in [0, 1], got " + std::to_string(color_update));
   if (!positive(initial_velocity_sigma))
     return bad("initial_velocity_sigma (m/s) must be > 0, got " + std::to_string(initial_velocity_sigma));
-  // The gate must be reachable by a fresh track: its best S (perfect match) is the
-  // normaliser with p = r, so θv has to stay below it.
+  // The gate must be reachable: no track does better than a perfect match with p = r
+  // (P → 0), whose S is the normaliser, so θv has to stay below it.
   const double best = 1.0 / (kTwoPi32 * r2 * sigma_c);
   if (gate >= best)
     return bad("gate " + std::to_string(gate) + " can never be passed: the largest likelihood with r2 = " +

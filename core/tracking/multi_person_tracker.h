@@ -14,7 +14,8 @@
 // match anything. A new track therefore starts with position variance r² (what one
 // measurement tells) and velocity standard deviation initial_velocity_sigma (0.5 m/s): at
 // 10 Hz its first predicted p is ≈ 0.15 m and the gate radius ≈ 0.37 m; at 4 Hz p ≈ 0.2 m
-// and the radius ≈ 0.45 m (enough for walking speed), and colour may add to the distance.
+// and the radius ≈ 0.43 m (enough for walking speed); a colour mismatch shrinks both. A
+// larger initial velocity σ would open the gate wider but close it sooner at low frame rates.
 // A missing colour model (candidate or track) makes the colour term uninformative (B = 0).
 //
 // Not thread-safe: one tracker per pipeline, called from one thread.

@@ -256,6 +256,30 @@ class TestTracker : public QObject {
     QVERIFY(!t.tracks()[0].face_this_frame);
   }
 
+  // The gate on the density S: a fresh track (P = r², so p² = P + r² = 0.02 m²) accepts a candidate 0.2 m away in
+  // the next frame, rejects one 0.6 m away (a new track starts) and rejects a colour
+  // mismatch at the same place.
+  void gate_freshTrack_acceptsNearRejectsFarAndWrongColour() {
+    const ColorModel red = clothes(30, 30, 200), blue = clothes(200, 60, 20);
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    t.update(0.0, {candidate({2.0, 0.0}, red)}, ev);
+    // Best S of a fresh track = 1/((2π)^{3/2} p_x p_y σc) = 1/(15.75 · 0.02 · 0.3) ≈ 10.6.
+    QVERIFY(std::abs(t.likelihood(t.tracks()[0], candidate({2.0, 0.0}, red)) -
+                     1.0 / (std::pow(2 * 3.14159265358979323846, 1.5) * 0.02 * 0.3)) < 1e-9);
+    t.update(0.1, {candidate({2.2, 0.0}, red)}, ev);
+    QCOMPARE(int(t.tracks().size()), 1);
+    QVERIFY(t.tracks()[0].matched);
+    MultiPersonTracker far;
+    far.update(0.0, {candidate({2.0, 0.0}, red)}, ev);
+    far.update(0.1, {candidate({2.6, 0.0}, red)}, ev);
+    QCOMPARE(int(far.tracks().size()), 2);
+    MultiPersonTracker colour;
+    colour.update(0.0, {candidate({2.0, 0.0}, red)}, ev);
+    colour.update(0.1, {candidate({2.0, 0.0}, blue)}, ev);
+    QCOMPARE(int(colour.tracks().size()), 2);
+  }
+
   void requireFaceOff_confirmsAtOnce() {
     TrackerOptions o;
     o.require_face = false;
