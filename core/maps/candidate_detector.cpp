@@ -33,15 +33,15 @@ namespace heed::core {
 // heads (a flat top counts as one head at its centre); each map cell belongs to its
 // nearest distinct head within ζ_R/2 + head_peak_radius, or to none.
 //
-// Each greedy step then anchors c* to the highest unclaimed head inside R(c*) and keeps
-// only the region's cells that belong to that head (or to none): the candidate's position
-// is the O-weighted centroid of those cells, re-centred refine_iterations times (mean
-// shift, so a maximum at a person's edge still yields the person's centre), its OR and HR
-// are summed / maximised over them, and only those cells are suppressed — the neighbour's
-// cells stay available to the next step. A cell counts for one candidate at most. A region
-// holding only heads claimed already is a part of a person found before: it is suppressed
-// without a new candidate. A region with no
-// head at all (e.g. a person shorter than min_head_height) behaves exactly as in SPEC §4.
+// Each greedy step then anchors c* to the head that owns it and keeps only the region's
+// cells that belong to that head (or to no head): the candidate's position is the
+// O-weighted centroid of those cells, re-centred refine_iterations times (mean shift, so a
+// maximum at a person's edge still yields the person's centre), its OR and HR are summed /
+// maximised over them, and only those cells (and those of persons handled already) are
+// suppressed — the neighbour's cells stay available to the next step. A cell counts for one
+// candidate at most. A maximum inside the territory of a head handled already is skipped
+// at once. A maximum owned by no head (e.g. a person shorter than min_head_height) behaves
+// exactly as in SPEC §4, on the cells of no head.
 // A single person has one distinct head, so the rule never splits one person.
 
 namespace {
@@ -220,18 +220,11 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
     const int idx = order_[next];
     if (work_l_.ptr<float>()[idx] == kSuppressed) continue;
     const cv::Point c(idx % cols, idx / cols);
-    near_heads_.clear();
-    for (int i = 0; i < static_cast<int>(heads_.size()); ++i)
-      if (std::abs(heads_[i].x - c.x) <= r && std::abs(heads_[i].y - c.y) <= r)
-        near_heads_.push_back(i);
-    int anchor = kNone;
-    bool claimed_inside = false;
-    for (int i : near_heads_) {
-      if (head_owner_[i] != kNone) {
-        claimed_inside = true;
-      } else if (anchor == kNone || head_height_[i] > head_height_[anchor]) {
-        anchor = i;
-      }
+    // c* belongs to the person of the head that owns it; a person handled already is done.
+    const int anchor = owner(c.y, c.x);
+    if (anchor != kNone && head_owner_[anchor] != kNone) {
+      work_l_.ptr<float>()[idx] = kSuppressed;
+      continue;
     }
     // Cells of a window that this step owns: those of the anchor head or of no head.
     // Cells already given to a candidate are never counted twice.
@@ -240,19 +233,15 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
       const int o = owner(y, x);
       return o == kNone || o == anchor;
     };
-    auto suppress = [&](cv::Point centre, bool also_claimed) {
+    auto suppress = [&](cv::Point centre) {
       for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y)
         for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x) {
           const int o = owner(y, x);
-          if (o == kNone || o == anchor || (also_claimed && head_owner_[o] != kNone))
+          if (o == kNone || o == anchor || head_owner_[o] != kNone)
             work_l_.at<float>(y, x) = kSuppressed;
         }
       work_l_.at<float>(c) = kSuppressed;  // always progress
     };
-    if (anchor == kNone && claimed_inside) {  // part of a person found already
-      suppress(c, true);
-      continue;
-    }
     // O-weighted centroid over the owned cells of R(centre), re-centred (mean shift).
     cv::Point centre = c;
     double mr = c.y, mc = c.x, sum_o = 0;
@@ -285,8 +274,8 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
           hrv = std::max(hrv, hgt.at<float>(y, x));
         }
     const double lv = likelihood_.likelihood(orv, hrv);
-    suppress(c, false);
-    suppress(centre, false);
+    suppress(c);
+    suppress(centre);
     const bool accepted = sum_o > 0 && lv >= options_.theta_min;
     if (anchor != kNone) head_owner_[anchor] = accepted ? n : kRejected;
     if (!accepted) continue;  // its own cells are not a person

@@ -61,7 +61,6 @@ class CandidateDetector {
   std::vector<float> head_height_;
   std::vector<std::array<double, 3>> plateau_;  // Σx, Σy, n of a head's flat top
   std::vector<int> head_owner_;  // candidate index that claimed the head, −1 = free
-  std::vector<int> near_heads_;
   std::vector<unsigned> visit_;
   unsigned stamp_ = 0;
   std::vector<int> stack_;

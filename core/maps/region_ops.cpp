@@ -63,11 +63,46 @@ void RegionOps::regionMax(const cv::Mat& src, int k, cv::Mat& dst) {
     src.copyTo(dst);
     return;
   }
-  for (int y = 0; y < src.rows; ++y)
-    runningMax(src.ptr<float>(y), src.cols, 1, k, tmp_.ptr<float>(y), line_, g_, h_);
-  const int stride = static_cast<int>(tmp_.step1());
-  for (int x = 0; x < src.cols; ++x)
-    runningMax(tmp_.ptr<float>() + x, src.rows, stride, k, dst.ptr<float>() + x, line_, g_, h_);
+  const int rows = src.rows, cols = src.cols, r = k / 2;
+  for (int y = 0; y < rows; ++y)
+    runningMax(src.ptr<float>(y), cols, 1, k, tmp_.ptr<float>(y), line_, g_, h_);
+  // Vertical pass: the same recurrence with whole rows as the elements, so that memory is
+  // read row by row (cache-friendly, vectorisable) rather than down strided columns.
+  const int padded = ((rows + 2 * r + k - 1) / k) * k;
+  gv_.create(padded, cols, CV_32FC1);
+  hv_.create(padded, cols, CV_32FC1);
+  ninf_.resize(static_cast<size_t>(cols));
+  std::fill(ninf_.begin(), ninf_.end(), -std::numeric_limits<float>::infinity());
+  auto srow = [&](int j) -> const float* {
+    const int y = j - r;
+    return (y >= 0 && y < rows) ? tmp_.ptr<float>(y) : ninf_.data();
+  };
+  for (int j = 0; j < padded; ++j) {
+    const float* s = srow(j);
+    float* g = gv_.ptr<float>(j);
+    if (j % k == 0) {
+      std::copy(s, s + cols, g);
+    } else {
+      const float* gp = gv_.ptr<float>(j - 1);
+      for (int x = 0; x < cols; ++x) g[x] = std::max(gp[x], s[x]);
+    }
+  }
+  for (int j = padded - 1; j >= 0; --j) {
+    const float* s = srow(j);
+    float* h = hv_.ptr<float>(j);
+    if (j % k == k - 1) {
+      std::copy(s, s + cols, h);
+    } else {
+      const float* hn = hv_.ptr<float>(j + 1);
+      for (int x = 0; x < cols; ++x) h[x] = std::max(hn[x], s[x]);
+    }
+  }
+  for (int y = 0; y < rows; ++y) {
+    const float* h = hv_.ptr<float>(y);
+    const float* g = gv_.ptr<float>(y + 2 * r);
+    float* out = dst.ptr<float>(y);
+    for (int x = 0; x < cols; ++x) out[x] = std::max(h[x], g[x]);
+  }
 }
 
 }  // namespace heed::core

@@ -21,8 +21,8 @@ class RegionOps {
   void regionMax(const cv::Mat& src, int k, cv::Mat& dst);
 
  private:
-  cv::Mat integral_, tmp_;
-  std::vector<float> g_, h_, line_;
+  cv::Mat integral_, tmp_, gv_, hv_;
+  std::vector<float> g_, h_, line_, ninf_;
 };
 
 }  // namespace heed::core
