@@ -86,12 +86,16 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
   double scale = 1.0;
   if (bounded && lo_px < options_.min_face_px)
     scale = std::min(options_.max_upscale, options_.min_face_px / std::max(lo_px, 1e-6));
+  // Near faces are large: scanning them at full resolution costs much and finds nothing more,
+  // so the ROI is shrunk until the smallest expected face is 2 × min_face_px.
+  if (bounded && lo_px > 2.0 * options_.min_face_px) scale = 2.0 * options_.min_face_px / lo_px;
   if (!bounded && std::min(roi.width, roi.height) < 2 * options_.min_face_px)
     scale = std::min(options_.max_upscale,
                      2.0 * options_.min_face_px / std::min(roi.width, roi.height));
   const cv::Mat* src = &s.grey;
-  if (scale > 1.0) {
-    cv::resize(s.grey, s.scaled, cv::Size(), scale, scale, cv::INTER_LINEAR);
+  if (scale != 1.0) {
+    cv::resize(s.grey, s.scaled, cv::Size(), scale, scale,
+               scale > 1.0 ? cv::INTER_LINEAR : cv::INTER_AREA);
     if (options_.equalize) cv::equalizeHist(s.scaled, s.scaled);
     src = &s.scaled;
   } else if (options_.equalize) {

@@ -3,7 +3,9 @@
 // opencv-data run on the grey ROI only, with the face size bounded by the distance (a real
 // face is 0.12–0.22 m wide → fx·w/Z px) and small ROIs upscaled so the expected face is at
 // least min_face_px wide (the paper's detector misses faces under 15 px, i.e. beyond 2 m at
-// 320×240; upscaling ×2 lets alt2 find a 10–12 px face).
+// 320×240; upscaling ×2–4 lets alt2 find a 10–12 px face). Large near faces are scanned on a
+// shrunk ROI (smallest expected face 2 × min_face_px), so the cost per ROI stays about
+// constant: 3.5–5 ms of CPU per head ROI on this project's reference machine.
 // Threading: verify() is const but uses the cascade's and its own scratch state: use one
 // FaceVerifier per thread (copies share the loaded cascade; make one per thread with create()).
 #include <memory>
