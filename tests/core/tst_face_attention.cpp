@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/attention/face_attention.h"
+#include "core/faces/face_verifier.h"
 
 using namespace heed::core;
 
@@ -102,6 +103,37 @@ class TestFaceAttention : public QObject {
     qInfo("%s: covered attention %.3f", qPrintable(QTest::currentDataTag()), away);
     QVERIFY(away <= 0.3);
     QVERIFY(away >= 0.0);
+  }
+
+  // End to end as in the pipeline: the skin model comes from the face the verifier found.
+  void photo_modelFromVerifiedFace_frontalHigh_data() { photo_data(); }
+  void photo_modelFromVerifiedFace_frontalHigh() {
+    QFETCH(QString, path);
+    QFETCH(QRect, face);
+    cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
+    if (img.empty()) QSKIP("public-domain photo missing: install python-matplotlib-data / python3-skimage");
+    auto verifier = FaceVerifier::create();
+    if (!verifier.ok()) QSKIP("face cascade missing (Debian package opencv-data)");
+    const double z = kFx * kFaceWidth / face.width();
+    const cv::Rect roi = headRoiAround(cv::Rect(face.x(), face.y(), face.width(), face.height()),
+                                       img.size());
+    auto found = verifier->verify(img, roi, z, kFx);
+    QVERIFY(found.has_value());
+    FaceAttentionOptions o;
+    o.smoothing = 0;
+    FaceAttention fa(o);
+    PersonCandidate c;
+    c.distance = z;
+    c.head_roi = roi;
+    c.face = true;
+    c.face_rect = *found;
+    std::vector<Track> tracks(1);
+    tracks[0].matched = true;
+    tracks[0].candidate_index = 0;
+    fa.update(img, tracks, {c}, intrinsics(img), 0.0);
+    qInfo("%s: attention %.3f with the detector's face box", qPrintable(QTest::currentDataTag()),
+          tracks[0].attention);
+    QVERIFY(tracks[0].attention >= 0.7);
   }
 
   void smoothing_emaOverTime() {
