@@ -238,6 +238,7 @@ int run(const std::vector<std::string>& args) {
   }
   const long n_frames = static_cast<long>(minutes * 60 * 30);
   Stopwatch ws;
+  CpuStopwatch wcpu;  // the writer is single-threaded: its CPU time is the cost on an idle core
   std::uint64_t message_bytes = 0;
   {
     auto w = net::McapWriter::open(file);
@@ -263,9 +264,12 @@ int run(const std::vector<std::string>& args) {
     }
   }
   const double write_s = ws.elapsedMs() / 1e3;
+  const double write_cpu_s = wcpu.elapsedMs() / 1e3;
   const double file_mb = fs::file_size(file) / 1e6;
   const double write_mbs = message_bytes / 1e6 / write_s;
-  goals.push_back({"MCAP write throughput (messages before compression)", write_mbs, 200, "MB/s", true});
+  Goal wg{"MCAP write throughput (messages before compression)", write_mbs, 200, "MB/s", true};
+  wg.measured_cpu = message_bytes / 1e6 / write_cpu_s;
+  goals.push_back(wg);
 
   Stopwatch os;
   auto rd = net::McapReader::open(file);
@@ -301,6 +305,7 @@ int run(const std::vector<std::string>& args) {
   mj.set("file_mb", file_mb);
   mj.set("write_s", write_s);
   mj.set("write_mb_per_s", write_mbs);
+  mj.set("write_mb_per_cpu_s", message_bytes / 1e6 / write_cpu_s);
   mj.set("open_ms", open_ms);
   mj.set("read_all_s", read_s);
   mj.set("read_mb_per_s", read_bytes / 1e6 / read_s);
@@ -324,6 +329,7 @@ int run(const std::vector<std::string>& args) {
     m.addRow({"message bytes (MB)", formatNumber(message_bytes / 1e6, 1)});
     m.addRow({"file (MB, zstd 1)", formatNumber(file_mb, 1)});
     m.addRow({"write (MB/s of messages)", formatNumber(write_mbs, 1)});
+    m.addRow({"write (MB per CPU second)", formatNumber(message_bytes / 1e6 / write_cpu_s, 1)});
     m.addRow({"open (ms, summary)", formatNumber(open_ms, 2)});
     m.addRow({"read all (s)", formatNumber(read_s, 2)});
     m.addRow({"read (MB/s)", formatNumber(read_bytes / 1e6 / read_s, 1)});
