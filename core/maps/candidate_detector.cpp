@@ -58,7 +58,7 @@ Status CandidateOptions::validate() const {
   if (max_candidates < 1 || max_candidates > 250)
     return makeError("candidates: max_candidates must be in [1, 250] (got " +
                      std::to_string(max_candidates) + ")");
-  for (double v : {head_peak_radius, min_head_height, max_head_height, saddle_drop, min_head_separation,
+  for (double v : {head_peak_radius, min_head_height, max_head_height, saddle_drop, surface_offset, min_head_separation,
                    head_box_width, head_box_height, head_roi_scale, head_band, head_width_min,
                    head_width_max})
     if (!std::isfinite(v) || v < 0)
@@ -286,6 +286,10 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
     if (static_cast<int>(out.size()) <= n) out.emplace_back();
     PersonCandidate& cand = out[static_cast<size_t>(n)];
     cand.base = maps.grid.cellCentre(mr, mc);
+    if (options_.surface_offset > 0) {
+      const Eigen::Vector2d ray = cand.base - camera_xy;
+      if (ray.norm() > 1e-6) cand.base += options_.surface_offset * ray.normalized();
+    }
     cand.odom = cand.base;
     cand.occupancy_region = orv;
     cand.height_region = hrv;

@@ -20,6 +20,13 @@ struct CandidateOptions {
   double saddle_drop = 0.15;          // m, a second head stands this much above the saddle
   double min_head_separation = 0.25;  // m, two heads are never closer (head width ~0.2 m)
   int refine_iterations = 3;          // O-weighted centroid re-centring steps
+  // The O-weighted centroid lies on the visible surface. O weighs each point by the
+  // fronto-parallel area it covers, so for a body of radius ρ seen from afar that centroid
+  // lies ∫ρcos²φ dφ / ∫cos φ dφ = (π/4)·ρ in front of the body's axis; a torso of half-depth
+  // ρ ≈ 0.15 m gives 0.12 m. The candidate is moved that far away from the camera along
+  // the floor ray, so that its position is the person's centre (what tracking and ground
+  // truth use). 0 reports the centroid itself.
+  double surface_offset = 0.12;       // m
   // Head ROI (SPEC §5): a box head_box_width × head_box_height whose top is at HR.
   double head_box_width = 0.25;   // m
   double head_box_height = 0.30;  // m

@@ -56,8 +56,9 @@ class TestCandidates : public QObject {
   Q_OBJECT
  private slots:
   void personSizedColumn_oneCandidateAtItsCentre() {
-    // 0.45 m wide, 0.25 m deep, 1.75 m tall, straight ahead: the camera sees its front face,
-    // whose centre is where the O-weighted centroid must land (within one cell).
+    // 0.45 m wide, 0.25 m deep, 1.75 m tall, straight ahead: the camera sees its front face;
+    // the O-weighted centroid lands there, and surface_offset (0.12 m) moves it back to the
+    // column's centre (0.125 m behind the face), within one cell.
     const cv::Vec3b red(30, 30, 200);
     const Run r = detect({heed::test::box(3.0, -0.225, 0, 3.25, 0.225, 1.75, red)});
     QCOMPARE(r.candidates.size(), size_t(1));
@@ -65,10 +66,10 @@ class TestCandidates : public QObject {
     qInfo("column: candidate (%.3f, %.3f) OR %.3f m² HR %.3f L %.3f", c.base.x(), c.base.y(),
           c.occupancy_region, c.height_region, c.likelihood);
     QVERIFY(std::abs(c.base.y()) <= kCell);
-    QVERIFY(std::abs(c.base.x() - 3.0) <= kCell);
+    QVERIFY(std::abs(c.base.x() - 3.125) <= kCell);
     QVERIFY(std::abs(c.occupancy_region - 0.45 * 1.25) < 0.03);  // visible area above h_min
     QVERIFY(std::abs(c.height_region - 1.75) < 0.01);
-    QVERIFY(std::abs(c.distance - 3.0) < 0.05);
+    QVERIFY(std::abs(c.distance - 3.125) < 0.05);
     // Its image box holds the projected front face; its colour model is the box's colour.
     const cv::Point tl = project(r, {3.0, 0.2, 1.7}), br = project(r, {3.0, -0.2, 0.55});
     QVERIFY(c.bbox.contains(tl) && c.bbox.contains(br));
@@ -104,10 +105,10 @@ class TestCandidates : public QObject {
     const Run r = detect(heed::test::person(x, y, height, {200, 60, 60}));
     QCOMPARE(r.candidates.size(), size_t(1));
     const auto& c = r.candidates[0];
-    // The centroid lies on the visible half of the 0.2 m-radius body, between its front and
-    // its axis.
+    // Near the axis of the 0.2 m-radius body (its visible-surface centroid lies π/4·0.2 m in
+    // front of the axis, surface_offset moves it back by 0.12 m).
     const Eigen::Vector2d axis(x, y);
-    QVERIFY2((c.base - axis).norm() < 0.2, qPrintable(QString("at %1 %2").arg(c.base.x()).arg(c.base.y())));
+    QVERIFY2((c.base - axis).norm() < 0.1, qPrintable(QString("at %1 %2").arg(c.base.x()).arg(c.base.y())));
     QVERIFY(std::abs(c.height_region - height) < 0.03);
     QVERIFY2(c.head_sized, qPrintable(QString("head width %1").arg(c.head_width)));
     // The head ROI holds the projected head.
@@ -128,7 +129,7 @@ class TestCandidates : public QObject {
     for (double y : {0.19, -0.19}) {
       double best = 1e9;
       for (const auto& c : r.candidates) best = std::min(best, (c.base - Eigen::Vector2d(2.4, y)).norm());
-      QVERIFY2(best < 0.2, qPrintable(QString("nearest candidate %1 m away").arg(best)));
+      QVERIFY2(best < 0.15, qPrintable(QString("nearest candidate %1 m away").arg(best)));
     }
   }
 

@@ -64,7 +64,7 @@ class TestPipeline : public QObject {
     auto r = p->process(rgbdFrame(withFloor(heed::test::person(3.0, 0.5, 1.75, {40, 40, 200})), 0));
     QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
     QCOMPARE(r->candidates.size(), size_t(1));
-    QVERIFY((r->candidates[0].base - Eigen::Vector2d(3.0, 0.5)).norm() < 0.2);
+    QVERIFY((r->candidates[0].base - Eigen::Vector2d(3.0, 0.5)).norm() < 0.1);
     QCOMPARE(r->maps.occupancy.size(), cv::Size(200, 200));
     QVERIFY(r->timings.projection > 0 && r->timings.total >= r->timings.projection);
     QCOMPARE(r->timings.stereo, 0.0);
