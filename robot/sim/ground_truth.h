@@ -58,6 +58,7 @@ struct WorldTruth {
   std::vector<PersonTruth> people;
   bool colliding = false;           // robot footprint overlaps an obstacle or person now
   int collisions_total = 0;         // collision onsets since the start
+  std::vector<Collision> collisions;  // the onsets (first 100), with what was hit
 };
 
 struct FrameTruth {

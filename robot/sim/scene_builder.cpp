@@ -95,22 +95,26 @@ core::Status SceneBuilder::build(const Scenario& sc, SceneRenderer& r) {
   };
 
   scenery_.clear();
+  scenery_names_.clear();
   auto floor = material(sc.floor, 0.5f);
   if (!floor) return floor.error();
   Primitive fp = makePrim(Shape::Plane, 0, 0, 0, 0, 0, 0, 0, *floor);
   fp.up = 1;
   scenery_.push_back(fp);
+  scenery_names_.push_back("floor");
   auto ceil = material(sc.ceiling, 0.3f);
   if (!ceil) return ceil.error();
   Primitive cp = makePrim(Shape::Plane, 0, 0, static_cast<float>(sc.ceiling_height), 0, 0, 0, 0, *ceil);
   cp.up = -1;
   scenery_.push_back(cp);
+  scenery_names_.push_back("ceiling");
   for (const auto& w : sc.walls) {
     auto m = material(w.material, 0.4f);
     if (!m) return m.error();
     const Eigen::Vector2d c = (w.a + w.b) / 2, d = w.b - w.a;
     scenery_.push_back(makePrim(Shape::Box, c.x(), c.y(), w.height / 2, std::atan2(d.y(), d.x()),
                                 d.norm() / 2, w.thickness / 2, w.height / 2, *m));
+    scenery_names_.push_back("wall '" + w.name + "'");
   }
   for (const auto& b : sc.boxes) {
     auto m = material(b.material, 0.4f);
@@ -127,10 +131,12 @@ core::Status SceneBuilder::build(const Scenario& sc, SceneRenderer& r) {
       // A long coat and a hat hanging on it: human-sized, but no face.
       scenery_.push_back(makePrim(Shape::Cylinder, x, y, 0.55f * h, yaw, 0.13f, 0.22f, 0.28f * h, *mc));
       scenery_.push_back(makePrim(Shape::Ellipsoid, x, y, h - 0.06f, yaw, 0.14f, 0.14f, 0.07f, *mc));
+      scenery_names_.resize(scenery_.size(), b.kind + " '" + b.name + "'");
       continue;
     }
     scenery_.push_back(makePrim(Shape::Box, x, y, b.z0 + b.size.z() / 2, yaw, b.size.x() / 2,
                                 b.size.y() / 2, b.size.z() / 2, *m));
+    scenery_names_.push_back(b.kind + " '" + b.name + "'");
   }
 
   people_.clear();

@@ -2,6 +2,7 @@
 // SceneBuilder: turns a Scenario into renderer materials and primitives — the static scenery
 // once, each person's body (legs, torso, shoulders, arms, neck, head) every frame from the
 // person's state. Not shared between threads.
+#include <string>
 #include <vector>
 
 #include "core/common/result.h"
@@ -25,11 +26,13 @@ class SceneBuilder {
   // Loads textures and faces into the renderer; errors name the file.
   core::Status build(const Scenario& sc, SceneRenderer& renderer);
   const std::vector<Primitive>& scenery() const { return scenery_; }
+  const std::string& sceneryName(size_t i) const { return scenery_names_[i]; }  // "wall 'room-east'" 
   void addPerson(int id, const PersonSpec& spec, const PersonState& st, std::vector<Primitive>& out) const;
 
  private:
   struct PersonMaterials { int16_t legs, torso, shoulders, arms, neck, head; };
   std::vector<Primitive> scenery_;
+  std::vector<std::string> scenery_names_;
   std::vector<PersonMaterials> people_;
 };
 

@@ -113,17 +113,26 @@ void SimWorld::stepOnce(double dt) {
   for (auto& sc : s.scripts) sc.advance(s.time, dt, cam);
   // Collisions of the footprint with scenery reaching below 0.5 m and with people.
   bool hit = false;
+  std::string what;
   const double r = L.radius;
-  for (const auto& p : s.builder.scenery()) {
+  const auto& scenery = s.builder.scenery();
+  for (size_t i = 0; i < scenery.size() && !hit; ++i) {
+    const Primitive& p = scenery[i];
     if (p.shape == Shape::Plane || p.cz - p.hz > 0.5) continue;
     const double d = p.shape == Shape::Box ? distanceToRect(p, s.pose.x, s.pose.y)
                                            : std::hypot(s.pose.x - p.cx, s.pose.y - p.cy) - std::max(p.hx, p.hy);
-    if (d < r) { hit = true; break; }
+    if (d < r) { hit = true; what = s.builder.sceneryName(i); }
   }
-  for (const auto& sc : s.scripts)
-    if (sc.state().present && (sc.state().pos - Eigen::Vector2d(s.pose.x, s.pose.y)).norm() < r + kPersonRadius)
+  for (size_t i = 0; i < s.scripts.size() && !hit; ++i)
+    if (s.scripts[i].state().present &&
+        (s.scripts[i].state().pos - Eigen::Vector2d(s.pose.x, s.pose.y)).norm() < r + kPersonRadius) {
       hit = true;
-  if (hit && !s.colliding) ++s.collisions;
+      what = "person '" + scenario_.people[i].name + "'";
+    }
+  if (hit && !s.colliding) {
+    ++s.collisions;
+    if (s.collision_log.size() < 100) s.collision_log.push_back({s.time, what});
+  }
   s.colliding = hit;
 }
 
@@ -143,6 +152,7 @@ WorldTruth SimWorld::truthLocked() const {
   t.ptu = s.ptu;
   t.colliding = s.colliding;
   t.collisions_total = s.collisions;
+  t.collisions = s.collision_log;
   const Eigen::Isometry3d cam = core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu);
   const Eigen::Vector2d rv(s.v * std::cos(s.pose.theta), s.v * std::sin(s.pose.theta));
   for (size_t i = 0; i < s.scripts.size(); ++i) {

@@ -68,7 +68,8 @@ class SimWorld {
 
   // Renders the camera at the current time: stereo pair (camera.rgbd = false) or colour +
   // depth, with sensor noise. Fills stamp, PTU angles and odometry pose of the frame. The
-  // truth of the last 64 frames is kept for frameTruth().
+  // truth of the last 64 frames is kept for frameTruth(), without its depth / id images
+  // (those come only with the RenderedFrame, to keep memory flat).
   core::Result<RenderedFrame> render(const CameraSpec& camera);
   core::Result<RenderedFrame> render() { return render(scenario_.camera); }
   std::optional<FrameTruth> frameTruth(double stamp) const;  // exact stamp of a rendered frame

@@ -199,7 +199,10 @@ core::Result<RenderedFrame> SimWorld::render(const CameraSpec& camera) {
       }
       ft.views.push_back(pv);
     }
-    frame_truths_.push_back(ft);
+    FrameTruth kept = ft;
+    kept.depth.release();
+    kept.ids.release();
+    frame_truths_.push_back(std::move(kept));
     while (frame_truths_.size() > 64) frame_truths_.pop_front();
   }
   return rf;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/geometry/frames.h"
+#include "robot/sim/ground_truth.h"
 #include "robot/hw/ptu.h"
 #include "robot/sim/person_script.h"
 #include "robot/sim/scene_builder.h"
@@ -25,7 +26,7 @@ struct WorldState {
   int collisions = 0;
   uint64_t frames = 0;
   SceneBuilder builder;
-  std::vector<std::string> scenery_names;  // per scenery primitive, for collision messages
+  std::vector<Collision> collision_log;  // onsets, first 100
 };
 
 }  // namespace heed::robot::sim

@@ -182,6 +182,24 @@ class TestSimRender : public QObject {
     QVERIFY(min_fraction < 0.5);  // occlusion by P2 shows in the ground truth
   }
 
+  void brightnessChanges_darkenTheImage() {
+    auto sc = parseScenario("scenario b\nroom x0=-2 y0=-3 x1=6 y1=3 texture=brick.png\n"
+                            "brightness time=1 factor=0.5\nbrightness time=3 factor=1.6 ramp=2\n"
+                            "person P0 x=2 y=0 face=astronaut_face.png\nwaypoint x=2 y=0 pause=10\n",
+                            "b.scn", kDir);
+    QVERIFY2(sc.ok(), sc.ok() ? "" : sc.message().c_str());
+    auto w = SimWorld::create(*sc);
+    QVERIFY(w.ok());
+    auto mean = [&] { return cv::mean((*w)->render()->frame.left)[1]; };
+    const double m0 = mean();
+    (*w)->step(1.5);
+    const double m1 = mean();  // sudden change to half
+    (*w)->step(2.5);           // t = 4: half way through the ramp to 0.5 · 1.6 = 0.8
+    const double m2 = mean();
+    QVERIFY2(std::abs(m1 / m0 - 0.5) < 0.03, qPrintable(QString::number(m1 / m0)));
+    QVERIFY2(std::abs(m2 / m0 - 0.65) < 0.03, qPrintable(QString::number(m2 / m0)));
+  }
+
   void renderTime_isReported() {
     auto w = load("face-person.scn");
     w->step(5);

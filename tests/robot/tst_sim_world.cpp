@@ -158,6 +158,8 @@ class TestSimWorld : public QObject {
     const auto t = w->truth();
     QVERIFY(t.colliding);
     QCOMPARE(t.collisions_total, 1);
+    QCOMPARE(t.collisions.size(), size_t(1));
+    QCOMPARE(t.collisions[0].what, std::string("box 'crate'"));
     QVERIFY(std::abs(t.robot_pose.x - (1.3 - 0.25)) < 0.06);
   }
 
