@@ -22,4 +22,6 @@ if(HEED_PROTO_SRCS)
   target_sources(heed_net PRIVATE ${HEED_PROTO_SRCS})
   target_include_directories(heed_net PRIVATE ${HEED_PROTO_OUT})
 endif()
-target_link_libraries(heed_net PUBLIC heed_core PRIVATE protobuf::libprotobuf PkgConfig::ZMQ PkgConfig::ZSTD)
+find_package(ZLIB REQUIRED)  # crc32 for MCAP
+target_link_libraries(heed_net PUBLIC heed_core
+  PRIVATE protobuf::libprotobuf PkgConfig::ZMQ PkgConfig::ZSTD ZLIB::ZLIB)

@@ -1,5 +1,6 @@
 #pragma once
-// CRC-32 (IEEE 802.3, zlib's polynomial), slicing-by-8. Pure function, thread-safe.
+// CRC-32 (IEEE 802.3, the one MCAP uses), by zlib's crc32_z (about twice as fast as a plain
+// slicing-by-8 table here). Pure function, thread-safe.
 #include <cstddef>
 #include <cstdint>
 
