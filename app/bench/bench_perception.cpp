@@ -127,13 +127,15 @@ int runPerception(const std::vector<std::string>& args) {
     resolution.emplace_back(std::to_string(w) + "x" + std::to_string(h), std::move(*r));
   }
   const double rss_after_640 = peakRssMb();
-  StageAllocations stage_allocs;
-  {
-    const SyntheticScene s = scene(320, 240, 3, true);
-    auto a = allocationsByStage(optionsFor(base), s, std::min(frames, 50));
-    if (!a) return fail("allocations by stage", a.message());
-    stage_allocs = *a;
+  // Stages one by one (allocations and thread CPU time per stage).
+  std::vector<StageCosts> by_stage;
+  for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
+    const SyntheticScene s = scene(w, h, 3, true);
+    auto a = costsByStage(optionsFor(base), s, std::min(frames, 100));
+    if (!a) return fail("stages one by one", a.message());
+    by_stage.push_back(std::move(*a));
   }
+  const StageCosts& stage_allocs = by_stage[0];
 
   // 2. People in view (RGB-D frames: stereo excluded), 320x240.
   // Each count runs with face verification (its cost grows per candidate) and without (the
@@ -147,13 +149,6 @@ int runPerception(const std::vector<std::string>& args) {
     r = runSynthetic(RunSpec{"people", n, 0.03, 0.6, false}, s, frames);
     if (!r) return fail("people run", r.message());
     people_nofaces.emplace_back(n, std::move(*r));
-  }
-  Samples rgbd640;  // everything but stereo at 640x480, for the CPU-time goal
-  {
-    const SyntheticScene s = scene(640, 480, 3, false);
-    auto r = runSynthetic(base, s, frames);
-    if (!r) return fail("RGB-D 640x480 run", r.message());
-    rgbd640 = std::move(*r);
   }
   // 3. Cell size and 4. region size, RGB-D 320x240, 3 people, without face verification
   // (it does not depend on either).
@@ -271,13 +266,13 @@ int runPerception(const std::vector<std::string>& args) {
     return g;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // CPU columns: "everything but stereo" is the thread CPU time of whole RGB-D frames of the
-  // same scene (exact depth, no matching).
+  // CPU columns: thread CPU time; "everything but stereo" from the stages called one by one
+  // on the same stereo frames, "with stereo" of the pipeline's process() calls.
   std::vector<Goal> goals = {
       goal("everything but stereo, 320x240, median", medianOf(r320.non_stereo), 2.0, "ms",
-           medianOf(people[1].second.cpu_total)),
+           medianOf(by_stage[0].cpu.non_stereo)),
       goal("everything but stereo, 640x480, median", medianOf(r640.non_stereo), 5.0, "ms",
-           medianOf(rgbd640.cpu_total)),
+           medianOf(by_stage[1].cpu.non_stereo)),
       goal("with stereo, 320x240, median", medianOf(r320.total), 15.0, "ms",
            medianOf(r320.cpu_total)),
       goal("with stereo, 640x480, median", medianOf(r640.total), 40.0, "ms",
@@ -293,6 +288,22 @@ int runPerception(const std::vector<std::string>& args) {
     JsonValue res = JsonValue::object();
     for (const auto& [name, s] : resolution) res.set(name, samplesJson(s));
     report.set("stereo_3_people", res);
+    JsonValue cpu_stages = JsonValue::object();
+    for (std::size_t i = 0; i < by_stage.size(); ++i) {
+      const auto& c = by_stage[i].cpu;
+      cpu_stages.set(i == 0 ? "320x240" : "640x480",
+                     JsonValue::object()
+                         .set("frames", by_stage[i].frames)
+                         .set("stereo", toJson(computeStats(c.stereo)))
+                         .set("projection", toJson(computeStats(c.projection)))
+                         .set("candidates", toJson(computeStats(c.candidates)))
+                         .set("faces", toJson(computeStats(c.faces)))
+                         .set("tracking", toJson(computeStats(c.tracking)))
+                         .set("interest", toJson(computeStats(c.interest)))
+                         .set("non_stereo", toJson(computeStats(c.non_stereo)))
+                         .set("total", toJson(computeStats(c.total))));
+    }
+    report.set("thread_cpu_by_stage_ms", cpu_stages);
     report.set("allocations_by_stage_320x240", JsonValue::object()
                                                    .set("frames", stage_allocs.frames)
                                                    .set("stereo", stage_allocs.stereo)
@@ -310,7 +321,6 @@ int runPerception(const std::vector<std::string>& args) {
     report.set("people_rgbd_320x240_without_faces", pn);
     report.set("extra_person_ms", per_person);
     report.set("extra_person_cpu_ms", per_person_cpu);
-    report.set("rgbd_3_people_640x480", samplesJson(rgbd640));
     JsonValue cj = JsonValue::array();
     for (const auto& [c, s] : cells) cj.push(samplesJson(s).set("cell_m", c));
     report.set("cell_size_rgbd_320x240", cj);
@@ -367,36 +377,43 @@ int runPerception(const std::vector<std::string>& args) {
     os << ".\n\n";
   }
   {
-    Table t({"stage (stereo, 3 people)", "320x240 med", "p95", "640x480 med", "p95",
-             "paper 320x240"},
-            "Per stage");
-    auto row = [&](const char* name, auto member, const std::string& paper) {
-      t.addRow({name, med(r320.*member), p95(r320.*member), med(r640.*member),
-                p95(r640.*member), paper});
+    Table t({"stage (stereo, 3 people)", "320x240 med", "p95", "CPU", "640x480 med", "p95",
+             "CPU", "paper 320x240"},
+            "Per stage (wall time of the pipeline's timings; CPU = thread CPU time, median, "
+            "of the stages called one by one)");
+    using CpuField = std::vector<double> StageCosts::Cpu::*;
+    auto row = [&](const char* name, auto member, CpuField cpu, const std::string& paper) {
+      t.addRow({name, med(r320.*member), p95(r320.*member),
+                cpu ? med(by_stage[0].cpu.*cpu) : "", med(r640.*member), p95(r640.*member),
+                cpu ? med(by_stage[1].cpu.*cpu) : "", paper});
     };
-    row("stereo (SGBM + depth)", &Samples::stereo, "120");
-    row("projection + maps", &Samples::projection, "");
-    row("likelihood + candidates", &Samples::candidates, "");
-    row("face verification", &Samples::faces, "");
-    row("tracking", &Samples::tracking, "");
-    row("face attention + fuzzy interest", &Samples::interest, "");
+    using C = StageCosts::Cpu;
+    row("stereo (SGBM + depth)", &Samples::stereo, &C::stereo, "120");
+    row("projection + maps", &Samples::projection, &C::projection, "");
+    row("likelihood + candidates", &Samples::candidates, &C::candidates, "");
+    row("face verification", &Samples::faces, &C::faces, "");
+    row("tracking", &Samples::tracking, &C::tracking, "");
+    row("face attention + fuzzy interest", &Samples::interest, &C::interest, "");
     t.addSeparator();
-    row("everything but stereo", &Samples::non_stereo, "100");
-    row("everything but stereo and faces", &Samples::non_stereo_faces, "");
-    row("total", &Samples::total, "220");
-    row("total, thread CPU time", &Samples::cpu_total, "");
+    row("everything but stereo", &Samples::non_stereo, &C::non_stereo, "100");
+    row("everything but stereo and faces", &Samples::non_stereo_faces, nullptr, "");
+    row("total", &Samples::total, &C::total, "220");
+    row("total, thread CPU time", &Samples::cpu_total, nullptr, "");
     t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / medianOf(r320.total), 1), "",
-              formatNumber(1000.0 / medianOf(r640.total), 1), "", "4"});
+              "", formatNumber(1000.0 / medianOf(r640.total), 1), "", "", "4"});
     t.addRow({"allocations / frame (mean, max)",
               formatNumber(computeStats(r320.allocations).mean, 1) + ", " +
-                  formatNumber(computeStats(r320.allocations).max, 0), "",
+                  formatNumber(computeStats(r320.allocations).max, 0), "", "",
               formatNumber(computeStats(r640.allocations).mean, 1) + ", " +
-                  formatNumber(computeStats(r640.allocations).max, 0), "", ""});
+                  formatNumber(computeStats(r640.allocations).max, 0), "", "", ""});
     t.addRow({"candidates / faces per frame",
-              formatNumber(r320.candidates_per_frame, 1) + " / " + formatNumber(r320.faces_per_frame, 1), "",
-              formatNumber(r640.candidates_per_frame, 1) + " / " + formatNumber(r640.faces_per_frame, 1), "", ""});
-    t.addRow({"people found (candidate < 0.3 m)", formatNumber(100 * r320.detected_fraction, 1) + "%",
-              "", formatNumber(100 * r640.detected_fraction, 1) + "%", "", ""});
+              formatNumber(r320.candidates_per_frame, 1) + " / " +
+                  formatNumber(r320.faces_per_frame, 1), "", "",
+              formatNumber(r640.candidates_per_frame, 1) + " / " +
+                  formatNumber(r640.faces_per_frame, 1), "", "", ""});
+    t.addRow({"people found (candidate < 0.3 m)",
+              formatNumber(100 * r320.detected_fraction, 1) + "%", "", "",
+              formatNumber(100 * r640.detected_fraction, 1) + "%", "", "", ""});
     t.print(os);
     os << "allocations per frame by stage (320x240, stages called one by one): stereo "
        << formatNumber(stage_allocs.stereo, 1) << ", projection "

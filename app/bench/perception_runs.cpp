@@ -108,8 +108,8 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames,
   return s;
 }
 
-core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
-                                                  const SyntheticScene& scene, int frames) {
+core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const SyntheticScene& scene,
+                                      int frames) {
   auto matcher = core::StereoMatcher::create(o.stereo);
   auto builder = core::PlanViewBuilder::create(o.plan_view);
   auto detector = core::CandidateDetector::create(o.candidates);
@@ -124,13 +124,17 @@ core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
   std::vector<core::InterestReport> reports;
   std::vector<cv::Mat> crops;
   cv::Mat depth, grey;
-  StageAllocations a;
+  StageCosts a;
   for (int i = 0; i < kWarmupFrames + frames; ++i) {
     const SensorFrame f = scene.frame(i);
     const bool measure = i >= kWarmupFrames;
+    double ms[7] = {0, 0, 0, 0, 0, 0, 0};
+    int stage = 0;
     auto count = [&](double& into, auto&& fn) {
       AllocationScope scope;
+      CpuStopwatch cpu;
       fn();
+      ms[stage++] = cpu.elapsedMs();
       if (measure) into += static_cast<double>(scope.count().allocations);
     };
     const auto& k = f.intrinsics();
@@ -158,6 +162,15 @@ core::Result<StageAllocations> allocationsByStage(const PerceptionOptions& o,
       tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
     });
     count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
+    if (!measure) continue;
+    a.cpu.stereo.push_back(ms[0]);
+    a.cpu.projection.push_back(ms[1]);
+    a.cpu.candidates.push_back(ms[2] + ms[3]);
+    a.cpu.faces.push_back(ms[4]);
+    a.cpu.tracking.push_back(ms[5]);
+    a.cpu.interest.push_back(ms[6]);
+    a.cpu.non_stereo.push_back(ms[1] + ms[2] + ms[3] + ms[4] + ms[5] + ms[6]);
+    a.cpu.total.push_back(ms[0] + a.cpu.non_stereo.back());
   }
   const double n = std::max(frames, 1);
   for (double* v :

@@ -49,16 +49,20 @@ core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& sc
 core::Result<Samples> runSimulator(const std::string& scenario_path, int width, int height,
                                    int frames, double& render_ms);
 
-// Allocations per frame of each stage, found by calling the stages one by one as
-// PerceptionPipeline::process does (the pipeline reports times, not allocations).
-struct StageAllocations {
+// Allocations per frame (mean) and thread CPU time per frame of each stage, found by calling
+// the stages one by one as PerceptionPipeline::process does (the pipeline reports wall
+// times only, and no allocations).
+struct StageCosts {
   double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0,
          interest = 0;
+  struct Cpu {
+    std::vector<double> stereo, projection, candidates, faces, tracking, interest, non_stereo,
+        total;
+  } cpu;  // ms per frame; candidates = likelihood + extraction + bbox/colour
   int frames = 0;
 };
-
-core::Result<StageAllocations> allocationsByStage(const core::PerceptionOptions& options,
-                                                  const SyntheticScene& scene, int frames);
+core::Result<StageCosts> costsByStage(const core::PerceptionOptions& options,
+                                      const SyntheticScene& scene, int frames);
 
 // Real frames of the shared data folder; nullopt with `why` when missing.
 std::optional<core::SensorFrame> loadFivePeople(const std::string& data_dir, std::string& why);

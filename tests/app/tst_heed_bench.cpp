@@ -95,7 +95,11 @@ class TestHeedBench : public QObject {
     QCOMPARE(people[2].toObject().value("people").toInt(), 10);
     for (const auto& p : people) QVERIFY(isRun(p, 3));
     QCOMPARE(o.value("people_rgbd_320x240_without_faces").toArray().size(), 3);
-    QVERIFY(isRun(o.value("rgbd_3_people_640x480"), 3));
+    const QJsonObject cpu = o.value("thread_cpu_by_stage_ms").toObject();
+    for (const char* res : {"320x240", "640x480"})
+      for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking", "interest",
+                            "non_stereo", "total"})
+        QVERIFY2(isStats(cpu.value(res).toObject().value(k), 3), k);
     QVERIFY(o.value("extra_person_ms").isDouble());
 
     const QJsonArray cells = o.value("cell_size_rgbd_320x240").toArray();
