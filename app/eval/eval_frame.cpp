@@ -1,5 +1,6 @@
 // heed-eval frame: runs the perception pipeline once on a user's RGB-D or stereo frame and
 // prints the candidates and per-stage timings as one JSON object.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -28,6 +29,8 @@ constexpr const char* kUsage =
     "             then gives the camera pose; else --height/--tilt-deg apply\n"
     "  --calib    Middlebury 2014 calib.txt\n"
     "  --height   camera height above the floor (m, default 1.0); --tilt-deg: up positive\n"
+    "  --repeat N run the frame N times and report the median timings (the first run pays\n"
+    "             for warm-up)\n"
     "  --no-faces skip face verification; --json print JSON (default: a short table)\n";
 
 std::string num(double v, int precision = 4) {
@@ -81,7 +84,7 @@ Result<SensorFrame> loadRgbd(const std::string& color, const std::string& depth,
 
 int runFrame(const std::vector<std::string>& args) {
   std::string mode, a, b, camera, calib;
-  double height = 1.0, tilt_deg = 0.0;
+  double height = 1.0, tilt_deg = 0.0, repeat = 1;
   bool json = false, faces = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
@@ -111,6 +114,8 @@ int runFrame(const std::vector<std::string>& args) {
       if (!nextNum(height)) return fail("--height needs a number (m)");
     } else if (s == "--tilt-deg") {
       if (!nextNum(tilt_deg)) return fail("--tilt-deg needs a number (degrees)");
+    } else if (s == "--repeat") {
+      if (!nextNum(repeat) || repeat < 1 || repeat > 10000) return fail("--repeat needs a count >= 1");
     } else if (s == "--json") {
       json = true;
     } else if (s == "--no-faces") {
@@ -153,6 +158,26 @@ int runFrame(const std::vector<std::string>& args) {
   if (!pipeline) return fail(pipeline.message());
   auto r = pipeline->process(frame);
   if (!r) return fail(r.message());
+  if (repeat > 1) {
+    std::vector<StageTimings> all{r->timings};
+    for (int i = 1; i < static_cast<int>(repeat); ++i) {
+      frame.stamp += 0.1;
+      auto again = pipeline->process(frame);
+      if (!again) return fail(again.message());
+      all.push_back(again->timings);
+    }
+    auto median = [&](double StageTimings::*field) {
+      std::vector<double> v;
+      for (const auto& t : all) v.push_back(t.*field);
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    StageTimings& t = r->timings;
+    for (auto field : {&StageTimings::stereo, &StageTimings::projection, &StageTimings::candidates,
+                       &StageTimings::faces, &StageTimings::tracking, &StageTimings::attention,
+                       &StageTimings::interest, &StageTimings::total})
+      t.*field = median(field);
+  }
 
   if (!json) {
     std::printf("%zu candidates\n", r->candidates.size());
@@ -183,6 +208,7 @@ int runFrame(const std::vector<std::string>& args) {
   o << "],\"timings_ms\":{\"stereo\":" << num(t.stereo, 3) << ",\"projection\":"
     << num(t.projection, 3) << ",\"candidates\":" << num(t.candidates, 3)
     << ",\"faces\":" << num(t.faces, 3) << ",\"tracking\":" << num(t.tracking, 3)
+    << ",\"attention\":" << num(t.attention, 3) << ",\"interest\":" << num(t.interest, 3)
     << ",\"total\":" << num(t.total, 3) << "}}";
   std::cout << o.str() << "\n";
   return 0;

@@ -3,6 +3,7 @@
 // camera mount and the PTU limits. Plain value; validate() names the offending field.
 #include <string>
 
+#include "core/attention/face_attention.h"
 #include "core/common/result.h"
 #include "core/faces/face_verifier.h"
 #include "core/geometry/frames.h"
@@ -22,6 +23,8 @@ struct PerceptionOptions {
   bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
   bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
   TrackerOptions tracker;
+  bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen
+  FaceAttentionOptions attention;
   bool estimate_interest = true;  // fuzzy interest (SPEC §9) of every confirmed track
   std::string interest_file = InterestEstimator::defaultPath();  // FLL rule base
   CameraMount mount;

@@ -29,6 +29,8 @@ Status PerceptionOptions::validate() const {
   if (verify_faces)
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
   if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
+  if (estimate_attention)
+    if (auto s = prefixed("attention", attention.validate()); !s) return s;
   if (auto s = prefixed("mount", mount.validate()); !s) return s;
   if (estimate_interest && interest_file.empty())
     return makeError("options.interest_file: empty (give the FLL rule base of the interest)");
@@ -51,6 +53,7 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher
       detector_(std::move(d)),
       faces_(std::move(f)),
       tracker_(o.tracker),
+      attention_(o.attention),
       interest_(std::move(i)) {}
 
 Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o) {
@@ -209,6 +212,15 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
                   Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
   tm.tracking = msSince(t0);
 
+  // Face attention of the tracks (skin in the head ROI against the expected face area).
+  t0 = Clock::now();
+  if (options_.estimate_attention && image.type() == CV_8UC3) {
+    attention_.update(image, tracker_.mutableTracks(), out.candidates, k, f.stamp);
+    for (const auto& e : out.events)
+      if (e.type == TrackEventType::PersonLost) attention_.forget(e.track_id);
+  }
+  tm.attention = msSince(t0);
+
   // Interest of the confirmed tracks (written onto the tracks).
   t0 = Clock::now();
   out.interest.clear();
@@ -229,6 +241,7 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
 
 void PerceptionPipeline::reset() {
   tracker_.reset();
+  attention_.reset();
   frame_count_ = 0;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // PerceptionPipeline: one sensor frame (stereo or RGB-D, with its stamp, PTU angles and robot
 // pose) → depth → plan-view maps → likelihood → person candidates (bbox, colour, head ROI) →
-// face verification → multi-person tracking → fuzzy interest, with per-stage timings
+// face verification → multi-person tracking → face attention → fuzzy interest, with
+// per-stage timings
 // (SPEC §2–7, §9).
 // No globals: several pipelines can run side by side, each used from one thread at a time.
 // A bad frame returns an error and leaves the pipeline's state (tracks) untouched.
@@ -10,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "core/attention/face_attention.h"
 #include "core/common/result.h"
 #include "core/common/sensor_frame.h"
 #include "core/faces/face_verifier.h"
@@ -61,6 +63,7 @@ class PerceptionPipeline {
   CandidateDetector detector_;
   std::optional<FaceVerifier> faces_;
   MultiPersonTracker tracker_;
+  FaceAttention attention_;
   std::optional<InterestEstimator> interest_;
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;

@@ -151,6 +151,7 @@ class TestPipelineBadInput : public QObject {
     QTest::newRow("interest file") << 7 << "interest:";
     QTest::newRow("cascade") << 8 << "face verification:";
     QTest::newRow("colour bins") << 9 << "options.candidates";
+    QTest::newRow("attention") << 10 << "options.attention";
   }
   void invalidOptions_namesTheField() {
     QFETCH(int, which);
@@ -170,6 +171,7 @@ class TestPipelineBadInput : public QObject {
         o.faces.cascade_path = "no/such/cascade.xml";
         break;
       case 9: o.candidates.color.hue_bins = 0; break;
+      case 10: o.attention.tau = -1; break;
     }
     auto p = PerceptionPipeline::create(o);
     QVERIFY(!p.ok());
