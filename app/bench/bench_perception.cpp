@@ -312,6 +312,7 @@ int runPerception(const std::vector<std::string>& args) {
                                                    .set("candidate_description", stage_allocs.describe)
                                                    .set("faces", stage_allocs.faces)
                                                    .set("tracking", stage_allocs.tracking)
+                                                   .set("attention", stage_allocs.attention)
                                                    .set("interest", stage_allocs.interest));
     JsonValue pj = JsonValue::array();
     for (const auto& [n, s] : people) pj.push(samplesJson(s).set("people", n));
@@ -420,7 +421,8 @@ int runPerception(const std::vector<std::string>& args) {
        << formatNumber(stage_allocs.projection, 1) << ", likelihood + candidates "
        << formatNumber(stage_allocs.detect, 1) << ", candidate bbox/colour "
        << formatNumber(stage_allocs.describe, 1) << ", faces " << formatNumber(stage_allocs.faces, 1)
-       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << ", interest "
+       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << ", attention "
+       << formatNumber(stage_allocs.attention, 1) << ", interest "
        << formatNumber(stage_allocs.interest, 1) << "\n";
   }
   os << "\n";

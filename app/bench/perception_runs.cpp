@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/attention/face_attention.h"
 #include "core/interest/interest_estimator.h"
 #include "robot/sim/sim_world.h"
 
@@ -118,6 +119,7 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
   if (!matcher || !builder || !detector || !faces || !interest)
     return core::makeError("cannot create the pipeline stages");
   core::MultiPersonTracker tracker(o.tracker);
+  core::FaceAttention attention;  // default options, as the pipeline's
   core::PlanViewMaps maps;
   std::vector<core::PersonCandidate> candidates;
   std::vector<core::TrackEvent> events;
@@ -128,7 +130,7 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
   for (int i = 0; i < kWarmupFrames + frames; ++i) {
     const SensorFrame f = scene.frame(i);
     const bool measure = i >= kWarmupFrames;
-    double ms[7] = {0, 0, 0, 0, 0, 0, 0};
+    double ms[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int stage = 0;
     auto count = [&](double& into, auto&& fn) {
       AllocationScope scope;
@@ -161,6 +163,11 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
     count(a.tracking, [&] {
       tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
     });
+    count(a.attention, [&] {
+      attention.update(f.left, tracker.mutableTracks(), candidates, k, f.stamp);
+      for (const auto& e : events)
+        if (e.type == core::TrackEventType::PersonLost) attention.forget(e.track_id);
+    });
     count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
     if (!measure) continue;
     a.cpu.stereo.push_back(ms[0]);
@@ -168,13 +175,14 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
     a.cpu.candidates.push_back(ms[2] + ms[3]);
     a.cpu.faces.push_back(ms[4]);
     a.cpu.tracking.push_back(ms[5]);
-    a.cpu.interest.push_back(ms[6]);
-    a.cpu.non_stereo.push_back(ms[1] + ms[2] + ms[3] + ms[4] + ms[5] + ms[6]);
+    a.cpu.interest.push_back(ms[6] + ms[7]);
+    a.cpu.non_stereo.push_back(ms[1] + ms[2] + ms[3] + ms[4] + ms[5] + ms[6] + ms[7]);
     a.cpu.total.push_back(ms[0] + a.cpu.non_stereo.back());
   }
   const double n = std::max(frames, 1);
   for (double* v :
-       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.interest})
+       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.attention,
+        &a.interest})
     *v /= n;
   a.frames = frames;
   return a;

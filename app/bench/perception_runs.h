@@ -54,11 +54,12 @@ core::Result<Samples> runSimulator(const std::string& scenario_path, int width, 
 // times only, and no allocations).
 struct StageCosts {
   double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0,
-         interest = 0;
+         attention = 0, interest = 0;
   struct Cpu {
     std::vector<double> stereo, projection, candidates, faces, tracking, interest, non_stereo,
         total;
-  } cpu;  // ms per frame; candidates = likelihood + extraction + bbox/colour
+  } cpu;  // ms per frame; candidates = likelihood + extraction + bbox/colour; interest =
+          // face attention + fuzzy interest
   int frames = 0;
 };
 core::Result<StageCosts> costsByStage(const core::PerceptionOptions& options,
