@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -55,6 +56,7 @@ struct StoredFrame {
 struct Samples {
   std::vector<double> or_person, hr_person, or_clear, hr_clear, face_area;
   std::vector<StoredFrame> frames;
+  std::map<double, std::vector<double>> or_by_distance;  // swept distance d → OR at the person
   long runs = 0, processed = 0;
   std::vector<std::string> errors;
   void add(Samples&& o) {
@@ -65,6 +67,7 @@ struct Samples {
     cat(hr_clear, o.hr_clear);
     cat(face_area, o.face_area);
     for (auto& f : o.frames) frames.push_back(std::move(f));
+    for (auto& [d, v] : o.or_by_distance) cat(or_by_distance[d], v);
     runs += o.runs;
     processed += o.processed;
     errors.insert(errors.end(), o.errors.begin(), o.errors.end());
@@ -123,6 +126,7 @@ Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::S
   const core::PerceptionOptions opts = perceptionOptionsFor(sc, settings);
   const int k = core::RegionOps::windowCells(opts.candidates.likelihood.zeta_r, opts.plan_view.grid.cell);
   cv::Mat or_map, hr_map;
+  const double d_param = paramNumber(params, "d");
   RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
   hooks.after = [&](const FrameContext& f) {
     ++out.processed;
@@ -153,6 +157,7 @@ Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::S
           }
         out.or_person.push_back(best);
         out.hr_person.push_back(best_h);
+        if (std::isfinite(d_param)) out.or_by_distance[d_param].push_back(best);
       }
       // Attention area: a frontal face verified on this person, nearer than 2.5 m.
       if (counted && v.face_visible && p.looking_at_robot && v.camera_distance < kSkinNear &&
@@ -418,6 +423,13 @@ int calibrateCommand(const std::vector<std::string>& args) {
     o << "  strongest region >= " << fixed(kClear, 1) << " m from everyone, per frame: median "
       << fixed(quantile(all.or_clear, 0.5), 3) << ", p95 " << fixed(quantile(all.or_clear, 0.95), 3) << ", p99 "
       << fixed(quantile(all.or_clear, 0.99), 3) << "\n";
+    if (all.or_by_distance.size() > 1) {
+      o << "  by distance d:";
+      for (const auto& [d, v] : all.or_by_distance)
+        o << "  " << fixed(d, 1) << " m: " << fixed(quantile(v, 0.05), 2) << "/" << fixed(quantile(v, 0.5), 2) << "/"
+          << fixed(quantile(v, 0.95), 2);
+      o << "  (p5/median/p95)\n";
+    }
     o << "  candidate detection F1 (CandidateDetector, θ_min " << fixed(defaults.candidates.theta_min, 2) << ", "
       << all.frames.size() << " frames, 0.5 m gate):\n";
     auto line = [&](const std::string& what, const F1& s) {

@@ -25,7 +25,8 @@ constexpr const char* kUsage =
     "usage: heed-eval run SCENARIO... [--json] [--jobs N] [--seed S] [--quick] [--record FILE.mcap]\n"
     "                     [--seconds S] [--set NAME=VALUE]... [--mu-o M2] [--sigma-o M2]\n"
     "                     [--theta-min L] [--ptu scenario|fixate] [--sweep-speed DEG_S]\n"
-    "                     [--sweep-amplitude DEG] [--sweep-tilt DEG] [--dump DIR] [--verbose]\n"
+    "                     [--sweep-amplitude DEG] [--sweep-tilt DEG] [--sweep-mode attend|plain]\n"
+    "                     [--dump DIR] [--verbose]\n"
     "  SCENARIO   a .scn file or the name of a shipped scenario (candidates-at-distance,\n"
     "             faces-at-distance, look-for-person, face-person, follow-person, interest,\n"
     "             crowd); 'all' runs every shipped scenario that has an experiment\n"
@@ -40,7 +41,8 @@ constexpr const char* kUsage =
     "  --ptu      Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate'\n"
     "             (PTU follows the true person)\n"
     "  --dump DIR Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR\n"
-    "  --sweep-*  Table III's Inspect-Around-like sweep (default ±60° at 120°/s, tilt 10°)\n";
+    "  --sweep-*  Table III's Inspect-Around-like sweep (default ±60° at 110°/s, tilt 10°, and\n"
+    "             'attend': stop on a tentative track within 3 m to verify its face; 'plain': never)\n";
 
 int fail(const std::string& message) {
   std::cerr << "heed-eval run: " << message << "\n";
@@ -112,6 +114,9 @@ int runCommand(const std::vector<std::string>& args) {
     } else if (a == "--ptu") {
       if (!value(v) || (v != "scenario" && v != "fixate")) return fail("--ptu needs 'scenario' or 'fixate'");
       settings.ptu = v;
+    } else if (a == "--sweep-mode") {
+      if (!value(v) || (v != "attend" && v != "plain")) return fail("--sweep-mode needs 'attend' or 'plain'");
+      settings.sweep_mode = v;
     } else if (a == "--sweep-speed" || a == "--sweep-amplitude" || a == "--sweep-tilt") {
       if (!value(v) || !parseNumber(v, x)) return fail(a + " needs a number (degrees, degrees/s)");
       if (a == "--sweep-speed" && !(x > 0 && x <= 139)) return fail("--sweep-speed must be in (0, 139] °/s");

@@ -116,7 +116,7 @@ class TestHeedEvalRun : public QObject {
     const QJsonArray ra = a.value("rows").toArray(), rb = b.value("rows").toArray();
     QCOMPARE(ra.size(), 2);  // --quick: first and last distance
     QCOMPARE(rb.size(), ra.size());
-    const int ms = column(a, "ms/frame");
+    const int ms = column(a, "cpu ms/frame");
     for (int i = 0; i < ra.size(); ++i) {
       QJsonArray x = ra.at(i).toArray(), y = rb.at(i).toArray();
       x.removeAt(ms);

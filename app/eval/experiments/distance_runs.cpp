@@ -58,7 +58,7 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
       RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
       hooks.after = [&](const FrameContext& f) {
         slot.tally.processed++;
-        slot.tally.ms_sum += f.process_ms;
+        slot.tally.ms_sum += f.process_cpu_ms;
         slot.tally.false_candidates += countFalseCandidates(f.result, f.truth);
         for (size_t k = 0; k < f.truth.world.people.size() && k < f.truth.views.size(); ++k) {
           const auto& p = f.truth.world.people[k];

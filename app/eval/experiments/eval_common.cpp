@@ -10,12 +10,22 @@
 #include <sstream>
 #include <thread>
 
+#include <time.h>
+
 #include "core/pipeline/perception_pipeline.h"
 #include "net/record/session_recorder.h"
 
 namespace heed::app::eval {
 
 namespace fs = std::filesystem;
+
+namespace {
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+}  // namespace
 using core::makeError;
 using robot::sim::ScenarioParams;
 
@@ -103,10 +113,12 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
     auto rendered = world.render();
     if (!rendered) return makeError("render at t = " + fixed(world.time(), 2) + " s: " + rendered.message());
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = threadCpuMs();
     if (auto st = pipeline.process(rendered->frame, result); !st)
       return makeError("perception at t = " + fixed(world.time(), 2) + " s: " + st.message());
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_ms = threadCpuMs() - cpu0;
     if (recorder) {
       // An offline run may wait for the recorder rather than drop frames.
       for (int i = 0; i < 2000 && !recorder->writeSensorFrame(rendered->frame); ++i)
@@ -117,7 +129,7 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
     ++out.frames;
     bool go_on = true;
     if (hooks.after) {
-      FrameContext ctx{rendered->truth, rendered->frame, result, world, index, ms};
+      FrameContext ctx{rendered->truth, rendered->frame, result, world, index, ms, cpu_ms};
       go_on = hooks.after(ctx);
     }
     ++index;

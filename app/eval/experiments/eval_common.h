@@ -47,7 +47,10 @@ struct RunSettings {
   // failed frames there, for looking into misses.
   std::string dump_dir;
   // Table III's Inspect-Around-like sweep.
-  double sweep_amplitude_deg = 60, sweep_speed_deg_s = 120, sweep_tilt_deg = 10;
+  double sweep_amplitude_deg = 60, sweep_speed_deg_s = 110, sweep_tilt_deg = 10;
+  // "attend": the sweep stops on a tentative track (a candidate without a face yet) to let
+  // its face be verified, as Look For Person would; "plain": sweep only.
+  std::string sweep_mode = "attend";
 };
 
 // One cell of a report table: a number (NaN prints as "–" / null) or a text.
@@ -110,6 +113,7 @@ struct FrameContext {
   robot::sim::SimWorld& world;
   long index = 0;        // processed frame number in this run
   double process_ms = 0; // wall time of PerceptionPipeline::process
+  double process_cpu_ms = 0;  // CPU time of this thread in it (unaffected by other load)
 };
 
 // Called before each render (to drive the PTU / robot from the truth) and after each

@@ -62,7 +62,7 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   t.name = "by_distance";
   t.title = "candidate within 0.5 m, by distance (all subjects)";
   t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "false cand./frame",
-               "median err (m)", "excluded", "ms/frame"};
+               "median err (m)", "excluded", "cpu ms/frame"};
   for (const auto& [d, tally] : res.by_distance) {
     const double pct = tally.frames ? 100.0 * tally.success / tally.frames : std::nan("");
     const double goal = goalTable1(d);

@@ -76,7 +76,7 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
   t.title = "face verified on the person, by distance (all subjects), " + std::to_string(width) + "x" +
             std::to_string(height);
   t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "candidate %", "face px",
-               "excluded", "ms/frame"};
+               "excluded", "cpu ms/frame"};
   for (const auto& [d, tally] : res.by_distance) {
     const double pct = tally.frames ? 100.0 * tally.success / tally.frames : std::nan("");
     const double cand = tally.frames ? 100.0 * tally.candidate / tally.frames : std::nan("");

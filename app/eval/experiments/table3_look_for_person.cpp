@@ -1,6 +1,8 @@
 // Table III of the multi-agent paper: Look For Person — how long after a person comes nearer
 // than 2 m they are detected as a person (a confirmed track), with the PTU sweeping.
 #include <chrono>
+#include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -27,6 +29,87 @@ struct LookRun {
   std::string error;
 };
 
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kAttendRange = 3.0;   // m, tentative tracks nearer than this are looked at
+constexpr double kAttendFor = 1.2;     // s, longest look at one tentative track
+
+// A stand-in for Look For Person until the robot's skill exists: Inspect Around (pan back and
+// forth) that, in "attend" mode, stops on people within 3 m: it follows a person whose face
+// was verified (they may be coming to interact; the skill takes people nearer than 2 m), and
+// looks at the head of the nearest tentative track (a candidate without a verified face) for
+// up to 1.2 s so that its face can be checked, then sweeps on. Uses only perception output.
+class LookController {
+ public:
+  LookController(const robot::sim::Scenario& sc, const RunSettings& s)
+      : sc_(sc), amplitude_(s.sweep_amplitude_deg * kDeg), speed_(s.sweep_speed_deg_s * kDeg),
+        tilt_(s.sweep_tilt_deg * kDeg), attend_(s.sweep_mode == "attend") {}
+
+  void before(robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
+    if (!started_) {
+      robot::PtuSpeed sp;
+      sp.pan = speed_;
+      (void)w.setPtuSpeed(sp);
+      started_ = true;
+    }
+    if (attend_) {
+      // Keep looking at the tracked person being attended while they stay within range; a
+      // tentative one only for kAttendFor (no face: give up and sweep on).
+      const core::Track* cur = nullptr;
+      for (const auto& tr : tracks_)
+        if (tr.id == attending_ && tr.base.norm() <= kAttendRange) cur = &tr;
+      if (cur && !cur->face_seen && t.stamp - attend_since_ >= kAttendFor) {
+        done_.push_back(cur->id);
+        cur = nullptr;
+      }
+      if (!cur) {
+        attending_ = -1;
+        // A person already verified first (nearest), else the nearest unchecked candidate.
+        for (int pass = 0; pass < 2 && !cur; ++pass)
+          for (const auto& tr : tracks_) {
+            if (tr.base.norm() > kAttendRange || tr.face_seen != (pass == 0)) continue;
+            if (pass == 1 && (tr.state != core::TrackState::Tentative ||
+                              std::find(done_.begin(), done_.end(), tr.id) != done_.end()))
+              continue;
+            if (!cur || tr.base.norm() < cur->base.norm()) cur = &tr;
+          }
+        if (cur) {
+          attending_ = cur->id;
+          attend_since_ = t.stamp;
+        }
+      }
+      if (cur) {
+        (void)w.setPtuTarget(look(*cur));
+        return;
+      }
+    }
+    if (dir_ > 0 && t.ptu.pan >= amplitude_ - 0.5 * kDeg) dir_ = -1;
+    else if (dir_ < 0 && t.ptu.pan <= -amplitude_ + 0.5 * kDeg) dir_ = 1;
+    (void)w.setPtuTarget(core::PtuAngles{dir_ * amplitude_, tilt_});
+  }
+
+  void observe(const core::PerceptionResult& r) { tracks_ = r.tracks; }
+
+ private:
+  core::PtuAngles look(const core::Track& tr) const {
+    robot::sim::PersonTruth p;
+    p.pos_base = tr.base;
+    p.height = tr.height > 1.0 ? tr.height : 1.75;
+    core::PtuAngles a = fixateAngles(sc_, p);
+    a.tilt = std::max(a.tilt, tilt_);
+    return a;
+  }
+
+  const robot::sim::Scenario& sc_;
+  double amplitude_, speed_, tilt_;
+  bool attend_;
+  bool started_ = false;
+  int dir_ = 1;
+  int attending_ = -1;
+  double attend_since_ = 0;
+  std::vector<int> done_;
+  std::vector<core::Track> tracks_;
+};
+
 }  // namespace
 
 ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Scenario& sc,
@@ -39,9 +122,14 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
   rep.protocol =
       "a person approaches from within ±60° of the robot heading; the PTU sweeps (Inspect-Around-like: "
       "pan between ±" + fixed(settings.sweep_amplitude_deg, 0) + "° at " + fixed(settings.sweep_speed_deg_s, 0) +
-      "°/s, tilt " + fixed(settings.sweep_tilt_deg, 0) + "°); time = from the person's floor distance to the robot first dropping "
+      "°/s, tilt " + fixed(settings.sweep_tilt_deg, 0) + "°" +
+      (settings.sweep_mode == "attend"
+           ? "; it follows a face-verified track within 3 m, and looks at the head of the nearest tentative "
+             "track within 3 m for up to 1.2 s so its face can be verified"
+           : "") +
+      "); time = from the person's floor distance to the robot first dropping "
       "below 2 m (interpolated between frames) to the first frame with a confirmed track within 0.5 m of "
-      "them that is itself nearer than 2 m, plus that frame's processing time; detected before 2 m counts "
+      "them that is itself nearer than 2 m, plus that frame's processing (thread CPU) time; detected before 2 m counts "
       "from the first frame nearer than 2 m; 15 Hz camera";
   const auto runs = plannedRuns(sc, settings);
   std::vector<LookRun> slots(runs.size());
@@ -51,9 +139,12 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
       LookRun& lr = slots[i];
       lr.subject = paramText(runs[i], "subject");
       lr.run = paramText(runs[i], "run");
-      RunHooks hooks = ptuHooks("sweep", sc, settings);
+      LookController look(sc, settings);
+      RunHooks hooks;
+      hooks.before = [&](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) { look.before(w, t); };
       double prev_d = -1, prev_t = 0;
       hooks.after = [&](const FrameContext& f) {
+        look.observe(f.result);
         const double stamp = f.truth.world.stamp;
         const robot::sim::PersonTruth* person = nullptr;
         for (const auto& p : f.truth.world.people)
@@ -73,7 +164,7 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
         for (const auto& t : f.result.tracks) {
           if (t.state != core::TrackState::Confirmed) continue;
           if (t.base.norm() >= kNear || (t.base - person->pos_base).norm() > kGate) continue;
-          lr.t_detect = stamp + f.process_ms / 1000.0;
+          lr.t_detect = stamp + f.process_cpu_ms / 1000.0;
           lr.latency_ms = 1000.0 * (lr.t_detect - lr.t_near);
           return false;
         }
@@ -82,6 +173,9 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
       auto out = simulateRun(path, runs[i], settings, hooks, 1, 6.0);
       if (!out) lr.error = out.message();
       else lr.frames = out->frames;
+      if (settings.verbose)
+        std::fprintf(stderr, "  %s subject=%s run=%s: < 2 m at %.2f s, detected at %.2f s: %.0f ms\n", sc.name.c_str(),
+                     lr.subject.c_str(), lr.run.c_str(), lr.t_near, lr.t_detect, lr.latency_ms);
     });
   }
   const auto thrown = runParallel(settings.jobs, tasks);
