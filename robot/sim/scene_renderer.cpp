@@ -115,7 +115,7 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
         const Texture& tex = textures_[m.face_texture];
         const float u = 0.5f + 0.5f * yn * (m.face_flip ? -1.f : 1.f);
         const float tpm = tex.width() / (2 * p.hy);
-        tex.sample(u * tex.width(), v * tex.height(), footprint * tpm, base, false);
+        tex.sampleBox(u * tex.width(), v * tex.height(), footprint * tpm, base, false);
         photo = true;
         base[0] *= m.tint.x(); base[1] *= m.tint.y(); base[2] *= m.tint.z();
       } else {
@@ -231,7 +231,27 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
             if (h.t < best) { best = h.t; bi = idx; bh = h; }
           }
           float c[3] = {0.02f, 0.02f, 0.02f};
-          if (bi >= 0) shade(prims[bi], bh, d, best, view.fx, light, c);
+          if (bi >= 0 && prims[bi].part == Part::Head && 2 * prims[bi].hy * view.fx < 30.f * best) {
+            // Small heads (under 30 px wide) are detailed at the pixel scale (face, hairline,
+            // silhouette): integrate the pixel over 2×2 sub-rays as a camera pixel would.
+            c[0] = c[1] = c[2] = 0;
+            for (float su : {-0.25f, 0.25f})
+              for (float sv : {-0.25f, 0.25f}) {
+                const Eigen::Vector3f ds = dv + view.rotation.col(0) * (su / view.fx) + view.rotation.col(1) * (sv / view.fy);
+                const float sd[3] = {ds.x(), ds.y(), ds.z()};
+                const float sinv[3] = {1.f / sd[0], 1.f / sd[1], 1.f / sd[2]};
+                float sbest = kFar;
+                int sbi = -1;
+                Hit sh, th;
+                for (int idx : list)
+                  if (intersect(prims[idx], o, sd, sinv, kNear, sbest, th)) { sbest = th.t; sbi = idx; sh = th; }
+                float sc[3] = {0.02f, 0.02f, 0.02f};
+                if (sbi >= 0) shade(prims[sbi], sh, sd, sbest, 2 * view.fx, light, sc);
+                for (int ch = 0; ch < 3; ++ch) c[ch] += 0.25f * sc[ch];
+              }
+          } else if (bi >= 0) {
+            shade(prims[bi], bh, d, best, view.fx, light, c);
+          }
           const size_t k = (static_cast<size_t>(v) * W + u) * 3;
           for (int ch = 0; ch < 3; ++ch) {
             const float val = c[ch] * 255.f + noise * nt[(noise_off + k + ch) & (kNoiseTable - 1)];

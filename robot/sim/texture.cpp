@@ -34,12 +34,28 @@ Texture Texture::fromImage(const cv::Mat& bgr) {
 }
 
 void Texture::sample(float u, float v, float texels_per_pixel, float out[3], bool wrap) const {
+  // floor(log2): the sharper of the two nearest levels (cheap; used for walls, floors, cloth).
   int li = 0;
-  // floor(log2): the sharper of the two nearest levels (a camera's optics blur less than a
-  // coarse mip level would).
   if (texels_per_pixel >= 2.f) li = std::min(std::ilogb(texels_per_pixel), static_cast<int>(levels_.size()) - 1);
-  const cv::Mat& m = levels_[li];
-  const float s = 1.0f / static_cast<float>(1 << li);
+  sampleLevel(li, u, v, out, wrap);
+}
+
+void Texture::sampleBox(float u, float v, float texels_per_pixel, float out[3], bool wrap) const {
+  const float half = 0.5f * texels_per_pixel;
+  int li = 0;
+  if (half >= 2.f) li = std::min(std::ilogb(half), static_cast<int>(levels_.size()) - 1);
+  const float q = 0.25f * texels_per_pixel;
+  out[0] = out[1] = out[2] = 0;
+  for (float du : {-q, q})
+    for (float dv : {-q, q}) {
+      float o[3];
+      sampleLevel(li, u + du, v + dv, o, wrap);
+      for (int c = 0; c < 3; ++c) out[c] += 0.25f * o[c];
+    }
+}
+
+void Texture::sampleLevel(int li, float u, float v, float out[3], bool wrap) const {
+  const cv::Mat& m = levels_[li];  const float s = 1.0f / static_cast<float>(1 << li);
   const float x = u * s - 0.5f, y = v * s - 0.5f;
   const int w = m.cols, h = m.rows;
   const float fxf = std::floor(x), fyf = std::floor(y);

@@ -27,7 +27,13 @@ class Texture {
   // (nearest, by its power of two); returns BGR 0..1.
   void sample(float u, float v, float texels_per_pixel, float out[3], bool wrap = true) const;
 
+  // Box-filtered: the mean of 2×2 samples spread over the pixel's footprint, each from the
+  // sharp level for half the footprint — what a camera pixel integrates, for small detailed
+  // things such as faces far away.
+  void sampleBox(float u, float v, float texels_per_pixel, float out[3], bool wrap = true) const;
+
  private:
+  void sampleLevel(int level, float u, float v, float out[3], bool wrap) const;
   std::vector<cv::Mat> levels_;  // CV_32FC3, 0..1
   float mean_grey_ = 0.5f;
   bool pow2_ = false;

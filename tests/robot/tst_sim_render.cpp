@@ -80,6 +80,52 @@ class TestSimRender : public QObject {
     QVERIFY2(found >= frames - 1, qPrintable(QString("%1 of %2").arg(found).arg(frames)));
   }
 
+  // The faces stay faces further away: the cascade on the head region, upscaled so the face
+  // is ≥ 24 px (SPEC §5), finds them in most frames up to 3 m at 320x240.
+  void cascade_findsFarFaces_onUpscaledHeadRegion_data() {
+    QTest::addColumn<double>("d");
+    QTest::addColumn<double>("min_rate");
+    QTest::newRow("2 m") << 2.0 << 0.9;
+    QTest::newRow("2.5 m") << 2.5 << 0.75;
+    QTest::newRow("3 m") << 3.0 << 0.75;
+    QTest::newRow("3.5 m") << 3.5 << 0.5;
+  }
+  void cascade_findsFarFaces_onUpscaledHeadRegion() {
+    QFETCH(double, d);
+    QFETCH(double, min_rate);
+    if (!QFile::exists(kCascade)) QSKIP("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
+    cv::CascadeClassifier cascade(kCascade);
+    int found = 0, frames = 0;
+    for (int subject = 0; subject < 4; ++subject) {
+      auto w = load("faces-at-distance.scn", {{"d", std::to_string(d)}, {"subject", std::to_string(subject)}});
+      for (double t = 0.5; t < 14.0; t += 1.0) {
+        w->step(t - w->time());
+        auto f = w->render();
+        QVERIFY(f.ok());
+        const PersonView& v = f->truth.views[0];
+        if (!v.face_visible) continue;
+        ++frames;
+        // Head region from the ground-truth face box, enlarged as perception would.
+        const cv::Point c = (v.face_box.tl() + v.face_box.br()) / 2;
+        const int half = static_cast<int>(v.face_box.width * 1.3);
+        const cv::Rect roi = cv::Rect(c.x - half, c.y - half, 2 * half, 2 * half) &
+                             cv::Rect(0, 0, f->frame.left.cols, f->frame.left.rows);
+        const double scale = std::max(1.0, 24.0 / v.face_size_px * 1.2);
+        cv::Mat grey, big;
+        cv::cvtColor(f->frame.left(roi), grey, cv::COLOR_BGR2GRAY);
+        cv::resize(grey, big, cv::Size(), scale, scale, cv::INTER_LINEAR);
+        std::vector<cv::Rect> faces;
+        cascade.detectMultiScale(big, faces, 1.1, 3, 0, cv::Size(20, 20));
+        if (!faces.empty()) ++found;
+      }
+    }
+    const double rate = frames ? double(found) / frames : 0;
+    qInfo("faces at %.1f m (face %.0f px): found in %d of %d frames (%.0f %%)", d, 0.15 * 277.1 / d, found,
+          frames, 100 * rate);
+    QVERIFY(frames >= 30);
+    QVERIFY2(rate >= min_rate, qPrintable(QString::number(rate)));
+  }
+
   void sgbm_recoversRenderedDepth_atTwoMetres() {
     auto w = load("faces-at-distance.scn", {{"d", "2"}, {"subject", "2"}});
     w->step(2.0);
