@@ -3,6 +3,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "net/codec/telemetry_codec.h"
@@ -30,11 +31,41 @@ struct TelemetrySubscriber::Impl {
   std::map<std::string, std::uint64_t> last_seq;
   std::uint64_t mailbox_dropped = 0;
 
+  // libzmq does not reconnect a SUB that dropped a link over an oversized or malformed
+  // message, which would stall telemetry for good: watch for disconnects and reconnect.
   void run(zmq::socket_t sub) {
     try {
+      const std::string monitor = "inproc://heed-sub-monitor-" +
+                                  std::to_string(reinterpret_cast<std::uintptr_t>(this));
+      zmq_socket_monitor(sub.handle(), monitor.c_str(), ZMQ_EVENT_DISCONNECTED);
+      zmq::socket_t mon(ctx, zmq::socket_type::pair);
+      mon.set(zmq::sockopt::linger, 0);
+      mon.connect(monitor);
+      std::optional<std::chrono::steady_clock::time_point> reconnect_at;
       while (true) {
+        zmq::pollitem_t items[] = {{sub.handle(), 0, ZMQ_POLLIN, 0}, {mon.handle(), 0, ZMQ_POLLIN, 0}};
+        zmq::poll(items, 2, reconnect_at ? std::chrono::milliseconds(20) : std::chrono::milliseconds(-1));
+        const auto now = std::chrono::steady_clock::now();
+        if (items[1].revents & ZMQ_POLLIN) {
+          zmq::message_t event, address;
+          if (mon.recv(event) && event.more()) (void)mon.recv(address);
+          problems.report("link-dropped", "the link to " + o.endpoint +
+                                              " was dropped (oversized or malformed data, or the "
+                                              "publisher went away); reconnecting");
+          reconnect_at = now + std::chrono::milliseconds(100);
+        }
+        if (reconnect_at && now >= *reconnect_at) {
+          try {
+            sub.disconnect(o.endpoint);
+          } catch (const zmq::error_t& e) {
+            if (e.num() == ETERM) throw;
+          }
+          sub.connect(o.endpoint);
+          reconnect_at.reset();
+        }
+        if (!(items[0].revents & ZMQ_POLLIN)) continue;
         zmq::message_t topic, payload;
-        if (!sub.recv(topic)) continue;
+        if (!sub.recv(topic, zmq::recv_flags::dontwait)) continue;
         if (!topic.more()) {
           problems.report("single-frame", "a message without a payload frame was ignored");
           continue;
@@ -138,7 +169,8 @@ SubscriberStats TelemetrySubscriber::stats() const {
   SubscriberStats s;
   std::lock_guard lk(impl_->mu);
   s.topics = impl_->topics;
-  s.malformed = impl_->problems.total();
+  s.links_dropped = impl_->problems.count("link-dropped");
+  s.malformed = impl_->problems.total() - s.links_dropped;
   s.mailbox_dropped = impl_->mailbox_dropped;
   return s;
 }

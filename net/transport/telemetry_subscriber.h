@@ -2,7 +2,8 @@
 // A console's telemetry SUB socket. Its own thread receives [topic][payload] messages, reads
 // each Header (sequence → gaps, publish time → latency) and hands the message to a callback
 // or a bounded mailbox (oldest dropped when full, counted). Malformed messages are counted
-// and logged once per kind; messages above max_message_size close the link (ZMQ_MAXMSGSIZE).
+// and logged once per kind; a message above max_message_size makes ZeroMQ drop the link
+// (ZMQ_MAXMSGSIZE), after which the subscriber reconnects by itself.
 // Threading: receive() and stats() from any thread; the callback runs on the subscriber's
 // thread. Destruction stops the thread (context shutdown → join), also while receiving.
 #include <chrono>
@@ -49,6 +50,7 @@ struct SubscriberStats {
   std::map<std::string, SubscriberTopicStats> topics;
   std::uint64_t malformed = 0;
   std::uint64_t mailbox_dropped = 0;
+  std::uint64_t links_dropped = 0;   // disconnects (oversized data, publisher gone): reconnected
 };
 
 class TelemetrySubscriber {

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <future>
 
+#include <zmq.hpp>
+
 #include "net/codec/perception_codec.h"
 #include "net/codec/sensor_codec.h"
 #include "net/codec/telemetry_codec.h"
@@ -191,6 +193,50 @@ class TestTelemetry : public QObject {
     auto sub = net::TelemetrySubscriber::create(so);
     QVERIFY(sub.ok());
     QVERIFY(join(**pub, **sub));
+  }
+
+  void malformedAndOversizedMessages_areCountedAndSkipped() {
+    // A foreign publisher (plaintext, loopback) sends junk; the subscriber counts and goes on.
+    zmq::context_t ctx;
+    zmq::socket_t raw(ctx, zmq::socket_type::pub);
+    raw.set(zmq::sockopt::linger, 0);
+    raw.bind("tcp://127.0.0.1:*");
+    net::TelemetrySubscriberOptions so;
+    so.endpoint = raw.get(zmq::sockopt::last_endpoint);
+    so.security.curve = false;
+    so.security.allow_plaintext_on_loopback = true;
+    so.max_message_size = 1 << 20;
+    auto sub = net::TelemetrySubscriber::create(so);
+    QVERIFY(sub.ok());
+    const std::string good = net::encodeLog({1, net::LogLevel::Info, "fine", "", "", 0});
+    QVERIFY(test::waitFor([&] {
+      raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+      raw.send(zmq::buffer(good));
+      return (*sub)->receive(5ms).has_value();
+    }));
+    raw.send(zmq::buffer(std::string("heed/log")));  // no payload frame
+    raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+    raw.send(zmq::buffer(std::string("\xff\xff\xff not protobuf")));
+    raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+    raw.send(zmq::buffer(good), zmq::send_flags::sndmore);
+    raw.send(zmq::buffer(std::string("extra")));
+    QVERIFY(test::waitFor([&] { return (*sub)->stats().malformed >= 3; }));
+    // 100 MB is over the subscriber's limit: ZeroMQ drops that link, which then reconnects.
+    const std::string huge(100u << 20, 'x');
+    raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+    raw.send(zmq::buffer(huge));
+    bool got_good = false, got_huge = false;
+    QVERIFY(test::waitFor([&] {
+      raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+      raw.send(zmq::buffer(good));
+      while (auto m = (*sub)->receive(5ms)) {
+        got_huge = got_huge || m->payload.size() >= huge.size();
+        got_good = true;
+      }
+      return got_good;
+    }));
+    QVERIFY(!got_huge);
+    QVERIFY((*sub)->stats().links_dropped >= 1);
   }
 
   void serverWithoutKeys_saysWhy() {
