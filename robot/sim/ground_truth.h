@@ -24,7 +24,7 @@ struct PersonTruth {
   double height = 0;           // m, top of the head
   double body_yaw = 0;         // rad in odom, where the chest points
   double head_yaw = 0;         // rad in odom, where the face points
-  bool looking_at_robot = false;   // the script says the head turns to the robot camera
+  bool looking_at_robot = false;   // the head points within 15° of the robot camera (geometric)
   bool wants_to_interact = false;  // label from the script (may change along the path)
   bool walking = false;        // moving (not paused)
   bool present = true;         // in the world (false before the script's start time)
