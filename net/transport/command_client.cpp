@@ -53,6 +53,10 @@ struct CommandClient::Impl {
   void onReply(const Reply& r, double t3) {
     std::lock_guard lk(mu);
     last_heard = Clock::now();
+    if (r.heartbeat && r.heartbeat->echo_send_time == 0) {  // the server's own heartbeat
+      ++link.server_heartbeats;
+      return;
+    }
     if (r.heartbeat) {
       const auto& h = *r.heartbeat;
       const double t0 = h.echo_send_time, t1 = h.echo_receive_time, t2 = h.send_time;

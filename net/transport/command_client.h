@@ -34,6 +34,7 @@ struct LinkStatus {
   double clock_offset_s = 0;       // server clock − client clock (smoothed)
   std::uint64_t heartbeats_sent = 0;
   std::uint64_t heartbeats_answered = 0;
+  std::uint64_t server_heartbeats = 0;  // the server's own heartbeats received
   std::uint64_t reconnects = 0;
   std::uint64_t timeouts = 0;      // tries without an answer
 };

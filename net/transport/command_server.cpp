@@ -17,6 +17,7 @@ core::Status CommandServerOptions::validate() const {
   if (endpoint.empty()) return core::makeError("the command endpoint is empty");
   if (max_message_size < 1024) return core::makeError("max_message_size must be at least 1 KiB");
   if (!(client_timeout > 0)) return core::makeError("client_timeout must be positive (s)");
+  if (!(heartbeat_interval > 0)) return core::makeError("heartbeat_interval must be positive (s)");
   return security.validate(endpoint);
 }
 
@@ -32,6 +33,7 @@ struct CommandServer::Impl {
   mutable std::mutex mu;
   CommandServerStats stats;
   std::map<std::string, double> last_heard;  // client name → wall time
+  std::map<std::string, std::string> routes; // client name → its latest routing id (thread only)
   // Replies kept for retries: (client, id) → encoded reply, oldest evicted.
   std::map<std::pair<std::string, std::uint64_t>, std::string> cache;
   std::deque<std::pair<std::string, std::uint64_t>> cache_order;
@@ -100,9 +102,39 @@ struct CommandServer::Impl {
     return bytes;
   }
 
+  // The server's own heartbeats (id 0, no echo times) to every console heard lately.
+  void beat(zmq::socket_t& s) {
+    std::vector<std::pair<std::string, std::string>> live;
+    const double now = detail::wallTime();
+    {
+      std::lock_guard lk(mu);
+      for (const auto& [name, route] : routes)
+        if (auto it = last_heard.find(name); it != last_heard.end() && now - it->second <= o.client_timeout)
+          live.emplace_back(name, route);
+    }
+    Reply r = Reply::success(0);
+    r.heartbeat = Heartbeat{o.name, now, 0, 0};
+    const std::string bytes = encodeReply(r);
+    for (const auto& [name, route] : live) {
+      send(s, zmq::message_t(route.data(), route.size()), false, bytes);
+      std::lock_guard lk(mu);
+      ++stats.heartbeats_sent;
+    }
+  }
+
   void run(zmq::socket_t s) {
     try {
+      auto next_beat = std::chrono::steady_clock::now();
+      const auto interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(o.heartbeat_interval));
       while (true) {
+        if (std::chrono::steady_clock::now() >= next_beat) {
+          beat(s);
+          next_beat = std::chrono::steady_clock::now() + interval;
+        }
+        zmq::pollitem_t item{s.handle(), 0, ZMQ_POLLIN, 0};
+        zmq::poll(&item, 1, std::chrono::duration_cast<std::chrono::milliseconds>(interval));
+        if (!(item.revents & ZMQ_POLLIN)) continue;
         std::vector<zmq::message_t> frames;
         do {
           zmq::message_t m;
@@ -132,6 +164,7 @@ struct CommandServer::Impl {
                                           c.message())));
           continue;
         }
+        routes[c->client] = frames[0].to_string();
         send(s, frames[0], delimiter, handle(*c));
       }
     } catch (const zmq::error_t&) {

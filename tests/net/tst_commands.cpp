@@ -136,6 +136,8 @@ class TestCommands : public QObject {
     QVERIFY(l.rtt_ms >= 0);
     QVERIFY2(std::abs(l.clock_offset_s) < 0.05, qPrintable(QString::number(l.clock_offset_s)));
     QVERIFY((*server)->stats().heartbeats >= 3);
+    QVERIFY(test::waitFor([&] { return (*c)->link().server_heartbeats >= 2; }));  // both ways
+    QVERIFY((*server)->stats().heartbeats_sent >= 2);
     server->reset();  // the robot goes away
     QVERIFY(test::waitFor([&] { return !(*c)->link().up; }));
   }
@@ -191,10 +193,14 @@ class TestCommands : public QObject {
     const std::string cmd = net::encodeCommand({77, "raw", net::EmergencyStop{true}});
     for (int i = 0; i < 2; ++i) {
       d.send(zmq::buffer(cmd));
-      zmq::message_t m;
-      QVERIFY(d.recv(m));
-      auto r = net::decodeReply(m.to_string());
-      QVERIFY(r.ok());
+      std::optional<net::Reply> r;
+      while (!r || r->heartbeat) {  // the server's own heartbeats may come in between
+        zmq::message_t m;
+        QVERIFY(d.recv(m));
+        auto d2 = net::decodeReply(m.to_string());
+        QVERIFY(d2.ok());
+        r = *d2;
+      }
       QCOMPARE(r->id, std::uint64_t(77));
     }
     QCOMPARE(runs.load(), 1);
