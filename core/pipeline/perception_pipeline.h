@@ -29,6 +29,11 @@ class PerceptionPipeline {
  public:
   // Validates the options and loads the face cascade (a missing file is an error here).
   static Result<PerceptionPipeline> create(const PerceptionOptions& options = {});
+  // Move-only (its stages hold per-pipeline state); create() another one to run side by side.
+  PerceptionPipeline(PerceptionPipeline&&) noexcept = default;
+  PerceptionPipeline& operator=(PerceptionPipeline&&) noexcept = default;
+  PerceptionPipeline(const PerceptionPipeline&) = delete;
+  PerceptionPipeline& operator=(const PerceptionPipeline&) = delete;
 
   // One frame. Returns a fresh result (its maps are not shared with the pipeline).
   Result<PerceptionResult> process(const SensorFrame& frame);

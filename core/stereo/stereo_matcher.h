@@ -18,6 +18,11 @@ namespace heed::core {
 class StereoMatcher {
  public:
   static Result<StereoMatcher> create(const StereoOptions& options);
+  // Move-only: a copy would share the cv::StereoSGBM and its buffers.
+  StereoMatcher(StereoMatcher&&) noexcept = default;
+  StereoMatcher& operator=(StereoMatcher&&) noexcept = default;
+  StereoMatcher(const StereoMatcher&) = delete;
+  StereoMatcher& operator=(const StereoMatcher&) = delete;
 
   // Disparity (CV_16SC1, 16× fixed point, invalid < min_disparity·16) of a rectified pair:
   // CV_8UC1 or CV_8UC3, same size.
