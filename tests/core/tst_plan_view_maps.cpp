@@ -111,6 +111,28 @@ class TestPlanViewMaps : public QObject {
     QVERIFY(std::abs(sums[0] - 0.72) < 0.01 && std::abs(sums[1] - 0.72) < 0.02);
   }
 
+  void points_giveTheSameMapsAsTheDepthImage() {
+    const auto k = heed::test::intrinsics(320, 240);
+    const auto cam = levelCamera(1.0);
+    cv::Mat depth, bgr;
+    heed::test::render(heed::test::person(2.5, 0.3, 1.7, {0, 0, 255}), k, cam, depth, bgr);
+    std::vector<Eigen::Vector3f> pts;
+    for (int v = 0; v < depth.rows; ++v)
+      for (int u = 0; u < depth.cols; ++u) {
+        const float z = depth.at<float>(v, u);
+        if (z > 0)
+          pts.emplace_back(static_cast<float>((u - k.cx) / k.fx) * z,
+                           static_cast<float>((v - k.cy) / k.fy) * z, z);
+      }
+    auto b = PlanViewBuilder::create({});
+    PlanViewMaps from_depth, from_points;
+    QVERIFY(b->build(depth, 1.0, k, cam, 0.2, from_depth).ok());
+    QVERIFY(b->buildFromPoints(pts, k, cam, 0.2, from_points).ok());
+    QVERIFY(cv::norm(from_depth.occupancy, from_points.occupancy, cv::NORM_INF) < 1e-6);
+    QVERIFY(cv::norm(from_depth.height, from_points.height, cv::NORM_INF) < 1e-5);
+    QVERIFY(cv::sum(from_points.occupancy)[0] > 0.3);
+  }
+
   void invalidDepth_isIgnored_allInvalidIsAnError() {
     const auto k = heed::test::intrinsics(320, 240);
     const auto cam = levelCamera(1.0);
