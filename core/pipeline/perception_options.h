@@ -22,6 +22,12 @@ struct PerceptionOptions {
   FaceVerifierOptions faces;
   bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
   bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
+  // A confirmed person needs no face to stay tracked (SPEC §5): the cascade runs again on a
+  // candidate at a confirmed track's predicted position only when that track's face was last
+  // looked for at least this long ago (s), which refreshes its skin model. 0 = every frame
+  // (what a per-frame face detection rate, the papers' Table II, measures).
+  double face_recheck_interval = 0.5;
+  double face_recheck_radius = 0.4;  // m, candidate to predicted track position
   TrackerOptions tracker;
   bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen
   FaceAttentionOptions attention;

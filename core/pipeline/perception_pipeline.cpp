@@ -1,5 +1,6 @@
 #include "core/pipeline/perception_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -28,6 +29,10 @@ Status PerceptionOptions::validate() const {
   if (auto s = prefixed("candidates", candidates.validate()); !s) return s;
   if (verify_faces)
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
+  if (!(std::isfinite(face_recheck_interval) && face_recheck_interval >= 0))
+    return makeError("options.face_recheck_interval: must be a finite number of seconds >= 0");
+  if (!(std::isfinite(face_recheck_radius) && face_recheck_radius > 0))
+    return makeError("options.face_recheck_radius: must be a finite distance > 0 (m)");
   if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
   if (estimate_attention)
     if (auto s = prefixed("attention", attention.validate()); !s) return s;
@@ -190,9 +195,11 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
       cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
       grey = &grey_;
     }
+    markRecentlyCheckedFaces(f.stamp, out.candidates);
     for (size_t i = 0; i < out.candidates.size(); ++i) {
       PersonCandidate& c = out.candidates[i];
-      if (!c.head_sized || c.head_roi.empty()) continue;
+      if (!c.head_sized || c.head_roi.empty() || skip_face_[i]) continue;
+      face_checked_[i] = 1;
       const auto face = faces_->verify(*grey, c.head_roi, c.distance, k.fx);
       if (!face) continue;
       c.face = true;
@@ -210,6 +217,7 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   t0 = Clock::now();
   tracker_.update(f.stamp, out.candidates, out.events,
                   Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
+  if (faces_) recordFaceChecks(f.stamp);
   tm.tracking = msSince(t0);
 
   // Face attention of the tracks (skin in the head ROI against the expected face area).
@@ -239,7 +247,45 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   return {};
 }
 
+void PerceptionPipeline::markRecentlyCheckedFaces(double stamp,
+                                                  const std::vector<PersonCandidate>& cands) {
+  skip_face_.assign(cands.size(), 0);
+  face_checked_.assign(cands.size(), 0);
+  if (options_.face_recheck_interval <= 0) return;
+  const double r2 = options_.face_recheck_radius * options_.face_recheck_radius;
+  for (const Track& t : tracker_.tracks()) {
+    if (!t.face_seen) continue;
+    double last = -1e300;
+    for (const auto& [id, when] : face_checks_)
+      if (id == t.id) last = when;
+    if (stamp - last >= options_.face_recheck_interval) continue;
+    const double dt = stamp - t.last_seen;
+    const Eigen::Vector2d predicted = t.x.head<2>() + dt * t.x.tail<2>();
+    for (size_t i = 0; i < cands.size(); ++i)
+      if ((cands[i].odom - predicted).squaredNorm() <= r2) skip_face_[i] = 1;
+  }
+}
+
+void PerceptionPipeline::recordFaceChecks(double stamp) {
+  const auto& tracks = tracker_.tracks();
+  // Forget tracks that are gone (keeps the list as long as the track list).
+  std::erase_if(face_checks_, [&](const auto& e) {
+    return std::none_of(tracks.begin(), tracks.end(), [&](const Track& t) { return t.id == e.first; });
+  });
+  for (const Track& t : tracks) {
+    if (!t.matched || t.candidate_index < 0 ||
+        t.candidate_index >= static_cast<int>(face_checked_.size()) ||
+        !face_checked_[t.candidate_index])
+      continue;
+    auto it = std::find_if(face_checks_.begin(), face_checks_.end(),
+                           [&](const auto& e) { return e.first == t.id; });
+    if (it == face_checks_.end()) face_checks_.emplace_back(t.id, stamp);
+    else it->second = stamp;
+  }
+}
+
 void PerceptionPipeline::reset() {
+  face_checks_.clear();
   tracker_.reset();
   attention_.reset();
   frame_count_ = 0;

@@ -70,8 +70,14 @@ class PerceptionPipeline {
   MultiPersonTracker tracker_;
   FaceAttention attention_;
   std::optional<InterestEstimator> interest_;
+  // Which candidates belong to confirmed tracks whose face was looked for recently.
+  void markRecentlyCheckedFaces(double stamp, const std::vector<PersonCandidate>& candidates);
+  void recordFaceChecks(double stamp);
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
+  std::vector<unsigned char> skip_face_;      // per candidate, this frame
+  std::vector<unsigned char> face_checked_;   // per candidate: the cascade ran on it
+  std::vector<std::pair<int, double>> face_checks_;  // track id → stamp of its last face check
 };
 
 }  // namespace heed::core

@@ -1,0 +1,91 @@
+// The pipeline on the simulator's Table II scene: a confirmed person keeps being tracked
+// while the cascade runs on them only every face_recheck_interval; with interval 0 it runs
+// (and finds the face) on nearly every frame.
+#include <QtTest>
+
+#include <set>
+
+#include "core/pipeline/perception_pipeline.h"
+#include "robot/sim/sim_world.h"
+
+using namespace heed;
+
+namespace {
+struct Run {
+  int frames = 0;
+  int faces_found = 0;         // frames in which the person's face was verified
+  int frames_confirmed = 0;    // frames after the first face with a confirmed, matched track
+  int frames_after_first = 0;
+  std::set<int> confirmed_ids;
+};
+
+Run runFacesScene(double recheck_interval) {
+  Run run;
+  auto world_r = robot::sim::SimWorld::load(
+      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
+      {{"d", "1.5"}, {"subject", "0"}}, 3);
+  if (!world_r) qFatal("%s", world_r.message().c_str());
+  auto& world = **world_r;
+  core::PerceptionOptions o;
+  o.mount = world.scenario().camera.mount;
+  o.face_recheck_interval = recheck_interval;
+  auto pipe = core::PerceptionPipeline::create(o);
+  if (!pipe) qFatal("%s", pipe.message().c_str());
+  const double dt = 1.0 / world.scenario().camera.rate;
+  bool seen = false;
+  for (int i = 0; i < 45; ++i) {
+    world.step(dt);
+    auto frame = world.render();
+    if (!frame) qFatal("%s", frame.message().c_str());
+    auto res = pipe->process(frame->frame);
+    if (!res) qFatal("%s", res.message().c_str());
+    ++run.frames;
+    if (!res->faces.empty()) {
+      ++run.faces_found;
+      seen = true;
+    }
+    if (seen) {
+      ++run.frames_after_first;
+      for (const auto& t : res->tracks)
+        if (t.state == core::TrackState::Confirmed && t.matched) {
+          ++run.frames_confirmed;
+          run.confirmed_ids.insert(t.id);
+          break;
+        }
+    }
+  }
+  return run;
+}
+}  // namespace
+
+class TestPipelineFaceSchedule : public QObject {
+  Q_OBJECT
+ private slots:
+  void everyFrame_findsTheFaceInMostFrames() {
+    const Run r = runFacesScene(0.0);
+    qInfo("interval 0: face in %d of %d frames", r.faces_found, r.frames);
+    QVERIFY(r.faces_found >= r.frames * 8 / 10);
+  }
+
+  void recheckInterval_runsCascadeRarely_personStaysConfirmed() {
+    const Run r = runFacesScene(0.5);
+    qInfo("interval 0.5 s: face in %d of %d frames, confirmed in %d of %d after the first face",
+          r.faces_found, r.frames, r.frames_confirmed, r.frames_after_first);
+    QVERIFY(r.faces_found >= 1);
+    // 45 frames at 15 Hz = 3 s: the cascade runs at most about twice a second.
+    QVERIFY2(r.faces_found <= 8, "the cascade ran on a confirmed person every frame");
+    QVERIFY(r.frames_confirmed >= r.frames_after_first * 9 / 10);
+    QCOMPARE(r.confirmed_ids.size(), size_t(1));
+  }
+
+  void negativeInterval_refusedByValidate() {
+    core::PerceptionOptions o;
+    o.face_recheck_interval = -1;
+    const auto s = o.validate();
+    QVERIFY(!s.ok());
+    QVERIFY(s.message().find("face_recheck_interval") != std::string::npos);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPipelineFaceSchedule)
+#include "tst_pipeline_face_schedule.moc"
