@@ -9,30 +9,12 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include "app/tool_run.h"
+
 namespace {
 
-QString benchPath() { return QString(HEED_BINARY_DIR) + "/bin/heed-bench"; }
-
-struct Run {
-  int exit_code = -1;
-  QByteArray out, err;
-};
-
-Run runBench(const QStringList& args) {
-  QProcess p;
-  p.start(benchPath(), args);
-  Run r;
-  if (!p.waitForFinished(300000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
+using Run = heed::test::ToolRun;
+Run runBench(const QStringList& args) { return heed::test::runTool("heed-bench", args, 300000); }
 
 bool isStats(const QJsonValue& v, int count) {
   const QJsonObject o = v.toObject();
@@ -60,8 +42,8 @@ class TestHeedBench : public QObject {
 
  private slots:
   void initTestCase() {
-    QVERIFY2(QFileInfo::exists(benchPath()),
-             qPrintable("heed-bench not built at " + benchPath() + " (build the heed-bench target)"));
+    QVERIFY2(QFileInfo::exists(heed::test::toolPath("heed-bench")),
+             qPrintable("heed-bench not built at " + heed::test::toolPath("heed-bench") + " (build the heed-bench target)"));
   }
 
   void perceptionJson_tinyRun_reportHasEveryStageSweepAndGoal() {
