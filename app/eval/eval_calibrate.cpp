@@ -18,6 +18,7 @@
 #include "app/eval/experiments/experiments.h"
 #include "core/maps/candidate_detector.h"
 #include "core/maps/region_ops.h"
+#include "core/attention/skin_model.h"
 
 namespace {
 
@@ -32,15 +33,14 @@ constexpr const char* kUsage =
     "  - μo, σo: OR (m²) of the region at the true person positions (mean / standard deviation),\n"
     "    and the pair that maximises candidate detection F1 (real CandidateDetector, θ_min of the\n"
     "    options, 0.5 m gate) over a grid;\n"
-    "  - A_f: N_skin · Z² / (fx · fy) at frontal faces nearer than 2.5 m (SPEC §8).\n"
+    "  - A_f: N_skin · Z² / (fx · fy) at verified frontal faces (SPEC §8), N_skin counted with\n"
+    "    the pipeline's SkinModel.\n"
     "  --stride K      camera periods between sampled frames (default 3)\n"
     "  --max-frames N  frames kept for the F1 grid (default 240)\n";
 
 constexpr double kGate = 0.5;
 constexpr double kNearRadius = 0.2;   // m, OR is taken as its maximum this close to the true centre
 constexpr double kClear = 0.8;        // m, a non-person region is this far from every person
-constexpr double kSkinTau = 24.0;     // H–S distance (both scaled to 0…255) of a skin pixel
-constexpr double kSkinNear = 2.5;     // m, skin model built only nearer (SPEC §8)
 
 int fail(const std::string& m) {
   std::cerr << "heed-eval calibrate: " << m << "\n";
@@ -83,40 +83,15 @@ double quantile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
-// SPEC §8 skin count: median (H, S) of the face's pixels (too dark / too bright ones
-// discarded, hue circular), then the head-ROI pixels within kSkinTau of it.
-int skinPixels(const cv::Mat& bgr, const cv::Rect& face, const cv::Rect& roi) {
+// SPEC §8 skin count with the pipeline's own skin model: built from the verified face, counted
+// over the head ROI (FaceAttention's options: dark/bright limits, τ).
+int skinPixels(const cv::Mat& bgr, const cv::Rect& face, const cv::Rect& roi, const core::FaceAttentionOptions& o) {
   const cv::Rect img(0, 0, bgr.cols, bgr.rows);
   const cv::Rect f = face & img, r = roi & img;
   if (f.area() < 16 || r.empty()) return -1;
-  cv::Mat hsv_f, hsv_r;
-  cv::cvtColor(bgr(f), hsv_f, cv::COLOR_BGR2HSV_FULL);
-  cv::cvtColor(bgr(r), hsv_r, cv::COLOR_BGR2HSV_FULL);
-  std::vector<double> cx, cy, s;
-  for (int y = 0; y < hsv_f.rows; ++y)
-    for (int x = 0; x < hsv_f.cols; ++x) {
-      const cv::Vec3b p = hsv_f.at<cv::Vec3b>(y, x);
-      if (p[2] < 0.2 * 255 || p[2] > 0.95 * 255) continue;
-      const double a = p[0] * 2 * CV_PI / 256.0;
-      cx.push_back(std::cos(a));
-      cy.push_back(std::sin(a));
-      s.push_back(p[1]);
-    }
-  if (s.size() < 16) return -1;
-  // Circular median approximated by the direction of the median cosine / sine.
-  const double h = std::atan2(median(cy), median(cx));
-  const double h255 = (h < 0 ? h + 2 * CV_PI : h) * 256.0 / (2 * CV_PI);
-  const double s_med = median(s);
-  int n = 0;
-  for (int y = 0; y < hsv_r.rows; ++y)
-    for (int x = 0; x < hsv_r.cols; ++x) {
-      const cv::Vec3b p = hsv_r.at<cv::Vec3b>(y, x);
-      if (p[2] < 0.2 * 255 || p[2] > 0.95 * 255) continue;
-      double dh = std::abs(p[0] - h255);
-      dh = std::min(dh, 256.0 - dh);
-      if (std::hypot(dh, p[1] - s_med) <= kSkinTau) ++n;
-    }
-  return n;
+  auto model = core::SkinModel::fromFace(bgr(f), o.skinOptions());
+  if (!model) return -1;
+  return model->countSkin(bgr(r), o.tau);
 }
 
 Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::ScenarioParams& params,
@@ -160,11 +135,11 @@ Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::S
         if (std::isfinite(d_param)) out.or_by_distance[d_param].push_back(best);
       }
       // Attention area: a frontal face verified on this person, nearer than 2.5 m.
-      if (counted && v.face_visible && p.looking_at_robot && v.camera_distance < kSkinNear &&
+      if (counted && v.face_visible && p.looking_at_robot && v.camera_distance < opts.attention.build_max_distance &&
           f.frame.image().type() == CV_8UC3) {
         for (const auto& c : f.result.candidates) {
           if (!c.face || (c.base - p.pos_base).norm() > kGate) continue;
-          const int skin = skinPixels(f.frame.image(), c.face_rect, c.head_roi);
+          const int skin = skinPixels(f.frame.image(), c.face_rect, c.head_roi, opts.attention);
           const auto& kk = f.frame.intrinsics();
           if (skin > 0) out.face_area.push_back(skin * v.camera_distance * v.camera_distance / (kk.fx * kk.fy));
           break;
@@ -444,12 +419,14 @@ int calibrateCommand(const std::vector<std::string>& args) {
       << "    try it first: heed-eval run SCENARIO --mu-o " << fixed(best.mu, 2) << " --sigma-o " << fixed(best.sigma, 2)
       << "\n\n";
     o << "face attention area A_f (SPEC §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
-      << " verified frontal faces nearer than " << fixed(kSkinNear, 1) << " m:\n";
+      << " verified frontal faces nearer than " << fixed(defaults.attention.build_max_distance, 1) << " m:\n";
     o << "  N_skin · Z² / (fx·fy): median " << fixed(af_med, 4) << " m², p25 " << fixed(quantile(all.face_area, 0.25), 4)
-      << ", p75 " << fixed(quantile(all.face_area, 0.75), 4) << " (SPEC guess 0.025)\n";
-    o << "  skin count as SPEC §8 (median H–S of the face, V in [0.2, 0.95], H–S distance ≤ " << fixed(kSkinTau, 0)
-      << " on 0…255 scales, head ROI)\n"
-      << "  → put into the face attention options' A_f (the attention stage is not in PerceptionOptions yet)\n";
+      << ", p75 " << fixed(quantile(all.face_area, 0.75), 4) << " (current " << fixed(defaults.attention.face_area, 3)
+      << ", SPEC guess 0.025)\n";
+    o << "  N_skin by the pipeline's SkinModel from the verified face, counted over the head ROI (τ "
+      << fixed(defaults.attention.tau, 2) << "); Z = true depth of the head\n"
+      << "  → put into PerceptionOptions::attention.face_area (core/attention/face_attention.h): face_area = "
+      << fixed(af_med, 3) << ";\n";
     for (const auto& e : all.errors) o << "  failed run: " << e << "\n";
   }
   std::cout << o.str();
