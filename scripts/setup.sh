@@ -12,8 +12,13 @@ HEED_PACKAGES=(
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libzstd-dev
   libfuzzylite-dev fuzzylite
   python3-skimage python-matplotlib-data
-  xvfb xauth nodejs npm
+  xvfb xauth
 )
+# Node.js runs the official MCAP reader in one test. A Node.js that did not come from
+# Debian's packages (its own npm included) is used as it is; else Debian's is installed.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  HEED_PACKAGES+=(nodejs npm)
+fi
 
 missing=()
 for p in "${HEED_PACKAGES[@]}"; do
