@@ -10,30 +10,12 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include "app/tool_run.h"
+
 namespace {
 
-QString evalPath() { return QString(HEED_BINARY_DIR) + "/bin/heed-eval"; }
-
-struct Run {
-  int exit_code = -1;
-  QByteArray out, err;
-};
-
-Run runEval(const QStringList& args) {
-  QProcess p;
-  p.start(evalPath(), args);
-  Run r;
-  if (!p.waitForFinished(600000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
+using Run = heed::test::ToolRun;
+Run runEval(const QStringList& args) { return heed::test::runTool("heed-eval", args); }
 
 // The single experiment of a --json run.
 QJsonObject onlyExperiment(const Run& r) {
@@ -58,7 +40,7 @@ class TestHeedEvalRun : public QObject {
 
  private slots:
   void initTestCase() {
-    QVERIFY2(QFile::exists(evalPath()), "heed-eval is not built (build the heed-eval target first)");
+    QVERIFY2(QFile::exists(heed::test::toolPath("heed-eval")), "heed-eval is not built (build the heed-eval target first)");
     QVERIFY2(QFile::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/candidates-at-distance.scn"),
              "the shipped scenarios are missing from resources/scenarios");
   }
