@@ -27,6 +27,10 @@ struct PerceptionOptions {
   // looked for at least this long ago (s), which refreshes its skin model. 0 = every frame
   // (what a per-frame face detection rate, the papers' Table II, measures).
   double face_recheck_interval = 0.5;
+  // The same for a tentative track (no face yet), whose face is still being looked for: the
+  // cascade runs on it at most this often (s). Both schedules are off when
+  // face_recheck_interval is 0.
+  double tentative_face_interval = 0.15;
   double face_recheck_radius = 0.4;  // m, candidate to predicted track position
   TrackerOptions tracker;
   bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen

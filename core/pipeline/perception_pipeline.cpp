@@ -31,6 +31,8 @@ Status PerceptionOptions::validate() const {
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
   if (!(std::isfinite(face_recheck_interval) && face_recheck_interval >= 0))
     return makeError("options.face_recheck_interval: must be a finite number of seconds >= 0");
+  if (!(std::isfinite(tentative_face_interval) && tentative_face_interval >= 0))
+    return makeError("options.tentative_face_interval: must be a finite number of seconds >= 0");
   if (!(std::isfinite(face_recheck_radius) && face_recheck_radius > 0))
     return makeError("options.face_recheck_radius: must be a finite distance > 0 (m)");
   if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
@@ -254,11 +256,12 @@ void PerceptionPipeline::markRecentlyCheckedFaces(double stamp,
   if (options_.face_recheck_interval <= 0) return;
   const double r2 = options_.face_recheck_radius * options_.face_recheck_radius;
   for (const Track& t : tracker_.tracks()) {
-    if (!t.face_seen) continue;
+    const double interval =
+        t.face_seen ? options_.face_recheck_interval : options_.tentative_face_interval;
     double last = -1e300;
     for (const auto& [id, when] : face_checks_)
       if (id == t.id) last = when;
-    if (stamp - last >= options_.face_recheck_interval) continue;
+    if (stamp - last >= interval) continue;
     const double dt = stamp - t.last_seen;
     const Eigen::Vector2d predicted = t.x.head<2>() + dt * t.x.tail<2>();
     for (size_t i = 0; i < cands.size(); ++i)
