@@ -130,4 +130,31 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
   return r;
 }
 
+void finishDistanceReport(ExperimentReport& rep, const DistanceSweepResult& res,
+                          const std::string& what, double wall_seconds) {
+  Table s;
+  s.name = "by_subject";
+  s.title = what + " % by subject and distance";
+  s.columns = {"subject"};
+  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(fixed(d, 1) + " m");
+  for (const auto& [subject, by_d] : res.by_subject) {
+    std::vector<Value> row{Value::str(subject.empty() ? "-" : subject)};
+    for (const auto& [d, unused] : res.by_distance) {
+      auto it = by_d.find(d);
+      row.push_back(Value::num(it != by_d.end() && it->second.frames
+                                   ? 100.0 * it->second.success / it->second.frames
+                                   : std::nan(""),
+                               1));
+    }
+    s.rows.push_back(std::move(row));
+  }
+  rep.tables.push_back(std::move(s));
+  if (!res.errors.empty()) {
+    rep.status = res.runs ? "ok" : "error";
+    rep.message = res.errors.front() + (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
+    rep.tables.front().notes.push_back("failed runs: " + rep.message);
+  }
+  rep.wall_seconds = wall_seconds;
+}
+
 }  // namespace heed::app::eval

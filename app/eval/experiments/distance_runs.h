@@ -53,4 +53,9 @@ constexpr double kCandidateGate = 0.5;
 // Candidates farther than the gate from every present person.
 long countFalseCandidates(const core::PerceptionResult& r, const robot::sim::FrameTruth& t);
 
+// Appends the "<what> % by subject and distance" table, the failed-run notes and the wall
+// time to a distance experiment's report (Tables I and II).
+void finishDistanceReport(ExperimentReport& rep, const DistanceSweepResult& res,
+                          const std::string& what, double wall_seconds);
+
 }  // namespace heed::app::eval

@@ -80,29 +80,8 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   t.notes.push_back("paper: 4 people, 15 fps colour-with-depth, 1021–1121 frames per distance");
   rep.tables.push_back(std::move(t));
 
-  Table s;
-  s.name = "by_subject";
-  s.title = "candidate % by subject and distance";
-  s.columns = {"subject"};
-  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(fixed(d, 1) + " m");
-  for (const auto& [subject, by_d] : res.by_subject) {
-    std::vector<Value> row{Value::str(subject.empty() ? "-" : subject)};
-    for (const auto& [d, unused] : res.by_distance) {
-      auto it = by_d.find(d);
-      row.push_back(Value::num(it != by_d.end() && it->second.frames
-                                   ? 100.0 * it->second.success / it->second.frames
-                                   : std::nan(""),
-                               1));
-    }
-    s.rows.push_back(std::move(row));
-  }
-  rep.tables.push_back(std::move(s));
-  if (!res.errors.empty()) {
-    rep.status = res.runs ? "ok" : "error";
-    rep.message = res.errors.front() + (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
-    rep.tables.front().notes.push_back("failed runs: " + rep.message);
-  }
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  finishDistanceReport(rep, res, "candidate",
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return rep;
 }
 

@@ -96,29 +96,8 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
                     "face px = true face width (0.15 m) in the image");
   rep.tables.push_back(std::move(t));
 
-  Table s;
-  s.name = "by_subject";
-  s.title = "face % by subject and distance";
-  s.columns = {"subject"};
-  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(fixed(d, 1) + " m");
-  for (const auto& [subject, by_d] : res.by_subject) {
-    std::vector<Value> row{Value::str(subject.empty() ? "-" : subject)};
-    for (const auto& [d, unused] : res.by_distance) {
-      auto it = by_d.find(d);
-      row.push_back(Value::num(it != by_d.end() && it->second.frames
-                                   ? 100.0 * it->second.success / it->second.frames
-                                   : std::nan(""),
-                               1));
-    }
-    s.rows.push_back(std::move(row));
-  }
-  rep.tables.push_back(std::move(s));
-  if (!res.errors.empty()) {
-    rep.status = res.runs ? "ok" : "error";
-    rep.message = res.errors.front() + (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
-    rep.tables.front().notes.push_back("failed runs: " + rep.message);
-  }
-  rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  finishDistanceReport(rep, res, "face",
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return rep;
 }
 
