@@ -246,34 +246,18 @@ int calibrateCommand(const std::vector<std::string>& args) {
       return std::isfinite(out) && out >= lo;
     };
     double x = 0;
+    const auto shared = parseSharedRunOption(args, i, settings, json);
+    if (!shared) return fail(shared.message());
+    if (*shared) continue;
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       return 0;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--quick") {
-      settings.quick = true;
-    } else if (a == "--verbose") {
-      settings.verbose = true;
-    } else if (a == "--jobs") {
-      if (!number(1, x) || x > 64) return fail("--jobs needs a number of threads in 1…64");
-      settings.jobs = static_cast<int>(x);
-    } else if (a == "--seed") {
-      if (!number(1, x)) return fail("--seed needs a positive whole number");
-      settings.seed = static_cast<uint64_t>(x);
-    } else if (a == "--seconds") {
-      if (!number(1e-3, settings.seconds)) return fail("--seconds needs a positive number");
     } else if (a == "--stride") {
       if (!number(1, x) || x > 100) return fail("--stride needs a whole number in 1…100");
       stride = static_cast<int>(x);
     } else if (a == "--max-frames") {
       if (!number(1, x)) return fail("--max-frames needs a positive number");
       max_frames = static_cast<int>(x);
-    } else if (a == "--set") {
-      if (i + 1 >= args.size() || args[i + 1].find('=') == std::string::npos)
-        return fail("--set needs NAME=VALUE");
-      const std::string v = args[++i];
-      settings.set[v.substr(0, v.find('='))] = v.substr(v.find('=') + 1);
     } else if (!a.empty() && a[0] == '-') {
       return fail("unknown option '" + a + "'\n" + kUsage);
     } else {
@@ -281,14 +265,9 @@ int calibrateCommand(const std::vector<std::string>& args) {
     }
   }
   if (names.empty()) return fail(std::string("no scenario given\n") + kUsage);
-  std::vector<std::pair<std::string, sim::Scenario>> loaded;
-  for (const auto& n : names) {
-    auto path = resolveScenario(n);
-    if (!path) return fail(path.message());
-    auto sc = sim::loadScenario(*path, settings.set);
-    if (!sc) return fail(sc.message());
-    loaded.emplace_back(*path, std::move(*sc));
-  }
+  auto loaded_r = loadScenarios(names, settings.set);
+  if (!loaded_r) return fail(loaded_r.message());
+  const auto& loaded = *loaded_r;
   if (settings.jobs > 1) cv::setNumThreads(1);
   const auto t0 = std::chrono::steady_clock::now();
 

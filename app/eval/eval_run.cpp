@@ -49,16 +49,6 @@ int fail(const std::string& message) {
   return 2;
 }
 
-bool parseNumber(const std::string& s, double& out) {
-  try {
-    size_t n = 0;
-    out = std::stod(s, &n);
-    return n == s.size() && std::isfinite(out);
-  } catch (...) {
-    return false;
-  }
-}
-
 // Every shipped scenario whose experiment heed-eval scores, in the paper's order.
 std::vector<std::string> allScenarios() {
   const std::vector<std::string> order = {"candidates-at-distance", "faces-at-distance", "look-for-person",
@@ -83,26 +73,12 @@ int runCommand(const std::vector<std::string>& args) {
     };
     std::string v;
     double x = 0;
+    const auto shared = parseSharedRunOption(args, i, settings, json);
+    if (!shared) return fail(shared.message());
+    if (*shared) continue;
     if (a == "--help" || a == "-h") {
       std::cout << kUsage;
       return 0;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--quick") {
-      settings.quick = true;
-    } else if (a == "--verbose") {
-      settings.verbose = true;
-    } else if (a == "--jobs") {
-      if (!value(v) || !parseNumber(v, x) || x < 1 || x > 64 || x != std::floor(x))
-        return fail("--jobs needs a whole number of threads in 1…64");
-      settings.jobs = static_cast<int>(x);
-    } else if (a == "--seed") {
-      if (!value(v) || !parseNumber(v, x) || x < 1 || x != std::floor(x))
-        return fail("--seed needs a positive whole number");
-      settings.seed = static_cast<uint64_t>(x);
-    } else if (a == "--seconds") {
-      if (!value(v) || !parseNumber(v, x) || x <= 0) return fail("--seconds needs a positive number of seconds");
-      settings.seconds = x;
     } else if (a == "--mu-o" || a == "--sigma-o" || a == "--theta-min") {
       if (!value(v) || !parseNumber(v, x) || x <= 0) return fail(a + " needs a positive number");
       (a == "--mu-o" ? settings.mu_o : a == "--sigma-o" ? settings.sigma_o : settings.theta_min) = x;
@@ -124,10 +100,6 @@ int runCommand(const std::vector<std::string>& args) {
       if (a == "--sweep-tilt" && !(x > -47 && x < 31)) return fail("--sweep-tilt must be in (-47, 31)°");
       (a == "--sweep-speed" ? settings.sweep_speed_deg_s
                             : a == "--sweep-amplitude" ? settings.sweep_amplitude_deg : settings.sweep_tilt_deg) = x;
-    } else if (a == "--set") {
-      if (!value(v) || v.find('=') == std::string::npos || v.front() == '=')
-        return fail("--set needs NAME=VALUE, e.g. --set d=2.5");
-      settings.set[v.substr(0, v.find('='))] = v.substr(v.find('=') + 1);
     } else if (a == "--record") {
       if (!value(record_path)) return fail("--record needs an output file (.mcap)");
     } else if (!a.empty() && a[0] == '-') {
@@ -141,14 +113,9 @@ int runCommand(const std::vector<std::string>& args) {
   if (scenarios.empty()) return fail("no scenario given\n" + std::string(kUsage));
 
   // Resolve and parse every scenario first: nothing runs half-configured.
-  std::vector<std::pair<std::string, heed::robot::sim::Scenario>> loaded;
-  for (const auto& s : scenarios) {
-    auto path = resolveScenario(s);
-    if (!path) return fail(path.message());
-    auto sc = heed::robot::sim::loadScenario(*path, settings.set);
-    if (!sc) return fail(sc.message());
-    loaded.emplace_back(*path, std::move(*sc));
-  }
+  auto loaded_r = loadScenarios(scenarios, settings.set);
+  if (!loaded_r) return fail(loaded_r.message());
+  auto& loaded = *loaded_r;
   if (!record_path.empty()) {
     auto rec = std::make_shared<heed::net::SessionRecorder>();
     if (auto st = rec->open(record_path); !st) return fail("--record: " + st.message());

@@ -29,6 +29,68 @@ double threadCpuMs() {
 using core::makeError;
 using robot::sim::ScenarioParams;
 
+bool parseNumber(const std::string& text, double& out) {
+  try {
+    size_t n = 0;
+    out = std::stod(text, &n);
+    return n == text.size() && std::isfinite(out);
+  } catch (...) {
+    return false;
+  }
+}
+
+core::Result<bool> parseSharedRunOption(const std::vector<std::string>& args, size_t& i,
+                                        RunSettings& settings, bool& json) {
+  const std::string& a = args[i];
+  std::string v;
+  auto value = [&] {
+    if (i + 1 >= args.size()) return false;
+    v = args[++i];
+    return true;
+  };
+  double x = 0;
+  auto whole = [&](double lo, double hi) {
+    return value() && parseNumber(v, x) && x >= lo && x <= hi && x == std::floor(x);
+  };
+  if (a == "--json") {
+    json = true;
+  } else if (a == "--quick") {
+    settings.quick = true;
+  } else if (a == "--verbose") {
+    settings.verbose = true;
+  } else if (a == "--jobs") {
+    if (!whole(1, 64)) return makeError("--jobs needs a whole number of threads in 1…64");
+    settings.jobs = static_cast<int>(x);
+  } else if (a == "--seed") {
+    if (!whole(1, 1.8e19)) return makeError("--seed needs a positive whole number");
+    settings.seed = static_cast<uint64_t>(x);
+  } else if (a == "--seconds") {
+    if (!value() || !parseNumber(v, x) || x <= 0)
+      return makeError("--seconds needs a positive number of seconds");
+    settings.seconds = x;
+  } else if (a == "--set") {
+    if (!value() || v.find('=') == std::string::npos || v.front() == '=')
+      return makeError("--set needs NAME=VALUE, e.g. --set d=2.5");
+    settings.set[v.substr(0, v.find('='))] = v.substr(v.find('=') + 1);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+core::Result<std::vector<std::pair<std::string, robot::sim::Scenario>>> loadScenarios(
+    const std::vector<std::string>& names, const robot::sim::ScenarioParams& set) {
+  std::vector<std::pair<std::string, robot::sim::Scenario>> loaded;
+  for (const auto& n : names) {
+    auto path = resolveScenario(n);
+    if (!path) return path.error();
+    auto sc = robot::sim::loadScenario(*path, set);
+    if (!sc) return sc.error();
+    loaded.emplace_back(*path, std::move(*sc));
+  }
+  return loaded;
+}
+
 core::Result<std::string> resolveScenario(const std::string& arg) {
   std::error_code ec;
   if (fs::is_regular_file(arg, ec)) return arg;

@@ -95,6 +95,19 @@ struct ExperimentReport {
 // A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.
 core::Result<std::string> resolveScenario(const std::string& arg);
 
+// The options `heed-eval run` and `heed-eval calibrate` share: --json, --quick, --verbose,
+// --jobs N, --seed S, --seconds S, --set NAME=VALUE. Reads args[i] (and its value, advancing
+// i); true = taken, false = not one of these, an error = taken but its value is wrong.
+core::Result<bool> parseSharedRunOption(const std::vector<std::string>& args, size_t& i,
+                                        RunSettings& settings, bool& json);
+// A whole number or a finite real in `text`, nothing else.
+bool parseNumber(const std::string& text, double& out);
+
+// Resolves and parses every named scenario (with settings.set applied) before anything runs,
+// so nothing runs half-configured: the first problem is the error.
+core::Result<std::vector<std::pair<std::string, robot::sim::Scenario>>> loadScenarios(
+    const std::vector<std::string>& names, const robot::sim::ScenarioParams& set);
+
 // The runs to make for a scenario: its sweeps with settings.set removed, reduced for --quick
 // (first and last value of the first sweep, first value of the others).
 std::vector<robot::sim::ScenarioParams> plannedRuns(const robot::sim::Scenario& scenario,
