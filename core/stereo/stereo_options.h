@@ -17,7 +17,9 @@ struct StereoOptions {
   int uniqueness_ratio = 10;   // percent
   int speckle_window_size = 100;
   int speckle_range = 2;       // in disparity units (×16 internally by OpenCV)
-  SgbmMode mode = SgbmMode::Sgbm;
+  // 3-way SGBM: 3 paths instead of 5, ~15 % faster on one core at 640×480, bad-2px on the
+  // Middlebury motorcycle equal to the 5-path mode (tests/core/tst_stereo.cpp).
+  SgbmMode mode = SgbmMode::Sgbm3Way;
   bool grey = true;            // match on grey images (faster); false = on colour
   Status validate() const;
 };

@@ -107,6 +107,15 @@ class TestStereo : public QObject {
     QVERIFY2(std::abs(b_ours - b_colour) <= 1.0, "more than 1 point from plain SGBM");
     QCOMPARE(b_ours, b_grey);  // the stage is SGBM on grey, nothing hidden
     QVERIFY(b_ours < 30.0);
+    // The default mode (3 paths) against OpenCV's full 5-path SGBM with the same settings.
+    StereoOptions five = o;
+    five.mode = SgbmMode::Sgbm;
+    cv::Mat full_grey;
+    StereoMatcher::makeSgbm(five, 1)->compute(gl, gr, full_grey);
+    const double b_full = bad2(full_grey, pair_.gt);
+    qInfo("default mode %d vs 5-path SGBM (grey): %.2f%% vs %.2f%%", static_cast<int>(o.mode),
+          b_ours, b_full);
+    QVERIFY2(std::abs(b_ours - b_full) <= 1.0, "more than 1 point from 5-path SGBM");
   }
 
   void motorcycle_groundTruthReprojection_matchesFormula() {
