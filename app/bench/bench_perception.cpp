@@ -127,15 +127,14 @@ int runPerception(const std::vector<std::string>& args) {
     resolution.emplace_back(std::to_string(w) + "x" + std::to_string(h), std::move(*r));
   }
   const double rss_after_640 = peakRssMb();
-  // Stages one by one (allocations and thread CPU time per stage).
-  std::vector<StageCosts> by_stage;
-  for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
-    const SyntheticScene s = scene(w, h, 3, true);
+  // Stages one by one (allocations per stage; the times come from the pipeline runs).
+  StageCosts stage_allocs;
+  {
+    const SyntheticScene s = scene(320, 240, 3, true);
     auto a = costsByStage(optionsFor(base), s, std::min(frames, 100));
     if (!a) return fail("stages one by one", a.message());
-    by_stage.push_back(std::move(*a));
+    stage_allocs = std::move(*a);
   }
-  const StageCosts& stage_allocs = by_stage[0];
 
   // 2. People in view (RGB-D frames: stereo excluded), 320x240.
   // Each count runs with face verification (its cost grows per candidate) and without (the
@@ -258,21 +257,47 @@ int runPerception(const std::vector<std::string>& args) {
   const double zeta_ratio = medianOf(zetas[2].likelihood) / medianOf(zetas[0].likelihood);
   const double zeta_ratio_cpu =
       medianOf(zetas[2].likelihood_cpu) / medianOf(zetas[0].likelihood_cpu);
-  double max_alloc = 0;
-  for (const auto* s : {&r320, &r640}) max_alloc = std::max(max_alloc, computeStats(s->allocations).max);
+  // Allocations after warm-up: heed's own (the goal) and inside OpenCV's SGBM / cascade.
+  double max_own = 0;
+  for (const auto* s : {&r320, &r640}) max_own = std::max(max_own, computeStats(s->own_allocations).max);
+  // The same over every other pipeline run (people, cell and region sizes, real frames,
+  // simulator), where the number of candidates changes from frame to frame.
+  struct OtherRun {
+    std::string name;
+    const Samples* s;
+  };
+  std::vector<OtherRun> others;
+  for (const auto& [n, s] : people) others.push_back({std::to_string(n) + " people", &s});
+  for (const auto& [n, s] : people_nofaces)
+    others.push_back({std::to_string(n) + " people, no faces", &s});
+  for (const auto& [c, s] : cells) others.push_back({"cell " + formatNumber(c, 2), &s});
+  for (const auto& z : zetas) others.push_back({"zeta_R " + formatNumber(z.zeta, 1), &z.run});
+  for (const auto& [name, s] : real) others.push_back({name, &s});
+  for (const auto& [name, s] : sim) others.push_back({"simulator " + name, &s});
+  double max_own_others = 0;
+  std::vector<std::string> allocating_runs;
+  for (const auto& o : others) {
+    const double m = computeStats(o.s->own_allocations).max;
+    max_own_others = std::max(max_own_others, m);
+    if (m > 0) allocating_runs.push_back(o.name + " (" + formatNumber(m, 0) + " in " +
+                                         formatNumber(std::count_if(o.s->own_allocations.begin(),
+                                                                    o.s->own_allocations.end(),
+                                                                    [](double v) { return v > 0; }), 0) +
+                                         " of " + std::to_string(o.s->frames) + " frames)");
+  }
   auto goal = [](std::string name, double wall, double limit, std::string unit, double cpu) {
     Goal g{std::move(name), wall, limit, std::move(unit)};
     g.measured_cpu = cpu;
     return g;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // CPU columns: thread CPU time; "everything but stereo" from the stages called one by one
-  // on the same stereo frames, "with stereo" of the pipeline's process() calls.
+  // CPU columns: thread CPU time of the same pipeline runs ("everything but stereo" from
+  // the pipeline's per-stage CPU timings, "with stereo" measured around process()).
   std::vector<Goal> goals = {
       goal("everything but stereo, 320x240, median", medianOf(r320.non_stereo), 2.0, "ms",
-           medianOf(by_stage[0].cpu.non_stereo)),
+           medianOf(r320.cpu.non_stereo)),
       goal("everything but stereo, 640x480, median", medianOf(r640.non_stereo), 5.0, "ms",
-           medianOf(by_stage[1].cpu.non_stereo)),
+           medianOf(r640.cpu.non_stereo)),
       goal("with stereo, 320x240, median", medianOf(r320.total), 15.0, "ms",
            medianOf(r320.cpu_total)),
       goal("with stereo, 640x480, median", medianOf(r640.total), 40.0, "ms",
@@ -280,7 +305,8 @@ int runPerception(const std::vector<std::string>& args) {
       goal("likelihood time zeta_R 0.9 / 0.3", zeta_ratio, 1.2, "x", zeta_ratio_cpu),
       goal("each extra person (1 -> 10, no face detection)", per_person, 0.2, "ms",
            per_person_cpu),
-      goal("allocations per frame after warm-up (max)", max_alloc, 0.0, "", nan),
+      goal("allocations per frame in heed's code after warm-up (max)", max_own, 0.0, "", nan),
+      goal("  the same over all other runs (max)", max_own_others, 0.0, "", nan),
       goal("peak RSS after the 640x480 runs", rss_after_640, 200.0, "MiB", nan),
   };
 
@@ -288,32 +314,32 @@ int runPerception(const std::vector<std::string>& args) {
     JsonValue res = JsonValue::object();
     for (const auto& [name, s] : resolution) res.set(name, samplesJson(s));
     report.set("stereo_3_people", res);
-    JsonValue cpu_stages = JsonValue::object();
-    for (std::size_t i = 0; i < by_stage.size(); ++i) {
-      const auto& c = by_stage[i].cpu;
-      cpu_stages.set(i == 0 ? "320x240" : "640x480",
-                     JsonValue::object()
-                         .set("frames", by_stage[i].frames)
-                         .set("stereo", toJson(computeStats(c.stereo)))
-                         .set("projection", toJson(computeStats(c.projection)))
-                         .set("candidates", toJson(computeStats(c.candidates)))
-                         .set("faces", toJson(computeStats(c.faces)))
-                         .set("tracking", toJson(computeStats(c.tracking)))
-                         .set("interest", toJson(computeStats(c.interest)))
-                         .set("non_stereo", toJson(computeStats(c.non_stereo)))
-                         .set("total", toJson(computeStats(c.total))));
-    }
-    report.set("thread_cpu_by_stage_ms", cpu_stages);
-    report.set("allocations_by_stage_320x240", JsonValue::object()
-                                                   .set("frames", stage_allocs.frames)
-                                                   .set("stereo", stage_allocs.stereo)
-                                                   .set("projection", stage_allocs.projection)
-                                                   .set("likelihood_candidates", stage_allocs.detect)
-                                                   .set("candidate_description", stage_allocs.describe)
-                                                   .set("faces", stage_allocs.faces)
-                                                   .set("tracking", stage_allocs.tracking)
-                                                   .set("attention", stage_allocs.attention)
-                                                   .set("interest", stage_allocs.interest));
+    auto stagesJson = [](const StageAllocations& a) {
+      return JsonValue::object()
+          .set("stereo", a.stereo)
+          .set("projection", a.projection)
+          .set("likelihood_candidates", a.detect)
+          .set("candidate_description", a.describe)
+          .set("faces", a.faces)
+          .set("tracking", a.tracking)
+          .set("attention", a.attention)
+          .set("interest", a.interest);
+    };
+    report.set("allocations_by_stage_320x240",
+               JsonValue::object()
+                   .set("frames", stage_allocs.frames)
+                   .set("note", "stages called one by one; the cascade runs on every head-sized "
+                                "candidate in every frame")
+                   .set("all", stagesJson(stage_allocs.all))
+                   .set("inside_opencv", stagesJson(stage_allocs.opencv)));
+    JsonValue runs_alloc = JsonValue::array();
+    for (const auto& o : others)
+      runs_alloc.push(JsonValue::object()
+                          .set("name", o.name)
+                          .set("heed_max", computeStats(o.s->own_allocations).max)
+                          .set("heed_mean", computeStats(o.s->own_allocations).mean)
+                          .set("inside_opencv_mean", computeStats(o.s->opencv_allocations).mean));
+    report.set("allocations_other_runs", runs_alloc);
     JsonValue pj = JsonValue::array();
     for (const auto& [n, s] : people) pj.push(samplesJson(s).set("people", n));
     report.set("people_rgbd_320x240", pj);
@@ -380,15 +406,15 @@ int runPerception(const std::vector<std::string>& args) {
   {
     Table t({"stage (stereo, 3 people)", "320x240 med", "p95", "CPU", "640x480 med", "p95",
              "CPU", "paper 320x240"},
-            "Per stage (wall time of the pipeline's timings; CPU = thread CPU time, median, "
-            "of the stages called one by one)");
-    using CpuField = std::vector<double> StageCosts::Cpu::*;
+            "Per stage (the pipeline's own timings: wall time, and CPU = its thread CPU time "
+            "per stage, median; faces as the pipeline schedules them)");
+    using CpuField = std::vector<double> Samples::Cpu::*;
     auto row = [&](const char* name, auto member, CpuField cpu, const std::string& paper) {
       t.addRow({name, med(r320.*member), p95(r320.*member),
-                cpu ? med(by_stage[0].cpu.*cpu) : "", med(r640.*member), p95(r640.*member),
-                cpu ? med(by_stage[1].cpu.*cpu) : "", paper});
+                cpu ? med(r320.cpu.*cpu) : "", med(r640.*member), p95(r640.*member),
+                cpu ? med(r640.cpu.*cpu) : "", paper});
     };
-    using C = StageCosts::Cpu;
+    using C = Samples::Cpu;
     row("stereo (SGBM + depth)", &Samples::stereo, &C::stereo, "120");
     row("projection + maps", &Samples::projection, &C::projection, "");
     row("likelihood + candidates", &Samples::candidates, &C::candidates, "");
@@ -397,16 +423,21 @@ int runPerception(const std::vector<std::string>& args) {
     row("face attention + fuzzy interest", &Samples::interest, &C::interest, "");
     t.addSeparator();
     row("everything but stereo", &Samples::non_stereo, &C::non_stereo, "100");
-    row("everything but stereo and faces", &Samples::non_stereo_faces, nullptr, "");
+    row("everything but stereo and faces", &Samples::non_stereo_faces, &C::non_stereo_faces, "");
     row("total", &Samples::total, &C::total, "220");
     row("total, thread CPU time", &Samples::cpu_total, nullptr, "");
     t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / medianOf(r320.total), 1), "",
               "", formatNumber(1000.0 / medianOf(r640.total), 1), "", "", "4"});
-    t.addRow({"allocations / frame (mean, max)",
-              formatNumber(computeStats(r320.allocations).mean, 1) + ", " +
-                  formatNumber(computeStats(r320.allocations).max, 0), "", "",
-              formatNumber(computeStats(r640.allocations).mean, 1) + ", " +
-                  formatNumber(computeStats(r640.allocations).max, 0), "", "", ""});
+    auto allocRow = [&](const char* name, std::vector<double> Samples::*member) {
+      t.addRow({name,
+                formatNumber(computeStats(r320.*member).mean, 1) + ", " +
+                    formatNumber(computeStats(r320.*member).max, 0), "", "",
+                formatNumber(computeStats(r640.*member).mean, 1) + ", " +
+                    formatNumber(computeStats(r640.*member).max, 0), "", "", ""});
+    };
+    allocRow("allocations / frame, heed's code (mean, max)", &Samples::own_allocations);
+    allocRow("allocations / frame, inside OpenCV", &Samples::opencv_allocations);
+    allocRow("allocations / frame, all (mean, max)", &Samples::allocations);
     t.addRow({"candidates / faces per frame",
               formatNumber(r320.candidates_per_frame, 1) + " / " +
                   formatNumber(r320.faces_per_frame, 1), "", "",
@@ -416,14 +447,23 @@ int runPerception(const std::vector<std::string>& args) {
               formatNumber(100 * r320.detected_fraction, 1) + "%", "", "",
               formatNumber(100 * r640.detected_fraction, 1) + "%", "", "", ""});
     t.print(os);
-    os << "allocations per frame by stage (320x240, stages called one by one): stereo "
-       << formatNumber(stage_allocs.stereo, 1) << ", projection "
-       << formatNumber(stage_allocs.projection, 1) << ", likelihood + candidates "
-       << formatNumber(stage_allocs.detect, 1) << ", candidate bbox/colour "
-       << formatNumber(stage_allocs.describe, 1) << ", faces " << formatNumber(stage_allocs.faces, 1)
-       << ", tracking " << formatNumber(stage_allocs.tracking, 1) << ", attention "
-       << formatNumber(stage_allocs.attention, 1) << ", interest "
-       << formatNumber(stage_allocs.interest, 1) << "\n";
+    const StageAllocations& all = stage_allocs.all;
+    const StageAllocations& in_cv = stage_allocs.opencv;
+    auto split = [](double a, double c) {
+      return formatNumber(a - c, 1) + (c > 0 ? " (+" + formatNumber(c, 1) + " in OpenCV)" : "");
+    };
+    os << "allocations per frame by stage (320x240, stages called one by one, the cascade on "
+          "every head-sized candidate; heed's code, + inside OpenCV): stereo "
+       << split(all.stereo, in_cv.stereo) << ", projection "
+       << split(all.projection, in_cv.projection) << ", likelihood + candidates "
+       << split(all.detect, in_cv.detect) << ", candidate bbox/colour "
+       << split(all.describe, in_cv.describe) << ", faces " << split(all.faces, in_cv.faces)
+       << ", tracking " << split(all.tracking, in_cv.tracking) << ", attention "
+       << split(all.attention, in_cv.attention) << ", interest "
+       << split(all.interest, in_cv.interest) << "\n";
+    os << "allocations inside OpenCV are those of cv::StereoSGBM::compute (cost buffers, "
+          "medianBlur copy) and cv::CascadeClassifier::detectMultiScale (pyramid, candidate "
+          "lists), the calls SPEC §2 and §5 mandate; they take no buffers from the caller.\n";
   }
   os << "\n";
   {
@@ -500,6 +540,16 @@ int runPerception(const std::vector<std::string>& args) {
   }
   os << "\n";
   printGoals(os, goals, "Goals (issue 2; SPEC §12; synthetic frames)");
+  os << "allocations: heed's own code only (the pipeline's process() minus what OpenCV's "
+        "StereoSGBM::compute and detectMultiScale allocate inside; those: 320x240 "
+     << formatNumber(computeStats(r320.opencv_allocations).mean, 1) << " per frame, 640x480 "
+     << formatNumber(computeStats(r640.opencv_allocations).mean, 1) << ").\n";
+  if (!allocating_runs.empty()) {
+    os << "heed's code allocated after warm-up in: ";
+    for (std::size_t i = 0; i < allocating_runs.size(); ++i)
+      os << (i ? "; " : "") << allocating_runs[i];
+    os << ".\n";
+  }
   os << "\npeak RSS " << formatNumber(rss, 1) << " MiB (whole process, including the "
      << "rendered synthetic frames); wall time " << formatNumber(wall.elapsedMs() / 1000.0, 1)
      << " s\n";

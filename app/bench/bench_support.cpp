@@ -18,6 +18,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "core/common/external_call.h"
+
 // ---- allocation counting ------------------------------------------------------------------
 // The C allocation entry points are interposed (the executable's definitions win over libc's
 // for every shared library, OpenCV included) and forward to glibc's own implementations.
@@ -34,14 +36,26 @@ namespace {
 
 std::atomic<std::uint64_t> g_allocations{0};
 std::atomic<std::uint64_t> g_bytes{0};
+std::atomic<std::uint64_t> g_external_allocations{0};
+std::atomic<std::uint64_t> g_external_bytes{0};
 thread_local std::uint64_t t_allocations = 0;
 thread_local std::uint64_t t_bytes = 0;
+thread_local std::uint64_t t_external_allocations = 0;
+thread_local std::uint64_t t_external_bytes = 0;
 
 inline void countAllocation(std::size_t bytes) {
   ++t_allocations;
   t_bytes += bytes;
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   g_bytes.fetch_add(bytes, std::memory_order_relaxed);
+  // Inside a third-party call marked with heed::core::ExternalCallScope (OpenCV's SGBM and
+  // cascade), counted apart so that heed's own allocations can be told from them.
+  if (heed::core::externalCallDepth() > 0) {
+    ++t_external_allocations;
+    t_external_bytes += bytes;
+    g_external_allocations.fetch_add(1, std::memory_order_relaxed);
+    g_external_bytes.fetch_add(bytes, std::memory_order_relaxed);
+  }
 }
 
 }  // namespace
@@ -144,10 +158,14 @@ void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::f
 
 namespace heed::bench {
 
-AllocationCounts threadAllocations() { return {t_allocations, t_bytes}; }
+AllocationCounts threadAllocations() {
+  return {t_allocations, t_bytes, t_external_allocations, t_external_bytes};
+}
 
 AllocationCounts processAllocations() {
-  return {g_allocations.load(std::memory_order_relaxed), g_bytes.load(std::memory_order_relaxed)};
+  return {g_allocations.load(std::memory_order_relaxed), g_bytes.load(std::memory_order_relaxed),
+          g_external_allocations.load(std::memory_order_relaxed),
+          g_external_bytes.load(std::memory_order_relaxed)};
 }
 
 // ---- timing -------------------------------------------------------------------------------

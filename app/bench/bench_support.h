@@ -7,6 +7,9 @@
 // aligned_alloc, memalign), so every heap allocation of the heed-bench process — C++ objects,
 // std containers and cv::Mat buffers (OpenCV allocates through posix_memalign) — is counted.
 // Counters are kept per thread (thread-local) and for the whole process (atomic).
+// Allocations made while a heed::core::ExternalCallScope is open on the thread (inside
+// OpenCV's StereoSGBM::compute and CascadeClassifier::detectMultiScale, which allocate on
+// every call) are also counted apart, so heed's own allocations are the difference.
 //
 // Threading: the counters are safe from any thread. Stopwatch, Table, JsonValue and
 // ArgParser are plain values: use each from one thread at a time.
@@ -74,6 +77,9 @@ std::vector<double> timeRuns(const std::function<void()>& fn, int runs, int warm
 struct AllocationCounts {
   std::uint64_t allocations = 0;  // calls that returned new memory (new, malloc, ... )
   std::uint64_t bytes = 0;        // bytes requested by those calls
+  std::uint64_t external_allocations = 0;  // of those, inside an ExternalCallScope (OpenCV)
+  std::uint64_t external_bytes = 0;
+  std::uint64_t ownAllocations() const { return allocations - external_allocations; }  // heed's
 };
 
 AllocationCounts threadAllocations();   // the calling thread, since it started
@@ -85,7 +91,9 @@ class AllocationScope {
   AllocationScope() : start_(threadAllocations()) {}
   AllocationCounts count() const {
     AllocationCounts now = threadAllocations();
-    return {now.allocations - start_.allocations, now.bytes - start_.bytes};
+    return {now.allocations - start_.allocations, now.bytes - start_.bytes,
+            now.external_allocations - start_.external_allocations,
+            now.external_bytes - start_.external_bytes};
   }
 
  private:

@@ -91,8 +91,20 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames,
     s.cpu_total.push_back(cpu_ms);
     s.non_stereo.push_back(t.total - t.stereo);
     s.non_stereo_faces.push_back(t.total - t.stereo - t.faces);
+    const auto& c = t.cpu;
+    s.cpu.stereo.push_back(c.stereo);
+    s.cpu.projection.push_back(c.projection);
+    s.cpu.candidates.push_back(c.candidates);
+    s.cpu.faces.push_back(c.faces);
+    s.cpu.tracking.push_back(c.tracking);
+    s.cpu.interest.push_back(c.attention + c.interest);
+    s.cpu.non_stereo.push_back(c.total - c.stereo);
+    s.cpu.non_stereo_faces.push_back(c.total - c.stereo - c.faces);
+    s.cpu.total.push_back(c.total);
     s.allocations.push_back(static_cast<double>(a.allocations));
     s.alloc_bytes.push_back(static_cast<double>(a.bytes));
+    s.own_allocations.push_back(static_cast<double>(a.ownAllocations()));
+    s.opencv_allocations.push_back(static_cast<double>(a.external_allocations));
     s.candidates_per_frame += static_cast<double>(out.candidates.size());
     s.faces_per_frame += static_cast<double>(out.faces.size());
     if (!truthAt) continue;
@@ -123,67 +135,66 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
   core::PlanViewMaps maps;
   std::vector<core::PersonCandidate> candidates;
   std::vector<core::TrackEvent> events;
-  std::vector<core::InterestReport> reports;
-  std::vector<cv::Mat> crops;
+  std::vector<core::InterestReport> reports, spare_reports;
+  std::vector<cv::Mat> crops;  // face crops, refilled in place as the pipeline does
   cv::Mat depth, grey;
   StageCosts a;
   for (int i = 0; i < kWarmupFrames + frames; ++i) {
     const SensorFrame f = scene.frame(i);
     const bool measure = i >= kWarmupFrames;
-    double ms[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    int stage = 0;
-    auto count = [&](double& into, auto&& fn) {
+    auto count = [&](double StageAllocations::*stage, auto&& fn) {
       AllocationScope scope;
-      CpuStopwatch cpu;
       fn();
-      ms[stage++] = cpu.elapsedMs();
-      if (measure) into += static_cast<double>(scope.count().allocations);
+      const AllocationCounts n = scope.count();
+      if (!measure) return;
+      a.all.*stage += static_cast<double>(n.allocations);
+      a.opencv.*stage += static_cast<double>(n.external_allocations);
     };
+    using S = StageAllocations;
     const auto& k = f.intrinsics();
     const Eigen::Isometry3d cam = core::cameraToBase(o.mount, f.ptu);
     const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
     const double yaw = std::atan2(fwd.y(), fwd.x());
-    count(a.stereo, [&] { (void)matcher->computeDepth(f.left, f.right, f.stereo, depth); });
-    count(a.projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
-    count(a.detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
-    count(a.describe, [&] {
+    count(&S::stereo, [&] { (void)matcher->computeDepth(f.left, f.right, f.stereo, depth); });
+    count(&S::projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
+    count(&S::detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
+    count(&S::describe, [&] {
       detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k,
                          cam, candidates);
     });
-    count(a.faces, [&] {
+    count(&S::faces, [&] {
       cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
-      crops.clear();
+      std::size_t n = 0;
       for (auto& c : candidates) {
         if (!c.head_sized || c.head_roi.empty()) continue;
         const auto face = faces->verify(grey, c.head_roi, c.distance, k.fx);
         c.face = face.has_value();
-        if (face && o.copy_face_crops) crops.push_back(f.left(*face).clone());
+        if (!face || !o.copy_face_crops) continue;
+        if (n == crops.size()) crops.emplace_back();
+        cv::Mat& store = crops[n++];
+        if (store.cols < face->width || store.rows < face->height)  // as the pipeline's store
+          store.create(std::max({store.rows, face->height + face->height / 4, 96}),
+                       std::max({store.cols, face->width + face->width / 4, 96}), f.left.type());
+        cv::Mat view = store(cv::Rect(0, 0, face->width, face->height));
+        f.left(*face).copyTo(view);
       }
     });
-    count(a.tracking, [&] {
+    count(&S::tracking, [&] {
       tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
     });
-    count(a.attention, [&] {
+    count(&S::attention, [&] {
       attention.update(f.left, tracker.mutableTracks(), candidates, k, f.stamp);
       for (const auto& e : events)
         if (e.type == core::TrackEventType::PersonLost) attention.forget(e.track_id);
     });
-    count(a.interest, [&] { interest->evaluate(tracker.mutableTracks(), reports); });
-    if (!measure) continue;
-    a.cpu.stereo.push_back(ms[0]);
-    a.cpu.projection.push_back(ms[1]);
-    a.cpu.candidates.push_back(ms[2] + ms[3]);
-    a.cpu.faces.push_back(ms[4]);
-    a.cpu.tracking.push_back(ms[5]);
-    a.cpu.interest.push_back(ms[6] + ms[7]);
-    a.cpu.non_stereo.push_back(ms[1] + ms[2] + ms[3] + ms[4] + ms[5] + ms[6] + ms[7]);
-    a.cpu.total.push_back(ms[0] + a.cpu.non_stereo.back());
+    count(&S::interest,
+          [&] { interest->evaluateFrame(tracker.mutableTracks(), reports, &spare_reports); });
   }
   const double n = std::max(frames, 1);
-  for (double* v :
-       {&a.stereo, &a.projection, &a.detect, &a.describe, &a.faces, &a.tracking, &a.attention,
-        &a.interest})
-    *v /= n;
+  for (StageAllocations* s : {&a.all, &a.opencv})
+    for (double* v : {&s->stereo, &s->projection, &s->detect, &s->describe, &s->faces,
+                      &s->tracking, &s->attention, &s->interest})
+      *v /= n;
   a.frames = frames;
   return a;
 }
@@ -226,14 +237,31 @@ JsonValue samplesJson(const Samples& s) {
   st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
   st.set("total", toJson(computeStats(s.total)));
   st.set("total_thread_cpu", toJson(computeStats(s.cpu_total)));
+  JsonValue cpu = JsonValue::object();
+  cpu.set("stereo", toJson(computeStats(s.cpu.stereo)));
+  cpu.set("projection", toJson(computeStats(s.cpu.projection)));
+  cpu.set("candidates", toJson(computeStats(s.cpu.candidates)));
+  cpu.set("faces", toJson(computeStats(s.cpu.faces)));
+  cpu.set("tracking", toJson(computeStats(s.cpu.tracking)));
+  cpu.set("attention_interest", toJson(computeStats(s.cpu.interest)));
+  cpu.set("non_stereo", toJson(computeStats(s.cpu.non_stereo)));
+  cpu.set("non_stereo_without_faces", toJson(computeStats(s.cpu.non_stereo_faces)));
+  cpu.set("total", toJson(computeStats(s.cpu.total)));
   o.set("frames", s.frames);
   o.set("warmup_frames", kWarmupFrames);
   o.set("stages_ms", st);
+  o.set("stages_thread_cpu_ms", cpu);
   const TimingStats a = computeStats(s.allocations);
+  const TimingStats own = computeStats(s.own_allocations);
+  const TimingStats cvs = computeStats(s.opencv_allocations);
   o.set("allocations_per_frame", JsonValue::object()
                                      .set("mean", a.mean)
                                      .set("max", a.max)
-                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean));
+                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean)
+                                     .set("heed_mean", own.mean)
+                                     .set("heed_max", own.max)
+                                     .set("inside_opencv_mean", cvs.mean)
+                                     .set("inside_opencv_max", cvs.max));
   o.set("candidates_per_frame", s.candidates_per_frame);
   o.set("faces_per_frame", s.faces_per_frame);
   if (s.detected_fraction >= 0) o.set("people_detected_fraction", s.detected_fraction);

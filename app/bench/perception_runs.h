@@ -18,11 +18,20 @@ namespace heed::bench {
 constexpr int kWarmupFrames = 10;
 
 struct Samples {
+  // Wall time per stage from the pipeline's timings (ms).
   std::vector<double> stereo, projection, candidates, faces, tracking, interest, total;
   std::vector<double> non_stereo;         // total − stereo
   std::vector<double> non_stereo_faces;   // total − stereo − faces
-  std::vector<double> cpu_total;          // thread CPU time of process()
-  std::vector<double> allocations, alloc_bytes;
+  std::vector<double> cpu_total;          // thread CPU time of process(), measured around it
+  // Thread CPU time per stage from the pipeline's timings (StageTimings::cpu), i.e. what the
+  // pipeline pays with its face schedule (ms); interest = face attention + fuzzy interest.
+  struct Cpu {
+    std::vector<double> stereo, projection, candidates, faces, tracking, interest, non_stereo,
+        non_stereo_faces, total;
+  } cpu;
+  std::vector<double> allocations, alloc_bytes;  // all allocations of process()
+  std::vector<double> own_allocations;           // of those, in heed's code
+  std::vector<double> opencv_allocations;        // inside StereoSGBM / detectMultiScale
   double candidates_per_frame = 0, faces_per_frame = 0, detected_fraction = -1;
   int frames = 0;
 };
@@ -49,17 +58,16 @@ core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& sc
 core::Result<Samples> runSimulator(const std::string& scenario_path, int width, int height,
                                    int frames, double& render_ms);
 
-// Allocations per frame (mean) and thread CPU time per frame of each stage, found by calling
-// the stages one by one as PerceptionPipeline::process does (the pipeline reports wall
-// times only, and no allocations).
-struct StageCosts {
+// Allocations per frame (mean) of each stage, found by calling the stages one by one as
+// PerceptionPipeline::process does (the pipeline counts no allocations). Unlike the
+// pipeline, the face stage runs the cascade on every head-sized candidate in every frame.
+struct StageAllocations {
   double stereo = 0, projection = 0, detect = 0, describe = 0, faces = 0, tracking = 0,
          attention = 0, interest = 0;
-  struct Cpu {
-    std::vector<double> stereo, projection, candidates, faces, tracking, interest, non_stereo,
-        total;
-  } cpu;  // ms per frame; candidates = likelihood + extraction + bbox/colour; interest =
-          // face attention + fuzzy interest
+};
+struct StageCosts {
+  StageAllocations all;     // every allocation of the stage
+  StageAllocations opencv;  // of those, inside StereoSGBM::compute / detectMultiScale
   int frames = 0;
 };
 core::Result<StageCosts> costsByStage(const core::PerceptionOptions& options,

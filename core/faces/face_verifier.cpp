@@ -8,12 +8,31 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "core/common/external_call.h"
+#include "core/faces/roi_resampler.h"
+
 namespace heed::core {
 
 struct FaceVerifier::Scratch {
-  cv::Mat grey, scaled;
+  cv::Mat grey, scaled;               // views of the stores below (or of the caller's image)
+  cv::Mat grey_store, scaled_store;   // grown to the largest ROI seen, never shrunk
+  RoiResampler resampler;             // cv::resize without its per-call allocations
   std::vector<cv::Rect> faces;
 };
+
+namespace {
+// A size x CV_8UC1 view of `store`, grown when too small: head ROIs change size every frame,
+// and writing into a view of the right size reuses the memory instead of reallocating.
+// The store starts at kMinSide square and grows with a quarter of headroom, so an ROI
+// growing a pixel at a time does not reallocate each frame.
+constexpr int kMinSide = 160;  // px: an upscaled head ROI of a distant face
+cv::Mat viewOf(cv::Mat& store, cv::Size size) {
+  if (store.empty() || store.cols < size.width || store.rows < size.height)
+    store.create(std::max({store.rows, size.height + size.height / 4, kMinSide}),
+                 std::max({store.cols, size.width + size.width / 4, kMinSide}), CV_8UC1);
+  return store(cv::Rect(cv::Point(0, 0), size));
+}
+}  // namespace
 
 Status FaceVerifierOptions::validate() const {
   auto bad = [](const std::string& w) { return Status(makeError("FaceVerifierOptions: " + w)); };
@@ -37,7 +56,10 @@ Status FaceVerifierOptions::validate() const {
 }
 
 FaceVerifier::FaceVerifier(const FaceVerifierOptions& o, std::shared_ptr<cv::CascadeClassifier> c)
-    : options_(o), cascade_(std::move(c)), scratch_(std::make_shared<Scratch>()) {}
+    : options_(o), cascade_(std::move(c)), scratch_(std::make_shared<Scratch>()) {
+  scratch_->grey_store.create(kMinSide, kMinSide, CV_8UC1);  // before the first frame
+  scratch_->scaled_store.create(kMinSide, kMinSide, CV_8UC1);
+}
 
 Result<FaceVerifier> FaceVerifier::create(const FaceVerifierOptions& o) {
   if (auto st = o.validate(); !st) return st.error();
@@ -77,6 +99,7 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
   if (image.channels() == 1) {
     s.grey = image(roi);
   } else {
+    s.grey = viewOf(s.grey_store, roi.size());
     cv::cvtColor(image(roi), s.grey, image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   }
 
@@ -94,11 +117,14 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
                      2.0 * options_.min_face_px / std::min(roi.width, roi.height));
   const cv::Mat* src = &s.grey;
   if (scale != 1.0) {
-    cv::resize(s.grey, s.scaled, cv::Size(), scale, scale,
-               scale > 1.0 ? cv::INTER_LINEAR : cv::INTER_AREA);
+    // Bilinear when upscaling, area average when shrinking (as cv::resize's INTER_LINEAR /
+    // INTER_AREA), into the reused scratch.
+    s.scaled = viewOf(s.scaled_store, RoiResampler::scaledSize(s.grey.size(), scale));
+    s.resampler.resize(s.grey, s.scaled, scale);
     if (options_.equalize) cv::equalizeHist(s.scaled, s.scaled);
     src = &s.scaled;
   } else if (options_.equalize) {
+    s.scaled = viewOf(s.scaled_store, s.grey.size());
     cv::equalizeHist(s.grey, s.scaled);  // never touches the caller's image
     src = &s.scaled;
   }
@@ -112,9 +138,14 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
   min_side = std::min(min_side, max_side);
 
   s.faces.clear();
-  cascade_->detectMultiScale(*src, s.faces, options_.scale_factor, options_.min_neighbors,
-                             cv::CASCADE_SCALE_IMAGE, cv::Size(min_side, min_side),
-                             cv::Size(max_side, max_side));
+  {
+    // The cascade allocates its pyramid, integral images and candidate lists on every call
+    // (about 40 allocations per ROI in OpenCV 4.6); it takes no scratch memory from the caller.
+    ExternalCallScope opencv;
+    cascade_->detectMultiScale(*src, s.faces, options_.scale_factor, options_.min_neighbors,
+                               cv::CASCADE_SCALE_IMAGE, cv::Size(min_side, min_side),
+                               cv::Size(max_side, max_side));
+  }
   if (s.faces.empty()) return std::nullopt;
   const cv::Rect best = *std::max_element(s.faces.begin(), s.faces.end(),
                                           [](const cv::Rect& a, const cv::Rect& b) {

@@ -5,7 +5,9 @@
 // least min_face_px wide (the paper's detector misses faces under 15 px, i.e. beyond 2 m at
 // 320×240; upscaling ×2–4 lets alt2 find a 10–12 px face). Large near faces are scanned on a
 // shrunk ROI (smallest expected face 2 × min_face_px), so the cost per ROI stays about
-// constant (measured 3.5–5 ms of CPU per head ROI, Release, one thread).
+// constant (measured 3.5–5 ms of CPU per head ROI, Release, one thread). Its own scratch
+// images grow to the largest ROI seen and are reused, so verify() allocates only inside
+// OpenCV's detectMultiScale (marked with an ExternalCallScope, see core/common/external_call.h).
 // Threading: verify() is const but uses the cascade's and its own scratch state: use one
 // FaceVerifier per thread (copies share the loaded cascade; make one per thread with create()).
 #include <memory>

@@ -234,7 +234,10 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
       it.in_range = in_range;
       it.used = x;
       it.terms.resize(v.terms.size());
-      for (size_t t = 0; t < v.terms.size(); ++t) it.terms[t] = {v.terms[t].name, deg[t]};
+      for (size_t t = 0; t < v.terms.size(); ++t) {
+        it.terms[t].term = v.terms[t].name;  // assigned in place: keeps the string's buffer
+        it.terms[t].degree = deg[t];
+      }
     }
   }
 
@@ -248,7 +251,10 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
     for (const Rule& r : blocks_[bi].rules) {
       const double firing = b.enabled ? r.weight * antecedent(r, r.root, b, ws) : 0.0;
       ws.rule_firing_[ri] = firing;
-      if (trace) trace->rules[ri] = {r.text, firing};
+      if (trace) {
+        trace->rules[ri].text = r.text;  // in place (a temporary would reallocate the text)
+        trace->rules[ri].firing = firing;
+      }
       ++ri;
       if (!(firing > kFiringThreshold)) continue;
       for (const Consequent& c : r.consequents) {
@@ -300,7 +306,10 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
       ot.maximum = out.maximum;
       ot.crisp = value;
       ot.clipped.resize(out.terms.size());
-      for (size_t t = 0; t < out.terms.size(); ++t) ot.clipped[t] = {out.terms[t].name, 0.0};
+      for (size_t t = 0; t < out.terms.size(); ++t) {
+        ot.clipped[t].term = out.terms[t].name;
+        ot.clipped[t].degree = 0.0;
+      }
       for (const Activation& a : acts) {
         const size_t t = static_cast<size_t>(a.term - out.terms.data());
         ot.clipped[t].degree = std::max(ot.clipped[t].degree, a.degree);

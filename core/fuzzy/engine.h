@@ -62,7 +62,8 @@ class Engine {
   size_t ruleCount() const;
 
   // inputs: one value per input variable (spec order); outputs: one per output variable.
-  // Mismatched sizes are a programming error (asserted). trace: filled when not null.
+  // Mismatched sizes are a programming error (asserted). trace: filled when not null, in
+  // place, so a trace reused from the previous call of this engine causes no allocation.
   void evaluate(std::span<const double> inputs, std::span<double> outputs, Workspace& ws,
                 FuzzyTrace* trace = nullptr) const;
 

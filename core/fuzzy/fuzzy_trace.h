@@ -2,6 +2,9 @@
 // What one fuzzy evaluation did, for explanation in the console: membership degrees of each
 // input, firing strength of each rule, clipped consequents, the aggregated output set
 // sampled on a fixed grid, and the crisp value. Plain values.
+// Engine::evaluate refills a trace in place (names and rule text assigned into the existing
+// strings, vectors resized, never cleared): handing it the same trace again allocates nothing
+// once that trace has held one evaluation of the same engine.
 #include <string>
 #include <vector>
 

@@ -49,40 +49,79 @@ Result<InterestEstimator> InterestEstimator::fromFile(const std::string& path) {
 
 namespace {
 
-InterestReport evaluateWith(const fuzzy::Engine& e, fuzzy::Workspace& ws, double x, double y,
-                            double attention) {
-  InterestReport r;
+// Per-thread scratch memory of an evaluation: sized on the first call, reused afterwards.
+struct Scratch {
+  fuzzy::Workspace ws;
+  std::vector<double> inputs, outputs;
+};
+
+// Fills r in place (its trace keeps its strings' and vectors' buffers).
+void evaluateInto(const fuzzy::Engine& e, Scratch& s, double x, double y, double attention,
+                  InterestReport& r) {
   r.distance = std::hypot(x, y);
   r.angle_deg = std::atan2(y, x) * 180.0 / std::numbers::pi;
   r.attention_known = attention >= 0;
   r.attention = r.attention_known ? attention : InterestEstimator::neutralAttention(e);
-  std::vector<double> inputs(e.inputCount(), std::nan(""));  // other inputs: no evidence
-  inputs[e.inputIndex("Distance")] = r.distance;
-  inputs[e.inputIndex("Angle")] = r.angle_deg;
-  inputs[e.inputIndex("Attention")] = r.attention;
-  std::vector<double> outputs(e.outputCount());
-  e.evaluate(inputs, outputs, ws, &r.trace);
-  r.interest = outputs[e.outputIndex("Interest")];
-  return r;
+  s.inputs.assign(e.inputCount(), std::nan(""));  // other inputs: no evidence
+  s.inputs[e.inputIndex("Distance")] = r.distance;
+  s.inputs[e.inputIndex("Angle")] = r.angle_deg;
+  s.inputs[e.inputIndex("Attention")] = r.attention;
+  s.outputs.assign(e.outputCount(), 0.0);
+  e.evaluate(s.inputs, s.outputs, s.ws, &r.trace);
+  r.interest = s.outputs[e.outputIndex("Interest")];
 }
 
 }  // namespace
 
 InterestReport InterestEstimator::evaluateOne(double x, double y, double attention) const {
-  thread_local fuzzy::Workspace ws;
+  InterestReport r;
+  evaluateOne(x, y, attention, r);
+  return r;
+}
+
+void InterestEstimator::evaluateOne(double x, double y, double attention,
+                                    InterestReport& out) const {
+  thread_local Scratch scratch;
   const auto engine = system_.snapshot();
-  return evaluateWith(*engine, ws, x, y, attention);
+  out.track_id = 0;
+  evaluateInto(*engine, scratch, x, y, attention, out);
 }
 
 void InterestEstimator::evaluate(std::vector<Track>& tracks, std::vector<InterestReport>& out) const {
-  thread_local fuzzy::Workspace ws;
+  thread_local Scratch scratch;
   const auto engine = system_.snapshot();  // one engine for the whole frame
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
-    InterestReport r = evaluateWith(*engine, ws, t.base.x(), t.base.y(), t.attention);
+    InterestReport& r = out.emplace_back();
+    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
     r.track_id = t.id;
     t.interest = r.interest;
-    out.push_back(std::move(r));
+  }
+}
+
+void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<InterestReport>& out,
+                                      std::vector<InterestReport>* spare) const {
+  thread_local Scratch scratch;
+  const auto engine = system_.snapshot();  // one engine for the whole frame
+  size_t n = 0;
+  for (Track& t : tracks) {
+    if (t.state != TrackState::Confirmed) continue;
+    if (n == out.size()) {
+      if (spare && !spare->empty()) {
+        out.push_back(std::move(spare->back()));  // a report kept from an earlier frame
+        spare->pop_back();
+      } else {
+        out.emplace_back();  // more confirmed tracks than ever before: a new report
+      }
+    }
+    InterestReport& r = out[n++];
+    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
+    r.track_id = t.id;
+    t.interest = r.interest;
+  }
+  while (out.size() > n) {  // fewer confirmed tracks: keep the surplus reports' buffers
+    if (spare) spare->push_back(std::move(out.back()));
+    out.pop_back();
   }
 }
 

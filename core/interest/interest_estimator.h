@@ -11,7 +11,8 @@
 // of silently scoring 0 or full interest.
 //
 // Threading: evaluate() is const and may run on any thread while another edits system();
-// each call works on one engine snapshot with a thread_local Workspace.
+// each call works on one engine snapshot with thread_local scratch memory. Evaluating into
+// reports that already hold a trace of the same engine allocates nothing (evaluateFrame).
 #include <string>
 #include <vector>
 
@@ -28,9 +29,19 @@ class InterestEstimator {
   static Result<InterestEstimator> fromFile(const std::string& fll_path);
   static Result<InterestEstimator> fromText(const std::string& fll);
 
+  // Appends one report per Confirmed track to `out`.
   void evaluate(std::vector<Track>& tracks, std::vector<InterestReport>& out) const;
+  // One frame: replaces `out` with one report per Confirmed track (track order), refilling
+  // the reports already in `out` in place. Reports `out` no longer needs when the number of
+  // confirmed tracks falls are moved to `spare` (when given) and taken back from there when it
+  // rises again, so their strings and vectors keep their buffers: once as many confirmed
+  // tracks as now have been seen, a frame allocates nothing.
+  void evaluateFrame(std::vector<Track>& tracks, std::vector<InterestReport>& out,
+                     std::vector<InterestReport>* spare = nullptr) const;
   // One person, without a track: the inputs and the trace.
   InterestReport evaluateOne(double x, double y, double attention) const;
+  // The same into `out`, reusing its trace's buffers (track_id = 0).
+  void evaluateOne(double x, double y, double attention, InterestReport& out) const;
 
   fuzzy::FuzzySystem& system() { return system_; }
   const fuzzy::FuzzySystem& system() const { return system_; }

@@ -42,6 +42,11 @@ struct PerceptionOptions {
   // The map frame turns with the camera's heading (the PTU pan), so that the field of view
   // stays inside the map's extent (SPEC §3).
   bool map_follows_camera = true;
+  // Result storage (tracks, interest reports with their traces, per-candidate flags) is
+  // prepared at creation for this many people, so that the first frames showing up to that
+  // many allocate nothing in heed's code either (SPEC §12); more people still work, the
+  // storage then grows once.
+  int reserve_people = 10;
   Status validate() const;
 };
 

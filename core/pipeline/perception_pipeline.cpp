@@ -5,14 +5,71 @@
 #include <cmath>
 #include <string>
 
+#include <time.h>
+
 #include <opencv2/imgproc.hpp>
 
 namespace heed::core {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+
+double threadCpuMs() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+// Wall and thread CPU time of one stage (two clock reads at each end).
+class StageClock {
+ public:
+  StageClock() : wall_(Clock::now()), cpu_(threadCpuMs()) {}
+  // Stores the time since construction (or the last lap) and restarts.
+  void lap(double& wall_ms, double& cpu_ms) {
+    const auto w = Clock::now();
+    const double c = threadCpuMs();
+    wall_ms = std::chrono::duration<double, std::milli>(w - wall_).count();
+    cpu_ms = c - cpu_;
+    wall_ = w;
+    cpu_ = c;
+  }
+
+ private:
+  Clock::time_point wall_;
+  double cpu_;
+};
+
+// A size x type view of `store`, which grows (never shrinks; at least kMinCropSide square,
+// with a quarter of headroom so that faces growing a pixel at a time do not reallocate each
+// frame) to hold it: writing an image of that size into the view reuses the store's memory.
+// The store is replaced first when a copy of an earlier view is still held elsewhere, so
+// that copy is never overwritten.
+constexpr int kMinCropSide = 96;  // px: a face 1.5 m away at 640x480
+cv::Mat reusedView(cv::Mat& store, cv::Size size, int type) {
+  if (store.u && CV_XADD(&store.u->refcount, 0) > 1) store = cv::Mat();
+  if (store.empty() || store.type() != type || store.cols < size.width || store.rows < size.height)
+    store.create(std::max({store.rows, size.height + size.height / 4, kMinCropSide}),
+                 std::max({store.cols, size.width + size.width / 4, kMinCropSide}), type);
+  return store(cv::Rect(cv::Point(0, 0), size));
+}
+
+// dst = src element by element, reusing dst's elements (and their vectors' buffers): elements
+// dst no longer needs are kept in `spare` and taken back from there when it grows again.
+template <typename T>
+void assignReusing(const std::vector<T>& src, std::vector<T>& dst, std::vector<T>& spare) {
+  while (dst.size() > src.size()) {
+    spare.push_back(std::move(dst.back()));
+    dst.pop_back();
+  }
+  while (dst.size() < src.size()) {
+    if (spare.empty()) {
+      dst.emplace_back();
+    } else {
+      dst.push_back(std::move(spare.back()));
+      spare.pop_back();
+    }
+  }
+  for (std::size_t i = 0; i < src.size(); ++i) dst[i] = src[i];
 }
 std::string sizeText(const cv::Mat& m) {
   return std::to_string(m.cols) + "x" + std::to_string(m.rows);
@@ -45,6 +102,9 @@ Status PerceptionOptions::validate() const {
   if (!(std::isfinite(l.pan_min) && std::isfinite(l.pan_max) && l.pan_min < l.pan_max &&
         std::isfinite(l.tilt_min) && std::isfinite(l.tilt_max) && l.tilt_min < l.tilt_max))
     return makeError("options.ptu_limits: need finite pan_min < pan_max and tilt_min < tilt_max");
+  if (reserve_people < 0 || reserve_people > 1000)
+    return makeError("options.reserve_people: must be in [0, 1000], got " +
+                     std::to_string(reserve_people));
   if (candidates.max_head_height > plan_view.h_max)
     return makeError("options.candidates.max_head_height must not exceed plan_view.h_max");
   return {};
@@ -61,7 +121,26 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher
       faces_(std::move(f)),
       tracker_(o.tracker),
       attention_(o.attention),
-      interest_(std::move(i)) {}
+      interest_(std::move(i)) {
+  // Storage for reserve_people people, filled once here so that the first frames with them
+  // allocate nothing: interest reports that hold a full trace, tracks whose colour model has
+  // its bins, per-candidate flags.
+  const auto n = static_cast<std::size_t>(o.reserve_people);
+  const auto bins = static_cast<std::size_t>(o.candidates.color.binCount());
+  skip_face_.reserve(2 * n + 8);
+  face_checked_.reserve(2 * n + 8);
+  face_checks_.reserve(2 * n + 8);
+  crop_store_.resize(o.copy_face_crops && faces_ ? n : 0);
+  for (cv::Mat& m : crop_store_) m.create(kMinCropSide, kMinCropSide, CV_8UC3);
+  spare_tracks_.resize(n);
+  for (Track& t : spare_tracks_) t.color.bins.reserve(bins);
+  spare_tracks_.reserve(2 * n + 8);
+  if (interest_) {
+    spare_reports_.resize(n);
+    for (InterestReport& r : spare_reports_) interest_->evaluateOne(1.0, 0.0, -1.0, r);
+    spare_reports_.reserve(2 * n + 8);
+  }
+}
 
 Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o) {
   if (auto s = o.validate(); !s) return s.error();
@@ -147,25 +226,31 @@ Result<PerceptionResult> PerceptionPipeline::process(const SensorFrame& frame) {
 }
 
 Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) {
-  const auto t_start = Clock::now();
+  StageClock whole;
   if (auto s = checkFrame(f); !s) return s;
+  // A result seen for the first time gets room for reserve_people people (once).
+  const auto people = static_cast<std::size_t>(options_.reserve_people);
+  if (out.tracks.capacity() < people) out.tracks.reserve(2 * people + 8);
+  if (out.interest.capacity() < people) out.interest.reserve(2 * people + 8);
+  if (out.faces.capacity() < people) out.faces.reserve(people);
   StageTimings tm;
+  StageCpuTimings& cpu = tm.cpu;
 
   // Depth.
   const cv::Mat* depth = &f.depth;
   double depth_scale = f.rgbd.depth_scale;
   const PinholeIntrinsics& k = f.intrinsics();
   if (f.kind == FrameKind::Stereo) {
-    const auto t0 = Clock::now();
+    StageClock stereo;
     if (auto s = matcher_.computeDepth(f.left, f.right, f.stereo, stereo_depth_); !s)
       return makeError("frame: " + s.message());
     depth = &stereo_depth_;
     depth_scale = 1.0;
-    tm.stereo = msSince(t0);
+    stereo.lap(tm.stereo, cpu.stereo);
   }
 
   // Plan-view maps in a frame turned with the camera's heading.
-  auto t0 = Clock::now();
+  StageClock stage;
   const Eigen::Isometry3d cam = cameraPose(f);
   double yaw = 0;
   if (options_.map_follows_camera) {
@@ -174,10 +259,9 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   }
   if (auto s = builder_.build(*depth, depth_scale, k, cam, yaw, out.maps); !s)
     return makeError("frame: " + s.message());
-  tm.projection = msSince(t0);
+  stage.lap(tm.projection, cpu.projection);
 
   // Likelihood and candidates.
-  t0 = Clock::now();
   detector_.detect(out.maps, cam.translation().head<2>(), out.candidates);
   const cv::Mat& image = f.image();
   detector_.describe(image.type() == CV_8UC3 ? image : cv::Mat(), *depth, depth_scale,
@@ -186,11 +270,11 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
     const Eigen::Vector2d p = baseToOdom2D(f.odom_pose, c.base);
     c.odom = p;
   }
-  tm.candidates = msSince(t0);
+  stage.lap(tm.candidates, cpu.candidates);
 
-  // Face verification on head-sized candidates only.
-  t0 = Clock::now();
-  out.faces.clear();
+  // Face verification on head-sized candidates only. The crops are refilled in place (see
+  // FaceCrop::bgr): no allocation once as many faces of that size have been seen.
+  size_t face_count = 0;
   if (faces_) {
     const cv::Mat* grey = &image;
     if (image.channels() == 3) {
@@ -206,45 +290,51 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
       if (!face) continue;
       c.face = true;
       c.face_rect = *face;
-      FaceCrop crop;
+      if (face_count == out.faces.size()) out.faces.emplace_back();
+      if (face_count == crop_store_.size()) crop_store_.emplace_back();
+      FaceCrop& crop = out.faces[face_count];
+      crop.track_id = -1;
       crop.candidate_index = static_cast<int>(i);
       crop.rect = *face;
-      if (options_.copy_face_crops) crop.bgr = image(*face & cv::Rect(0, 0, image.cols, image.rows)).clone();
-      out.faces.push_back(std::move(crop));
+      crop.bgr.release();  // drop this frame's hold on the store before reusing it
+      if (options_.copy_face_crops) {
+        const cv::Mat pixels = image(*face & cv::Rect(0, 0, image.cols, image.rows));
+        crop.bgr = reusedView(crop_store_[face_count], pixels.size(), pixels.type());
+        pixels.copyTo(crop.bgr);
+      }
+      ++face_count;
     }
   }
-  tm.faces = msSince(t0);
+  out.faces.resize(face_count);
+  stage.lap(tm.faces, cpu.faces);
 
   // Tracking in odom.
-  t0 = Clock::now();
   tracker_.update(f.stamp, out.candidates, out.events,
                   Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
   if (faces_) recordFaceChecks(f.stamp);
-  tm.tracking = msSince(t0);
+  stage.lap(tm.tracking, cpu.tracking);
 
   // Face attention of the tracks (skin in the head ROI against the expected face area).
-  t0 = Clock::now();
   if (options_.estimate_attention && image.type() == CV_8UC3) {
     attention_.update(image, tracker_.mutableTracks(), out.candidates, k, f.stamp);
     for (const auto& e : out.events)
       if (e.type == TrackEventType::PersonLost) attention_.forget(e.track_id);
   }
-  tm.attention = msSince(t0);
+  stage.lap(tm.attention, cpu.attention);
 
-  // Interest of the confirmed tracks (written onto the tracks).
-  t0 = Clock::now();
-  out.interest.clear();
-  if (interest_) interest_->evaluate(tracker_.mutableTracks(), out.interest);
-  tm.interest = msSince(t0);
+  // Interest of the confirmed tracks (written onto the tracks), the reports refilled in place.
+  if (interest_) interest_->evaluateFrame(tracker_.mutableTracks(), out.interest, &spare_reports_);
+  else out.interest.clear();
+  stage.lap(tm.interest, cpu.interest);
 
-  out.tracks = tracker_.tracks();
+  assignReusing(tracker_.tracks(), out.tracks, spare_tracks_);
   for (auto& crop : out.faces)
     for (const auto& t : out.tracks)
       if (t.matched && t.candidate_index == crop.candidate_index) crop.track_id = t.id;
   out.frame = frame_count_++;
   out.stamp = f.stamp;
   last_depth_ = *depth;
-  tm.total = msSince(t_start);
+  whole.lap(tm.total, cpu.total);
   out.timings = tm;
   return {};
 }

@@ -37,8 +37,12 @@ class PerceptionPipeline {
 
   // One frame. Returns a fresh result (its maps are not shared with the pipeline).
   Result<PerceptionResult> process(const SensorFrame& frame);
-  // One frame into `out`, reusing its buffers: after warm-up no per-frame allocation on the
-  // hot path. out.maps are rewritten in place at the next call: clone them to keep them.
+  // One frame into `out`, reusing its buffers: after warm-up heed's code allocates nothing
+  // per frame (SPEC §12; the remaining allocations are inside OpenCV's StereoSGBM::compute
+  // and CascadeClassifier::detectMultiScale, marked with ExternalCallScope), except when more
+  // candidates, faces or confirmed people appear than were seen before. out.maps are
+  // rewritten in place at the next call: clone them to keep them. Timings: wall and thread
+  // CPU time per stage.
   Status process(const SensorFrame& frame, PerceptionResult& out);
 
   // Checks a frame without processing it (what process() would refuse, and why).
@@ -78,6 +82,9 @@ class PerceptionPipeline {
   std::vector<unsigned char> skip_face_;      // per candidate, this frame
   std::vector<unsigned char> face_checked_;   // per candidate: the cascade ran on it
   std::vector<std::pair<int, double>> face_checks_;  // track id → stamp of its last face check
+  std::vector<cv::Mat> crop_store_;                  // memory of the face crops, per slot
+  std::vector<InterestReport> spare_reports_;        // reports kept while fewer people are confirmed
+  std::vector<Track> spare_tracks_;                  // result tracks kept while fewer are tracked
 };
 
 }  // namespace heed::core

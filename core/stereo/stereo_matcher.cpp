@@ -7,6 +7,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/common/external_call.h"
+
 namespace heed::core {
 
 namespace {
@@ -75,7 +77,12 @@ Status StereoMatcher::computeDisparity(const cv::Mat& left, const cv::Mat& right
     l = &grey_left_;
     r = &grey_right_;
   }
-  sgbm_->compute(*l, *r, disparity16);
+  {
+    // OpenCV 4.6's SGBM allocates its cost buffers (cv::utils::BufferArea) and medianBlur's
+    // in-place copy on every call; it takes no scratch memory from the caller.
+    ExternalCallScope opencv;
+    sgbm_->compute(*l, *r, disparity16);
+  }
   return {};
 }
 

@@ -1,6 +1,7 @@
 // The Mamdani engine: rule evaluation (norms, hedges, weights, parentheses), defuzzifiers on
 // hand-integrated sets, exact vs midpoint integration, NaN / out-of-range inputs, the trace,
-// and that evaluation without a trace allocates nothing (issue 3).
+// and that evaluation without a trace allocates nothing, nor with a trace that is refilled in
+// place (issue 3, SPEC §12).
 #include <QtTest>
 
 #include <atomic>
@@ -87,6 +88,7 @@ class TstFuzzyEngine : public QObject {
   void outOfRange_noLockRange_rawValueAsFuzzylite();
   void trace_interestEngine_describesEverything();
   void evaluate_withoutTrace_allocatesNothing();
+  void evaluate_reusedTrace_allocatesNothingAfterFirst();
 };
 
 void TstFuzzyEngine::rules_normsHedgesWeights_fireAsComputed_data() {
@@ -277,6 +279,41 @@ void TstFuzzyEngine::evaluate_withoutTrace_allocatesNothing() {
     e->evaluate(in, out, ws);
   }
   QCOMPARE(g_allocations.load() - before, 0L);
+}
+
+void TstFuzzyEngine::evaluate_reusedTrace_allocatesNothingAfterFirst() {
+  auto e = importFllFile(std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll");
+  QVERIFY(e.ok());
+  Workspace ws(*e);
+  FuzzyTrace t;
+  double in[3] = {1.0, 0.0, 0.5}, out[1];
+  const long first = g_allocations.load();
+  e->evaluate(in, out, ws, &t);  // the first call sizes the trace (names, rule text, vectors)
+  QVERIFY(g_allocations.load() - first > 0);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 1000; ++i) {
+    in[0] = 6.0 * i / 1000;
+    in[1] = -90 + 180.0 * i / 1000;
+    in[2] = (i % 100) / 100.0;
+    e->evaluate(in, out, ws, &t);
+  }
+  QCOMPARE(g_allocations.load() - before, 0L);
+  // Still the full, current trace: the console reads names and rule text from it.
+  QCOMPARE(t.inputs[0].variable, std::string("Distance"));
+  QCOMPARE(t.inputs[0].value, in[0]);
+  QCOMPARE(t.rules.size(), e->ruleCount());
+  QVERIFY(t.rules[0].text.find("then Interest is") != std::string::npos);
+  QCOMPARE(t.outputs[0].crisp, out[0]);
+  Workspace fresh(*e);
+  FuzzyTrace again;
+  double out2[1];
+  e->evaluate(in, out2, fresh, &again);
+  QCOMPARE(out2[0], out[0]);
+  for (size_t r = 0; r < t.rules.size(); ++r) {
+    QCOMPARE(t.rules[r].text, again.rules[r].text);
+    QCOMPARE(t.rules[r].firing, again.rules[r].firing);
+  }
+  QCOMPARE(t.outputs[0].aggregated, again.outputs[0].aggregated);
 }
 
 QTEST_APPLESS_MAIN(TstFuzzyEngine)

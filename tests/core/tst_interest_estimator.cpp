@@ -2,9 +2,22 @@
 // no-attention-evidence rule, which tracks are evaluated, and refused rule bases (issue 3).
 #include <QtTest>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "core/interest/interest_estimator.h"
+
+// Counts heap allocations of this test executable (std::string and std::vector use new).
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace heed::core;
 
@@ -41,6 +54,8 @@ class TstInterestEstimator : public QObject {
   void walkOff_lookingPerson_interestFalls();
   void equalDistance_centredOutranksSide();
   void evaluate_confirmedTracksOnly_reportsAndSetsInterest();
+  void evaluateFrame_sameTracks_allocatesNothingAfterFirst();
+  void evaluateFrame_fewerThenMoreTracks_reusesSpareReports();
   void noAttentionEvidence_neutralAttentionFlagged();
   void inputs_distanceAndAngleFromBaseLink();
   void fromText_missingVariable_refused();
@@ -113,6 +128,58 @@ void TstInterestEstimator::evaluate_confirmedTracksOnly_reportsAndSetsInterest()
   QCOMPARE(reports[0].trace.outputs[0].crisp, reports[0].interest);
   est.evaluate(tracks, reports);  // appends
   QCOMPARE(reports.size(), size_t(6));
+}
+
+void TstInterestEstimator::evaluateFrame_sameTracks_allocatesNothingAfterFirst() {
+  const auto est = make();
+  std::vector<Track> tracks = {confirmed(1, 1.0, 0.0, 0.9), confirmed(2, 3.0, 1.0, 0.2),
+                               confirmed(3, 0.5, 0.5, -1)};
+  tracks.push_back(confirmed(4, 1.0, 0.0, 0.9));
+  tracks.back().state = TrackState::Tentative;
+  std::vector<InterestReport> reports, spare;
+  est.evaluateFrame(tracks, reports, &spare);  // first frame: the reports get their buffers
+  const long before = g_allocations.load();
+  for (int frame = 0; frame < 200; ++frame) {
+    for (Track& t : tracks) t.base.x() += 0.01;  // people move; their number stays
+    tracks[0].attention = (frame % 10) / 10.0;
+    est.evaluateFrame(tracks, reports, &spare);
+  }
+  QCOMPARE(g_allocations.load() - before, 0L);
+  // Replaced, not appended: one full report per confirmed track, as a fresh evaluation gives.
+  QCOMPARE(reports.size(), size_t(3));
+  QCOMPARE(reports[1].track_id, 2);
+  QCOMPARE(tracks[1].interest, reports[1].interest);
+  const InterestReport fresh = est.evaluateOne(tracks[1].base.x(), tracks[1].base.y(), 0.2);
+  QCOMPARE(reports[1].interest, fresh.interest);
+  QCOMPARE(reports[1].trace.rules.size(), fresh.trace.rules.size());
+  QCOMPARE(reports[1].trace.rules[5].text, fresh.trace.rules[5].text);
+  QCOMPARE(reports[1].trace.rules[5].firing, fresh.trace.rules[5].firing);
+  QCOMPARE(reports[1].trace.inputs[1].terms[0].term, fresh.trace.inputs[1].terms[0].term);
+  QCOMPARE(reports[2].attention_known, false);
+}
+
+void TstInterestEstimator::evaluateFrame_fewerThenMoreTracks_reusesSpareReports() {
+  const auto est = make();
+  std::vector<Track> three = {confirmed(1, 1.0, 0.0, 0.9), confirmed(2, 3.0, 1.0, 0.2),
+                              confirmed(3, 0.5, 0.5, 0.5)};
+  std::vector<Track> one = {confirmed(2, 2.0, 0.0, 0.4)};
+  std::vector<InterestReport> reports, spare;
+  est.evaluateFrame(three, reports, &spare);
+  est.evaluateFrame(one, reports, &spare);  // the two surplus reports go to spare
+  QCOMPARE(reports.size(), size_t(1));
+  QCOMPARE(spare.size(), size_t(2));
+  const long before = g_allocations.load();
+  for (int frame = 0; frame < 50; ++frame) {
+    est.evaluateFrame(frame % 2 ? one : three, reports, &spare);  // people come and go
+  }
+  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(reports.size(), size_t(1));  // the last frame (49) had one person
+  QCOMPARE(reports[0].track_id, 2);
+  QCOMPARE(reports[0].interest, est.evaluateOne(2.0, 0.0, 0.4).interest);
+  est.evaluateFrame(three, reports, &spare);
+  QCOMPARE(reports.size(), size_t(3));
+  QCOMPARE(reports[2].track_id, 3);
+  QCOMPARE(reports[2].interest, est.evaluateOne(0.5, 0.5, 0.5).interest);
 }
 
 void TstInterestEstimator::noAttentionEvidence_neutralAttentionFlagged() {

@@ -1,0 +1,216 @@
+// SPEC §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in heed's
+// own code. Counted with this executable's own allocator hooks (every malloc / calloc /
+// realloc / aligned allocation, so std containers and cv::Mat buffers alike), on the
+// simulator's one-person scene (stereo, face found and tracked, interest evaluated). The
+// allocations inside OpenCV's StereoSGBM::compute and detectMultiScale (marked with
+// core::ExternalCallScope) are counted apart and only reported.
+//
+// Known remaining allocations outside the pipeline's own files (expected failures below,
+// which turn into XPASS — a failure to remove the QEXPECT_FAIL — once they are gone):
+// FaceAttention's SkinModel::fromFace (core/attention) allocates a few buffers on every frame
+// with a verified face, and CandidateDetector::findHeads (core/maps) now and then.
+#include <QtTest>
+
+#include <cerrno>
+#include <cstdlib>
+#include <vector>
+
+#include "core/common/external_call.h"
+#include "core/pipeline/perception_pipeline.h"
+#include "robot/sim/sim_world.h"
+
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* ptr, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+}
+
+namespace {
+thread_local bool t_counting = false;
+thread_local long t_own = 0, t_inside_opencv = 0;
+inline void counted() {
+  if (!t_counting) return;
+  if (heed::core::externalCallDepth() > 0) ++t_inside_opencv;
+  else ++t_own;
+}
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t n) {
+  void* p = __libc_malloc(n);
+  if (p) counted();
+  return p;
+}
+void* calloc(std::size_t n, std::size_t size) {
+  void* p = __libc_calloc(n, size);
+  if (p) counted();
+  return p;
+}
+void* realloc(void* ptr, std::size_t n) {
+  void* p = __libc_realloc(ptr, n);
+  if (p && n > 0) counted();
+  return p;
+}
+void* memalign(std::size_t a, std::size_t n) {
+  void* p = __libc_memalign(a, n);
+  if (p) counted();
+  return p;
+}
+void* aligned_alloc(std::size_t a, std::size_t n) {
+  void* p = __libc_memalign(a, n);
+  if (p) counted();
+  return p;
+}
+int posix_memalign(void** out, std::size_t a, std::size_t n) {
+  if (a < sizeof(void*) || (a & (a - 1)) != 0) return EINVAL;
+  void* p = __libc_memalign(a, n);
+  if (!p) return ENOMEM;
+  counted();
+  *out = p;
+  return 0;
+}
+}  // extern "C"
+
+using namespace heed;
+
+namespace {
+
+struct Counts {
+  std::vector<long> own, inside_opencv;  // per counted frame
+  int faces = 0, confirmed_frames = 0, interest_frames = 0;
+};
+
+// The faces-at-distance scene (one person 1.5 m away, facing the camera); frames are
+// rendered first so that only process() is counted.
+Counts runWith(double face_recheck_interval, bool attention, int warmup, int counted_frames) {
+  auto world_r = robot::sim::SimWorld::load(
+      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
+      {{"d", "1.5"}, {"subject", "0"}}, 3);
+  if (!world_r) qFatal("%s", world_r.message().c_str());
+  auto& world = **world_r;
+  core::PerceptionOptions o;
+  o.mount = world.scenario().camera.mount;
+  o.face_recheck_interval = face_recheck_interval;
+  o.estimate_attention = attention;
+  auto pipe = core::PerceptionPipeline::create(o);
+  if (!pipe) qFatal("%s", pipe.message().c_str());
+  std::vector<core::SensorFrame> frames;
+  for (int i = 0; i < warmup + counted_frames; ++i) {
+    world.step(1.0 / world.scenario().camera.rate);
+    auto r = world.render();
+    if (!r) qFatal("%s", r.message().c_str());
+    frames.push_back(r->frame);
+  }
+  Counts c;
+  core::PerceptionResult out;
+  for (int i = 0; i < warmup + counted_frames; ++i) {
+    t_own = t_inside_opencv = 0;
+    t_counting = i >= warmup;
+    const auto st = pipe->process(frames[i], out);
+    t_counting = false;
+    if (!st) qFatal("%s", st.message().c_str());
+    if (i < warmup) continue;
+    c.own.push_back(t_own);
+    c.inside_opencv.push_back(t_inside_opencv);
+    c.faces += static_cast<int>(out.faces.size());
+    for (const auto& t : out.tracks)
+      if (t.state == core::TrackState::Confirmed && t.matched) {
+        ++c.confirmed_frames;
+        break;
+      }
+    if (!out.interest.empty()) ++c.interest_frames;
+  }
+  return c;
+}
+
+Counts run(double face_recheck_interval, int warmup, int counted_frames) {
+  return runWith(face_recheck_interval, true, warmup, counted_frames);
+}
+
+long sum(const std::vector<long>& v) {
+  long s = 0;
+  for (long x : v) s += x;
+  return s;
+}
+
+QString perFrame(const std::vector<long>& v) {
+  QStringList l;
+  for (long x : v) l << QString::number(x);
+  return l.join(' ');
+}
+
+}  // namespace
+
+class TestPipelineAllocations : public QObject {
+  Q_OBJECT
+ private slots:
+  // The default face schedule: the cascade runs on the confirmed person about twice a second.
+  void steadyScene_faceSchedule_heedAllocatesNothing() {
+    const Counts c = run(0.5, 15, 30);
+    qInfo("heed's code: %ld allocations in %zu frames (%s); inside OpenCV: %ld",
+          sum(c.own), c.own.size(), qPrintable(perFrame(c.own)), sum(c.inside_opencv));
+    QVERIFY2(c.confirmed_frames >= 27, "the person is not tracked as confirmed");
+    QVERIFY2(c.interest_frames >= 27, "no interest was evaluated");
+    QVERIFY(sum(c.inside_opencv) > 0);  // SGBM and the cascade do allocate, inside OpenCV
+    QEXPECT_FAIL("", "SkinModel::fromFace (core/attention) and CandidateDetector::findHeads "
+                     "(core/maps) still allocate", Continue);
+    QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
+  }
+
+  // The cascade and the face crop on every frame: the crops reuse their memory too.
+  void steadyScene_faceEveryFrame_heedAllocatesNothing() {
+    const Counts c = run(0.0, 15, 30);
+    qInfo("heed's code: %ld allocations in %zu frames (%s); faces %d",
+          sum(c.own), c.own.size(), qPrintable(perFrame(c.own)), c.faces);
+    QVERIFY2(c.faces >= 3, "the face is never found");
+    QEXPECT_FAIL("", "SkinModel::fromFace (core/attention) and CandidateDetector::findHeads "
+                     "(core/maps) still allocate", Continue);
+    QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
+  }
+
+  // Without face attention (the skin model allocates, see above) only the candidate
+  // detector's rare allocations remain outside the pipeline's own code: at most one frame.
+  void steadyScene_noAttention_atMostRareAllocations() {
+    const Counts c = runWith(0.0, false, 15, 30);
+    qInfo("heed's code without attention: %ld allocations in %zu frames (%s)", sum(c.own),
+          c.own.size(), qPrintable(perFrame(c.own)));
+    long frames_allocating = 0;
+    for (long x : c.own) frames_allocating += x > 0;
+    QVERIFY2(frames_allocating <= 1, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
+  }
+
+  // A crop kept by the caller is never overwritten by the next frame.
+  void keptFaceCrop_notOverwrittenByNextFrame() {
+    auto world_r = robot::sim::SimWorld::load(
+        std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
+        {{"d", "1.5"}, {"subject", "0"}}, 3);
+    QVERIFY(world_r.ok());
+    auto& world = **world_r;
+    core::PerceptionOptions o;
+    o.mount = world.scenario().camera.mount;
+    o.face_recheck_interval = 0;
+    auto pipe = core::PerceptionPipeline::create(o);
+    QVERIFY(pipe.ok());
+    core::PerceptionResult out;
+    cv::Mat kept, copy;
+    for (int i = 0; i < 20; ++i) {
+      world.step(1.0 / world.scenario().camera.rate);
+      auto r = world.render();
+      QVERIFY(r.ok());
+      QVERIFY(pipe->process(r->frame, out).ok());
+      if (kept.empty() && !out.faces.empty()) {
+        kept = out.faces[0].bgr;  // shares the pixels
+        copy = kept.clone();
+        QCOMPARE(kept.size(), out.faces[0].rect.size());
+      } else if (!kept.empty() && !out.faces.empty()) {
+        QVERIFY(out.faces[0].bgr.data != kept.data);
+      }
+    }
+    QVERIFY2(!kept.empty(), "no face found");
+    QCOMPARE(cv::norm(kept, copy, cv::NORM_INF), 0.0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPipelineAllocations)
+#include "tst_pipeline_allocations.moc"
