@@ -550,6 +550,31 @@ int runPerception(const std::vector<std::string>& args) {
       os << (i ? "; " : "") << allocating_runs[i];
     os << ".\n";
   }
+  {
+    // Which stages of heed's code still allocate (from the stages called one by one).
+    const StageAllocations& all = stage_allocs.all;
+    const StageAllocations& in_cv = stage_allocs.opencv;
+    const std::pair<const char*, double> stages[] = {
+        {"projection + maps (core/maps)", all.projection - in_cv.projection},
+        {"likelihood + candidates (core/maps)", all.detect - in_cv.detect},
+        {"candidate bbox/colour (core/maps, core/color)", all.describe - in_cv.describe},
+        {"faces", all.faces - in_cv.faces},
+        {"tracking (core/tracking)", all.tracking - in_cv.tracking},
+        {"face attention (core/attention)", all.attention - in_cv.attention},
+        {"interest", all.interest - in_cv.interest},
+        {"stereo", all.stereo - in_cv.stereo}};
+    std::string list;
+    for (const auto& [name, n] : stages)
+      if (n > 0) list += (list.empty() ? "" : ", ") + std::string(name) + " " + formatNumber(n, 1);
+    if (!list.empty())
+      os << "stages of heed's code that still allocate (per frame, 320x240, one by one): " << list
+         << ".\n";
+  }
+  os << "the pipeline's own result storage (tracks, interest reports with their traces, face "
+        "crops) is prepared for "
+     << PerceptionOptions().reserve_people
+     << " people (PerceptionOptions::reserve_people) and reused; more people, or a larger face "
+        "crop than seen before, grow it once.\n";
   os << "\npeak RSS " << formatNumber(rss, 1) << " MiB (whole process, including the "
      << "rendered synthetic frames); wall time " << formatNumber(wall.elapsedMs() / 1000.0, 1)
      << " s\n";

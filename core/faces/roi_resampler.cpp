@@ -18,6 +18,12 @@ void clearKeeping(std::vector<int>& a, std::vector<int>& b, std::vector<float>& 
 }
 }  // namespace
 
+RoiResampler::RoiResampler(int reserve_side) {
+  const int n = std::max(reserve_side, 1);
+  for (Taps* t : {&x_, &y_}) clearKeeping(t->first, t->index, t->weight, n);
+  row_.resize(static_cast<std::size_t>(n));
+}
+
 cv::Size RoiResampler::scaledSize(cv::Size src, double factor) {
   return {std::max(1, cv::saturate_cast<int>(src.width * factor)),
           std::max(1, cv::saturate_cast<int>(src.height * factor))};

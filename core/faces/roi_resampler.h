@@ -15,6 +15,8 @@ namespace heed::core {
 
 class RoiResampler {
  public:
+  // Prepares the tables for outputs up to reserve_side px wide and high (allocates once).
+  explicit RoiResampler(int reserve_side = 640);
   // Output size for a factor, as cv::resize derives it (rounded, at least 1 px).
   static cv::Size scaledSize(cv::Size src, double factor);
   // dst must already be scaledSize(src.size(), factor) and CV_8UC1 (a view is fine); src is
