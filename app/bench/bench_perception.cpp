@@ -306,7 +306,7 @@ int runPerception(const std::vector<std::string>& args) {
       goal("each extra person (1 -> 10, no face detection)", per_person, 0.2, "ms",
            per_person_cpu),
       goal("allocations per frame in heed's code after warm-up (max)", max_own, 0.0, "", nan),
-      goal("  the same over all other runs (max)", max_own_others, 0.0, "", nan),
+      goal("allocations per frame in heed's code, all other runs (max)", max_own_others, 0.0, "", nan),
       goal("peak RSS after the 640x480 runs", rss_after_640, 200.0, "MiB", nan),
   };
 
