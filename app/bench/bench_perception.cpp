@@ -450,7 +450,9 @@ int runPerception(const std::vector<std::string>& args) {
     const StageAllocations& all = stage_allocs.all;
     const StageAllocations& in_cv = stage_allocs.opencv;
     auto split = [](double a, double c) {
-      return formatNumber(a - c, 1) + (c > 0 ? " (+" + formatNumber(c, 1) + " in OpenCV)" : "");
+      const double own = a - c;
+      return formatNumber(own, own > 0 && own < 0.1 ? 2 : 1) +
+             (c > 0 ? " (+" + formatNumber(c, 1) + " in OpenCV)" : "");
     };
     os << "allocations per frame by stage (320x240, stages called one by one, the cascade on "
           "every head-sized candidate; heed's code, + inside OpenCV): stereo "
@@ -565,7 +567,8 @@ int runPerception(const std::vector<std::string>& args) {
         {"stereo", all.stereo - in_cv.stereo}};
     std::string list;
     for (const auto& [name, n] : stages)
-      if (n > 0) list += (list.empty() ? "" : ", ") + std::string(name) + " " + formatNumber(n, 1);
+      if (n > 0)
+        list += (list.empty() ? "" : ", ") + std::string(name) + " " + formatNumber(n, n < 0.1 ? 2 : 1);
     if (!list.empty())
       os << "stages of heed's code that still allocate (per frame, 320x240, one by one): " << list
          << ".\n";
