@@ -131,7 +131,33 @@ Status StereoMatcher::computeDepth(const cv::Mat& left, const cv::Mat& right,
                                    const StereoCalibration& calib, cv::Mat& depth) {
   if (auto s = calib.validate(); !s) return s;
   if (auto s = computeDisparity(left, right, disparity_); !s) return s;
-  disparityToDepth(disparity_, calib, depth, options_.min_disparity);
+  // Same values as disparityToDepth, looked up: SGBM's output is one of
+  // (min_disparity − 1)·16 … (min_disparity + num_disparities)·16.
+  const double fb = calib.left.fx * calib.baseline;
+  const int lo = (options_.min_disparity - 1) * 16;
+  const int hi = (options_.min_disparity + options_.num_disparities) * 16;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  if (depth_lut_.size() != static_cast<size_t>(hi - lo + 1) || lut_fb_ != fb ||
+      lut_doffs_ != calib.doffs) {
+    depth_lut_.resize(static_cast<size_t>(hi - lo + 1));
+    for (int d = lo; d <= hi; ++d) {
+      const double disp = d * (1.0 / 16.0) + calib.doffs;
+      depth_lut_[static_cast<size_t>(d - lo)] =
+          (d >= options_.min_disparity * 16 && disp > 0) ? static_cast<float>(fb / disp) : nan;
+    }
+    lut_fb_ = fb;
+    lut_doffs_ = calib.doffs;
+  }
+  depth.create(disparity_.size(), CV_32FC1);
+  const float* lut = depth_lut_.data();
+  for (int v = 0; v < disparity_.rows; ++v) {
+    const short* d = disparity_.ptr<short>(v);
+    float* z = depth.ptr<float>(v);
+    for (int u = 0; u < disparity_.cols; ++u) {
+      const int i = d[u] - lo;
+      z[u] = (i >= 0 && d[u] <= hi) ? lut[i] : nan;
+    }
+  }
   return {};
 }
 

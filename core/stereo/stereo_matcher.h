@@ -3,6 +3,8 @@
 // the disparity to camera depth Z = fx·B/(d + doffs). Buffers are reused between frames, so
 // after the first frame of a given size it does not allocate. Not thread-safe: one per
 // pipeline.
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "core/common/result.h"
@@ -50,6 +52,10 @@ class StereoMatcher {
   StereoOptions options_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
   cv::Mat grey_left_, grey_right_, disparity_;
+  // Depth of every 16× fixed-point disparity SGBM can return, for the calibration it was
+  // built for (computeDepth looks depth up instead of dividing per pixel).
+  std::vector<float> depth_lut_;
+  double lut_fb_ = 0, lut_doffs_ = 0;
 };
 
 }  // namespace heed::core

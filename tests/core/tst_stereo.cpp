@@ -188,6 +188,23 @@ class TestStereo : public QObject {
     qInfo("%dx%d: bad-2px ours %.2f%%, plain SGBM %.2f%%, median depth error %.2f%% over %zu px",
           w, h, b_ours, b_plain, 100 * rel[rel.size() / 2], rel.size());
     QVERIFY(std::abs(b_ours - b_plain) <= 1.0);
+    // The stage's looked-up depth is the formula's, bit for bit (NaN where invalid).
+    cv::Mat formula;
+    StereoMatcher::disparityToDepth(m->disparity(), s.calib, formula, o.min_disparity);
+    long differ = 0;
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const float a = depth.at<float>(v, u), b = formula.at<float>(v, u);
+        if (!(a == b || (std::isnan(a) && std::isnan(b)))) ++differ;
+      }
+    QCOMPARE(differ, 0L);
+    // A second calibration through the same matcher is not served stale depths.
+    Pair wider = s;
+    wider.calib.baseline *= 2;
+    cv::Mat depth2;
+    QVERIFY(m->computeDepth(s.left, s.right, wider.calib, depth2).ok());
+    StereoMatcher::disparityToDepth(m->disparity(), wider.calib, formula, o.min_disparity);
+    QCOMPARE(cv::norm(depth2, formula, cv::NORM_INF, depth2 == depth2), 0.0);
     QVERIFY(rel.size() > static_cast<size_t>(w * h / 2));
     QVERIFY(rel[rel.size() / 2] < 0.05);
   }
