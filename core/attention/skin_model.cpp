@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <vector>
+#include <array>
 
 #include "core/color/hsv_pixel.h"
 
@@ -58,7 +58,10 @@ Result<SkinModel> SkinModel::fromFace(const cv::Mat& face, const SkinModelOption
                       std::max(1, face.rows * 3 / 5));
   const cv::Mat c = face(core & cv::Rect(0, 0, face.cols, face.rows));
 
-  std::vector<int> hue_hist(kHueBins, 0), sat_hist(kSatBins, 0), val_hist(256, 0);
+  // On the stack: building a model allocates nothing (SPEC §12).
+  std::array<int, kHueBins> hue_hist{};
+  std::array<int, kSatBins> sat_hist{};
+  std::array<int, 256> val_hist{};
   int total = 0, dark = 0, clipped = 0, grey = 0, usable = 0;
   double sx = 0, sy = 0;  // circular mean direction of the hue
   for (int r = 0; r < c.rows; ++r) {
