@@ -26,6 +26,19 @@ Status TrackerOptions::validate() const {
     return bad("color_update (lambda_c) must be in [0, 1], got " + std::to_string(color_update));
   if (!positive(initial_velocity_sigma))
     return bad("initial_velocity_sigma (m/s) must be > 0, got " + std::to_string(initial_velocity_sigma));
+  auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
+  if (!nonNegative(reassociate_noise))
+    return bad("reassociate_noise (m, 0 = no second association pass) must be >= 0, got " + std::to_string(reassociate_noise));
+  if (!nonNegative(max_speed)) return bad("max_speed (m/s) must be >= 0, got " + std::to_string(max_speed));
+  if (!std::isfinite(reassociate_max_color) || reassociate_max_color < 0 || reassociate_max_color > 1)
+    return bad("reassociate_max_color (Bhattacharyya distance) must be in [0, 1], got " +
+               std::to_string(reassociate_max_color));
+  if (!nonNegative(birth_exclusion))
+    return bad("birth_exclusion (m, 0 = off) must be >= 0, got " + std::to_string(birth_exclusion));
+  if (!nonNegative(reid_window))
+    return bad("reid_window (s, 0 = no re-identification) must be >= 0, got " + std::to_string(reid_window));
+  if (!std::isfinite(reid_max_color) || reid_max_color < 0 || reid_max_color > 1)
+    return bad("reid_max_color (Bhattacharyya distance) must be in [0, 1], got " + std::to_string(reid_max_color));
   // The gate must be reachable: no track does better than a perfect match with p = r
   // (P → 0), whose S is the normaliser, so θv has to stay below it.
   const double best = 1.0 / (kTwoPi32 * r2 * sigma_c);
@@ -47,6 +60,7 @@ Result<MultiPersonTracker> MultiPersonTracker::create(const TrackerOptions& opti
 
 void MultiPersonTracker::reset() {
   tracks_.clear();
+  memory_.clear();
   next_id_ = 1;
   has_stamp_ = false;
   last_stamp_ = 0;
@@ -62,6 +76,99 @@ double MultiPersonTracker::likelihood(const Track& track, const PersonCandidate&
   const double sc = options_.sigma_c;
   const double m2 = dx * dx / px2 + dy * dy / py2 + b * b / (sc * sc);
   return std::exp(-0.5 * m2) / (kTwoPi32 * std::sqrt(px2 * py2) * sc);
+}
+
+double MultiPersonTracker::reach(double unseen) const {
+  return options_.reassociate_noise + options_.max_speed * std::max(0.0, unseen);
+}
+
+double MultiPersonTracker::colorDistance(const ColorModel& a, const ColorModel& b) const {
+  return a.empty() || b.empty() ? 0.0 : bhattacharyya(a, b);  // unknown colour: uninformative
+}
+
+bool MultiPersonTracker::reassociable(const Track& track, const PersonCandidate& c, double now,
+                                      double& cost) const {
+  if (!finiteVec(c.odom) || !track.x.allFinite()) return false;
+  // Near the prediction, or near where it was last seen: a lost track's constant-velocity
+  // prediction runs on while the person may have stopped or turned.
+  const double d = std::min((c.odom - track.x.head<2>()).norm(), (c.odom - track.last_position).norm());
+  if (d > reach(now - track.last_seen)) return false;
+  const double b = colorDistance(c.color, track.color);
+  if (b > options_.reassociate_max_color) return false;
+  const Eigen::Matrix2d S = kf_.innovation(track.P);
+  const double sc = options_.sigma_c;
+  cost = d * d / std::max(S(0, 0), S(1, 1)) + b * b / (sc * sc);
+  return true;
+}
+
+void MultiPersonTracker::reassociate(const std::vector<PersonCandidate>& candidates, double now) {
+  if (!(options_.reassociate_noise > 0)) return;
+  rows_.clear();
+  cols_.clear();
+  for (size_t t = 0; t < tracks_.size(); ++t)
+    if (row_to_col_[t] < 0) rows_.push_back(t);
+  for (size_t c = 0; c < candidates.size(); ++c)
+    if (!cand_used_[c]) cols_.push_back(c);
+  if (rows_.empty() || cols_.empty()) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  cost2_.resize(Eigen::Index(rows_.size()), Eigen::Index(cols_.size()));
+  bool any = false;
+  for (size_t i = 0; i < rows_.size(); ++i)
+    for (size_t j = 0; j < cols_.size(); ++j) {
+      double cost = 0;
+      const bool ok = reassociable(tracks_[rows_[i]], candidates[cols_[j]], now, cost);
+      cost2_(Eigen::Index(i), Eigen::Index(j)) = ok ? cost : inf;
+      any |= ok;
+    }
+  if (!any) return;
+  solver_.solve(cost2_, row_to_col2_);
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    const int j = row_to_col2_[i];
+    if (j < 0) continue;
+    row_to_col_[rows_[i]] = int(cols_[size_t(j)]);
+    cand_used_[cols_[size_t(j)]] = 1;
+  }
+}
+
+bool MultiPersonTracker::isDuplicate(const PersonCandidate& c) const {
+  if (!(options_.birth_exclusion > 0)) return false;
+  for (const Track& tr : tracks_)
+    if (tr.matched && (c.odom - tr.x.head<2>()).norm() <= options_.birth_exclusion &&
+        colorDistance(c.color, tr.color) <= options_.reassociate_max_color)
+      return true;
+  return false;
+}
+
+void MultiPersonTracker::reidentify(const std::vector<PersonCandidate>& candidates, double now) {
+  // Forget what is too old, then assign the remembered tracks to the candidates that would
+  // start a track (birth_id_[c] = −1 marks a candidate that starts none).
+  memory_.erase(std::remove_if(memory_.begin(), memory_.end(),
+                               [&](const Remembered& m) { return now - m.last_seen > options_.reid_window; }),
+                memory_.end());
+  if (memory_.empty()) return;
+  cols_.clear();
+  for (size_t c = 0; c < candidates.size(); ++c)
+    if (birth_id_[c] == 0) cols_.push_back(c);
+  if (cols_.empty()) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double sc = options_.sigma_c;
+  cost2_.resize(Eigen::Index(memory_.size()), Eigen::Index(cols_.size()));
+  bool any = false;
+  for (size_t i = 0; i < memory_.size(); ++i)
+    for (size_t j = 0; j < cols_.size(); ++j) {
+      const Remembered& m = memory_[i];
+      const PersonCandidate& c = candidates[cols_[j]];
+      const double d = (c.odom - m.position).norm(), r = reach(now - m.last_seen);
+      // Both colours are needed: without them nothing says it is the same person.
+      const double b = m.color.empty() || c.color.empty() ? 1.0 : bhattacharyya(m.color, c.color);
+      const bool ok = d <= r && b <= options_.reid_max_color;
+      cost2_(Eigen::Index(i), Eigen::Index(j)) = ok ? b * b / (sc * sc) + (d / r) * (d / r) : inf;
+      any |= ok;
+    }
+  if (!any) return;
+  solver_.solve(cost2_, row_to_col2_);
+  for (size_t i = 0; i < memory_.size(); ++i)
+    if (row_to_col2_[i] >= 0) birth_id_[cols_[size_t(row_to_col2_[i])]] = int(i) + 1;  // 1-based slot
 }
 
 void MultiPersonTracker::update(double stamp, const std::vector<PersonCandidate>& candidates,
@@ -110,6 +217,9 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
         cost_(Eigen::Index(t), Eigen::Index(c)) = s > options_.gate ? -std::log(s) : inf;
       }
     solver_.solve(cost_, row_to_col_);
+    for (size_t t = 0; t < nt; ++t)
+      if (row_to_col_[t] >= 0) cand_used_[size_t(row_to_col_[t])] = 1;
+    reassociate(candidates, now);
   }
 
   // 3. Correct matched tracks, predict the others.
@@ -124,12 +234,12 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
       continue;
     }
     const PersonCandidate& cand = candidates[size_t(c)];
-    cand_used_[size_t(c)] = 1;
     kf_.update(tr.x, tr.P, cand.odom);
     if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
     tr.matched = true;
     tr.candidate_index = c;
     tr.last_seen = now;
+    tr.last_position = cand.odom;
     tr.height = cand.height_region;
     tr.bbox = cand.bbox;
     tr.head_roi = cand.head_roi;
@@ -155,6 +265,8 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
       if (isPerson(tr))
         events.push_back({TrackEventType::PersonLost, tr.id, now, tr.x.head<2>(), predicted_[t],
                           tr.sigma(), false});
+      if (options_.reid_window > 0 && !tr.color.empty())
+        memory_.push_back({tr.id, tr.last_position, tr.color, tr.face_seen, tr.first_seen, tr.last_seen});
       continue;
     }
     if (keep != t) {
@@ -166,20 +278,35 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
   tracks_.resize(keep);
   predicted_.resize(keep);
 
-  // 5. Unmatched candidates start tracks: tentative, or confirmed at once with a face.
+  // 5. Unmatched candidates start tracks (not a second blob of a tracked person): tentative,
+  // confirmed at once with a face, or the id of a dropped track they are re-identified as.
+  birth_id_.assign(nc, -1);
+  for (size_t c = 0; c < nc; ++c)
+    if (!cand_used_[c] && finiteVec(candidates[c].odom) && !isDuplicate(candidates[c])) birth_id_[c] = 0;
+  if (options_.reid_window > 0) reidentify(candidates, now);
+  forget_.assign(memory_.size(), 0);
   for (size_t c = 0; c < nc; ++c) {
-    if (cand_used_[c]) continue;
+    if (birth_id_[c] < 0) continue;
     const PersonCandidate& cand = candidates[c];
-    if (!finiteVec(cand.odom)) continue;
     Track tr;
-    tr.id = next_id_++;
+    tr.id = birth_id_[c] > 0 ? memory_[size_t(birth_id_[c] - 1)].id : next_id_++;
     kf_.init(tr.x, tr.P, cand.odom, options_.initial_velocity_sigma);
     tr.color = cand.color;
-    tr.matched = true;
     tr.face_seen = cand.face;
+    tr.first_seen = now;
+    if (birth_id_[c] > 0) {  // re-identified: the remembered person again
+      const Remembered& m = memory_[size_t(birth_id_[c] - 1)];
+      forget_[size_t(birth_id_[c] - 1)] = 1;
+      tr.color = m.color;
+      if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
+      tr.face_seen = tr.face_seen || m.face_seen;
+      tr.first_seen = m.first_seen;
+    }
+    tr.matched = true;
     tr.face_this_frame = cand.face;
     tr.state = isPerson(tr) ? TrackState::Confirmed : TrackState::Tentative;
-    tr.first_seen = tr.last_seen = now;
+    tr.last_seen = now;
+    tr.last_position = cand.odom;
     tr.candidate_index = int(c);
     tr.height = cand.height_region;
     tr.bbox = cand.bbox;
@@ -191,6 +318,8 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
     tracks_.push_back(std::move(tr));
     predicted_.push_back(cand.odom);
   }
+  for (size_t i = memory_.size(); i-- > 0;)
+    if (forget_[i]) memory_.erase(memory_.begin() + std::ptrdiff_t(i));
 
   // 6. Base-link positions of predicted tracks, and PersonTracked for every person.
   for (size_t t = 0; t < tracks_.size(); ++t) {

@@ -17,6 +17,9 @@
 // and the radius ≈ 0.43 m (enough for walking speed); a colour mismatch shrinks both. A
 // larger initial velocity σ would open the gate wider but close it sooner at low frame rates.
 // A missing colour model (candidate or track) makes the colour term uninformative (B = 0).
+// Beyond the paper (see TrackerOptions): a colour-gated second association pass for what the
+// gate leaves, no birth from a second blob of a tracked person, and re-identification of a
+// dropped track's id when its colour comes back.
 //
 // Not thread-safe: one tracker per pipeline, called from one thread.
 #include <vector>
@@ -41,6 +44,39 @@ struct TrackerOptions {
   bool require_face = true; // false: every track is confirmed at once (no face check)
   double color_update = 0.1;            // λc
   double initial_velocity_sigma = 0.5;  // m/s, velocity std of a new track
+
+  // --- Identity keeping in a crowd (not in the paper, which tracks one user at 4 Hz). ---
+  // The paper's gate is in effect a ≤ 0.56 m disc that shrinks with colour mismatch and
+  // closes for p > 0.65 m; in the simulated crowd a stereo candidate 4–5 m away jumps up to
+  // 0.45 m in one frame and a lost track's σ passes 0.65 m within about a second, so most
+  // tracks were re-born under a new id after one bad frame. Three additions, all colour-gated:
+  //
+  // 1. Second pass: the tracks and candidates the paper's gate left unmatched are assigned
+  //    (Hungarian on d²/p² + B²/σc²) when the candidate lies within reassociate_noise +
+  //    max_speed·(time since the track was last matched) of the prediction or of where it was
+  //    last matched (a lost person may have stopped or turned) and its colour
+  //    distance B ≤ reassociate_max_color. 0.35 m covers the stereo depth error at 4–5 m,
+  //    1.5 m/s is a brisk walk; B = 0.4 separates the crowd's clothes (same person: 90 % of
+  //    B below 0.2; different clothes: 90 % above 0.47). reassociate_noise = 0 turns it off.
+  double reassociate_noise = 0.35;     // m
+  double max_speed = 1.5;              // m/s
+  double reassociate_max_color = 0.4;  // Bhattacharyya distance ∈ [0, 1]
+  // 2. No birth from a candidate within birth_exclusion of a track matched this frame whose
+  //    colour is within reassociate_max_color: a second blob of the same person (split by a
+  //    hole in the disparity), not a second person. 0 turns it off.
+  double birth_exclusion = 0.5;  // m
+  // 3. Re-identification: a dropped track (PersonLost as SPEC §7 says) is remembered for
+  //    reid_window s after it was last seen; a new track that starts within reach of it
+  //    (reassociate_noise + max_speed·elapsed) with colour distance ≤ reid_max_color takes
+  //    its id back (and its face: confirmed at once, PersonDetected again). In the crowd
+  //    scenario people leave the view for up to ~5 s, and one id per absence caps IDF1 at
+  //    49 % even for a perfect detector. 0 turns it off.
+  //    The window is long because the reach soon covers the whole room anyway and colour
+  //    decides; 0.4 as in the second pass (crowd, seed 707: IDF1 36 % with 0.3, 52 % with 0.4;
+  //    the colour of a candidate 4–5 m away is noisy). Two people in the same clothes can
+  //    swap ids this way; nothing but colour tells them apart after a long absence.
+  double reid_window = 30.0;     // s
+  double reid_max_color = 0.4;   // Bhattacharyya distance ∈ [0, 1]
   Status validate() const;
 };
 
@@ -72,6 +108,20 @@ class MultiPersonTracker {
 
  private:
   bool isPerson(const Track& t) const;  // confirmed once (face seen, or no face required)
+  // A dropped track kept for re-identification.
+  struct Remembered {
+    int id = 0;
+    Eigen::Vector2d position{0, 0};  // odom, last matched
+    ColorModel color;
+    bool face_seen = false;
+    double first_seen = 0, last_seen = 0;
+  };
+  double reach(double unseen) const;
+  double colorDistance(const ColorModel& a, const ColorModel& b) const;
+  bool reassociable(const Track& track, const PersonCandidate& c, double now, double& cost) const;
+  void reassociate(const std::vector<PersonCandidate>& candidates, double now);
+  bool isDuplicate(const PersonCandidate& c) const;
+  void reidentify(const std::vector<PersonCandidate>& candidates, double now);
   void run(double stamp, const std::vector<PersonCandidate>& candidates,
            std::vector<TrackEvent>& events, const Eigen::Vector3d* pose);
 
@@ -86,6 +136,13 @@ class MultiPersonTracker {
   std::vector<int> row_to_col_;
   std::vector<char> cand_used_;
   std::vector<Eigen::Vector2d> predicted_;
+  Eigen::MatrixXd cost2_;
+  std::vector<int> row_to_col2_;
+  std::vector<size_t> rows_, cols_;
+  std::vector<Remembered> memory_;
+  // Per candidate: −1 starts no track, 0 a new one, k > 0 re-identifies memory_[k − 1].
+  std::vector<int> birth_id_;
+  std::vector<char> forget_;
   HungarianSolver solver_;
 };
 

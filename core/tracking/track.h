@@ -29,6 +29,7 @@ struct Track {
   bool face_seen = false;       // ever verified a face
   bool face_this_frame = false;
   double first_seen = 0, last_seen = 0;  // s
+  Eigen::Vector2d last_position{0, 0};   // odom, last matched candidate (m)
   int candidate_index = -1;     // index into the frame's candidates if matched
   double height = 0;            // m, last matched HR
   cv::Rect bbox;                // last image box (px)

@@ -1,7 +1,9 @@
 // Multi-person tracker (SPEC §7) on synthetic candidates at 10 Hz: crossings keep identities
 // (by colour and motion, even with identical position noise), a person hidden 1 s is kept and
-// re-associated, one hidden 2.5 s is dropped with PersonLost, a face-less column never
-// becomes a person, ten people are tracked at once.
+// re-associated, one hidden 2.5 s is dropped with PersonLost (and re-identified by colour when
+// back), a face-less column never becomes a person, ten people are tracked at once; the
+// crowd's identity failures: a far person missed 3 frames with a depth jump, two people side by
+// side, a person split in two blobs, a person out of view 4 s.
 #include <QtTest>
 
 #include <cmath>
@@ -230,7 +232,148 @@ class TestTracker : public QObject {
     QCOMPARE(lost, 1);
     QVERIFY(lost_at > 1.0 + 2.0 - 1e-9 && lost_at < 1.0 + 2.0 + 0.15);  // unseen > 2 s
     QCOMPARE(int(t.tracks().size()), 1);
-    QVERIFY(t.tracks()[0].id != id);  // came back as a new person
+    // Re-identified by its colour: the same id again (after PersonLost), not a new person.
+    QCOMPARE(t.tracks()[0].id, id);
+  }
+
+  // With re-identification off, the person hidden 2.5 s comes back as a new person.
+  void hiddenTwoAndHalfSeconds_reidOff_newId() {
+    TrackerOptions o;
+    o.reid_window = 0;
+    MultiPersonTracker t(o);
+    std::vector<TrackEvent> ev;
+    const ColorModel c = clothes(120, 40, 160);
+    int id = -1, lost = 0;
+    for (int k = 0; k <= 60; ++k) {
+      const bool hidden = k > 10 && k <= 35;
+      std::vector<PersonCandidate> cands;
+      if (!hidden) cands.push_back(candidate({2.0, 0.3}, c, true));
+      t.update(k * kDt, cands, ev);
+      if (k == 0) id = t.tracks()[0].id;
+      lost += count(ev, TrackEventType::PersonLost);
+    }
+    QCOMPARE(lost, 1);
+    QCOMPARE(int(t.tracks().size()), 1);
+    QVERIFY(t.tracks()[0].id != id);
+  }
+
+  // Out of view 4 s (beyond drop_after): PersonLost at 2 s, then the person walks back in 1.5 m
+  // away and gets the old id back, confirmed at once (PersonDetected again). Someone in other
+  // clothes walking in at the same moment is a new person.
+  void outOfViewFourSeconds_sameClothesReidentified_otherClothesNew() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel mine = clothes(120, 40, 160), other = clothes(40, 180, 40);
+    int id = -1, lost = 0, detected_again = 0;
+    for (int k = 0; k <= 80; ++k) {
+      const bool away = k > 10 && k <= 50;
+      std::vector<PersonCandidate> cands;
+      if (k <= 10) cands.push_back(candidate({2.0, 1.0}, mine, k == 0));  // face only at first
+      if (!away && k > 50) {
+        cands.push_back(candidate({2.5, -0.4}, mine, false));
+        cands.push_back(candidate({2.5, 0.8}, other, false));
+      }
+      t.update(k * kDt, cands, ev);
+      if (k == 0) id = t.tracks()[0].id;
+      lost += count(ev, TrackEventType::PersonLost);
+      if (k == 51) detected_again = count(ev, TrackEventType::PersonDetected);
+    }
+    QCOMPARE(lost, 1);
+    QCOMPARE(detected_again, 1);
+    QCOMPARE(int(t.tracks().size()), 2);
+    const int back = trackNearest(t, {2.5, -0.4}), stranger = trackNearest(t, {2.5, 0.8});
+    QCOMPARE(back, id);
+    QCOMPARE(byId(t, back)->state, TrackState::Confirmed);
+    QVERIFY(stranger != id);
+    QCOMPARE(byId(t, stranger)->state, TrackState::Tentative);
+  }
+
+  // The crowd's failure: a person 4.5 m away (stereo depth error ~0.1 m with tails to 0.4 m)
+  // is missed for 3 frames at 15 Hz and comes back measured 0.4 m deeper. The paper's gate
+  // alone starts a new track (a new id, and the old one coasts 2 s beside it); the second
+  // pass keeps the id.
+  void missedThreeFramesFarAway_depthJump_keepsId() {
+    for (const bool second_pass : {false, true}) {
+      TrackerOptions o;
+      if (!second_pass) o.reassociate_noise = 0;
+      MultiPersonTracker t(o);
+      std::vector<TrackEvent> ev;
+      const ColorModel c = clothes(120, 40, 160);
+      const double dt = 1.0 / 15;
+      int id = -1;
+      for (int k = 0; k <= 40; ++k) {
+        Eigen::Vector2d p(4.5, -0.6 + 0.05 * k);  // 0.75 m/s across the view
+        const bool missed = k >= 20 && k < 23;
+        if (k >= 23) p.x() += 0.4;                // measured 0.4 m deeper once back
+        std::vector<PersonCandidate> cands;
+        if (!missed) cands.push_back(candidate(p, c, false));
+        t.update(k * dt, cands, ev);
+        if (k == 0) id = t.tracks()[0].id;
+      }
+      if (second_pass) {
+        QCOMPARE(int(t.tracks().size()), 1);
+        QCOMPARE(t.tracks()[0].id, id);
+        QVERIFY(t.tracks()[0].matched);
+      } else {
+        QCOMPARE(int(t.tracks().size()), 2);  // the failure: re-born under a new id
+        QVERIFY(trackNearest(t, {4.9, 1.4}) != id);
+      }
+    }
+  }
+
+  // Two people in different clothes walk side by side 0.6 m apart for 2 s, then apart: each
+  // keeps its id all along, and no third track appears.
+  void sideBySide06mApart_thenApart_keepIds() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel red = clothes(30, 30, 200), blue = clothes(200, 60, 20);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> n(0.0, 0.05);
+    int id_a = -1, id_b = -1;
+    for (int k = 0; k <= 40; ++k) {
+      const double tk = k * kDt, split = tk > 2.0 ? 0.8 * (tk - 2.0) : 0.0;
+      const Eigen::Vector2d a(1.5 + 0.9 * tk, -0.3 - split), b(1.5 + 0.9 * tk, 0.3 + split);
+      std::vector<PersonCandidate> c{candidate(a + Eigen::Vector2d(n(rng), n(rng)), red, false),
+                                     candidate(b + Eigen::Vector2d(n(rng), n(rng)), blue, false)};
+      if (k % 2) std::swap(c[0], c[1]);
+      t.update(tk, c, ev);
+      if (k == 0) {
+        id_a = trackNearest(t, a);
+        id_b = trackNearest(t, b);
+      }
+      QCOMPARE(int(t.tracks().size()), 2);
+      QCOMPARE(trackNearest(t, a), id_a);
+      QCOMPARE(trackNearest(t, b), id_b);
+    }
+    QVERIFY(id_a != id_b);
+  }
+
+  // A tracked person's body split in two blobs (a hole in the disparity): the second blob,
+  // 0.35 m away in the same clothes, starts no track; a person in other clothes as close does.
+  void splitBlobSameClothes_noSecondTrack_otherClothesTracked() {
+    MultiPersonTracker t;
+    std::vector<TrackEvent> ev;
+    const ColorModel coat = clothes(120, 40, 160), other = clothes(40, 180, 40);
+    for (int k = 0; k < 10; ++k) t.update(k * kDt, {candidate({3.0, 0.0}, coat, false)}, ev);
+    t.update(1.0, {candidate({3.0, 0.0}, coat, false), candidate({3.0, 0.35}, coat, false)}, ev);
+    QCOMPARE(int(t.tracks().size()), 1);
+    t.update(1.1, {candidate({3.0, 0.0}, coat, false), candidate({3.0, 0.35}, other, false)}, ev);
+    QCOMPARE(int(t.tracks().size()), 2);
+  }
+
+  void options_identityKeeping_badOnesExplained() {
+    TrackerOptions o;
+    o.reassociate_noise = -0.1;
+    QVERIFY(o.validate().message().find("reassociate_noise") != std::string::npos);
+    o = {};
+    o.reid_max_color = 1.5;
+    QVERIFY(o.validate().message().find("reid_max_color") != std::string::npos);
+    o = {};
+    o.reid_window = std::nan("");
+    QVERIFY(o.validate().message().find("reid_window") != std::string::npos);
+    o = {};
+    o.birth_exclusion = -1;
+    QVERIFY(o.validate().message().find("birth_exclusion") != std::string::npos);
   }
 
   void facelessColumn_neverConfirmed_untilAFaceIsSeen() {

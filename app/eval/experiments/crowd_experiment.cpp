@@ -1,7 +1,9 @@
 // The crowd experiment: people walking freely; CLEAR-MOT and identity metrics of the tracker
 // against ground truth on the floor.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "app/eval/experiments/experiments.h"
 #include "core/metrics/mot_accumulator.h"
@@ -52,6 +54,13 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
       std::vector<cv::Point2d> gt_pos, pos_all, pos_conf;
       std::vector<Eigen::Vector2d> ignored;
       std::string run_error;
+      // --dump DIR: one CSV per run with every frame's ground truth, candidates and tracks, for
+      // looking into identity switches (kind gt / ignored / cand / track; base_link floor m).
+      std::ofstream dump;
+      if (!settings.dump_dir.empty()) {
+        dump.open(settings.dump_dir + "/crowd_run" + std::to_string(i) + ".csv");
+        dump << "frame,stamp,kind,id,x,y,state,visible,face,sigma,matched\n";
+      }
       hooks.after = [&](const FrameContext& f) {
         gt_ids.clear();
         gt_pos.clear();
@@ -71,6 +80,31 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
           }
         }
         if (!gt_ids.empty()) cr.gt_frames++;
+        if (dump.is_open()) {
+          const auto& stamp = f.result.stamp;
+          for (size_t k = 0; k < people.size(); ++k) {
+            const auto& p = people[k];
+            if (!p.present) continue;
+            const bool counted = std::find(gt_ids.begin(), gt_ids.end(), long(p.id)) != gt_ids.end();
+            const double vis = k < f.truth.views.size() ? f.truth.views[k].visible_fraction : 0.0;
+            const bool face = k < f.truth.views.size() && f.truth.views[k].face_visible;
+            dump << f.index << ',' << stamp << ',' << (counted ? "gt" : "ignored") << ',' << p.id << ','
+                 << p.pos_base.x() << ',' << p.pos_base.y() << ",," << vis << ',' << face << ",,\n";
+          }
+          for (size_t k = 0; k < f.result.candidates.size(); ++k) {
+            const auto& c = f.result.candidates[k];
+            dump << f.index << ',' << stamp << ",cand," << k << ',' << c.base.x() << ',' << c.base.y() << ",,"
+                 << c.likelihood << ',' << c.face << ",,\n";
+          }
+          for (const auto& t : f.result.tracks)
+            dump << f.index << ',' << stamp << ",track," << t.id << ',' << t.base.x() << ',' << t.base.y() << ','
+                 << core::toString(t.state) << ",," << t.face_this_frame << ',' << t.sigma() << ','
+                 << t.matched << '\n';
+          for (const auto& t : f.result.tracks)
+            for (size_t k = 0; k < f.result.candidates.size(); ++k)
+              dump << f.index << ',' << stamp << ",pair," << t.id << ',' << k << ','
+                   << core::bhattacharyya(t.color, f.result.candidates[k].color) << ",,,,,\n";
+        }
         hyp_all.clear();
         hyp_conf.clear();
         pos_all.clear();
