@@ -20,7 +20,10 @@ namespace heed::core {
 // The rule added here: people are told apart by their heads. A *head peak* is a local
 // maximum of the height map H over a square of half-side head_peak_radius, between
 // min_head_height and max_head_height high (a maximum at the top of the height band h_max
-// is something cut off by the band, e.g. a wall, not a head). Taking peaks from the highest
+// is something cut off by the band, e.g. a wall, not a head), and solid: the cells around
+// it as high as it, less saddle_drop, hold at least min_head_occupancy (near a camera tilted
+// up, stereo smears a near person's disparity over the textureless wall above them, and
+// those stray points make isolated maxima at head height). Taking peaks from the highest
 // down, a lower peak q is the same person as a higher head when they are closer than
 // min_head_separation (two heads cannot be closer than a head's width) or when q's
 // "mountain" is joined to a higher
@@ -60,7 +63,7 @@ Status CandidateOptions::validate() const {
                      std::to_string(max_candidates) + ")");
   for (double v : {head_peak_radius, min_head_height, max_head_height, saddle_drop, surface_offset, min_head_separation,
                    head_box_width, head_box_height, head_roi_scale, head_band, head_width_min,
-                   head_width_max})
+                   head_width_max, head_reach, head_column_fraction, min_head_occupancy})
     if (!std::isfinite(v) || v < 0)
       return makeError("candidates: head parameters must be finite and >= 0");
   if (head_peak_radius <= 0) return makeError("candidates: head_peak_radius must be > 0 m");
@@ -71,6 +74,9 @@ Status CandidateOptions::validate() const {
   if (head_box_width <= 0 || head_box_height <= 0)
     return makeError("candidates: the head box must have a positive width and height");
   if (head_roi_scale < 1) return makeError("candidates: head_roi_scale must be >= 1");
+  if (head_reach <= 0) return makeError("candidates: head_reach must be > 0 m");
+  if (head_column_fraction > 1)
+    return makeError("candidates: head_column_fraction must be in [0, 1]");
   if (head_width_min > head_width_max)
     return makeError("candidates: head_width_min must not exceed head_width_max");
   if (auto s = color.validate(); !s) return makeError("candidates: " + s.message());
@@ -116,7 +122,8 @@ bool CandidateDetector::joinsHead(const cv::Mat& h, cv::Point q, float level, in
   return false;
 }
 
-void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
+void CandidateDetector::findHeads(const cv::Mat& height, const cv::Mat& occupancy,
+                                  double cell) {
   peaks_.clear();
   heads_.clear();
   head_height_.clear();
@@ -124,11 +131,29 @@ void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
   ops_.regionMax(height, 2 * rh + 1, peak_max_);
   const float hmin = static_cast<float>(options_.min_head_height);
   const float hmax = static_cast<float>(options_.max_head_height);
+  // A head is solid: the cells around a maximum q (within head_peak_radius) that reach
+  // within saddle_drop of its height hold at least min_head_occupancy of O (a head's cells
+  // carry the body's column below them, ≳ 0.05 m²). Stray stereo points (a textureless wall
+  // smeared with a near person's disparity, a speck) make maxima of ≲ 0.001 m².
+  const float drop = static_cast<float>(options_.saddle_drop);
+  const double need = options_.min_head_occupancy;
+  auto solid = [&](int x, int y) {
+    if (need <= 0) return true;
+    const float level = height.at<float>(y, x) - drop;
+    double sum = 0;
+    for (int yy = std::max(0, y - rh); yy <= std::min(height.rows - 1, y + rh); ++yy) {
+      const float* h = height.ptr<float>(yy);
+      const float* o = occupancy.ptr<float>(yy);
+      for (int xx = std::max(0, x - rh); xx <= std::min(height.cols - 1, x + rh); ++xx)
+        if (h[xx] >= level) sum += o[xx];
+    }
+    return sum >= need;
+  };
   for (int y = 0; y < height.rows; ++y) {
     const float* h = height.ptr<float>(y);
     const float* m = peak_max_.ptr<float>(y);
     for (int x = 0; x < height.cols; ++x)
-      if (h[x] >= hmin && h[x] <= hmax && h[x] >= m[x]) peaks_.emplace_back(x, y);
+      if (h[x] >= hmin && h[x] <= hmax && h[x] >= m[x] && solid(x, y)) peaks_.emplace_back(x, y);
   }
   // Highest first, ties in scan order (std::sort with a total order: no allocation).
   std::sort(peaks_.begin(), peaks_.end(), [&](const cv::Point& a, const cv::Point& b) {
@@ -164,14 +189,15 @@ void CandidateDetector::findHeads(const cv::Mat& height, double cell) {
 void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
                                std::vector<PersonCandidate>& out) {
   likelihood_.compute(maps);
-  const cv::Mat& occ = maps.occupancy;
+  const cv::Mat& occ = likelihood_.occupancy();  // O as the likelihood used it
   const cv::Mat& hgt = maps.height;
   const int rows = occ.rows, cols = occ.cols;
   const double cell = maps.grid.cell;
+  cell_size_ = cell;
   const int r = likelihood_.windowCells(cell) / 2;
   maps.likelihood.copyTo(work_l_);
   if (options_.separate_heads)
-    findHeads(hgt, cell);
+    findHeads(hgt, maps.occupancy, cell);
   else
     heads_.clear(), head_height_.clear();
   head_owner_.assign(heads_.size(), kNone);
@@ -267,11 +293,12 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
     // OR, HR over the final owned region; label its cells for the image pass.
     double orv = 0;
     float hrv = static_cast<float>(hgt.at<float>(centre));
+    cv::Point top = centre;  // the cell of HR: where the head is
     for (int y = std::max(0, centre.y - r); y <= std::min(rows - 1, centre.y + r); ++y)
       for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x)
         if (mine(y, x)) {
           orv += occ.at<float>(y, x);
-          hrv = std::max(hrv, hgt.at<float>(y, x));
+          if (hgt.at<float>(y, x) > hrv) hrv = hgt.at<float>(y, x), top = {x, y};
         }
     const double lv = likelihood_.likelihood(orv, hrv);
     suppress(c);
@@ -284,6 +311,9 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
         if (cell_label_.at<short>(y, x) == kNone && mine(y, x))
           cell_label_.at<short>(y, x) = static_cast<short>(n);
     if (static_cast<int>(out.size()) <= n) out.emplace_back();
+    if (static_cast<int>(top_cell_.size()) <= n) top_cell_.emplace_back();
+    // The head is measured around its head peak (a solid maximum), else around HR's cell.
+    top_cell_[static_cast<size_t>(n)] = anchor != kNone ? heads_[anchor] : top;
     PersonCandidate& cand = out[static_cast<size_t>(n)];
     cand.base = maps.grid.cellCentre(mr, mc);
     if (options_.surface_offset > 0) {
@@ -300,6 +330,7 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
     cand.face = false;
     cand.face_rect = cv::Rect();
     cand.head_width = 0;
+    cand.head_rect = cv::Rect();
     cand.head_sized = false;
     cand.color.bins.assign(cand.color.bins.size(), 0.0f);
     ++n;
@@ -336,6 +367,35 @@ cv::Rect CandidateDetector::headRoi(const Eigen::Vector2d& base, double top,
   return {ix0, iy0, static_cast<int>(std::ceil(x1)) - ix0, static_cast<int>(std::ceil(y1)) - iy0};
 }
 
+bool CandidateDetector::headColumns(int i, int width, PixelStats& s) const {
+  // The head is the dense run of columns at the top: starting from the column holding the
+  // most head points, extend left and right while columns hold at least
+  // head_column_fraction of that count (gaps of up to kGap columns bridged). Stray points
+  // (stereo mismatches on a textureless wall, flying pixels at depth edges) sit in sparse
+  // columns and do not widen it. Fills hu0, hu1, hz (summed depth) and hn of `s`.
+  constexpr int kGap = 2;
+  const int* cnt = col_count_.data() + static_cast<size_t>(i) * width;
+  const float* dep = col_depth_.data() + static_cast<size_t>(i) * width;
+  const int peak = static_cast<int>(std::max_element(cnt, cnt + width) - cnt);
+  if (cnt[peak] <= 0) return false;
+  const int need =
+      std::max(1, static_cast<int>(std::ceil(options_.head_column_fraction * cnt[peak])));
+  auto extend = [&](int step) {
+    int last = peak;
+    for (int u = peak + step, gap = 0; u >= 0 && u < width; u += step) {
+      if (cnt[u] >= need) last = u, gap = 0;
+      else if (++gap > kGap) break;
+    }
+    return last;
+  };
+  s.hu0 = extend(-1);
+  s.hu1 = extend(+1);
+  s.hz = 0;
+  s.hn = 0;
+  for (int u = s.hu0; u <= s.hu1; ++u) s.hz += dep[u], s.hn += cnt[u];
+  return s.hn > 0;
+}
+
 void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, double depth_scale,
                                  const cv::Mat& pixel_cells, const cv::Mat& pixel_heights,
                                  const PinholeIntrinsics& k,
@@ -344,16 +404,23 @@ void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, doubl
   const int n = static_cast<int>(cands.size());
   if (n == 0 || pixel_cells.empty() || cell_label_.empty()) return;
   const int big = std::numeric_limits<int>::max();
-  stats_.assign(static_cast<size_t>(n), PixelStats{big, big, -1, -1, big, -1, 0, 0.0});
+  stats_.assign(static_cast<size_t>(n), PixelStats{big, big, -1, -1, big, -1, big, -1, 0, 0.0});
   pixel_label_.create(pixel_cells.size(), CV_8UC1);
   fillMat(pixel_label_, static_cast<unsigned char>(255));
   const short* lab = cell_label_.ptr<short>();
   const bool is16 = depth.type() == CV_16UC1;
+  // Head points: in the top head_band of the candidate and, on the floor, within head_reach
+  // of the cell of its height maximum (a head is at most head_width_max wide around it).
+  // Per candidate, how many head points each image column holds and their summed depth.
+  const int width = pixel_cells.cols, map_cols = cell_label_.cols;
+  const int reach = static_cast<int>(std::ceil(options_.head_reach / cell_size_));
+  col_count_.assign(static_cast<size_t>(n) * width, 0);
+  col_depth_.assign(static_cast<size_t>(n) * width, 0.0f);
   for (int v = 0; v < pixel_cells.rows; ++v) {
     const int* cells = pixel_cells.ptr<int>(v);
     const float* hts = pixel_heights.ptr<float>(v);
     unsigned char* pl = pixel_label_.ptr<unsigned char>(v);
-    for (int u = 0; u < pixel_cells.cols; ++u) {
+    for (int u = 0; u < width; ++u) {
       if (cells[u] < 0) continue;
       const int c = lab[cells[u]];
       if (c < 0 || c >= n) continue;
@@ -361,23 +428,29 @@ void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, doubl
       PixelStats& s = stats_[static_cast<size_t>(c)];
       s.u0 = std::min(s.u0, u), s.u1 = std::max(s.u1, u);
       s.v0 = std::min(s.v0, v), s.v1 = std::max(s.v1, v);
-      if (hts[u] >= cands[static_cast<size_t>(c)].height_region - options_.head_band) {
-        s.hu0 = std::min(s.hu0, u), s.hu1 = std::max(s.hu1, u);
-        s.hz += is16 ? depth.at<unsigned short>(v, u) * depth_scale : depth.at<float>(v, u);
-        ++s.hn;
-      }
+      if (hts[u] < cands[static_cast<size_t>(c)].height_region - options_.head_band) continue;
+      const cv::Point t = top_cell_[static_cast<size_t>(c)];
+      const int row = cells[u] / map_cols, col = cells[u] - row * map_cols;
+      if (std::abs(row - t.y) > reach || std::abs(col - t.x) > reach) continue;
+      const size_t b = static_cast<size_t>(c) * width + u;
+      ++col_count_[b];
+      col_depth_[b] += static_cast<float>(is16 ? depth.at<unsigned short>(v, u) * depth_scale
+                                               : depth.at<float>(v, u));
+      s.hv0 = std::min(s.hv0, v), s.hv1 = std::max(s.hv1, v);
+      ++s.hn;
     }
   }
   const bool colour = !bgr.empty() && bgr.type() == CV_8UC3 && bgr.size() == pixel_cells.size();
   if (colour) mask_.create(pixel_cells.size(), CV_8UC1);
   for (int i = 0; i < n; ++i) {
     PersonCandidate& cand = cands[static_cast<size_t>(i)];
-    const PixelStats& s = stats_[static_cast<size_t>(i)];
+    PixelStats& s = stats_[static_cast<size_t>(i)];
     cand.head_roi = headRoi(cand.base, cand.height_region, k, camera_to_base);
     if (s.u1 < 0) continue;  // no pixel (built from points)
     cand.bbox = cv::Rect(s.u0, s.v0, s.u1 - s.u0 + 1, s.v1 - s.v0 + 1);
-    if (s.hn > 0) {
+    if (s.hn > 0 && headColumns(i, width, s)) {
       cand.head_width = (s.hu1 - s.hu0 + 1) * (s.hz / s.hn) / k.fx;
+      cand.head_rect = cv::Rect(s.hu0, s.hv0, s.hu1 - s.hu0 + 1, s.hv1 - s.hv0 + 1);
       cand.head_sized = cand.head_width >= options_.head_width_min &&
                         cand.head_width <= options_.head_width_max;
     }

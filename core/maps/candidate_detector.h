@@ -28,7 +28,8 @@ class CandidateDetector {
 
   // Image side of the candidates found by the last detect(): the pixels whose map cell
   // lies in a candidate's region give its bbox and colour model; the top head_band of them
-  // its head width; the head box projected with `camera_to_base` its head ROI.
+  // near its height maximum its head width (the dense run of image columns they fill); the
+  // head box projected with `camera_to_base` its head ROI.
   // pixel_cells/pixel_heights: PlanViewBuilder's per-pixel outputs; depth as built (m or
   // 16-bit × depth_scale). bgr may be empty (no colour model) or CV_8UC3 of the same size.
   void describe(const cv::Mat& bgr, const cv::Mat& depth, double depth_scale,
@@ -49,7 +50,7 @@ class CandidateDetector {
  private:
   CandidateDetector(const CandidateOptions& o, LikelihoodMap l)
       : options_(o), likelihood_(std::move(l)) {}
-  void findHeads(const cv::Mat& height, double cell);
+  void findHeads(const cv::Mat& height, const cv::Mat& occupancy, double cell);
   bool joinsHead(const cv::Mat& height, cv::Point q, float level, int radius);
 
   CandidateOptions options_;
@@ -66,10 +67,15 @@ class CandidateDetector {
   std::vector<int> stack_;
   std::vector<cv::Point> head_cell_;
   struct PixelStats {
-    int u0, v0, u1, v1, hu0, hu1, hn;
+    int u0, v0, u1, v1, hu0, hu1, hv0, hv1, hn;
     double hz;
   };
   std::vector<PixelStats> stats_;
+  bool headColumns(int i, int width, PixelStats& s) const;
+  std::vector<cv::Point> top_cell_;  // per candidate: the cell of its HR (x = col, y = row)
+  std::vector<int> col_count_;       // per candidate × image column: head points
+  std::vector<float> col_depth_;     // per candidate × image column: their summed depth (m)
+  double cell_size_ = 0.03;
 };
 
 }  // namespace heed::core

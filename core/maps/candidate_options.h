@@ -19,6 +19,9 @@ struct CandidateOptions {
   double max_head_height = 2.25;      // m, keep below PlanViewOptions::h_max (cut-off tops)
   double saddle_drop = 0.15;          // m, a second head stands this much above the saddle
   double min_head_separation = 0.25;  // m, two heads are never closer (head width ~0.2 m)
+  // A head is solid (rule in candidate_detector.cpp): the cells within head_peak_radius
+  // of a maximum that reach within saddle_drop of it hold at least this much O.
+  double min_head_occupancy = 0.008;  // m²
   int refine_iterations = 3;          // O-weighted centroid re-centring steps
   // The O-weighted centroid lies on the visible surface. O weighs each point by the
   // fronto-parallel area it covers, so for a body of radius ρ seen from afar that centroid
@@ -32,6 +35,14 @@ struct CandidateOptions {
   double head_box_height = 0.30;  // m
   double head_roi_scale = 1.3;
   double head_band = 0.20;        // m, top slice of the candidate's points measured as head
+  // The head is measured where it is: only points of the top slice within head_reach (on
+  // the floor) of the cell of the candidate's height maximum, and only the dense run of
+  // image columns they fill — columns holding at least head_column_fraction of the fullest
+  // column's points. Stray stereo points elsewhere in the region (a textureless wall
+  // matched too near, flying pixels at depth edges) would otherwise widen a 0.15 m head to
+  // 0.4–0.8 m and fail the head-size check below.
+  double head_reach = 0.20;            // m
+  double head_column_fraction = 0.25;
   double head_width_min = 0.10;   // m
   double head_width_max = 0.35;   // m
   ColorModelOptions color;

@@ -1,5 +1,6 @@
 #include "core/maps/likelihood_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -20,6 +21,10 @@ Status LikelihoodOptions::validate() const {
   if (!std::isfinite(sigma_h) || sigma_h <= 0)
     return makeError("likelihood: sigma_h must be finite and > 0 m (got " +
                      std::to_string(sigma_h) + ")");
+  if (!std::isfinite(min_visible_fraction) || min_visible_fraction <= 0 ||
+      min_visible_fraction > 1)
+    return makeError("likelihood: min_visible_fraction must be in (0, 1] (got " +
+                     std::to_string(min_visible_fraction) + ")");
   return {};
 }
 
@@ -34,9 +39,38 @@ double LikelihoodMap::likelihood(double orv, double hrv) const {
   return std::exp(-0.5 * (a * a + b * b));
 }
 
+void LikelihoodMap::correctForVisibility(const PlanViewMaps& maps) {
+  // O'(c) = O(c) / f(c), f = visible part of [h_min, H(c)] over its length. H(c) is the top
+  // of what stands in c (seen, so above visible_low); the column below visible_low is out of
+  // view. f is floored at min_visible_fraction.
+  corrected_.create(maps.occupancy.size(), CV_32FC1);
+  const float f_min = static_cast<float>(options_.min_visible_fraction);
+  const float h_min = static_cast<float>(maps.h_min);
+  for (int y = 0; y < maps.occupancy.rows; ++y) {
+    const float* o = maps.occupancy.ptr<float>(y);
+    const float* h = maps.height.ptr<float>(y);
+    const float* v = maps.visible_low.ptr<float>(y);
+    float* out = corrected_.ptr<float>(y);
+    for (int x = 0; x < maps.occupancy.cols; ++x) {
+      float value = o[x];
+      if (value > 0 && v[x] > h_min) {
+        const float full = h[x] - h_min;
+        const float f = full > 0 ? std::max(f_min, std::min(1.0f, (h[x] - v[x]) / full)) : 1.0f;
+        value /= f;
+      }
+      out[x] = value;
+    }
+  }
+  occ_ = corrected_;
+}
+
 void LikelihoodMap::compute(PlanViewMaps& maps) {
   const int k = windowCells(maps.grid.cell);
-  ops_.regionSum(maps.occupancy, k, or_);
+  occ_ = maps.occupancy;
+  if (options_.visibility_correction && !maps.visible_low.empty() &&
+      maps.visible_low.size() == maps.occupancy.size() && maps.visible_low.type() == CV_32FC1)
+    correctForVisibility(maps);
+  ops_.regionSum(occ_, k, or_);
   ops_.regionMax(maps.height, k, hr_);
   maps.likelihood.create(maps.occupancy.size(), CV_32FC1);
   const float mu_o = static_cast<float>(options_.mu_o);

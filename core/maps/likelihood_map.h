@@ -1,6 +1,8 @@
 #pragma once
 // LikelihoodMap (SPEC §4): OR = region sum of O, HR = region max of H over ζ_M × ζ_M cells,
 // L = exp(−((OR−μo)²/(2σo²) + (HR−μh)²/(2σh²))) ∈ [0, 1]. O(cells) whatever ζ_R.
+// With LikelihoodOptions::visibility_correction, O is first divided per cell by the visible
+// fraction of its column (see likelihood_options.h); occupancy() is the O actually summed.
 // Keeps its OR/HR buffers for the candidate stage. Not thread-safe: one per pipeline.
 #include <opencv2/core.hpp>
 
@@ -20,6 +22,8 @@ class LikelihoodMap {
   double likelihood(double occupancy_region, double height_region) const;
 
   const cv::Mat& regionOccupancy() const { return or_; }  // OR (m²)
+  // The per-cell O of the last compute(): maps.occupancy, or its visibility-corrected copy.
+  const cv::Mat& occupancy() const { return occ_; }
   const cv::Mat& regionHeight() const { return hr_; }     // HR (m)
   int windowCells(double cell) const { return RegionOps::windowCells(options_.zeta_r, cell); }
   const LikelihoodOptions& options() const { return options_; }
@@ -28,7 +32,8 @@ class LikelihoodMap {
   explicit LikelihoodMap(const LikelihoodOptions& o) : options_(o) {}
   LikelihoodOptions options_;
   RegionOps ops_;
-  cv::Mat or_, hr_;
+  void correctForVisibility(const PlanViewMaps& maps);
+  cv::Mat or_, hr_, corrected_, occ_;
 };
 
 }  // namespace heed::core

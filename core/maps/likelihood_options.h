@@ -21,6 +21,16 @@ struct LikelihoodOptions {
   // simulator's people are cleaner than the real world. Pass them with --mu-o/--sigma-o.
   double mu_o = 0.5;
   double sigma_o = 0.25;
+  // Visibility: a camera tilted up at a near person (the PTU keeps the head in view at
+  // 1 m) sees them only from ~0.9 m up, so their OR is ~0.2 m² against μo = 0.5 and the
+  // near person is lost. With visibility_correction each cell's occupancy is divided by the
+  // fraction of its column [h_min, H(c)] that the camera can see (PlanViewMaps::visible_low,
+  // from the camera pose and field of view): OR then estimates what the whole column would
+  // show, the quantity μo describes. The fraction is floored at min_visible_fraction so that
+  // a sliver at the bottom of the image is not blown up. Cells the camera sees fully (every
+  // cell beyond ~2 m with the default mount) are unchanged.
+  bool visibility_correction = true;
+  double min_visible_fraction = 0.3;
   double mu_h = 1.5;    // m
   double sigma_h = 0.5; // m
   Status validate() const;

@@ -18,6 +18,7 @@ struct PersonCandidate {
   ColorModel color;             // of the pixels whose points fall in its region
   cv::Rect head_roi;            // projected head ROI (px), empty if outside the image
   double head_width = 0;        // m, width of the top head_band of its points (0 = unknown)
+  cv::Rect head_rect;           // image extent of the points head_width was measured on (px)
   bool head_sized = false;      // head_width within the head limits: worth a face check
   bool face = false;            // a face was verified in the head ROI this frame
   cv::Rect face_rect;           // image coordinates of the face (px)

@@ -33,10 +33,12 @@ struct Projector {
   }
 };
 
+Eigen::Isometry3d cameraToMap(const Eigen::Isometry3d& camera_to_base, double yaw) {
+  return Eigen::Isometry3d(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ())) * camera_to_base;
+}
+
 Projector makeProjector(const PlanViewOptions& o, const PinholeIntrinsics& k,
-                        const Eigen::Isometry3d& camera_to_base, double yaw, PlanViewMaps& maps) {
-  const Eigen::Isometry3d to_map =
-      Eigen::Isometry3d(Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ())) * camera_to_base;
+                        const Eigen::Isometry3d& to_map, PlanViewMaps& maps) {
   Projector p;
   p.r = to_map.linear();
   p.t = to_map.translation();
@@ -62,6 +64,7 @@ Result<PlanViewBuilder> PlanViewBuilder::create(const PlanViewOptions& options) 
 void PlanViewBuilder::reset(PlanViewMaps& maps, double yaw) const {
   maps.grid = options_.grid;
   maps.grid.yaw = yaw;
+  maps.h_min = options_.h_min;
   const int rows = maps.grid.rows(), cols = maps.grid.cols();
   maps.occupancy.create(rows, cols, CV_32FC1);
   maps.height.create(rows, cols, CV_32FC1);
@@ -85,7 +88,9 @@ Status PlanViewBuilder::build(const cv::Mat& depth, double depth_scale,
   if (!std::isfinite(yaw)) return makeError("plan view: the map yaw must be finite");
 
   reset(maps, yaw);
-  const Projector proj = makeProjector(options_, k, camera_to_base, yaw, maps);
+  const Eigen::Isometry3d to_map = cameraToMap(camera_to_base, yaw);
+  visibility_.update(options_, maps.grid, k, to_map, maps.visible_low);
+  const Projector proj = makeProjector(options_, k, to_map, maps);
   pixel_cells_.create(depth.size(), CV_32SC1);
   pixel_heights_.create(depth.size(), CV_32FC1);
   col_ray_.resize(static_cast<size_t>(depth.cols));
@@ -126,7 +131,9 @@ Status PlanViewBuilder::buildFromPoints(const std::vector<Eigen::Vector3f>& pts,
   if (!(k.fx > 0 && k.fy > 0)) return makeError("plan view: fx and fy must be > 0");
   if (!std::isfinite(yaw)) return makeError("plan view: the map yaw must be finite");
   reset(maps, yaw);
-  const Projector proj = makeProjector(options_, k, camera_to_base, yaw, maps);
+  const Eigen::Isometry3d to_map = cameraToMap(camera_to_base, yaw);
+  visibility_.update(options_, maps.grid, k, to_map, maps.visible_low);
+  const Projector proj = makeProjector(options_, k, to_map, maps);
   int valid = 0, projected = 0;
   for (const auto& p : pts) {
     const double z = p.z();

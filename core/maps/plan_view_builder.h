@@ -2,8 +2,9 @@
 // PlanViewBuilder (SPEC §3): projects camera points into the plan-view occupancy map
 // O = Σ Z²/(fx·fy) (m², the floor-plane area each pixel covers) and height map H = max z.
 // Also keeps, per pixel, the map cell it fell in (or −1) and its height, so that the
-// candidate stage can find a candidate's pixels without another projection. Buffers are
-// reused. Not thread-safe: one per pipeline.
+// candidate stage can find a candidate's pixels without another projection, and fills
+// maps.visible_low (ColumnVisibility, recomputed only when the camera pose changes). Buffers
+// are reused. Not thread-safe: one per pipeline.
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -11,6 +12,7 @@
 
 #include "core/common/result.h"
 #include "core/geometry/camera_model.h"
+#include "core/maps/column_visibility.h"
 #include "core/maps/plan_view_maps.h"
 
 namespace heed::core {
@@ -44,6 +46,7 @@ class PlanViewBuilder {
   explicit PlanViewBuilder(const PlanViewOptions& options) : options_(options) {}
   void reset(PlanViewMaps& maps, double yaw) const;
   PlanViewOptions options_;
+  ColumnVisibility visibility_;
   cv::Mat pixel_cells_, pixel_heights_;
   std::vector<float> col_ray_, row_ray_;
   int valid_depth_ = 0, projected_ = 0;

@@ -34,6 +34,13 @@ struct PlanViewMaps {
   cv::Mat occupancy;
   cv::Mat height;
   cv::Mat likelihood;
+  // Per cell: the lowest height (m) of the vertical column above the cell centre that the
+  // camera sees (inside the image, depth within [z_min, z_max]), clipped to [h_min, h_max];
+  // h_max where the camera sees none of it. CV_32FC1, rows×cols; empty when unknown (maps
+  // built from points without an image size). A camera tilted up at a near person sees only
+  // the column above visible_low: the likelihood uses it to expect less occupancy there.
+  cv::Mat visible_low;
+  double h_min = 0.5;  // m, the height band's floor (PlanViewOptions::h_min) the maps hold
 };
 
 }  // namespace heed::core

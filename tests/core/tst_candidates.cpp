@@ -1,7 +1,8 @@
 // Person candidates (SPEC §4) on synthetic scenes rendered by ray casting: a person-sized
 // column gives one candidate at its centre, two columns 0.7 m apart give two, two people
-// closer than ζ_R are told apart by their heads, a single person is never split, and thin
-// or wall-like things give none.
+// closer than ζ_R are told apart by their heads, a single person is never split (also close
+// to a camera tilted up at them, which sees only their upper body), the head is measured on
+// the head and not on stray points beside it, and thin or wall-like things give none.
 #include <QtTest>
 
 #include <cmath>
@@ -22,12 +23,15 @@ struct Run {
   Eigen::Isometry3d cam;
 };
 
-Run detect(const std::vector<Shape>& scene, CandidateOptions co = {}, double cam_height = 1.0) {
+Run detect(const std::vector<Shape>& scene, CandidateOptions co = {}, double cam_height = 1.0,
+           double tilt = 0, int width = 640) {
   Run r;
-  r.k = heed::test::intrinsics(640, 480);
+  r.k = heed::test::intrinsics(width, width * 3 / 4);
   CameraMount m;
   m.height = cam_height;
-  r.cam = cameraToBase(m, {});
+  PtuAngles ptu;
+  ptu.tilt = tilt;
+  r.cam = cameraToBase(m, ptu);
   cv::Mat depth;
   heed::test::render(scene, r.k, r.cam, depth, r.bgr);
   auto b = PlanViewBuilder::create({});
@@ -131,6 +135,106 @@ class TestCandidates : public QObject {
       for (const auto& c : r.candidates) best = std::min(best, (c.base - Eigen::Vector2d(2.4, y)).norm());
       QVERIFY2(best < 0.15, qPrintable(QString("nearest candidate %1 m away").arg(best)));
     }
+  }
+
+  void upperBodyOnly_at1m_isOneCandidate_withVisibilityCorrection() {
+    // The simulator's Table I set-up at 1 m: 320x240, the PTU tilted up 19.3° (atan 0.35/1)
+    // so that the head is in view; the image's lower edge then meets the person's front at
+    // ~0.95 m, so only 0.65 of the body's 1.25 m above h_min is seen.
+    const double tilt = std::atan2(0.35, 1.0);
+    const auto scene = heed::test::person(1.0, 0.05, 1.70, {200, 60, 60});
+    CandidateOptions plain;
+    plain.likelihood.visibility_correction = false;
+    const Run seen = detect(scene, plain, 1.0, tilt, 320);
+    const Run corrected = detect(scene, {}, 1.0, tilt, 320);
+    const double or_seen = seen.candidates.empty() ? 0 : seen.candidates[0].occupancy_region;
+    qInfo("person at 1 m, camera tilted up: %zu candidate(s) without the visibility correction "
+          "(OR %.3f m²), %zu with it", seen.candidates.size(), or_seen,
+          corrected.candidates.size());
+    QVERIFY(seen.candidates.empty() || seen.candidates[0].likelihood < 0.5);
+    QCOMPARE(corrected.candidates.size(), size_t(1));
+    const auto& c = corrected.candidates[0];
+    QVERIFY2((c.base - Eigen::Vector2d(1.0, 0.05)).norm() < 0.1,
+             qPrintable(QString("at %1 %2").arg(c.base.x()).arg(c.base.y())));
+    QVERIFY(c.likelihood >= 0.6);
+    // The corrected OR is what the whole body would show: within 25 % of the same person's
+    // OR at 3 m, where the camera sees all of it.
+    const Run far = detect(heed::test::person(3.0, 0.05, 1.70, {200, 60, 60}), {}, 1.0,
+                           std::atan2(0.35, 3.0), 320);
+    QCOMPARE(far.candidates.size(), size_t(1));
+    const double ratio = c.occupancy_region / far.candidates[0].occupancy_region;
+    QVERIFY2(ratio > 0.75 && ratio < 1.25, qPrintable(QString("OR ratio %1").arg(ratio)));
+    QVERIFY2(c.head_sized, qPrintable(QString("head width %1").arg(c.head_width)));
+  }
+
+  void singlePerson_nearTiltedCamera_isNeverSplit_data() {
+    QTest::addColumn<double>("x");
+    QTest::addColumn<double>("y");
+    QTest::addColumn<double>("height");
+    QTest::newRow("0.8 m") << 0.8 << 0.0 << 1.60;
+    QTest::newRow("1 m left") << 1.0 << 0.3 << 1.88;
+    QTest::newRow("1.5 m right") << 1.5 << -0.4 << 1.65;
+  }
+  void singlePerson_nearTiltedCamera_isNeverSplit() {
+    QFETCH(double, x);
+    QFETCH(double, y);
+    QFETCH(double, height);
+    const double tilt = std::min(20.0 * M_PI / 180, std::atan2(0.35, std::hypot(x, y)));
+    const Run r = detect(heed::test::person(x, y, height, {60, 60, 200}), {}, 1.0, tilt, 320);
+    QCOMPARE(r.candidates.size(), size_t(1));
+    QVERIFY((r.candidates[0].base - Eigen::Vector2d(x, y)).norm() < 0.1);
+  }
+
+  void headWidth_ignoresStrayPointsBesideTheHead() {
+    // Stray points in the head band (what stereo makes of a textureless wall behind a near
+    // person): small specks around the head, inside the candidate's region. They are no
+    // heads (not solid: min_head_occupancy), and the head is measured on the dense run of
+    // columns near the height maximum only.
+    const double x = 2.5, y = 0.0, height = 1.75;
+    auto scene = heed::test::person(x, y, height, {200, 60, 60});
+    for (double dy : {-0.28, -0.2, 0.17, 0.26})
+      for (double dz : {0.06, 0.15})
+        scene.push_back(heed::test::sphere(x - 0.15, y + dy, height - dz, 0.008));
+    const Run r = detect(scene);
+    QCOMPARE(r.candidates.size(), size_t(1));
+    const auto& c = r.candidates[0];
+    const cv::Point centre = project(r, {x, y, height - 0.05});
+    qInfo("head width with stray points beside the head: %.3f m, columns %d-%d rows %d-%d "
+          "(head centre at %d, %d)", c.head_width, c.head_rect.x,
+          c.head_rect.x + c.head_rect.width - 1, c.head_rect.y,
+          c.head_rect.y + c.head_rect.height - 1, centre.x, centre.y);
+    QVERIFY2(c.head_width > 0.15 && c.head_width < 0.3,
+             qPrintable(QString("head width %1").arg(c.head_width)));
+    QVERIFY(c.head_sized);
+    // The measured columns are those of the head (radius 0.11 m): its projection's centre
+    // lies in head_rect, the specks' columns do not.
+    QVERIFY(c.head_rect.contains(centre));
+    QVERIFY(!c.head_rect.contains(project(r, {x - 0.15, y - 0.2, height - 0.06})));
+    // The specks are the candidate's points (its box spans them): a width taken over all of
+    // its top points would be ≥ 0.45 m.
+    QVERIFY(c.bbox.contains(project(r, {x - 0.15, y - 0.28, height - 0.06})));
+    QVERIFY(c.bbox.contains(project(r, {x - 0.15, y + 0.17, height - 0.06})));
+    // Were any maximum a head, the speck 0.3 m from the head would claim the person's cells
+    // on its side: the candidate would lose them.
+    CandidateOptions any;
+    any.min_head_occupancy = 0;
+    const Run loose = detect(scene, any);
+    QVERIFY(!loose.candidates.empty());
+    QVERIFY(!loose.candidates[0].bbox.contains(project(r, {x - 0.15, y + 0.17, height - 0.06})));
+  }
+
+  void headOptions_areValidated() {
+    CandidateOptions o;
+    o.head_reach = 0;
+    QVERIFY(CandidateDetector::create(o).message().find("head_reach") != std::string::npos);
+    o = {};
+    o.head_column_fraction = 1.5;
+    QVERIFY(CandidateDetector::create(o).message().find("head_column_fraction") !=
+            std::string::npos);
+    o = {};
+    o.likelihood.min_visible_fraction = 0;
+    QVERIFY(CandidateDetector::create(o).message().find("min_visible_fraction") !=
+            std::string::npos);
   }
 
   void thinPoleAndWall_giveNoCandidate() {

@@ -1,6 +1,7 @@
 // Plan-view maps (SPEC §3) and region operations (§4) on synthetic scenes of known size:
-// exact per-pixel weights, the visible area of a box, heights, invalid depth, and region
-// sum / max equal to brute force for every region size.
+// exact per-pixel weights, the visible area of a box, heights, invalid depth, region
+// sum / max equal to brute force for every region size, the lowest visible height of each
+// cell's column, and the likelihood's visibility correction.
 #include <QtTest>
 
 #include <cmath>
@@ -233,6 +234,88 @@ class TestPlanViewMaps : public QObject {
     QVERIFY(maps.likelihood.at<float>(111, 100) < 0.1f);
     o.sigma_o = 0;
     QVERIFY(LikelihoodMap::create(o).message().find("sigma_o") != std::string::npos);
+  }
+
+  void visibleLow_isWhereTheColumnEntersTheImage() {
+    // Camera 1 m up, tilted up 19.3°, 320x240: the image's lower edge meets the floor
+    // nowhere in the map, so every column is seen only from some height up; that height is
+    // where the column's projection crosses the image's last row (or h_min).
+    const auto k = heed::test::intrinsics(320, 240);
+    CameraMount m;
+    PtuAngles ptu;
+    ptu.tilt = std::atan2(0.35, 1.0);
+    const Eigen::Isometry3d cam = cameraToBase(m, ptu);
+    cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(2.0));
+    PlanViewOptions po;
+    auto b = PlanViewBuilder::create(po);
+    PlanViewMaps maps;
+    QVERIFY(b->build(depth, 1.0, k, cam, 0, maps).ok());
+    QCOMPARE(maps.visible_low.size(), maps.occupancy.size());
+    QCOMPARE(maps.h_min, po.h_min);
+    const Eigen::Isometry3d to_cam = cam.inverse();
+    auto pixel = [&](double x, double y, double z) {
+      const Eigen::Vector3d p = to_cam * Eigen::Vector3d(x, y, z);
+      return cv::Point2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+    };
+    int checked = 0;
+    for (int row : {20, 33, 60, 150})
+      for (int col : {80, 100, 120}) {
+        const Eigen::Vector2d c = maps.grid.cellCentre(row, col);
+        const double lo = maps.visible_low.at<float>(row, col);
+        if (lo <= po.h_min + 1e-6 || lo >= po.h_max - 1e-6) continue;
+        ++checked;
+        // At lo the column point is on the image's border (the last row, or a side column
+        // where the tilted camera's verticals converge); 1 cm below it falls outside.
+        const cv::Point2d at = pixel(c.x(), c.y(), lo), below = pixel(c.x(), c.y(), lo - 0.01);
+        const double border = std::min({std::abs(at.y - (k.height - 1)), std::abs(at.x),
+                                        std::abs(at.x - (k.width - 1))});
+        QVERIFY2(border < 0.01 && at.x > -0.01 && at.x < k.width - 1 + 0.01 &&
+                     at.y < k.height - 1 + 0.01,
+                 qPrintable(QString("row %1 col %2: pixel %3 %4").arg(row).arg(col).arg(at.x)
+                                .arg(at.y)));
+        QVERIFY(below.y > k.height - 1 || below.x < 0 || below.x > k.width - 1);
+      }
+    QVERIFY(checked >= 6);
+    // 1 m ahead: 1 − 1·tan(24.6° − 19.3°) ≈ 0.91 m.
+    int r1, c1;
+    QVERIFY(maps.grid.toCell({1.0, 0.0}, r1, c1));
+    QVERIFY(std::abs(maps.visible_low.at<float>(r1, c1) - 0.91) < 0.02);
+    // Behind the camera's horizontal field of view: nothing seen, h_max.
+    int r2, c2;
+    QVERIFY(maps.grid.toCell({0.5, 2.5}, r2, c2));
+    QCOMPARE(maps.visible_low.at<float>(r2, c2), static_cast<float>(po.h_max));
+    // A level camera, 3 m ahead: the whole band is in view.
+    QVERIFY(b->build(depth, 1.0, k, levelCamera(1.0), 0, maps).ok());
+    int r3, c3;
+    QVERIFY(maps.grid.toCell({3.0, 0.0}, r3, c3));
+    QCOMPARE(maps.visible_low.at<float>(r3, c3), static_cast<float>(po.h_min));
+    QVERIFY(maps.visible_low.at<float>(r1, c1) < 0.91f - 0.2f);  // recomputed for the new pose
+  }
+
+  void visibilityCorrection_scalesOccupancyByTheSeenFraction() {
+    // One cell whose column top is 1.5 m and is seen from 1.0 m up: half of [0.5, 1.5] is
+    // in view, so its occupancy counts double; off, it counts as measured.
+    PlanViewMaps maps;
+    maps.grid = PlanViewGeometry{};
+    maps.occupancy = cv::Mat::zeros(200, 200, CV_32FC1);
+    maps.height = cv::Mat(200, 200, CV_32FC1, cv::Scalar(0.5));
+    maps.visible_low = cv::Mat(200, 200, CV_32FC1, cv::Scalar(1.0));
+    maps.occupancy.at<float>(100, 100) = 0.2f;
+    maps.height.at<float>(100, 100) = 1.5f;
+    maps.occupancy.at<float>(100, 101) = 0.01f;  // a sliver at the image's edge: floored
+    maps.height.at<float>(100, 101) = 1.01f;
+    LikelihoodOptions o;
+    auto l = LikelihoodMap::create(o);
+    l->compute(maps);
+    QVERIFY(std::abs(l->occupancy().at<float>(100, 100) - 0.4f) < 1e-6);
+    QVERIFY(std::abs(l->occupancy().at<float>(100, 101) - 0.01f / o.min_visible_fraction) < 1e-6);
+    QVERIFY(std::abs(l->regionOccupancy().at<float>(100, 100) -
+                     (0.4f + 0.01f / static_cast<float>(o.min_visible_fraction))) < 1e-5);
+    QCOMPARE(maps.occupancy.at<float>(100, 100), 0.2f);  // the maps' O is left as measured
+    o.visibility_correction = false;
+    auto plain = LikelihoodMap::create(o);
+    plain->compute(maps);
+    QCOMPARE(plain->occupancy().at<float>(100, 100), 0.2f);
   }
 };
 

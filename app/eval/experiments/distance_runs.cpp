@@ -79,6 +79,7 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
             for (const auto& c : f.result.candidates) {
               cv::rectangle(img, c.bbox, {0, 255, 0});
               if (!c.head_roi.empty()) cv::rectangle(img, c.head_roi, {255, 255, 0});
+              if (!c.head_rect.empty()) cv::rectangle(img, c.head_rect, {0, 160, 255});
             }
             cv::rectangle(img, f.truth.views[k].bbox, {0, 0, 255});
             if (!f.truth.views[k].face_box.empty()) cv::rectangle(img, f.truth.views[k].face_box, {255, 0, 255});
