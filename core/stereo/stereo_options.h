@@ -17,9 +17,11 @@ struct StereoOptions {
   int uniqueness_ratio = 10;   // percent
   int speckle_window_size = 100;
   int speckle_range = 2;       // in disparity units (×16 internally by OpenCV)
-  // 3-way SGBM: 3 paths instead of 5, ~15 % faster on one core at 640×480, bad-2px on the
-  // Middlebury motorcycle equal to the 5-path mode (tests/core/tst_stereo.cpp).
-  SgbmMode mode = SgbmMode::Sgbm3Way;
+  // 5-path SGBM. Sgbm3Way is ~15 % faster on one core at 640×480 with the same Middlebury
+  // bad-2px (tests/core/tst_stereo.cpp), but its horizontal streaks at depth edges widen
+  // heads by up to 0.15 m, so a third of the head-size checks at 1.5 m fail with it
+  // (robot.tst_pipeline_face_schedule: face in 29 of 45 frames against 45 of 45).
+  SgbmMode mode = SgbmMode::Sgbm;
   bool grey = true;            // match on grey images (faster); false = on colour
   Status validate() const;
 };

@@ -107,15 +107,16 @@ class TestStereo : public QObject {
     QVERIFY2(std::abs(b_ours - b_colour) <= 1.0, "more than 1 point from plain SGBM");
     QCOMPARE(b_ours, b_grey);  // the stage is SGBM on grey, nothing hidden
     QVERIFY(b_ours < 30.0);
-    // The default mode (3 paths) against OpenCV's full 5-path SGBM with the same settings.
-    StereoOptions five = o;
-    five.mode = SgbmMode::Sgbm;
-    cv::Mat full_grey;
-    StereoMatcher::makeSgbm(five, 1)->compute(gl, gr, full_grey);
-    const double b_full = bad2(full_grey, pair_.gt);
-    qInfo("default mode %d vs 5-path SGBM (grey): %.2f%% vs %.2f%%", static_cast<int>(o.mode),
-          b_ours, b_full);
-    QVERIFY2(std::abs(b_ours - b_full) <= 1.0, "more than 1 point from 5-path SGBM");
+    // The faster 3-path mode, offered as an option, against the default with the same settings.
+    StereoOptions three = o;
+    three.mode = SgbmMode::Sgbm3Way;
+    auto m3 = StereoMatcher::create(three);
+    QVERIFY(m3.ok());
+    cv::Mat ours3;
+    QVERIFY(m3->computeDisparity(pair_.left, pair_.right, ours3).ok());
+    const double b_three = bad2(ours3, pair_.gt);
+    qInfo("3-path mode: bad-2px %.2f%% (default 5-path %.2f%%)", b_three, b_ours);
+    QVERIFY2(std::abs(b_ours - b_three) <= 1.0, "3-path mode more than 1 point from 5-path");
   }
 
   void motorcycle_groundTruthReprojection_matchesFormula() {
