@@ -42,7 +42,10 @@ struct TrackerOptions {
   double drop_after = 2.0;  // s unseen before a track is dropped
   double max_sigma = 1.0;   // m; a track whose position σ exceeds it is dropped
   bool require_face = true; // false: every track is confirmed at once (no face check)
-  double color_update = 0.1;            // λc
+  // λc. SPEC §7 / the paper say 0.1; with 0.05 one frame whose blob holds a neighbour's
+  // pixels moves the model half as much (crowd IDF1 over seeds 707 / 11 / 12: 51.7 / 40.5 /
+  // 46.6 % with 0.1, 52.9 / 46.1 / 48.5 % with 0.05, 42.0 % on seed 707 with 0.03).
+  double color_update = 0.05;
   double initial_velocity_sigma = 0.5;  // m/s, velocity std of a new track
 
   // --- Identity keeping in a crowd (not in the paper, which tracks one user at 4 Hz). ---
