@@ -311,6 +311,7 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
         if (cell_label_.at<short>(y, x) == kNone && mine(y, x))
           cell_label_.at<short>(y, x) = static_cast<short>(n);
     if (static_cast<int>(out.size()) <= n) out.emplace_back();
+    if (top_cell_.empty()) top_cell_.reserve(static_cast<size_t>(options_.max_candidates));
     if (static_cast<int>(top_cell_.size()) <= n) top_cell_.emplace_back();
     // The head is measured around its head peak (a solid maximum), else around HR's cell.
     top_cell_[static_cast<size_t>(n)] = anchor != kNone ? heads_[anchor] : top;
@@ -414,6 +415,10 @@ void CandidateDetector::describe(const cv::Mat& bgr, const cv::Mat& depth, doubl
   // Per candidate, how many head points each image column holds and their summed depth.
   const int width = pixel_cells.cols, map_cols = cell_label_.cols;
   const int reach = static_cast<int>(std::ceil(options_.head_reach / cell_size_));
+  // Sized once for max_candidates, so that a frame with more candidates than any before
+  // does not allocate.
+  const size_t bins = static_cast<size_t>(options_.max_candidates) * width;
+  if (col_count_.capacity() < bins) col_count_.reserve(bins), col_depth_.reserve(bins);
   col_count_.assign(static_cast<size_t>(n) * width, 0);
   col_depth_.assign(static_cast<size_t>(n) * width, 0.0f);
   for (int v = 0; v < pixel_cells.rows; ++v) {
