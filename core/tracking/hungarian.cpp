@@ -6,7 +6,7 @@
 
 namespace heed::core {
 
-double HungarianSolver::solve(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col) {
+double HungarianSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col) {
   const int rows = int(cost.rows()), cols = int(cost.cols());
   row_to_col.assign(size_t(std::max(0, rows)), -1);
   if (rows == 0 || cols == 0) return 0;
@@ -94,9 +94,16 @@ double HungarianSolver::solve(const Eigen::MatrixXd& cost, std::vector<int>& row
   return total;
 }
 
-double solveAssignment(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col) {
+double solveAssignment(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col) {
   HungarianSolver s;
   return s.solve(cost, row_to_col);
+}
+
+Eigen::Map<Eigen::MatrixXd> reusedMatrix(std::vector<double>& storage, Eigen::Index rows,
+                                         Eigen::Index cols) {
+  const size_t n = size_t(rows) * size_t(cols);
+  if (storage.size() < n) storage.resize(n);
+  return Eigen::Map<Eigen::MatrixXd>(storage.data(), rows, cols);
 }
 
 }  // namespace heed::core

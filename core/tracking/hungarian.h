@@ -14,7 +14,8 @@ namespace heed::core {
 class HungarianSolver {
  public:
   // row_to_col[r] = column assigned to row r, or −1. Returns the total cost of the pairs.
-  double solve(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col);
+  // Any column-major view binds without a copy (a MatrixXd or a Map over reused storage).
+  double solve(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col);
 
  private:
   std::vector<double> a_;  // square working matrix, row-major, 1-based padding
@@ -24,6 +25,11 @@ class HungarianSolver {
 };
 
 // Convenience wrapper with a temporary solver.
-double solveAssignment(const Eigen::MatrixXd& cost, std::vector<int>& row_to_col);
+double solveAssignment(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col);
+
+// A rows × cols view on `storage`, which grows only when a larger matrix is needed: cost
+// matrices rebuilt every frame allocate nothing once the largest size has been seen.
+Eigen::Map<Eigen::MatrixXd> reusedMatrix(std::vector<double>& storage, Eigen::Index rows,
+                                         Eigen::Index cols);
 
 }  // namespace heed::core

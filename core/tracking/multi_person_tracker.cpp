@@ -111,17 +111,17 @@ void MultiPersonTracker::reassociate(const std::vector<PersonCandidate>& candida
     if (!cand_used_[c]) cols_.push_back(c);
   if (rows_.empty() || cols_.empty()) return;
   const double inf = std::numeric_limits<double>::infinity();
-  cost2_.resize(Eigen::Index(rows_.size()), Eigen::Index(cols_.size()));
+  auto cost2 = reusedMatrix(cost2_, Eigen::Index(rows_.size()), Eigen::Index(cols_.size()));
   bool any = false;
   for (size_t i = 0; i < rows_.size(); ++i)
     for (size_t j = 0; j < cols_.size(); ++j) {
       double cost = 0;
       const bool ok = reassociable(tracks_[rows_[i]], candidates[cols_[j]], now, cost);
-      cost2_(Eigen::Index(i), Eigen::Index(j)) = ok ? cost : inf;
+      cost2(Eigen::Index(i), Eigen::Index(j)) = ok ? cost : inf;
       any |= ok;
     }
   if (!any) return;
-  solver_.solve(cost2_, row_to_col2_);
+  solver_.solve(cost2, row_to_col2_);
   for (size_t i = 0; i < rows_.size(); ++i) {
     const int j = row_to_col2_[i];
     if (j < 0) continue;
@@ -152,7 +152,7 @@ void MultiPersonTracker::reidentify(const std::vector<PersonCandidate>& candidat
   if (cols_.empty()) return;
   const double inf = std::numeric_limits<double>::infinity();
   const double sc = options_.sigma_c;
-  cost2_.resize(Eigen::Index(memory_.size()), Eigen::Index(cols_.size()));
+  auto cost2 = reusedMatrix(cost2_, Eigen::Index(memory_.size()), Eigen::Index(cols_.size()));
   bool any = false;
   for (size_t i = 0; i < memory_.size(); ++i)
     for (size_t j = 0; j < cols_.size(); ++j) {
@@ -162,11 +162,11 @@ void MultiPersonTracker::reidentify(const std::vector<PersonCandidate>& candidat
       // Both colours are needed: without them nothing says it is the same person.
       const double b = m.color.empty() || c.color.empty() ? 1.0 : bhattacharyya(m.color, c.color);
       const bool ok = d <= r && b <= options_.reid_max_color;
-      cost2_(Eigen::Index(i), Eigen::Index(j)) = ok ? b * b / (sc * sc) + (d / r) * (d / r) : inf;
+      cost2(Eigen::Index(i), Eigen::Index(j)) = ok ? b * b / (sc * sc) + (d / r) * (d / r) : inf;
       any |= ok;
     }
   if (!any) return;
-  solver_.solve(cost2_, row_to_col2_);
+  solver_.solve(cost2, row_to_col2_);
   for (size_t i = 0; i < memory_.size(); ++i)
     if (row_to_col2_[i] >= 0) birth_id_[cols_[size_t(row_to_col2_[i])]] = int(i) + 1;  // 1-based slot
 }
@@ -209,14 +209,14 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
   cand_used_.assign(nc, 0);
   row_to_col_.assign(nt, -1);
   if (nt > 0 && nc > 0) {
-    cost_.resize(Eigen::Index(nt), Eigen::Index(nc));
+    auto cost = reusedMatrix(cost_, Eigen::Index(nt), Eigen::Index(nc));
     const double inf = std::numeric_limits<double>::infinity();
     for (size_t t = 0; t < nt; ++t)
       for (size_t c = 0; c < nc; ++c) {
         const double s = likelihood(tracks_[t], candidates[c]);
-        cost_(Eigen::Index(t), Eigen::Index(c)) = s > options_.gate ? -std::log(s) : inf;
+        cost(Eigen::Index(t), Eigen::Index(c)) = s > options_.gate ? -std::log(s) : inf;
       }
-    solver_.solve(cost_, row_to_col_);
+    solver_.solve(cost, row_to_col_);
     for (size_t t = 0; t < nt; ++t)
       if (row_to_col_[t] >= 0) cand_used_[size_t(row_to_col_[t])] = 1;
     reassociate(candidates, now);

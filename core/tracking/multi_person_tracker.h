@@ -135,11 +135,11 @@ class MultiPersonTracker {
   double last_stamp_ = 0;
   bool has_stamp_ = false;
   // Per-frame workspace (reused).
-  Eigen::MatrixXd cost_;
+  std::vector<double> cost_;   // storage of the frame's cost matrix (reusedMatrix)
   std::vector<int> row_to_col_;
   std::vector<char> cand_used_;
   std::vector<Eigen::Vector2d> predicted_;
-  Eigen::MatrixXd cost2_;
+  std::vector<double> cost2_;  // storage of the second pass's / re-identification's matrix
   std::vector<int> row_to_col2_;
   std::vector<size_t> rows_, cols_;
   std::vector<Remembered> memory_;
