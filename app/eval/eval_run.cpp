@@ -40,7 +40,8 @@ constexpr const char* kUsage =
     "  --mu-o, --sigma-o, --theta-min  override the likelihood's μo, σo (m²) and θ_min\n"
     "  --ptu      Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate'\n"
     "             (PTU follows the true person)\n"
-    "  --dump DIR Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR\n"
+    "  --dump DIR Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR;\n"
+    "             crowd: one CSV per run with per-frame truth, candidates and tracks\n"
     "  --sweep-*  Table III's Inspect-Around-like sweep (default ±60° at 110°/s, tilt 10°, and\n"
     "             'attend': stop on a tentative track within 3 m to verify its face; 'plain': never)\n";
 
