@@ -31,7 +31,21 @@ struct PerceptionOptions {
   // cascade runs on it at most this often (s). Both schedules are off when
   // face_recheck_interval is 0.
   double tentative_face_interval = 0.15;
+  // Each check of a tentative track that finds no face doubles its interval, up to this (s):
+  // someone whose back is turned, or a coat stand, does not cost a cascade run every few
+  // frames for as long as it is tracked. A found face resets it.
+  double tentative_face_max_interval = 0.6;
   double face_recheck_radius = 0.4;  // m, candidate to predicted track position
+  // At most this many cascade runs per frame (0 = no limit); the candidates that waited
+  // longest since their person's last check go first (an unknown one has waited forever), the
+  // others are due on the next frame. Bounds a frame's face cost when several people are due
+  // at once. Off, like the schedules, when face_recheck_interval is 0.
+  int max_face_checks_per_frame = 1;
+  // And at most this many per second on average (0 = no limit; a token bucket holding one
+  // run): the papers' system verified faces at its 4 Hz cycle. At 10–15 Hz most frames then
+  // run no cascade, so a frame's median cost stays that of the maps and the tracker; the
+  // cascade's cost shows in the p95. Off when face_recheck_interval is 0.
+  double max_face_checks_per_second = 4.0;
   TrackerOptions tracker;
   bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen
   FaceAttentionOptions attention;

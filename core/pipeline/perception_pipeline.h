@@ -80,8 +80,18 @@ class PerceptionPipeline {
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
   std::vector<unsigned char> skip_face_;      // per candidate, this frame
+  std::vector<double> face_wait_;             // per candidate: s since its person's last check
+  std::vector<std::size_t> face_order_;       // candidates by descending face_wait_
   std::vector<unsigned char> face_checked_;   // per candidate: the cascade ran on it
-  std::vector<std::pair<int, double>> face_checks_;  // track id → stamp of its last face check
+  struct FaceCheck {
+    int track_id = 0;
+    double stamp = 0;  // of its last face check
+    int misses = 0;    // checks in a row that found no face (tentative back-off)
+  };
+  std::vector<FaceCheck> face_checks_;
+  double face_tokens_ = 1.0;      // cascade runs available now (max_face_checks_per_second)
+  double face_token_stamp_ = 0;   // stamp face_tokens_ was last refilled at
+  bool face_tokens_started_ = false;
   std::vector<cv::Mat> crop_store_;                  // memory of the face crops, per slot
   std::vector<InterestReport> spare_reports_;        // reports kept while fewer people are confirmed
   std::vector<Track> spare_tracks_;                  // result tracks kept while fewer are tracked

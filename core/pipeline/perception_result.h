@@ -45,6 +45,7 @@ struct PerceptionResult {
   std::vector<FaceCrop> faces;
   std::vector<TrackEvent> events;
   std::vector<InterestReport> interest;  // one per confirmed track
+  int face_checks = 0;                   // cascade runs this frame (see the face schedule)
   StageTimings timings;
 };
 

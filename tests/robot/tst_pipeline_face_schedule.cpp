@@ -3,6 +3,7 @@
 // (and finds the face) on nearly every frame.
 #include <QtTest>
 
+#include <cmath>
 #include <set>
 
 #include "core/pipeline/perception_pipeline.h"
@@ -76,6 +77,59 @@ class TestPipelineFaceSchedule : public QObject {
     QVERIFY2(r.faces_found <= 8, "the cascade ran on a confirmed person every frame");
     QVERIFY(r.frames_confirmed >= r.frames_after_first * 9 / 10);
     QCOMPARE(r.confirmed_ids.size(), size_t(1));
+  }
+
+  // Five people walking about (the crowd scene) at 15 Hz for 4 s: with the default budget the
+  // cascade runs at most once a frame and about max_face_checks_per_second times a second;
+  // without it, several people are due at once and it runs more.
+  void crowd_faceBudget_boundsCascadeRuns() {
+    auto count = [](bool budget) {
+      auto world_r = robot::sim::SimWorld::load(
+          std::string(HEED_SOURCE_DIR) + "/resources/scenarios/crowd.scn", {}, 5);
+      if (!world_r) qFatal("%s", world_r.message().c_str());
+      auto& world = **world_r;
+      core::PerceptionOptions o;
+      o.mount = world.scenario().camera.mount;
+      if (!budget) {
+        o.max_face_checks_per_frame = 0;
+        o.max_face_checks_per_second = 0;
+      }
+      auto pipe = core::PerceptionPipeline::create(o);
+      if (!pipe) qFatal("%s", pipe.message().c_str());
+      std::pair<int, int> total_and_max{0, 0};
+      for (int i = 0; i < 60; ++i) {
+        world.step(1.0 / 15);
+        auto frame = world.render();
+        if (!frame) qFatal("%s", frame.message().c_str());
+        auto res = pipe->process(frame->frame);
+        if (!res) qFatal("%s", res.message().c_str());
+        total_and_max.first += res->face_checks;
+        total_and_max.second = std::max(total_and_max.second, res->face_checks);
+      }
+      return total_and_max;
+    };
+    const auto [with, with_max] = count(true);
+    const auto [without, without_max] = count(false);
+    qInfo("60 frames (4 s): cascade runs %d (max %d per frame) with the budget, %d (max %d) "
+          "without", with, with_max, without, without_max);
+    QVERIFY(with >= 4);                 // faces are still looked for
+    QVERIFY(with <= 4 * 4 + 1);         // 4 per second, one held in the bucket at the start
+    QCOMPARE(with_max, 1);
+    QVERIFY(without > with);
+  }
+
+  void budget_invalid_refusedWithReason() {
+    core::PerceptionOptions rate, per_frame, backoff;
+    rate.max_face_checks_per_second = -1;
+    per_frame.max_face_checks_per_frame = -2;
+    backoff.tentative_face_max_interval = std::nan("");
+    for (const auto& [o, name] : {std::pair{&rate, "max_face_checks_per_second"},
+                                  std::pair{&per_frame, "max_face_checks_per_frame"},
+                                  std::pair{&backoff, "tentative_face_max_interval"}}) {
+      const auto s = o->validate();
+      QVERIFY(!s.ok());
+      QVERIFY2(s.message().find(name) != std::string::npos, s.message().c_str());
+    }
   }
 
   void negativeInterval_refusedByValidate() {
