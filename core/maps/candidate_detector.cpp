@@ -96,6 +96,11 @@ bool CandidateDetector::joinsHead(const cv::Mat& h, cv::Point q, float level, in
   const int cols = h.cols;
   if (visit_.size() != h.total()) visit_.assign(h.total(), 0), stamp_ = 0;
   if (++stamp_ == 0) std::fill(visit_.begin(), visit_.end(), 0), stamp_ = 1;
+  // Each cell of the square is pushed at most once: sized for that at once rather than
+  // grown by doubling over the first frames with a larger blob (no allocation once warm).
+  const size_t side = static_cast<size_t>(2 * radius + 1);
+  if (stack_.capacity() < side * side) stack_.reserve(side * side);
+  if (head_cell_.capacity() < heads_.capacity()) head_cell_.reserve(heads_.capacity());
   head_cell_.clear();
   for (const cv::Point& p : heads_)
     if (std::abs(p.x - q.x) <= radius && std::abs(p.y - q.y) <= radius) head_cell_.push_back(p);

@@ -4,11 +4,6 @@
 // simulator's one-person scene (stereo, face found and tracked, interest evaluated). The
 // allocations inside OpenCV's StereoSGBM::compute and detectMultiScale (marked with
 // core::ExternalCallScope) are counted apart and only reported.
-//
-// Known remaining allocations outside the pipeline's own files (expected failures below,
-// which turn into XPASS — a failure to remove the QEXPECT_FAIL — once they are gone):
-// FaceAttention's SkinModel::fromFace (core/attention) allocates a few buffers on every frame
-// with a verified face, and CandidateDetector::findHeads (core/maps) now and then.
 #include <QtTest>
 
 #include <cerrno>
@@ -153,8 +148,6 @@ class TestPipelineAllocations : public QObject {
     QVERIFY2(c.confirmed_frames >= 27, "the person is not tracked as confirmed");
     QVERIFY2(c.interest_frames >= 27, "no interest was evaluated");
     QVERIFY(sum(c.inside_opencv) > 0);  // SGBM and the cascade do allocate, inside OpenCV
-    QEXPECT_FAIL("", "SkinModel::fromFace (core/attention) and CandidateDetector::findHeads "
-                     "(core/maps) still allocate", Continue);
     QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
   }
 
@@ -164,20 +157,16 @@ class TestPipelineAllocations : public QObject {
     qInfo("heed's code: %ld allocations in %zu frames (%s); faces %d",
           sum(c.own), c.own.size(), qPrintable(perFrame(c.own)), c.faces);
     QVERIFY2(c.faces >= 3, "the face is never found");
-    QEXPECT_FAIL("", "SkinModel::fromFace (core/attention) and CandidateDetector::findHeads "
-                     "(core/maps) still allocate", Continue);
     QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
   }
 
   // Without face attention (the skin model allocates, see above) only the candidate
   // detector's rare allocations remain outside the pipeline's own code: at most one frame.
-  void steadyScene_noAttention_atMostRareAllocations() {
+  void steadyScene_noAttention_heedAllocatesNothing() {
     const Counts c = runWith(0.0, false, 15, 30);
     qInfo("heed's code without attention: %ld allocations in %zu frames (%s)", sum(c.own),
           c.own.size(), qPrintable(perFrame(c.own)));
-    long frames_allocating = 0;
-    for (long x : c.own) frames_allocating += x > 0;
-    QVERIFY2(frames_allocating <= 1, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
+    QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
   }
 
   // A crop kept by the caller is never overwritten by the next frame.
