@@ -66,9 +66,10 @@ class TestHeedBench : public QObject {
     QVERIFY(isRun(res.value("320x240"), 3));
     QVERIFY(isRun(res.value("640x480"), 3));
     const QJsonObject by_stage = o.value("allocations_by_stage_320x240").toObject();
-    for (const char* k :
-         {"stereo", "projection", "likelihood_candidates", "faces", "tracking", "interest"})
-      QVERIFY2(by_stage.value(k).isDouble(), k);
+    for (const char* part : {"all", "inside_opencv"})
+      for (const char* k :
+           {"stereo", "projection", "likelihood_candidates", "faces", "tracking", "interest"})
+        QVERIFY2(by_stage.value(part).toObject().value(k).isDouble(), k);
 
     const QJsonArray people = o.value("people_rgbd_320x240").toArray();
     QCOMPARE(people.size(), 3);
@@ -77,11 +78,13 @@ class TestHeedBench : public QObject {
     QCOMPARE(people[2].toObject().value("people").toInt(), 10);
     for (const auto& p : people) QVERIFY(isRun(p, 3));
     QCOMPARE(o.value("people_rgbd_320x240_without_faces").toArray().size(), 3);
-    const QJsonObject cpu = o.value("thread_cpu_by_stage_ms").toObject();
-    for (const char* res : {"320x240", "640x480"})
-      for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking", "interest",
-                            "non_stereo", "total"})
-        QVERIFY2(isStats(cpu.value(res).toObject().value(k), 3), k);
+    // Thread CPU time per stage, as the pipeline itself measured it in that run.
+    for (const char* size : {"320x240", "640x480"}) {
+      const QJsonObject cpu = res.value(size).toObject().value("stages_thread_cpu_ms").toObject();
+      for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking",
+                            "attention_interest", "non_stereo", "total"})
+        QVERIFY2(isStats(cpu.value(k), 3), k);
+    }
     QVERIFY(o.value("extra_person_ms").isDouble());
 
     const QJsonArray cells = o.value("cell_size_rgbd_320x240").toArray();
@@ -103,7 +106,7 @@ class TestHeedBench : public QObject {
     QCOMPARE(papers.value("rate_hz").toDouble(), 4.0);
 
     const QJsonArray goals = o.value("goals").toArray();
-    QCOMPARE(goals.size(), 8);
+    QCOMPARE(goals.size(), 9);  // 4 time, ζ_R, extra person, 2 allocation, peak RSS
     for (const auto& g : goals) {
       const QJsonObject go = g.toObject();
       QVERIFY(!go.value("name").toString().isEmpty());
