@@ -72,6 +72,7 @@ class CandidateDetector {
   };
   std::vector<PixelStats> stats_;
   bool headColumns(int i, int width, PixelStats& s) const;
+  std::vector<PersonCandidate> spare_;  // candidates no longer in `out`, buffers kept
   std::vector<cv::Point> top_cell_;  // per candidate: the cell of its HR (x = col, y = row)
   std::vector<int> col_count_;       // per candidate × image column: head points
   std::vector<float> col_depth_;     // per candidate × image column: their summed depth (m)
