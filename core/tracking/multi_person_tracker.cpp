@@ -51,6 +51,23 @@ Status TrackerOptions::validate() const {
 MultiPersonTracker::MultiPersonTracker(const TrackerOptions& options) : options_(options) {
   kf_.q2 = options_.q2;
   kf_.r2 = options_.r2;
+  // Births, drops and re-identification pass colour buffers around instead of allocating.
+  tracks_.reserve(64);
+  memory_.reserve(64);
+  spare_bins_.reserve(128);
+}
+
+std::vector<float> MultiPersonTracker::takeBins(const std::vector<float>& src) {
+  if (spare_bins_.empty()) return src;
+  std::vector<float> b = std::move(spare_bins_.back());
+  spare_bins_.pop_back();
+  b.assign(src.begin(), src.end());
+  return b;
+}
+
+void MultiPersonTracker::keepBins(std::vector<float>&& bins) {
+  if (bins.capacity() > 0 && spare_bins_.size() < spare_bins_.capacity())
+    spare_bins_.push_back(std::move(bins));
 }
 
 Result<MultiPersonTracker> MultiPersonTracker::create(const TrackerOptions& options) {
@@ -142,9 +159,16 @@ bool MultiPersonTracker::isDuplicate(const PersonCandidate& c) const {
 void MultiPersonTracker::reidentify(const std::vector<PersonCandidate>& candidates, double now) {
   // Forget what is too old, then assign the remembered tracks to the candidates that would
   // start a track (birth_id_[c] = −1 marks a candidate that starts none).
-  memory_.erase(std::remove_if(memory_.begin(), memory_.end(),
-                               [&](const Remembered& m) { return now - m.last_seen > options_.reid_window; }),
-                memory_.end());
+  size_t kept = 0;
+  for (size_t i = 0; i < memory_.size(); ++i) {
+    if (now - memory_[i].last_seen > options_.reid_window) {
+      keepBins(std::move(memory_[i].color.bins));
+      continue;
+    }
+    if (kept != i) memory_[kept] = std::move(memory_[i]);
+    ++kept;
+  }
+  memory_.resize(kept);
   if (memory_.empty()) return;
   cols_.clear();
   for (size_t c = 0; c < candidates.size(); ++c)
@@ -266,7 +290,10 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
         events.push_back({TrackEventType::PersonLost, tr.id, now, tr.x.head<2>(), predicted_[t],
                           tr.sigma(), false});
       if (options_.reid_window > 0 && !tr.color.empty())
-        memory_.push_back({tr.id, tr.last_position, tr.color, tr.face_seen, tr.first_seen, tr.last_seen});
+        memory_.push_back({tr.id, tr.last_position, std::move(tr.color), tr.face_seen,
+                           tr.first_seen, tr.last_seen});
+      else
+        keepBins(std::move(tr.color.bins));
       continue;
     }
     if (keep != t) {
@@ -291,13 +318,13 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
     Track tr;
     tr.id = birth_id_[c] > 0 ? memory_[size_t(birth_id_[c] - 1)].id : next_id_++;
     kf_.init(tr.x, tr.P, cand.odom, options_.initial_velocity_sigma);
-    tr.color = cand.color;
+    tr.color.bins = takeBins(cand.color.bins);
     tr.face_seen = cand.face;
     tr.first_seen = now;
     if (birth_id_[c] > 0) {  // re-identified: the remembered person again
       const Remembered& m = memory_[size_t(birth_id_[c] - 1)];
       forget_[size_t(birth_id_[c] - 1)] = 1;
-      tr.color = m.color;
+      tr.color.bins.assign(m.color.bins.begin(), m.color.bins.end());
       if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
       tr.face_seen = tr.face_seen || m.face_seen;
       tr.first_seen = m.first_seen;
@@ -319,7 +346,10 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
     predicted_.push_back(cand.odom);
   }
   for (size_t i = memory_.size(); i-- > 0;)
-    if (forget_[i]) memory_.erase(memory_.begin() + std::ptrdiff_t(i));
+    if (forget_[i]) {
+      keepBins(std::move(memory_[i].color.bins));
+      memory_.erase(memory_.begin() + std::ptrdiff_t(i));
+    }
 
   // 6. Base-link positions of predicted tracks, and PersonTracked for every person.
   for (size_t t = 0; t < tracks_.size(); ++t) {
