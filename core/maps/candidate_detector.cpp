@@ -129,6 +129,16 @@ bool CandidateDetector::joinsHead(const cv::Mat& h, cv::Point q, float level, in
 
 void CandidateDetector::findHeads(const cv::Mat& height, const cv::Mat& occupancy,
                                   double cell) {
+  // Sized once per map size for the most a map can hold (peaks are local maxima, at most a
+  // quarter of the cells), so that a frame with more of them than before does not allocate.
+  const size_t bound = height.total() / 4 + 16;
+  if (peaks_.capacity() < bound) {
+    peaks_.reserve(bound);
+    heads_.reserve(bound);
+    head_height_.reserve(bound);
+    plateau_.reserve(bound);
+    head_owner_.reserve(bound);
+  }
   peaks_.clear();
   heads_.clear();
   head_height_.clear();
@@ -234,6 +244,8 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
 
   // Visiting the cells with L ≥ θ_min from the highest L down, skipping suppressed ones, is
   // the greedy "take the maximum, suppress, repeat" without rescanning the map each time.
+  if (order_.capacity() < static_cast<size_t>(rows) * static_cast<size_t>(cols))
+    order_.reserve(static_cast<size_t>(rows) * static_cast<size_t>(cols));  // once per map size
   order_.clear();
   for (int y = 0; y < rows; ++y) {
     const float* l = work_l_.ptr<float>(y);

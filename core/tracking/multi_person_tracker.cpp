@@ -53,11 +53,18 @@ MultiPersonTracker::MultiPersonTracker(const TrackerOptions& options) : options_
   kf_.r2 = options_.r2;
   // Births, drops and re-identification pass colour buffers around instead of allocating.
   tracks_.reserve(64);
-  memory_.reserve(64);
-  spare_bins_.reserve(128);
+  memory_.reserve(256);
+  spare_bins_.reserve(512);
 }
 
 std::vector<float> MultiPersonTracker::takeBins(const std::vector<float>& src) {
+  if (spare_bins_.empty() && !bins_prepared_ && !src.empty()) {
+    // Once, at the first colour model: buffers for as many births as a busy scene has
+    // before drops and expired memories hand theirs back.
+    bins_prepared_ = true;
+    spare_bins_.resize(64);
+    for (auto& b : spare_bins_) b.reserve(src.size());
+  }
   if (spare_bins_.empty()) return src;
   std::vector<float> b = std::move(spare_bins_.back());
   spare_bins_.pop_back();

@@ -144,6 +144,7 @@ class MultiPersonTracker {
   std::vector<size_t> rows_, cols_;
   std::vector<Remembered> memory_;
   std::vector<std::vector<float>> spare_bins_;  // colour buffers of dropped tracks / memories
+  bool bins_prepared_ = false;
   std::vector<float> takeBins(const std::vector<float>& src);  // a spare buffer holding src
   void keepBins(std::vector<float>&& bins);
   // Per candidate: −1 starts no track, 0 a new one, k > 0 re-identifies memory_[k − 1].
