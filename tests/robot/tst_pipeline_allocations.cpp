@@ -13,6 +13,7 @@
 #include "core/common/external_call.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "robot/sim/sim_world.h"
+#include "sim_scene.h"
 
 extern "C" {
 void* __libc_malloc(std::size_t size);
@@ -79,17 +80,12 @@ struct Counts {
 // The faces-at-distance scene (one person 1.5 m away, facing the camera); frames are
 // rendered first so that only process() is counted.
 Counts runWith(double face_recheck_interval, bool attention, int warmup, int counted_frames) {
-  auto world_r = robot::sim::SimWorld::load(
-      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
-      {{"d", "1.5"}, {"subject", "0"}}, 3);
-  if (!world_r) qFatal("%s", world_r.message().c_str());
-  auto& world = **world_r;
-  core::PerceptionOptions o;
-  o.mount = world.scenario().camera.mount;
+  auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
+  auto& world = *world_p;
+  core::PerceptionOptions o = test::optionsFor(world);
   o.face_recheck_interval = face_recheck_interval;
   o.estimate_attention = attention;
-  auto pipe = core::PerceptionPipeline::create(o);
-  if (!pipe) qFatal("%s", pipe.message().c_str());
+  auto pipe = test::makePipeline(o);
   std::vector<core::SensorFrame> frames;
   for (int i = 0; i < warmup + counted_frames; ++i) {
     world.step(1.0 / world.scenario().camera.rate);
@@ -102,7 +98,7 @@ Counts runWith(double face_recheck_interval, bool attention, int warmup, int cou
   for (int i = 0; i < warmup + counted_frames; ++i) {
     t_own = t_inside_opencv = 0;
     t_counting = i >= warmup;
-    const auto st = pipe->process(frames[i], out);
+    const auto st = pipe.process(frames[i], out);
     t_counting = false;
     if (!st) qFatal("%s", st.message().c_str());
     if (i < warmup) continue;
@@ -171,23 +167,18 @@ class TestPipelineAllocations : public QObject {
 
   // A crop kept by the caller is never overwritten by the next frame.
   void keptFaceCrop_notOverwrittenByNextFrame() {
-    auto world_r = robot::sim::SimWorld::load(
-        std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
-        {{"d", "1.5"}, {"subject", "0"}}, 3);
-    QVERIFY(world_r.ok());
-    auto& world = **world_r;
-    core::PerceptionOptions o;
-    o.mount = world.scenario().camera.mount;
+    auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
+    auto& world = *world_p;
+    core::PerceptionOptions o = test::optionsFor(world);
     o.face_recheck_interval = 0;
-    auto pipe = core::PerceptionPipeline::create(o);
-    QVERIFY(pipe.ok());
+    auto pipe = test::makePipeline(o);
     core::PerceptionResult out;
     cv::Mat kept, copy;
     for (int i = 0; i < 20; ++i) {
       world.step(1.0 / world.scenario().camera.rate);
       auto r = world.render();
       QVERIFY(r.ok());
-      QVERIFY(pipe->process(r->frame, out).ok());
+      QVERIFY(pipe.process(r->frame, out).ok());
       if (kept.empty() && !out.faces.empty()) {
         kept = out.faces[0].bgr;  // shares the pixels
         copy = kept.clone();

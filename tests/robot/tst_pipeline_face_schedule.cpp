@@ -8,6 +8,7 @@
 
 #include "core/pipeline/perception_pipeline.h"
 #include "robot/sim/sim_world.h"
+#include "sim_scene.h"
 
 using namespace heed;
 
@@ -22,23 +23,18 @@ struct Run {
 
 Run runFacesScene(double recheck_interval) {
   Run run;
-  auto world_r = robot::sim::SimWorld::load(
-      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
-      {{"d", "1.5"}, {"subject", "0"}}, 3);
-  if (!world_r) qFatal("%s", world_r.message().c_str());
-  auto& world = **world_r;
-  core::PerceptionOptions o;
-  o.mount = world.scenario().camera.mount;
+  auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
+  auto& world = *world_p;
+  core::PerceptionOptions o = test::optionsFor(world);
   o.face_recheck_interval = recheck_interval;
-  auto pipe = core::PerceptionPipeline::create(o);
-  if (!pipe) qFatal("%s", pipe.message().c_str());
+  auto pipe = test::makePipeline(o);
   const double dt = 1.0 / world.scenario().camera.rate;
   bool seen = false;
   for (int i = 0; i < 45; ++i) {
     world.step(dt);
     auto frame = world.render();
     if (!frame) qFatal("%s", frame.message().c_str());
-    auto res = pipe->process(frame->frame);
+    auto res = pipe.process(frame->frame);
     if (!res) qFatal("%s", res.message().c_str());
     ++run.frames;
     if (!res->faces.empty()) {
@@ -84,24 +80,20 @@ class TestPipelineFaceSchedule : public QObject {
   // without it, several people are due at once and it runs more.
   void crowd_faceBudget_boundsCascadeRuns() {
     auto count = [](bool budget) {
-      auto world_r = robot::sim::SimWorld::load(
-          std::string(HEED_SOURCE_DIR) + "/resources/scenarios/crowd.scn", {}, 5);
-      if (!world_r) qFatal("%s", world_r.message().c_str());
-      auto& world = **world_r;
-      core::PerceptionOptions o;
-      o.mount = world.scenario().camera.mount;
+      auto world_p = test::loadScenario("crowd", {}, 5);
+      auto& world = *world_p;
+      core::PerceptionOptions o = test::optionsFor(world);
       if (!budget) {
         o.max_face_checks_per_frame = 0;
         o.max_face_checks_per_second = 0;
       }
-      auto pipe = core::PerceptionPipeline::create(o);
-      if (!pipe) qFatal("%s", pipe.message().c_str());
+      auto pipe = test::makePipeline(o);
       std::pair<int, int> total_and_max{0, 0};
       for (int i = 0; i < 60; ++i) {
         world.step(1.0 / 15);
         auto frame = world.render();
         if (!frame) qFatal("%s", frame.message().c_str());
-        auto res = pipe->process(frame->frame);
+        auto res = pipe.process(frame->frame);
         if (!res) qFatal("%s", res.message().c_str());
         total_and_max.first += res->face_checks;
         total_and_max.second = std::max(total_and_max.second, res->face_checks);
