@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/common/reuse.h"
+
 namespace heed::core {
 namespace {
 
@@ -107,22 +109,16 @@ void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<In
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
     if (n == out.size()) {
-      if (spare && !spare->empty()) {
-        out.push_back(std::move(spare->back()));  // a report kept from an earlier frame
-        spare->pop_back();
-      } else {
-        out.emplace_back();  // more confirmed tracks than ever before: a new report
-      }
+      if (spare) resizeReusing(out, n + 1, *spare);  // a report kept from an earlier frame
+      else out.emplace_back();
     }
     InterestReport& r = out[n++];
     evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
     r.track_id = t.id;
     t.interest = r.interest;
   }
-  while (out.size() > n) {  // fewer confirmed tracks: keep the surplus reports' buffers
-    if (spare) spare->push_back(std::move(out.back()));
-    out.pop_back();
-  }
+  if (spare) resizeReusing(out, n, *spare);  // fewer confirmed tracks: keep their buffers
+  else out.resize(n);
 }
 
 }  // namespace heed::core

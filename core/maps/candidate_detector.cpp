@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "core/common/reuse.h"
 #include "core/maps/mat_fill.h"
 
 namespace heed::core {
@@ -327,15 +328,8 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
       for (int x = std::max(0, centre.x - r); x <= std::min(cols - 1, centre.x + r); ++x)
         if (cell_label_.at<short>(y, x) == kNone && mine(y, x))
           cell_label_.at<short>(y, x) = static_cast<short>(n);
-    if (static_cast<int>(out.size()) <= n) {
-      // Candidates dropped on an earlier frame come back with their colour bins' buffers.
-      if (spare_.empty()) {
-        out.emplace_back();
-      } else {
-        out.push_back(std::move(spare_.back()));
-        spare_.pop_back();
-      }
-    }
+    // Candidates dropped on an earlier frame come back with their colour bins' buffers.
+    if (static_cast<int>(out.size()) <= n) resizeReusing(out, static_cast<size_t>(n) + 1, spare_);
     if (top_cell_.empty()) top_cell_.reserve(static_cast<size_t>(options_.max_candidates));
     if (static_cast<int>(top_cell_.size()) <= n) top_cell_.emplace_back();
     // The head is measured around its head peak (a solid maximum), else around HR's cell.
@@ -363,10 +357,7 @@ void CandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera
   }
   if (spare_.capacity() < static_cast<size_t>(options_.max_candidates))
     spare_.reserve(static_cast<size_t>(options_.max_candidates));
-  while (out.size() > static_cast<size_t>(n)) {
-    spare_.push_back(std::move(out.back()));
-    out.pop_back();
-  }
+  resizeReusing(out, static_cast<size_t>(n), spare_);
 }
 
 cv::Rect CandidateDetector::headRoi(const Eigen::Vector2d& base, double top,

@@ -1,5 +1,7 @@
 #include "core/pipeline/perception_pipeline.h"
 
+#include "core/common/reuse.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,22 +56,10 @@ cv::Mat reusedView(cv::Mat& store, cv::Size size, int type) {
   return store(cv::Rect(cv::Point(0, 0), size));
 }
 
-// dst = src element by element, reusing dst's elements (and their vectors' buffers): elements
-// dst no longer needs are kept in `spare` and taken back from there when it grows again.
+// dst = src element by element, reusing dst's elements (and their vectors' buffers).
 template <typename T>
 void assignReusing(const std::vector<T>& src, std::vector<T>& dst, std::vector<T>& spare) {
-  while (dst.size() > src.size()) {
-    spare.push_back(std::move(dst.back()));
-    dst.pop_back();
-  }
-  while (dst.size() < src.size()) {
-    if (spare.empty()) {
-      dst.emplace_back();
-    } else {
-      dst.push_back(std::move(spare.back()));
-      spare.pop_back();
-    }
-  }
+  resizeReusing(dst, src.size(), spare);
   for (std::size_t i = 0; i < src.size(); ++i) dst[i] = src[i];
 }
 std::string sizeText(const cv::Mat& m) {
