@@ -10,6 +10,7 @@ HEED_PACKAGES=(
   qt6-base-dev qt6-charts-dev libgl-dev
   libopencv-dev opencv-data libeigen3-dev
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libzstd-dev
+  libcli11-dev nlohmann-json3-dev
   libfuzzylite-dev fuzzylite
   python3-skimage python-matplotlib-data
   xvfb xauth

@@ -29,7 +29,8 @@ struct CommandClient::Impl {
   std::mutex send_mu;  // one command in flight
   mutable std::mutex mu;
   std::condition_variable cv;
-  std::atomic<bool> stopping{false};
+  std::atomic<bool> stopping{false};  // set under mu, so send() sees it before it waits
+  std::once_flag shutdown_once;
   // The request in flight (guarded by mu).
   std::optional<std::string> outgoing;  // bytes to send, taken by the thread
   std::uint64_t pending_id = 0;
@@ -112,6 +113,10 @@ struct CommandClient::Impl {
             if (tries > 0) sock = makeSocket();
             sock->send(zmq::buffer(*inflight), zmq::send_flags::dontwait);
             ++tries;
+            {
+              std::lock_guard lk(mu);
+              ++link.commands_sent;
+            }
             deadline = now + o.timeout;
           }
         }
@@ -139,6 +144,10 @@ struct CommandClient::Impl {
     } catch (const zmq::error_t&) {
       // ETERM: shutting down.
     }
+    failPending();
+  }
+
+  void failPending() {
     std::lock_guard lk(mu);
     if (pending_id && !result) {
       result = core::Result<Reply>(core::makeError("the command link was shut down"));
@@ -146,11 +155,22 @@ struct CommandClient::Impl {
     }
   }
 
+  void shutdown() {
+    std::call_once(shutdown_once, [this] {
+      {
+        std::lock_guard lk(mu);
+        stopping = true;
+      }
+      ctx.shutdown();
+      if (thread.joinable()) thread.join();
+      // A send() that registered its command after the thread's last look still gets an answer.
+      failPending();
+    });
+  }
+
   ~Impl() {
-    stopping = true;
-    ctx.shutdown();
-    if (thread.joinable()) thread.join();
-    // A send() woken by the thread's exit still holds send_mu until it has returned.
+    shutdown();
+    // A send() woken by the shutdown still holds send_mu until it has returned.
     std::lock_guard wait_for_senders(send_mu);
   }
 };
@@ -194,6 +214,8 @@ core::Result<Reply> CommandClient::send(CommandBody body) {
   I.pending_id = 0;
   return r;
 }
+
+void CommandClient::shutdown() { impl_->shutdown(); }
 
 LinkStatus CommandClient::link() const {
   std::lock_guard lk(impl_->mu);

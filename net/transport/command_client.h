@@ -3,8 +3,9 @@
 // (timeout, retry over a fresh socket, give up with an error), heartbeats to the robot and
 // back, and a link estimate: up/down, round-trip time and the clock offset between the two
 // machines (NTP style from the heartbeat times) so end-to-end latency can be shown.
-// Threading: send() and link() from any thread (send() calls are serialised); destruction
-// stops the thread (context shutdown → join), also while a send() waits.
+// Threading: send(), link() and shutdown() from any thread (send() calls are serialised).
+// shutdown() ends the link while a send() waits (that send returns "shut down"); destroy the
+// client only once no thread is inside one of its calls — shutdown() first, then destroy.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -37,6 +38,7 @@ struct LinkStatus {
   std::uint64_t server_heartbeats = 0;  // the server's own heartbeats received
   std::uint64_t reconnects = 0;
   std::uint64_t timeouts = 0;      // tries without an answer
+  std::uint64_t commands_sent = 0; // command tries put on the wire (retries included)
 };
 
 class CommandClient {
@@ -50,6 +52,9 @@ class CommandClient {
   // An Error means no reply at all: too large, timed out after the retries, or shut down.
   core::Result<Reply> send(CommandBody body);
   LinkStatus link() const;
+  // Stops the link thread; a send() waiting now, and every later one, returns an Error that
+  // says the link was shut down. Idempotent; the destructor calls it.
+  void shutdown();
 
  private:
   CommandClient();

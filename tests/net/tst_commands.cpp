@@ -310,21 +310,30 @@ class TestCommands : public QObject {
     server->reset();
   }
 
-  void destroyClient_whileASendWaits() {
+  // Issue 13: the client used to be destroyed under a running send(); now it is shut down
+  // while the send waits, and destroyed only after that send has returned.
+  void shutdown_whileASendWaits_sendReturnsShutDown() {
     auto probe = net::CommandServer::create(serverOptions(), echoHandler);
     const std::string ep = (*probe)->endpoint();
-    probe->reset();
+    probe->reset();  // nobody answers: the send below waits for its 60 s timeout
     auto o = clientOptions(ep, "console-a", a_);
     o.timeout = 60000ms;
     auto c = net::CommandClient::create(o);
     QVERIFY(c.ok());
-    auto pending = std::async(std::launch::async, [&] { return (*c)->send(net::Ping{}); });
-    QVERIFY(test::waitFor([&] { return (*c)->link().heartbeats_sent >= 1; }));
-    std::thread killer([&] { c->reset(); });
+    net::CommandClient& client = **c;
+    auto pending = std::async(std::launch::async, [&] { return client.send(net::Ping{}); });
+    // The command is on the wire, so the send is waiting for its reply.
+    QVERIFY(test::waitFor([&] { return client.link().commands_sent >= 1; }));
+    std::thread stopper([&] { client.shutdown(); });
     auto r = pending.get();
-    killer.join();
+    stopper.join();
     QVERIFY(!r.ok());
-    QVERIFY(QString::fromStdString(r.message()).contains("shut down"));
+    QVERIFY2(QString::fromStdString(r.message()).contains("shut down"), r.message().c_str());
+    auto after = client.send(net::Ping{});
+    QVERIFY(!after.ok());
+    QVERIFY2(QString::fromStdString(after.message()).contains("shut down"), after.message().c_str());
+    client.shutdown();  // idempotent
+    c->reset();         // no call is inside the client any more
   }
 
   void createDestroy_thousandCycles() {
