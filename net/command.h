@@ -73,12 +73,32 @@ const char* toString(ErrorCode code);
 
 struct FuzzySystemText {
   std::string name, fll;
+  std::uint64_t version = 0;
+};
+
+struct ParameterInfo {
+  std::string key, type;  // type: "double", "int", "bool"
+  double min = 0, max = 0;
+  std::string unit, help, value;
+};
+
+struct SonarPoseInfo {
+  double x = 0, y = 0, z = 0, angle = 0;  // m, rad (base_link)
+};
+
+struct SkillInfo {
+  std::string name;
+  std::vector<ParameterInfo> parameters;  // value = default
 };
 
 struct Config {
   std::vector<FuzzySystemText> systems;
   std::map<std::string, std::string> parameters;
   core::PinholeIntrinsics camera;
+  std::vector<ParameterInfo> parameter_info;
+  std::vector<SonarPoseInfo> sonar_poses;
+  std::vector<SkillInfo> skills;
+  std::string robot;
 };
 
 struct Pong {
@@ -94,10 +114,11 @@ struct Reply {
   std::optional<Config> config;       // GetConfig
   std::optional<Pong> pong;           // Ping
   std::optional<Heartbeat> heartbeat; // Heartbeat
+  std::uint64_t system_version = 0;   // SetTerm / SetFuzzySystem: the system's version after it
   bool ok() const { return code == ErrorCode::Ok; }
-  static Reply success(std::uint64_t id) { return Reply{id, ErrorCode::Ok, {}, {}, {}, {}}; }
+  static Reply success(std::uint64_t id) { return Reply{id, ErrorCode::Ok, {}, {}, {}, {}, 0}; }
   static Reply failure(std::uint64_t id, ErrorCode c, std::string msg) {
-    return Reply{id, c, std::move(msg), {}, {}, {}};
+    return Reply{id, c, std::move(msg), {}, {}, {}, 0};
   }
 };
 

@@ -35,6 +35,7 @@ fi
 BUILD_DIR="${HEED_BUILD_DIR:-$HEED_ROOT/build}"
 export BUILD_DIR
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/heed-ccache}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$HEED_ROOT}"  # cache hits across checkouts at other paths
 cmake -S "$HEED_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DHEED_SHARED_DATA="${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" >/dev/null
 cmake --build "$BUILD_DIR" -j"$(nproc)"

@@ -54,6 +54,12 @@ std::shared_ptr<const Engine> FuzzySystem::snapshot() const {
   return state_->engine;
 }
 
+std::shared_ptr<const Engine> FuzzySystem::snapshot(std::uint64_t& version) const {
+  std::lock_guard lock(state_->pointer_mutex);
+  version = state_->version;
+  return state_->engine;
+}
+
 std::uint64_t FuzzySystem::version() const {
   std::lock_guard lock(state_->pointer_mutex);
   return state_->version;

@@ -33,6 +33,8 @@ class FuzzySystem {
 
   std::shared_ptr<const Engine> snapshot() const;
   std::uint64_t version() const;  // increases by one with every accepted edit
+  // The engine and its version, read together (a frame says which edit it was computed with).
+  std::shared_ptr<const Engine> snapshot(std::uint64_t& version) const;
 
   // Replaces a term's parameters (same type) or its type and parameters.
   Status setTerm(const std::string& variable, const std::string& term, std::span<const double> params);

@@ -84,19 +84,23 @@ InterestReport InterestEstimator::evaluateOne(double x, double y, double attenti
 void InterestEstimator::evaluateOne(double x, double y, double attention,
                                     InterestReport& out) const {
   thread_local Scratch scratch;
-  const auto engine = system_.snapshot();
+  std::uint64_t version = 0;
+  const auto engine = system_.snapshot(version);
   out.track_id = 0;
   evaluateInto(*engine, scratch, x, y, attention, out);
+  out.system_version = version;
 }
 
 void InterestEstimator::evaluate(std::vector<Track>& tracks, std::vector<InterestReport>& out) const {
   thread_local Scratch scratch;
-  const auto engine = system_.snapshot();  // one engine for the whole frame
+  std::uint64_t version = 0;
+  const auto engine = system_.snapshot(version);  // one engine for the whole frame
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
     InterestReport& r = out.emplace_back();
     evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
     r.track_id = t.id;
+    r.system_version = version;
     t.interest = r.interest;
   }
 }
@@ -104,7 +108,8 @@ void InterestEstimator::evaluate(std::vector<Track>& tracks, std::vector<Interes
 void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<InterestReport>& out,
                                       std::vector<InterestReport>* spare) const {
   thread_local Scratch scratch;
-  const auto engine = system_.snapshot();  // one engine for the whole frame
+  std::uint64_t version = 0;
+  const auto engine = system_.snapshot(version);  // one engine for the whole frame
   size_t n = 0;
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
@@ -115,6 +120,7 @@ void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<In
     InterestReport& r = out[n++];
     evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
     r.track_id = t.id;
+    r.system_version = version;
     t.interest = r.interest;
   }
   if (spare) resizeReusing(out, n, *spare);  // fewer confirmed tracks: keep their buffers

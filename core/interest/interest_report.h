@@ -1,6 +1,8 @@
 #pragma once
 // Interest of one tracked person (SPEC §9): the fuzzy inputs, the crisp interest, and the
 // reasoning behind it. Plain value attached to each frame's PerceptionResult.
+#include <cstdint>
+
 #include "core/fuzzy/fuzzy_trace.h"
 
 namespace heed::core {
@@ -12,6 +14,7 @@ struct InterestReport {
   double attention = 0;    // input used (see InterestEstimator for the no-evidence rule)
   bool attention_known = false;
   double interest = 0;     // crisp ∈ [0, 1]
+  std::uint64_t system_version = 0;  // FuzzySystem::version() of the rule base used
   fuzzy::FuzzyTrace trace;
 };
 

@@ -158,6 +158,65 @@ core::Result<Command> decodeCommand(std::string_view bytes) {
   return c;
 }
 
+namespace {
+
+void toPb(const ParameterInfo& p, heed::v1::ParameterInfo* m) {
+  m->set_key(p.key);
+  m->set_type(p.type);
+  m->set_min(p.min);
+  m->set_max(p.max);
+  m->set_unit(p.unit);
+  m->set_help(p.help);
+  m->set_value(p.value);
+}
+
+ParameterInfo fromPb(const heed::v1::ParameterInfo& m) {
+  return {m.key(), m.type(), m.min(), m.max(), m.unit(), m.help(), m.value()};
+}
+
+void configToPb(const Config& c, heed::v1::Config* m) {
+  for (const auto& s : c.systems) {
+    auto* p = m->add_systems();
+    p->set_name(s.name);
+    p->set_fll(s.fll);
+    p->set_version(s.version);
+  }
+  for (const auto& [k, v] : c.parameters) (*m->mutable_parameters())[k] = v;
+  detail::toPb(c.camera, m->mutable_camera());
+  for (const auto& p : c.parameter_info) toPb(p, m->add_parameter_info());
+  for (const auto& s : c.sonar_poses) {
+    auto* p = m->add_sonar_poses();
+    p->set_x(s.x);
+    p->set_y(s.y);
+    p->set_z(s.z);
+    p->set_angle(s.angle);
+  }
+  for (const auto& s : c.skills) {
+    auto* p = m->add_skills();
+    p->set_name(s.name);
+    for (const auto& q : s.parameters) toPb(q, p->add_parameters());
+  }
+  m->set_robot(c.robot);
+}
+
+Config configFromPb(const heed::v1::Config& m) {
+  Config c;
+  for (const auto& s : m.systems()) c.systems.push_back({s.name(), s.fll(), s.version()});
+  for (const auto& [k, v] : m.parameters()) c.parameters[k] = v;
+  c.camera = detail::fromPb(m.camera());
+  for (const auto& p : m.parameter_info()) c.parameter_info.push_back(fromPb(p));
+  for (const auto& s : m.sonar_poses()) c.sonar_poses.push_back({s.x(), s.y(), s.z(), s.angle()});
+  for (const auto& s : m.skills()) {
+    SkillInfo info{s.name(), {}};
+    for (const auto& q : s.parameters()) info.parameters.push_back(fromPb(q));
+    c.skills.push_back(std::move(info));
+  }
+  c.robot = m.robot();
+  return c;
+}
+
+}  // namespace
+
 std::string encodeReply(const Reply& r) {
   heed::v1::Reply m;
   m.set_protocol_version(kProtocolVersion);
@@ -166,15 +225,9 @@ std::string encodeReply(const Reply& r) {
                                                   ? static_cast<int>(ErrorCode::Unknown)
                                                   : static_cast<int>(r.code)));
   m.set_message(r.message);
+  m.set_system_version(r.system_version);
   if (r.config) {
-    auto* c = m.mutable_config();
-    for (const auto& s : r.config->systems) {
-      auto* p = c->add_systems();
-      p->set_name(s.name);
-      p->set_fll(s.fll);
-    }
-    for (const auto& [k, v] : r.config->parameters) (*c->mutable_parameters())[k] = v;
-    detail::toPb(r.config->camera, c->mutable_camera());
+    configToPb(*r.config, m.mutable_config());
   } else if (r.pong) {
     auto* p = m.mutable_pong();
     p->set_echo_send_time(r.pong->echo_send_time);
@@ -198,12 +251,9 @@ core::Result<Reply> decodeReply(std::string_view bytes) {
   const int code = m.code();
   r.code = code >= 0 && code <= 9 ? static_cast<ErrorCode>(code) : ErrorCode::Unknown;
   r.message = m.message();
+  r.system_version = m.system_version();
   if (m.has_config()) {
-    Config c;
-    for (const auto& s : m.config().systems()) c.systems.push_back({s.name(), s.fll()});
-    for (const auto& [k, v] : m.config().parameters()) c.parameters[k] = v;
-    c.camera = detail::fromPb(m.config().camera());
-    r.config = std::move(c);
+    r.config = configFromPb(m.config());
   } else if (m.has_pong()) {
     r.pong = Pong{m.pong().echo_send_time(), m.pong().receive_time(), m.pong().send_time()};
   } else if (m.has_heartbeat()) {

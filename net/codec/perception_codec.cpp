@@ -248,6 +248,7 @@ std::string encodePerception(const core::PerceptionResult& r) {
     p->set_attention(i.attention);
     p->set_attention_known(i.attention_known);
     p->set_interest(i.interest);
+    p->set_system_version(i.system_version);
     toPb(i.trace, p->mutable_trace());
   }
   auto* t = m.mutable_timings();
@@ -342,6 +343,7 @@ core::Result<core::PerceptionResult> decodePerception(std::string_view bytes) {
     i.attention = p.attention();
     i.attention_known = p.attention_known();
     i.interest = p.interest();
+    i.system_version = p.system_version();
     i.trace = fromPb(p.trace());
     r.interest.push_back(std::move(i));
   }

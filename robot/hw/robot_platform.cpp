@@ -8,6 +8,10 @@ core::Status PlatformLimits::validate() const {
   for (double v : {max_v, max_omega, max_accel, max_alpha, radius})
     if (!std::isfinite(v) || v <= 0)
       return core::makeError("platform limits: max_v, max_omega, max_accel, max_alpha and radius must be > 0");
+  if (!(emergency_decel >= max_accel) || !(emergency_alpha >= max_alpha) ||
+      !std::isfinite(emergency_decel) || !std::isfinite(emergency_alpha))
+    return core::makeError("platform limits: emergency_decel / emergency_alpha must be finite and "
+                           "at least max_accel / max_alpha");
   if (max_v > 3.0) return core::makeError("platform limits: max_v above 3 m/s is not a mobile robot");
   return {};
 }

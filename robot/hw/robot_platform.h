@@ -42,6 +42,8 @@ struct PlatformLimits {
   double max_accel = 0.8;     // m/s²
   double max_alpha = 2.5;     // rad/s²
   double radius = 0.25;       // m, footprint (circle) for collision checks
+  double emergency_decel = 2.0;   // m/s², braking after an emergency stop
+  double emergency_alpha = 5.0;   // rad/s², the same for turning
   core::Status validate() const;
 };
 
@@ -51,6 +53,10 @@ class RobotPlatform {
   // Commanded forward speed v (m/s) and turn rate omega (rad/s); clamped to limits().
   // Error if the platform is absent or not finite values were given.
   virtual core::Status setVelocity(double v, double omega) = 0;
+  // Zero velocity at once, braking at limits().emergency_decel / emergency_alpha until
+  // standing (a platform without a hard brake falls back to setVelocity(0, 0)). A later
+  // setVelocity() ends the hard braking.
+  virtual core::Status emergencyStop() { return setVelocity(0, 0); }
   virtual core::Result<Odometry> odometry() const = 0;
   virtual core::Result<SonarScan> sonars() const = 0;
   virtual const std::vector<SonarPose>& sonarPoses() const = 0;

@@ -14,6 +14,10 @@ core::Status SimRobotPlatform::setVelocity(double v, double omega) {
   if (!world_) return absent(name());
   return world_->commandVelocity(v, omega);
 }
+core::Status SimRobotPlatform::emergencyStop() {
+  if (!world_) return absent(name());
+  return world_->emergencyStop();
+}
 core::Result<Odometry> SimRobotPlatform::odometry() const {
   if (!world_) return absent(name());
   return world_->odometry();

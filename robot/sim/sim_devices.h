@@ -16,6 +16,7 @@ class SimRobotPlatform final : public RobotPlatform {
  public:
   explicit SimRobotPlatform(std::shared_ptr<SimWorld> world);
   core::Status setVelocity(double v, double omega) override;
+  core::Status emergencyStop() override;
   core::Result<Odometry> odometry() const override;
   core::Result<SonarScan> sonars() const override;
   const std::vector<SonarPose>& sonarPoses() const override;

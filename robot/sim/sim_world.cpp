@@ -88,8 +88,10 @@ void SimWorld::stepOnce(double dt) {
   WorldState& s = *state_;
   const auto& L = scenario_.robot.limits;
   // Differential drive: accelerate towards the command within the limits.
-  s.v += std::clamp(s.cmd_v - s.v, -L.max_accel * dt, L.max_accel * dt);
-  s.w += std::clamp(s.cmd_w - s.w, -L.max_alpha * dt, L.max_alpha * dt);
+  const double accel = s.hard_brake ? L.emergency_decel : L.max_accel;
+  const double alpha = s.hard_brake ? L.emergency_alpha : L.max_alpha;
+  s.v += std::clamp(s.cmd_v - s.v, -accel * dt, accel * dt);
+  s.w += std::clamp(s.cmd_w - s.w, -alpha * dt, alpha * dt);
   auto integrate = [dt](core::Pose2D& p, double v, double w) {
     const double th = p.theta + 0.5 * w * dt;
     p.x += v * dt * std::cos(th);
@@ -190,6 +192,14 @@ core::Status SimWorld::commandVelocity(double v, double omega) {
   std::lock_guard lock(mutex_);
   state_->cmd_v = std::clamp(v, -L.max_v, L.max_v);
   state_->cmd_w = std::clamp(omega, -L.max_omega, L.max_omega);
+  state_->hard_brake = false;
+  return {};
+}
+
+core::Status SimWorld::emergencyStop() {
+  std::lock_guard lock(mutex_);
+  state_->cmd_v = state_->cmd_w = 0;
+  state_->hard_brake = true;
   return {};
 }
 

@@ -59,6 +59,7 @@ class SimWorld {
 
   // --- what the hardware interfaces do (Sim* devices call these) ----------------------
   core::Status commandVelocity(double v, double omega);
+  core::Status emergencyStop();  // zero command, braking at the emergency limits
   Odometry odometry() const;
   SonarScan sonars() const;  // ray-cast now, noisy, deterministic per (seed, time)
   const std::vector<SonarPose>& sonarPoses() const { return sonar_poses_; }

@@ -18,6 +18,7 @@ struct WorldState {
   std::vector<PersonScript> scripts;
   core::Pose2D pose, odom;
   double v = 0, w = 0, cmd_v = 0, cmd_w = 0, odom_v = 0, odom_w = 0;
+  bool hard_brake = false;  // emergency stop: brake at the emergency limits
   double scale_v = 1, scale_w = 1;
   std::mt19937_64 rng;
   core::PtuAngles ptu, ptu_target;

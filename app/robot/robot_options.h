@@ -1,0 +1,37 @@
+#pragma once
+// heed-robot's command line: where the robot's input comes from (simulator, replay), how it
+// listens (endpoints, CURVE keys), what it records and which skill it starts with.
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace heed::app::robot {
+
+struct RobotCommandLine {
+  std::string sim;             // scenario file or shipped name
+  bool fast = false;
+  double duration = 0;         // s
+  unsigned long long seed = 0;
+  std::map<std::string, std::string> set;  // scenario parameters
+  std::string replay;          // .mcap
+  bool loop = false;
+  double rate = 1.0;           // replay speed
+  std::string telemetry = "tcp://127.0.0.1:7701";
+  std::string commands = "tcp://127.0.0.1:7702";
+  std::string keys;            // server key pair file
+  std::string authorized_keys; // client public keys
+  std::string record;          // .mcap
+  std::string skill;           // started at launch
+  std::string interest;        // interest rule base (FLL)
+  std::string align;           // Align Robot To PTU rule base (FLL)
+  double control_rate = 15;
+  double watchdog = 0.5;
+  double maps_rate = 5, image_rate = 10;
+  std::string keygen_out;      // keygen sub-command
+};
+
+// Defines every option on `app` (and the keygen sub-command), writing into `cl`.
+void defineOptions(CLI::App& app, RobotCommandLine& cl);
+
+}  // namespace heed::app::robot

@@ -1,0 +1,81 @@
+#include "robot/behaviours/approach_target.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace heed::robot {
+
+VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d& target,
+                                  const SonarScan& scan, const std::vector<SonarPose>& poses,
+                                  const PlatformLimits& lim) {
+  const double dist = target.norm();
+  const double gap = dist - p.keep;
+  Eigen::Vector2d force = dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract *
+                                                        std::clamp(gap, -1.0, 1.0))
+                                      : Eigen::Vector2d::Zero();
+  double front_clearance = scan.max_range;  // nearest return within ±45° of the heading
+  const std::size_t n = std::min(scan.ranges.size(), poses.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges[i];
+    const Eigen::Vector2d dir(std::cos(poses[i].angle), std::sin(poses[i].angle));
+    if (std::abs(std::remainder(poses[i].angle, 2 * std::numbers::pi)) <= std::numbers::pi / 4)
+      front_clearance = std::min(front_clearance, r);
+    if (r >= p.influence || r <= 0) continue;
+    const double push = p.k_repel * (1.0 / r - 1.0 / p.influence);
+    force -= dir * push;
+  }
+  VelocityCommand c;
+  if (force.norm() < 1e-6) return c;
+  const double heading = std::atan2(force.y(), force.x());
+  c.omega = std::clamp(p.k_turn * heading, -lim.max_omega, lim.max_omega);
+  // Forward only while the force points ahead; slower as the gap closes.
+  const double ahead = std::max(0.0, std::cos(heading));
+  c.v = std::min({p.max_v, lim.max_v, std::max(0.0, gap)}) * ahead * std::min(1.0, force.norm());
+  // Braking distance to the safety margin: v²/(2a) must fit in the clearance left.
+  const double room = std::max(0.0, front_clearance - p.safety);
+  c.v = std::min(c.v, std::sqrt(2.0 * p.max_accel * room));
+  if (front_clearance <= p.safety) c.v = 0;
+  return c;
+}
+
+ApproachTarget::ApproachTarget(RobotPlatform& platform, double rate_hz)
+    : Behaviour("ApproachTarget", {"behaviour.approach_target"}, rate_hz), platform_(platform) {}
+
+bool ApproachTarget::onActivate(const AgentMessage& m, double) {
+  ApproachParams d;
+  p_.keep = std::max(0.0, m.number("keep", d.keep));
+  p_.max_v = std::clamp(m.number("max_v", d.max_v), 0.0, platform_.limits().max_v);
+  p_.safety = std::max(0.1, m.number("safety", d.safety));
+  target_ = {m.number("x", 0), m.number("y", 0)};
+  v_ = 0;
+  last_ = -1;
+  return target_.allFinite();
+}
+
+void ApproachTarget::onMessage(const AgentMessage& m) {
+  if (m.type != msg::kApproach) return;
+  target_ = {m.number("x", target_.x()), m.number("y", target_.y())};
+  p_.keep = std::max(0.0, m.number("keep", p_.keep));
+}
+
+void ApproachTarget::onDeactivate() {
+  v_ = 0;
+  (void)platform_.setVelocity(0, 0);
+}
+
+void ApproachTarget::onTick(double now) {
+  auto odo = platform_.odometry();
+  auto scan = platform_.sonars();
+  if (!odo) return fail(odo.message());
+  if (!scan) return fail(scan.message());
+  const Eigen::Vector2d t = core::odomToBase2D(odo->pose, target_);
+  VelocityCommand c = forceFieldCommand(p_, t, *scan, platform_.sonarPoses(), platform_.limits());
+  const double dt = last_ < 0 ? 1.0 / rate() : std::clamp(now - last_, 0.0, 0.5);
+  last_ = now;
+  v_ = std::clamp(c.v, v_ - p_.max_accel * dt, v_ + p_.max_accel * dt);
+  if (c.v == 0) v_ = std::min(v_, c.v);  // an obstacle inside the margin: stop now
+  (void)platform_.setVelocity(v_, c.omega);
+}
+
+}  // namespace heed::robot

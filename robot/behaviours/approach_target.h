@@ -1,0 +1,49 @@
+#pragma once
+// Approach Target (multi-agent paper §3): drives to a point in odom with a virtual force
+// field — attraction to the target, repulsion from every sonar return nearer than the
+// influence radius — under the behaviour's speed and acceleration limits (and the platform's).
+// It stops `keep` metres short of the target and never drives on when an obstacle is nearer
+// than `safety` in the direction of motion. Activate / Approach numbers: x, y (m, odom), keep
+// (m); Activate also: max_v (m/s), safety (m).
+#include "robot/behaviours/behaviour.h"
+#include "robot/hw/robot_platform.h"
+
+namespace heed::robot {
+
+struct ApproachParams {
+  double keep = 0.8;        // m, distance to stop short of the target
+  double max_v = 0.5;       // m/s
+  double max_accel = 0.5;   // m/s²
+  double safety = 0.5;      // m, closest approach to an obstacle (sonar range)
+  double influence = 1.2;   // m, sonar returns nearer than this repel
+  double k_attract = 1.0;
+  double k_repel = 0.35;
+  double k_turn = 1.8;      // rad/s per rad of heading error
+};
+
+struct VelocityCommand {
+  double v = 0, omega = 0;
+};
+
+// One step of the field for a target at `target` (base_link) and a sonar scan: the command
+// before the acceleration limit. Pure; used by the behaviour and its tests.
+VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d& target,
+                                  const SonarScan& scan, const std::vector<SonarPose>& poses,
+                                  const PlatformLimits& limits);
+
+class ApproachTarget final : public Behaviour {
+ public:
+  explicit ApproachTarget(RobotPlatform& platform, double rate_hz = 15);
+
+ private:
+  bool onActivate(const AgentMessage& m, double now) override;
+  void onMessage(const AgentMessage& m) override;
+  void onDeactivate() override;
+  void onTick(double now) override;
+  RobotPlatform& platform_;
+  ApproachParams p_;
+  Eigen::Vector2d target_{0, 0};
+  double v_ = 0, last_ = -1;
+};
+
+}  // namespace heed::robot

@@ -1,0 +1,52 @@
+#include "robot/behaviours/pdetector_tracker.h"
+
+namespace heed::robot {
+
+PDetectorTracker::PDetectorTracker(FrameSource source, core::PerceptionPipeline pipeline,
+                                   double rate_hz)
+    : Agent("PDetectorTracker", {"perception.source"}, rate_hz), source_(std::move(source)),
+      pipeline_(std::move(pipeline)) {}
+
+std::string PDetectorTracker::lastError() const {
+  std::lock_guard lk(mu_);
+  return last_error_;
+}
+
+std::uint64_t PDetectorTracker::frames() const {
+  std::lock_guard lk(mu_);
+  return frames_;
+}
+
+std::uint64_t PDetectorTracker::failures() const {
+  std::lock_guard lk(mu_);
+  return failures_;
+}
+
+void PDetectorTracker::resetTracks() { pipeline_.reset(); }
+
+void PDetectorTracker::handle(const AgentMessage& m) {
+  if (m.type == "Reset") resetTracks();
+}
+
+void PDetectorTracker::tick(double now) {
+  auto frame = source_();
+  auto fail = [&](const std::string& why) {
+    std::lock_guard lk(mu_);
+    ++failures_;
+    last_error_ = why;
+  };
+  if (!frame) return fail(frame.message());
+  auto result = std::make_shared<core::PerceptionResult>();
+  if (auto st = pipeline_.process(*frame, *result); !st) return fail(st.message());
+  {
+    std::lock_guard lk(mu_);
+    ++frames_;
+    last_error_.clear();
+  }
+  if (observer_) observer_(*frame, *result);
+  AgentMessage m = message(msg::kPerception, now);
+  m.perception = std::move(result);
+  sendTo("perception", std::move(m));
+}
+
+}  // namespace heed::robot
