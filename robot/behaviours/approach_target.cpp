@@ -19,6 +19,8 @@ VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
     const Eigen::Vector2d dir(std::cos(poses[i].angle), std::sin(poses[i].angle));
+    const Eigen::Vector2d hit = Eigen::Vector2d(poses[i].x, poses[i].y) + r * dir;
+    if (r < scan.max_range && (hit - target).norm() < p.target_radius) continue;
     if (std::abs(std::remainder(poses[i].angle, 2 * std::numbers::pi)) <= std::numbers::pi / 4)
       front_clearance = std::min(front_clearance, r);
     if (r >= p.influence || r <= 0) continue;
@@ -29,9 +31,10 @@ VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d
   if (force.norm() < 1e-6) return c;
   const double heading = std::atan2(force.y(), force.x());
   c.omega = std::clamp(p.k_turn * heading, -lim.max_omega, lim.max_omega);
-  // Forward only while the force points ahead; slower as the gap closes.
+  // Forward only while the force points ahead; on a braking profile that ends at the gap
+  // (v² = 2·a·gap), so the robot arrives in finite time instead of creeping up.
   const double ahead = std::max(0.0, std::cos(heading));
-  c.v = std::min({p.max_v, lim.max_v, std::max(0.0, gap)}) * ahead * std::min(1.0, force.norm());
+  c.v = std::min({p.max_v, lim.max_v, std::sqrt(2.0 * p.max_accel * std::max(0.0, gap))}) * ahead;
   // Braking distance to the safety margin: v²/(2a) must fit in the clearance left.
   const double room = std::max(0.0, front_clearance - p.safety);
   c.v = std::min(c.v, std::sqrt(2.0 * p.max_accel * room));

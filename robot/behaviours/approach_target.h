@@ -3,7 +3,9 @@
 // field — attraction to the target, repulsion from every sonar return nearer than the
 // influence radius — under the behaviour's speed and acceleration limits (and the platform's).
 // It stops `keep` metres short of the target and never drives on when an obstacle is nearer
-// than `safety` in the direction of motion. Activate / Approach numbers: x, y (m, odom), keep
+// than `safety` in the direction of motion. Sonar returns within target_radius of the target
+// are the target itself (the person being followed): they neither repel nor stop the robot —
+// `keep` is what keeps it away from them. Activate / Approach numbers: x, y (m, odom), keep
 // (m); Activate also: max_v (m/s), safety (m).
 #include "robot/behaviours/behaviour.h"
 #include "robot/hw/robot_platform.h"
@@ -19,6 +21,7 @@ struct ApproachParams {
   double k_attract = 1.0;
   double k_repel = 0.35;
   double k_turn = 1.8;      // rad/s per rad of heading error
+  double target_radius = 0.45;  // m, returns this near the target belong to it
 };
 
 struct VelocityCommand {

@@ -28,7 +28,7 @@ const Waypoint* PersonScript::active() const {
 void PersonScript::advance(double t, double dt, const Eigen::Vector3d& camera) {
   const Eigen::Vector2d camera_xy = camera.head<2>();
   const auto& path = spec_->path;
-  s_.present = t >= spec_->start_time;
+  s_.present = t >= spec_->start_time && t < spec_->end_time;
   s_.vel.setZero();
   s_.walking = false;
   if (!s_.present || path.empty()) return;

@@ -77,6 +77,7 @@ struct PersonSpec {
   Eigen::Vector3f shoes{0.1f, 0.1f, 0.1f};
   Eigen::Vector2d start{0, 0};
   double start_time = 0;         // s, appears (and starts walking) then
+  double end_time = 1e30;        // s, leaves the scene then (as through the door)
   double start_facing = 0;       // rad in odom (used until the first waypoint decides)
   bool loop = false;             // walk the path again and again
   bool interact = false;         // initial wants-to-interact label

@@ -517,7 +517,7 @@ core::Status ScenarioReader::handlePerson(const Line& line) {
     }
   }
   std::vector<std::string> keys = {"height", "width", "face", "flip", "tint", "hair", "shoes", "x", "y",
-                                   "start_time", "facing", "loop", "interact", "look"};
+                                   "start_time", "end_time", "facing", "loop", "interact", "look"};
   keys = plus(plus(keys, materialKeys("shirt")), materialKeys("pants"));
   if (auto st = checkKeys(l, keys, 1); !st) return st;
   auto n = name(l);
@@ -530,13 +530,15 @@ core::Status ScenarioReader::handlePerson(const Line& line) {
   p.shirt.color = {0.2f, 0.3f, 0.6f};
   p.pants.color = {0.15f, 0.15f, 0.2f};
   for (auto st : {num(l, "height", p.height), num(l, "width", p.width), num(l, "x", p.start.x(), true),
-                  num(l, "y", p.start.y(), true), num(l, "start_time", p.start_time),
+                  num(l, "y", p.start.y(), true), num(l, "start_time", p.start_time), num(l, "end_time", p.end_time),
                   num(l, "facing", p.start_facing, false, kDeg), flag(l, "flip", p.face_flip),
                   flag(l, "loop", p.loop), flag(l, "interact", p.interact), flag(l, "look", p.look_at_robot),
                   colour(l, "tint", p.face_tint), colour(l, "hair", p.hair), colour(l, "shoes", p.shoes),
                   material(l, "shirt", p.shirt), material(l, "pants", p.pants),
                   texture(l, "face", p.face, {"", "../faces", "faces"})})
     if (!st) return st;
+  if (!(p.end_time > p.start_time))
+    return makeError(l.where() + "person '" + p.name + "': end_time must come after start_time");
   if (p.height < 1.4 || p.height > 2.1)
     return makeError(l.where() + "person '" + p.name + "' height " + std::to_string(p.height) +
                      " m is outside 1.4 … 2.1 m");

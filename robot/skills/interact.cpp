@@ -1,5 +1,7 @@
 #include "robot/skills/interact.h"
 
+#include <cstdio>
+
 #include "robot/skills/person_target.h"
 
 namespace heed::robot {
@@ -14,7 +16,12 @@ const char* serviceOf(Interact::Phase p) {
   }
   return "";
 }
-std::string fmt(double v) { return std::to_string(v).substr(0, 4); }
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+constexpr double kArrived = 0.05;  // m: Follow Person has brought the robot near enough
 }  // namespace
 
 const char* Interact::toString(Phase p) {
@@ -95,8 +102,9 @@ void Interact::onPerception(const core::PerceptionResult& r) {
   const double d = t->base.norm();
   if (phase_ == Phase::Face && d > number("far"))
     enter(Phase::Follow, r.stamp, "person at " + fmt(d) + " m, beyond " + fmt(number("far")) + " m");
-  else if (phase_ == Phase::Follow && d <= number("near") + 0.05)
-    enter(Phase::Face, r.stamp, "person at " + fmt(d) + " m, within " + fmt(number("near")) + " m");
+  else if (phase_ == Phase::Follow && d <= number("near") + kArrived)
+    enter(Phase::Face, r.stamp,
+          "person at " + fmt(d) + " m, within " + fmt(number("near") + kArrived) + " m");
 }
 
 }  // namespace heed::robot
