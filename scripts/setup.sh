@@ -7,7 +7,7 @@ export HEED_ROOT
 
 HEED_PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
-  qt6-base-dev qt6-charts-dev libgl-dev
+  qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev
   libopencv-dev opencv-data libeigen3-dev
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler libzstd-dev
   libcli11-dev nlohmann-json3-dev

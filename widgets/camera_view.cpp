@@ -1,0 +1,187 @@
+#include "widgets/camera_view.h"
+
+#include <algorithm>
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+
+#include "widgets/colormap.h"
+#include "widgets/cv_image.h"
+#include "widgets/track_palette.h"
+
+namespace heed::widgets {
+
+namespace {
+
+QPen pen(const QColor& c, double w, Qt::PenStyle s = Qt::SolidLine) { return QPen(c, w, s); }
+
+void labelBox(QPainter& p, const QPointF& bottom_left, const QString& text, const QColor& fill) {
+  const QFontMetricsF fm(p.font());
+  const QRectF box(bottom_left.x(), bottom_left.y() - fm.height() - 2,
+                   fm.horizontalAdvance(text) + 8, fm.height() + 2);
+  p.fillRect(box, fill);
+  p.setPen(fill.lightness() > 150 ? Qt::black : Qt::white);
+  p.drawText(box, Qt::AlignCenter, text);
+}
+
+}  // namespace
+
+CameraView::CameraView(QWidget* parent) : QWidget(parent) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setMinimumSize(160, 120);
+}
+
+void CameraView::setImage(const cv::Mat& bgr) { setQImage(toQImage(bgr)); }
+
+void CameraView::setQImage(const QImage& image) {
+  image_ = image;
+  update();
+}
+
+void CameraView::setPerception(const std::vector<core::PersonCandidate>& candidates,
+                               const std::vector<core::Track>& tracks,
+                               const std::vector<core::FaceCrop>& faces) {
+  candidates_ = candidates;
+  tracks_ = tracks;
+  faces_ = faces;
+  update();
+}
+
+void CameraView::setResult(const core::PerceptionResult& result) {
+  setPerception(result.candidates, result.tracks, result.faces);
+}
+
+void CameraView::selectPerson(int track_id) {
+  selected_ = track_id;
+  update();
+}
+
+QRectF CameraView::imageRect() const {
+  if (image_.isNull()) return QRectF(rect());
+  const QSizeF s = QSizeF(image_.size()).scaled(QSizeF(size()), Qt::KeepAspectRatio);
+  return {(width() - s.width()) / 2, (height() - s.height()) / 2, s.width(), s.height()};
+}
+
+QPointF CameraView::toWidget(const QPointF& px) const {
+  if (image_.isNull()) return px;
+  const QRectF r = imageRect();
+  return {r.left() + px.x() * r.width() / image_.width(), r.top() + px.y() * r.height() / image_.height()};
+}
+
+QPointF CameraView::toImage(const QPointF& w) const {
+  if (image_.isNull()) return w;
+  const QRectF r = imageRect();
+  return {(w.x() - r.left()) * image_.width() / r.width(), (w.y() - r.top()) * image_.height() / r.height()};
+}
+
+QRectF CameraView::toWidget(const cv::Rect& r) const {
+  return QRectF(toWidget(QPointF(r.x, r.y)), toWidget(QPointF(r.x + r.width, r.y + r.height)));
+}
+
+int CameraView::personAt(const QPointF& widget_px) const {
+  const QPointF px = toImage(widget_px);
+  int best = -1;
+  double best_area = 0;
+  for (const auto& t : tracks_) {
+    const QRectF box(t.bbox.x, t.bbox.y, t.bbox.width, t.bbox.height);
+    const double area = box.width() * box.height();
+    if (box.isEmpty() || !box.contains(px)) continue;
+    if (best < 0 || area < best_area) best = t.id, best_area = area;
+  }
+  return best;
+}
+
+void CameraView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(24, 24, 26));
+  if (image_.isNull()) {
+    p.setPen(Qt::lightGray);
+    p.drawText(rect(), Qt::AlignCenter, tr("no image yet"));
+    return;
+  }
+  p.setRenderHint(QPainter::SmoothPixmapTransform);
+  p.drawImage(imageRect(), image_);
+  p.setRenderHint(QPainter::Antialiasing);
+  drawCandidates(p);
+  for (const auto& t : tracks_)
+    if (t.id != selected_) drawTrack(p, t);
+  for (const auto& t : tracks_)  // the selected person on top
+    if (t.id == selected_) drawTrack(p, t);
+}
+
+void CameraView::drawCandidates(QPainter& p) const {
+  for (size_t i = 0; i < candidates_.size(); ++i) {
+    const core::PersonCandidate& c = candidates_[i];
+    // Candidates that became a track are drawn with the track; the rest dashed white.
+    const bool tracked = std::any_of(tracks_.begin(), tracks_.end(), [&](const core::Track& t) {
+      return t.matched && t.candidate_index == static_cast<int>(i);
+    });
+    if (!tracked && c.bbox.area() > 0) {
+      p.setPen(pen(QColor(255, 255, 255, 200), 1.2, Qt::DashLine));
+      p.setBrush(Qt::NoBrush);
+      p.drawRect(toWidget(c.bbox));
+    }
+    if (c.head_roi.area() > 0) {  // where the face was (or will be) looked for
+      p.setPen(pen(QColor(255, 215, 0), 1.2, Qt::DotLine));
+      p.drawRect(toWidget(c.head_roi));
+    }
+    if (c.face && c.face_rect.area() > 0) {
+      p.setPen(pen(QColor(60, 230, 60), 2.2));
+      p.drawRect(toWidget(c.face_rect));
+    }
+  }
+  for (const auto& f : faces_) {
+    if (f.rect.area() <= 0) continue;
+    p.setPen(pen(QColor(60, 230, 60), 2.2));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(toWidget(f.rect));
+  }
+}
+
+void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
+  if (t.bbox.area() <= 0) return;
+  const QColor colour = trackColor(t.id);
+  const bool selected = t.id == selected_;
+  const QRectF box = toWidget(t.bbox);
+  const bool lost = t.state == core::TrackState::Lost;
+  p.setBrush(Qt::NoBrush);
+  if (selected) {
+    p.setPen(pen(Qt::white, 5));
+    p.drawRect(box);
+  }
+  p.setPen(pen(colour, selected ? 3 : 2, lost ? Qt::DashLine : Qt::SolidLine));
+  p.drawRect(box);
+  const QString state = QString::fromLatin1(core::toString(t.state)).toLower();
+  labelBox(p, box.topLeft(), QStringLiteral("#%1 %2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1), colour);
+  // Interest bar along the bottom edge of the box: the crisp interest of the fuzzy system.
+  const double bar_w = std::max(48.0, box.width());
+  const QRectF bar(box.left(), box.bottom() + 3, bar_w, 9);
+  p.setPen(pen(Qt::black, 1));
+  p.setBrush(QColor(0, 0, 0, 170));
+  p.drawRect(bar);
+  if (t.interest >= 0) {
+    p.setBrush(QColor::fromRgb(Colormap(ColormapKind::Viridis).at(t.interest)));
+    p.setPen(Qt::NoPen);
+    p.drawRect(QRectF(bar.left() + 1, bar.top() + 1, (bar.width() - 2) * std::min(1.0, t.interest), bar.height() - 2));
+  }
+  const QString text = t.interest >= 0 ? QStringLiteral("interest %1").arg(t.interest, 0, 'f', 2)
+                                       : tr("interest —");
+  QFont small = p.font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  p.save();
+  p.setFont(small);
+  labelBox(p, QPointF(bar.left(), bar.bottom() + QFontMetricsF(small).height() + 3), text, QColor(0, 0, 0, 170));
+  p.restore();
+}
+
+void CameraView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  const int id = personAt(event->position());
+  if (id < 0) return;
+  selectPerson(id);
+  emit personSelected(id);
+}
+
+}  // namespace heed::widgets

@@ -1,0 +1,43 @@
+#pragma once
+// The output side of a Mamdani evaluation: the output variable's terms (outlines), each
+// consequent clipped at the degree its rules reached (filled), the aggregated output set (the
+// possibility distribution, thick) and the centroid as a vertical line with its value.
+// GUI thread only.
+#include <vector>
+
+#include <QWidget>
+
+#include "core/fuzzy/fuzzy_trace.h"
+#include "core/fuzzy/variable.h"
+
+namespace heed::widgets {
+
+class OutputSetPlot : public QWidget {
+  Q_OBJECT
+ public:
+  explicit OutputSetPlot(QWidget* parent = nullptr);
+
+  void setVariable(const core::fuzzy::OutputVariable& variable);
+  void setTrace(const core::fuzzy::OutputTrace& trace);
+  void clearTrace();
+  QRectF plotRect() const;
+  QPointF toWidget(double x, double degree) const;
+  double centroid() const { return trace_.crisp; }
+
+  QSize sizeHint() const override { return {360, 170}; }
+  QSize minimumSizeHint() const override { return {200, 120}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  void drawAxes(QPainter& p) const;
+  void drawClipped(QPainter& p) const;
+  void drawAggregated(QPainter& p) const;
+
+  core::fuzzy::OutputVariable variable_;
+  core::fuzzy::OutputTrace trace_;
+  bool has_trace_ = false;
+};
+
+}  // namespace heed::widgets
