@@ -248,7 +248,10 @@ void MembershipPlot::mouseMoveEvent(QMouseEvent* event) {
     return;
   }
   auto& term = terms_[size_t(selected_)];
-  const auto params = moveVertex(term, drag_vertex_, toValue(event->position().x()), minimum_, maximum_);
+  // Dragged values land on a round step (about 1/500 of the range): 2.5, not 2.49932.
+  const double step = std::pow(10.0, std::floor(std::log10((maximum_ - minimum_) / 500.0)));
+  const double x = std::round(toValue(event->position().x()) / step) * step;
+  const auto params = moveVertex(term, drag_vertex_, x, minimum_, maximum_);
   term = withParameters(term, params);
   update();
   emit termDragged(selected_, params);

@@ -1,0 +1,120 @@
+// The inspector shows the selected person's reasoning from a real interest.fll evaluation:
+// inputs on their membership functions, every rule's firing strength, the output set and
+// its centroid, and the interest history.
+#include <QtTest>
+
+#include <QLineSeries>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+
+#include "core/interest/interest_estimator.h"
+#include "widgets/fuzzy_inspector.h"
+#include "widgets/interest_history_chart.h"
+#include "widgets/membership_plot.h"
+#include "widgets/output_set_plot.h"
+#include "widgets/rule_table_model.h"
+
+using namespace heed::widgets;
+using namespace heed::core;
+
+class TestFuzzyInspector : public QObject {
+  Q_OBJECT
+  std::optional<InterestEstimator> estimator_;
+
+  InterestReport report(int id, double x, double y, double attention) {
+    InterestReport r = estimator_->evaluateOne(x, y, attention);
+    r.track_id = id;
+    return r;
+  }
+
+ private slots:
+  void initTestCase() {
+    auto e = InterestEstimator::fromFile(InterestEstimator::defaultPath());
+    QVERIFY2(e.ok(), e.ok() ? "" : e.message().c_str());
+    estimator_.emplace(std::move(e).value());
+  }
+
+  void selectedPerson_showsInputsRulesAndCentroid() {
+    FuzzyInspector view;
+    view.resize(1000, 700);
+    view.setSystem(estimator_->system().snapshot()->spec());
+    const InterestReport near = report(3, 1.2, 0.1, 0.9);
+    view.setReports(10.0, {near, report(4, 4.0, -2.0, 0.1)});
+    view.selectPerson(3);
+    QCOMPARE(view.inputPlots().size(), size_t(3));
+    QVERIFY2(view.summary().contains(QStringLiteral("#3")), qPrintable(view.summary()));
+    QVERIFY(view.summary().contains(QString::number(near.interest, 'f', 3)));
+    // Every rule listed, strongest first, the count of firing rules stated.
+    QCOMPARE(view.rules()->ruleCount(), 27);
+    int firing = 0;
+    double strongest = 0;
+    for (const auto& r : near.trace.rules) firing += r.firing > 0, strongest = std::max(strongest, r.firing);
+    QCOMPARE(view.rules()->activeRules(), firing);
+    const QModelIndex top = view.ruleTable()->model()->index(0, RuleTableModel::Firing);
+    QCOMPARE(top.data(Qt::UserRole).toDouble(), strongest);
+    QCOMPARE(view.outputPlot()->centroid(), near.interest);
+  }
+
+  void centroidLine_isDrawnAtTheCrispValue() {
+    FuzzyInspector view;
+    view.resize(1000, 700);
+    view.setSystem(estimator_->system().snapshot()->spec());
+    const InterestReport r = report(1, 1.0, 0.0, 0.95);
+    view.setReports(1.0, {r});
+    view.selectPerson(1);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    OutputSetPlot* out = view.outputPlot();
+    const QImage img = out->grab().toImage();
+    const QPointF at = out->toWidget(r.interest, 0.5);
+    bool red = false;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const QColor c(img.pixel(static_cast<int>(at.x()) + dx, static_cast<int>(at.y())));
+      red = red || (c.red() > 150 && c.green() < 80 && c.blue() < 80);
+    }
+    QVERIFY(red);
+  }
+
+  void inputLine_marksTheInputValue() {
+    FuzzyInspector view;
+    view.resize(1000, 700);
+    view.setSystem(estimator_->system().snapshot()->spec());
+    view.setReports(1.0, {report(1, 2.0, 0.0, 0.5)});
+    view.selectPerson(1);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    MembershipPlot* distance = view.inputPlots()[0];
+    const QImage img = distance->grab().toImage();
+    const QPointF at = distance->toWidget(2.0, 0.25);  // the dashed line's first dash
+    bool red = false;
+    for (int dy = -2; dy <= 2 && !red; ++dy) {
+      const QColor c(img.pixel(static_cast<int>(std::lround(at.x())), static_cast<int>(at.y()) + dy));
+      red = c.red() > 150 && c.green() < 90 && c.blue() < 90;
+    }
+    QVERIFY(red);
+  }
+
+  void unconfirmedPerson_saysSo() {
+    FuzzyInspector view;
+    view.setSystem(estimator_->system().snapshot()->spec());
+    view.setReports(1.0, {report(1, 2.0, 0.0, 0.5)});
+    view.selectPerson(9);
+    QVERIFY2(view.summary().contains(QStringLiteral("not a confirmed person")), qPrintable(view.summary()));
+    QCOMPARE(view.rules()->ruleCount(), 0);
+  }
+
+  void history_keepsOneSeriesPerPersonWithinTheWindow() {
+    InterestHistoryChart chart;
+    chart.setWindow(10);
+    for (int i = 0; i <= 30; ++i) {
+      chart.addSample(1, i, 0.5);
+      if (i < 5) chart.addSample(2, i, 0.2);
+    }
+    QCOMPARE(chart.seriesCount(), 1);  // #2's samples all left the window
+    QCOMPARE(chart.series(1)->count(), 11);
+    QCOMPARE(chart.series(1)->at(0).x(), 20.0);
+  }
+};
+
+QTEST_MAIN(TestFuzzyInspector)
+#include "tst_fuzzy_inspector.moc"

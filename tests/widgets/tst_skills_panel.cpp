@@ -1,0 +1,98 @@
+// The skills panel: buttons disabled while the link is down (never the emergency stop), Look
+// For Person sends its defaults, person skills carry the selected track, command states show.
+#include <QtTest>
+
+#include <QLineEdit>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSignalSpy>
+
+#include "widgets/skills_panel.h"
+
+using namespace heed::widgets;
+
+using Params = QMap<QString, QString>;
+Q_DECLARE_METATYPE(Params)
+
+class TestSkillsPanel : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { qRegisterMetaType<Params>(); }
+
+  void linkDown_disablesTheSkillsButNotTheEmergencyStop() {
+    SkillsPanel panel;
+    panel.setSelectedPerson(3);
+    panel.setLinkUp(false);
+    for (const SkillSpec& s : skillSpecs()) QVERIFY2(!panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    QVERIFY(!panel.stopButton()->isEnabled());
+    QVERIFY(panel.emergencyButton()->isEnabled());
+    panel.setLinkUp(true);
+    for (const SkillSpec& s : skillSpecs()) QVERIFY2(panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    QVERIFY(panel.stopButton()->isEnabled());
+  }
+
+  void lookForPerson_emitsStartSkillWithTheDefaults() {
+    SkillsPanel panel;
+    panel.setLinkUp(true);
+    QSignalSpy spy(&panel, &SkillsPanel::startSkill);
+    QTest::mouseClick(panel.skillButton(QStringLiteral("LookForPerson")), Qt::LeftButton);
+    QCOMPARE(spy.count(), 1);
+    const auto args = spy.takeFirst();
+    QCOMPARE(args.at(0).toString(), QStringLiteral("LookForPerson"));
+    const auto params = args.at(1).value<Params>();
+    QCOMPARE(params.value(QStringLiteral("max_distance")), QStringLiteral("2.0"));
+    QCOMPARE(params.value(QStringLiteral("sweep_deg")), QStringLiteral("60"));
+    QVERIFY(!params.contains(QStringLiteral("track_id")));
+    QVERIFY2(panel.commandText(QStringLiteral("LookForPerson")).contains(QStringLiteral("pending")),
+             qPrintable(panel.commandText(QStringLiteral("LookForPerson"))));
+  }
+
+  void personSkills_needASelection_andCarryItsTrack() {
+    SkillsPanel panel;
+    panel.setLinkUp(true);
+    QVERIFY(!panel.skillButton(QStringLiteral("FollowPerson"))->isEnabled());
+    panel.setSelectedPerson(12);
+    QSignalSpy spy(&panel, &SkillsPanel::startSkill);
+    panel.parameterEdit(QStringLiteral("FollowPerson"), QStringLiteral("distance"))->setText(QStringLiteral("1.2"));
+    QTest::mouseClick(panel.skillButton(QStringLiteral("FollowPerson")), Qt::LeftButton);
+    const auto params = spy.takeFirst().at(1).value<Params>();
+    QCOMPARE(params.value(QStringLiteral("track_id")), QStringLiteral("12"));
+    QCOMPARE(params.value(QStringLiteral("distance")), QStringLiteral("1.2"));
+  }
+
+  void commandStates_showOkAndTheRefusalMessage() {
+    SkillsPanel panel;
+    panel.setCommandState(QStringLiteral("FacePerson"), CommandState::Refused, QStringLiteral("no track 12"));
+    QVERIFY(panel.commandText(QStringLiteral("FacePerson")).contains(QStringLiteral("refused: no track 12")));
+    panel.setCommandState(SkillsPanel::kStop, CommandState::Ok);
+    QVERIFY(panel.commandText(SkillsPanel::kStop).contains(QStringLiteral("ok")));
+  }
+
+  void emergencyButton_engagesThenReleases() {
+    SkillsPanel panel;
+    QSignalSpy spy(&panel, &SkillsPanel::emergencyStop);
+    QTest::mouseClick(panel.emergencyButton(), Qt::LeftButton);
+    QCOMPARE(spy.takeFirst().at(0).toBool(), true);
+    panel.setEmergencyStopEngaged(true);
+    QVERIFY(panel.emergencyButton()->text().contains(QStringLiteral("RELEASE")));
+    QTest::mouseClick(panel.emergencyButton(), Qt::LeftButton);
+    QCOMPARE(spy.takeFirst().at(0).toBool(), false);
+  }
+
+  void space_engagesTheEmergencyStop() {
+    SkillsPanel panel;
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowActive(&panel));
+    QCOMPARE(panel.emergencyShortcut()->key(), QKeySequence(Qt::Key_Space));
+    QSignalSpy spy(&panel, &SkillsPanel::emergencyStop);
+    QTest::keyClick(&panel, Qt::Key_Space);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.takeFirst().at(0).toBool(), true);
+    panel.setEmergencyStopEngaged(true);
+    QTest::keyClick(&panel, Qt::Key_Space);  // never releases
+    QCOMPARE(spy.takeFirst().at(0).toBool(), true);
+  }
+};
+
+QTEST_MAIN(TestSkillsPanel)
+#include "tst_skills_panel.moc"
