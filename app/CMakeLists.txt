@@ -5,7 +5,8 @@ target_link_libraries(heed_app_common PRIVATE heed_warnings)
 # Thin mains: app/<tool>/*.cpp builds the executable heed-<tool>.
 file(GLOB HEED_APPS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${HEED_APPS})
-  if(IS_DIRECTORY ${dir} AND NOT dir MATCHES "/common$")
+  if(IS_DIRECTORY ${dir} AND NOT dir MATCHES "/common$" AND
+     (HEED_BUILD_CONSOLE OR NOT dir MATCHES "/console$"))
     get_filename_component(tool ${dir} NAME)
     file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(srcs)

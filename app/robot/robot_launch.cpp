@@ -5,11 +5,11 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 #include <opencv2/core/utils/logger.hpp>
 
+#include "app/common/resource_dir.h"
 #include "app/robot/robot_options.h"
 #include "core/interest/interest_estimator.h"
 #include "net/transport/security.h"
@@ -22,22 +22,10 @@ namespace heed::app::robot {
 
 namespace {
 
-namespace fs = std::filesystem;
 namespace hr = heed::robot;
 
 std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop = true; }
-
-// The shipped resources: beside an installed binary (PREFIX/share/heed), else the source tree's.
-std::string resourcesDir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "heed";
-    if (fs::is_directory(installed / "fuzzy", ec)) return installed.string();
-  }
-  return HEED_RESOURCES_DIR;
-}
 
 int keygen(const std::string& out) {
   auto pair = net::generateCurveKeyPair();
@@ -119,7 +107,10 @@ void printBanner(hr::RobotServer& s, const RobotCommandLine& cl) {
   std::cout << "heed-robot: " << s.devices().description << "\n"
             << "  telemetry " << s.telemetryEndpoint() << "\n"
             << "  commands  " << s.commandEndpoint() << "\n"
-            << "  camera " << s.devices().camera_rate << " Hz, control " << cl.control_rate
+            << "  camera "
+            << (s.devices().read_only ? std::string("as recorded")
+                                      : std::to_string(static_cast<int>(s.devices().camera_rate)) + " Hz")
+            << ", control " << cl.control_rate
             << " Hz, maps " << cl.maps_rate << " Hz, image " << cl.image_rate << " Hz, watchdog "
             << cl.watchdog << " s\n"
             << "  security " << (cl.keys.empty() ? "plaintext (loopback only)" : "CURVE") << "\n";

@@ -39,7 +39,7 @@ net::Reply RobotServer::Impl::handle(const net::Command& c) {
           },
           [&](const net::GetConfig&) { return getConfig(id); },
           [&](const net::StartRecording& r) {
-            if (auto st = streams->startRecording(r.path); !st)
+            if (auto st = streams->startRecording(r.path, devices.run_metadata); !st)
               return net::Reply::failure(id, net::ErrorCode::InvalidArgument, st.message());
             return ok(id, "recording to " + r.path);
           },

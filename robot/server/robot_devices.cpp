@@ -40,6 +40,8 @@ core::Result<RobotDevices> simDevices(const std::string& scenario_path,
   d.mount = spec.mount;
   d.camera_rate = spec.rate;
   d.description = "simulator: " + w->scenario().name;
+  d.run_metadata = {{"scenario", w->scenario().name}, {"seed", std::to_string(w->seed())}};
+  for (const auto& [k, v] : params) d.run_metadata["param." + k] = v;
   if (spec.rgbd) {
     auto cam = std::make_shared<sim::SimRgbdCamera>(w);
     d.intrinsics = cam->calibration().intrinsics;

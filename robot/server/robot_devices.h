@@ -3,6 +3,7 @@
 // camera's mount and intrinsics, and — in the simulator — the world the caller steps.
 // Made by simDevices() here and by the replay / real-device factories in robot/devices/.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -32,6 +33,7 @@ struct RobotDevices {
   std::shared_ptr<sim::SimWorld> world;  // simulator only
   std::shared_ptr<void> keep_alive;      // whatever the camera source needs to live
   std::function<bool()> ended;           // the input has run out (a replay without loop)
+  std::map<std::string, std::string> run_metadata;  // written to recordings as "heed.run"
 };
 
 // A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.

@@ -99,7 +99,8 @@ core::Status RobotServer::Impl::build() {
     commands = std::move(*c);
   }
   if (!options.record_path.empty())
-    if (auto st = streams->startRecording(options.record_path); !st) return st;
+    if (auto st = streams->startRecording(options.record_path, devices.run_metadata); !st)
+      return st;
   buildParameters();
   return {};
 }

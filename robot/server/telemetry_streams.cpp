@@ -122,11 +122,13 @@ void TelemetryStreams::stats(double stamp, double rate, double p50, double p95) 
   publish(net::topics::kStats, net::encodeStats(s));
 }
 
-core::Status TelemetryStreams::startRecording(const std::string& path) {
+core::Status TelemetryStreams::startRecording(const std::string& path,
+                                             const std::map<std::string, std::string>& metadata) {
   if (path.empty()) return core::makeError("StartRecording needs a file path (.mcap)");
   auto rec = std::make_shared<net::SessionRecorder>();
   if (auto st = rec->open(path); !st) return core::makeError("cannot record to " + path + ": " +
                                                              st.message());
+  if (!metadata.empty()) (void)rec->writeMetadata("heed.run", metadata);
   std::shared_ptr<net::SessionRecorder> old;
   {
     std::lock_guard lk(mu_);

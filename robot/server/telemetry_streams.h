@@ -6,6 +6,7 @@
 // recording goes through the SessionRecorder's queue.
 // Threading: every member is thread-safe.
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,7 +38,9 @@ class TelemetryStreams {
   void log(double stamp, net::LogLevel level, const std::string& text);
   void stats(double stamp, double perception_rate, double p50, double p95);
 
-  core::Status startRecording(const std::string& path);
+  // Opens a new recording (closing the current one); `metadata` goes in as "heed.run".
+  core::Status startRecording(const std::string& path,
+                              const std::map<std::string, std::string>& metadata = {});
   core::Status stopRecording();
   bool recording() const;
   std::string recordingPath() const;

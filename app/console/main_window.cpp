@@ -1,0 +1,169 @@
+#include "app/console/main_window.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include "widgets/camera_view.h"
+#include "widgets/fuzzy_inspector.h"
+#include "widgets/link_view.h"
+#include "widgets/membership_editor.h"
+#include "widgets/people_model.h"
+#include "widgets/people_view.h"
+#include "widgets/plan_view_map_view.h"
+#include "widgets/robot_view.h"
+#include "widgets/skills_panel.h"
+
+namespace heed::app::console {
+
+MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(parent), bridge_(bridge) {
+  setWindowTitle(tr("heed console — %1").arg(bridge.endpoints().commands));
+  setObjectName("heedConsole");
+  setDockNestingEnabled(true);
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(2, 2, 2, 2);
+  banner_ = new QLabel(central);
+  banner_->setAlignment(Qt::AlignCenter);
+  banner_->setStyleSheet("QLabel { background: #b36b00; color: white; font-weight: bold; padding: 4px; }");
+  banner_->hide();
+  camera_ = new widgets::CameraView(central);
+  layout->addWidget(banner_);
+  layout->addWidget(camera_, 1);
+  setCentralWidget(central);
+  buildDocks();
+  buildMenus();
+  connectViews();
+  link_label_ = new QLabel(tr("connecting to %1 …").arg(bridge.endpoints().commands), this);
+  statusBar()->addPermanentWidget(link_label_);
+  applyLayout("Operator");
+  QSettings settings("heed", "console");
+  if (settings.contains("window/state")) restoreState(settings.value("window/state").toByteArray());
+}
+
+QDockWidget* MainWindow::dock(const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, this);
+  d->setObjectName(title);
+  d->setWidget(w);
+  addDockWidget(area, d);
+  docks_[title] = d;
+  return d;
+}
+
+void MainWindow::buildDocks() {
+  maps_ = new widgets::PlanViewMapView(this);
+  people_model_ = new widgets::PeopleModel(this);
+  people_ = new widgets::PeopleView(people_model_, this);
+  inspector_ = new widgets::FuzzyInspector(this);
+  inspector_->setUnits({{"Distance", "m"}, {"Angle", "°"}, {"Attention", ""}, {"Interest", ""}});
+  editor_ = new widgets::MembershipEditor(this);
+  robot_ = new widgets::RobotView(this);
+  skills_ = new widgets::SkillsPanel(this);
+  link_ = new widgets::LinkView(this);
+  link_->setEndpoint(bridge_.endpoints().commands);
+  events_ = new QPlainTextEdit(this);
+  events_->setReadOnly(true);
+  events_->setMaximumBlockCount(2000);
+  dock(tr("Plan-view maps"), maps_, Qt::RightDockWidgetArea);
+  dock(tr("People"), people_, Qt::BottomDockWidgetArea);
+  dock(tr("Fuzzy inspector"), inspector_, Qt::RightDockWidgetArea);
+  dock(tr("Membership editor"), editor_, Qt::RightDockWidgetArea);
+  dock(tr("Robot"), robot_, Qt::LeftDockWidgetArea);
+  dock(tr("Skills"), skills_, Qt::LeftDockWidgetArea);
+  dock(tr("Link"), link_, Qt::BottomDockWidgetArea);
+  dock(tr("Events"), events_, Qt::BottomDockWidgetArea);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (const QString& name : layoutNames())
+    view->addAction(tr("%1 layout").arg(name), this, [this, name] { applyLayout(name); });
+  view->addSeparator();
+  for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
+}
+
+void MainWindow::applyLayout(const QString& name) {
+  // Operator: see people and steer the robot. Tuning: the fuzzy reasoning large, the
+  // editor beside it. Demo: camera, maps and the interest, for an audience.
+  const QMap<QString, QStringList> shown = {
+      {"Operator", {tr("Plan-view maps"), tr("People"), tr("Robot"), tr("Skills"), tr("Link"), tr("Events")}},
+      {"Tuning", {tr("Fuzzy inspector"), tr("Membership editor"), tr("People"), tr("Skills"), tr("Events")}},
+      {"Demo", {tr("Plan-view maps"), tr("Fuzzy inspector"), tr("People"), tr("Skills")}}};
+  const QStringList want = shown.value(name, shown["Operator"]);
+  for (auto it = docks_.begin(); it != docks_.end(); ++it) it.value()->setVisible(want.contains(it.key()));
+  if (name == "Tuning") {
+    splitDockWidget(docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")], Qt::Horizontal);
+    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {520, 520}, Qt::Horizontal);
+  } else {
+    resizeDocks({docks_[tr("Plan-view maps")]}, {560}, Qt::Horizontal);
+  }
+  resizeDocks({docks_[tr("Robot")], docks_[tr("Skills")]}, {300, 300}, Qt::Horizontal);
+}
+
+void MainWindow::setBanner(const QString& text) {
+  banner_->setText(text);
+  banner_->setVisible(!text.isEmpty());
+}
+
+void MainWindow::connectViews() {
+  connect(camera_, &widgets::CameraView::personSelected, this, &MainWindow::selectPerson);
+  connect(people_, &widgets::PeopleView::personSelected, this, &MainWindow::selectPerson);
+  connect(&bridge_, &ConsoleBridge::snapshot, this, &MainWindow::onSnapshot);
+  connect(&bridge_, &ConsoleBridge::link, this, &MainWindow::onLink);
+  connect(&bridge_, &ConsoleBridge::replied, this, &MainWindow::onReply);
+  connect(&bridge_, &ConsoleBridge::failed, this, [this](const QString& m) {
+    logEvent(0, "console", m);
+    statusBar()->showMessage(m);
+  });
+  connect(skills_, &widgets::SkillsPanel::startSkill, this,
+          [this](const QString& name, const QMap<QString, QString>& params) {
+            net::StartSkill s{name.toStdString(), {}};
+            for (auto it = params.begin(); it != params.end(); ++it)
+              if (!it.value().isEmpty()) s.parameters[it.key().toStdString()] = it.value().toStdString();
+            bridge_.command(name, s);
+          });
+  connect(skills_, &widgets::SkillsPanel::stopSkill, this,
+          [this] { bridge_.command(widgets::SkillsPanel::kStop, net::StopSkill{}); });
+  connect(skills_, &widgets::SkillsPanel::emergencyStop, this, [this](bool engage) {
+    bridge_.command(widgets::SkillsPanel::kEmergencyStop, net::EmergencyStop{engage});
+  });
+  connect(editor_, &widgets::MembershipEditor::applyRequested, this,
+          [this](const net::SetTerm& t) { bridge_.command("SetTerm", t); });
+  connect(editor_, &widgets::MembershipEditor::applySystemRequested, this,
+          [this](const net::SetFuzzySystem& s) { bridge_.command("SetFuzzySystem", s); });
+}
+
+void MainWindow::selectPerson(int id) {
+  if (id == selected_) return;
+  selected_ = id;
+  camera_->selectPerson(id);
+  people_->selectPerson(id);
+  maps_->selectPerson(id);
+  inspector_->selectPerson(id);
+  skills_->setSelectedPerson(id);
+  if (last_) {
+    bool found = false;
+    for (const auto& r : last_->interest)
+      if (r.track_id == id) {
+        editor_->setPersonInputs(r);
+        found = true;
+      }
+    if (!found) editor_->clearPersonInputs();
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings settings("heed", "console");
+  settings.setValue("window/state", saveState());
+  event->accept();
+}
+
+QString MainWindow::linkText() const { return link_label_->text(); }
+QString MainWindow::eventsText() const { return events_->toPlainText(); }
+
+}  // namespace heed::app::console

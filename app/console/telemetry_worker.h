@@ -1,0 +1,46 @@
+#pragma once
+// The console's telemetry side, on its own thread: a TelemetrySubscriber whose callback
+// decodes each message (on the subscriber's thread) into a mailbox holding the latest value
+// per stream; a timer on the worker's thread hands the mailbox to the GUI at ≤ 30 Hz as one
+// ConsoleSnapshot (queued signal). The GUI never waits on it and never takes its lock.
+#include <QObject>
+#include <QTimer>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include "app/console/console_snapshot.h"
+#include "net/transport/telemetry_subscriber.h"
+
+namespace heed::app::console {
+
+class TelemetryWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit TelemetryWorker(net::TelemetrySubscriberOptions options);
+  ~TelemetryWorker() override;
+  // Clock offset (robot − console, s) from the command link, for end-to-end latency.
+  void setClockOffset(double seconds) { offset_ = seconds; }
+
+ public slots:
+  void start();  // on the worker thread
+  void stop();
+
+ signals:
+  void snapshot(const heed::app::console::ConsoleSnapshot& s);
+  void failed(const QString& message);
+
+ private:
+  void take(const net::TelemetryMessage& m);
+  void flush();
+  net::TelemetrySubscriberOptions options_;
+  std::unique_ptr<net::TelemetrySubscriber> sub_;
+  QTimer* timer_ = nullptr;
+  std::mutex mu_;  // mailbox (subscriber thread ↔ worker thread only)
+  ConsoleSnapshot box_;
+  std::atomic<double> offset_{0};
+};
+
+}  // namespace heed::app::console
