@@ -26,8 +26,11 @@ heed_add_tests(app heed_robot heed_net heed_core)
 if(HEED_BUILD_CONSOLE AND TARGET heed_widgets)
   heed_add_tests(widgets heed_widgets heed_core Qt6::Widgets)
 endif()
+if(HEED_BUILD_CONSOLE AND TARGET heed_console_app)
+  heed_add_tests(console heed_console_app)
+endif()
 
 # Layer-specific extras (tests that are not a single Qt Test executable).
-foreach(layer core net robot app widgets)
+foreach(layer core net robot app widgets console)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}/extra.cmake OPTIONAL)
 endforeach()

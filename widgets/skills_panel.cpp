@@ -15,12 +15,12 @@ namespace heed::widgets {
 const std::vector<SkillSpec>& skillSpecs() {
   static const std::vector<SkillSpec> kSkills = {
       {"LookForPerson", "Look For Person", false,
-       {{"max_distance", "only people nearer (d_l)", "2.0", "m"}, {"sweep_deg", "PTU sweep ±", "60", "°"}}},
+       {{"near", "only people nearer (d_l)", "2.0", "m"}, {"amplitude_deg", "PTU sweep ±", "60", "°"}}},
       {"FacePerson", "Face Person", true, {}},
       {"FollowPerson", "Follow Person", true, {{"distance", "keep distance (d_fp)", "0.8", "m"}}},
-      {"Interact", "Interact", true,
-       {{"approach_distance", "face when nearer", "0.8", "m"},
-        {"follow_beyond", "follow beyond", "1.0", "m"},
+      {"Interact", "Interact", false,
+       {{"look_near", "face when nearer", "0.8", "m"},
+        {"far", "follow beyond", "1.0", "m"},
         {"lost_timeout", "look again after lost for", "2.0", "s"}}},
   };
   return kSkills;

@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
   widgets::RobotView* robotView() const { return robot_; }
   QString linkText() const;
   QString eventsText() const;
+  const std::optional<core::PerceptionResult>& lastPerception() const { return last_; }
+  const std::optional<net::RobotState>& lastState() const { return state_; }
 
  public slots:
   void selectPerson(int track_id);

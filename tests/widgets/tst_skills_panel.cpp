@@ -40,8 +40,8 @@ class TestSkillsPanel : public QObject {
     const auto args = spy.takeFirst();
     QCOMPARE(args.at(0).toString(), QStringLiteral("LookForPerson"));
     const auto params = args.at(1).value<Params>();
-    QCOMPARE(params.value(QStringLiteral("max_distance")), QStringLiteral("2.0"));
-    QCOMPARE(params.value(QStringLiteral("sweep_deg")), QStringLiteral("60"));
+    QCOMPARE(params.value(QStringLiteral("near")), QStringLiteral("2.0"));
+    QCOMPARE(params.value(QStringLiteral("amplitude_deg")), QStringLiteral("60"));
     QVERIFY(!params.contains(QStringLiteral("track_id")));
     QVERIFY2(panel.commandText(QStringLiteral("LookForPerson")).contains(QStringLiteral("pending")),
              qPrintable(panel.commandText(QStringLiteral("LookForPerson"))));

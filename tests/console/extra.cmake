@@ -1,0 +1,4 @@
+# The console's end-to-end test talks to a real heed-robot: build it first.
+if(TARGET console_tst_console_end_to_end AND TARGET heed-robot)
+  add_dependencies(console_tst_console_end_to_end heed-robot)
+endif()
