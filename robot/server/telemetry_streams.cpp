@@ -108,17 +108,23 @@ void TelemetryStreams::stats(double stamp, double rate, double p50, double p95) 
   s.perception_rate = rate;
   s.perception_p50 = p50;
   s.perception_p95 = p95;
+  std::lock_guard lk(mu_);
+  const double dt = last_counts_stamp_ >= 0 ? stamp - last_counts_stamp_ : 0;
   for (const auto& [topic, c] : publisher_->stats().topics) {
     net::StreamStats ss;
     ss.topic = topic;
     ss.sent = c.sent;
     ss.dropped = c.dropped;
+    auto& last = last_counts_[topic];
+    if (dt > 0 && c.sent >= last.first) {  // rates since the previous statistics
+      ss.rate = (c.sent - last.first) / dt;
+      ss.bandwidth = (c.bytes - last.second) / dt;
+    }
+    last = {c.sent, c.bytes};
     s.streams.push_back(ss);
   }
-  {
-    std::lock_guard lk(mu_);
-    if (recorder_) s.recorder_dropped = recorder_->stats().dropped;
-  }
+  last_counts_stamp_ = stamp;
+  if (recorder_) s.recorder_dropped = recorder_->stats().dropped;
   publish(net::topics::kStats, net::encodeStats(s));
 }
 

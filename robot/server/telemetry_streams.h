@@ -57,6 +57,8 @@ class TelemetryStreams {
   double last_perception_ = -1e9, last_maps_ = -1e9, last_image_ = -1e9, last_faces_ = -1e9,
          last_state_ = -1e9, last_stats_ = -1e9;
   std::shared_ptr<net::SessionRecorder> recorder_;
+  std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> last_counts_;  // sent, bytes
+  double last_counts_stamp_ = -1;
   std::string recording_path_;
 };
 
