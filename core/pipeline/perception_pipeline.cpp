@@ -1,5 +1,6 @@
 #include "core/pipeline/perception_pipeline.h"
 
+#include "core/common/cpu_clock.h"
 #include "core/common/reuse.h"
 
 #include <algorithm>
@@ -8,20 +9,12 @@
 #include <limits>
 #include <string>
 
-#include <time.h>
-
 #include <opencv2/imgproc.hpp>
 
 namespace heed::core {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-
-double threadCpuMs() {
-  timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 // Wall and thread CPU time of one stage (two clock reads at each end).
 class StageClock {
