@@ -1,6 +1,17 @@
-add_library(heed_app_common STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/command_registry.cpp)
+# The tool kit every heed tool links: CLI11 command lines, nlohmann-json output, report
+# tables, goals, statistics, stopwatches, host figures.
+file(GLOB HEED_APP_COMMON_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+list(REMOVE_ITEM HEED_APP_COMMON_SRCS ${CMAKE_CURRENT_SOURCE_DIR}/common/allocation_counter.cpp)
+add_library(heed_app_common STATIC ${HEED_APP_COMMON_SRCS})
 target_include_directories(heed_app_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(heed_app_common PRIVATE heed_warnings)
+target_link_libraries(heed_app_common PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json heed_core
+                      PRIVATE heed_warnings)
+
+# Replaces the program's allocator entry points to count allocations: an object library, so
+# that only the programs that ask for it (heed-bench, allocation tests) are counted.
+add_library(heed_allocation_counter OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/common/allocation_counter.cpp)
+target_include_directories(heed_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(heed_allocation_counter PRIVATE heed_warnings)
 
 # Thin mains: app/<tool>/*.cpp builds the executable heed-<tool>.
 file(GLOB HEED_APPS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -10,19 +10,30 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <span>
 #include <random>
 #include <sstream>
 
 #include <unistd.h>
 
-#include "app/bench/bench_support.h"
+#include "app/common/allocation_counter.h"
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/goals.h"
+#include "app/common/json_output.h"
+#include "app/common/report_table.h"
+#include "app/common/statistics.h"
+#include "app/common/stopwatch.h"
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
 namespace heed::bench {
 namespace {
 
+using app::formatNumber;
+using app::Goal;
+using app::Json;
 using core::fuzzy::BuildOptions;
 using core::fuzzy::Engine;
 using core::fuzzy::FuzzyTrace;
@@ -88,7 +99,7 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
   // Per-run times t1…tN follow sum, mean and sd: take their median, as for heed.
   std::vector<double> t;
   for (size_t i = units + 4; i < v.size(); ++i) t.push_back(std::stod(v[i]));
-  r.median_ns_per_run = t.empty() ? std::stod(v[units + 2]) : percentile(t, 50);
+  r.median_ns_per_run = t.empty() ? std::stod(v[units + 2]) : app::median(t);
   runCommand("fuzzylite -i " + q + fll + q + " -of fld -d " + q + fld + q + " -o " + q + out_fld + q +
                  " -decimals 12 -dheader false -dinputs false 2>&1",
              status);
@@ -99,147 +110,198 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
   return r;
 }
 
-int run(const std::vector<std::string>& args) {
-  ArgParser p({"--json"}, {"--fll", "--n", "--runs"});
-  int n = 0, runs = 0;
-  if (!p.parse(args) || !p.intValue("--n", 2000, n) || !p.intValue("--runs", 20, runs)) {
-    std::cerr << p.error() << "\nusage: heed-bench fuzzy [--fll FILE] [--n INPUTS] [--runs R] [--json]\n";
-    return 2;
+struct FuzzyOptions {
+  std::string fll;  // empty: the shipped rule bases
+  int n = 2000;     // inputs
+  int runs = 20;
+  bool json = false;
+};
+
+// One rule base measured: heed with and without trace, fuzzylite, both against a reference.
+struct RuleBaseResult {
+  std::string name, file;
+  int rules = 0, resolution = 0;
+  app::SampleStats plain, traced;
+  double heed_rate = 0, trace_rate = 0, allocs = 0, heed_err = 0, fl_err = 0, fl_rate = NAN;
+  FuzzyliteRun fuzzylite;
+  double ratio() const { return heed_rate / fl_rate; }
+};
+
+// Inputs uniform over each range, the same for both engines, written to an FLD file as
+// fuzzylite reads them back (12 decimals).
+std::vector<double> writeInputs(const Engine& e, int n, const std::string& fld) {
+  std::mt19937 rng(42);
+  std::vector<double> in(static_cast<size_t>(n) * e.inputCount());
+  std::ofstream f(fld);
+  for (size_t k = 0; k < e.inputCount(); ++k) f << (k ? " " : "") << e.spec().inputs[k].name;
+  f << "\n";
+  char buf[64];
+  for (int i = 0; i < n; ++i) {
+    for (size_t k = 0; k < e.inputCount(); ++k) {
+      const auto& v = e.spec().inputs[k];
+      double x = std::uniform_real_distribution<double>(v.minimum, v.maximum)(rng);
+      std::snprintf(buf, sizeof buf, "%.12f", x);
+      x = std::strtod(buf, nullptr);
+      in[static_cast<size_t>(i) * e.inputCount() + k] = x;
+      f << (k ? " " : "") << buf;
+    }
+    f << "\n";
   }
+  return in;
+}
+
+// First output for every input row.
+std::vector<double> evaluateAll(const Engine& e, const std::vector<double>& in, int n, FuzzyTrace* trace) {
+  Workspace ws(e);
+  std::vector<double> out(e.outputCount()), first(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()),
+               out, ws, trace);
+    first[static_cast<size_t>(i)] = out[0];
+  }
+  return first;
+}
+
+void measureHeed(const Engine& e, const std::vector<double>& in, const FuzzyOptions& o, RuleBaseResult& r,
+                 std::vector<double>& ours) {
+  Workspace ws(e);
+  FuzzyTrace trace;
+  std::vector<double> out(e.outputCount());
+  ours.assign(static_cast<size_t>(o.n), 0);
+  auto pass = [&](bool traced) {
+    for (int i = 0; i < o.n; ++i) {
+      e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()),
+                 out, ws, traced ? &trace : nullptr);
+      ours[static_cast<size_t>(i)] = out[0];
+    }
+  };
+  r.plain = app::summarize(app::timeRuns([&] { pass(false); }, o.runs, 3));
+  r.traced = app::summarize(app::timeRuns([&] { pass(true); }, o.runs, 3));
+  app::AllocationScope scope;
+  pass(false);
+  r.allocs = static_cast<double>(scope.count().allocations) / o.n;
+  r.heed_rate = o.n / (r.plain.median * 1e-3);
+  r.trace_rate = o.n / (r.traced.median * 1e-3);
+}
+
+core::Result<RuleBaseResult> measureRuleBase(const std::string& file, const FuzzyOptions& o,
+                                             const std::filesystem::path& dir) {
+  auto engine = core::fuzzy::importFllFile(file);
+  if (!engine) return engine.error();
+  const Engine& e = *engine;
+  RuleBaseResult r;
+  r.name = std::filesystem::path(file).stem().string();
+  r.file = std::filesystem::path(file).filename().string();
+  r.rules = static_cast<int>(e.ruleCount());
+  r.resolution = e.spec().outputs[0].defuzzifier.resolution;
+  const std::string fld = (dir / (r.name + ".fld")).string();
+  const std::vector<double> in = writeInputs(e, o.n, fld);
+  std::vector<double> ours;
+  measureHeed(e, in, o, r, ours);
+  // Reference: the midpoint rule at 50,000 samples.
+  core::fuzzy::EngineSpec fine = e.spec();
+  for (auto& out : fine.outputs) out.defuzzifier.resolution = 50000;
+  auto ref = Engine::build(fine, BuildOptions{.exact_centroid = false});
+  const std::vector<double> reference = evaluateAll(*ref, in, o.n, nullptr);
+  r.fuzzylite = runFuzzylite(file, fld, (dir / (r.name + ".out.fld")).string(), o.runs);
+  for (int i = 0; i < o.n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    r.heed_err = std::max(r.heed_err, std::abs(ours[k] - reference[k]));
+    if (r.fuzzylite.ok) r.fl_err = std::max(r.fl_err, std::abs(r.fuzzylite.outputs[k] - reference[k]));
+  }
+  if (r.fuzzylite.ok) r.fl_rate = r.fuzzylite.evaluations / (r.fuzzylite.median_ns_per_run * 1e-9);
+  return r;
+}
+
+std::vector<Goal> ruleBaseGoals(const RuleBaseResult& r) {
+  return {{r.name + ": heed / fuzzylite evaluation rate", r.ratio(), 10, "x", true},
+          {r.name + ": heed max error ≤ fuzzylite's (1e-6)", r.heed_err * 1e6, r.fl_err * 1e6, "", false},
+          {r.name + ": allocations per evaluation (no trace)", r.allocs, 0, "", false}};
+}
+
+Json ruleBaseJson(const RuleBaseResult& r, const FuzzyOptions& o) {
+  const auto& s = r.plain;
+  return {{"rule_base", r.name},
+          {"file", r.file},
+          {"inputs", o.n},
+          {"runs", o.runs},
+          {"rules", r.rules},
+          {"heed_evals_per_s", r.heed_rate},
+          {"heed_trace_evals_per_s", r.trace_rate},
+          {"heed_run_ms",
+           {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+            {"min", s.min}, {"max", s.max}, {"stddev", s.stddev}}},
+          {"fuzzylite_evals_per_s", r.fl_rate},
+          {"ratio", r.ratio()},
+          {"heed_max_error", r.heed_err},
+          {"fuzzylite_max_error", r.fl_err},
+          {"fuzzylite_resolution", r.resolution},
+          {"heed_allocations_per_eval", r.allocs}};
+}
+
+void addRow(app::ReportTable& t, const RuleBaseResult& r) {
+  const bool fl = r.fuzzylite.ok;
+  t.addRow({r.name, std::to_string(r.rules), formatNumber(r.heed_rate, 0), formatNumber(r.trace_rate, 0),
+            fl ? formatNumber(r.fl_rate, 0) : "n/a", fl ? formatNumber(r.ratio(), 1) + "x" : "n/a",
+            formatNumber(r.heed_err * 1e6, 3) + "e-6", fl ? formatNumber(r.fl_err * 1e6, 1) + "e-6" : "n/a",
+            formatNumber(r.allocs, 1)});
+}
+
+int runFuzzy(const FuzzyOptions& o) {
   std::vector<std::string> files;
-  if (p.has("--fll")) {
-    files.push_back(p.value("--fll"));
-  } else {
-    files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
-             std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
-  }
+  if (!o.fll.empty()) files.push_back(o.fll);
+  else files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
+                std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
   const auto dir = std::filesystem::temp_directory_path() / ("heed-bench-fuzzy-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-
-  Table table({"rule base", "rules", "heed evals/s", "+trace evals/s", "fuzzylite evals/s", "ratio",
-               "heed max err", "fuzzylite max err", "allocs/eval"},
-              "fuzzy engine: heed vs fuzzylite 6 (" + std::to_string(n) + " inputs, " +
-                  std::to_string(runs) + " runs, one thread)");
-  JsonValue json = JsonValue::object();
-  JsonValue results = JsonValue::array();
+  app::ReportTable table({"rule base", "rules", "heed evals/s", "+trace evals/s", "fuzzylite evals/s", "ratio",
+                          "heed max err", "fuzzylite max err", "allocs/eval"},
+                         "fuzzy engine: heed vs fuzzylite 6 (" + std::to_string(o.n) + " inputs, " +
+                             std::to_string(o.runs) + " runs, one thread)");
+  Json results = Json::array();
   std::vector<Goal> goals;
   int rc = 0;
   for (const std::string& file : files) {
-    auto engine = core::fuzzy::importFllFile(file);
-    if (!engine) {
-      std::cerr << engine.message() << "\n";
+    auto r = measureRuleBase(file, o, dir);
+    if (!r) {
+      std::cerr << r.message() << "\n";
+      std::filesystem::remove_all(dir);
       return 1;
     }
-    const Engine& e = *engine;
-    const std::string name = std::filesystem::path(file).stem().string();
-    // Inputs: uniform over each range, the same for both engines (written to an FLD file).
-    std::mt19937 rng(42);
-    std::vector<double> in(static_cast<size_t>(n) * e.inputCount());
-    const std::string fld = (dir / (name + ".fld")).string();
-    {
-      std::ofstream f(fld);
-      for (size_t k = 0; k < e.inputCount(); ++k) f << (k ? " " : "") << e.spec().inputs[k].name;
-      f << "\n";
-      char buf[64];
-      for (int i = 0; i < n; ++i) {
-        for (size_t k = 0; k < e.inputCount(); ++k) {
-          const auto& v = e.spec().inputs[k];
-          double x = std::uniform_real_distribution<double>(v.minimum, v.maximum)(rng);
-          std::snprintf(buf, sizeof buf, "%.12f", x);  // what fuzzylite reads back
-          x = std::strtod(buf, nullptr);
-          in[static_cast<size_t>(i) * e.inputCount() + k] = x;
-          f << (k ? " " : "") << buf;
-        }
-        f << "\n";
-      }
-    }
-    auto rowIn = [&](int i) { return std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()); };
-
-    // heed, no trace and with trace.
-    Workspace ws(e);
-    FuzzyTrace trace;
-    std::vector<double> out(e.outputCount()), ours(static_cast<size_t>(n));
-    auto pass = [&](bool traced) {
-      for (int i = 0; i < n; ++i) {
-        e.evaluate(rowIn(i), out, ws, traced ? &trace : nullptr);
-        ours[static_cast<size_t>(i)] = out[0];
-      }
-    };
-    const TimingStats plain = computeStats(timeRuns([&] { pass(false); }, runs, 3));
-    const TimingStats traced = computeStats(timeRuns([&] { pass(true); }, runs, 3));
-    AllocationScope scope;
-    pass(false);
-    const double allocs = static_cast<double>(scope.count().allocations) / n;
-    const double heed_rate = n / (plain.median * 1e-3), trace_rate = n / (traced.median * 1e-3);
-
-    // Reference: the midpoint rule at 50,000 samples.
-    core::fuzzy::EngineSpec fine = e.spec();
-    for (auto& o : fine.outputs) o.defuzzifier.resolution = 50000;
-    auto ref = Engine::build(fine, BuildOptions{.exact_centroid = false});
-    Workspace rws(*ref);
-    std::vector<double> reference(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      ref->evaluate(rowIn(i), out, rws);
-      reference[static_cast<size_t>(i)] = out[0];
-    }
-
-    const FuzzyliteRun fl = runFuzzylite(file, fld, (dir / (name + ".out.fld")).string(), runs);
-    double heed_err = 0, fl_err = 0;
-    for (int i = 0; i < n; ++i) {
-      heed_err = std::max(heed_err, std::abs(ours[static_cast<size_t>(i)] - reference[static_cast<size_t>(i)]));
-      if (fl.ok) fl_err = std::max(fl_err, std::abs(fl.outputs[static_cast<size_t>(i)] - reference[static_cast<size_t>(i)]));
-    }
-    const double fl_rate = fl.ok ? fl.evaluations / (fl.median_ns_per_run * 1e-9) : NAN;
-    const double ratio = heed_rate / fl_rate;
-    table.addRow({name, std::to_string(e.ruleCount()), formatNumber(heed_rate, 0), formatNumber(trace_rate, 0),
-                  fl.ok ? formatNumber(fl_rate, 0) : "n/a", fl.ok ? formatNumber(ratio, 1) + "x" : "n/a",
-                  formatNumber(heed_err * 1e6, 3) + "e-6", fl.ok ? formatNumber(fl_err * 1e6, 1) + "e-6" : "n/a",
-                  formatNumber(allocs, 1)});
-    if (!fl.ok) {
-      std::cerr << fl.error << "\n";
+    if (!r->fuzzylite.ok) {
+      std::cerr << r->fuzzylite.error << "\n";
       rc = 1;
     }
-    goals.push_back({name + ": heed / fuzzylite evaluation rate", ratio, 10, "x", true});
-    goals.push_back({name + ": heed max error ≤ fuzzylite's (1e-6)", heed_err * 1e6, fl_err * 1e6, "", false});
-    goals.push_back({name + ": allocations per evaluation (no trace)", allocs, 0, "", false});
-    JsonValue r = JsonValue::object();
-    r.set("rule_base", name);
-    r.set("file", std::filesystem::path(file).filename().string());
-    r.set("inputs", n);
-    r.set("runs", runs);
-    r.set("rules", static_cast<int>(e.ruleCount()));
-    r.set("heed_evals_per_s", heed_rate);
-    r.set("heed_trace_evals_per_s", trace_rate);
-    r.set("heed_run_ms", toJson(plain));
-    r.set("fuzzylite_evals_per_s", fl_rate);
-    r.set("ratio", ratio);
-    r.set("heed_max_error", heed_err);
-    r.set("fuzzylite_max_error", fl_err);
-    r.set("fuzzylite_resolution", e.spec().outputs[0].defuzzifier.resolution);
-    r.set("heed_allocations_per_eval", allocs);
-    results.push(std::move(r));
+    addRow(table, *r);
+    for (auto& g : ruleBaseGoals(*r)) goals.push_back(std::move(g));
+    results.push_back(ruleBaseJson(*r, o));
   }
   std::filesystem::remove_all(dir);
-  json.set("results", std::move(results));
-  JsonValue g = JsonValue::array();
-  for (const auto& x : goals) g.push(toJson(x));
-  json.set("goals", std::move(g));
-  if (p.has("--json")) {
-    std::cout << json.dump() << "\n";
+  if (o.json) {
+    app::printJson(std::cout, Json{{"results", std::move(results)}, {"goals", app::toJson(goals)}});
   } else {
     table.print(std::cout);
     std::cout << "errors: max |output − midpoint reference at 50000 samples| over the inputs; fuzzylite "
                  "uses the file's resolution, heed integrates piecewise-linear centroids exactly.\n\n";
-    printGoals(std::cout, goals, "goals");
+    app::printGoals(std::cout, goals, "goals");
   }
-  for (const auto& x : goals) {
-    if (!x.met()) rc = rc ? rc : 3;
-  }
+  for (const auto& g : goals)
+    if (!g.met()) rc = rc ? rc : 3;
   return rc;
+}
+
+app::CommandAction defineFuzzy(CLI::App& cmd) {
+  auto o = std::make_shared<FuzzyOptions>();
+  cmd.add_option("--fll", o->fll, "one FLL file (default: the shipped interest.fll and align_robot_to_ptu.fll)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--n", o->n, "random inputs per rule base")->check(CLI::Range(1, 10000000));
+  cmd.add_option("--runs", o->runs, "timed runs over all inputs")->check(CLI::Range(1, 10000));
+  cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
+  return [o] { return runFuzzy(*o); };
 }
 
 }  // namespace
 }  // namespace heed::bench
 
 HEED_COMMAND("fuzzy", "fuzzy engine vs fuzzylite 6 on the same FLL and inputs (rate, accuracy)",
-             heed::bench::run);
+             heed::bench::defineFuzzy);

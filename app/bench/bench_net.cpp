@@ -10,16 +10,27 @@
 //     times on that file. The payloads are encoded once beforehand: codec cost is in part 1.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <iostream>
 #include <mutex>
 #include <random>
 #include <thread>
 
+#include <unistd.h>
+
 #include <opencv2/imgproc.hpp>
 
-#include "app/bench/bench_support.h"
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/goals.h"
+#include "app/common/host_info.h"
+#include "app/common/json_output.h"
+#include "app/common/report_table.h"
+#include "app/common/statistics.h"
+#include "app/common/stopwatch.h"
 #include "net/codec/perception_codec.h"
 #include "net/codec/sensor_codec.h"
 #include "net/mcap/mcap_reader.h"
@@ -30,6 +41,10 @@
 
 namespace heed::bench {
 namespace {
+
+using app::formatNumber;
+using app::Json;
+using app::Stopwatch;
 
 cv::Mat cameraImage(int seed) {
   cv::Mat m(480, 640, CV_8UC3);
@@ -84,70 +99,41 @@ struct StreamSamples {
   std::uint64_t bytes = 0, messages = 0;
 };
 
-int run(const std::vector<std::string>& args) {
-  ArgParser p({"--json"}, {"--frames", "--minutes", "--dir"});
-  if (!p.parse(args)) {
-    std::cerr << "heed-bench net: " << p.error()
-              << "\nusage: heed-bench net [--json] [--frames N (telemetry, default 300)]"
-                 " [--minutes M (recording, default 10)] [--dir DIR]\n";
-    return 2;
-  }
-  int frames = 300;
-  double minutes = 10;
-  if (!p.intValue("--frames", 300, frames) || !p.doubleValue("--minutes", 10, minutes)) {
-    std::cerr << "heed-bench net: " << p.error() << "\n";
-    return 2;
-  }
-  const bool json_out = p.has("--json");
-  JsonValue json = JsonValue::object();
-  std::vector<Goal> goals;
+struct NetOptions {
+  int frames = 300;      // telemetry frames at 30 Hz
+  double minutes = 10;   // length of the synthetic recording
+  std::string dir;       // where the recording is written; empty: a temporary folder
+  bool json = false;
+};
 
-  // ---- 1. telemetry ------------------------------------------------------------------------
-  auto server = net::generateCurveKeyPair(), client = net::generateCurveKeyPair();
-  if (!server || !client) {
-    std::cerr << "heed-bench net: CURVE unavailable\n";
-    return 1;
-  }
-  net::TelemetryPublisherOptions po;
-  po.security.server = *server;
-  po.security.authorized_keys = {client->public_key};
-  auto pub = net::TelemetryPublisher::create(po);
-  if (!pub) {
-    std::cerr << "heed-bench net: " << pub.message() << "\n";
-    return 1;
-  }
-  std::mutex mu;
+struct TelemetryReport {
+  int frames = 0;
   std::map<std::string, StreamSamples> streams;
-  std::atomic<long> last_frame{-1};
-  net::TelemetrySubscriberOptions so;
-  so.endpoint = (*pub)->endpoint();
-  so.security.server_public_key = server->public_key;
-  so.security.client = *client;
-  so.on_message = [&](const net::TelemetryMessage& m) {
-    std::lock_guard lk(mu);
-    auto& s = streams[m.topic];
-    s.latency_ms.push_back((m.receive_time - m.info.publish_time) * 1e3);
-    s.bytes += m.payload.size() + m.topic.size();
-    ++s.messages;
-    last_frame = m.info.frame;
-  };
-  auto sub = net::TelemetrySubscriber::create(so);
-  if (!sub) {
-    std::cerr << "heed-bench net: " << sub.message() << "\n";
-    return 1;
-  }
-  // Join: publish until the subscriber hears (PUB/SUB connects asynchronously).
-  for (int i = 0; i < 500 && last_frame < 0; ++i) {
-    (*pub)->publish("heed/warmup", net::encodePerception(perception(0, 0, 0)));
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  {
-    std::lock_guard lk(mu);
-    streams.clear();
-  }
+  std::vector<double> encode_ms, publish_ms, total_ms;
+};
+
+struct McapReport {
+  double minutes = 0;
+  std::uint64_t messages = 0, message_bytes = 0, read_bytes = 0;
+  double file_mb = 0, write_s = 0, write_cpu_s = 0, open_ms = 0, read_s = 0, select_ms = 0;
+  std::vector<double> seek_ms;
+  double writeMbPerS() const { return message_bytes / 1e6 / write_s; }
+  double writeMbPerCpuS() const { return message_bytes / 1e6 / write_cpu_s; }
+  double readMbPerS() const { return read_bytes / 1e6 / read_s; }
+};
+
+app::Json statsJson(const std::vector<double>& v) {
+  const app::SampleStats s = app::summarize(v);
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+          {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
+}
+
+// ---- 1. telemetry ---------------------------------------------------------------------------
+
+// Publishes `frames` frames at 30 Hz from the "robot" side and times them.
+void publishFrames(net::TelemetryPublisher& pub, int frames, TelemetryReport& t) {
   std::vector<cv::Mat> images;
   for (int i = 0; i < 4; ++i) images.push_back(cameraImage(i));
-  std::vector<double> encode_ms, publish_ms, total_ms;
   const auto period = std::chrono::microseconds(33333);
   auto next = std::chrono::steady_clock::now();
   for (int f = 0; f < frames; ++f) {
@@ -158,72 +144,88 @@ int run(const std::vector<std::string>& args) {
     const std::string tracks = net::encodePerception(r);
     const double enc = sw.elapsedMs();
     Stopwatch sp;
-    (*pub)->publish(net::topics::kMaps, maps);
-    (*pub)->publish(net::topics::kImage, *image);
-    (*pub)->publish(net::topics::kPerception, tracks);
-    publish_ms.push_back(sp.elapsedMs());
-    encode_ms.push_back(enc);
-    total_ms.push_back(sw.elapsedMs());
+    pub.publish(net::topics::kMaps, maps);
+    pub.publish(net::topics::kImage, *image);
+    pub.publish(net::topics::kPerception, tracks);
+    t.publish_ms.push_back(sp.elapsedMs());
+    t.encode_ms.push_back(enc);
+    t.total_ms.push_back(sw.elapsedMs());
     next += period;
     std::this_thread::sleep_until(next);
   }
+}
+
+core::Result<TelemetryReport> measureTelemetry(int frames) {
+  auto server = net::generateCurveKeyPair(), client = net::generateCurveKeyPair();
+  if (!server || !client) return core::makeError("CURVE unavailable");
+  net::TelemetryPublisherOptions po;
+  po.security.server = *server;
+  po.security.authorized_keys = {client->public_key};
+  auto pub = net::TelemetryPublisher::create(po);
+  if (!pub) return pub.error();
+  TelemetryReport t;
+  t.frames = frames;
+  std::mutex mu;
+  std::atomic<long> last_frame{-1};
+  net::TelemetrySubscriberOptions so;
+  so.endpoint = (*pub)->endpoint();
+  so.security.server_public_key = server->public_key;
+  so.security.client = *client;
+  so.on_message = [&](const net::TelemetryMessage& m) {
+    std::lock_guard lk(mu);
+    auto& s = t.streams[m.topic];
+    s.latency_ms.push_back((m.receive_time - m.info.publish_time) * 1e3);
+    s.bytes += m.payload.size() + m.topic.size();
+    ++s.messages;
+    last_frame = m.info.frame;
+  };
+  auto sub = net::TelemetrySubscriber::create(so);
+  if (!sub) return sub.error();
+  // Join: publish until the subscriber hears (PUB/SUB connects asynchronously).
+  for (int i = 0; i < 500 && last_frame < 0; ++i) {
+    (*pub)->publish("heed/warmup", net::encodePerception(perception(0, 0, 0)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  {
+    std::lock_guard lk(mu);
+    t.streams.clear();
+  }
+  publishFrames(**pub, frames, t);
   for (int i = 0; i < 200 && last_frame < frames - 1; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   sub->reset();
-  const auto pstats = (*pub)->stats();
   pub->reset();
+  return t;
+}
 
-  const auto enc = computeStats(encode_ms), pubc = computeStats(publish_ms), tot = computeStats(total_ms);
-  Table t({"stream", "messages", "lost", "size KiB", "Mbit/s @30Hz", "latency p50 ms", "p95 ms"},
-          "telemetry on loopback (CURVE), " + std::to_string(frames) + " frames at 30 Hz");
-  JsonValue js = JsonValue::object();
-  std::vector<double> all_latency;
-  for (auto& [topic, s] : streams) {
-    const auto ls = computeStats(s.latency_ms);
-    all_latency.insert(all_latency.end(), s.latency_ms.begin(), s.latency_ms.end());
-    const double kib = s.messages ? s.bytes / 1024.0 / s.messages : 0;
-    const double mbit = s.messages ? s.bytes * 8.0 / s.messages * 30 / 1e6 : 0;
-    const std::uint64_t lost = frames > 0 ? static_cast<std::uint64_t>(frames) - s.messages : 0;
-    t.addRow({topic, std::to_string(s.messages), std::to_string(lost), formatNumber(kib, 1),
-              formatNumber(mbit, 2), formatNumber(ls.median, 2), formatNumber(ls.p95, 2)});
-    JsonValue o = JsonValue::object();
-    o.set("messages", static_cast<unsigned long long>(s.messages));
-    o.set("lost", static_cast<unsigned long long>(lost));
-    o.set("kib_per_message", kib);
-    o.set("mbit_per_s", mbit);
-    o.set("latency_ms", toJson(ls));
-    js.set(topic, o);
-  }
-  const auto all = computeStats(all_latency);
-  goals.push_back({"telemetry publish -> receive latency, p95", all.p95, 10, "ms"});
-  JsonValue tj = JsonValue::object();
-  tj.set("frames", frames);
-  tj.set("streams", js);
-  tj.set("encode_ms_per_frame", toJson(enc));
-  tj.set("publish_ms_per_frame", toJson(pubc));
-  tj.set("robot_cost_ms_per_frame", toJson(tot));
-  tj.set("latency_ms_all_streams", toJson(all));
-  json.set("telemetry", tj);
-  Table c({"robot cost per frame", "median ms", "p95 ms"});
-  c.addRow({"encode (maps + JPEG + tracks)", formatNumber(enc.median, 3), formatNumber(enc.p95, 3)});
-  c.addRow({"publish (3 messages)", formatNumber(pubc.median, 3), formatNumber(pubc.p95, 3)});
-  c.addRow({"total", formatNumber(tot.median, 3), formatNumber(tot.p95, 3)});
-  (void)pstats;
+std::vector<double> allLatencies(const TelemetryReport& t) {
+  std::vector<double> all;
+  for (const auto& [topic, s] : t.streams) all.insert(all.end(), s.latency_ms.begin(), s.latency_ms.end());
+  return all;
+}
 
-  // ---- 2. MCAP ------------------------------------------------------------------------------
-  namespace fs = std::filesystem;
-  const fs::path dir = p.has("--dir") ? fs::path(p.value("--dir"))
-                                      : fs::temp_directory_path() / ("heed-bench-net-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string file = (dir / "recording.mcap").string();
-  struct Payload { std::string topic; std::string data; };
-  std::vector<std::vector<Payload>> pool;  // 8 distinct frames of messages
+std::uint64_t lost(const TelemetryReport& t, const StreamSamples& s) {
+  return t.frames > 0 ? static_cast<std::uint64_t>(t.frames) - s.messages : 0;
+}
+double kibPerMessage(const StreamSamples& s) { return s.messages ? s.bytes / 1024.0 / s.messages : 0; }
+double mbitPerS(const StreamSamples& s) { return s.messages ? s.bytes * 8.0 / s.messages * 30 / 1e6 : 0; }
+
+// ---- 2. MCAP --------------------------------------------------------------------------------
+
+struct Payload {
+  std::string topic;
+  std::string data;
+};
+
+// 8 distinct frames of messages, encoded once: codec cost is part 1's.
+std::vector<std::vector<Payload>> payloadPool() {
+  std::vector<std::vector<Payload>> pool;
   for (int i = 0; i < 8; ++i) {
     const auto r = perception(i, i / 30.0, 100 + i);
     std::vector<Payload> v;
     v.push_back({net::topics::kPerception, net::encodePerception(r)});
     v.push_back({net::topics::kMaps, net::encodePlanViewMaps(r.maps, r.stamp, r.frame, {16, 1})});
-    v.push_back({net::topics::kImage, *net::encodeCameraImage(images[i % 4], r.stamp, r.frame, 80)});
+    v.push_back({net::topics::kImage, *net::encodeCameraImage(cameraImage(i % 4), r.stamp, r.frame, 80)});
     // The Foxglove grid mirror: 3 float32 per cell, as the recorder writes it.
     std::string grid(200 * 200 * 12, '\0');
     float* g = reinterpret_cast<float*>(grid.data());
@@ -236,116 +238,192 @@ int run(const std::vector<std::string>& args) {
     v.push_back({"/foxglove/maps", std::move(grid)});
     pool.push_back(std::move(v));
   }
+  return pool;
+}
+
+core::Status writeRecording(const std::string& file, double minutes, McapReport& m) {
+  const auto pool = payloadPool();
   const long n_frames = static_cast<long>(minutes * 60 * 30);
   Stopwatch ws;
-  CpuStopwatch wcpu;  // the writer is single-threaded: its CPU time is the cost on an idle core
-  std::uint64_t message_bytes = 0;
-  {
-    auto w = net::McapWriter::open(file);
-    if (!w) {
-      std::cerr << "heed-bench net: " << w.message() << "\n";
-      return 1;
-    }
-    std::map<std::string, std::uint16_t> ch;
-    for (const auto& pl : pool[0]) ch[pl.topic] = (*w)->addChannel((*w)->addSchema(pl.topic, "protobuf", "x"), pl.topic, "protobuf");
-    for (long f = 0; f < n_frames; ++f) {
-      const std::uint64_t t = 1'000'000'000ull + static_cast<std::uint64_t>(f) * 33'333'333ull;
-      for (const auto& pl : pool[f % pool.size()]) {
-        if (auto st = (*w)->write(ch[pl.topic], t, pl.data); !st) {
-          std::cerr << "heed-bench net: " << st.message() << "\n";
-          return 1;
-        }
-        message_bytes += pl.data.size();
-      }
-    }
-    if (auto st = (*w)->close(); !st) {
-      std::cerr << "heed-bench net: " << st.message() << "\n";
-      return 1;
+  app::CpuStopwatch wcpu;  // the writer is single-threaded: its CPU time is the cost on an idle core
+  auto w = net::McapWriter::open(file);
+  if (!w) return w.error();
+  std::map<std::string, std::uint16_t> ch;
+  for (const auto& pl : pool[0])
+    ch[pl.topic] = (*w)->addChannel((*w)->addSchema(pl.topic, "protobuf", "x"), pl.topic, "protobuf");
+  for (long f = 0; f < n_frames; ++f) {
+    const std::uint64_t t = 1'000'000'000ull + static_cast<std::uint64_t>(f) * 33'333'333ull;
+    for (const auto& pl : pool[f % pool.size()]) {
+      if (auto st = (*w)->write(ch[pl.topic], t, pl.data); !st) return st;
+      m.message_bytes += pl.data.size();
     }
   }
-  const double write_s = ws.elapsedMs() / 1e3;
-  const double write_cpu_s = wcpu.elapsedMs() / 1e3;
-  const double file_mb = fs::file_size(file) / 1e6;
-  const double write_mbs = message_bytes / 1e6 / write_s;
-  Goal wg{"MCAP write throughput (messages before compression)", write_mbs, 200, "MB/s", true};
-  wg.measured_cpu = message_bytes / 1e6 / write_cpu_s;
-  goals.push_back(wg);
+  if (auto st = (*w)->close(); !st) return st;
+  m.write_s = ws.elapsedMs() / 1e3;
+  m.write_cpu_s = wcpu.elapsedMs() / 1e3;
+  return {};
+}
 
+core::Status readRecording(const std::string& file, McapReport& m) {
   Stopwatch os;
   auto rd = net::McapReader::open(file);
-  const double open_ms = os.elapsedMs();
-  if (!rd) {
-    std::cerr << "heed-bench net: " << rd.message() << "\n";
-    return 1;
-  }
+  m.open_ms = os.elapsedMs();
+  if (!rd) return rd.error();
   Stopwatch rs;
-  std::uint64_t read_bytes = 0, read_msgs = 0;
   (*rd)->select({});
-  while (auto m = (*rd)->next()) { read_bytes += m->data.size(); ++read_msgs; }
-  const double read_s = rs.elapsedMs() / 1e3;
-  std::vector<double> seek_ms;
+  while (auto msg = (*rd)->next()) {
+    m.read_bytes += msg->data.size();
+    ++m.messages;
+  }
+  m.read_s = rs.elapsedMs() / 1e3;
   std::mt19937 rng(5);
   Stopwatch sel;
   (*rd)->select({0, ~0ull, {net::topics::kImage}});
-  const double select_ms = sel.elapsedMs();
+  m.select_ms = sel.elapsedMs();
   for (int i = 0; i < 50; ++i) {
     const std::uint64_t t = (*rd)->startTime() + rng() % ((*rd)->endTime() - (*rd)->startTime() + 1);
     Stopwatch s1;
     (*rd)->seek(t);
-    auto m = (*rd)->next();
-    seek_ms.push_back(s1.elapsedMs());
-    if (!m) break;
+    auto msg = (*rd)->next();
+    m.seek_ms.push_back(s1.elapsedMs());
+    if (!msg) break;
   }
-  const auto seek = computeStats(seek_ms);
-  fs::remove_all(dir);
-  JsonValue mj = JsonValue::object();
-  mj.set("minutes", minutes);
-  mj.set("messages", static_cast<unsigned long long>(read_msgs));
-  mj.set("message_mb", message_bytes / 1e6);
-  mj.set("file_mb", file_mb);
-  mj.set("write_s", write_s);
-  mj.set("write_mb_per_s", write_mbs);
-  mj.set("write_mb_per_cpu_s", message_bytes / 1e6 / write_cpu_s);
-  mj.set("open_ms", open_ms);
-  mj.set("read_all_s", read_s);
-  mj.set("read_mb_per_s", read_bytes / 1e6 / read_s);
-  mj.set("select_topic_ms", select_ms);
-  mj.set("seek_and_read_ms", toJson(seek));
-  json.set("mcap", mj);
-  JsonValue gj = JsonValue::array();
-  for (const auto& g : goals) gj.push(toJson(g));
-  json.set("goals", gj);
-  json.set("load_average", loadAverage());
+  return {};
+}
 
-  if (json_out) {
-    std::cout << json.dump() << "\n";
-  } else {
-    t.print(std::cout);
-    std::cout << "\n";
-    c.print(std::cout);
-    std::cout << "\n";
-    Table m({"MCAP, " + formatNumber(minutes, 1) + " min at 30 Hz", "value"});
-    m.addRow({"messages", std::to_string(read_msgs)});
-    m.addRow({"message bytes (MB)", formatNumber(message_bytes / 1e6, 1)});
-    m.addRow({"file (MB, zstd 1)", formatNumber(file_mb, 1)});
-    m.addRow({"write (MB/s of messages)", formatNumber(write_mbs, 1)});
-    m.addRow({"write (MB per CPU second)", formatNumber(message_bytes / 1e6 / write_cpu_s, 1)});
-    m.addRow({"open (ms, summary)", formatNumber(open_ms, 2)});
-    m.addRow({"read all (s)", formatNumber(read_s, 2)});
-    m.addRow({"read (MB/s)", formatNumber(read_bytes / 1e6 / read_s, 1)});
-    m.addRow({"select one topic (ms, indexes)", formatNumber(select_ms, 2)});
-    m.addRow({"seek + first message p50 (ms)", formatNumber(seek.median, 2)});
-    m.addRow({"seek + first message p95 (ms)", formatNumber(seek.p95, 2)});
-    m.print(std::cout);
-    std::cout << "\nload average " << formatNumber(loadAverage(), 2) << " on " << onlineCpus()
-              << " CPUs\n";
-    printGoals(std::cout, goals, "goals (issue 5)");
+core::Result<McapReport> measureMcap(double minutes, const std::string& dir_option) {
+  namespace fs = std::filesystem;
+  const fs::path dir = !dir_option.empty() ? fs::path(dir_option)
+                                           : fs::temp_directory_path() / ("heed-bench-net-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = (dir / "recording.mcap").string();
+  McapReport m;
+  m.minutes = minutes;
+  auto st = writeRecording(file, minutes, m);
+  if (st) {
+    m.file_mb = fs::file_size(file) / 1e6;
+    st = readRecording(file, m);
   }
+  fs::remove_all(dir);
+  if (!st) return st.error();
+  return m;
+}
+
+// ---- goals and printing ----------------------------------------------------------------------
+
+std::vector<app::Goal> netGoals(const TelemetryReport& t, const McapReport& m) {
+  app::Goal write{"MCAP write throughput (messages before compression)", m.writeMbPerS(), 200, "MB/s", true};
+  write.measured_cpu = m.writeMbPerCpuS();
+  return {{"telemetry publish -> receive latency, p95", app::percentile(allLatencies(t), 95), 10, "ms"},
+          write};
+}
+
+Json telemetryJson(const TelemetryReport& t) {
+  Json streams = Json::object();
+  for (const auto& [topic, s] : t.streams)
+    streams[topic] = {{"messages", s.messages},
+                      {"lost", lost(t, s)},
+                      {"kib_per_message", kibPerMessage(s)},
+                      {"mbit_per_s", mbitPerS(s)},
+                      {"latency_ms", statsJson(s.latency_ms)}};
+  return {{"frames", t.frames},
+          {"streams", std::move(streams)},
+          {"encode_ms_per_frame", statsJson(t.encode_ms)},
+          {"publish_ms_per_frame", statsJson(t.publish_ms)},
+          {"robot_cost_ms_per_frame", statsJson(t.total_ms)},
+          {"latency_ms_all_streams", statsJson(allLatencies(t))}};
+}
+
+Json mcapJson(const McapReport& m) {
+  return {{"minutes", m.minutes},
+          {"messages", m.messages},
+          {"message_mb", m.message_bytes / 1e6},
+          {"file_mb", m.file_mb},
+          {"write_s", m.write_s},
+          {"write_mb_per_s", m.writeMbPerS()},
+          {"write_mb_per_cpu_s", m.writeMbPerCpuS()},
+          {"open_ms", m.open_ms},
+          {"read_all_s", m.read_s},
+          {"read_mb_per_s", m.readMbPerS()},
+          {"select_topic_ms", m.select_ms},
+          {"seek_and_read_ms", statsJson(m.seek_ms)}};
+}
+
+void printTelemetry(std::ostream& os, const TelemetryReport& t) {
+  app::ReportTable streams({"stream", "messages", "lost", "size KiB", "Mbit/s @30Hz", "latency p50 ms", "p95 ms"},
+                           "telemetry on loopback (CURVE), " + std::to_string(t.frames) + " frames at 30 Hz");
+  for (const auto& [topic, s] : t.streams)
+    streams.addRow({topic, std::to_string(s.messages), std::to_string(lost(t, s)), formatNumber(kibPerMessage(s), 1),
+                    formatNumber(mbitPerS(s), 2), formatNumber(app::median(s.latency_ms), 2),
+                    formatNumber(app::percentile(s.latency_ms, 95), 2)});
+  streams.print(os);
+  os << "\n";
+  app::ReportTable cost({"robot cost per frame", "median ms", "p95 ms"});
+  auto row = [&](const char* name, const std::vector<double>& v) {
+    cost.addRow({name, formatNumber(app::median(v), 3), formatNumber(app::percentile(v, 95), 3)});
+  };
+  row("encode (maps + JPEG + tracks)", t.encode_ms);
+  row("publish (3 messages)", t.publish_ms);
+  row("total", t.total_ms);
+  cost.print(os);
+}
+
+void printMcap(std::ostream& os, const McapReport& m) {
+  app::ReportTable t({"MCAP, " + formatNumber(m.minutes, 1) + " min at 30 Hz", "value"});
+  t.addRow({"messages", std::to_string(m.messages)});
+  t.addRow({"message bytes (MB)", formatNumber(m.message_bytes / 1e6, 1)});
+  t.addRow({"file (MB, zstd 1)", formatNumber(m.file_mb, 1)});
+  t.addRow({"write (MB/s of messages)", formatNumber(m.writeMbPerS(), 1)});
+  t.addRow({"write (MB per CPU second)", formatNumber(m.writeMbPerCpuS(), 1)});
+  t.addRow({"open (ms, summary)", formatNumber(m.open_ms, 2)});
+  t.addRow({"read all (s)", formatNumber(m.read_s, 2)});
+  t.addRow({"read (MB/s)", formatNumber(m.readMbPerS(), 1)});
+  t.addRow({"select one topic (ms, indexes)", formatNumber(m.select_ms, 2)});
+  t.addRow({"seek + first message p50 (ms)", formatNumber(app::median(m.seek_ms), 2)});
+  t.addRow({"seek + first message p95 (ms)", formatNumber(app::percentile(m.seek_ms, 95), 2)});
+  t.print(os);
+}
+
+int runNet(const NetOptions& o) {
+  auto telemetry = measureTelemetry(o.frames);
+  if (!telemetry) {
+    std::cerr << "heed-bench net: " << telemetry.message() << "\n";
+    return 1;
+  }
+  auto mcap = measureMcap(o.minutes, o.dir);
+  if (!mcap) {
+    std::cerr << "heed-bench net: " << mcap.message() << "\n";
+    return 1;
+  }
+  const auto goals = netGoals(*telemetry, *mcap);
+  if (o.json) {
+    app::printJson(std::cout, Json{{"telemetry", telemetryJson(*telemetry)},
+                                   {"mcap", mcapJson(*mcap)},
+                                   {"goals", app::toJson(goals)},
+                                   {"load_average", app::loadAverage()}});
+    return 0;
+  }
+  printTelemetry(std::cout, *telemetry);
+  std::cout << "\n";
+  printMcap(std::cout, *mcap);
+  std::cout << "\nload average " << formatNumber(app::loadAverage(), 2) << " on " << app::onlineCpus()
+            << " CPUs\n";
+  app::printGoals(std::cout, goals, "goals (issue 5)");
   return 0;
+}
+
+app::CommandAction defineNet(CLI::App& cmd) {
+  auto o = std::make_shared<NetOptions>();
+  cmd.add_option("--frames", o->frames, "telemetry frames at 30 Hz")->check(CLI::Range(1, 1000000));
+  cmd.add_option("--minutes", o->minutes, "minutes of the synthetic MCAP recording")->check(app::aboveAndAtMost(0, 600));
+  cmd.add_option("--dir", o->dir, "folder for the recording (default: a temporary folder; removed after)");
+  cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
+  return [o] { return runNet(*o); };
 }
 
 }  // namespace
 
-HEED_COMMAND("net", "telemetry on loopback (publish cost, latency, bandwidth) and MCAP write/read/seek", run);
+HEED_COMMAND("net", "telemetry on loopback (publish cost, latency, bandwidth) and MCAP write/read/seek",
+             defineNet);
 
 }  // namespace heed::bench

@@ -1,22 +1,37 @@
 // heed-bench sim: how fast the simulator renders (stereo pair / RGB-D with ground truth),
 // steps its physics and casts its sonars, on one core.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
-#include "app/bench/bench_support.h"
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/goals.h"
+#include "app/common/json_output.h"
+#include "app/common/report_table.h"
+#include "app/common/statistics.h"
+#include "app/common/stopwatch.h"
 #include "robot/sim/sim_world.h"
 
 namespace heed::bench {
 namespace {
 
 namespace fs = std::filesystem;
+using app::formatNumber;
+using app::Json;
 
-const char* kSimUsage =
-    "usage: heed-bench sim [--scenario FILE] [--frames N] [--quick] [--json]\n"
-    "  Renders N frames (default 200; --quick 40) of a scenario (default\n"
-    "  resources/scenarios/crowd.scn) while its people walk, at 320x240 and 640x480, stereo\n"
-    "  and RGB-D, with ground truth; times physics steps and sonar scans too.\n";
+struct SimOptions {
+  std::string scenario;
+  int frames = 200;
+  bool quick = false, json = false;
+  CLI::Option* frames_option = nullptr;
+};
+
+struct RenderTiming {
+  std::string mode;
+  app::SampleStats wall, cpu;
+};
 
 std::string defaultScenario() {
   for (const char* p : {"resources/scenarios/crowd.scn", "../resources/scenarios/crowd.scn",
@@ -25,105 +40,106 @@ std::string defaultScenario() {
   return "resources/scenarios/crowd.scn";
 }
 
-int runSim(const std::vector<std::string>& args) {
-  ArgParser parser({"--json", "--quick", "--help", "-h"}, {"--frames", "--scenario"});
-  if (!parser.parse(args)) {
-    std::cerr << "heed-bench sim: " << parser.error() << "\n" << kSimUsage;
-    return 2;
+Json statsJson(const app::SampleStats& s) {
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+          {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
+}
+
+core::Result<RenderTiming> timeRendering(robot::sim::SimWorld& world, int frames, int w, int h, bool rgbd) {
+  robot::sim::CameraSpec cam = world.scenario().camera;
+  cam.width = w;
+  cam.height = h;
+  cam.rgbd = rgbd;
+  std::vector<double> wall, cpu;
+  for (int i = 0; i < frames + 5; ++i) {
+    world.step(1.0 / 15);
+    app::Stopwatch sw;
+    app::CpuStopwatch cw;
+    auto f = world.render(cam);
+    if (!f) return f.error();
+    if (i >= 5) {
+      wall.push_back(sw.elapsedMs());
+      cpu.push_back(cw.elapsedMs());
+    }
   }
-  if (parser.has("--help") || parser.has("-h")) {
-    std::cout << kSimUsage;
-    return 0;
-  }
-  int frames = 0;
-  if (!parser.intValue("--frames", parser.has("--quick") ? 40 : 200, frames) || frames < 1) {
-    std::cerr << "heed-bench sim: --frames must be a number ≥ 1\n";
-    return 2;
-  }
-  const std::string path = parser.value("--scenario", defaultScenario());
-  auto loaded = robot::sim::SimWorld::load(path);
+  const std::string mode = std::string(rgbd ? "RGB-D " : "stereo pair ") + std::to_string(w) + "x" + std::to_string(h);
+  return RenderTiming{mode, app::summarize(wall), app::summarize(cpu)};
+}
+
+int runSim(SimOptions& o) {
+  if (!o.frames_option->count()) o.frames = o.quick ? 40 : 200;
+  if (o.scenario.empty()) o.scenario = defaultScenario();
+  auto loaded = robot::sim::SimWorld::load(o.scenario);
   if (!loaded) {
     std::cerr << "heed-bench sim: " << loaded.message() << "\n";
     return 1;
   }
   auto world = *loaded;
-  JsonValue report = JsonValue::object();
-  report.set("command", "heed-bench sim");
-  report.set("scenario", path);
-  report.set("frames", frames);
-  Table table({"mode", "frames", "wall median ms", "wall p95 ms", "CPU median ms", "CPU p95 ms"},
-              "Simulator rendering (one core, ground truth included)");
-  std::vector<Goal> goals;
-  JsonValue modes = JsonValue::array();
-  for (bool rgbd : {false, true}) {
+  std::vector<RenderTiming> renders;
+  for (bool rgbd : {false, true})
     for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
-      robot::sim::CameraSpec cam = world->scenario().camera;
-      cam.width = w;
-      cam.height = h;
-      cam.rgbd = rgbd;
-      std::vector<double> wall, cpu;
-      for (int i = 0; i < frames + 5; ++i) {
-        world->step(1.0 / 15);
-        Stopwatch sw;
-        CpuStopwatch cw;
-        auto f = world->render(cam);
-        if (!f) {
-          std::cerr << "heed-bench sim: " << f.message() << "\n";
-          return 1;
-        }
-        if (i >= 5) {
-          wall.push_back(sw.elapsedMs());
-          cpu.push_back(cw.elapsedMs());
-        }
+      auto t = timeRendering(*world, o.frames, w, h, rgbd);
+      if (!t) {
+        std::cerr << "heed-bench sim: " << t.message() << "\n";
+        return 1;
       }
-      const std::string name = std::string(rgbd ? "RGB-D " : "stereo pair ") + std::to_string(w) + "x" + std::to_string(h);
-      const TimingStats sw = computeStats(wall), sc = computeStats(cpu);
-      table.addRow({name, std::to_string(frames), formatNumber(sw.median, 1), formatNumber(sw.p95, 1),
-                    formatNumber(sc.median, 1), formatNumber(sc.p95, 1)});
-      JsonValue m = JsonValue::object();
-      m.set("mode", name);
-      m.set("wall", toJson(sw));
-      m.set("cpu", toJson(sc));
-      modes.push(m);
-      if (!rgbd && w == 320) {
-        Goal g{"stereo pair 320x240 render, median", sw.median, 20.0, "ms"};
-        g.measured_cpu = sc.median;
-        goals.push_back(g);
-      }
+      renders.push_back(std::move(*t));
     }
-  }
-  report.set("render", modes);
   // Physics and sonars.
   std::vector<double> step_ms, sonar_ms;
-  for (int i = 0; i < frames; ++i) {
-    Stopwatch a;
+  for (int i = 0; i < o.frames; ++i) {
+    app::Stopwatch a;
     world->step(1.0 / 15);
     step_ms.push_back(a.elapsedMs());
-    Stopwatch b;
+    app::Stopwatch b;
     (void)world->sonars();
     sonar_ms.push_back(b.elapsedMs());
   }
-  const TimingStats st = computeStats(step_ms), so = computeStats(sonar_ms);
-  report.set("step_1_15s", toJson(st));
-  report.set("sonar_scan", toJson(so));
-  goals.push_back({"physics: simulated s per wall s", (1.0 / 15) / std::max(1e-9, st.median / 1000), 1.0, "x", true});
-  JsonValue gj = JsonValue::array();
-  for (const auto& g : goals) gj.push(toJson(g));
-  report.set("goals", gj);
-  if (parser.has("--json")) {
-    std::cout << report.dump() << "\n";
+  const app::SampleStats st = app::summarize(step_ms), so = app::summarize(sonar_ms);
+  app::Goal render_goal{"stereo pair 320x240 render, median", renders[0].wall.median, 20.0, "ms"};
+  render_goal.measured_cpu = renders[0].cpu.median;
+  const std::vector<app::Goal> goals = {
+      render_goal,
+      {"physics: simulated s per wall s", (1.0 / 15) / std::max(1e-9, st.median / 1000), 1.0, "x", true}};
+  if (o.json) {
+    Json modes = Json::array();
+    for (const auto& r : renders) modes.push_back({{"mode", r.mode}, {"wall", statsJson(r.wall)}, {"cpu", statsJson(r.cpu)}});
+    app::printJson(std::cout, Json{{"command", "heed-bench sim"},
+                                   {"scenario", o.scenario},
+                                   {"frames", o.frames},
+                                   {"render", std::move(modes)},
+                                   {"step_1_15s", statsJson(st)},
+                                   {"sonar_scan", statsJson(so)},
+                                   {"goals", app::toJson(goals)}});
     return 0;
   }
-  std::cout << "scenario " << path << " (" << world->scenario().people.size() << " people)\n\n";
+  app::ReportTable table({"mode", "frames", "wall median ms", "wall p95 ms", "CPU median ms", "CPU p95 ms"},
+                         "Simulator rendering (one core, ground truth included)");
+  for (const auto& r : renders)
+    table.addRow({r.mode, std::to_string(o.frames), formatNumber(r.wall.median, 1), formatNumber(r.wall.p95, 1),
+                  formatNumber(r.cpu.median, 1), formatNumber(r.cpu.p95, 1)});
+  std::cout << "scenario " << o.scenario << " (" << world->scenario().people.size() << " people)\n\n";
   table.print(std::cout);
   std::cout << "\nphysics step of 1/15 s: median " << formatNumber(st.median, 3) << " ms; 16-sonar scan: median "
             << formatNumber(so.median, 3) << " ms\n\n";
-  printGoals(std::cout, goals, "Goals (issue 4)");
+  app::printGoals(std::cout, goals, "Goals (issue 4)");
   return 0;
+}
+
+app::CommandAction defineSim(CLI::App& cmd) {
+  auto o = std::make_shared<SimOptions>();
+  cmd.add_option("--scenario", o->scenario, "scenario file (default resources/scenarios/crowd.scn)");
+  o->frames_option = cmd.add_option("--frames", o->frames, "rendered frames per mode (default 200, --quick 40)")
+                         ->check(CLI::Range(1, 1000000));
+  cmd.add_flag("--quick", o->quick, "40 frames per mode");
+  cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
+  cmd.footer("Renders frames of a scenario while its people walk, at 320x240 and 640x480, stereo and\n"
+             "RGB-D, with ground truth; times physics steps and sonar scans too.");
+  return [o] { return runSim(*o); };
 }
 
 }  // namespace
 }  // namespace heed::bench
 
 HEED_COMMAND("sim", "simulator speed: stereo / RGB-D rendering with ground truth, physics, sonars",
-             heed::bench::runSim);
+             heed::bench::defineSim);

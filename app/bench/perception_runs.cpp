@@ -7,13 +7,22 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/common/allocation_counter.h"
+#include "app/common/statistics.h"
+#include "app/common/stopwatch.h"
 #include "core/attention/face_attention.h"
 #include "core/interest/interest_estimator.h"
+#include "core/io/rgbd_camera_file.h"
 #include "robot/sim/sim_world.h"
 
 namespace heed::bench {
 
 namespace fs = std::filesystem;
+using app::AllocationCounts;
+using app::AllocationScope;
+using app::CpuStopwatch;
+using app::Json;
+using app::Stopwatch;
 using core::PerceptionOptions;
 using core::PerceptionPipeline;
 using core::PerceptionResult;
@@ -222,86 +231,69 @@ core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& sc
       [&](int i) -> const std::vector<SyntheticPersonTruth>& { return scene.truth(i); });
 }
 
-// ---- JSON / table helpers ------------------------------------------------------------------
+// ---- JSON ----------------------------------------------------------------------------------
 
-JsonValue samplesJson(const Samples& s) {
-  JsonValue o = JsonValue::object();
-  JsonValue st = JsonValue::object();
-  st.set("stereo", toJson(computeStats(s.stereo)));
-  st.set("projection", toJson(computeStats(s.projection)));
-  st.set("candidates", toJson(computeStats(s.candidates)));
-  st.set("faces", toJson(computeStats(s.faces)));
-  st.set("tracking", toJson(computeStats(s.tracking)));
-  st.set("attention_interest", toJson(computeStats(s.interest)));
-  st.set("non_stereo", toJson(computeStats(s.non_stereo)));
-  st.set("non_stereo_without_faces", toJson(computeStats(s.non_stereo_faces)));
-  st.set("total", toJson(computeStats(s.total)));
-  st.set("total_thread_cpu", toJson(computeStats(s.cpu_total)));
-  JsonValue cpu = JsonValue::object();
-  cpu.set("stereo", toJson(computeStats(s.cpu.stereo)));
-  cpu.set("projection", toJson(computeStats(s.cpu.projection)));
-  cpu.set("candidates", toJson(computeStats(s.cpu.candidates)));
-  cpu.set("faces", toJson(computeStats(s.cpu.faces)));
-  cpu.set("tracking", toJson(computeStats(s.cpu.tracking)));
-  cpu.set("attention_interest", toJson(computeStats(s.cpu.interest)));
-  cpu.set("non_stereo", toJson(computeStats(s.cpu.non_stereo)));
-  cpu.set("non_stereo_without_faces", toJson(computeStats(s.cpu.non_stereo_faces)));
-  cpu.set("total", toJson(computeStats(s.cpu.total)));
-  o.set("frames", s.frames);
-  o.set("warmup_frames", kWarmupFrames);
-  o.set("stages_ms", st);
-  o.set("stages_thread_cpu_ms", cpu);
-  const TimingStats a = computeStats(s.allocations);
-  const TimingStats own = computeStats(s.own_allocations);
-  const TimingStats cvs = computeStats(s.opencv_allocations);
-  o.set("allocations_per_frame", JsonValue::object()
-                                     .set("mean", a.mean)
-                                     .set("max", a.max)
-                                     .set("bytes_mean", computeStats(s.alloc_bytes).mean)
-                                     .set("heed_mean", own.mean)
-                                     .set("heed_max", own.max)
-                                     .set("inside_opencv_mean", cvs.mean)
-                                     .set("inside_opencv_max", cvs.max));
-  o.set("candidates_per_frame", s.candidates_per_frame);
-  o.set("faces_per_frame", s.faces_per_frame);
-  if (s.detected_fraction >= 0) o.set("people_detected_fraction", s.detected_fraction);
+namespace {
+Json statsJson(const std::vector<double>& v) {
+  const app::SampleStats s = app::summarize(v);
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+          {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
+}
+}  // namespace
+
+Json samplesJson(const Samples& s) {
+  Json st = {{"stereo", statsJson(s.stereo)},
+             {"projection", statsJson(s.projection)},
+             {"candidates", statsJson(s.candidates)},
+             {"faces", statsJson(s.faces)},
+             {"tracking", statsJson(s.tracking)},
+             {"attention_interest", statsJson(s.interest)},
+             {"non_stereo", statsJson(s.non_stereo)},
+             {"non_stereo_without_faces", statsJson(s.non_stereo_faces)},
+             {"total", statsJson(s.total)},
+             {"total_thread_cpu", statsJson(s.cpu_total)}};
+  Json cpu = {{"stereo", statsJson(s.cpu.stereo)},
+              {"projection", statsJson(s.cpu.projection)},
+              {"candidates", statsJson(s.cpu.candidates)},
+              {"faces", statsJson(s.cpu.faces)},
+              {"tracking", statsJson(s.cpu.tracking)},
+              {"attention_interest", statsJson(s.cpu.interest)},
+              {"non_stereo", statsJson(s.cpu.non_stereo)},
+              {"non_stereo_without_faces", statsJson(s.cpu.non_stereo_faces)},
+              {"total", statsJson(s.cpu.total)}};
+  const app::SampleStats a = app::summarize(s.allocations);
+  const app::SampleStats own = app::summarize(s.own_allocations);
+  const app::SampleStats cvs = app::summarize(s.opencv_allocations);
+  Json o = {{"frames", s.frames}, {"warmup_frames", kWarmupFrames}, {"stages_ms", st},
+            {"stages_thread_cpu_ms", cpu}};
+  o["allocations_per_frame"] = {{"mean", a.mean},
+                                {"max", a.max},
+                                {"bytes_mean", app::mean(s.alloc_bytes)},
+                                {"heed_mean", own.mean},
+                                {"heed_max", own.max},
+                                {"inside_opencv_mean", cvs.mean},
+                                {"inside_opencv_max", cvs.max}};
+  o["candidates_per_frame"] = s.candidates_per_frame;
+  o["faces_per_frame"] = s.faces_per_frame;
+  if (s.detected_fraction >= 0) o["people_detected_fraction"] = s.detected_fraction;
   return o;
 }
 
 // ---- real frames ---------------------------------------------------------------------------
 
 std::optional<SensorFrame> loadFivePeople(const std::string& data_dir, std::string& why) {
-  const fs::path dir(data_dir);
-  const fs::path d = dir / "rgbd" / "five_people";
-  cv::Mat color = cv::imread((d / "color.png").string(), cv::IMREAD_COLOR);
-  cv::Mat depth = cv::imread((d / "depth.png").string(), cv::IMREAD_UNCHANGED);
-  cv::FileStorage meta((d / "meta.yaml").string(), cv::FileStorage::READ);
-  if (color.empty() || depth.empty() || !meta.isOpened()) {
-    why = "not found in " + d.string();
+  const fs::path d = fs::path(data_dir) / "rgbd" / "five_people";
+  auto f = core::loadRgbdFrame((d / "color.png").string(), (d / "depth.png").string(),
+                               (d / "meta.yaml").string());
+  if (!f) {
+    why = "not found in " + d.string() + " (" + f.message() + ")";
     return std::nullopt;
   }
-  SensorFrame f;
-  f.kind = core::FrameKind::Rgbd;
-  f.color = color;
-  f.depth = depth;
-  cv::FileNode k = meta["intrinsics"];
-  f.rgbd.intrinsics.fx = static_cast<double>(k["fx"]);
-  f.rgbd.intrinsics.fy = static_cast<double>(k["fy"]);
-  f.rgbd.intrinsics.cx = static_cast<double>(k["cx"]);
-  f.rgbd.intrinsics.cy = static_cast<double>(k["cy"]);
-  f.rgbd.intrinsics.width = color.cols;
-  f.rgbd.intrinsics.height = color.rows;
-  f.rgbd.depth_scale = static_cast<double>(k["depth_scale"]);
-  std::vector<double> plane;
-  meta["ground_plane"]["coefficients"] >> plane;
-  if (plane.size() != 4) {
+  if (!f->has_camera_pose) {
     why = "meta.yaml has no ground_plane.coefficients";
     return std::nullopt;
   }
-  f.has_camera_pose = true;
-  f.camera_to_base =
-      core::cameraToBaseFromGroundPlane(Eigen::Vector4d(plane[0], plane[1], plane[2], plane[3]));
-  return f;
+  return std::move(*f);
 }
 
 std::optional<SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndisp, std::string& why) {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/bench/bench_support.h"
 #include "app/bench/synthetic_scene.h"
+#include "app/common/json_output.h"
 #include "core/common/result.h"
 #include "core/pipeline/perception_pipeline.h"
 
@@ -78,6 +78,7 @@ std::optional<core::SensorFrame> loadFivePeople(const std::string& data_dir, std
 std::optional<core::SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndisp,
                                                 std::string& why);
 
-JsonValue samplesJson(const Samples& s);
+// {frames, warmup_frames, stages_ms, stages_thread_cpu_ms, allocations_per_frame, …}
+app::Json samplesJson(const Samples& s);
 
 }  // namespace heed::bench

@@ -3,30 +3,27 @@
 #include <exception>
 #include <iostream>
 
+#include "app/common/cli.h"
+
 namespace heed::app {
 
-int dispatchCommand(const std::string& tool, int argc, char** argv) {
-  auto& reg = commandRegistry();
-  auto usage = [&](std::ostream& os) {
-    os << "usage: " << tool << " COMMAND [ARGS...]\n\ncommands:\n";
-    for (const auto& [name, cmd] : reg) os << "  " << name << "\t" << cmd.summary << "\n";
-    os << "\n'" << tool << " COMMAND --help' describes one command.\n";
-  };
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-    usage(argc < 2 ? std::cerr : std::cout);
-    return argc < 2 ? 2 : 0;
+int dispatchCommand(const std::string& tool, const std::string& description, int argc, char** argv) {
+  CLI::App app(description, tool);
+  configureCommandLine(app);
+  app.require_subcommand(1);
+  std::map<const CLI::App*, CommandAction> actions;
+  for (const auto& [name, command] : commandRegistry()) {
+    CLI::App* sub = app.add_subcommand(name, command.summary);
+    configureCommandLine(*sub);
+    actions[sub] = command.define(*sub);
   }
-  auto it = reg.find(argv[1]);
-  if (it == reg.end()) {
-    std::cerr << tool << ": unknown command '" << argv[1] << "'\n";
-    usage(std::cerr);
-    return 2;
-  }
-  std::vector<std::string> args(argv + 2, argv + argc);
+  app.footer("'" + tool + " COMMAND --help' describes one command.");
+  if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
+  const CLI::App* chosen = app.get_subcommands().front();
   try {
-    return it->second.run(args);
+    return actions.at(chosen)();
   } catch (const std::exception& e) {
-    std::cerr << tool << " " << argv[1] << ": " << e.what() << "\n";
+    std::cerr << tool << " " << chosen->get_name() << ": " << e.what() << "\n";
     return 1;
   }
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/eval/experiments/experiments.h"
 #include "core/maps/candidate_detector.h"
@@ -23,29 +25,17 @@
 namespace {
 
 using namespace heed::app::eval;
+using heed::app::formatNumber;
+using heed::app::Json;
+using heed::app::mean;
+using heed::app::median;
+using heed::app::stddev;
 namespace sim = heed::robot::sim;
 namespace core = heed::core;
-
-constexpr const char* kUsage =
-    "usage: heed-eval calibrate SCENARIO... [--jobs N] [--seed S] [--quick] [--seconds S]\n"
-    "                           [--set NAME=VALUE]... [--stride K] [--max-frames N] [--json]\n"
-    "  Runs the scenarios (PTU as `heed-eval run` drives it) and fits from ground truth:\n"
-    "  - μo, σo: OR (m²) of the region at the true person positions (mean / standard deviation),\n"
-    "    and the pair that maximises candidate detection F1 (real CandidateDetector, θ_min of the\n"
-    "    options, 0.5 m gate) over a grid;\n"
-    "  - A_f: N_skin · Z² / (fx · fy) at verified frontal faces (SPEC §8), N_skin counted with\n"
-    "    the pipeline's SkinModel.\n"
-    "  --stride K      camera periods between sampled frames (default 3)\n"
-    "  --max-frames N  frames kept for the F1 grid (default 240)\n";
 
 constexpr double kGate = 0.5;
 constexpr double kNearRadius = 0.2;   // m, OR is taken as its maximum this close to the true centre
 constexpr double kClear = 0.8;        // m, a non-person region is this far from every person
-
-int fail(const std::string& m) {
-  std::cerr << "heed-eval calibrate: " << m << "\n";
-  return 2;
-}
 
 struct StoredFrame {
   core::PlanViewMaps maps;  // occupancy and height (owned copies)
@@ -74,14 +64,7 @@ struct Samples {
   }
 };
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
+double quantile(const std::vector<double>& v, double q) { return heed::app::percentile(v, 100 * q); }
 
 // SPEC §8 skin count with the pipeline's own skin model: built from the verified face, counted
 // over the head ROI (FaceAttention's options: dark/bright limits, τ).
@@ -94,18 +77,67 @@ int skinPixels(const cv::Mat& bgr, const cv::Rect& face, const cv::Rect& roi, co
   return model->countSkin(bgr(r), o.tau);
 }
 
-Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::ScenarioParams& params,
-                  const RunSettings& settings, int stride) {
-  Samples out;
+// The strongest OR (and its HR) within `rad` cells of (row, col): the person's region.
+std::pair<double, double> strongestNear(const cv::Mat& or_map, const cv::Mat& hr_map, int row, int col, int rad) {
+  double best = 0, best_h = 0;
+  for (int r = std::max(0, row - rad); r <= std::min(or_map.rows - 1, row + rad); ++r)
+    for (int c = std::max(0, col - rad); c <= std::min(or_map.cols - 1, col + rad); ++c) {
+      if ((r - row) * (r - row) + (c - col) * (c - col) > rad * rad) continue;
+      if (or_map.at<float>(r, c) > best) {
+        best = or_map.at<float>(r, c);
+        best_h = hr_map.at<float>(r, c);
+      }
+    }
+  return {best, best_h};
+}
+
+// The strongest region away from everyone (OR, HR).
+std::pair<double, double> strongestClear(const cv::Mat& or_map, const cv::Mat& hr_map, const core::PlanViewGeometry& g,
+                                         const std::vector<Eigen::Vector2d>& present) {
+  double clear_or = 0, clear_hr = 0;
+  for (int r = 0; r < or_map.rows; ++r)
+    for (int c = 0; c < or_map.cols; ++c) {
+      const float v = or_map.at<float>(r, c);
+      if (v <= clear_or) continue;
+      const Eigen::Vector2d pos = g.cellCentre(r, c);
+      bool near = false;
+      for (const auto& p : present) near |= (p - pos).norm() < kClear;
+      if (near) continue;
+      clear_or = v;
+      clear_hr = hr_map.at<float>(r, c);
+    }
+  return {clear_or, clear_hr};
+}
+
+// Attention area: a frontal face verified on this person, nearer than the attention's build
+// distance.
+void sampleFaceArea(const FrameContext& f, const sim::PersonTruth& p, const sim::PersonView& v,
+                    const core::PerceptionOptions& opts, Samples& out) {
+  if (!v.face_visible || !p.looking_at_robot || v.camera_distance >= opts.attention.build_max_distance ||
+      f.frame.image().type() != CV_8UC3)
+    return;
+  for (const auto& c : f.result.candidates) {
+    if (!c.face || (c.base - p.pos_base).norm() > kGate) continue;
+    const int skin = skinPixels(f.frame.image(), c.face_rect, c.head_roi, opts.attention);
+    const auto& kk = f.frame.intrinsics();
+    if (skin > 0) out.face_area.push_back(skin * v.camera_distance * v.camera_distance / (kk.fx * kk.fy));
+    break;
+  }
+}
+
+// One processed frame: the regions at the people, the strongest clear region, face areas,
+// and the maps kept for the F1 grid.
+struct FrameSampler {
+  const core::PerceptionOptions& opts;
+  double d_param;
+  Samples& out;
   core::RegionOps ops;
-  const core::PerceptionOptions opts = perceptionOptionsFor(sc, settings);
-  const int k = core::RegionOps::windowCells(opts.candidates.likelihood.zeta_r, opts.plan_view.grid.cell);
   cv::Mat or_map, hr_map;
-  const double d_param = paramNumber(params, "d");
-  RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
-  hooks.after = [&](const FrameContext& f) {
+
+  void operator()(const FrameContext& f) {
     ++out.processed;
     const auto& maps = f.result.maps;
+    const int k = core::RegionOps::windowCells(opts.candidates.likelihood.zeta_r, opts.plan_view.grid.cell);
     ops.regionSum(maps.occupancy, k, or_map);
     ops.regionMax(maps.height, k, hr_map);
     const auto& g = maps.grid;
@@ -120,54 +152,32 @@ Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::S
       int row = 0, col = 0;
       const bool counted = v.in_view && v.visible_fraction >= 0.5 && g.toCell(p.pos_base, row, col);
       (counted ? sf.counted : sf.others).push_back(p.pos_base);
-      if (counted) {
-        double best = 0, best_h = 0;
-        for (int r = std::max(0, row - rad); r <= std::min(or_map.rows - 1, row + rad); ++r)
-          for (int c = std::max(0, col - rad); c <= std::min(or_map.cols - 1, col + rad); ++c) {
-            if ((r - row) * (r - row) + (c - col) * (c - col) > rad * rad) continue;
-            if (or_map.at<float>(r, c) > best) {
-              best = or_map.at<float>(r, c);
-              best_h = hr_map.at<float>(r, c);
-            }
-          }
-        out.or_person.push_back(best);
-        out.hr_person.push_back(best_h);
-        if (std::isfinite(d_param)) out.or_by_distance[d_param].push_back(best);
-      }
-      // Attention area: a frontal face verified on this person, nearer than 2.5 m.
-      if (counted && v.face_visible && p.looking_at_robot && v.camera_distance < opts.attention.build_max_distance &&
-          f.frame.image().type() == CV_8UC3) {
-        for (const auto& c : f.result.candidates) {
-          if (!c.face || (c.base - p.pos_base).norm() > kGate) continue;
-          const int skin = skinPixels(f.frame.image(), c.face_rect, c.head_roi, opts.attention);
-          const auto& kk = f.frame.intrinsics();
-          if (skin > 0) out.face_area.push_back(skin * v.camera_distance * v.camera_distance / (kk.fx * kk.fy));
-          break;
-        }
-      }
+      if (!counted) continue;
+      const auto [best, best_h] = strongestNear(or_map, hr_map, row, col, rad);
+      out.or_person.push_back(best);
+      out.hr_person.push_back(best_h);
+      if (std::isfinite(d_param)) out.or_by_distance[d_param].push_back(best);
+      sampleFaceArea(f, p, v, opts, out);
     }
-    // The strongest region away from everyone.
-    double clear_or = 0, clear_hr = 0;
-    for (int r = 0; r < or_map.rows; ++r)
-      for (int c = 0; c < or_map.cols; ++c) {
-        const float v = or_map.at<float>(r, c);
-        if (v <= clear_or) continue;
-        const Eigen::Vector2d pos = g.cellCentre(r, c);
-        bool near = false;
-        for (const auto& p : present) near |= (p - pos).norm() < kClear;
-        if (near) continue;
-        clear_or = v;
-        clear_hr = hr_map.at<float>(r, c);
-      }
+    const auto [clear_or, clear_hr] = strongestClear(or_map, hr_map, g, present);
     out.or_clear.push_back(clear_or);
     out.hr_clear.push_back(clear_hr);
-    {
-      sf.maps.grid = g;
-      sf.maps.occupancy = maps.occupancy.clone();
-      sf.maps.height = maps.height.clone();
-      sf.camera_xy = heed::core::cameraToBase(opts.mount, f.frame.ptu).translation().head<2>();
-      out.frames.push_back(std::move(sf));
-    }
+    sf.maps.grid = g;
+    sf.maps.occupancy = maps.occupancy.clone();
+    sf.maps.height = maps.height.clone();
+    sf.camera_xy = heed::core::cameraToBase(opts.mount, f.frame.ptu).translation().head<2>();
+    out.frames.push_back(std::move(sf));
+  }
+};
+
+Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::ScenarioParams& params,
+                  const RunSettings& settings, int stride) {
+  Samples out;
+  const core::PerceptionOptions opts = perceptionOptionsFor(sc, settings);
+  auto sampler = std::make_shared<FrameSampler>(FrameSampler{opts, paramNumber(params, "d"), out, {}, {}, {}});
+  RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
+  hooks.after = [sampler](const FrameContext& f) {
+    (*sampler)(f);
     return true;
   };
   auto r = simulateRun(path, params, settings, hooks, stride, 3.0, nullptr, &opts);
@@ -229,49 +239,17 @@ double likelihood(double or_v, double hr, const core::LikelihoodOptions& l) {
   return std::exp(-0.5 * (a * a + b * b));
 }
 
-int calibrateCommand(const std::vector<std::string>& args) {
+struct CalibrateCommand {
   RunSettings settings;
   std::vector<std::string> names;
   bool json = false;
   int stride = 3, max_frames = 240;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto number = [&](double lo, double& out) {
-      if (i + 1 >= args.size()) return false;
-      try {
-        out = std::stod(args[++i]);
-      } catch (...) {
-        return false;
-      }
-      return std::isfinite(out) && out >= lo;
-    };
-    double x = 0;
-    const auto shared = parseSharedRunOption(args, i, settings, json);
-    if (!shared) return fail(shared.message());
-    if (*shared) continue;
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--stride") {
-      if (!number(1, x) || x > 100) return fail("--stride needs a whole number in 1…100");
-      stride = static_cast<int>(x);
-    } else if (a == "--max-frames") {
-      if (!number(1, x)) return fail("--max-frames needs a positive number");
-      max_frames = static_cast<int>(x);
-    } else if (!a.empty() && a[0] == '-') {
-      return fail("unknown option '" + a + "'\n" + kUsage);
-    } else {
-      names.push_back(a);
-    }
-  }
-  if (names.empty()) return fail(std::string("no scenario given\n") + kUsage);
-  auto loaded_r = loadScenarios(names, settings.set);
-  if (!loaded_r) return fail(loaded_r.message());
-  const auto& loaded = *loaded_r;
-  if (settings.jobs > 1) cv::setNumThreads(1);
-  const auto t0 = std::chrono::steady_clock::now();
+};
 
-  // Every run of every scenario, in parallel.
+using LoadedScenarios = std::vector<std::pair<std::string, sim::Scenario>>;
+
+// Every run of every scenario, in parallel, merged.
+Samples collectSamples(const LoadedScenarios& loaded, const RunSettings& settings, int stride) {
   std::vector<std::function<void()>> tasks;
   std::vector<Samples> parts;
   size_t total_runs = 0;
@@ -289,51 +267,61 @@ int calibrateCommand(const std::vector<std::string>& args) {
     if (!thrown[i].empty()) all.errors.push_back(thrown[i]);
     all.add(std::move(parts[i]));
   }
-  if (all.or_person.empty())
-    return fail("no person was ever in view" + (all.errors.empty() ? std::string() : ": " + all.errors.front()));
-  // Keep at most max_frames frames for the grid, evenly spread.
-  if (static_cast<int>(all.frames.size()) > max_frames) {
-    std::vector<StoredFrame> kept;
-    const double step = double(all.frames.size()) / max_frames;
-    for (int i = 0; i < max_frames; ++i) kept.push_back(std::move(all.frames[static_cast<size_t>(i * step)]));
-    all.frames = std::move(kept);
-  }
+  return all;
+}
 
-  // Moment fit and the F1 grid.
-  const core::PerceptionOptions defaults = perceptionOptionsFor(loaded.front().second, RunSettings{});
-  const double mu_m = mean(all.or_person), sigma_m = stddev(all.or_person);
-  // Coarse grid, then a finer one around its best.
-  auto search = [&](const std::vector<std::pair<double, double>>& grid) {
-    std::vector<F1> scores(grid.size());
-    std::vector<std::function<void()>> grid_tasks;
-    for (size_t i = 0; i < grid.size(); ++i)
-      grid_tasks.push_back([&, i] { scores[i] = scoreDetector(all.frames, defaults.candidates, grid[i].first, grid[i].second); });
-    runParallel(settings.jobs, grid_tasks);
-    return scores;
-  };
+// Keeps at most max_frames frames for the grid, evenly spread.
+void keepEvenly(std::vector<StoredFrame>& frames, int max_frames) {
+  if (static_cast<int>(frames.size()) <= max_frames) return;
+  std::vector<StoredFrame> kept;
+  const double step = double(frames.size()) / max_frames;
+  for (int i = 0; i < max_frames; ++i) kept.push_back(std::move(frames[static_cast<size_t>(i * step)]));
+  frames = std::move(kept);
+}
+
+struct Fit {
+  double mu_m = 0, sigma_m = 0;  // moments of OR at the people
+  F1 current, moments, best;
+  double face_area_median = 0;
+};
+
+std::vector<F1> searchGrid(const Samples& all, const core::CandidateOptions& o,
+                           const std::vector<std::pair<double, double>>& grid, int jobs) {
+  std::vector<F1> scores(grid.size());
+  std::vector<std::function<void()>> tasks;
+  for (size_t i = 0; i < grid.size(); ++i)
+    tasks.push_back([&, i] { scores[i] = scoreDetector(all.frames, o, grid[i].first, grid[i].second); });
+  runParallel(jobs, tasks);
+  return scores;
+}
+
+// Coarse grid, then a finer one around its best.
+std::vector<F1> gridScores(const Samples& all, const core::CandidateOptions& o, int jobs) {
   std::vector<std::pair<double, double>> coarse;
   for (double mu = 0.15; mu <= 0.751; mu += 0.1)
     for (double sg = 0.08; sg <= 0.401; sg += 0.08) coarse.emplace_back(mu, sg);
-  std::vector<F1> scores = search(coarse);
-  const F1 coarse_best = *std::max_element(scores.begin(), scores.end(), [](const F1& a, const F1& b) { return a.f1 < b.f1; });
+  std::vector<F1> scores = searchGrid(all, o, coarse, jobs);
+  const F1 coarse_best =
+      *std::max_element(scores.begin(), scores.end(), [](const F1& a, const F1& b) { return a.f1 < b.f1; });
   std::vector<std::pair<double, double>> fine;
   for (int i = -2; i <= 2; ++i)
     for (int j = -2; j <= 2; ++j) {
       const double mu = coarse_best.mu + 0.025 * i, sg = coarse_best.sigma + 0.02 * j;
       if (mu > 0.02 && sg > 0.02 && (i || j)) fine.emplace_back(mu, sg);
     }
-  for (const F1& f : search(fine)) scores.push_back(f);
-  const F1 current = scoreDetector(all.frames, defaults.candidates, defaults.candidates.likelihood.mu_o,
-                                   defaults.candidates.likelihood.sigma_o);
-  const F1 moments = scoreDetector(all.frames, defaults.candidates, mu_m, std::max(0.02, sigma_m));
-  // Best F1; among (near-)ties the largest margin between the 5th percentile of L at people
-  // and the 95th percentile of the strongest clear region's L.
+  for (const F1& f : searchGrid(all, o, fine, jobs)) scores.push_back(f);
+  return scores;
+}
+
+// Best F1; among (near-)ties the largest margin between the 5th percentile of L at people
+// and the 95th percentile of the strongest clear region's L.
+F1 bestByMargin(std::vector<F1> scores, const Samples& all, const core::LikelihoodOptions& defaults) {
   double best_f1 = 0;
   for (const auto& s : scores) best_f1 = std::max(best_f1, s.f1);
   F1 best;
   for (auto& s : scores) {
     if (s.f1 < best_f1 - 0.002) continue;
-    core::LikelihoodOptions l = defaults.candidates.likelihood;
+    core::LikelihoodOptions l = defaults;
     l.mu_o = s.mu;
     l.sigma_o = s.sigma;
     std::vector<double> lp, lc;
@@ -342,77 +330,142 @@ int calibrateCommand(const std::vector<std::string>& args) {
     s.margin = quantile(lp, 0.05) - quantile(lc, 0.95);
     if (s.margin > best.margin) best = s;
   }
-  const double af_med = median(all.face_area);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return best;
+}
 
-  std::ostringstream o;
-  if (json) {
-    o << "{\n  \"runs\": " << all.runs << ", \"frames\": " << all.processed << ", \"person_frames\": "
-      << all.or_person.size() << ", \"grid_frames\": " << all.frames.size() << ", \"wall_seconds\": " << jsonNumber(secs)
-      << ",\n  \"or_person\": {\"mean\": " << jsonNumber(mu_m) << ", \"std\": " << jsonNumber(sigma_m)
-      << ", \"p5\": " << jsonNumber(quantile(all.or_person, 0.05)) << ", \"p50\": " << jsonNumber(quantile(all.or_person, 0.5))
-      << ", \"p95\": " << jsonNumber(quantile(all.or_person, 0.95)) << "},\n  \"hr_person\": {\"mean\": "
-      << jsonNumber(mean(all.hr_person)) << ", \"std\": " << jsonNumber(stddev(all.hr_person))
-      << "},\n  \"or_clear\": {\"p50\": " << jsonNumber(quantile(all.or_clear, 0.5)) << ", \"p95\": "
-      << jsonNumber(quantile(all.or_clear, 0.95)) << ", \"p99\": " << jsonNumber(quantile(all.or_clear, 0.99))
-      << "},\n  \"moments\": {\"mu_o\": " << jsonNumber(mu_m) << ", \"sigma_o\": " << jsonNumber(sigma_m)
-      << ", \"f1\": " << jsonNumber(moments.f1) << "},\n  \"f1_fit\": {\"mu_o\": " << jsonNumber(best.mu)
-      << ", \"sigma_o\": " << jsonNumber(best.sigma) << ", \"f1\": " << jsonNumber(best.f1) << ", \"precision\": "
-      << jsonNumber(best.precision) << ", \"recall\": " << jsonNumber(best.recall) << "},\n  \"current\": {\"mu_o\": "
-      << jsonNumber(current.mu) << ", \"sigma_o\": " << jsonNumber(current.sigma) << ", \"f1\": " << jsonNumber(current.f1)
-      << "},\n  \"face_area\": {\"samples\": " << all.face_area.size() << ", \"median\": " << jsonNumber(af_med)
-      << ", \"p25\": " << jsonNumber(quantile(all.face_area, 0.25)) << ", \"p75\": "
-      << jsonNumber(quantile(all.face_area, 0.75)) << "},\n  \"errors\": [";
-    for (size_t i = 0; i < all.errors.size(); ++i) o << (i ? ", " : "") << jsonString(all.errors[i]);
-    o << "]\n}\n";
-  } else {
-    o << "calibration from " << all.runs << " runs, " << all.processed << " frames (every " << stride
-      << " camera periods), " << all.or_person.size() << " person-frames in view; " << fixed(secs, 1) << " s\n\n";
-    o << "likelihood (SPEC §4), OR = occupancy of the " << fixed(defaults.candidates.likelihood.zeta_r, 1)
-      << " m region (m²):\n";
-    o << "  at the true person positions: mean " << fixed(mu_m, 3) << ", std " << fixed(sigma_m, 3) << ", p5 "
-      << fixed(quantile(all.or_person, 0.05), 3) << ", median " << fixed(quantile(all.or_person, 0.5), 3) << ", p95 "
-      << fixed(quantile(all.or_person, 0.95), 3) << "; HR mean " << fixed(mean(all.hr_person), 2) << " m, std "
-      << fixed(stddev(all.hr_person), 2) << " m\n";
-    o << "  strongest region >= " << fixed(kClear, 1) << " m from everyone, per frame: median "
-      << fixed(quantile(all.or_clear, 0.5), 3) << ", p95 " << fixed(quantile(all.or_clear, 0.95), 3) << ", p99 "
-      << fixed(quantile(all.or_clear, 0.99), 3) << "\n";
-    if (all.or_by_distance.size() > 1) {
-      o << "  by distance d:";
-      for (const auto& [d, v] : all.or_by_distance)
-        o << "  " << fixed(d, 1) << " m: " << fixed(quantile(v, 0.05), 2) << "/" << fixed(quantile(v, 0.5), 2) << "/"
-          << fixed(quantile(v, 0.95), 2);
-      o << "  (p5/median/p95)\n";
-    }
-    o << "  candidate detection F1 (CandidateDetector, θ_min " << fixed(defaults.candidates.theta_min, 2) << ", "
-      << all.frames.size() << " frames, 0.5 m gate):\n";
-    auto line = [&](const std::string& what, const F1& s) {
-      o << "    " << what << "μo " << fixed(s.mu, 3) << "  σo " << fixed(s.sigma, 3) << "  F1 " << fixed(s.f1, 3)
-        << "  precision " << fixed(s.precision, 3) << "  recall " << fixed(s.recall, 3) << "\n";
-    };
-    line("current defaults    ", current);
-    line("moment fit          ", moments);
-    line("best F1 (grid search) ", best);
-    o << "  → put into PerceptionOptions::candidates.likelihood (core/maps/likelihood_options.h):\n"
-      << "      mu_o = " << fixed(best.mu, 2) << ";  sigma_o = " << fixed(best.sigma, 2) << ";\n"
-      << "    try it first: heed-eval run SCENARIO --mu-o " << fixed(best.mu, 2) << " --sigma-o " << fixed(best.sigma, 2)
-      << "\n\n";
-    o << "face attention area A_f (SPEC §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
-      << " verified frontal faces nearer than " << fixed(defaults.attention.build_max_distance, 1) << " m:\n";
-    o << "  N_skin · Z² / (fx·fy): median " << fixed(af_med, 4) << " m², p25 " << fixed(quantile(all.face_area, 0.25), 4)
-      << ", p75 " << fixed(quantile(all.face_area, 0.75), 4) << " (current " << fixed(defaults.attention.face_area, 3)
-      << ", SPEC guess 0.025)\n";
-    o << "  N_skin by the pipeline's SkinModel from the verified face, counted over the head ROI (τ "
-      << fixed(defaults.attention.tau, 2) << "); Z = true depth of the head\n"
-      << "  → put into PerceptionOptions::attention.face_area (core/attention/face_attention.h): face_area = "
-      << fixed(af_med, 3) << ";\n";
-    for (const auto& e : all.errors) o << "  failed run: " << e << "\n";
+Fit fitLikelihood(const Samples& all, const core::PerceptionOptions& defaults, int jobs) {
+  Fit fit;
+  const auto& c = defaults.candidates;
+  fit.mu_m = mean(all.or_person);
+  fit.sigma_m = stddev(all.or_person);
+  const std::vector<F1> scores = gridScores(all, c, jobs);
+  fit.current = scoreDetector(all.frames, c, c.likelihood.mu_o, c.likelihood.sigma_o);
+  fit.moments = scoreDetector(all.frames, c, fit.mu_m, std::max(0.02, fit.sigma_m));
+  fit.best = bestByMargin(scores, all, c.likelihood);
+  fit.face_area_median = median(all.face_area);
+  return fit;
+}
+
+Json calibrationJson(const Samples& all, const Fit& fit, double secs) {
+  auto f1 = [](const F1& s) { return Json{{"mu_o", s.mu}, {"sigma_o", s.sigma}, {"f1", s.f1}}; };
+  Json best = f1(fit.best);
+  best["precision"] = fit.best.precision;
+  best["recall"] = fit.best.recall;
+  return {{"runs", all.runs},
+          {"frames", all.processed},
+          {"person_frames", all.or_person.size()},
+          {"grid_frames", all.frames.size()},
+          {"wall_seconds", secs},
+          {"or_person",
+           {{"mean", fit.mu_m}, {"std", fit.sigma_m}, {"p5", quantile(all.or_person, 0.05)},
+            {"p50", quantile(all.or_person, 0.5)}, {"p95", quantile(all.or_person, 0.95)}}},
+          {"hr_person", {{"mean", mean(all.hr_person)}, {"std", stddev(all.hr_person)}}},
+          {"or_clear",
+           {{"p50", quantile(all.or_clear, 0.5)}, {"p95", quantile(all.or_clear, 0.95)},
+            {"p99", quantile(all.or_clear, 0.99)}}},
+          {"moments", {{"mu_o", fit.mu_m}, {"sigma_o", fit.sigma_m}, {"f1", fit.moments.f1}}},
+          {"f1_fit", std::move(best)},
+          {"current", f1(fit.current)},
+          {"face_area",
+           {{"samples", all.face_area.size()}, {"median", fit.face_area_median},
+            {"p25", quantile(all.face_area, 0.25)}, {"p75", quantile(all.face_area, 0.75)}}},
+          {"errors", all.errors}};
+}
+
+void printLikelihoodFit(std::ostream& o, const Samples& all, const Fit& fit, const core::PerceptionOptions& defaults) {
+  o << "likelihood (SPEC §4), OR = occupancy of the " << formatNumber(defaults.candidates.likelihood.zeta_r, 1)
+    << " m region (m²):\n";
+  o << "  at the true person positions: mean " << formatNumber(fit.mu_m, 3) << ", std " << formatNumber(fit.sigma_m, 3)
+    << ", p5 " << formatNumber(quantile(all.or_person, 0.05), 3) << ", median "
+    << formatNumber(quantile(all.or_person, 0.5), 3) << ", p95 " << formatNumber(quantile(all.or_person, 0.95), 3)
+    << "; HR mean " << formatNumber(mean(all.hr_person), 2) << " m, std " << formatNumber(stddev(all.hr_person), 2)
+    << " m\n";
+  o << "  strongest region >= " << formatNumber(kClear, 1) << " m from everyone, per frame: median "
+    << formatNumber(quantile(all.or_clear, 0.5), 3) << ", p95 " << formatNumber(quantile(all.or_clear, 0.95), 3)
+    << ", p99 " << formatNumber(quantile(all.or_clear, 0.99), 3) << "\n";
+  if (all.or_by_distance.size() > 1) {
+    o << "  by distance d:";
+    for (const auto& [d, v] : all.or_by_distance)
+      o << "  " << formatNumber(d, 1) << " m: " << formatNumber(quantile(v, 0.05), 2) << "/"
+        << formatNumber(quantile(v, 0.5), 2) << "/" << formatNumber(quantile(v, 0.95), 2);
+    o << "  (p5/median/p95)\n";
   }
-  std::cout << o.str();
+  o << "  candidate detection F1 (CandidateDetector, θ_min " << formatNumber(defaults.candidates.theta_min, 2) << ", "
+    << all.frames.size() << " frames, 0.5 m gate):\n";
+  auto line = [&](const std::string& what, const F1& s) {
+    o << "    " << what << "μo " << formatNumber(s.mu, 3) << "  σo " << formatNumber(s.sigma, 3) << "  F1 "
+      << formatNumber(s.f1, 3) << "  precision " << formatNumber(s.precision, 3) << "  recall "
+      << formatNumber(s.recall, 3) << "\n";
+  };
+  line("current defaults    ", fit.current);
+  line("moment fit          ", fit.moments);
+  line("best F1 (grid search) ", fit.best);
+  o << "  → put into PerceptionOptions::candidates.likelihood (core/maps/likelihood_options.h):\n"
+    << "      mu_o = " << formatNumber(fit.best.mu, 2) << ";  sigma_o = " << formatNumber(fit.best.sigma, 2) << ";\n"
+    << "    try it first: heed-eval run SCENARIO --mu-o " << formatNumber(fit.best.mu, 2) << " --sigma-o "
+    << formatNumber(fit.best.sigma, 2) << "\n\n";
+}
+
+void printFaceArea(std::ostream& o, const Samples& all, const Fit& fit, const core::PerceptionOptions& defaults) {
+  o << "face attention area A_f (SPEC §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
+    << " verified frontal faces nearer than " << formatNumber(defaults.attention.build_max_distance, 1) << " m:\n";
+  o << "  N_skin · Z² / (fx·fy): median " << formatNumber(fit.face_area_median, 4) << " m², p25 "
+    << formatNumber(quantile(all.face_area, 0.25), 4) << ", p75 " << formatNumber(quantile(all.face_area, 0.75), 4)
+    << " (current " << formatNumber(defaults.attention.face_area, 3) << ", SPEC guess 0.025)\n";
+  o << "  N_skin by the pipeline's SkinModel from the verified face, counted over the head ROI (τ "
+    << formatNumber(defaults.attention.tau, 2) << "); Z = true depth of the head\n"
+    << "  → put into PerceptionOptions::attention.face_area (core/attention/face_attention.h): face_area = "
+    << formatNumber(fit.face_area_median, 3) << ";\n";
+}
+
+int fail(const std::string& m) {
+  std::cerr << "heed-eval calibrate: " << m << "\n";
+  return 2;
+}
+
+int calibrateCommand(CalibrateCommand& c) {
+  if (c.names.empty()) return fail("no scenario given (see --help)");
+  auto loaded = loadScenarios(c.names, c.settings.set);
+  if (!loaded) return fail(loaded.message());
+  if (c.settings.jobs > 1) cv::setNumThreads(1);
+  const auto t0 = std::chrono::steady_clock::now();
+  Samples all = collectSamples(*loaded, c.settings, c.stride);
+  if (all.or_person.empty())
+    return fail("no person was ever in view" + (all.errors.empty() ? std::string() : ": " + all.errors.front()));
+  keepEvenly(all.frames, c.max_frames);
+  const core::PerceptionOptions defaults = perceptionOptionsFor(loaded->front().second, RunSettings{});
+  const Fit fit = fitLikelihood(all, defaults, c.settings.jobs);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (c.json) {
+    heed::app::printJson(std::cout, calibrationJson(all, fit, secs), 6);
+  } else {
+    std::cout << "calibration from " << all.runs << " runs, " << all.processed << " frames (every " << c.stride
+              << " camera periods), " << all.or_person.size() << " person-frames in view; " << formatNumber(secs, 1)
+              << " s\n\n";
+    printLikelihoodFit(std::cout, all, fit, defaults);
+    printFaceArea(std::cout, all, fit, defaults);
+    for (const auto& e : all.errors) std::cout << "  failed run: " << e << "\n";
+  }
   return all.errors.empty() ? 0 : 1;
+}
+
+heed::app::CommandAction defineCalibrate(CLI::App& cmd) {
+  auto c = std::make_shared<CalibrateCommand>();
+  cmd.add_option("scenario", c->names, "a .scn file or the name of a shipped scenario");
+  addSharedRunOptions(cmd, c->settings, c->json);
+  cmd.add_option("--stride", c->stride, "camera periods between sampled frames")->check(CLI::Range(1, 100));
+  cmd.add_option("--max-frames", c->max_frames, "frames kept for the F1 grid")->check(CLI::Range(1, 1000000));
+  cmd.footer(
+      "Runs the scenarios (PTU as `heed-eval run` drives it) and fits from ground truth:\n"
+      "- μo, σo: OR (m²) of the region at the true person positions (mean / standard deviation),\n"
+      "  and the pair that maximises candidate detection F1 (real CandidateDetector, θ_min of the\n"
+      "  options, 0.5 m gate) over a grid;\n"
+      "- A_f: N_skin · Z² / (fx · fy) at verified frontal faces (SPEC §8), N_skin counted with\n"
+      "  the pipeline's SkinModel.");
+  return [c] { return calibrateCommand(*c); };
 }
 
 }  // namespace
 
 HEED_COMMAND("calibrate", "fit the likelihood's μo, σo and the attention area A_f from simulated ground truth",
-             calibrateCommand);
+             defineCalibrate);

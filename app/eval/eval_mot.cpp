@@ -5,23 +5,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/json_output.h"
 #include "core/metrics/mot_challenge.h"
 #include "core/metrics/mot_metrics.h"
 
 namespace {
 
+using heed::app::Json;
 using heed::core::MotMetrics;
-
-const char* kUsage =
-    "usage: heed-eval mot GT.txt TEST.txt [GT2.txt TEST2.txt ...] [--json] [--max-distance D]\n"
-    "  Scores MOTChallenge files (frame,id,bb_left,bb_top,bb_width,bb_height,conf,x,y,z).\n"
-    "  Matching: d = 1 - IoU, pairs with d > D (default 0.5) are never matched.\n"
-    "  MOTP is the mean of 1 - IoU over the matches (lower is better; the MOTChallenge\n"
-    "  devkit prints (1 - MOTP) * 100). Several GT/TEST pairs add an OVERALL row.\n";
 
 std::string sequenceName(const std::string& gt_path) {
   std::filesystem::path p(gt_path);
@@ -29,32 +26,10 @@ std::string sequenceName(const std::string& gt_path) {
   return parent.empty() ? p.stem().string() : parent;
 }
 
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  if (v == std::floor(v) && std::fabs(v) < 1e15)
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string metricsJson(const MotMetrics& m, const std::string& indent) {
-  std::string out;
-  const auto fields = heed::core::motMetricsFields(m);
-  for (std::size_t i = 0; i < fields.size(); ++i)
-    out += indent + jsonString(fields[i].first) + ": " + jsonNumber(fields[i].second) +
-           (i + 1 < fields.size() ? ",\n" : "\n");
-  return out;
+Json metricsJson(const MotMetrics& m) {
+  Json o = Json::object();
+  for (const auto& [name, value] : heed::core::motMetricsFields(m)) o[name] = value;
+  return o;
 }
 
 void printTable(const std::vector<std::string>& names, const std::vector<MotMetrics>& rows) {
@@ -79,79 +54,69 @@ void printTable(const std::vector<std::string>& names, const std::vector<MotMetr
               }());
 }
 
-int runMot(const std::vector<std::string>& args) {
-  bool json = false;
-  double max_distance = 0.5;
+struct MotCommand {
   std::vector<std::string> files;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--json") {
-      json = true;
-    } else if (a == "--max-distance") {
-      if (i + 1 >= args.size()) {
-        std::cerr << "heed-eval mot: --max-distance needs a value\n" << kUsage;
-        return 2;
-      }
-      char* end = nullptr;
-      max_distance = std::strtod(args[++i].c_str(), &end);
-      if (end == args[i].c_str() || *end != '\0' || !(max_distance >= 0 && max_distance <= 1)) {
-        std::cerr << "heed-eval mot: --max-distance needs a number in [0, 1], got '" << args[i]
-                  << "'\n";
-        return 2;
-      }
-    } else if (a.size() > 1 && a[0] == '-') {
-      std::cerr << "heed-eval mot: unknown option '" << a << "'\n" << kUsage;
-      return 2;
-    } else {
-      files.push_back(a);
-    }
+  double max_distance = 0.5;
+  bool json = false;
+};
+
+Json motJson(const MotCommand& c, const std::vector<std::string>& names, const std::vector<MotMetrics>& rows,
+             const MotMetrics& overall) {
+  Json sequences = Json::array();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Json s = {{"name", names[i]}, {"gt", c.files[2 * i]}, {"test", c.files[2 * i + 1]}};
+    s.update(metricsJson(rows[i]));
+    sequences.push_back(std::move(s));
   }
-  if (files.empty() || files.size() % 2 != 0) {
-    std::cerr << "heed-eval mot: give ground-truth and test files in pairs (got "
-              << files.size() << " file" << (files.size() == 1 ? "" : "s") << ")\n"
-              << kUsage;
+  return {{"protocol", {{"distance", "1 - IoU"}, {"max_distance", c.max_distance}}},
+          {"sequences", std::move(sequences)},
+          {"overall", metricsJson(overall)}};
+}
+
+int runMot(const MotCommand& c) {
+  if (c.files.empty() || c.files.size() % 2 != 0) {
+    std::cerr << "heed-eval mot: give ground-truth and test files in pairs (got " << c.files.size() << " file"
+              << (c.files.size() == 1 ? "" : "s") << "; see --help)\n";
     return 2;
   }
-
   std::vector<std::string> names;
   std::vector<MotMetrics> rows;
-  for (std::size_t k = 0; k < files.size(); k += 2) {
-    auto gt = heed::core::readMotChallenge(files[k]);
+  for (std::size_t k = 0; k < c.files.size(); k += 2) {
+    auto gt = heed::core::readMotChallenge(c.files[k]);
     if (!gt) { std::cerr << "heed-eval mot: " << gt.message() << "\n"; return 1; }
-    auto test = heed::core::readMotChallenge(files[k + 1]);
+    auto test = heed::core::readMotChallenge(c.files[k + 1]);
     if (!test) { std::cerr << "heed-eval mot: " << test.message() << "\n"; return 1; }
-    auto acc = heed::core::evaluateMotChallenge(*gt, *test, max_distance);
+    auto acc = heed::core::evaluateMotChallenge(*gt, *test, c.max_distance);
     if (!acc) { std::cerr << "heed-eval mot: " << acc.message() << "\n"; return 1; }
-    names.push_back(sequenceName(files[k]));
+    names.push_back(sequenceName(c.files[k]));
     rows.push_back(acc->computeMetrics());
   }
   const MotMetrics overall = heed::core::combineMotMetrics(rows);
-
-  if (json) {
-    std::string out = "{\n  \"protocol\": {\"distance\": \"1 - IoU\", \"max_distance\": " +
-                      jsonNumber(max_distance) + "},\n  \"sequences\": [\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      out += "    {\n      \"name\": " + jsonString(names[i]) + ",\n      \"gt\": " +
-             jsonString(files[2 * i]) + ",\n      \"test\": " + jsonString(files[2 * i + 1]) +
-             ",\n" + metricsJson(rows[i], "      ") + "    }" +
-             (i + 1 < rows.size() ? ",\n" : "\n");
-    }
-    out += "  ],\n  \"overall\": {\n" + metricsJson(overall, "    ") + "  }\n}\n";
-    std::cout << out;
-  } else {
-    if (rows.size() > 1) {
-      names.push_back("OVERALL");
-      rows.push_back(overall);
-    }
-    printTable(names, rows);
+  if (c.json) {
+    heed::app::printJson(std::cout, motJson(c, names, rows, overall));
+    return 0;
   }
+  if (rows.size() > 1) {
+    names.push_back("OVERALL");
+    rows.push_back(overall);
+  }
+  printTable(names, rows);
   return 0;
+}
+
+heed::app::CommandAction defineMot(CLI::App& cmd) {
+  auto c = std::make_shared<MotCommand>();
+  cmd.add_option("files", c->files, "ground-truth and test files in pairs: GT.txt TEST.txt [GT2.txt TEST2.txt ...]");
+  cmd.add_option("--max-distance", c->max_distance, "pairs with d = 1 - IoU above this are never matched")
+      ->check(heed::app::inRange(0, 1));
+  cmd.add_flag("--json", c->json, "print JSON instead of the table");
+  cmd.footer(
+      "Scores MOTChallenge files (frame,id,bb_left,bb_top,bb_width,bb_height,conf,x,y,z).\n"
+      "MOTP is the mean of 1 - IoU over the matches (lower is better; the MOTChallenge devkit\n"
+      "prints (1 - MOTP) * 100). Several GT/TEST pairs add an OVERALL row.");
+  return [c] { return runMot(*c); };
 }
 
 }  // namespace
 
-HEED_COMMAND("mot", "score MOTChallenge tracker output (CLEAR-MOT, IDF1) like py-motmetrics",
-             runMot);
+HEED_COMMAND("mot", "score MOTChallenge tracker output (CLEAR-MOT, IDF1) like py-motmetrics", defineMot);

@@ -7,12 +7,16 @@
 // "heed.run" metadata when it has one (keys scenario, mu_o, sigma_o, theta_min), else from
 // --scenario and the override flags; without a scenario the defaults are used (and tracks
 // will differ if the camera mount differs).
-#include <chrono>
+#include <cstdlib>
+#include <memory>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
+#include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/json_output.h"
+#include "app/common/stopwatch.h"
 #include "app/eval/experiments/eval_common.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/protocol.h"
@@ -23,39 +27,15 @@ namespace {
 
 using namespace heed;
 
-constexpr const char* kUsage =
-    "usage: heed-eval replay FILE.mcap [--json] [--scenario SCENARIO] [--mu-o M2] [--sigma-o M2]\n"
-    "                        [--theta-min L] [--frames N] [--tolerance M]\n"
-    "  re-runs perception on the recorded sensor frames and compares the tracks with the\n"
-    "  recorded ones (ids, states, positions, attention, interest)\n"
-    "  --scenario   the scenario the recording was made with (camera mount and calibration),\n"
-    "               when the recording does not say it itself\n"
-    "  --frames N   replay only the first N frames\n"
-    "  --tolerance  position difference still called identical (m, default 1e-9)\n";
-
 int fail(const std::string& m) {
   std::cerr << "heed-eval replay: " << m << "\n";
   return 2;
 }
 
 bool number(const std::string& s, double& out) {
-  try {
-    std::size_t n = 0;
-    out = std::stod(s, &n);
-    return n == s.size() && std::isfinite(out);
-  } catch (...) {
-    return false;
-  }
-}
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) { o += ' '; continue; }
-    o += c;
-  }
-  return o + "\"";
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return !s.empty() && *end == '\0' && std::isfinite(out);
 }
 
 struct Comparison {
@@ -110,132 +90,141 @@ void compare(long index, const core::PerceptionResult& rec, const core::Percepti
   }
 }
 
-int replayCommand(const std::vector<std::string>& args) {
+struct ReplayCommand {
   std::string file, scenario;
   bool json = false;
-  double mu_o = -1, sigma_o = -1, theta_min = -1, tol = 1e-9, max_frames = -1;
-  bool mu_given = false, sigma_given = false, theta_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](double& out) {
-      return i + 1 < args.size() && number(args[++i], out);
-    };
-    if (a == "--json") json = true;
-    else if (a == "--help" || a == "-h") { std::cout << kUsage; return 0; }
-    else if (a == "--scenario") {
-      if (i + 1 >= args.size()) return fail("--scenario needs a name or file");
-      scenario = args[++i];
-    } else if (a == "--mu-o") { if (!value(mu_o)) return fail("--mu-o needs a number"); mu_given = true; }
-    else if (a == "--sigma-o") { if (!value(sigma_o)) return fail("--sigma-o needs a number"); sigma_given = true; }
-    else if (a == "--theta-min") { if (!value(theta_min)) return fail("--theta-min needs a number"); theta_given = true; }
-    else if (a == "--frames") { if (!value(max_frames)) return fail("--frames needs a number"); }
-    else if (a == "--tolerance") { if (!value(tol)) return fail("--tolerance needs a number (m)"); }
-    else if (!a.empty() && a[0] == '-') return fail("unknown option " + a + "\n" + kUsage);
-    else if (file.empty()) file = a;
-    else return fail("one recording at a time\n" + std::string(kUsage));
-  }
-  if (file.empty()) return fail(std::string("no recording given\n") + kUsage);
+  double mu_o = -1, sigma_o = -1, theta_min = -1, tolerance = 1e-9;
+  long max_frames = -1;
+  CLI::Option *mu_option = nullptr, *sigma_option = nullptr, *theta_option = nullptr;
+};
 
-  auto reader = net::RecordingReader::open(file);
+// The perception options: the recording's own settings ("heed.run" metadata), then the
+// command line; rebuilt like heed-eval run builds them from the scenario's camera.
+core::Result<core::PerceptionOptions> replayOptions(ReplayCommand& c, net::RecordingReader& rd,
+                                                    std::vector<std::string>& notes) {
+  const auto meta = rd.metadata("heed.run");
+  auto metaNumber = [&](const char* key, double& out, const CLI::Option* given) {
+    double v;
+    if (!given->count() && meta.count(key) && number(meta.at(key), v)) out = v;
+  };
+  if (c.scenario.empty() && meta.count("scenario")) c.scenario = meta.at("scenario");
+  metaNumber("mu_o", c.mu_o, c.mu_option);
+  metaNumber("sigma_o", c.sigma_o, c.sigma_option);
+  metaNumber("theta_min", c.theta_min, c.theta_option);
+  if (c.scenario.empty()) {
+    notes.push_back("no scenario given or recorded: default perception options (camera mount) used");
+    return core::PerceptionOptions{};
+  }
+  auto path = app::eval::resolveScenario(c.scenario);
+  if (!path) return path.error();
+  auto sc = robot::sim::loadScenario(*path);
+  if (!sc) return sc.error();
+  app::eval::RunSettings settings;
+  settings.mu_o = c.mu_o;
+  settings.sigma_o = c.sigma_o;
+  settings.theta_min = c.theta_min;
+  return app::eval::perceptionOptionsFor(*sc, settings);
+}
+
+app::Json replayJson(const ReplayCommand& c, const Comparison& cmp, double ms, net::RecordingReader& rd,
+                     const std::vector<std::string>& notes) {
+  // What this project's reader sees, in the form the @mcap/core check compares against.
+  app::Json channels = app::Json::object();
+  for (const auto& ch : rd.channels()) channels[ch.topic] = {{"schema", ch.schema}, {"count", ch.messages}};
+  app::Json first = nullptr;
+  if (cmp.first_diff >= 0) first = {{"frame", cmp.first_diff}, {"reason", cmp.first_reason}};
+  return {{"file", c.file},
+          {"scenario", c.scenario},
+          {"frames_replayed", cmp.frames},
+          {"frames_compared", cmp.compared},
+          {"frames_identical", cmp.identical},
+          {"identical", cmp.compared > 0 && cmp.identical == cmp.compared},
+          {"track_count_or_id_mismatches", cmp.id_mismatch},
+          {"state_mismatches", cmp.state_mismatch},
+          {"recorded_tracks", cmp.recorded_tracks},
+          {"replayed_tracks", cmp.replayed_tracks},
+          {"max_position_difference_m", cmp.max_position},
+          {"max_interest_difference", cmp.max_interest},
+          {"max_attention_difference", cmp.max_attention},
+          {"first_difference", std::move(first)},
+          {"ms_per_frame", cmp.frames ? ms / cmp.frames : 0},
+          {"channels", std::move(channels)},
+          {"notes", notes},
+          {"warnings", rd.warnings()}};
+}
+
+void printText(const ReplayCommand& c, const Comparison& cmp, double ms, net::RecordingReader& rd,
+               const std::vector<std::string>& notes) {
+  std::cout << "replay of " << c.file << (c.scenario.empty() ? "" : " (scenario " + c.scenario + ")") << "\n"
+            << "  frames replayed      " << cmp.frames << "\n"
+            << "  frames compared      " << cmp.compared << ", identical " << cmp.identical << "\n"
+            << "  tracks               " << cmp.recorded_tracks << " recorded, " << cmp.replayed_tracks
+            << " replayed\n"
+            << "  count/id mismatches  " << cmp.id_mismatch << ", state mismatches " << cmp.state_mismatch << "\n"
+            << "  max difference       " << cmp.max_position << " m position, " << cmp.max_interest
+            << " interest, " << cmp.max_attention << " attention\n"
+            << "  perception           " << (cmp.frames ? ms / cmp.frames : 0) << " ms per frame\n";
+  if (cmp.first_diff >= 0)
+    std::cout << "  first difference     frame " << cmp.first_diff << ": " << cmp.first_reason << "\n";
+  for (const auto& n : notes) std::cout << "  note: " << n << "\n";
+  for (const auto& w : rd.warnings()) std::cout << "  warning: " << w << "\n";
+  std::cout << (cmp.compared > 0 && cmp.identical == cmp.compared ? "identical tracks\n" : "tracks differ\n");
+}
+
+int replayCommand(ReplayCommand& c) {
+  auto reader = net::RecordingReader::open(c.file);
   if (!reader) return fail(reader.message());
   auto& rd = **reader;
   if (rd.sensorFrameCount() == 0)
-    return fail(file + " has no " + net::topics::kSensorFrame + " messages: nothing to re-run");
-  // Settings: the recording's own, then the command line.
-  const auto meta = rd.metadata("heed.run");
-  auto metaNumber = [&](const char* key, double& out, bool given) {
-    double v;
-    if (!given && meta.count(key) && number(meta.at(key), v)) out = v;
-  };
-  if (scenario.empty() && meta.count("scenario")) scenario = meta.at("scenario");
-  metaNumber("mu_o", mu_o, mu_given);
-  metaNumber("sigma_o", sigma_o, sigma_given);
-  metaNumber("theta_min", theta_min, theta_given);
+    return fail(c.file + " has no " + net::topics::kSensorFrame + " messages: nothing to re-run");
   std::vector<std::string> notes;
-  core::PerceptionOptions options;
-  if (!scenario.empty()) {
-    auto path = app::eval::resolveScenario(scenario);
-    if (!path) return fail(path.message());
-    auto sc = robot::sim::loadScenario(*path);
-    if (!sc) return fail(sc.message());
-    app::eval::RunSettings settings;
-    settings.mu_o = mu_o;
-    settings.sigma_o = sigma_o;
-    settings.theta_min = theta_min;
-    options = app::eval::perceptionOptionsFor(*sc, settings);
-  } else {
-    notes.push_back("no scenario given or recorded: default perception options (camera mount) used");
-  }
-  auto pipeline = core::PerceptionPipeline::create(options);
+  auto options = replayOptions(c, rd, notes);
+  if (!options) return fail(options.message());
+  auto pipeline = core::PerceptionPipeline::create(*options);
   if (!pipeline) return fail("perception: " + pipeline.message());
   auto recorded = rd.readPerception(false);
   if (!recorded) return fail(recorded.message());
-
-  Comparison c;
+  Comparison cmp;
   double ms = 0;
   rd.rewindSensorFrames(0);
   core::PerceptionResult now;
   while (auto frame = rd.nextSensorFrame()) {
-    if (max_frames >= 0 && c.frames >= max_frames) break;
-    const auto t0 = std::chrono::steady_clock::now();
+    if (c.max_frames >= 0 && cmp.frames >= c.max_frames) break;
+    app::Stopwatch sw;
     if (auto st = pipeline->process(*frame, now); !st)
       return fail("perception at t = " + std::to_string(frame->stamp) + " s: " + st.message());
-    ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (c.frames < static_cast<long>(recorded->size()))
-      compare(c.frames, (*recorded)[static_cast<std::size_t>(c.frames)], now, tol, c);
-    ++c.frames;
+    ms += sw.elapsedMs();
+    if (cmp.frames < static_cast<long>(recorded->size()))
+      compare(cmp.frames, (*recorded)[static_cast<std::size_t>(cmp.frames)], now, c.tolerance, cmp);
+    ++cmp.frames;
   }
   if (recorded->size() != rd.sensorFrameCount())
     notes.push_back(std::to_string(recorded->size()) + " perception results recorded for " +
                     std::to_string(rd.sensorFrameCount()) + " sensor frames");
-  const bool same = c.compared > 0 && c.identical == c.compared;
-  const auto warnings = rd.warnings();
-  if (json) {
-    std::ostringstream o;
-    o << "{\n  \"file\": " << jsonString(file) << ",\n  \"scenario\": " << jsonString(scenario)
-      << ",\n  \"frames_replayed\": " << c.frames << ",\n  \"frames_compared\": " << c.compared
-      << ",\n  \"frames_identical\": " << c.identical << ",\n  \"identical\": " << (same ? "true" : "false")
-      << ",\n  \"track_count_or_id_mismatches\": " << c.id_mismatch
-      << ",\n  \"state_mismatches\": " << c.state_mismatch
-      << ",\n  \"recorded_tracks\": " << c.recorded_tracks << ",\n  \"replayed_tracks\": " << c.replayed_tracks
-      << ",\n  \"max_position_difference_m\": " << c.max_position
-      << ",\n  \"max_interest_difference\": " << c.max_interest
-      << ",\n  \"max_attention_difference\": " << c.max_attention
-      << ",\n  \"first_difference\": " << (c.first_diff < 0 ? std::string("null")
-                                              : "{\"frame\": " + std::to_string(c.first_diff) +
-                                                    ", \"reason\": " + jsonString(c.first_reason) + "}")
-      << ",\n  \"ms_per_frame\": " << (c.frames ? ms / c.frames : 0) << ",\n  \"channels\": {";
-    // What this project's reader sees, in the form the @mcap/core check compares against.
-    const auto channels = rd.channels();
-    for (std::size_t i = 0; i < channels.size(); ++i)
-      o << (i ? ", " : "") << jsonString(channels[i].topic) << ": {\"schema\": "
-        << jsonString(channels[i].schema) << ", \"count\": " << channels[i].messages << "}";
-    o << "},\n  \"notes\": [";
-    for (std::size_t i = 0; i < notes.size(); ++i) o << (i ? ", " : "") << jsonString(notes[i]);
-    o << "],\n  \"warnings\": [";
-    for (std::size_t i = 0; i < warnings.size(); ++i) o << (i ? ", " : "") << jsonString(warnings[i]);
-    o << "]\n}\n";
-    std::cout << o.str();
-  } else {
-    std::cout << "replay of " << file << (scenario.empty() ? "" : " (scenario " + scenario + ")") << "\n"
-              << "  frames replayed      " << c.frames << "\n"
-              << "  frames compared      " << c.compared << ", identical " << c.identical << "\n"
-              << "  tracks               " << c.recorded_tracks << " recorded, " << c.replayed_tracks
-              << " replayed\n"
-              << "  count/id mismatches  " << c.id_mismatch << ", state mismatches " << c.state_mismatch << "\n"
-              << "  max difference       " << c.max_position << " m position, " << c.max_interest
-              << " interest, " << c.max_attention << " attention\n"
-              << "  perception           " << (c.frames ? ms / c.frames : 0) << " ms per frame\n";
-    if (c.first_diff >= 0)
-      std::cout << "  first difference     frame " << c.first_diff << ": " << c.first_reason << "\n";
-    for (const auto& n : notes) std::cout << "  note: " << n << "\n";
-    for (const auto& w : warnings) std::cout << "  warning: " << w << "\n";
-    std::cout << (same ? "identical tracks\n" : "tracks differ\n");
-  }
-  return same ? 0 : 1;
+  if (c.json) app::printJson(std::cout, replayJson(c, cmp, ms, rd, notes));
+  else printText(c, cmp, ms, rd, notes);
+  return cmp.compared > 0 && cmp.identical == cmp.compared ? 0 : 1;
+}
+
+app::CommandAction defineReplay(CLI::App& cmd) {
+  auto c = std::make_shared<ReplayCommand>();
+  cmd.add_option("recording", c->file, "the recording (.mcap)")->required();
+  cmd.add_option("--scenario", c->scenario,
+                 "the scenario the recording was made with (camera mount and calibration), when the "
+                 "recording does not say it itself");
+  c->mu_option = cmd.add_option("--mu-o", c->mu_o, "override the likelihood's μo (m²)")->default_str("");
+  c->sigma_option = cmd.add_option("--sigma-o", c->sigma_o, "override the likelihood's σo (m²)")->default_str("");
+  c->theta_option = cmd.add_option("--theta-min", c->theta_min, "override the candidates' θ_min")->default_str("");
+  cmd.add_option("--frames", c->max_frames, "replay only the first N frames")->check(CLI::Range(0L, 100000000L))->default_str("all");
+  cmd.add_option("--tolerance", c->tolerance, "position difference still called identical (m)")
+      ->check(heed::app::inRange(0, 1e6));
+  cmd.add_flag("--json", c->json, "print JSON instead of text");
+  cmd.footer("Re-runs perception on the recorded sensor frames and compares the tracks with the\n"
+             "recorded ones (ids, states, positions, attention, interest).");
+  return [c] { return replayCommand(*c); };
 }
 
 }  // namespace
 
 HEED_COMMAND("replay", "re-run perception on a recording's sensor frames and compare the tracks",
-             replayCommand);
+             defineReplay);

@@ -159,16 +159,16 @@ class TestHeedBench : public QObject {
   void perception_badOptions_refusedWithReason() {
     Run r = runBench({"perception", "--frames", "x"});
     QCOMPARE(r.exit_code, 2);
-    QVERIFY2(r.err.contains("option --frames needs an integer, got 'x'"), r.err.constData());
+    QVERIFY2(r.err.contains("--frames: Value x not in range"), r.err.constData());
     r = runBench({"perception", "--frames", "0"});
     QCOMPARE(r.exit_code, 2);
-    QVERIFY2(r.err.contains("--frames must be at least 1"), r.err.constData());
+    QVERIFY2(r.err.contains("--frames: Value 0 not in range 1"), r.err.constData());
     r = runBench({"perception", "--bogus"});
     QCOMPARE(r.exit_code, 2);
     QVERIFY2(r.err.contains("unknown option '--bogus'"), r.err.constData());
     r = runBench({"perception", "--data", "no/such/folder"});
     QCOMPARE(r.exit_code, 2);
-    QVERIFY2(r.err.contains("--data no/such/folder is not a folder"), r.err.constData());
+    QVERIFY2(r.err.contains("--data: Directory does not exist: no/such/folder"), r.err.constData());
   }
 };
 

@@ -166,19 +166,19 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
     return rep;
   }
   const core::MotMetrics a = core::combineMotMetrics(all), c = core::combineMotMetrics(conf);
-  Table t;
+  ReportTable t;
   t.name = "mot";
   t.title = "CLEAR-MOT / identity metrics (floor, 0.5 m gate)";
   t.columns = {"tracks", "MOTA %", "MOTP (m)", "IDF1 %", "IDSW", "Frag", "MT", "PT", "ML", "FP", "FN",
                "Prec %", "Rec %", "GT", "objects"};
   auto row = [](const std::string& name, const core::MotMetrics& m) {
-    return std::vector<Value>{Value::str(name), Value::num(100 * m.mota, 1), Value::num(m.motp, 3),
-                              Value::num(100 * m.idf1, 1), Value::num(m.num_switches, 0),
-                              Value::num(m.num_fragmentations, 0), Value::num(m.mostly_tracked, 0),
-                              Value::num(m.partially_tracked, 0), Value::num(m.mostly_lost, 0),
-                              Value::num(m.num_false_positives, 0), Value::num(m.num_misses, 0),
-                              Value::num(100 * m.precision, 1), Value::num(100 * m.recall, 1),
-                              Value::num(m.num_objects, 0), Value::num(m.num_unique_objects, 0)};
+    return std::vector<Cell>{Cell::str(name), Cell::num(100 * m.mota, 1), Cell::num(m.motp, 3),
+                              Cell::num(100 * m.idf1, 1), Cell::num(m.num_switches, 0),
+                              Cell::num(m.num_fragmentations, 0), Cell::num(m.mostly_tracked, 0),
+                              Cell::num(m.partially_tracked, 0), Cell::num(m.mostly_lost, 0),
+                              Cell::num(m.num_false_positives, 0), Cell::num(m.num_misses, 0),
+                              Cell::num(100 * m.precision, 1), Cell::num(100 * m.recall, 1),
+                              Cell::num(m.num_objects, 0), Cell::num(m.num_unique_objects, 0)};
   };
   t.rows.push_back(row("tentative+confirmed", a));
   t.rows.push_back(row("confirmed only", c));

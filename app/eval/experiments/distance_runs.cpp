@@ -133,16 +133,16 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
 
 void finishDistanceReport(ExperimentReport& rep, const DistanceSweepResult& res,
                           const std::string& what, double wall_seconds) {
-  Table s;
+  ReportTable s;
   s.name = "by_subject";
   s.title = what + " % by subject and distance";
   s.columns = {"subject"};
-  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(fixed(d, 1) + " m");
+  for (const auto& [d, tally] : res.by_distance) s.columns.push_back(formatNumber(d, 1) + " m");
   for (const auto& [subject, by_d] : res.by_subject) {
-    std::vector<Value> row{Value::str(subject.empty() ? "-" : subject)};
+    std::vector<Cell> row{Cell::str(subject.empty() ? "-" : subject)};
     for (const auto& [d, unused] : res.by_distance) {
       auto it = by_d.find(d);
-      row.push_back(Value::num(it != by_d.end() && it->second.frames
+      row.push_back(Cell::num(it != by_d.end() && it->second.frames
                                    ? 100.0 * it->second.success / it->second.frames
                                    : std::nan(""),
                                1));

@@ -5,13 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
-#include <time.h>
-
+#include "app/common/cli.h"
+#include "core/common/cpu_clock.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/record/session_recorder.h"
 
@@ -19,63 +21,34 @@ namespace heed::app::eval {
 
 namespace fs = std::filesystem;
 
-namespace {
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-}  // namespace
 using core::makeError;
 using robot::sim::ScenarioParams;
 
-bool parseNumber(const std::string& text, double& out) {
-  try {
-    size_t n = 0;
-    out = std::stod(text, &n);
-    return n == text.size() && std::isfinite(out);
-  } catch (...) {
-    return false;
-  }
-}
-
-core::Result<bool> parseSharedRunOption(const std::vector<std::string>& args, size_t& i,
-                                        RunSettings& settings, bool& json) {
-  const std::string& a = args[i];
-  std::string v;
-  auto value = [&] {
-    if (i + 1 >= args.size()) return false;
-    v = args[++i];
-    return true;
-  };
-  double x = 0;
-  auto whole = [&](double lo, double hi) {
-    return value() && parseNumber(v, x) && x >= lo && x <= hi && x == std::floor(x);
-  };
-  if (a == "--json") {
-    json = true;
-  } else if (a == "--quick") {
-    settings.quick = true;
-  } else if (a == "--verbose") {
-    settings.verbose = true;
-  } else if (a == "--jobs") {
-    if (!whole(1, 64)) return makeError("--jobs needs a whole number of threads in 1…64");
-    settings.jobs = static_cast<int>(x);
-  } else if (a == "--seed") {
-    if (!whole(1, 1.8e19)) return makeError("--seed needs a positive whole number");
-    settings.seed = static_cast<uint64_t>(x);
-  } else if (a == "--seconds") {
-    if (!value() || !parseNumber(v, x) || x <= 0)
-      return makeError("--seconds needs a positive number of seconds");
-    settings.seconds = x;
-  } else if (a == "--set") {
-    if (!value() || v.find('=') == std::string::npos || v.front() == '=')
-      return makeError("--set needs NAME=VALUE, e.g. --set d=2.5");
-    settings.set[v.substr(0, v.find('='))] = v.substr(v.find('=') + 1);
-  } else {
-    return false;
-  }
-  return true;
+void addSharedRunOptions(CLI::App& cmd, RunSettings& settings, bool& json) {
+  cmd.add_flag("--json", json, "print one JSON object with every table instead of text");
+  cmd.add_flag("--quick", settings.quick, "smoke test: a few simulated seconds per run, few runs");
+  cmd.add_flag("--verbose", settings.verbose, "progress on stderr");
+  cmd.add_option("--jobs", settings.jobs, "independent runs in N threads")->check(CLI::Range(1, 64));
+  cmd.add_option("--seed", settings.seed, "seed of every run (default: each scenario's own)")
+      ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()))
+      ->default_str("");
+  cmd.add_option("--seconds", settings.seconds, "cap on the simulated seconds of each run")
+      ->check(positive())
+      ->default_str("");
+  cmd.add_option(
+         "--set",
+         [&settings](const CLI::results_t& values) {
+           for (const auto& v : values) {
+             const auto eq = v.find('=');
+             settings.set[v.substr(0, eq)] = v.substr(eq + 1);
+           }
+           return true;
+         },
+         "fix a scenario parameter (e.g. --set d=2.5); it is no longer swept")
+      ->type_name("NAME=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->check(nameEqualsValue());
 }
 
 core::Result<std::vector<std::pair<std::string, robot::sim::Scenario>>> loadScenarios(
@@ -176,14 +149,14 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
   while (world.time() < end - 1e-9) {
     if (hooks.before) hooks.before(world, world.truth());
     auto rendered = world.render();
-    if (!rendered) return makeError("render at t = " + fixed(world.time(), 2) + " s: " + rendered.message());
+    if (!rendered) return makeError("render at t = " + formatNumber(world.time(), 2) + " s: " + rendered.message());
     const auto t0 = std::chrono::steady_clock::now();
-    const double cpu0 = threadCpuMs();
+    const double cpu0 = core::threadCpuMs();
     if (auto st = pipeline.process(rendered->frame, result); !st)
-      return makeError("perception at t = " + fixed(world.time(), 2) + " s: " + st.message());
+      return makeError("perception at t = " + formatNumber(world.time(), 2) + " s: " + st.message());
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu_ms = threadCpuMs() - cpu0;
+    const double cpu_ms = core::threadCpuMs() - cpu0;
     if (recorder) {
       // An offline run may wait for the recorder rather than drop frames.
       for (int i = 0; i < 2000 && !recorder->writeSensorFrame(rendered->frame); ++i)
@@ -261,199 +234,14 @@ std::vector<std::string> runParallel(int jobs, const std::vector<std::function<v
 double paramNumber(const ScenarioParams& p, const std::string& key) {
   auto it = p.find(key);
   if (it == p.end()) return std::nan("");
-  try {
-    return std::stod(it->second);
-  } catch (...) {
-    return std::nan("");
-  }
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  return end == it->second.c_str() ? std::nan("") : v;
 }
 
 std::string paramText(const ScenarioParams& p, const std::string& key) {
   auto it = p.find(key);
   return it == p.end() ? std::string() : it->second;
-}
-
-// --- printing ---------------------------------------------------------------------------
-
-std::string fixed(double v, int precision) {
-  if (!std::isfinite(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", precision, v);
-  return buf;
-}
-
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  if (v == std::floor(v) && std::fabs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-
-namespace {
-// Display width of a UTF-8 string (code points).
-size_t displayWidth(const std::string& s) {
-  size_t n = 0;
-  for (unsigned char c : s)
-    if ((c & 0xC0) != 0x80) ++n;
-  return n;
-}
-std::string pad(const std::string& s, size_t w, bool right) {
-  const size_t n = displayWidth(s);
-  if (n >= w) return s;
-  return right ? std::string(w - n, ' ') + s : s + std::string(w - n, ' ');
-}
-std::string cellText(const Value& v) { return v.is_number ? fixed(v.number, v.precision) : v.text; }
-}  // namespace
-
-std::string formatReportText(const ExperimentReport& r) {
-  std::ostringstream o;
-  o << "== " << r.scenario << " — " << r.title << " ==\n";
-  if (r.status != "ok") {
-    o << "  " << r.status << ": " << r.message << "\n\n";
-    return o.str();
-  }
-  if (!r.protocol.empty()) o << "  protocol: " << r.protocol << "\n";
-  for (const auto& t : r.tables) {
-    o << "\n  " << t.title << "\n";
-    std::vector<size_t> w(t.columns.size());
-    for (size_t c = 0; c < t.columns.size(); ++c) w[c] = displayWidth(t.columns[c]);
-    for (const auto& row : t.rows)
-      for (size_t c = 0; c < row.size() && c < w.size(); ++c) w[c] = std::max(w[c], displayWidth(cellText(row[c])));
-    o << "  ";
-    for (size_t c = 0; c < t.columns.size(); ++c) o << (c ? "  " : "") << pad(t.columns[c], w[c], c > 0);
-    o << "\n  ";
-    for (size_t c = 0; c < t.columns.size(); ++c) o << (c ? "  " : "") << std::string(w[c], '-');
-    o << "\n";
-    for (const auto& row : t.rows) {
-      o << "  ";
-      for (size_t c = 0; c < row.size() && c < w.size(); ++c)
-        o << (c ? "  " : "") << pad(cellText(row[c]), w[c], c > 0 && row[c].is_number);
-      o << "\n";
-    }
-    for (const auto& n : t.notes) o << "  " << n << "\n";
-  }
-  if (!r.goals.empty()) {
-    o << "\n  goals (SPEC §11):\n";
-    size_t w = 0;
-    for (const auto& g : r.goals) w = std::max(w, displayWidth(g.what));
-    int met = 0;
-    for (const auto& g : r.goals) {
-      met += g.met;
-      o << "    " << pad(g.what, w, false) << "  " << pad(fixed(g.measured, 1) + " " + g.unit, 10, true)
-        << "  goal " << pad(g.goal, 10, false) << "  " << (g.met ? "met" : "NOT MET") << "\n";
-    }
-    o << "    " << met << "/" << r.goals.size() << " goals met\n";
-  }
-  o << "  (" << r.runs << " runs, " << r.frames << " frames, " << fixed(r.wall_seconds, 1) << " s)\n\n";
-  return o.str();
-}
-
-std::string formatReportsJson(const std::vector<ExperimentReport>& reports, double total_seconds) {
-  std::ostringstream o;
-  o << "{\n  \"wall_seconds\": " << jsonNumber(total_seconds) << ",\n  \"experiments\": [";
-  for (size_t i = 0; i < reports.size(); ++i) {
-    const auto& r = reports[i];
-    o << (i ? "," : "") << "\n    {\n";
-    o << "      \"scenario\": " << jsonString(r.scenario) << ",\n";
-    o << "      \"experiment\": " << jsonString(r.experiment) << ",\n";
-    o << "      \"title\": " << jsonString(r.title) << ",\n";
-    o << "      \"status\": " << jsonString(r.status) << ",\n";
-    o << "      \"message\": " << jsonString(r.message) << ",\n";
-    o << "      \"protocol\": " << jsonString(r.protocol) << ",\n";
-    o << "      \"runs\": " << r.runs << ", \"frames\": " << r.frames
-      << ", \"wall_seconds\": " << jsonNumber(r.wall_seconds) << ",\n";
-    o << "      \"tables\": {";
-    for (size_t t = 0; t < r.tables.size(); ++t) {
-      const auto& tb = r.tables[t];
-      o << (t ? "," : "") << "\n        " << jsonString(tb.name) << ": {\"title\": " << jsonString(tb.title)
-        << ", \"columns\": [";
-      for (size_t c = 0; c < tb.columns.size(); ++c) o << (c ? ", " : "") << jsonString(tb.columns[c]);
-      o << "], \"rows\": [";
-      for (size_t k = 0; k < tb.rows.size(); ++k) {
-        o << (k ? ", " : "") << "[";
-        for (size_t c = 0; c < tb.rows[k].size(); ++c) {
-          const Value& v = tb.rows[k][c];
-          o << (c ? ", " : "") << (v.is_number ? jsonNumber(v.number) : jsonString(v.text));
-        }
-        o << "]";
-      }
-      o << "], \"notes\": [";
-      for (size_t c = 0; c < tb.notes.size(); ++c) o << (c ? ", " : "") << jsonString(tb.notes[c]);
-      o << "]}";
-    }
-    o << (r.tables.empty() ? "" : "\n      ") << "},\n      \"goals\": [";
-    for (size_t g = 0; g < r.goals.size(); ++g) {
-      const auto& gc = r.goals[g];
-      o << (g ? "," : "") << "\n        {\"what\": " << jsonString(gc.what)
-        << ", \"measured\": " << jsonNumber(gc.measured) << ", \"unit\": " << jsonString(gc.unit)
-        << ", \"goal\": " << jsonString(gc.goal) << ", \"met\": " << (gc.met ? "true" : "false") << "}";
-    }
-    o << (r.goals.empty() ? "" : "\n      ") << "]\n    }";
-  }
-  o << "\n  ]\n}\n";
-  return o.str();
-}
-
-// --- statistics -------------------------------------------------------------------------
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return std::nan("");
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-double auroc(const std::vector<double>& scores, const std::vector<bool>& labels) {
-  std::vector<std::pair<double, bool>> v;
-  for (size_t i = 0; i < scores.size() && i < labels.size(); ++i) v.emplace_back(scores[i], labels[i]);
-  std::sort(v.begin(), v.end(), [](auto& a, auto& b) { return a.first < b.first; });
-  double pos = 0, neg = 0, rank_sum = 0;
-  for (size_t i = 0; i < v.size();) {
-    size_t j = i;
-    while (j < v.size() && v[j].first == v[i].first) ++j;
-    const double avg_rank = 0.5 * (static_cast<double>(i + 1) + static_cast<double>(j));  // 1-based
-    for (size_t k = i; k < j; ++k)
-      if (v[k].second) rank_sum += avg_rank;
-    i = j;
-  }
-  for (const auto& e : v) (e.second ? pos : neg) += 1;
-  if (pos == 0 || neg == 0) return std::nan("");
-  return (rank_sum - pos * (pos + 1) / 2) / (pos * neg);
 }
 
 }  // namespace heed::app::eval

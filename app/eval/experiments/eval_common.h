@@ -1,11 +1,12 @@
 #pragma once
-// Shared machinery of `heed-eval run` and `heed-eval calibrate`: run settings, the report
-// tables every experiment fills (printed as text or JSON), the per-run simulation loop
+// Shared machinery of `heed-eval run` and `heed-eval calibrate`: run settings and their
+// options, the report every experiment fills (printed as text or JSON), the per-run simulation loop
 // (SimWorld render → PerceptionPipeline → scoring callback), PTU policies driven from ground
 // truth, and a small thread pool for independent runs.
 // Threading: a RunSettings / ExperimentReport is a plain value. runParallel() calls each task
 // on one of its threads; tasks must not share a SimWorld or a PerceptionPipeline.
 #include <atomic>
+#include <iosfwd>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -13,6 +14,12 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "app/common/goals.h"
+#include "app/common/json_output.h"
+#include "app/common/report_table.h"
+#include "app/common/statistics.h"
 #include "core/common/result.h"
 #include "core/pipeline/perception_options.h"
 #include "core/pipeline/perception_result.h"
@@ -53,32 +60,7 @@ struct RunSettings {
   std::string sweep_mode = "attend";
 };
 
-// One cell of a report table: a number (NaN prints as "–" / null) or a text.
-struct Value {
-  bool is_number = true;
-  double number = 0;
-  std::string text;
-  int precision = 1;
-  static Value num(double v, int precision = 1) { return Value{true, v, {}, precision}; }
-  static Value str(std::string s) { return Value{false, 0, std::move(s), 0}; }
-};
-
-struct Table {
-  std::string name;   // JSON key, e.g. "by_distance"
-  std::string title;  // printed heading
-  std::vector<std::string> columns;
-  std::vector<std::vector<Value>> rows;
-  std::vector<std::string> notes;  // printed under the table
-};
-
-struct GoalCheck {
-  std::string what;      // "detection @3 m"
-  double measured = 0;
-  std::string unit;      // "%", "ms"
-  std::string goal;      // "≥ 98 %"
-  bool met = false;
-};
-
+// One experiment's result: its tables and goals, printed as text or JSON.
 struct ExperimentReport {
   std::string scenario;    // scenario name
   std::string experiment;  // table1 … / interest / mot
@@ -86,22 +68,21 @@ struct ExperimentReport {
   std::string status = "ok";  // "ok", "skipped", "error"
   std::string message;     // why skipped / what failed
   std::string protocol;    // how it was measured (PTU policy, gates, counted frames)
-  std::vector<Table> tables;
-  std::vector<GoalCheck> goals;
+  std::vector<ReportTable> tables;
+  std::vector<Goal> goals;
   long runs = 0, frames = 0;
   double wall_seconds = 0;
 };
 
+// A goal of SPEC §11 as the experiments state it: "≥ 98 %", a whole-number limit.
+Goal specGoal(std::string name, double measured, double limit, std::string unit, bool higher_is_better);
+
 // A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.
 core::Result<std::string> resolveScenario(const std::string& arg);
 
-// The options `heed-eval run` and `heed-eval calibrate` share: --json, --quick, --verbose,
-// --jobs N, --seed S, --seconds S, --set NAME=VALUE. Reads args[i] (and its value, advancing
-// i); true = taken, false = not one of these, an error = taken but its value is wrong.
-core::Result<bool> parseSharedRunOption(const std::vector<std::string>& args, size_t& i,
-                                        RunSettings& settings, bool& json);
-// A whole number or a finite real in `text`, nothing else.
-bool parseNumber(const std::string& text, double& out);
+// Declares the options `heed-eval run` and `heed-eval calibrate` share on `cmd`: --json,
+// --quick, --verbose, --jobs N, --seed S, --seconds S, --set NAME=VALUE (repeatable).
+void addSharedRunOptions(CLI::App& cmd, RunSettings& settings, bool& json);
 
 // Resolves and parses every named scenario (with settings.set applied) before anything runs,
 // so nothing runs half-configured: the first problem is the error.
@@ -167,17 +148,8 @@ std::string paramText(const robot::sim::ScenarioParams& p, const std::string& ke
 
 // Printing.
 std::string formatReportText(const ExperimentReport& r);
-std::string formatReportsJson(const std::vector<ExperimentReport>& reports, double total_seconds);
-std::string jsonString(const std::string& s);
-std::string jsonNumber(double v);
-std::string fixed(double v, int precision);
-
-// Statistics.
-double median(std::vector<double> v);
-double mean(const std::vector<double>& v);
-double stddev(const std::vector<double>& v);
-// Area under the ROC curve of scores vs labels (Mann–Whitney, ties count ½); NaN if a class
-// is empty.
-double auroc(const std::vector<double>& scores, const std::vector<bool>& labels);
+Json reportsJson(const std::vector<ExperimentReport>& reports, double total_seconds);
+// Prints as JSON with the precision the experiments are stated to.
+void printReportsJson(std::ostream& os, const std::vector<ExperimentReport>& reports, double total_seconds);
 
 }  // namespace heed::app::eval

@@ -19,6 +19,14 @@ ExperimentReport skipped(const robot::sim::Scenario& sc, const std::string& titl
   return r;
 }
 
+ExperimentReport skipFacePerson(const std::string&, const robot::sim::Scenario& sc, const RunSettings&) {
+  return skipped(sc, "Table IV — Face Person");
+}
+
+ExperimentReport skipFollowPerson(const std::string&, const robot::sim::Scenario& sc, const RunSettings&) {
+  return skipped(sc, "Table V — Follow Person");
+}
+
 // Which person the PTU fixates: the scenario's first person present (tables I/II have one).
 const robot::sim::PersonTruth* fixationTarget(const robot::sim::WorldTruth& w) {
   for (const auto& p : w.people)
@@ -27,11 +35,32 @@ const robot::sim::PersonTruth* fixationTarget(const robot::sim::WorldTruth& w) {
 }
 }  // namespace
 
+const std::vector<KnownExperiment>& knownExperiments() {
+  static const std::vector<KnownExperiment> known = {
+      {{"table1"}, "candidates-at-distance", runCandidatesAtDistance, PtuDefault::ScenarioOrChosen},
+      {{"table2"}, "faces-at-distance", runFacesAtDistance, PtuDefault::ScenarioOrChosen},
+      {{"table3"}, "look-for-person", runLookForPerson, PtuDefault::Sweep},
+      {{"table4"}, "face-person", skipFacePerson},
+      {{"table5"}, "follow-person", skipFollowPerson},
+      {{"interest"}, "interest", runInterest},
+      {{"mot", "crowd"}, "crowd", runCrowd},
+  };
+  return known;
+}
+
+const KnownExperiment* experimentFor(const robot::sim::Scenario& sc) {
+  for (const auto& k : knownExperiments()) {
+    if (std::find(k.names.begin(), k.names.end(), sc.experiment) != k.names.end() || sc.name == k.scenario)
+      return &k;
+  }
+  return nullptr;
+}
+
 std::string ptuPolicyFor(const robot::sim::Scenario& sc, const RunSettings& settings) {
-  const std::string& e = sc.experiment;
-  if (e == "table3" || sc.name == "look-for-person") return "sweep";
-  if (e == "table1" || e == "table2" || sc.name == "candidates-at-distance" || sc.name == "faces-at-distance")
-    return settings.ptu.empty() ? "scenario" : settings.ptu;
+  const KnownExperiment* k = experimentFor(sc);
+  const PtuDefault ptu = k ? k->ptu : PtuDefault::Scenario;
+  if (ptu == PtuDefault::Sweep) return "sweep";
+  if (ptu == PtuDefault::ScenarioOrChosen && !settings.ptu.empty()) return settings.ptu;
   return "scenario";
 }
 
@@ -70,23 +99,16 @@ RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, con
 
 ExperimentReport runExperiment(const std::string& path, const robot::sim::Scenario& sc,
                                const RunSettings& settings) {
-  const std::string& e = sc.experiment;
-  const std::string& n = sc.name;
-  if (e == "table1" || n == "candidates-at-distance") return runCandidatesAtDistance(path, sc, settings);
-  if (e == "table2" || n == "faces-at-distance") return runFacesAtDistance(path, sc, settings);
-  if (e == "table3" || n == "look-for-person") return runLookForPerson(path, sc, settings);
-  if (e == "table4" || n == "face-person") return skipped(sc, "Table IV — Face Person");
-  if (e == "table5" || n == "follow-person") return skipped(sc, "Table V — Follow Person");
-  if (e == "interest" || n == "interest") return runInterest(path, sc, settings);
-  if (e == "mot" || e == "crowd" || n == "crowd") return runCrowd(path, sc, settings);
+  if (const KnownExperiment* k = experimentFor(sc)) return k->run(path, sc, settings);
+  std::string known;
+  for (const auto& k : knownExperiments()) known += " " + k.names.front();
   ExperimentReport r;
-  r.scenario = n;
-  r.experiment = e;
+  r.scenario = sc.name;
+  r.experiment = sc.experiment;
   r.title = "unknown experiment";
   r.status = "error";
-  r.message = "scenario '" + n + "' declares experiment '" + e +
-              "', which heed-eval run does not score (known: table1 table2 table3 table4 table5 "
-              "interest mot)";
+  r.message = "scenario '" + sc.name + "' declares experiment '" + sc.experiment +
+              "', which heed-eval run does not score (known:" + known + ")";
   return r;
 }
 

@@ -3,6 +3,7 @@
 // table, each running all the runs of one scenario and returning its report.
 // Threading: each function may start settings.jobs threads of its own; call one at a time.
 #include <string>
+#include <vector>
 
 #include "app/eval/experiments/eval_common.h"
 
@@ -24,8 +25,30 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
 ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc,
                           const RunSettings& settings);
 
-// Dispatch on Scenario::experiment (or the scenario's name): tables IV / V are reported as
-// skipped until the skills exist; an unknown experiment is an "error" report.
+using ExperimentFn = ExperimentReport (*)(const std::string& path, const robot::sim::Scenario& sc,
+                                          const RunSettings& settings);
+
+// How an experiment points the PTU unless told otherwise.
+enum class PtuDefault { Scenario, ScenarioOrChosen, Sweep };
+
+// An experiment heed-eval run scores: the names a scenario may declare for it
+// (Scenario::experiment), the shipped scenario that runs it, and the function.
+struct KnownExperiment {
+  std::vector<std::string> names;  // the first is the one reports carry
+  std::string scenario;
+  ExperimentFn run;
+  PtuDefault ptu = PtuDefault::Scenario;
+};
+
+// Every experiment, in the papers' order. Tables IV / V report themselves as skipped until
+// the skills exist.
+const std::vector<KnownExperiment>& knownExperiments();
+
+// The experiment a scenario declares (by Scenario::experiment, else by the scenario's name);
+// null if none.
+const KnownExperiment* experimentFor(const robot::sim::Scenario& sc);
+
+// Runs the scenario's experiment; an unknown experiment is an "error" report.
 ExperimentReport runExperiment(const std::string& path, const robot::sim::Scenario& sc,
                                const RunSettings& settings);
 

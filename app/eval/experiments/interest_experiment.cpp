@@ -176,48 +176,48 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   const double first_pct = all.interested_tracked ? 100.0 * all.ranked_first / all.interested_tracked : NAN;
   const double first_view_pct = all.interested_in_view ? 100.0 * all.ranked_first_in_view / all.interested_in_view : NAN;
   const double area = auroc(all.scores, all.labels);
-  Table s;
+  ReportTable s;
   s.name = "summary";
   s.title = "interested person ranked first among confirmed tracks";
   s.columns = {"measure", "value"};
-  s.rows.push_back({Value::str("frames interested person in view"), Value::num(all.interested_in_view, 0)});
-  s.rows.push_back({Value::str("frames interested person tracked (confirmed)"), Value::num(all.interested_tracked, 0)});
-  s.rows.push_back({Value::str("ranked first, % of tracked frames"), Value::num(first_pct, 1)});
-  s.rows.push_back({Value::str("ranked first, % of in-view frames"), Value::num(first_view_pct, 1)});
-  s.rows.push_back({Value::str("AUROC interest vs wants-to-interact"), Value::num(area, 3)});
-  s.rows.push_back({Value::str("samples (frame x track)"), Value::num(static_cast<double>(all.scores.size()), 0)});
+  s.rows.push_back({Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
+  s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"), Cell::num(all.interested_tracked, 0)});
+  s.rows.push_back({Cell::str("ranked first, % of tracked frames"), Cell::num(first_pct, 1)});
+  s.rows.push_back({Cell::str("ranked first, % of in-view frames"), Cell::num(first_view_pct, 1)});
+  s.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"), Cell::num(area, 3)});
+  s.rows.push_back({Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
   if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
   rep.tables.push_back(std::move(s));
 
-  Table pp;
+  ReportTable pp;
   pp.name = "per_person";
   pp.title = "interest per person (frames tracked as confirmed)";
   pp.columns = {"person", "frames", "mean", "median"};
   for (const auto& [n, v] : all.per_person)
-    pp.rows.push_back({Value::str(n), Value::num(static_cast<double>(v.size()), 0), Value::num(mean(v), 3),
-                       Value::num(median(v), 3)});
+    pp.rows.push_back({Cell::str(n), Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 3),
+                       Cell::num(median(v), 3)});
   rep.tables.push_back(std::move(pp));
 
-  Table tl;
+  ReportTable tl;
   tl.name = "timeline";
-  tl.title = "over time (" + fixed(kBin, 0) + " s bins): % ranked first, mean interest per person";
+  tl.title = "over time (" + formatNumber(kBin, 0) + " s bins): % ranked first, mean interest per person";
   tl.columns = {"t (s)", "first %"};
   std::vector<std::string> names;
   for (const auto& p : sc.people) names.push_back(p.name);
   for (const auto& n : names) tl.columns.push_back(n);
   for (const auto& [k, b] : all.bins) {
-    std::vector<Value> row{Value::str(fixed(k * kBin, 0) + "–" + fixed((k + 1) * kBin, 0)),
-                           Value::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
+    std::vector<Cell> row{Cell::str(formatNumber(k * kBin, 0) + "–" + formatNumber((k + 1) * kBin, 0)),
+                           Cell::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
     for (const auto& n : names) {
       auto it = b.interest.find(n);
-      row.push_back(Value::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
+      row.push_back(Cell::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
     }
     tl.rows.push_back(std::move(row));
   }
   rep.tables.push_back(std::move(tl));
   // Not in SPEC §11: our own bar for "the first must get the highest interest".
-  rep.goals.push_back({"ranked first (own target)", first_pct, "%", "≥ 90 %", first_pct >= 90});
-  rep.goals.push_back({"AUROC x100 (own target)", 100 * area, "", "≥ 90", 100 * area >= 90});
+  rep.goals.push_back(specGoal("ranked first (own target)", first_pct, 90, "%", true));
+  rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));
   if (rep.runs == 0) {
     rep.status = "error";
     rep.message = first_error.empty() ? "no runs" : first_error;

@@ -58,7 +58,7 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   rep.runs = res.runs;
   rep.frames = res.frames;
 
-  Table t;
+  ReportTable t;
   t.name = "by_distance";
   t.title = "candidate within 0.5 m, by distance (all subjects)";
   t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "false cand./frame",
@@ -69,13 +69,13 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
     std::string met = "–";
     if (std::isfinite(goal)) {
       met = pct >= goal ? "met" : "NOT MET";
-      rep.goals.push_back({"candidate @" + fixed(d, 1) + " m", pct, "%", "≥ " + fixed(goal, 0) + " %", pct >= goal});
+      rep.goals.push_back(specGoal("candidate @" + formatNumber(d, 1) + " m", pct, goal, "%", true));
     }
-    t.rows.push_back({Value::num(d, 1), Value::num(tally.frames, 0), Value::num(pct, 1),
-                      Value::num(lookup(kPaperTable1, d), 1), Value::num(goal, 0), Value::str(met),
-                      Value::num(tally.processed ? double(tally.false_candidates) / tally.processed : std::nan(""), 2),
-                      Value::num(median(tally.errors), 3), Value::num(tally.excluded, 0),
-                      Value::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
+    t.rows.push_back({Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
+                      Cell::num(lookup(kPaperTable1, d), 1), Cell::num(goal, 0), Cell::str(met),
+                      Cell::num(tally.processed ? double(tally.false_candidates) / tally.processed : std::nan(""), 2),
+                      Cell::num(median(tally.errors), 3), Cell::num(tally.excluded, 0),
+                      Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
   }
   t.notes.push_back("paper: 4 people, 15 fps colour-with-depth, 1021–1121 frames per distance");
   rep.tables.push_back(std::move(t));

@@ -71,7 +71,7 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
   rep.runs = res.runs;
   rep.frames = res.frames;
 
-  Table t;
+  ReportTable t;
   t.name = "by_distance";
   t.title = "face verified on the person, by distance (all subjects), " + std::to_string(width) + "x" +
             std::to_string(height);
@@ -84,13 +84,13 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
     std::string met = "–";
     if (std::isfinite(goal)) {
       met = pct >= goal ? "met" : "NOT MET";
-      rep.goals.push_back({"face @" + fixed(d, 1) + " m", pct, "%", "≥ " + fixed(goal, 0) + " %", pct >= goal});
+      rep.goals.push_back(specGoal("face @" + formatNumber(d, 1) + " m", pct, goal, "%", true));
     }
-    t.rows.push_back({Value::num(d, 1), Value::num(tally.frames, 0), Value::num(pct, 1),
-                      Value::num(lookup(kPaperTable2, d), 1), Value::num(goal, 0), Value::str(met),
-                      Value::num(cand, 1), Value::num(tally.frames ? tally.face_px_sum / tally.frames : std::nan(""), 1),
-                      Value::num(tally.excluded, 0),
-                      Value::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
+    t.rows.push_back({Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
+                      Cell::num(lookup(kPaperTable2, d), 1), Cell::num(goal, 0), Cell::str(met),
+                      Cell::num(cand, 1), Cell::num(tally.frames ? tally.face_px_sum / tally.frames : std::nan(""), 1),
+                      Cell::num(tally.excluded, 0),
+                      Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
   }
   t.notes.push_back("paper: 4 people, 320x240, 15 s per distance, 838–944 frames per distance; "
                     "face px = true face width (0.15 m) in the image");

@@ -121,8 +121,8 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
   rep.title = "Table III — Look For Person";
   rep.protocol =
       "a person approaches from within ±60° of the robot heading; the PTU sweeps (Inspect-Around-like: "
-      "pan between ±" + fixed(settings.sweep_amplitude_deg, 0) + "° at " + fixed(settings.sweep_speed_deg_s, 0) +
-      "°/s, tilt " + fixed(settings.sweep_tilt_deg, 0) + "°" +
+      "pan between ±" + formatNumber(settings.sweep_amplitude_deg, 0) + "° at " + formatNumber(settings.sweep_speed_deg_s, 0) +
+      "°/s, tilt " + formatNumber(settings.sweep_tilt_deg, 0) + "°" +
       (settings.sweep_mode == "attend"
            ? "; it follows a face-verified track within 3 m, and looks at the head of the nearest tentative "
              "track within 3 m for up to 1.2 s so its face can be verified"
@@ -199,7 +199,7 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
     else all.push_back(slots[i].latency_ms);
   }
 
-  Table t;
+  ReportTable t;
   t.name = "by_person";
   t.title = "time from < 2 m to detected (ms), per person";
   t.columns = {"person", "runs", "detected", "mean", "median", "min", "max", "paper mean", "paper min",
@@ -218,10 +218,10 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
       mx = std::isnan(mx) ? x : std::max(mx, x);
     }
     const PaperRow* p = row < 4 ? &kPaper[row] : nullptr;
-    t.rows.push_back({Value::str(subject.empty() ? "-" : subject), Value::num(static_cast<double>(reached), 0),
-                      Value::num(static_cast<double>(v.size()), 0), Value::num(mean(v), 0), Value::num(median(v), 0),
-                      Value::num(mn, 0), Value::num(mx, 0), Value::num(p ? p->mean : NAN, 0),
-                      Value::num(p ? p->min : NAN, 0), Value::num(p ? p->max : NAN, 0)});
+    t.rows.push_back({Cell::str(subject.empty() ? "-" : subject), Cell::num(static_cast<double>(reached), 0),
+                      Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 0), Cell::num(median(v), 0),
+                      Cell::num(mn, 0), Cell::num(mx, 0), Cell::num(p ? p->mean : NAN, 0),
+                      Cell::num(p ? p->min : NAN, 0), Cell::num(p ? p->max : NAN, 0)});
     ++row;
   }
   double mx_all = NAN, mn_all = NAN;
@@ -229,10 +229,10 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
     mx_all = std::isnan(mx_all) ? x : std::max(mx_all, x);
     mn_all = std::isnan(mn_all) ? x : std::min(mn_all, x);
   }
-  t.rows.push_back({Value::str("all"), Value::num(static_cast<double>(all.size() + missed), 0),
-                    Value::num(static_cast<double>(all.size()), 0), Value::num(mean(all), 0),
-                    Value::num(median(all), 0), Value::num(mn_all, 0), Value::num(mx_all, 0),
-                    Value::num(533, 0), Value::num(112, 0), Value::num(1886, 0)});
+  t.rows.push_back({Cell::str("all"), Cell::num(static_cast<double>(all.size() + missed), 0),
+                    Cell::num(static_cast<double>(all.size()), 0), Cell::num(mean(all), 0),
+                    Cell::num(median(all), 0), Cell::num(mn_all, 0), Cell::num(mx_all, 0),
+                    Cell::num(533, 0), Cell::num(112, 0), Cell::num(1886, 0)});
   t.notes.push_back("paper: 10 tries x 4 people; its person rows are matched to ours in order");
   if (missed) t.notes.push_back(std::to_string(missed) + " run(s) reached < 2 m but were never detected before the run ended");
   if (never_near) t.notes.push_back(std::to_string(never_near) + " run(s) never came nearer than 2 m (not scored)");
@@ -241,10 +241,10 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
 
   const double med = median(all);
   const bool all_detected = missed == 0;
-  rep.goals.push_back({"median time", med, "ms", "≤ 200 ms", std::isfinite(med) && med <= 200});
-  rep.goals.push_back({"max time" + std::string(all_detected ? "" : " (misses count as ∞)"),
-                       all_detected ? mx_all : INFINITY, "ms", "≤ 600 ms",
-                       all_detected && std::isfinite(mx_all) && mx_all <= 600});
+  rep.goals.push_back(specGoal("median time", med, 200, "ms", false));
+  // A miss counts as an infinite time, which meets no goal.
+  rep.goals.push_back(specGoal("max time" + std::string(all_detected ? "" : " (misses count as ∞)"),
+                               all_detected ? mx_all : INFINITY, 600, "ms", false));
   if (rep.runs == 0) {
     rep.status = "error";
     rep.message = first_error.empty() ? "no runs" : first_error;

@@ -1,0 +1,45 @@
+#include "app/common/host_info.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace heed::app {
+
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double l = -1;
+  if (in) in >> l;
+  return in ? l : -1;
+}
+
+int onlineCpus() {
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+namespace {
+double statusFieldMb(const char* key) {
+  std::ifstream in("/proc/self/status");
+  if (!in) return -1;
+  std::string line;
+  const std::size_t key_len = std::strlen(key);
+  while (std::getline(in, line)) {
+    if (line.compare(0, key_len, key) == 0 && line.size() > key_len && line[key_len] == ':') {
+      std::istringstream ls(line.substr(key_len + 1));
+      double kb = -1;
+      ls >> kb;
+      return kb < 0 ? -1 : kb / 1024.0;
+    }
+  }
+  return -1;
+}
+}  // namespace
+
+double peakRssMb() { return statusFieldMb("VmHWM"); }
+double currentRssMb() { return statusFieldMb("VmRSS"); }
+
+}  // namespace heed::app

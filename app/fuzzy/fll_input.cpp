@@ -1,0 +1,39 @@
+#include "app/fuzzy/fll_input.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/fuzzy/fll/fll_importer.h"
+
+namespace heed::app::fuzzy {
+
+core::Result<core::fuzzy::Engine> loadEngine(const std::string& path) { return core::fuzzy::importFllFile(path); }
+
+std::vector<std::string> splitRow(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',' || c == ';' || c == '\t' || c == ' ' || c == '\r') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+bool toNumber(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && !s.empty();
+}
+
+std::string formatValue(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace heed::app::fuzzy

@@ -1,0 +1,21 @@
+#pragma once
+// What heed-fuzzy's commands share: loading an FLL engine with a readable error, and reading
+// and printing numbers the way the CSV input and the traces use them. Plain functions.
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/fuzzy/engine.h"
+
+namespace heed::app::fuzzy {
+
+core::Result<core::fuzzy::Engine> loadEngine(const std::string& path);
+
+// Cells of one input row: comma, semicolon, tab or space separated.
+std::vector<std::string> splitRow(const std::string& line);
+// The whole of `s` as a number.
+bool toNumber(const std::string& s, double& v);
+// %.9g
+std::string formatValue(double v);
+
+}  // namespace heed::app::fuzzy
