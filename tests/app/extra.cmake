@@ -1,4 +1,15 @@
-# The heed-eval tests (tests/app) run the tool: build it first.
+# The tool tests (tests/app) run the tools: build them first.
 if(TARGET app_tst_heed_eval_run AND TARGET heed-eval)
   add_dependencies(app_tst_heed_eval_run heed-eval)
+endif()
+if(TARGET app_tst_heed_bench AND TARGET heed-bench)
+  add_dependencies(app_tst_heed_bench heed-bench)
+endif()
+if(TARGET app_tst_command_lines)
+  add_dependencies(app_tst_command_lines heed-eval heed-bench heed-fuzzy)
+  target_link_libraries(app_tst_command_lines PRIVATE nlohmann_json::nlohmann_json)
+endif()
+# The kit's own units link the kit.
+if(TARGET app_tst_statistics)
+  target_link_libraries(app_tst_statistics PRIVATE heed_app_common)
 endif()
