@@ -13,3 +13,10 @@ endif()
 if(TARGET app_tst_heed_fuzzy AND TARGET heed-fuzzy)
   add_dependencies(app_tst_heed_fuzzy heed-fuzzy)
 endif()
+
+# Tests that assert "no allocation" count with the allocation counter heed-bench uses.
+foreach(t core_tst_fuzzy_engine core_tst_interest_estimator core_tst_roi_resampler)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE heed_allocation_counter)
+  endif()
+endforeach()

@@ -4,15 +4,14 @@
 // place (issue 3, SPEC §12).
 #include <QtTest>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
+#include <cstdint>
 
+#include "app/common/allocation_counter.h"
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
-#include "allocation_counter.h"
 
 using namespace heed::core::fuzzy;
 
@@ -263,14 +262,14 @@ void TstFuzzyEngine::evaluate_withoutTrace_allocatesNothing() {
   Workspace ws(*e);
   double in[3] = {1.0, 0.0, 0.5}, out[1];
   e->evaluate(in, out, ws);  // warm
-  const long before = g_allocations.load();
+  const heed::app::AllocationScope allocations;
   for (int i = 0; i < 1000; ++i) {
     in[0] = 6.0 * i / 1000;
     in[1] = -90 + 180.0 * i / 1000;
     in[2] = (i % 100) / 100.0;
     e->evaluate(in, out, ws);
   }
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(allocations.count().allocations, std::uint64_t{0});
 }
 
 void TstFuzzyEngine::evaluate_reusedTrace_allocatesNothingAfterFirst() {
@@ -279,17 +278,19 @@ void TstFuzzyEngine::evaluate_reusedTrace_allocatesNothingAfterFirst() {
   Workspace ws(*e);
   FuzzyTrace t;
   double in[3] = {1.0, 0.0, 0.5}, out[1];
-  const long first = g_allocations.load();
-  e->evaluate(in, out, ws, &t);  // the first call sizes the trace (names, rule text, vectors)
-  QVERIFY(g_allocations.load() - first > 0);
-  const long before = g_allocations.load();
+  {
+    const heed::app::AllocationScope first;
+    e->evaluate(in, out, ws, &t);  // the first call sizes the trace (names, rule text, vectors)
+    QVERIFY(first.count().allocations > 0);
+  }
+  const heed::app::AllocationScope allocations;
   for (int i = 0; i < 1000; ++i) {
     in[0] = 6.0 * i / 1000;
     in[1] = -90 + 180.0 * i / 1000;
     in[2] = (i % 100) / 100.0;
     e->evaluate(in, out, ws, &t);
   }
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(allocations.count().allocations, std::uint64_t{0});
   // Still the full, current trace: the console reads names and rule text from it.
   QCOMPARE(t.inputs[0].variable, std::string("Distance"));
   QCOMPARE(t.inputs[0].value, in[0]);

@@ -2,14 +2,13 @@
 // no-attention-evidence rule, which tracks are evaluated, and refused rule bases (issue 3).
 #include <QtTest>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
+#include <cstdint>
 
+#include "app/common/allocation_counter.h"
 #include "core/interest/interest_estimator.h"
 
-#include "allocation_counter.h"
 
 using namespace heed::core;
 
@@ -130,13 +129,13 @@ void TstInterestEstimator::evaluateFrame_sameTracks_allocatesNothingAfterFirst()
   tracks.back().state = TrackState::Tentative;
   std::vector<InterestReport> reports, spare;
   est.evaluateFrame(tracks, reports, &spare);  // first frame: the reports get their buffers
-  const long before = g_allocations.load();
+  const heed::app::AllocationScope allocations;
   for (int frame = 0; frame < 200; ++frame) {
     for (Track& t : tracks) t.base.x() += 0.01;  // people move; their number stays
     tracks[0].attention = (frame % 10) / 10.0;
     est.evaluateFrame(tracks, reports, &spare);
   }
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(allocations.count().allocations, std::uint64_t{0});
   // Replaced, not appended: one full report per confirmed track, as a fresh evaluation gives.
   QCOMPARE(reports.size(), size_t(3));
   QCOMPARE(reports[1].track_id, 2);
@@ -160,11 +159,11 @@ void TstInterestEstimator::evaluateFrame_fewerThenMoreTracks_reusesSpareReports(
   est.evaluateFrame(one, reports, &spare);  // the two surplus reports go to spare
   QCOMPARE(reports.size(), size_t(1));
   QCOMPARE(spare.size(), size_t(2));
-  const long before = g_allocations.load();
+  const heed::app::AllocationScope allocations;
   for (int frame = 0; frame < 50; ++frame) {
     est.evaluateFrame(frame % 2 ? one : three, reports, &spare);  // people come and go
   }
-  QCOMPARE(g_allocations.load() - before, 0L);
+  QCOMPARE(allocations.count().allocations, std::uint64_t{0});
   QCOMPARE(reports.size(), size_t(1));  // the last frame (49) had one person
   QCOMPARE(reports[0].track_id, 2);
   QCOMPARE(reports[0].interest, est.evaluateOne(2.0, 0.0, 0.4).interest);

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/geometry/frames.h"
+#include "core/io/rgbd_camera_file.h"
 #include "core/pipeline/perception_pipeline.h"
 
 using namespace heed::core;
@@ -28,23 +29,15 @@ struct FivePeople {
 
 bool load(FivePeople& d, QString& why) {
   const std::string dir = std::string(HEED_SHARED_DATA) + "/rgbd/five_people/";
+  auto frame = loadRgbdFrame(dir + "color.png", dir + "depth.png", dir + "meta.yaml");
+  if (!frame) return why = QString::fromStdString(frame.message()), false;
+  if (frame->depth.type() != CV_16UC1) return why = "depth.png is not 16-bit", false;
+  if (!frame->has_camera_pose) return why = "meta.yaml has no ground plane", false;
+  d.frame = std::move(*frame);
+  const SensorFrame& f = d.frame;
+  const Eigen::Vector4d plane = *readRgbdCameraFile(dir + "meta.yaml")->ground_plane;
+  // The reference positions are this data set's own, not part of the camera file.
   cv::FileStorage fs(dir + "meta.yaml", cv::FileStorage::READ);
-  if (!fs.isOpened()) return why = "cannot open meta.yaml", false;
-  SensorFrame& f = d.frame;
-  f.kind = FrameKind::Rgbd;
-  f.color = cv::imread(dir + "color.png", cv::IMREAD_COLOR);
-  f.depth = cv::imread(dir + "depth.png", cv::IMREAD_UNCHANGED);
-  if (f.color.empty() || f.depth.type() != CV_16UC1) return why = "cannot read the images", false;
-  const cv::FileNode k = fs["intrinsics"];
-  f.rgbd.intrinsics = {static_cast<double>(k["fx"]), static_cast<double>(k["fy"]),
-                       static_cast<double>(k["cx"]), static_cast<double>(k["cy"]),
-                       static_cast<int>(k["width"]), static_cast<int>(k["height"])};
-  f.rgbd.depth_scale = static_cast<double>(k["depth_scale"]);
-  std::vector<double> plane;
-  fs["ground_plane"]["coefficients"] >> plane;
-  if (plane.size() != 4) return why = "meta.yaml has no ground plane", false;
-  f.has_camera_pose = true;
-  f.camera_to_base = cameraToBaseFromGroundPlane({plane[0], plane[1], plane[2], plane[3]});
   for (const auto& p : fs["reference_people_approx"]) {
     std::vector<double> foot, u;
     p["foot_xyz"] >> foot;

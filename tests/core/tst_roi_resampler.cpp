@@ -3,16 +3,15 @@
 // and no allocation once its tables are sized.
 #include <QtTest>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
+#include <cstdint>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "app/common/allocation_counter.h"
 #include "core/faces/roi_resampler.h"
 
-#include "allocation_counter.h"
 
 using heed::core::RoiResampler;
 
@@ -55,7 +54,7 @@ class TstRoiResampler : public QObject {
     if (img.empty()) QSKIP("astronaut.png not found (install python3-skimage)");
     RoiResampler r;
     cv::Mat store(480, 480, CV_8UC1);
-    const long before = g_allocations.load();
+    const heed::app::AllocationScope allocations;
     for (int i = 0; i < 200; ++i) {
       const int w = 20 + (i * 7) % 80, h = 24 + (i * 11) % 90;
       const double factor = 0.4 + (i % 9) * 0.4;
@@ -63,7 +62,7 @@ class TstRoiResampler : public QObject {
       cv::Mat view = store(cv::Rect(cv::Point(0, 0), RoiResampler::scaledSize(src.size(), factor)));
       r.resize(src, view, factor);
     }
-    QCOMPARE(g_allocations.load() - before, 0L);
+    QCOMPARE(allocations.count().allocations, std::uint64_t{0});
   }
 };
 

@@ -1,72 +1,18 @@
 // SPEC §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in heed's
-// own code. Counted with this executable's own allocator hooks (every malloc / calloc /
+// own code. Counted with the allocation counter heed-bench uses (every new, malloc / calloc /
 // realloc / aligned allocation, so std containers and cv::Mat buffers alike), on the
 // simulator's one-person scene (stereo, face found and tracked, interest evaluated). The
 // allocations inside OpenCV's StereoSGBM::compute and detectMultiScale (marked with
 // core::ExternalCallScope) are counted apart and only reported.
 #include <QtTest>
 
-#include <cerrno>
-#include <cstdlib>
+#include <cstdint>
 #include <vector>
 
-#include "core/common/external_call.h"
+#include "app/common/allocation_counter.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "robot/sim/sim_world.h"
 #include "sim_scene.h"
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-thread_local bool t_counting = false;
-thread_local long t_own = 0, t_inside_opencv = 0;
-inline void counted() {
-  if (!t_counting) return;
-  if (heed::core::externalCallDepth() > 0) ++t_inside_opencv;
-  else ++t_own;
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t n) {
-  void* p = __libc_malloc(n);
-  if (p) counted();
-  return p;
-}
-void* calloc(std::size_t n, std::size_t size) {
-  void* p = __libc_calloc(n, size);
-  if (p) counted();
-  return p;
-}
-void* realloc(void* ptr, std::size_t n) {
-  void* p = __libc_realloc(ptr, n);
-  if (p && n > 0) counted();
-  return p;
-}
-void* memalign(std::size_t a, std::size_t n) {
-  void* p = __libc_memalign(a, n);
-  if (p) counted();
-  return p;
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  void* p = __libc_memalign(a, n);
-  if (p) counted();
-  return p;
-}
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  if (a < sizeof(void*) || (a & (a - 1)) != 0) return EINVAL;
-  void* p = __libc_memalign(a, n);
-  if (!p) return ENOMEM;
-  counted();
-  *out = p;
-  return 0;
-}
-}  // extern "C"
 
 using namespace heed;
 
@@ -96,14 +42,13 @@ Counts runWith(double face_recheck_interval, bool attention, int warmup, int cou
   Counts c;
   core::PerceptionResult out;
   for (int i = 0; i < warmup + counted_frames; ++i) {
-    t_own = t_inside_opencv = 0;
-    t_counting = i >= warmup;
+    const app::AllocationScope allocations;
     const auto st = pipe.process(frames[i], out);
-    t_counting = false;
+    const app::AllocationCounts n = allocations.count();
     if (!st) qFatal("%s", st.message().c_str());
     if (i < warmup) continue;
-    c.own.push_back(t_own);
-    c.inside_opencv.push_back(t_inside_opencv);
+    c.own.push_back(static_cast<long>(n.ownAllocations()));
+    c.inside_opencv.push_back(static_cast<long>(n.external_allocations));
     c.faces += static_cast<int>(out.faces.size());
     for (const auto& t : out.tracks)
       if (t.state == core::TrackState::Confirmed && t.matched) {
