@@ -7,6 +7,7 @@
 // integration: heed's midpoint-rule centroid (fuzzylite's method) at 50,000 samples.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -61,6 +62,13 @@ std::string runCommand(const std::string& cmd, int& status) {
   return out;
 }
 
+// A number fuzzylite printed; NaN when the cell is not one (its output format changed).
+double cellNumber(const std::string& cell) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() ? NAN : v;
+}
+
 std::vector<std::string> splitTabs(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream s(line);
@@ -95,11 +103,20 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
     r.error = "fuzzylite benchmark failed (is Debian's fuzzylite installed?): " + text.substr(0, 300);
     return r;
   }
-  r.evaluations = std::stol(v[ev]);
+  const double evaluations = cellNumber(v[ev]);
   // Per-run times t1…tN follow sum, mean and sd: take their median, as for heed.
   std::vector<double> t;
-  for (size_t i = units + 4; i < v.size(); ++i) t.push_back(std::stod(v[i]));
-  r.median_ns_per_run = t.empty() ? std::stod(v[units + 2]) : app::median(t);
+  bool all_numbers = std::isfinite(evaluations);
+  for (size_t i = units + 4; i < v.size(); ++i) {
+    t.push_back(cellNumber(v[i]));
+    all_numbers = all_numbers && std::isfinite(t.back());
+  }
+  r.median_ns_per_run = !all_numbers ? NAN : t.empty() ? cellNumber(v[units + 2]) : app::median(t);
+  if (!std::isfinite(r.median_ns_per_run)) {
+    r.error = "fuzzylite benchmark printed no numbers where expected: " + values.substr(0, 300);
+    return r;
+  }
+  r.evaluations = static_cast<long>(evaluations);
   runCommand("fuzzylite -i " + q + fll + q + " -of fld -d " + q + fld + q + " -o " + q + out_fld + q +
                  " -decimals 12 -dheader false -dinputs false 2>&1",
              status);

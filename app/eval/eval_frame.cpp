@@ -13,6 +13,7 @@
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/json_output.h"
+#include "app/common/statistics.h"
 #include "core/geometry/camera_model.h"
 #include "core/io/rgbd_camera_file.h"
 #include "core/pipeline/perception_pipeline.h"
@@ -73,8 +74,7 @@ Result<PerceptionResult> processRepeated(PerceptionPipeline& pipeline, SensorFra
   auto median = [&](double StageTimings::*field) {
     std::vector<double> v;
     for (const auto& t : all) v.push_back(t.*field);
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
+    return heed::app::median(std::move(v));
   };
   StageTimings& t = r->timings;
   for (auto field : {&StageTimings::stereo, &StageTimings::projection, &StageTimings::candidates,

@@ -13,6 +13,7 @@
 
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
 #include "robot/sim/sim_world.h"
 
@@ -56,9 +57,7 @@ Rendered renderTimed(SimWorld& w, const CameraSpec& cam, int repeat) {
     cpu.push_back(c.elapsedMs());
     times.push_back(wall.elapsedMs());
   }
-  std::sort(times.begin(), times.end());
-  std::sort(cpu.begin(), cpu.end());
-  return {std::move(frame), times[times.size() / 2], cpu[cpu.size() / 2]};
+  return {std::move(frame), heed::app::median(times), heed::app::median(cpu)};
 }
 
 void writeImages(const RenderCommand& c, const std::string& tag, const heed::robot::sim::RenderedFrame& frame) {

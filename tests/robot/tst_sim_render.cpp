@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "core/common/cpu_clock.h"
 #include "core/geometry/frames.h"
 #include "robot/sim/sim_devices.h"
 #include "robot/sim/sim_world.h"
@@ -254,17 +254,12 @@ class TestSimRender : public QObject {
       cam.width = size.first;
       cam.height = size.second;
       std::vector<double> ms, cpu;
-      auto cpuMs = [] {
-        timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-        return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-      };
       for (int i = 0; i < 10; ++i) {
         QElapsedTimer t;
         t.start();
-        const double c0 = cpuMs();
+        const double c0 = heed::core::threadCpuMs();
         auto f = w->render(cam);
-        cpu.push_back(cpuMs() - c0);
+        cpu.push_back(heed::core::threadCpuMs() - c0);
         ms.push_back(t.nsecsElapsed() / 1e6);
         QVERIFY(f.ok());
       }

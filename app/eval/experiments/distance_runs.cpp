@@ -34,6 +34,34 @@ long countFalseCandidates(const core::PerceptionResult& r, const robot::sim::Fra
   return n;
 }
 
+namespace {
+// --dump DIR: the left image of a missed frame with the candidates (green), head ROIs and
+// rectangles and the truth (red, face magenta), and a line of numbers per candidate.
+void dumpMissedFrame(const std::string& dir, const std::string& scenario, const robot::sim::ScenarioParams& params,
+                     const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& view) {
+  std::string tag = scenario;
+  for (const auto& [pk, pv] : params) tag += "_" + pk + pv;
+  tag += "_f" + std::to_string(f.index);
+  cv::Mat img = f.frame.image().clone();
+  for (const auto& c : f.result.candidates) {
+    cv::rectangle(img, c.bbox, {0, 255, 0});
+    if (!c.head_roi.empty()) cv::rectangle(img, c.head_roi, {255, 255, 0});
+    if (!c.head_rect.empty()) cv::rectangle(img, c.head_rect, {0, 160, 255});
+  }
+  cv::rectangle(img, view.bbox, {0, 0, 255});
+  if (!view.face_box.empty()) cv::rectangle(img, view.face_box, {255, 0, 255});
+  cv::imwrite(dir + "/" + tag + ".png", img);
+  std::ofstream log(dir + "/" + tag + ".txt");
+  log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance << " visible "
+      << view.visible_fraction << " face_px " << view.face_size_px << " ptu " << f.frame.ptu.pan << " "
+      << f.frame.ptu.tilt << "\n";
+  for (const auto& c : f.result.candidates)
+    log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR " << c.height_region << " L "
+        << c.likelihood << " head_sized " << c.head_sized << " head_w " << c.head_width << " face " << c.face << "\n";
+}
+
+}  // namespace
+
 DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::Scenario& sc,
                                      const RunSettings& settings, const PersonScorer& scorer, int stride) {
   const auto runs = plannedRuns(sc, settings);
@@ -72,26 +100,7 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
           slot.tally.success += s.success;
           if (!s.success && !settings.dump_dir.empty() && dumped < 10) {
             ++dumped;
-            std::string tag = sc.name;
-            for (const auto& [pk, pv] : params) tag += "_" + pk + pv;
-            tag += "_f" + std::to_string(f.index);
-            cv::Mat img = f.frame.image().clone();
-            for (const auto& c : f.result.candidates) {
-              cv::rectangle(img, c.bbox, {0, 255, 0});
-              if (!c.head_roi.empty()) cv::rectangle(img, c.head_roi, {255, 255, 0});
-              if (!c.head_rect.empty()) cv::rectangle(img, c.head_rect, {0, 160, 255});
-            }
-            cv::rectangle(img, f.truth.views[k].bbox, {0, 0, 255});
-            if (!f.truth.views[k].face_box.empty()) cv::rectangle(img, f.truth.views[k].face_box, {255, 0, 255});
-            cv::imwrite(settings.dump_dir + "/" + tag + ".png", img);
-            std::ofstream log(settings.dump_dir + "/" + tag + ".txt");
-            log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance
-                << " visible " << f.truth.views[k].visible_fraction << " face_px " << f.truth.views[k].face_size_px
-                << " ptu " << f.frame.ptu.pan << " " << f.frame.ptu.tilt << "\n";
-            for (const auto& c : f.result.candidates)
-              log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR " << c.height_region
-                  << " L " << c.likelihood << " head_sized " << c.head_sized << " head_w " << c.head_width
-                  << " face " << c.face << "\n";
+            dumpMissedFrame(settings.dump_dir, sc.name, params, f, p, f.truth.views[k]);
           }
           slot.tally.candidate += s.candidate;
           if (s.error >= 0) slot.tally.errors.push_back(s.error);

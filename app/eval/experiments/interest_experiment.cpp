@@ -57,6 +57,166 @@ std::vector<int> matchTracks(const std::vector<const core::Track*>& tracks,
   return person_of;
 }
 
+int binOf(double stamp) { return static_cast<int>(std::floor(stamp / kBin)); }
+
+// Scratch of one run's interest evaluation when the pipeline reports none.
+struct InterestScratch {
+  std::vector<core::Track> tracks;
+  std::vector<core::InterestReport> reports;
+};
+
+// Interest per confirmed track: the pipeline's when it reports it, else the default rule
+// base evaluated here on its tracks.
+std::map<int, double> frameInterest(const FrameContext& f, const core::InterestEstimator& estimator,
+                                    InterestScratch& scratch, InterestRun& ir) {
+  std::map<int, double> interest;
+  for (const auto& r : f.result.interest) interest[r.track_id] = r.interest;
+  if (!f.result.interest.empty()) {
+    ir.pipeline_interest = true;
+    return interest;
+  }
+  scratch.tracks = f.result.tracks;
+  scratch.reports.clear();
+  estimator.evaluate(scratch.tracks, scratch.reports);
+  for (const auto& r : scratch.reports) interest[r.track_id] = r.interest;
+  return interest;
+}
+
+// Whether the interested person(s) of the frame are tracked and ranked first.
+void scoreInterested(const FrameContext& f, const std::vector<const core::Track*>& confirmed,
+                     const std::vector<int>& person_of, std::map<int, double>& interest, InterestRun& ir) {
+  const auto& people = f.truth.world.people;
+  for (size_t p = 0; p < people.size(); ++p) {
+    if (!people[p].present || !people[p].wants_to_interact) continue;
+    const bool in_view = p < f.truth.views.size() && f.truth.views[p].in_view;
+    if (in_view) ir.interested_in_view++;
+    int mine = -1;
+    for (size_t k = 0; k < confirmed.size(); ++k)
+      if (person_of[k] == static_cast<int>(p)) mine = static_cast<int>(k);
+    Bin& bin = ir.bins[binOf(f.truth.world.stamp)];
+    if (mine < 0) continue;
+    ir.interested_tracked++;
+    bin.tracked++;
+    const double mine_i = interest[confirmed[mine]->id];
+    bool first = true;
+    for (size_t k = 0; k < confirmed.size(); ++k)
+      if (static_cast<int>(k) != mine && interest[confirmed[k]->id] >= mine_i) first = false;
+    if (first) {
+      ir.ranked_first++;
+      bin.first++;
+      if (in_view) ir.ranked_first_in_view++;
+    }
+  }
+}
+
+void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator, InterestScratch& scratch,
+                InterestRun& ir) {
+  const auto& people = f.truth.world.people;
+  std::map<int, double> interest = frameInterest(f, estimator, scratch, ir);
+  std::vector<const core::Track*> confirmed;
+  for (const auto& t : f.result.tracks)
+    if (t.state == core::TrackState::Confirmed && interest.count(t.id)) confirmed.push_back(&t);
+  const std::vector<int> person_of = matchTracks(confirmed, people);
+  scoreInterested(f, confirmed, person_of, interest, ir);
+  for (size_t k = 0; k < confirmed.size(); ++k) {
+    if (person_of[k] < 0) continue;
+    const auto& p = people[person_of[k]];
+    const double v = interest[confirmed[k]->id];
+    ir.scores.push_back(v);
+    ir.labels.push_back(p.wants_to_interact);
+    ir.per_person[p.name].push_back(v);
+    ir.bins[binOf(f.truth.world.stamp)].interest[p.name].push_back(v);
+  }
+}
+
+InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc, const robot::sim::ScenarioParams& params,
+                        const RunSettings& settings, const core::InterestEstimator& estimator) {
+  InterestRun ir;
+  RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
+  InterestScratch scratch;
+  hooks.after = [&](const FrameContext& f) {
+    scoreFrame(f, estimator, scratch, ir);
+    return true;
+  };
+  auto out = simulateRun(path, params, settings, hooks, 1, 4.0);
+  if (!out) ir.error = out.message();
+  else ir.frames = out->frames;
+  return ir;
+}
+
+void addRun(const InterestRun& s, InterestRun& all) {
+  all.interested_in_view += s.interested_in_view;
+  all.interested_tracked += s.interested_tracked;
+  all.ranked_first += s.ranked_first;
+  all.ranked_first_in_view += s.ranked_first_in_view;
+  all.scores.insert(all.scores.end(), s.scores.begin(), s.scores.end());
+  all.labels.insert(all.labels.end(), s.labels.begin(), s.labels.end());
+  all.pipeline_interest = all.pipeline_interest || s.pipeline_interest;
+  for (const auto& [k, b] : s.bins) {
+    Bin& dst = all.bins[k];
+    dst.tracked += b.tracked;
+    dst.first += b.first;
+    for (const auto& [n, v] : b.interest) dst.interest[n].insert(dst.interest[n].end(), v.begin(), v.end());
+  }
+  for (const auto& [n, v] : s.per_person) all.per_person[n].insert(all.per_person[n].end(), v.begin(), v.end());
+}
+
+ReportTable summaryTable(const InterestRun& all, double first_pct, double first_view_pct, double area,
+                         const std::string& first_error) {
+  ReportTable s;
+  s.name = "summary";
+  s.title = "interested person ranked first among confirmed tracks";
+  s.columns = {"measure", "value"};
+  s.rows.push_back({Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
+  s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"), Cell::num(all.interested_tracked, 0)});
+  s.rows.push_back({Cell::str("ranked first, % of tracked frames"), Cell::num(first_pct, 1)});
+  s.rows.push_back({Cell::str("ranked first, % of in-view frames"), Cell::num(first_view_pct, 1)});
+  s.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"), Cell::num(area, 3)});
+  s.rows.push_back({Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
+  if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
+  return s;
+}
+
+ReportTable perPersonTable(const InterestRun& all) {
+  ReportTable pp;
+  pp.name = "per_person";
+  pp.title = "interest per person (frames tracked as confirmed)";
+  pp.columns = {"person", "frames", "mean", "median"};
+  for (const auto& [n, v] : all.per_person)
+    pp.rows.push_back({Cell::str(n), Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 3),
+                       Cell::num(median(v), 3)});
+  return pp;
+}
+
+ReportTable timelineTable(const InterestRun& all, const robot::sim::Scenario& sc) {
+  ReportTable tl;
+  tl.name = "timeline";
+  tl.title = "over time (" + formatNumber(kBin, 0) + " s bins): % ranked first, mean interest per person";
+  tl.columns = {"t (s)", "first %"};
+  std::vector<std::string> names;
+  for (const auto& p : sc.people) names.push_back(p.name);
+  for (const auto& n : names) tl.columns.push_back(n);
+  for (const auto& [k, b] : all.bins) {
+    std::vector<Cell> row{Cell::str(formatNumber(k * kBin, 0) + "–" + formatNumber((k + 1) * kBin, 0)),
+                          Cell::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
+    for (const auto& n : names) {
+      auto it = b.interest.find(n);
+      row.push_back(Cell::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
+    }
+    tl.rows.push_back(std::move(row));
+  }
+  return tl;
+}
+
+std::string interestProtocol(bool pipeline_interest) {
+  return std::string("PTU as the scenario sets it; confirmed tracks matched one-to-one to people within 0.5 m "
+                     "(floor, nearest first); interest from ") +
+         (pipeline_interest ? "the pipeline's InterestReports"
+                            : "the default interest rule base evaluated by heed-eval on the pipeline's "
+                              "tracks (the pipeline reports none yet; attention as the tracks carry it)") +
+         "; AUROC over (frame, matched confirmed track) samples against wants-to-interact";
+}
+
 }  // namespace
 
 ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario& sc,
@@ -75,70 +235,9 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   const auto runs = plannedRuns(sc, settings);
   std::vector<InterestRun> slots(runs.size());
   std::vector<std::function<void()>> tasks;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    tasks.push_back([&, i] {
-      InterestRun& ir = slots[i];
-      RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
-      std::vector<core::Track> tracks;
-      std::vector<core::InterestReport> reports;
-      hooks.after = [&](const FrameContext& f) {
-        const auto& people = f.truth.world.people;
-        // Interest per confirmed track: the pipeline's when it reports it, else the default
-        // rule base evaluated here on its tracks.
-        std::map<int, double> interest;
-        for (const auto& r : f.result.interest) interest[r.track_id] = r.interest;
-        if (!f.result.interest.empty()) {
-          ir.pipeline_interest = true;
-        } else {
-          tracks = f.result.tracks;
-          reports.clear();
-          estimator->evaluate(tracks, reports);
-          for (const auto& r : reports) interest[r.track_id] = r.interest;
-        }
-        std::vector<const core::Track*> confirmed;
-        for (const auto& t : f.result.tracks)
-          if (t.state == core::TrackState::Confirmed && interest.count(t.id)) confirmed.push_back(&t);
-        const std::vector<int> person_of = matchTracks(confirmed, people);
-        // The interested person(s) this frame.
-        for (size_t p = 0; p < people.size(); ++p) {
-          if (!people[p].present || !people[p].wants_to_interact) continue;
-          const bool in_view = p < f.truth.views.size() && f.truth.views[p].in_view;
-          if (in_view) ir.interested_in_view++;
-          int mine = -1;
-          for (size_t k = 0; k < confirmed.size(); ++k)
-            if (person_of[k] == static_cast<int>(p)) mine = static_cast<int>(k);
-          Bin& bin = ir.bins[static_cast<int>(std::floor(f.truth.world.stamp / kBin))];
-          if (mine < 0) continue;
-          ir.interested_tracked++;
-          bin.tracked++;
-          const double mine_i = interest[confirmed[mine]->id];
-          bool first = true;
-          for (size_t k = 0; k < confirmed.size(); ++k)
-            if (static_cast<int>(k) != mine && interest[confirmed[k]->id] >= mine_i) first = false;
-          if (first) {
-            ir.ranked_first++;
-            bin.first++;
-            if (in_view) ir.ranked_first_in_view++;
-          }
-        }
-        for (size_t k = 0; k < confirmed.size(); ++k) {
-          if (person_of[k] < 0) continue;
-          const auto& p = people[person_of[k]];
-          const double v = interest[confirmed[k]->id];
-          ir.scores.push_back(v);
-          ir.labels.push_back(p.wants_to_interact);
-          ir.per_person[p.name].push_back(v);
-          ir.bins[static_cast<int>(std::floor(f.truth.world.stamp / kBin))].interest[p.name].push_back(v);
-        }
-        return true;
-      };
-      auto out = simulateRun(path, runs[i], settings, hooks, 1, 4.0);
-      if (!out) ir.error = out.message();
-      else ir.frames = out->frames;
-    });
-  }
+  for (size_t i = 0; i < runs.size(); ++i)
+    tasks.push_back([&, i] { slots[i] = interestRun(path, sc, runs[i], settings, *estimator); });
   const auto thrown = runParallel(settings.jobs, tasks);
-
   InterestRun all;
   std::string first_error;
   for (size_t i = 0; i < slots.size(); ++i) {
@@ -147,74 +246,17 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
       if (first_error.empty()) first_error = err;
       continue;
     }
-    const auto& s = slots[i];
     rep.runs++;
-    rep.frames += s.frames;
-    all.interested_in_view += s.interested_in_view;
-    all.interested_tracked += s.interested_tracked;
-    all.ranked_first += s.ranked_first;
-    all.ranked_first_in_view += s.ranked_first_in_view;
-    all.scores.insert(all.scores.end(), s.scores.begin(), s.scores.end());
-    all.labels.insert(all.labels.end(), s.labels.begin(), s.labels.end());
-    all.pipeline_interest = all.pipeline_interest || s.pipeline_interest;
-    for (const auto& [k, b] : s.bins) {
-      Bin& dst = all.bins[k];
-      dst.tracked += b.tracked;
-      dst.first += b.first;
-      for (const auto& [n, v] : b.interest) dst.interest[n].insert(dst.interest[n].end(), v.begin(), v.end());
-    }
-    for (const auto& [n, v] : s.per_person) all.per_person[n].insert(all.per_person[n].end(), v.begin(), v.end());
+    rep.frames += slots[i].frames;
+    addRun(slots[i], all);
   }
-  rep.protocol =
-      std::string("PTU as the scenario sets it; confirmed tracks matched one-to-one to people within 0.5 m "
-                  "(floor, nearest first); interest from ") +
-      (all.pipeline_interest ? "the pipeline's InterestReports"
-                             : "the default interest rule base evaluated by heed-eval on the pipeline's "
-                               "tracks (the pipeline reports none yet; attention as the tracks carry it)") +
-      "; AUROC over (frame, matched confirmed track) samples against wants-to-interact";
-
+  rep.protocol = interestProtocol(all.pipeline_interest);
   const double first_pct = all.interested_tracked ? 100.0 * all.ranked_first / all.interested_tracked : NAN;
   const double first_view_pct = all.interested_in_view ? 100.0 * all.ranked_first_in_view / all.interested_in_view : NAN;
   const double area = auroc(all.scores, all.labels);
-  ReportTable s;
-  s.name = "summary";
-  s.title = "interested person ranked first among confirmed tracks";
-  s.columns = {"measure", "value"};
-  s.rows.push_back({Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
-  s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"), Cell::num(all.interested_tracked, 0)});
-  s.rows.push_back({Cell::str("ranked first, % of tracked frames"), Cell::num(first_pct, 1)});
-  s.rows.push_back({Cell::str("ranked first, % of in-view frames"), Cell::num(first_view_pct, 1)});
-  s.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"), Cell::num(area, 3)});
-  s.rows.push_back({Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
-  if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
-  rep.tables.push_back(std::move(s));
-
-  ReportTable pp;
-  pp.name = "per_person";
-  pp.title = "interest per person (frames tracked as confirmed)";
-  pp.columns = {"person", "frames", "mean", "median"};
-  for (const auto& [n, v] : all.per_person)
-    pp.rows.push_back({Cell::str(n), Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 3),
-                       Cell::num(median(v), 3)});
-  rep.tables.push_back(std::move(pp));
-
-  ReportTable tl;
-  tl.name = "timeline";
-  tl.title = "over time (" + formatNumber(kBin, 0) + " s bins): % ranked first, mean interest per person";
-  tl.columns = {"t (s)", "first %"};
-  std::vector<std::string> names;
-  for (const auto& p : sc.people) names.push_back(p.name);
-  for (const auto& n : names) tl.columns.push_back(n);
-  for (const auto& [k, b] : all.bins) {
-    std::vector<Cell> row{Cell::str(formatNumber(k * kBin, 0) + "–" + formatNumber((k + 1) * kBin, 0)),
-                           Cell::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
-    for (const auto& n : names) {
-      auto it = b.interest.find(n);
-      row.push_back(Cell::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
-    }
-    tl.rows.push_back(std::move(row));
-  }
-  rep.tables.push_back(std::move(tl));
+  rep.tables.push_back(summaryTable(all, first_pct, first_view_pct, area, first_error));
+  rep.tables.push_back(perPersonTable(all));
+  rep.tables.push_back(timelineTable(all, sc));
   // Not in SPEC §11: our own bar for "the first must get the highest interest".
   rep.goals.push_back(specGoal("ranked first (own target)", first_pct, 90, "%", true));
   rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));
