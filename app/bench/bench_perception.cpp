@@ -74,7 +74,8 @@ app::CommandAction definePerception(CLI::App& cmd) {
                  "the shared data folder: also time rgbd/five_people and stereo/motorcycle")
       ->check(CLI::ExistingDirectory);
   cmd.add_option("--scenario", c->options.scenario_path,
-                 "simulator scenario also timed at 320x240 and 640x480; 'none' skips it");
+                 "simulator scenario also timed at 320x240 and 640x480; 'none' skips it")
+      ->default_str("resources/scenarios/crowd.scn");
   cmd.add_option("--save-frames", c->save_frames,
                  "write the first synthetic frame of each scene as PNG to this folder and exit");
   cmd.add_flag("--json", c->json, "print one JSON object instead of the tables");

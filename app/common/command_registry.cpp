@@ -16,6 +16,9 @@ int dispatchCommand(const std::string& tool, const std::string& description, int
     CLI::App* sub = app.add_subcommand(name, command.summary);
     configureCommandLine(*sub);
     actions[sub] = command.define(*sub);
+    // An empty list as a default says nothing in --help.
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_default_str() == "[]") o->default_str("");
   }
   app.footer("'" + tool + " COMMAND --help' describes one command.");
   if (const int code = parseCommandLine(app, argc, argv); code >= 0) return code;
