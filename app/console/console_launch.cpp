@@ -90,18 +90,21 @@ int launch(int argc, char** argv) {
   app.setApplicationName("heed-console");
   std::unique_ptr<DemoRobot> demo;
   RobotEndpoints endpoints = endpointsOf(cl);
+  QString demo_error;
   if (cl.demo_on) {
     auto d = DemoRobot::start(cl.demo, resourcesDir());
-    if (!d) {
+    if (d) {
+      demo = std::move(*d);
+      endpoints = demo->endpoints();
+    } else {  // the window still opens and says why; the operator may connect elsewhere
+      demo_error = QString::fromStdString(d.message());
       std::cerr << "heed-console: " << d.message() << "\n";
-      return 2;
     }
-    demo = std::move(*d);
-    endpoints = demo->endpoints();
   }
   ConsoleBridge bridge(endpoints);
   MainWindow window(bridge);
   if (demo) window.setBanner(QObject::tr("DEMO — no robot: %1, running inside this console").arg(demo->description()));
+  if (!demo_error.isEmpty()) window.setBanner(QObject::tr("The demo could not start: %1").arg(demo_error));
   window.applyLayout(QString::fromStdString(cl.layout));
   int w = 1600, h = 1000;
   if (!cl.size.empty() && std::sscanf(cl.size.c_str(), "%dx%d", &w, &h) != 2) {

@@ -88,6 +88,8 @@ class MainWindow : public QMainWindow {
   QMap<QString, QDockWidget*> docks_;
   int selected_ = -1;
   bool link_up_ = false;
+  bool ever_up_ = false;
+  int silent_ticks_ = 0;  // link reports without an answer before the first connection
   bool have_config_ = false;
   std::optional<core::PerceptionResult> last_;
   std::optional<net::RobotState> state_;

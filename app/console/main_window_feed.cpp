@@ -75,6 +75,13 @@ void MainWindow::onPerception(const core::PerceptionResult& r) {
 void MainWindow::onLink(const net::LinkStatus& link) {
   link_->setLinkStatus(link);
   skills_->setLinkUp(link.up);
+  if (!link.up && !ever_up_ && ++silent_ticks_ == 6) {  // ~3 s of heartbeats unanswered
+    link_label_->setText(tr("no robot answers at %1 — is heed-robot running there? "
+                            "(--robot HOST, or --telemetry / --commands) — still trying")
+                             .arg(bridge_.endpoints().commands));
+    logEvent(0, "console", link_label_->text());
+  }
+  if (link.up) ever_up_ = true;
   if (link.up && !link_up_) {
     link_label_->setText(tr("connected to %1").arg(bridge_.endpoints().commands));
     logEvent(0, "console", tr("connected to %1").arg(bridge_.endpoints().commands));
