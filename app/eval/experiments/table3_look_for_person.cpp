@@ -7,6 +7,7 @@
 #include <map>
 
 #include "app/eval/experiments/experiments.h"
+#include "app/eval/experiments/skill_runs.h"
 
 namespace heed::app::eval {
 
@@ -29,90 +30,9 @@ struct LookRun {
   std::string error;
 };
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kAttendRange = 3.0;   // m, tentative tracks nearer than this are looked at
-constexpr double kAttendFor = 1.2;     // s, longest look at one tentative track
-
-// A stand-in for Look For Person until the robot's skill exists: Inspect Around (pan back and
-// forth) that, in "attend" mode, stops on people within 3 m: it follows a person whose face
-// was verified (they may be coming to interact; the skill takes people nearer than 2 m), and
-// looks at the head of the nearest tentative track (a candidate without a verified face) for
-// up to 1.2 s so that its face can be checked, then sweeps on. Uses only perception output.
-class LookController {
- public:
-  LookController(const robot::sim::Scenario& sc, const RunSettings& s)
-      : sc_(sc), amplitude_(s.sweep_amplitude_deg * kDeg), speed_(s.sweep_speed_deg_s * kDeg),
-        tilt_(s.sweep_tilt_deg * kDeg), attend_(s.sweep_mode == "attend") {}
-
-  void before(robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
-    if (!started_) {
-      robot::PtuSpeed sp;
-      sp.pan = speed_;
-      (void)w.setPtuSpeed(sp);
-      started_ = true;
-    }
-    if (attend_) {
-      // Keep looking at the tracked person being attended while they stay within range; a
-      // tentative one only for kAttendFor (no face: give up and sweep on).
-      const core::Track* cur = nullptr;
-      for (const auto& tr : tracks_)
-        if (tr.id == attending_ && tr.base.norm() <= kAttendRange) cur = &tr;
-      if (cur && !cur->face_seen && t.stamp - attend_since_ >= kAttendFor) {
-        done_.push_back(cur->id);
-        cur = nullptr;
-      }
-      if (!cur) {
-        attending_ = -1;
-        // A person already verified first (nearest), else the nearest unchecked candidate.
-        for (int pass = 0; pass < 2 && !cur; ++pass)
-          for (const auto& tr : tracks_) {
-            if (tr.base.norm() > kAttendRange || tr.face_seen != (pass == 0)) continue;
-            if (pass == 1 && (tr.state != core::TrackState::Tentative ||
-                              std::find(done_.begin(), done_.end(), tr.id) != done_.end()))
-              continue;
-            if (!cur || tr.base.norm() < cur->base.norm()) cur = &tr;
-          }
-        if (cur) {
-          attending_ = cur->id;
-          attend_since_ = t.stamp;
-        }
-      }
-      if (cur) {
-        (void)w.setPtuTarget(look(*cur));
-        return;
-      }
-    }
-    if (dir_ > 0 && t.ptu.pan >= amplitude_ - 0.5 * kDeg) dir_ = -1;
-    else if (dir_ < 0 && t.ptu.pan <= -amplitude_ + 0.5 * kDeg) dir_ = 1;
-    (void)w.setPtuTarget(core::PtuAngles{dir_ * amplitude_, tilt_});
-  }
-
-  void observe(const core::PerceptionResult& r) { tracks_ = r.tracks; }
-
- private:
-  core::PtuAngles look(const core::Track& tr) const {
-    robot::sim::PersonTruth p;
-    p.pos_base = tr.base;
-    p.height = tr.height > 1.0 ? tr.height : 1.75;
-    core::PtuAngles a = fixateAngles(sc_, p);
-    a.tilt = std::max(a.tilt, tilt_);
-    return a;
-  }
-
-  const robot::sim::Scenario& sc_;
-  double amplitude_, speed_, tilt_;
-  bool attend_;
-  bool started_ = false;
-  int dir_ = 1;
-  int attending_ = -1;
-  double attend_since_ = 0;
-  std::vector<int> done_;
-  std::vector<core::Track> tracks_;
-};
-
 std::string lookProtocol(const RunSettings& settings) {
-  return "a person approaches from within ±60° of the robot heading; the PTU sweeps (Inspect-Around-like: "
-         "pan between ±" + formatNumber(settings.sweep_amplitude_deg, 0) + "° at " +
+  return "a person approaches from within ±60° of the robot heading; the robot runs its Look For Person "
+         "skill (robot/skills, as heed-robot does): Inspect Around pans between ±" + formatNumber(settings.sweep_amplitude_deg, 0) + "° at " +
          formatNumber(settings.sweep_speed_deg_s, 0) + "°/s, tilt " + formatNumber(settings.sweep_tilt_deg, 0) + "°" +
          (settings.sweep_mode == "attend"
               ? "; it follows a face-verified track within 3 m, and looks at the head of the nearest tentative "
@@ -163,15 +83,16 @@ LookRun lookRun(const std::string& path, const robot::sim::Scenario& sc, const r
   LookRun lr;
   lr.subject = paramText(params, "subject");
   lr.run = paramText(params, "run");
-  LookController look(sc, settings);
   LookTimer timer{lr};
-  RunHooks hooks;
-  hooks.before = [&](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) { look.before(w, t); };
-  hooks.after = [&](const FrameContext& f) {
-    look.observe(f.result);
-    return timer(f);
-  };
-  auto out = simulateRun(path, params, settings, hooks, 1, 6.0);
+  // The robot's own Look For Person, with the sweep the paper's Table III describes.
+  const std::map<std::string, std::string> args = {
+      {"near", std::to_string(kNear)},
+      {"amplitude_deg", std::to_string(settings.sweep_amplitude_deg)},
+      {"speed_deg_s", std::to_string(settings.sweep_speed_deg_s)},
+      {"tilt_deg", std::to_string(settings.sweep_tilt_deg)},
+      {"attend", settings.sweep_mode == "attend" ? "1" : "0"}};
+  auto out = skillRun(path, params, settings, "LookForPerson", args,
+                      [&](const FrameContext& f) { return timer(f); }, 6.0);
   if (!out) lr.error = out.message();
   else lr.frames = out->frames;
   if (settings.verbose)

@@ -1,0 +1,77 @@
+#include "app/eval/experiments/skill_runs.h"
+
+#include <chrono>
+#include <thread>
+
+#include "app/common/resource_dir.h"
+#include "net/record/session_recorder.h"
+#include "robot/server/robot_server.h"
+
+namespace heed::app::eval {
+
+namespace {
+
+// An offline run may wait for the recorder rather than drop frames.
+void record(net::SessionRecorder* rec, const core::SensorFrame& f, const core::PerceptionResult& r) {
+  if (!rec) return;
+  for (int i = 0; i < 2000 && !rec->writeSensorFrame(f); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 2000 && !rec->writePerception(r); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+}  // namespace
+
+core::Result<RunOutcome> skillRun(const std::string& path, const robot::sim::ScenarioParams& params,
+                                  const RunSettings& settings, const std::string& skill,
+                                  const std::map<std::string, std::string>& arguments,
+                                  const std::function<bool(const FrameContext&)>& after,
+                                  double quick_seconds) {
+  auto dev = robot::simDevices(path, params, settings.seed);
+  if (!dev) return dev.error();
+  std::shared_ptr<robot::sim::SimWorld> world = dev->world;
+  const auto& sc = world->scenario();
+  robot::RobotServerOptions o;
+  o.network = false;
+  o.perception = perceptionOptionsFor(sc, settings);
+  o.align_fll = resourcesDir() + "/fuzzy/align_robot_to_ptu.fll";
+  auto server = robot::RobotServer::create(std::move(*dev), o);
+  if (!server) return server.error();
+
+  double end = sc.duration;
+  if (settings.seconds > 0) end = std::min(end, settings.seconds);
+  if (settings.quick) end = std::min(end, quick_seconds);
+  net::SessionRecorder* recorder = nullptr;
+  if (settings.recorder && settings.record_taken && !settings.record_taken->exchange(true))
+    recorder = settings.recorder.get();
+
+  RunOutcome out;
+  bool go_on = true;
+  std::string error;
+  (*server)->onPerception([&](const core::SensorFrame& f, const core::PerceptionResult& r) {
+    record(recorder, f, r);
+    auto truth = world->frameTruth(f.stamp);
+    if (!truth) {
+      error = "no ground truth for the frame at " + std::to_string(f.stamp) + " s";
+      go_on = false;
+      return;
+    }
+    FrameContext ctx{*truth, f, r, *world, out.frames++, r.timings.total, r.timings.cpu.total};
+    if (after && !after(ctx)) go_on = false;
+  });
+  const net::Reply started = (*server)->handle({1, "heed-eval", net::StartSkill{skill, arguments}});
+  if (!started.ok()) return core::makeError(skill + ": " + started.message);
+  const double dt = 1.0 / sc.camera.rate;
+  while (go_on && world->time() < end - 1e-9) {
+    (*server)->step(world->time());
+    if (!go_on) break;
+    world->step(dt);
+  }
+  for (const auto& d : (*server)->degraded())
+    if (d.rfind("perception:", 0) == 0) return core::makeError(d);
+  if (!error.empty()) return core::makeError(error);
+  out.sim_seconds = world->time();
+  return out;
+}
+
+}  // namespace heed::app::eval
