@@ -153,13 +153,15 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   }
   p.setPen(pen(colour, selected ? 3 : 2, lost ? Qt::DashLine : Qt::SolidLine));
   p.drawRect(box);
-  const QString state = QString::fromLatin1(core::toString(t.state)).toLower();
-  labelBox(p, box.topLeft(), QStringLiteral("#%1 %2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1), colour);
+  // Confirmed is the usual case: only the other states are spelled out.
+  const QString state = t.state == core::TrackState::Confirmed
+                            ? QString() : QStringLiteral(" ") + QString::fromLatin1(core::toString(t.state)).toLower();
+  labelBox(p, box.topLeft(), QStringLiteral("#%1%2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1), colour);
   // Interest bar along the bottom edge of the box: the crisp interest of the fuzzy system.
   const double bar_w = std::max(48.0, box.width());
   const QRectF bar(box.left(), box.bottom() + 3, bar_w, 9);
   p.setPen(pen(Qt::black, 1));
-  p.setBrush(QColor(0, 0, 0, 170));
+  p.setBrush(QColor(235, 235, 235, 200));  // light: viridis' dark low end stays visible
   p.drawRect(bar);
   if (t.interest >= 0) {
     p.setBrush(QColor::fromRgb(Colormap(ColormapKind::Viridis).at(t.interest)));

@@ -65,8 +65,8 @@ FuzzyInspector::FuzzyInspector(QWidget* parent)
   table_->setItemDelegateForColumn(RuleTableModel::Firing, new FiringBarDelegate(table_));
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(22);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Number, QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Rule, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Firing, QHeaderView::Fixed);
   table_->horizontalHeader()->resizeSection(RuleTableModel::Firing, 120);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);

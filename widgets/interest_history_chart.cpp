@@ -1,5 +1,7 @@
 #include "widgets/interest_history_chart.h"
 
+#include <algorithm>
+
 #include <QChart>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -19,7 +21,7 @@ InterestHistoryChart::InterestHistoryChart(QWidget* parent)
   time_->setRange(-window_, 0);
   interest_->setTitleText(tr("interest"));
   interest_->setRange(0, 1);
-  interest_->setTickCount(6);
+  interest_->setTickCount(3);
   interest_->setLabelFormat(QStringLiteral("%.1f"));
   c->addAxis(time_, Qt::AlignBottom);
   c->addAxis(interest_, Qt::AlignLeft);
@@ -58,7 +60,11 @@ void InterestHistoryChart::addSample(int track_id, double stamp, double interest
       ++it;
     }
   }
-  time_->setRange(latest_ - window_, latest_);
+  // From the oldest sample kept (not an empty window before the first one) to now.
+  double oldest = latest_;
+  for (const auto& [id, line] : series_) oldest = std::min(oldest, line->at(0).x());
+  time_->setRange(oldest, std::max(latest_, oldest + 1.0));
+  time_->applyNiceNumbers();
 }
 
 void InterestHistoryChart::removePerson(int track_id) {

@@ -266,7 +266,12 @@ void MembershipEditor::termDropped(int t, const std::vector<double>&, const std:
 }
 
 void MembershipEditor::refresh() {
-  if (variable_ >= 0 && variable_ < variableCount(spec_)) plot_->setTerms(termsOf(spec_, variable_));
+  if (variable_ >= 0 && variable_ < variableCount(spec_)) {
+    plot_->setTerms(termsOf(spec_, variable_));
+    // The robot's shapes, dashed, beside the edited ones.
+    const bool comparable = variable_ < variableCount(robot_spec_) && variableName(robot_spec_, variable_) == variableName(spec_, variable_);
+    plot_->setReferenceTerms(comparable ? termsOf(robot_spec_, variable_) : std::vector<fz::Term>{});
+  }
   rebuildParameterBoxes();
   updatePreview(spec_);
   const auto problems = fz::Engine::check(spec_, liveEditOptions());

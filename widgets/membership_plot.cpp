@@ -62,6 +62,29 @@ void MembershipPlot::setTerms(const std::vector<core::fuzzy::Term>& terms) {
   update();
 }
 
+void MembershipPlot::setReferenceTerms(const std::vector<core::fuzzy::Term>& terms) {
+  reference_ = terms;
+  update();
+}
+
+void MembershipPlot::drawReference(QPainter& p) const {
+  bool any = false;
+  for (size_t i = 0; i < reference_.size() && i < terms_.size(); ++i) {
+    if (reference_[i].parameters() == terms_[i].parameters()) continue;
+    any = true;
+    QPolygonF line;
+    for (const QPointF& v : termCurve(reference_[i], minimum_, maximum_)) line << toWidget(v.x(), v.y());
+    p.setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+  }
+  if (!any) return;
+  const QString note = tr("dashed: as on the robot");
+  const QFontMetrics fm(font());
+  p.setPen(QColor(90, 90, 90));
+  p.drawText(QPointF(plotRect().right() - fm.horizontalAdvance(note), height() - fm.descent() - 2), note);
+}
+
 void MembershipPlot::setInput(std::optional<double> value) {
   input_ = value;
   update();
@@ -107,6 +130,7 @@ void MembershipPlot::paintEvent(QPaintEvent*) {
   p.fillRect(rect(), palette().color(QPalette::Base));
   p.setRenderHint(QPainter::Antialiasing);
   drawAxes(p);
+  drawReference(p);
   for (int i = 0; i < static_cast<int>(terms_.size()); ++i)
     if (i != selected_) drawTerm(p, i);
   if (selected_ >= 0 && selected_ < static_cast<int>(terms_.size())) drawTerm(p, selected_);

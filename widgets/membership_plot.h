@@ -26,6 +26,9 @@ class MembershipPlot : public QWidget {
   void setInput(std::optional<double> value);  // nullopt: no input line
   void setEditable(bool editable);
   void setSelectedTerm(int index);
+  // Shapes to compare against (e.g. the robot's, while editing), drawn dashed grey for the
+  // terms whose shape differs; empty: none.
+  void setReferenceTerms(const std::vector<core::fuzzy::Term>& terms);
   int selectedTerm() const { return selected_; }
   const std::vector<core::fuzzy::Term>& terms() const { return terms_; }
 
@@ -52,6 +55,7 @@ class MembershipPlot : public QWidget {
  private:
   void drawAxes(QPainter& p) const;
   void drawTerm(QPainter& p, int index) const;
+  void drawReference(QPainter& p) const;
   void drawInput(QPainter& p) const;
   void drawHandles(QPainter& p) const;
   int termAt(const QPointF& at) const;
@@ -59,6 +63,7 @@ class MembershipPlot : public QWidget {
   QString name_, unit_;
   double minimum_ = 0, maximum_ = 1;
   std::vector<core::fuzzy::Term> terms_;
+  std::vector<core::fuzzy::Term> reference_;
   std::optional<double> input_;
   bool editable_ = false;
   int selected_ = -1;

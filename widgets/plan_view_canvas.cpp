@@ -73,7 +73,7 @@ void PlanViewCanvas::fitToMap() {
       const double x = c * mx - s * my, y = s * mx + c * my;
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
-  x0 -= 0.4, y0 -= 0.2, y1 += 0.2, x1 += 0.2;  // room for the robot and the labels
+  x0 -= 0.7, y0 -= 0.2, y1 += 0.2, x1 += 0.3;  // room for the robot and the labels
   const double sx = width() / std::max(0.1, y1 - y0), sy = height() / std::max(0.1, x1 - x0);
   scale_ = std::clamp(std::min(sx, sy), 2.0, 4000.0);
   centre_ = {(x0 + x1) / 2, (y0 + y1) / 2};
@@ -149,7 +149,8 @@ void PlanViewCanvas::paintEvent(QPaintEvent*) {
 void PlanViewCanvas::drawReadout(QPainter& p) const {
   const QFontMetrics fm(font());
   const QString title = mapTitle(kind_);
-  QRect box(6, 6, fm.horizontalAdvance(title) + 12, fm.height() + 6);
+  const int w = fm.horizontalAdvance(title) + 12;
+  QRect box(width() - w - 6, 6, w, fm.height() + 6);  // top right: the x labels run down the left
   p.fillRect(box, QColor(0, 0, 0, 150));
   p.setPen(Qt::white);
   p.drawText(box, Qt::AlignCenter, title);

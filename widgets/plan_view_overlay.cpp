@@ -42,6 +42,17 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
   const double px_per_m = std::hypot(to_screen.m11(), to_screen.m12());
   const double step = px_per_m >= 12 ? 1.0 : 5.0;
   const QFontMetrics fm(p.font());
+  // Label every line while labels fit between them, else every 2nd, 5th … line.
+  const double room = fm.horizontalAdvance(QStringLiteral("y −10 m")) + 8;
+  double every = step;
+  for (double m : {1.0, 2.0, 5.0, 10.0, 20.0})
+    if ((every = m * step) * px_per_m >= room) break;
+  auto labelled = [every](double v) { return std::abs(std::remainder(v, every)) < 1e-6; };
+  auto metres = [](double v) {
+    QString s = QString::number(v, 'f', 0);
+    if (s.startsWith(QLatin1Char('-'))) s.replace(0, 1, QChar(0x2212));
+    return s;
+  };
   p.save();
   for (double x = std::ceil(box.left() / step) * step; x <= box.right(); x += step) {
     // Lines of constant forward distance x run horizontally on screen.
@@ -50,8 +61,8 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
     p.setPen(QPen(QColor(255, 255, 255, axis ? 140 : 70), axis ? 1.5 : 1.0));
     p.drawLine(line);
     const QPointF at = to_screen.map(QPointF(x, 0));
-    haloText(p, QPointF(area.left() + 3, at.y() - 3),
-             QStringLiteral("x %1 m").arg(QString::number(x, 'f', 0)), Qt::white);
+    if (labelled(x) && at.y() - fm.height() > area.top())
+      haloText(p, QPointF(area.left() + 3, at.y() - 3), QStringLiteral("x %1 m").arg(metres(x)), Qt::white);
   }
   for (double y = std::ceil(box.top() / step) * step; y <= box.bottom(); y += step) {
     const QLineF line = to_screen.map(QLineF(box.left(), y, box.right(), y));
@@ -59,8 +70,9 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
     p.setPen(QPen(QColor(255, 255, 255, axis ? 140 : 70), axis ? 1.5 : 1.0));
     p.drawLine(line);
     const QPointF at = to_screen.map(QPointF(0, y));
-    const QString text = QStringLiteral("y %1").arg(QString::number(y, 'f', 0));
-    haloText(p, QPointF(at.x() + 3, area.bottom() - fm.descent() - 2), text, Qt::white);
+    const QString text = QStringLiteral("y %1 m").arg(metres(y));
+    if (labelled(y) && at.x() + 3 + fm.horizontalAdvance(text) < area.right())
+      haloText(p, QPointF(at.x() + 3, area.bottom() - fm.descent() - 2), text, Qt::white);
   }
   p.restore();
 }
@@ -76,8 +88,9 @@ void drawFov(QPainter& p, const QTransform& to_screen, const CameraFov& fov) {
     wedge << to_screen.map(pt(o + fov.range * Eigen::Vector2d(std::cos(a), std::sin(a))));
   }
   p.save();
+  // Outline only: a fill would shift the map's colours away from the colour bar's.
   p.setPen(cosmetic(QColor(255, 255, 255, 170), 1.2, Qt::DashLine));
-  p.setBrush(QColor(255, 255, 255, 22));
+  p.setBrush(Qt::NoBrush);
   p.drawPolygon(wedge);
   p.restore();
 }

@@ -151,8 +151,8 @@ void RobotView::drawSonars(QPainter& p) const {
     wedge.closeSubpath();
     const bool near = range < 0.5, free = range >= max_range_ - 1e-6;
     const QColor colour = near ? QColor(220, 40, 40) : free ? QColor(150, 150, 150) : QColor(240, 150, 20);
-    p.setPen(QPen(colour, 1));
-    p.setBrush(QColor(colour.red(), colour.green(), colour.blue(), free ? 25 : 70));
+    p.setPen(QPen(free ? QColor(170, 170, 170, 120) : colour, 1));
+    p.setBrush(QColor(colour.red(), colour.green(), colour.blue(), free ? 18 : 80));
     p.drawPath(wedge);
   }
 }

@@ -1,11 +1,41 @@
 #include "widgets/rule_table_model.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include <QApplication>
 #include <QPainter>
 
 namespace heed::widgets {
+
+bool parseConjunctive(const std::string& text, ConjunctiveRule& out) {
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  out = {};
+  size_t i = 0;
+  if (words.empty() || words[i++] != "if") return false;
+  // One "V is [hedges] T" group: returns false at anything unexpected.
+  auto group = [&](std::pair<std::string, std::string>& g, const char* end_word) {
+    if (i + 2 >= words.size() + 1 || i + 1 >= words.size() || words[i + 1] != "is") return false;
+    g.first = words[i];
+    i += 2;
+    while (i < words.size() && words[i] != "and" && (!end_word || words[i] != end_word)) {
+      if (words[i] == "or" || words[i] == "with" || words[i].find_first_of("()") != std::string::npos) return false;
+      g.second += (g.second.empty() ? "" : " ") + words[i++];
+    }
+    return !g.second.empty();
+  };
+  while (true) {
+    std::pair<std::string, std::string> g;
+    if (!group(g, "then")) return false;
+    out.antecedent.push_back(g);
+    if (i >= words.size()) return false;
+    if (words[i++] == "then") break;
+  }
+  if (!group(out.consequent, nullptr)) return false;
+  return i == words.size();
+}
 
 RuleTableModel::RuleTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
@@ -16,11 +46,38 @@ void RuleTableModel::setRules(const std::vector<core::fuzzy::RuleTrace>& rules) 
   if (!same) {
     beginResetModel();
     rules_ = rules;
+    split();
     endResetModel();
     return;
   }
   rules_ = rules;
   if (!rules_.empty()) emit dataChanged(index(0, Firing), index(rowCount() - 1, Firing));
+}
+
+void RuleTableModel::split() {
+  variables_.clear();
+  cells_.clear();
+  std::vector<ConjunctiveRule> parsed(rules_.size());
+  QStringList inputs, outputs;
+  for (size_t r = 0; r < rules_.size(); ++r) {
+    if (!parseConjunctive(rules_[r].text, parsed[r])) return;  // one text column
+    for (const auto& [v, t] : parsed[r].antecedent)
+      if (!inputs.contains(QString::fromStdString(v))) inputs << QString::fromStdString(v);
+    if (!outputs.contains(QString::fromStdString(parsed[r].consequent.first)))
+      outputs << QString::fromStdString(parsed[r].consequent.first);
+  }
+  if (outputs.size() != 1) return;
+  variables_ = inputs + outputs;
+  for (const auto& p : parsed) {
+    QStringList row;
+    for (const QString& v : inputs) {
+      const auto it = std::find_if(p.antecedent.begin(), p.antecedent.end(),
+                                   [&](const auto& g) { return QString::fromStdString(g.first) == v; });
+      row << (it == p.antecedent.end() ? QString() : QString::fromStdString(it->second));
+    }
+    row << QString::fromStdString(p.consequent.second);
+    cells_.push_back(row);
+  }
 }
 
 int RuleTableModel::activeRules(double threshold) const {
@@ -33,36 +90,50 @@ int RuleTableModel::rowCount(const QModelIndex& parent) const {
 }
 
 int RuleTableModel::columnCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : ColumnCount;
+  return parent.isValid() ? 0 : FirstRuleColumn + std::max<int>(1, static_cast<int>(variables_.size()));
+}
+
+QVariant RuleTableModel::ruleCell(int row, int column) const {
+  const int k = column - FirstRuleColumn;
+  if (variables_.isEmpty()) return QString::fromStdString(rules_[size_t(row)].text);
+  return cells_[size_t(row)].value(k);
 }
 
 QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
   if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid)) return {};
   const auto& r = rules_[size_t(index.row())];
   const int c = index.column();
-  if (role == Qt::DisplayRole) {
-    if (c == Number) return index.row() + 1;
-    if (c == Rule) return QString::fromStdString(r.text);
-    if (c == Firing) return QString::number(r.firing, 'f', 3);
+  switch (role) {
+    case Qt::DisplayRole:
+      if (c == Number) return index.row() + 1;
+      if (c == Firing) return QString::number(r.firing, 'f', 3);
+      return ruleCell(index.row(), c);
+    case SortRole:
+      if (c == Number) return index.row();
+      if (c == Firing) return r.firing;
+      return ruleCell(index.row(), c);
+    case Qt::UserRole: return c == Firing ? QVariant(r.firing) : QVariant();
+    case Qt::ToolTipRole: return QString::fromStdString(r.text);
+    case Qt::ForegroundRole: return r.firing <= 0 ? QVariant(QColor(140, 140, 140)) : QVariant();
+    case Qt::FontRole:
+      if (c == columnCount() - 1 && splitIntoVariables()) {
+        QFont f;
+        f.setBold(true);  // the consequent
+        return f;
+      }
+      return {};
+    default: return {};
   }
-  if (role == SortRole) {
-    if (c == Number) return index.row();
-    if (c == Rule) return QString::fromStdString(r.text);
-    if (c == Firing) return r.firing;
-  }
-  if (role == Qt::UserRole && c == Firing) return r.firing;
-  if (role == Qt::ForegroundRole && r.firing <= 0) return QColor(140, 140, 140);
-  return {};
 }
 
 QVariant RuleTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
-  switch (section) {
-    case Number: return tr("#");
-    case Rule: return tr("Rule");
-    case Firing: return tr("Firing");
-    default: return {};
-  }
+  if (section == Number) return tr("#");
+  if (section == Firing) return tr("Firing");
+  if (variables_.isEmpty()) return tr("Rule");
+  const int k = section - FirstRuleColumn;
+  if (k == variables_.size() - 1) return QStringLiteral("→ %1").arg(variables_.back());
+  return variables_.value(k);
 }
 
 void FiringBarDelegate::paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const {

@@ -29,7 +29,10 @@ const std::vector<SkillSpec>& skillSpecs() {
 SkillsPanel::SkillsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   person_ = new QLabel(this);
+  link_ = new QLabel(tr("Link to the robot is down: skills cannot be sent"), this);
+  link_->setStyleSheet(QStringLiteral("color: white; background: #b00; padding: 4px"));
   layout->addWidget(makeEmergencyBox());
+  layout->addWidget(link_);
   layout->addWidget(person_);
   for (const SkillSpec& s : skillSpecs()) layout->addWidget(makeSkillBox(s));
   auto* stop_row = new QHBoxLayout;
@@ -143,6 +146,7 @@ void SkillsPanel::setSelectedPerson(int track_id) {
 }
 
 void SkillsPanel::updateEnabled() {
+  link_->setVisible(!link_up_);
   for (const SkillSpec& s : skillSpecs()) {
     QPushButton* b = skills_[s.name].button;
     b->setEnabled(link_up_ && (!s.needs_person || selected_ >= 0));

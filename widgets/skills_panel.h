@@ -77,6 +77,7 @@ class SkillsPanel : public QWidget {
   QPushButton* estop_ = nullptr;
   QShortcut* shortcut_ = nullptr;
   QLabel* person_ = nullptr;
+  QLabel* link_ = nullptr;
   bool link_up_ = false;
   bool engaged_ = false;
   int selected_ = -1;

@@ -94,6 +94,27 @@ class TestFuzzyInspector : public QObject {
     QVERIFY(red);
   }
 
+  void conjunctiveRules_getOneColumnPerVariable() {
+    ConjunctiveRule r;
+    QVERIFY(parseConjunctive("if Attention is High and Distance is very Low then Interest is VeryHigh", r));
+    QCOMPARE(r.antecedent.size(), size_t(2));
+    QCOMPARE(r.antecedent[1].second, std::string("very Low"));
+    QCOMPARE(r.consequent.second, std::string("VeryHigh"));
+    QVERIFY(!parseConjunctive("if A is X or B is Y then C is Z", r));
+    QVERIFY(!parseConjunctive("if A is X then C is Z with 0.5", r));
+    RuleTableModel model;
+    model.setRules(report(1, 1.0, 0.0, 0.9).trace.rules);
+    QVERIFY(model.splitIntoVariables());
+    QCOMPARE(model.columnCount(), RuleTableModel::FirstRuleColumn + 4);
+    QCOMPARE(model.headerData(RuleTableModel::FirstRuleColumn + 3, Qt::Horizontal).toString(), QStringLiteral("→ Interest"));
+    // interest.fll's rule 2: High attention, Low distance, Center → VeryHigh.
+    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 1).data().toString(), QStringLiteral("Low"));
+    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 3).data().toString(), QStringLiteral("VeryHigh"));
+    model.setRules({{"if A is X or B is Y then C is Z", 0.5}});
+    QVERIFY(!model.splitIntoVariables());
+    QCOMPARE(model.index(0, RuleTableModel::FirstRuleColumn).data().toString(), QStringLiteral("if A is X or B is Y then C is Z"));
+  }
+
   void unconfirmedPerson_saysSo() {
     FuzzyInspector view;
     view.setSystem(estimator_->system().snapshot()->spec());
