@@ -43,8 +43,15 @@ void PlanViewCanvas::setLayers(const PlanViewLayers& layers) {
 }
 
 void PlanViewCanvas::rebuildImage() {
-  const cv::Mat& m = mapOf(maps_, kind_);
+  // The range now (the colour bar shows it), the colours when next painted: a hidden panel
+  // costs one pass over its map per frame, not a colorized image.
   range_ = displayRange(maps_, kind_, style_);
+  image_dirty_ = true;
+}
+
+void PlanViewCanvas::colorizeMap() {
+  image_dirty_ = false;
+  const cv::Mat& m = mapOf(maps_, kind_);
   if (m.empty() || m.type() != CV_32FC1) {
     image_ = {};
     return;
@@ -128,6 +135,7 @@ QString PlanViewCanvas::readout(const QPointF& screen) const {
 void PlanViewCanvas::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(40, 40, 44));
+  if (image_dirty_) colorizeMap();
   if (!image_.isNull()) {
     p.save();
     p.setTransform(imageToScreen());
@@ -177,7 +185,7 @@ void PlanViewCanvas::wheelEvent(QWheelEvent* event) {
 void PlanViewCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) {
     dragging_ = true;
-    drag_from_ = event->position();
+    drag_from_ = press_at_ = event->position();
     setCursor(Qt::ClosedHandCursor);
   } else if (event->button() == Qt::MiddleButton) {
     fitted_ = false;  // follow the widget's size again
@@ -200,10 +208,19 @@ void PlanViewCanvas::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void PlanViewCanvas::mouseReleaseEvent(QMouseEvent* event) {
-  if (event->button() == Qt::LeftButton) {
-    dragging_ = false;
-    setCursor(Qt::CrossCursor);
+  if (event->button() != Qt::LeftButton) return;
+  dragging_ = false;
+  setCursor(Qt::CrossCursor);
+  const QPointF at = event->position();
+  if (!scene_ || std::hypot(at.x() - press_at_.x(), at.y() - press_at_.y()) > 3) return;  // a drag
+  int best = -1;
+  double best_d = 12;  // px
+  for (const auto& t : scene_->tracks) {
+    const QPointF p = toScreen(t.base);
+    const double d = std::hypot(p.x() - at.x(), p.y() - at.y());
+    if (d < best_d) best = t.id, best_d = d;
   }
+  if (best >= 0) emit personSelected(best);
 }
 
 void PlanViewCanvas::leaveEvent(QEvent*) {

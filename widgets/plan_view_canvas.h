@@ -49,6 +49,7 @@ class PlanViewCanvas : public QWidget {
  signals:
   void viewChanged(double pixels_per_metre, const Eigen::Vector2d& centre);
   void hovered(const QString& readout);
+  void personSelected(int track_id);  // a click (not a drag) on a track
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -61,6 +62,7 @@ class PlanViewCanvas : public QWidget {
 
  private:
   void rebuildImage();
+  void colorizeMap();
   QTransform imageToScreen() const;
   void drawReadout(QPainter& p) const;
 
@@ -68,6 +70,7 @@ class PlanViewCanvas : public QWidget {
   MapStyle style_;
   core::PlanViewMaps maps_;
   QImage image_;
+  bool image_dirty_ = false;
   DisplayRange range_;
   const PlanViewScene* scene_ = nullptr;
   PlanViewLayers layers_;
@@ -76,6 +79,7 @@ class PlanViewCanvas : public QWidget {
   bool fitted_ = false;  // the operator (or setView) placed the view: do not refit
   bool dragging_ = false;
   QPointF drag_from_;
+  QPointF press_at_;
   QString hover_;
 };
 

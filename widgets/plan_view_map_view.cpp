@@ -63,6 +63,10 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
     PlanViewCanvas* canvas = panel->canvas();
     connect(canvas, &PlanViewCanvas::viewChanged, this,
             [this, canvas](double s, const Eigen::Vector2d& c) { shareView(canvas, s, c); });
+    connect(canvas, &PlanViewCanvas::personSelected, this, [this](int id) {
+      selectPerson(id);
+      emit personSelected(id);
+    });
     connect(canvas, &PlanViewCanvas::hovered, this, [this](const QString& text) {
       status_->setText(text);
       emit hovered(text);

@@ -51,6 +51,7 @@ class PlanViewMapView : public QWidget {
 
  signals:
   void hovered(const QString& readout);
+  void personSelected(int track_id);
 
  private:
   void shareView(PlanViewCanvas* source, double pixels_per_metre, const Eigen::Vector2d& centre);

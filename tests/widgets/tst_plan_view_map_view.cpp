@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <QCheckBox>
+#include <QSignalSpy>
 
 #include "widgets/color_bar.h"
 #include "widgets/map_panel.h"
@@ -176,6 +177,25 @@ class TestPlanViewMapView : public QObject {
     const QColor rim(img.pixel(c->toScreen(t.base + Eigen::Vector2d(0.4, 0)).toPoint()));
     QVERIFY2(rim != QColor(Colormap().lowest()), qPrintable(rim.name()));
     QCOMPARE(f.view.scene().trails.count(4), size_t(1));
+  }
+
+  void click_onATrack_selectsIt() {
+    Fixture f;
+    f.view.setMaps(oneHotCell());
+    heed::core::Track t;
+    t.id = 8;
+    t.base = {2.0, 0.5};
+    f.view.setTracks({t});
+    QVERIFY(QTest::qWaitForWindowExposed(&f.view));
+    PlanViewCanvas* c = f.canvas(MapKind::Likelihood);
+    QSignalSpy spy(&f.view, &PlanViewMapView::personSelected);
+    const QPoint at = c->toScreen(t.base).toPoint() + QPoint(3, 2);
+    QTest::mouseClick(c, Qt::LeftButton, {}, at);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.takeFirst().at(0).toInt(), 8);
+    QCOMPARE(f.view.scene().selected_track, 8);
+    QTest::mouseClick(c, Qt::LeftButton, {}, at + QPoint(60, 0));  // empty floor
+    QCOMPARE(spy.count(), 0);
   }
 
   void trails_growWithMovementAndForgetDroppedTracks() {

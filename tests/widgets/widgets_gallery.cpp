@@ -61,30 +61,17 @@ void save(QWidget& w, const QString& dir, const QString& name, QSize size) {
   else std::printf("%s\n", qPrintable(path));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: widgets_gallery OUT_DIR\n");
-    return 2;
-  }
-  const QString out = QString::fromLocal8Bit(argv[1]);
-  QDir().mkpath(out);
-  core::SensorFrame frame;
-  if (!loadFivePeople(frame)) {
-    std::fprintf(stderr, "cannot load the five-people frame from %s\n", HEED_SHARED_DATA);
-    return 1;
-  }
+// The frame through the pipeline a few times (tracks with a covariance), the people then
+// confirmed with hand-set attention and their interest evaluated.
+bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator, core::PerceptionResult& result) {
   core::PerceptionOptions options;
   options.plan_view.grid.x_max = 10.0;
   options.plan_view.z_max = 10.0;
   auto pipeline = core::PerceptionPipeline::create(options);
-  if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.message().c_str()), 1;
-  core::PerceptionResult result;
+  if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.message().c_str()), false;
   for (int i = 0; i < 8; ++i) {  // a few frames, so that tracks exist and have a covariance
     frame.stamp = 0.1 * i;
-    if (auto s = pipeline->process(frame, result); !s.ok()) return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
+    if (auto s = pipeline->process(frame, result); !s.ok()) return std::fprintf(stderr, "%s\n", s.message().c_str()), false;
   }
   result.maps.occupancy = result.maps.occupancy.clone();
   result.maps.height = result.maps.height.clone();
@@ -96,11 +83,11 @@ int main(int argc, char** argv) {
     result.tracks[i].attention = attention[i % 7];
     result.tracks[i].x.tail<2>() = Eigen::Vector2d(0.3, 0.1 * double(i) - 0.2);  // walking
   }
-  auto estimator = core::InterestEstimator::fromFile(core::InterestEstimator::defaultPath());
-  if (!estimator.ok()) return 1;
-  estimator->evaluateFrame(result.tracks, result.interest);
-  const int selected = result.tracks.empty() ? -1 : result.tracks.front().id;
+  estimator.evaluateFrame(result.tracks, result.interest);
+  return true;
+}
 
+void renderMaps(const core::SensorFrame& frame, const core::PerceptionResult& result, int selected, const QString& out) {
   for (auto [display, name, size] : {std::tuple{widgets::MapDisplay::SideBySide, "plan_view_side_by_side", QSize(1500, 620)},
                                       std::tuple{widgets::MapDisplay::Likelihood, "plan_view_likelihood", QSize(760, 820)},
                                       std::tuple{widgets::MapDisplay::Occupancy, "plan_view_occupancy", QSize(760, 820)}}) {
@@ -116,6 +103,9 @@ int main(int argc, char** argv) {
     save(plan, out, QString::fromLatin1(name), size);
   }
 
+}
+
+void renderPeople(const core::SensorFrame& frame, const core::PerceptionResult& result, int selected, const QString& out) {
   widgets::CameraView camera;
   camera.setImage(frame.color);
   camera.setResult(result);
@@ -128,8 +118,12 @@ int main(int argc, char** argv) {
   people.selectPerson(selected);
   save(people, out, QStringLiteral("people_view"), {720, 320});
 
+}
+
+void renderFuzzy(const core::InterestEstimator& estimator, const core::PerceptionResult& result, int selected,
+                 const QString& out) {
   widgets::FuzzyInspector inspector;
-  inspector.setSystem(estimator->system().snapshot()->spec());
+  inspector.setSystem(estimator.system().snapshot()->spec());
   for (int t = 0; t < 40; ++t) {  // some history: interest drifting as people move
     auto reports = result.interest;
     for (auto& r : reports) r.interest = std::clamp(r.interest + 0.1 * std::sin(0.2 * t + r.track_id), 0.0, 1.0);
@@ -152,6 +146,9 @@ int main(int argc, char** argv) {
   editor.onRefused(QStringLiteral("Distance/Medium: refused while a skill uses the system"));
   save(editor, out, QStringLiteral("membership_editor_refused"), {820, 560});
 
+}
+
+void renderRobot(int selected, const QString& out) {
   widgets::RobotView robot;
   net::RobotState state;
   state.sonar = {2.1, 1.4, 0.9, 0.45, 3.2, 5.0, 5.0, 1.1, 0.8, 5.0, 5.0, 5.0, 4.1, 5.0, 2.2, 1.9};
@@ -179,6 +176,9 @@ int main(int argc, char** argv) {
   skills.setLinkUp(false);
   save(skills, out, QStringLiteral("skills_panel_link_down"), {420, 640});
 
+}
+
+void renderLink(const QString& out) {
   widgets::LinkView link;
   link.setEndpoint(QStringLiteral("tcp://robot.local:5556"));
   net::LinkStatus status;
@@ -195,5 +195,31 @@ int main(int argc, char** argv) {
   link.setStats(stats);
   link.setProtocolVersions(2, net::kProtocolVersion);
   save(link, out, QStringLiteral("link_view"), {760, 420});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: widgets_gallery OUT_DIR\n");
+    return 2;
+  }
+  const QString out = QString::fromLocal8Bit(argv[1]);
+  QDir().mkpath(out);
+  core::SensorFrame frame;
+  if (!loadFivePeople(frame)) {
+    std::fprintf(stderr, "cannot load the five-people frame from %s\n", HEED_SHARED_DATA);
+    return 1;
+  }
+  auto estimator = core::InterestEstimator::fromFile(core::InterestEstimator::defaultPath());
+  core::PerceptionResult result;
+  if (!estimator.ok() || !perceive(frame, *estimator, result)) return 1;
+  const int selected = result.tracks.empty() ? -1 : result.tracks.front().id;
+  renderMaps(frame, result, selected, out);
+  renderPeople(frame, result, selected, out);
+  renderFuzzy(*estimator, result, selected, out);
+  renderRobot(selected, out);
+  renderLink(out);
   return 0;
 }
