@@ -126,9 +126,11 @@ void MembershipEditor::setRobotSystem(const QString& fll, int version) {
 }
 
 void MembershipEditor::setSpec(const fz::EngineSpec& spec) {
-  const QString variable = variable_ >= 0 && variable_ < variableCount(spec_) ? QString::fromStdString(variableName(spec_, variable_)) : QString();
-  const QString term = variable_ >= 0 && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size())
-                           ? QString::fromStdString(termsOf(spec_, variable_)[size_t(term_)].name) : QString();
+  // Keep showing the same variable and term (by name) across edits, undo and imports.
+  const bool had = variable_ >= 0 && variable_ < variableCount(spec_);
+  const std::string variable = had ? variableName(spec_, variable_) : std::string();
+  const std::string term = had && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size())
+                               ? termsOf(spec_, variable_)[size_t(term_)].name : std::string();
   spec_ = spec;
   {
     const QSignalBlocker block(variables_);
@@ -137,11 +139,16 @@ void MembershipEditor::setSpec(const fz::EngineSpec& spec) {
       variables_->addItem(QStringLiteral("%1 (%2)").arg(QString::fromStdString(variableName(spec_, v)),
                                                         isOutput(spec_, v) ? tr("output") : tr("input")));
   }
-  variable_ = -1;
-  if (!selectTerm(variable, term) && variableCount(spec_) > 0) {
-    variables_->setCurrentIndex(0);
-    variableChosen(0);
+  int v = variableCount(spec_) > 0 ? 0 : -1, t = -1;
+  for (int i = 0; i < variableCount(spec_); ++i)
+    if (variableName(spec_, i) == variable) v = i;
+  if (v >= 0) {
+    const auto& ts = termsOf(spec_, v);
+    t = ts.empty() ? -1 : 0;
+    for (int i = 0; i < static_cast<int>(ts.size()); ++i)
+      if (ts[size_t(i)].name == term) t = i;
   }
+  showTerm(v, t);
   refresh();
 }
 
@@ -151,33 +158,40 @@ bool MembershipEditor::selectTerm(const QString& variable, const QString& term) 
     const auto& ts = termsOf(spec_, v);
     for (int t = 0; t < static_cast<int>(ts.size()); ++t) {
       if (QString::fromStdString(ts[size_t(t)].name) != term) continue;
-      variables_->setCurrentIndex(v);
-      variableChosen(v);
-      terms_->setCurrentIndex(t);
-      termChosen(t);
+      showTerm(v, t);
       return true;
     }
   }
   return false;
 }
 
-void MembershipEditor::variableChosen(int v) {
-  if (v < 0 || v >= variableCount(spec_)) return;
-  const bool changed = v != variable_;
-  variable_ = v;
-  const QSignalBlocker block(terms_);
-  terms_->clear();
-  for (const auto& t : termsOf(spec_, v)) terms_->addItem(QString::fromStdString(t.name));
-  plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v),
-                     variableMaximum(spec_, v), termsOf(spec_, v));
-  if (changed || term_ >= terms_->count()) term_ = terms_->count() > 0 ? 0 : -1;
-  terms_->setCurrentIndex(term_);
-  termChosen(term_);
-}
+void MembershipEditor::variableChosen(int v) { showTerm(v, 0); }
 
-void MembershipEditor::termChosen(int t) {
+void MembershipEditor::termChosen(int t) { showTerm(variable_, t); }
+
+void MembershipEditor::showTerm(int v, int t) {
+  if (v < 0 || v >= variableCount(spec_)) {
+    variable_ = term_ = -1;
+    rebuildParameterBoxes();
+    return;
+  }
+  const auto& ts = termsOf(spec_, v);
+  t = ts.empty() ? -1 : std::clamp(t, 0, static_cast<int>(ts.size()) - 1);
+  const bool new_variable = v != variable_ || terms_->count() != static_cast<int>(ts.size());
+  variable_ = v;
   term_ = t;
+  const QSignalBlocker b1(variables_), b2(terms_);
+  variables_->setCurrentIndex(v);
+  if (new_variable) {
+    terms_->clear();
+    for (const auto& term : ts) terms_->addItem(QString::fromStdString(term.name));
+  }
+  terms_->setCurrentIndex(t);
+  plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v), variableMaximum(spec_, v), ts);
   plot_->setSelectedTerm(t);
+  plot_->setInput(std::nullopt);
+  for (const auto& [name, value] : inputs_)
+    if (name == variableName(spec_, v)) plot_->setInput(value);
   rebuildParameterBoxes();
 }
 
@@ -337,9 +351,7 @@ void MembershipEditor::setPersonInputs(const core::InterestReport& report) {
   if (inputs_.empty())  // a report without a trace: the interest estimator's three inputs
     inputs_ = {{"Distance", report.distance}, {"Angle", report.angle_deg}, {"Attention", report.attention}};
   robot_interest_ = report.interest;
-  plot_->setInput(std::nullopt);
-  for (const auto& [name, value] : inputs_)
-    if (variable_ >= 0 && name == variableName(spec_, variable_)) plot_->setInput(value);
+  showTerm(variable_, term_);  // the input line on the shown variable
   updatePreview(spec_);
 }
 

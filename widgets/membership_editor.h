@@ -75,6 +75,7 @@ class MembershipEditor : public QWidget {
   void pushEdit(const core::fuzzy::EngineSpec& after, const QString& text, int merge_key = -1);
   void variableChosen(int variable);
   void termChosen(int term);
+  void showTerm(int variable, int term);  // combos, plot and parameter boxes
   void rebuildParameterBoxes();
   void parameterTyped(int parameter, double value);
   void termDragged(int term, const std::vector<double>& params);
