@@ -92,6 +92,20 @@ class TestSkillsPanel : public QObject {
     QTest::keyClick(&panel, Qt::Key_Space);  // never releases
     QCOMPARE(spy.takeFirst().at(0).toBool(), true);
   }
+
+  void space_inAParameterField_isTypedNotAStop() {
+    SkillsPanel panel;
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowActive(&panel));
+    QLineEdit* edit = panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("max_distance"));
+    edit->setFocus();
+    edit->setValidator(nullptr);  // the number validator would refuse the space
+    edit->setCursorPosition(edit->text().size());
+    QSignalSpy spy(&panel, &SkillsPanel::emergencyStop);
+    QTest::keyClick(edit, Qt::Key_Space);
+    QCOMPARE(spy.count(), 0);
+    QCOMPARE(edit->text(), QStringLiteral("2.0 "));
+  }
 };
 
 QTEST_MAIN(TestSkillsPanel)
