@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QPainter>
+#include <QWheelEvent>
 #include <QPainterPath>
 
 namespace heed::widgets {
@@ -123,6 +124,12 @@ void RobotView::paintEvent(QPaintEvent*) {
     p.setPen(Qt::gray);
     p.drawText(plot, Qt::AlignCenter, tr("no robot state yet"));
   }
+}
+
+void RobotView::wheelEvent(QWheelEvent* event) {
+  view_span_ = std::clamp(view_span_ * std::pow(1.0015, -event->angleDelta().y()), 2.0, 30.0);
+  update();
+  event->accept();
 }
 
 void RobotView::drawTrail(QPainter& p) const {

@@ -36,6 +36,7 @@ class RobotView : public QWidget {
   QRectF plotRect() const;
   QPointF toWidget(double odom_x, double odom_y) const;
   QString statusText() const;  // skill, behaviours and E-stop as shown
+  double viewSpan() const { return view_span_; }  // m across the plot
 
   QSize sizeHint() const override { return {420, 420}; }
 
@@ -44,6 +45,7 @@ class RobotView : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;  // zoom: 2 to 30 m across
 
  private:
   void drawTrail(QPainter& p) const;

@@ -55,6 +55,16 @@ class TestRobotView : public QObject {
     QVERIFY2(banner.red() > 180 && banner.green() < 40, qPrintable(banner.name()));
   }
 
+  void wheel_zoomsWithinLimits() {
+    RobotView view;
+    const double before = view.viewSpan();
+    QWheelEvent in(QPointF(50, 50), QPointF(50, 50), {}, QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(&view, &in);
+    QVERIFY(view.viewSpan() < before);
+    for (int i = 0; i < 50; ++i) QCoreApplication::sendEvent(&view, &in);
+    QCOMPARE(view.viewSpan(), 2.0);
+  }
+
   void trail_growsWhenTheRobotMoves() {
     RobotView view;
     auto s = state();
