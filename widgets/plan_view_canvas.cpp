@@ -23,6 +23,10 @@ void PlanViewCanvas::setMaps(const core::PlanViewMaps& maps) {
   maps_ = maps;
   rebuildImage();
   if (!fitted_) fitToMap();
+  if (hovering_) {  // a still cursor reads the new frame's value
+    hover_ = readout(hover_at_);
+    emit hovered(hover_);
+  }
   update();
 }
 
@@ -141,6 +145,9 @@ void PlanViewCanvas::paintEvent(QPaintEvent*) {
     p.setTransform(imageToScreen());
     p.drawImage(QPointF(0, 0), image_);  // nearest neighbour: every cell stays a square
     p.restore();
+  } else {
+    p.setPen(Qt::lightGray);
+    p.drawText(rect(), Qt::AlignCenter, tr("no %1 map yet").arg(mapTitle(kind_).toLower()));
   }
   p.setRenderHint(QPainter::Antialiasing);
   const QTransform to_screen = baseToScreen();
@@ -202,7 +209,9 @@ void PlanViewCanvas::mouseMoveEvent(QMouseEvent* event) {
     fitted_ = true;
     emit viewChanged(scale_, centre_);
   }
-  hover_ = readout(event->position());
+  hover_at_ = event->position();
+  hovering_ = true;
+  hover_ = readout(hover_at_);
   emit hovered(hover_);
   update();
 }
@@ -224,6 +233,7 @@ void PlanViewCanvas::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void PlanViewCanvas::leaveEvent(QEvent*) {
+  hovering_ = false;
   hover_.clear();
   update();
 }

@@ -81,6 +81,8 @@ class PlanViewCanvas : public QWidget {
   QPointF drag_from_;
   QPointF press_at_;
   QString hover_;
+  QPointF hover_at_;
+  bool hovering_ = false;
 };
 
 }  // namespace heed::widgets

@@ -72,7 +72,10 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
       emit hovered(text);
     });
   }
-  status_->setText(tr("Wheel: zoom · drag: pan · middle click: fit"));
+  status_->setText(tr("Wheel: zoom · drag: pan · middle click: fit · click a person to select · "
+                      "ellipses: 2σ of the position · dashed: where the person will be in %1 s")
+                       .arg(scene_.prediction_horizon, 0, 'f', 1));
+  status_->setWordWrap(true);  // the help text must not set the view's minimum width
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(top);

@@ -121,6 +121,11 @@ class TestPlanViewMapView : public QObject {
     QVERIFY2(c->hoverText().contains(QStringLiteral("height 1.8 m")), qPrintable(c->hoverText()));
     QVERIFY2(c->hoverText().contains(QStringLiteral("x 2.0")), qPrintable(c->hoverText()));
     QVERIFY2(c->hoverText().contains(QStringLiteral("y 0.9")), qPrintable(c->hoverText()));
+    // The next frame changes the cell under the still cursor: the read-out follows.
+    PlanViewMaps next = oneHotCell();
+    next.height.at<float>(20, 20) = 1.6f;
+    f.view.setMaps(next);
+    QVERIFY2(c->hoverText().contains(QStringLiteral("height 1.6 m")), qPrintable(c->hoverText()));
   }
 
   void wheel_zoomsAboutTheCursorInEveryPanel() {
