@@ -156,10 +156,22 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   // Confirmed is the usual case: only the other states are spelled out.
   const QString state = t.state == core::TrackState::Confirmed
                             ? QString() : QStringLiteral(" ") + QString::fromLatin1(core::toString(t.state)).toLower();
-  labelBox(p, box.topLeft(), QStringLiteral("#%1%2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1), colour);
-  // Interest bar along the bottom edge of the box: the crisp interest of the fuzzy system.
+  const QString label = QStringLiteral("#%1%2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1);
+  // Label above the box and interest bar below it, moved inside the box where a person
+  // stands at the image's edge, so that neither is cut off.
+  const QRectF visible = imageRect().intersected(QRectF(rect()));
+  const QFontMetricsF fm(p.font());
+  const double label_h = fm.height() + 2;
+  const double label_x = std::max(visible.left(), std::min(box.left(), visible.right() - fm.horizontalAdvance(label) - 8));
+  const double label_y = box.top() - label_h < visible.top() ? box.top() + label_h + 1 : box.top();
+  labelBox(p, QPointF(label_x, label_y), label, colour);
+  QFont small = p.font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  const double text_h = QFontMetricsF(small).height() + 2;
   const double bar_w = std::max(48.0, box.width());
-  const QRectF bar(box.left(), box.bottom() + 3, bar_w, 9);
+  double bar_y = box.bottom() + 3;
+  if (bar_y + 9 + text_h + 2 > visible.bottom()) bar_y = std::max(box.top(), box.bottom() - 9 - text_h - 4);
+  const QRectF bar(std::max(visible.left(), std::min(box.left(), visible.right() - bar_w)), bar_y, bar_w, 9);
   p.setPen(pen(Qt::black, 1));
   p.setBrush(QColor(235, 235, 235, 200));  // light: viridis' dark low end stays visible
   p.drawRect(bar);
@@ -170,11 +182,9 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   }
   const QString text = t.interest >= 0 ? QStringLiteral("interest %1").arg(t.interest, 0, 'f', 2)
                                        : tr("interest —");
-  QFont small = p.font();
-  small.setPointSizeF(small.pointSizeF() * 0.85);
   p.save();
   p.setFont(small);
-  labelBox(p, QPointF(bar.left(), bar.bottom() + QFontMetricsF(small).height() + 3), text, QColor(0, 0, 0, 170));
+  labelBox(p, QPointF(bar.left(), bar.bottom() + text_h + 1), text, QColor(0, 0, 0, 170));
   p.restore();
 }
 

@@ -51,6 +51,22 @@ class TestCameraView : public QObject {
     QCOMPARE(QColor(img.pixel(140, 200)), QColor(128, 128, 128));
   }
 
+  void personAtTheImageEdges_keepsLabelAndBarInView() {
+    CameraView view;
+    view.resize(640, 480);
+    view.setImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar(128, 128, 128)));
+    view.setPerception({}, {person(2, {100, 0, 120, 480}, 1.0)}, {});  // top to bottom of the image
+    const QImage img = view.grab().toImage();
+    // The bar moved inside the box, above its bottom edge: find its top-colour fill.
+    int filled = 0;
+    for (int y = 400; y < 480; ++y) filled += QColor(img.pixel(150, y)).name() == QColor(Colormap().highest()).name();
+    QVERIFY2(filled >= 5, qPrintable(QString::number(filled)));
+    // The label sits inside the box's top, in the track colour.
+    int label = 0;
+    for (int y = 1; y < 25; ++y) label += QColor(img.pixel(110, y)).name() == trackColor(2).name();
+    QVERIFY2(label >= 5, qPrintable(QString::number(label)));
+  }
+
   void click_onAPerson_emitsTheTrackId() {
     CameraView view;
     view.resize(320, 240);  // the 640×480 image drawn at half size

@@ -1,7 +1,9 @@
 // Renders each console view with realistic data into PNG files in the folder given:
 // the five-people RGB-D frame through the perception pipeline (maps, candidates, tracks), the
 // interest rule base on those people (their face attention set by hand: their backs are
-// turned, so the frame itself gives none), and plausible robot, link and command states.
+// turned, so the frame itself gives none), and plausible robot, link and command states;
+// then the simulator's "interest" scenario (sim_*.png): seven seconds of stereo frames with
+// verified faces, real attention and interest, the robot's sonars, odometry and PTU.
 //   widgets_gallery OUT_DIR
 #include <cstdio>
 #include <tuple>
@@ -15,6 +17,7 @@
 #include "core/fuzzy/fll/fll_importer.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/protocol.h"
+#include "robot/sim/sim_world.h"
 #include "widgets/camera_view.h"
 #include "widgets/fuzzy_inspector.h"
 #include "widgets/link_view.h"
@@ -197,6 +200,69 @@ void renderLink(const QString& out) {
   save(link, out, QStringLiteral("link_view"), {760, 420});
 }
 
+
+// The simulator's interest scenario, run for a few seconds through the pipeline; the views
+// are fed every frame as the console would (trails, history), then saved.
+bool renderSimulation(const QString& out) {
+  auto world = robot::sim::SimWorld::load(std::string(HEED_SOURCE_DIR) + "/resources/scenarios/interest.scn", {}, 606);
+  if (!world.ok()) return std::fprintf(stderr, "%s\n", world.message().c_str()), false;
+  robot::sim::SimWorld& w = **world;
+  core::PerceptionOptions o;
+  o.mount = w.scenario().camera.mount;
+  auto pipeline = core::PerceptionPipeline::create(o);
+  if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.message().c_str()), false;
+  widgets::PlanViewMapView plan;
+  widgets::CameraView camera;
+  widgets::PeopleModel people_model;
+  widgets::FuzzyInspector inspector;
+  widgets::RobotView robot;
+  inspector.setSystem(pipeline->interestEstimator()->system().snapshot()->spec());
+  std::vector<widgets::SonarMount> mounts;
+  for (const auto& m : w.sonarPoses()) mounts.push_back({m.x, m.y, m.angle});
+  robot.setSonarMounts(mounts);
+  core::PerceptionResult result;
+  const double dt = 1.0 / w.scenario().camera.rate;
+  for (int i = 0; i < 105; ++i) {
+    w.step(dt);
+    auto frame = w.render();
+    if (!frame.ok()) return std::fprintf(stderr, "%s\n", frame.message().c_str()), false;
+    if (auto st = pipeline->process(frame->frame, result); !st.ok()) return std::fprintf(stderr, "%s\n", st.message().c_str()), false;
+    widgets::CameraFov fov;
+    fov.known = true;
+    fov.heading = frame->frame.ptu.pan;
+    fov.horizontal = w.scenario().camera.hfov;
+    plan.setCameraFov(fov);
+    plan.setPerception(result, frame->frame.odom_pose);
+    camera.setImage(frame->frame.image());
+    camera.setResult(result);
+    people_model.setResult(result);
+    inspector.setReports(result.stamp, result.interest);
+    net::RobotState state;
+    state.pose = w.odometry().pose;
+    state.sonar = w.sonars().ranges;
+    state.ptu = w.ptuState().angles;
+    state.active_skill = "LookForPerson";
+    state.behaviours = {{"InspectAround", "running"}, {"PDetectorTracker", "running"}};
+    robot.setState(state);
+  }
+  int selected = -1;
+  double best = -1;
+  for (const auto& r : result.interest)
+    if (r.interest > best) best = r.interest, selected = r.track_id;
+  plan.selectPerson(selected);
+  camera.selectPerson(selected);
+  inspector.selectPerson(selected);
+  plan.setDisplay(widgets::MapDisplay::SideBySide);
+  save(plan, out, QStringLiteral("sim_plan_view"), {1500, 560});
+  save(camera, out, QStringLiteral("sim_camera_view"), {640, 480});
+  widgets::PeopleView people(&people_model);
+  people.selectPerson(selected);
+  save(people, out, QStringLiteral("sim_people_view"), {720, 240});
+  save(inspector, out, QStringLiteral("sim_fuzzy_inspector"), {1200, 820});
+  save(robot, out, QStringLiteral("sim_robot_view"), {720, 460});
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,5 +287,5 @@ int main(int argc, char** argv) {
   renderFuzzy(*estimator, result, selected, out);
   renderRobot(selected, out);
   renderLink(out);
-  return 0;
+  return renderSimulation(out) ? 0 : 1;
 }
