@@ -145,7 +145,8 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   const QColor colour = trackColor(t.id);
   const bool selected = t.id == selected_;
   const QRectF box = toWidget(t.bbox);
-  const bool lost = t.state == core::TrackState::Lost;
+  // Dashed while the box is not this frame's: a lost track, or one predicted without a match.
+  const bool lost = t.state == core::TrackState::Lost || !t.matched;
   p.setBrush(Qt::NoBrush);
   if (selected) {
     p.setPen(pen(Qt::white, 5));

@@ -1,6 +1,7 @@
 #pragma once
 // Which plan-view map a panel shows and how its values become colours: the colormap, fixed or
-// automatic range, and the unit the colour bar and the hover read-out use. Plain values.
+// automatic range, and the unit the colour bar and the hover read-out use. Plain values and
+// pure functions; any thread.
 #include <QString>
 
 #include "core/maps/plan_view_maps.h"
