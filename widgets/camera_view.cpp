@@ -67,13 +67,15 @@ QRectF CameraView::imageRect() const {
 QPointF CameraView::toWidget(const QPointF& px) const {
   if (image_.isNull()) return px;
   const QRectF r = imageRect();
-  return {r.left() + px.x() * r.width() / image_.width(), r.top() + px.y() * r.height() / image_.height()};
+  return {r.left() + px.x() * r.width() / image_.width(),
+          r.top() + px.y() * r.height() / image_.height()};
 }
 
 QPointF CameraView::toImage(const QPointF& w) const {
   if (image_.isNull()) return w;
   const QRectF r = imageRect();
-  return {(w.x() - r.left()) * image_.width() / r.width(), (w.y() - r.top()) * image_.height() / r.height()};
+  return {(w.x() - r.left()) * image_.width() / r.width(),
+          (w.y() - r.top()) * image_.height() / r.height()};
 }
 
 QRectF CameraView::toWidget(const cv::Rect& r) const {
@@ -155,15 +157,19 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   p.setPen(pen(colour, selected ? 3 : 2, lost ? Qt::DashLine : Qt::SolidLine));
   p.drawRect(box);
   // Confirmed is the usual case: only the other states are spelled out.
-  const QString state = t.state == core::TrackState::Confirmed
-                            ? QString() : QStringLiteral(" ") + QString::fromLatin1(core::toString(t.state)).toLower();
-  const QString label = QStringLiteral("#%1%2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1);
+  const QString state =
+      t.state == core::TrackState::Confirmed
+          ? QString()
+          : QStringLiteral(" ") + QString::fromLatin1(core::toString(t.state)).toLower();
+  const QString label =
+      QStringLiteral("#%1%2 · %3 m").arg(t.id).arg(state).arg(t.base.norm(), 0, 'f', 1);
   // Label above the box and interest bar below it, moved inside the box where a person
   // stands at the image's edge, so that neither is cut off.
   const QRectF visible = imageRect().intersected(QRectF(rect()));
   const QFontMetricsF fm(p.font());
   const double label_h = fm.height() + 2;
-  const double label_x = std::max(visible.left(), std::min(box.left(), visible.right() - fm.horizontalAdvance(label) - 8));
+  const double label_x = std::max(
+      visible.left(), std::min(box.left(), visible.right() - fm.horizontalAdvance(label) - 8));
   const double label_y = box.top() - label_h < visible.top() ? box.top() + label_h + 1 : box.top();
   labelBox(p, QPointF(label_x, label_y), label, colour);
   QFont small = p.font();
@@ -171,18 +177,21 @@ void CameraView::drawTrack(QPainter& p, const core::Track& t) const {
   const double text_h = QFontMetricsF(small).height() + 2;
   const double bar_w = std::max(48.0, box.width());
   double bar_y = box.bottom() + 3;
-  if (bar_y + 9 + text_h + 2 > visible.bottom()) bar_y = std::max(box.top(), box.bottom() - 9 - text_h - 4);
-  const QRectF bar(std::max(visible.left(), std::min(box.left(), visible.right() - bar_w)), bar_y, bar_w, 9);
+  if (bar_y + 9 + text_h + 2 > visible.bottom())
+    bar_y = std::max(box.top(), box.bottom() - 9 - text_h - 4);
+  const QRectF bar(std::max(visible.left(), std::min(box.left(), visible.right() - bar_w)), bar_y,
+                   bar_w, 9);
   p.setPen(pen(Qt::black, 1));
   p.setBrush(QColor(235, 235, 235, 200));  // light: viridis' dark low end stays visible
   p.drawRect(bar);
   if (t.interest >= 0) {
     p.setBrush(QColor::fromRgb(Colormap(ColormapKind::Viridis).at(t.interest)));
     p.setPen(Qt::NoPen);
-    p.drawRect(QRectF(bar.left() + 1, bar.top() + 1, (bar.width() - 2) * std::min(1.0, t.interest), bar.height() - 2));
+    p.drawRect(QRectF(bar.left() + 1, bar.top() + 1, (bar.width() - 2) * std::min(1.0, t.interest),
+                      bar.height() - 2));
   }
-  const QString text = t.interest >= 0 ? QStringLiteral("interest %1").arg(t.interest, 0, 'f', 2)
-                                       : tr("interest —");
+  const QString text =
+      t.interest >= 0 ? QStringLiteral("interest %1").arg(t.interest, 0, 'f', 2) : tr("interest —");
   p.save();
   p.setFont(small);
   labelBox(p, QPointF(bar.left(), bar.bottom() + text_h + 1), text, QColor(0, 0, 0, 170));

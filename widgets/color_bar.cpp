@@ -63,8 +63,8 @@ void ColorBar::paintEvent(QPaintEvent*) {
   const auto ticks = niceTicks(lo_, hi_, std::max(2, bar.height() / (2 * fm.height())));
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : hi_ - lo_;
   for (double v : ticks) {
-    const int y = bar.bottom() - static_cast<int>(std::lround((v - lo_) / (hi_ - lo_) *
-                                                              (bar.height() - 1)));
+    const int y =
+        bar.bottom() - static_cast<int>(std::lround((v - lo_) / (hi_ - lo_) * (bar.height() - 1)));
     p.drawLine(bar.right() + 1, y, bar.right() + 4, y);
     p.drawText(bar.right() + 6, y + fm.ascent() / 2 - 1, tickText(v, step));
   }
@@ -94,7 +94,8 @@ std::vector<double> niceTicks(double lo, double hi, int max_ticks) {
 }
 
 QString tickText(double value, double step) {
-  const int decimals = step >= 1 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  const int decimals =
+      step >= 1 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
   QString s = QString::number(value, 'f', decimals);
   if (s.startsWith(QLatin1Char('-'))) s.replace(0, 1, QChar(0x2212));  // a real minus sign
   return s;

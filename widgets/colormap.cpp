@@ -11,9 +11,8 @@ QString Colormap::name() const { return names().at(static_cast<int>(kind_)); }
 QStringList Colormap::names() { return {QStringLiteral("viridis"), QStringLiteral("inferno")}; }
 
 ColormapKind Colormap::fromName(const QString& name) {
-  return name.compare(QStringLiteral("inferno"), Qt::CaseInsensitive) == 0
-             ? ColormapKind::Inferno
-             : ColormapKind::Viridis;
+  return name.compare(QStringLiteral("inferno"), Qt::CaseInsensitive) == 0 ? ColormapKind::Inferno
+                                                                           : ColormapKind::Viridis;
 }
 
 const std::array<std::uint32_t, 256>& Colormap::table() const {

@@ -25,7 +25,7 @@ class Colormap {
 
   ColormapKind kind() const { return kind_; }
   QString name() const;
-  static QStringList names();                  // in ColormapKind order
+  static QStringList names();                         // in ColormapKind order
   static ColormapKind fromName(const QString& name);  // unknown → viridis
 
   QRgb entry(int index) const;  // index clamped to [0, 255], opaque

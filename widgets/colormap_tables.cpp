@@ -4,6 +4,7 @@
 // Smith, 2015), as 0xRRGGBB.
 namespace heed::widgets::detail {
 
+// clang-format off: eight entries a line, as the tables are usually printed
 extern const std::array<std::uint32_t, 256> kViridis = {
     0x440154, 0x440256, 0x450457, 0x450559, 0x46075a, 0x46085c, 0x460a5d, 0x460b5e,
     0x470d60, 0x470e61, 0x471063, 0x471164, 0x471365, 0x481467, 0x481668, 0x481769,
@@ -73,5 +74,7 @@ extern const std::array<std::uint32_t, 256> kInferno = {
     0xf2ea69, 0xf1ec6d, 0xf1ed71, 0xf1ef75, 0xf1f179, 0xf2f27d, 0xf2f482, 0xf3f586,
     0xf3f68a, 0xf4f88e, 0xf5f992, 0xf6fa96, 0xf8fb9a, 0xf9fc9d, 0xfafda1, 0xfcffa4,
 };
+
+// clang-format on
 
 }  // namespace heed::widgets::detail

@@ -32,7 +32,8 @@ class FiringFilter : public QSortFilterProxyModel {
  protected:
   bool filterAcceptsRow(int row, const QModelIndex& parent) const override {
     if (!on_) return true;
-    return sourceModel()->index(row, RuleTableModel::Firing, parent).data(Qt::UserRole).toDouble() > 0;
+    return sourceModel()->index(row, RuleTableModel::Firing, parent).data(Qt::UserRole).toDouble() >
+           0;
   }
 
  private:
@@ -43,7 +44,8 @@ class FiringFilter : public QSortFilterProxyModel {
 
 FuzzyInspector::FuzzyInspector(QWidget* parent)
     : QWidget(parent),
-      units_{{QStringLiteral("Distance"), QStringLiteral("m")}, {QStringLiteral("Angle"), QStringLiteral("°, + = left")}},
+      units_{{QStringLiteral("Distance"), QStringLiteral("m")},
+             {QStringLiteral("Angle"), QStringLiteral("°, + = left")}},
       title_(new QLabel(this)),
       share_(new QLabel(this)),
       input_box_(new QVBoxLayout),
@@ -66,7 +68,8 @@ FuzzyInspector::FuzzyInspector(QWidget* parent)
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(22);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Number, QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Number,
+                                                   QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Firing, QHeaderView::Fixed);
   table_->horizontalHeader()->resizeSection(RuleTableModel::Firing, 120);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -135,8 +138,9 @@ void FuzzyInspector::setReports(double stamp, const std::vector<core::InterestRe
 void FuzzyInspector::selectPerson(int track_id) {
   selected_ = track_id;
   history_->selectPerson(track_id);
-  const auto it = std::find_if(reports_.begin(), reports_.end(),
-                               [&](const core::InterestReport& r) { return r.track_id == track_id; });
+  const auto it =
+      std::find_if(reports_.begin(), reports_.end(),
+                   [&](const core::InterestReport& r) { return r.track_id == track_id; });
   showReport(it == reports_.end() ? nullptr : &*it);
 }
 
@@ -144,8 +148,9 @@ QString FuzzyInspector::summary() const { return title_->text(); }
 
 void FuzzyInspector::showReport(const core::InterestReport* report) {
   if (!report) {
-    title_->setText(selected_ < 0 ? tr("No person selected")
-                                  : tr("Person #%1: no interest yet (not a confirmed person)").arg(selected_));
+    title_->setText(
+        selected_ < 0 ? tr("No person selected")
+                      : tr("Person #%1: no interest yet (not a confirmed person)").arg(selected_));
     for (MembershipPlot* p : inputs_) p->setInput(std::nullopt);
     output_->clearTrace();
     rules_->setRules({});
@@ -154,17 +159,22 @@ void FuzzyInspector::showReport(const core::InterestReport* report) {
   }
   const auto& trace = report->trace;
   for (size_t i = 0; i < inputs_.size(); ++i) {
-    const auto it = std::find_if(trace.inputs.begin(), trace.inputs.end(),
-                                 [&](const auto& in) { return in.variable == spec_.inputs[i].name; });
-    inputs_[i]->setInput(it == trace.inputs.end() || std::isnan(it->value) ? std::nullopt
-                                                                             : std::optional<double>(it->used));
+    const auto it = std::find_if(trace.inputs.begin(), trace.inputs.end(), [&](const auto& in) {
+      return in.variable == spec_.inputs[i].name;
+    });
+    inputs_[i]->setInput(it == trace.inputs.end() || std::isnan(it->value)
+                             ? std::nullopt
+                             : std::optional<double>(it->used));
   }
   if (!trace.outputs.empty()) output_->setTrace(trace.outputs.front());
   rules_->setRules(trace.rules);
   const int active = rules_->activeRules(), total = rules_->ruleCount();
-  share_->setText(tr("%1 of %2 rules fire (%3 %)").arg(active).arg(total)
+  share_->setText(tr("%1 of %2 rules fire (%3 %)")
+                      .arg(active)
+                      .arg(total)
                       .arg(total > 0 ? 100.0 * active / total : 0.0, 0, 'f', 0));
-  QString title = tr("Person #%1: interest %2").arg(report->track_id).arg(report->interest, 0, 'f', 3);
+  QString title =
+      tr("Person #%1: interest %2").arg(report->track_id).arg(report->interest, 0, 'f', 3);
   if (!report->attention_known) title += tr("  (no face attention yet: neutral attention used)");
   title_->setText(title);
 }

@@ -48,8 +48,8 @@ LinkView::LinkView(QWidget* parent)
   form->addRow(tr("End-to-end latency"), latency_);
   form->addRow(tr("Heartbeats"), heartbeats_);
   form->addRow(tr("Perception"), perception_);
-  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Rate (Hz)"), tr("Bandwidth"), tr("Sent"), tr("Dropped"),
-                                       tr("Gaps"), tr("Latency p50 / p95 (ms)")});
+  streams_->setHorizontalHeaderLabels({tr("Stream"), tr("Rate (Hz)"), tr("Bandwidth"), tr("Sent"),
+                                       tr("Dropped"), tr("Gaps"), tr("Latency p50 / p95 (ms)")});
   streams_->verticalHeader()->setVisible(false);
   streams_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   streams_->horizontalHeader()->setStretchLastSection(true);
@@ -72,9 +72,13 @@ void LinkView::setLinkStatus(const net::LinkStatus& link) {
   state_->setText(link.up ? tr("connected") : tr("down"));
   state_->setStyleSheet(link.up ? QStringLiteral("color: #070") : QStringLiteral("color: #b00"));
   rtt_ms_ = link.rtt_ms;
-  rtt_->setText(link.rtt_ms < 0 ? tr("— (no heartbeat answered yet)") : tr("%1 ms").arg(link.rtt_ms, 0, 'f', 1));
+  rtt_->setText(link.rtt_ms < 0 ? tr("— (no heartbeat answered yet)")
+                                : tr("%1 ms").arg(link.rtt_ms, 0, 'f', 1));
   heartbeats_->setText(tr("%1 of %2 answered · %3 reconnects · %4 timeouts")
-                           .arg(link.heartbeats_answered).arg(link.heartbeats_sent).arg(link.reconnects).arg(link.timeouts));
+                           .arg(link.heartbeats_answered)
+                           .arg(link.heartbeats_sent)
+                           .arg(link.reconnects)
+                           .arg(link.timeouts));
 }
 
 void LinkView::setEndToEndLatency(double ms) {
@@ -83,8 +87,11 @@ void LinkView::setEndToEndLatency(double ms) {
 
 void LinkView::setStats(const net::Stats& stats) {
   perception_->setText(tr("%1 Hz · %2 ms median · %3 ms p95 · recorder dropped %4 · malformed %5")
-                           .arg(stats.perception_rate, 0, 'f', 1).arg(stats.perception_p50, 0, 'f', 1)
-                           .arg(stats.perception_p95, 0, 'f', 1).arg(stats.recorder_dropped).arg(stats.malformed));
+                           .arg(stats.perception_rate, 0, 'f', 1)
+                           .arg(stats.perception_p50, 0, 'f', 1)
+                           .arg(stats.perception_p95, 0, 'f', 1)
+                           .arg(stats.recorder_dropped)
+                           .arg(stats.malformed));
   streams_->setRowCount(static_cast<int>(stats.streams.size()));
   for (int r = 0; r < static_cast<int>(stats.streams.size()); ++r) {
     const net::StreamStats& s = stats.streams[size_t(r)];
@@ -98,7 +105,10 @@ void LinkView::setStats(const net::Stats& stats) {
     auto* gaps = cell(QString::number(s.sequence_gaps));
     if (s.sequence_gaps > 0) gaps->setForeground(QColor(180, 0, 0));
     streams_->setItem(r, 5, gaps);
-    streams_->setItem(r, 6, cell(QStringLiteral("%1 / %2").arg(s.latency_p50, 0, 'f', 1).arg(s.latency_p95, 0, 'f', 1)));
+    streams_->setItem(
+        r, 6,
+        cell(
+            QStringLiteral("%1 / %2").arg(s.latency_p50, 0, 'f', 1).arg(s.latency_p95, 0, 'f', 1)));
   }
 }
 
@@ -109,7 +119,9 @@ void LinkView::setProtocolVersions(std::uint32_t robot, std::uint32_t console) {
     return;
   }
   version_->setText(tr("Robot speaks protocol v%1, this console v%2: messages may not decode; "
-                       "use a console of the robot's version").arg(robot).arg(console));
+                       "use a console of the robot's version")
+                        .arg(robot)
+                        .arg(console));
   version_->setStyleSheet(QStringLiteral("color: white; background: #b00; padding: 4px"));
 }
 

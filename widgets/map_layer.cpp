@@ -7,18 +7,34 @@ namespace heed::widgets {
 MapStyle defaultStyle(MapKind kind) {
   MapStyle s;
   switch (kind) {
-    case MapKind::Occupancy: s.colormap = ColormapKind::Inferno; s.auto_range = true; s.lo = 0; s.hi = 0.01; break;
-    case MapKind::Height: s.auto_range = false; s.lo = 0.5; s.hi = 2.3; break;
-    case MapKind::Likelihood: s.auto_range = false; s.lo = 0; s.hi = 1; break;
+    case MapKind::Occupancy:
+      s.colormap = ColormapKind::Inferno;
+      s.auto_range = true;
+      s.lo = 0;
+      s.hi = 0.01;
+      break;
+    case MapKind::Height:
+      s.auto_range = false;
+      s.lo = 0.5;
+      s.hi = 2.3;
+      break;
+    case MapKind::Likelihood:
+      s.auto_range = false;
+      s.lo = 0;
+      s.hi = 1;
+      break;
   }
   return s;
 }
 
 QString mapTitle(MapKind kind) {
   switch (kind) {
-    case MapKind::Occupancy: return QStringLiteral("Occupancy");
-    case MapKind::Height: return QStringLiteral("Height");
-    case MapKind::Likelihood: return QStringLiteral("Likelihood");
+    case MapKind::Occupancy:
+      return QStringLiteral("Occupancy");
+    case MapKind::Height:
+      return QStringLiteral("Height");
+    case MapKind::Likelihood:
+      return QStringLiteral("Likelihood");
   }
   return {};
 }
@@ -28,17 +44,22 @@ QString unitLabel(MapKind kind, const MapStyle& style) {
     case MapKind::Occupancy:
       return style.normalised ? QStringLiteral("occupancy (area seen / cell area)")
                               : QStringLiteral("occupancy (m²)");
-    case MapKind::Height: return QStringLiteral("height (m)");
-    case MapKind::Likelihood: return QStringLiteral("likelihood (unitless)");
+    case MapKind::Height:
+      return QStringLiteral("height (m)");
+    case MapKind::Likelihood:
+      return QStringLiteral("likelihood (unitless)");
   }
   return {};
 }
 
 const cv::Mat& mapOf(const core::PlanViewMaps& maps, MapKind kind) {
   switch (kind) {
-    case MapKind::Occupancy: return maps.occupancy;
-    case MapKind::Height: return maps.height;
-    case MapKind::Likelihood: return maps.likelihood;
+    case MapKind::Occupancy:
+      return maps.occupancy;
+    case MapKind::Height:
+      return maps.height;
+    case MapKind::Likelihood:
+      return maps.likelihood;
   }
   return maps.likelihood;
 }

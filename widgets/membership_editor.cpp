@@ -32,7 +32,10 @@ fz::BuildOptions liveEditOptions() {
   o.require_inside_range = true;
   return o;
 }
-QString signedNumber(double v) { return (v >= 0 ? QStringLiteral("+") : QString(QChar(0x2212))) + QString::number(std::abs(v), 'f', 3); }
+QString signedNumber(double v) {
+  return (v >= 0 ? QStringLiteral("+") : QString(QChar(0x2212))) +
+         QString::number(std::abs(v), 'f', 3);
+}
 }  // namespace
 
 MembershipEditor::MembershipEditor(QWidget* parent) : QWidget(parent) {
@@ -84,7 +87,8 @@ void MembershipEditor::buildUi() {
 
   connect(variables_, &QComboBox::currentIndexChanged, this, [this](int v) { variableChosen(v); });
   connect(terms_, &QComboBox::currentIndexChanged, this, [this](int t) { termChosen(t); });
-  connect(plot_, &MembershipPlot::termSelected, this, [this](int t) { terms_->setCurrentIndex(t); });
+  connect(plot_, &MembershipPlot::termSelected, this,
+          [this](int t) { terms_->setCurrentIndex(t); });
   connect(plot_, &MembershipPlot::termDragged, this, &MembershipEditor::termDragged);
   connect(plot_, &MembershipPlot::termEdited, this, &MembershipEditor::termDropped);
   connect(undo, &QPushButton::clicked, &undo_, &QUndoStack::undo);
@@ -107,7 +111,9 @@ QString MembershipEditor::previewText() const { return preview_label_->text(); }
 void MembershipEditor::setRobotSystem(const QString& fll, int version) {
   auto parsed = fz::importFll(fll.toStdString());
   if (!parsed.ok()) {
-    setStatus(ApplyState::Refused, tr("The robot's system does not read: %1").arg(QString::fromStdString(parsed.message())));
+    setStatus(
+        ApplyState::Refused,
+        tr("The robot's system does not read: %1").arg(QString::fromStdString(parsed.message())));
     return;
   }
   const bool keep_edits = modified() && state_ != ApplyState::Pending && robot_version_ >= 0;
@@ -129,15 +135,18 @@ void MembershipEditor::setSpec(const fz::EngineSpec& spec) {
   // Keep showing the same variable and term (by name) across edits, undo and imports.
   const bool had = variable_ >= 0 && variable_ < variableCount(spec_);
   const std::string variable = had ? variableName(spec_, variable_) : std::string();
-  const std::string term = had && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size())
-                               ? termsOf(spec_, variable_)[size_t(term_)].name : std::string();
+  const std::string term =
+      had && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size())
+          ? termsOf(spec_, variable_)[size_t(term_)].name
+          : std::string();
   spec_ = spec;
   {
     const QSignalBlocker block(variables_);
     variables_->clear();
     for (int v = 0; v < variableCount(spec_); ++v)
-      variables_->addItem(QStringLiteral("%1 (%2)").arg(QString::fromStdString(variableName(spec_, v)),
-                                                        isOutput(spec_, v) ? tr("output") : tr("input")));
+      variables_->addItem(
+          QStringLiteral("%1 (%2)").arg(QString::fromStdString(variableName(spec_, v)),
+                                        isOutput(spec_, v) ? tr("output") : tr("input")));
   }
   int v = variableCount(spec_) > 0 ? 0 : -1, t = -1;
   for (int i = 0; i < variableCount(spec_); ++i)
@@ -187,7 +196,8 @@ void MembershipEditor::showTerm(int v, int t) {
     for (const auto& term : ts) terms_->addItem(QString::fromStdString(term.name));
   }
   terms_->setCurrentIndex(t);
-  plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v), variableMaximum(spec_, v), ts);
+  plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v),
+                     variableMaximum(spec_, v), ts);
   plot_->setSelectedTerm(t);
   plot_->setInput(std::nullopt);
   for (const auto& [name, value] : inputs_)
@@ -196,7 +206,8 @@ void MembershipEditor::showTerm(int v, int t) {
 }
 
 void MembershipEditor::rebuildParameterBoxes() {
-  const bool valid = variable_ >= 0 && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size());
+  const bool valid =
+      variable_ >= 0 && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size());
   if (valid && !boxes_.empty()) {
     // Same shape as shown: only the numbers change. This also keeps the spin box alive that
     // is emitting the edit being applied.
@@ -237,7 +248,8 @@ void MembershipEditor::rebuildParameterBoxes() {
     box->setAccessibleName(names[i]);
     line->addWidget(new QLabel(names[i], row));
     line->addWidget(box, 1);
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this, i](double value) { parameterTyped(static_cast<int>(i), value); });
+    connect(box, &QDoubleSpinBox::valueChanged, this,
+            [this, i](double value) { parameterTyped(static_cast<int>(i), value); });
     boxes_.push_back(box);
   }
   form_->addRow(tr("Parameters"), row);
@@ -246,7 +258,8 @@ void MembershipEditor::rebuildParameterBoxes() {
 void MembershipEditor::pushEdit(const fz::EngineSpec& after, const QString& text, int merge_key) {
   if (sameSpec(after, spec_)) return;
   if (state_ == ApplyState::Applied || state_ == ApplyState::Refused) state_ = ApplyState::Idle;
-  undo_.push(new SpecEditCommand(spec_, after, text, [this](const fz::EngineSpec& s) { setSpec(s); }, merge_key));
+  undo_.push(new SpecEditCommand(
+      spec_, after, text, [this](const fz::EngineSpec& s) { setSpec(s); }, merge_key));
 }
 
 void MembershipEditor::parameterTyped(int parameter, double value) {
@@ -257,7 +270,11 @@ void MembershipEditor::parameterTyped(int parameter, double value) {
   params[size_t(parameter)] = value;
   term = withParameters(term, params);
   const int key = (variable_ * 64 + term_) * 16 + parameter;
-  pushEdit(after, tr("%1 %2 = %3").arg(QString::fromStdString(term.name), parameterNames(term)[size_t(parameter)]).arg(value), key);
+  pushEdit(after,
+           tr("%1 %2 = %3")
+               .arg(QString::fromStdString(term.name), parameterNames(term)[size_t(parameter)])
+               .arg(value),
+           key);
 }
 
 void MembershipEditor::termDragged(int t, const std::vector<double>& params) {
@@ -272,7 +289,8 @@ void MembershipEditor::termDragged(int t, const std::vector<double>& params) {
   updatePreview(live);
 }
 
-void MembershipEditor::termDropped(int t, const std::vector<double>&, const std::vector<double>& after) {
+void MembershipEditor::termDropped(int t, const std::vector<double>&,
+                                   const std::vector<double>& after) {
   fz::EngineSpec edited = spec_;
   fz::Term& term = termsOf(edited, variable_)[size_t(t)];
   term = withParameters(term, after);
@@ -283,22 +301,27 @@ void MembershipEditor::refresh() {
   if (variable_ >= 0 && variable_ < variableCount(spec_)) {
     plot_->setTerms(termsOf(spec_, variable_));
     // The robot's shapes, dashed, beside the edited ones.
-    const bool comparable = variable_ < variableCount(robot_spec_) && variableName(robot_spec_, variable_) == variableName(spec_, variable_);
-    plot_->setReferenceTerms(comparable ? termsOf(robot_spec_, variable_) : std::vector<fz::Term>{});
+    const bool comparable = variable_ < variableCount(robot_spec_) &&
+                            variableName(robot_spec_, variable_) == variableName(spec_, variable_);
+    plot_->setReferenceTerms(comparable ? termsOf(robot_spec_, variable_)
+                                        : std::vector<fz::Term>{});
   }
   rebuildParameterBoxes();
   updatePreview(spec_);
   const auto problems = fz::Engine::check(spec_, liveEditOptions());
   problems_ = QString::fromStdString(fz::joinDiagnostics(problems));
-  apply_->setEnabled(modified() && problems.empty() && state_ != ApplyState::Pending && robot_version_ >= 0);
+  apply_->setEnabled(modified() && problems.empty() && state_ != ApplyState::Pending &&
+                     robot_version_ >= 0);
   revert_->setEnabled(modified());
   if (!problems.empty())
-    status_label_->setText(tr("<span style='color:#b00'>Cannot apply: %1</span>").arg(problems_.toHtmlEscaped()));
+    status_label_->setText(
+        tr("<span style='color:#b00'>Cannot apply: %1</span>").arg(problems_.toHtmlEscaped()));
   else
     status_label_->setText(status_text_);
 }
 
-std::optional<double> MembershipEditor::evaluate(const fz::EngineSpec& spec, QString* problem) const {
+std::optional<double> MembershipEditor::evaluate(const fz::EngineSpec& spec,
+                                                 QString* problem) const {
   auto engine = fz::Engine::build(spec);
   if (!engine.ok()) {
     if (problem) *problem = QString::fromStdString(engine.message());
@@ -306,9 +329,11 @@ std::optional<double> MembershipEditor::evaluate(const fz::EngineSpec& spec, QSt
   }
   std::vector<double> in;
   for (const auto& v : spec.inputs) {
-    const auto it = std::find_if(inputs_.begin(), inputs_.end(), [&](const auto& p) { return p.first == v.name; });
+    const auto it = std::find_if(inputs_.begin(), inputs_.end(),
+                                 [&](const auto& p) { return p.first == v.name; });
     if (it == inputs_.end()) {
-      if (problem) *problem = tr("the person has no value for %1").arg(QString::fromStdString(v.name));
+      if (problem)
+        *problem = tr("the person has no value for %1").arg(QString::fromStdString(v.name));
       return std::nullopt;
     }
     in.push_back(it->second);
@@ -323,14 +348,16 @@ std::optional<double> MembershipEditor::evaluate(const fz::EngineSpec& spec, QSt
 void MembershipEditor::updatePreview(const fz::EngineSpec& spec) {
   preview_.reset();
   if (person_ < 0 || inputs_.empty()) {
-    preview_label_->setText(tr("Select a confirmed person to preview the edit on their current inputs."));
+    preview_label_->setText(
+        tr("Select a confirmed person to preview the edit on their current inputs."));
     return;
   }
   QString problem;
   const auto robot = evaluate(robot_spec_, nullptr);
   preview_ = evaluate(spec, &problem);
   QStringList values;
-  for (const auto& [name, value] : inputs_) values << QStringLiteral("%1 %2").arg(QString::fromStdString(name)).arg(value, 0, 'g', 3);
+  for (const auto& [name, value] : inputs_)
+    values << QStringLiteral("%1 %2").arg(QString::fromStdString(name)).arg(value, 0, 'g', 3);
   QString text = tr("Person #%1 (%2): ").arg(person_).arg(values.join(QStringLiteral(", ")));
   if (!preview_) {
     preview_label_->setText(text + tr("no preview: %1").arg(problem));
@@ -338,7 +365,9 @@ void MembershipEditor::updatePreview(const fz::EngineSpec& spec) {
   }
   if (robot)
     text += tr("interest on the robot's system %1 → with these edits <b>%2</b> (%3)")
-                .arg(*robot, 0, 'f', 3).arg(*preview_, 0, 'f', 3).arg(signedNumber(*preview_ - *robot));
+                .arg(*robot, 0, 'f', 3)
+                .arg(*preview_, 0, 'f', 3)
+                .arg(signedNumber(*preview_ - *robot));
   else
     text += tr("interest with these edits <b>%1</b>").arg(*preview_, 0, 'f', 3);
   preview_label_->setText(text);
@@ -349,7 +378,9 @@ void MembershipEditor::setPersonInputs(const core::InterestReport& report) {
   inputs_.clear();
   for (const auto& in : report.trace.inputs) inputs_.emplace_back(in.variable, in.value);
   if (inputs_.empty())  // a report without a trace: the interest estimator's three inputs
-    inputs_ = {{"Distance", report.distance}, {"Angle", report.angle_deg}, {"Attention", report.attention}};
+    inputs_ = {{"Distance", report.distance},
+               {"Angle", report.angle_deg},
+               {"Attention", report.attention}};
   robot_interest_ = report.interest;
   showTerm(variable_, term_);  // the input line on the shown variable
   updatePreview(spec_);
@@ -374,10 +405,14 @@ void MembershipEditor::apply() {
   if (sameStructure(robot_spec_, spec_)) {
     const auto changes = changedTerms(robot_spec_, spec_);
     QStringList names;
-    for (const auto& c : changes) names << QStringLiteral("%1.%2").arg(QString::fromStdString(c.variable), QString::fromStdString(c.term));
+    for (const auto& c : changes)
+      names << QStringLiteral("%1.%2").arg(QString::fromStdString(c.variable),
+                                           QString::fromStdString(c.term));
     pending_ = static_cast<int>(changes.size());
-    setStatus(ApplyState::Pending, tr("Pending: %1 sent to the robot…").arg(names.join(QStringLiteral(", "))));
-    for (const auto& c : changes) emit applyRequested(net::SetTerm{system, c.variable, c.term, c.parameters});
+    setStatus(ApplyState::Pending,
+              tr("Pending: %1 sent to the robot…").arg(names.join(QStringLiteral(", "))));
+    for (const auto& c : changes)
+      emit applyRequested(net::SetTerm{system, c.variable, c.term, c.parameters});
     return;
   }
   pending_ = 1;
@@ -390,23 +425,28 @@ void MembershipEditor::onApplied(int version) {
   if (--pending_ > 0) return;
   robot_spec_ = spec_;  // the robot now runs what was sent
   robot_version_ = version;
-  setStatus(ApplyState::Applied, tr("<span style='color:#070'>Applied: the robot runs version %1</span>").arg(version));
+  setStatus(ApplyState::Applied,
+            tr("<span style='color:#070'>Applied: the robot runs version %1</span>").arg(version));
   updatePreview(spec_);
 }
 
 void MembershipEditor::onRefused(const QString& reason) {
   pending_ = 0;
   setStatus(ApplyState::Refused,
-            tr("<span style='color:#b00'>Refused by the robot: %1</span> — your edits are kept").arg(reason.toHtmlEscaped()));
+            tr("<span style='color:#b00'>Refused by the robot: %1</span> — your edits are kept")
+                .arg(reason.toHtmlEscaped()));
 }
 
-void MembershipEditor::revertToRobot() { pushEdit(robot_spec_, tr("revert to the robot's system")); }
+void MembershipEditor::revertToRobot() {
+  pushEdit(robot_spec_, tr("revert to the robot's system"));
+}
 
 bool MembershipEditor::importFll(const QString& text) {
   auto parsed = fz::importFll(text.toStdString());
   if (!parsed.ok()) {
-    setStatus(ApplyState::Refused, tr("<span style='color:#b00'>The FLL does not read: %1</span>")
-                                       .arg(QString::fromStdString(parsed.message()).toHtmlEscaped()));
+    setStatus(ApplyState::Refused,
+              tr("<span style='color:#b00'>The FLL does not read: %1</span>")
+                  .arg(QString::fromStdString(parsed.message()).toHtmlEscaped()));
     return false;
   }
   pushEdit(parsed->spec(), tr("import FLL"));
@@ -416,7 +456,8 @@ bool MembershipEditor::importFll(const QString& text) {
 QString MembershipEditor::exportFll() const { return QString::fromStdString(fz::exportFll(spec_)); }
 
 void MembershipEditor::openFll() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Import FLL"), {}, tr("fuzzylite (*.fll);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import FLL"), {},
+                                                    tr("fuzzylite (*.fll);;All files (*)"));
   if (path.isEmpty()) return;
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
@@ -427,8 +468,8 @@ void MembershipEditor::openFll() {
 }
 
 void MembershipEditor::saveFll() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export FLL"), QString::fromStdString(spec_.name) + ".fll",
-                                                    tr("fuzzylite (*.fll)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export FLL"), QString::fromStdString(spec_.name) + ".fll", tr("fuzzylite (*.fll)"));
   if (path.isEmpty()) return;
   QFile f(path);
   if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(exportFll().toUtf8()) < 0)

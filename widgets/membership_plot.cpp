@@ -18,9 +18,9 @@ constexpr double kGrabRadius = 9.0;
 }  // namespace
 
 QColor termColor(int index) {
-  static const QColor kColours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
-                                    QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75),
-                                    QColor(227, 119, 194)};
+  static const QColor kColours[] = {
+      QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),  QColor(214, 39, 40),
+      QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194)};
   constexpr int n = static_cast<int>(std::size(kColours));
   return kColours[((index % n) + n) % n];
 }
@@ -73,7 +73,8 @@ void MembershipPlot::drawReference(QPainter& p) const {
     if (reference_[i].parameters() == terms_[i].parameters()) continue;
     any = true;
     QPolygonF line;
-    for (const QPointF& v : termCurve(reference_[i], minimum_, maximum_)) line << toWidget(v.x(), v.y());
+    for (const QPointF& v : termCurve(reference_[i], minimum_, maximum_))
+      line << toWidget(v.x(), v.y());
     p.setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DashLine));
     p.setBrush(Qt::NoBrush);
     p.drawPolyline(line);
@@ -82,7 +83,8 @@ void MembershipPlot::drawReference(QPainter& p) const {
   const QString note = tr("dashed: as on the robot");
   const QFontMetrics fm(font());
   p.setPen(QColor(90, 90, 90));
-  p.drawText(QPointF(plotRect().right() - fm.horizontalAdvance(note), height() - fm.descent() - 2), note);
+  p.drawText(QPointF(plotRect().right() - fm.horizontalAdvance(note), height() - fm.descent() - 2),
+             note);
 }
 
 void MembershipPlot::setInput(std::optional<double> value) {
@@ -103,14 +105,15 @@ void MembershipPlot::setSelectedTerm(int index) {
 QRectF MembershipPlot::plotRect() const {
   const QFontMetrics fm(font());
   const double left = fm.horizontalAdvance(QStringLiteral("0.5")) + 10;
-  const double top = fm.height() + 8;       // room for the term names above the peaks
+  const double top = fm.height() + 8;         // room for the term names above the peaks
   const double bottom = 2 * fm.height() + 6;  // x ticks and the variable's name
   return {left, top, std::max(10.0, width() - left - 12), std::max(10.0, height() - top - bottom)};
 }
 
 QPointF MembershipPlot::toWidget(double x, double degree) const {
   const QRectF r = plotRect();
-  return {r.left() + (x - minimum_) / (maximum_ - minimum_) * r.width(), r.bottom() - degree * r.height()};
+  return {r.left() + (x - minimum_) / (maximum_ - minimum_) * r.width(),
+          r.bottom() - degree * r.height()};
 }
 
 double MembershipPlot::toValue(double widget_x) const {
@@ -164,7 +167,8 @@ void MembershipPlot::drawAxes(QPainter& p) const {
   QFont bold = font();
   bold.setBold(true);
   p.setFont(bold);
-  p.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4, r.width(), fm.height() + 2), Qt::AlignCenter, label);
+  p.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4, r.width(), fm.height() + 2),
+             Qt::AlignCenter, label);
   p.setFont(font());
 }
 
@@ -184,7 +188,8 @@ void MembershipPlot::drawTerm(QPainter& p, int index) const {
   p.setBrush(Qt::NoBrush);
   p.drawPolyline(line);
   // The name above the middle of the term's top, kept inside the plot.
-  const auto top = std::max_element(line.begin(), line.end(), [](const QPointF& a, const QPointF& b) { return a.y() > b.y(); });
+  const auto top = std::max_element(
+      line.begin(), line.end(), [](const QPointF& a, const QPointF& b) { return a.y() > b.y(); });
   double x0 = top->x(), x1 = top->x();
   for (const QPointF& q : line)
     if (std::abs(q.y() - top->y()) < 0.5) x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x());
@@ -192,7 +197,8 @@ void MembershipPlot::drawTerm(QPainter& p, int index) const {
   if (input_) name += QStringLiteral(" %1").arg(term.membership(*input_), 0, 'f', 2);
   const QFontMetrics fm(font());
   const double w = fm.horizontalAdvance(name);
-  const double cx = std::clamp((x0 + x1) / 2, plotRect().left() + w / 2, plotRect().right() - w / 2);
+  const double cx =
+      std::clamp((x0 + x1) / 2, plotRect().left() + w / 2, plotRect().right() - w / 2);
   p.setPen(colour.darker(130));
   p.drawText(QPointF(cx - w / 2, top->y() - 4), name);
 }
@@ -213,7 +219,8 @@ void MembershipPlot::drawInput(QPainter& p) const {
   const QString s = QString::number(*input_, 'g', 4);
   const QFontMetrics fm(font());
   const QRectF r = plotRect();
-  const double tx = std::clamp(toWidget(x, 0).x() + 4, r.left(), r.right() - fm.horizontalAdvance(s));
+  const double tx =
+      std::clamp(toWidget(x, 0).x() + 4, r.left(), r.right() - fm.horizontalAdvance(s));
   p.setPen(red);
   p.drawText(QPointF(tx, r.bottom() - 4), s);
 }
@@ -222,7 +229,8 @@ void MembershipPlot::drawHandles(QPainter& p) const {
   for (const QPointF& h : handlePositions(selected_)) {
     p.setPen(QPen(Qt::black, 1.5));
     p.setBrush(Qt::white);
-    p.drawRect(QRectF(h.x() - kHandleRadius, h.y() - kHandleRadius, 2 * kHandleRadius, 2 * kHandleRadius));
+    p.drawRect(
+        QRectF(h.x() - kHandleRadius, h.y() - kHandleRadius, 2 * kHandleRadius, 2 * kHandleRadius));
   }
 }
 
@@ -266,7 +274,8 @@ void MembershipPlot::mouseMoveEvent(QMouseEvent* event) {
     if (editable_) {
       bool over = false;
       for (const QPointF& h : handlePositions(selected_))
-        over = over || std::hypot(h.x() - event->position().x(), h.y() - event->position().y()) <= kGrabRadius;
+        over = over || std::hypot(h.x() - event->position().x(), h.y() - event->position().y()) <=
+                           kGrabRadius;
       setCursor(over ? Qt::SizeHorCursor : Qt::ArrowCursor);
     }
     return;

@@ -22,7 +22,10 @@ class MembershipPlot : public QWidget {
   void setVariable(const QString& name, double minimum, double maximum,
                    const std::vector<core::fuzzy::Term>& terms);
   void setTerms(const std::vector<core::fuzzy::Term>& terms);  // same variable, new shapes
-  void setUnit(const QString& unit) { unit_ = unit; update(); }
+  void setUnit(const QString& unit) {
+    unit_ = unit;
+    update();
+  }
   void setInput(std::optional<double> value);  // nullopt: no input line
   void setEditable(bool editable);
   void setSelectedTerm(int index);
@@ -73,7 +76,8 @@ class MembershipPlot : public QWidget {
 
 // A term's membership as a polyline over [minimum, maximum] in value / degree coordinates
 // (exact corners for piecewise-linear shapes).
-QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum, int samples = 240);
+QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum,
+                    int samples = 240);
 QColor termColor(int index);
 
 }  // namespace heed::widgets

@@ -40,7 +40,8 @@ QRectF OutputSetPlot::plotRect() const {
 
 QPointF OutputSetPlot::toWidget(double x, double degree) const {
   const QRectF r = plotRect();
-  const double span = variable_.maximum > variable_.minimum ? variable_.maximum - variable_.minimum : 1.0;
+  const double span =
+      variable_.maximum > variable_.minimum ? variable_.maximum - variable_.minimum : 1.0;
   return {r.left() + (x - variable_.minimum) / span * r.width(), r.bottom() - degree * r.height()};
 }
 
@@ -51,7 +52,8 @@ void OutputSetPlot::paintEvent(QPaintEvent*) {
   drawAxes(p);
   for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {  // the terms as outlines
     QPolygonF line;
-    for (const QPointF& v : termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum))
+    for (const QPointF& v :
+         termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum))
       line << toWidget(v.x(), v.y());
     QColor c = termColor(i);
     c.setAlpha(110);
@@ -74,7 +76,8 @@ void OutputSetPlot::drawAxes(QPainter& p) const {
     const QString s = QString::number(d, 'g', 2);
     p.drawText(QPointF(at.x() - fm.horizontalAdvance(s) - 5, at.y() + fm.ascent() / 2.0 - 1), s);
   }
-  const auto ticks = niceTicks(variable_.minimum, variable_.maximum, std::max(2, static_cast<int>(r.width() / 60)));
+  const auto ticks = niceTicks(variable_.minimum, variable_.maximum,
+                               std::max(2, static_cast<int>(r.width() / 60)));
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   for (double v : ticks) {
     const QPointF at = toWidget(v, 0);
@@ -85,8 +88,8 @@ void OutputSetPlot::drawAxes(QPainter& p) const {
   QFont bold = font();
   bold.setBold(true);
   p.setFont(bold);
-  p.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4, r.width(), fm.height() + 2), Qt::AlignCenter,
-             tr("%1 (output)").arg(QString::fromStdString(variable_.name)));
+  p.drawText(QRectF(r.left(), r.bottom() + fm.height() + 4, r.width(), fm.height() + 2),
+             Qt::AlignCenter, tr("%1 (output)").arg(QString::fromStdString(variable_.name)));
   p.setFont(font());
 }
 
@@ -101,8 +104,10 @@ void OutputSetPlot::drawClipped(QPainter& p) const {
     double peak_lo = variable_.maximum, peak_hi = variable_.minimum, peak = -1;
     for (const QPointF& v : curve) {
       area << toWidget(v.x(), std::min(v.y(), it->degree));
-      if (v.y() > peak + 1e-9) peak = v.y(), peak_lo = peak_hi = v.x();
-      else if (std::abs(v.y() - peak) <= 1e-9) peak_hi = v.x();
+      if (v.y() > peak + 1e-9)
+        peak = v.y(), peak_lo = peak_hi = v.x();
+      else if (std::abs(v.y() - peak) <= 1e-9)
+        peak_hi = v.x();
     }
     area << toWidget(variable_.maximum, 0) << toWidget(variable_.minimum, 0);
     QColor c = termColor(i);
@@ -111,7 +116,8 @@ void OutputSetPlot::drawClipped(QPainter& p) const {
     p.setBrush(c);
     p.drawPolygon(area);
     // Name and clip degree above the middle of the term's peak, kept inside the plot.
-    const QString text = QStringLiteral("%1 %2").arg(QString::fromStdString(term.name)).arg(it->degree, 0, 'f', 2);
+    const QString text =
+        QStringLiteral("%1 %2").arg(QString::fromStdString(term.name)).arg(it->degree, 0, 'f', 2);
     const double w = QFontMetrics(font()).horizontalAdvance(text);
     const QRectF r = plotRect();
     const QPointF at = toWidget((peak_lo + peak_hi) / 2, it->degree);
@@ -125,7 +131,8 @@ void OutputSetPlot::drawAggregated(QPainter& p) const {
   if (a.size() >= 2) {
     QPolygonF line;
     for (size_t i = 0; i < a.size(); ++i) {
-      const double x = trace_.minimum + (trace_.maximum - trace_.minimum) * double(i) / double(a.size() - 1);
+      const double x =
+          trace_.minimum + (trace_.maximum - trace_.minimum) * double(i) / double(a.size() - 1);
       line << toWidget(x, a[i]);
     }
     p.setPen(QPen(Qt::black, 2.5));

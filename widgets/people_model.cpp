@@ -68,7 +68,8 @@ void PeopleModel::setPeople(const std::vector<core::Track>& tracks,
 }
 
 int PeopleModel::rowOf(int track_id) const {
-  const auto it = std::find_if(rows_.begin(), rows_.end(), [&](const Person& p) { return p.id == track_id; });
+  const auto it =
+      std::find_if(rows_.begin(), rows_.end(), [&](const Person& p) { return p.id == track_id; });
   return it == rows_.end() ? -1 : static_cast<int>(it - rows_.begin());
 }
 
@@ -86,37 +87,56 @@ int PeopleModel::columnCount(const QModelIndex& parent) const {
 
 QVariant PeopleModel::display(const Person& p, int column) const {
   switch (column) {
-    case Id: return QString::number(p.id);
-    case State: return QString::fromLatin1(core::toString(p.state)).toLower();
-    case Distance: return number(p.distance, 2);
-    case Angle: return number(p.angle_deg, 0);
-    case Attention: return p.attention < 0 ? QStringLiteral("—") : number(p.attention, 2);
-    case Interest: return p.interest < 0 ? QStringLiteral("—") : number(p.interest, 2);
-    default: return {};
+    case Id:
+      return QString::number(p.id);
+    case State:
+      return QString::fromLatin1(core::toString(p.state)).toLower();
+    case Distance:
+      return number(p.distance, 2);
+    case Angle:
+      return number(p.angle_deg, 0);
+    case Attention:
+      return p.attention < 0 ? QStringLiteral("—") : number(p.attention, 2);
+    case Interest:
+      return p.interest < 0 ? QStringLiteral("—") : number(p.interest, 2);
+    default:
+      return {};
   }
 }
 
 QVariant PeopleModel::sortValue(const Person& p, int column) const {
   switch (column) {
-    case Id: return p.id;
-    case State: return static_cast<int>(p.state);
-    case Distance: return p.distance;
-    case Angle: return p.angle_deg;
-    case Attention: return p.attention;
-    case Interest: return p.interest;
-    case Face: return faces_.count(p.id) ? 1 : 0;
-    default: return p.id;
+    case Id:
+      return p.id;
+    case State:
+      return static_cast<int>(p.state);
+    case Distance:
+      return p.distance;
+    case Angle:
+      return p.angle_deg;
+    case Attention:
+      return p.attention;
+    case Interest:
+      return p.interest;
+    case Face:
+      return faces_.count(p.id) ? 1 : 0;
+    default:
+      return p.id;
   }
 }
 
 QVariant PeopleModel::data(const QModelIndex& index, int role) const {
-  if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid)) return {};
+  if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+    return {};
   const Person& p = rows_[size_t(index.row())];
   const int c = index.column();
   switch (role) {
-    case Qt::DisplayRole: return display(p, c);
-    case SortRole: return sortValue(p, c);
-    case TrackIdRole: return p.id;
+    case Qt::DisplayRole:
+      return display(p, c);
+    case SortRole:
+      return sortValue(p, c);
+    case TrackIdRole:
+      return p.id;
     case Qt::DecorationRole:
       if (c == Id) return trackColor(p.id);
       if (c == Clothes && !p.swatch.isNull()) return p.swatch;
@@ -126,28 +146,40 @@ QVariant PeopleModel::data(const QModelIndex& index, int role) const {
       }
       return {};
     case Qt::TextAlignmentRole:
-      return c >= Distance && c <= Interest ? QVariant(Qt::AlignRight | Qt::AlignVCenter) : QVariant();
+      return c >= Distance && c <= Interest ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
+                                            : QVariant();
     case Qt::ToolTipRole:
       if (c == Clothes) return tr("strongest bins of the clothes' HSV colour model");
-      if (c == Attention) return tr("face attention (skin share of the face box); — = no face seen yet");
+      if (c == Attention)
+        return tr("face attention (skin share of the face box); — = no face seen yet");
       if (c == Interest) return tr("fuzzy interest in interacting; — = not confirmed yet");
       return {};
-    default: return {};
+    default:
+      return {};
   }
 }
 
 QVariant PeopleModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
-    case Id: return tr("Id");
-    case State: return tr("State");
-    case Distance: return tr("Distance (m)");
-    case Angle: return tr("Angle (°)");
-    case Attention: return tr("Attention");
-    case Interest: return tr("Interest");
-    case Clothes: return tr("Clothes");
-    case Face: return tr("Face");
-    default: return {};
+    case Id:
+      return tr("Id");
+    case State:
+      return tr("State");
+    case Distance:
+      return tr("Distance (m)");
+    case Angle:
+      return tr("Angle (°)");
+    case Attention:
+      return tr("Attention");
+    case Interest:
+      return tr("Interest");
+    case Clothes:
+      return tr("Clothes");
+    case Face:
+      return tr("Face");
+    default:
+      return {};
   }
 }
 

@@ -11,7 +11,10 @@
 namespace heed::widgets {
 
 PeopleView::PeopleView(PeopleModel* model, QWidget* parent)
-    : QWidget(parent), model_(model), proxy_(new QSortFilterProxyModel(this)), table_(new QTableView(this)) {
+    : QWidget(parent),
+      model_(model),
+      proxy_(new QSortFilterProxyModel(this)),
+      table_(new QTableView(this)) {
   proxy_->setSourceModel(model);
   proxy_->setSortRole(PeopleModel::SortRole);
   proxy_->setDynamicSortFilter(true);
@@ -61,7 +64,8 @@ void PeopleView::reselect() {
   if (table_->selectionModel()->isRowSelected(at.row(), {})) return;
   const bool old = echo_;
   echo_ = false;
-  table_->selectionModel()->select(at, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  table_->selectionModel()->select(at,
+                                   QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   echo_ = old;
 }
 

@@ -128,12 +128,12 @@ QString PlanViewCanvas::readout(const QPointF& screen) const {
   int row = 0, col = 0;
   if (m.empty() || !maps_.grid.toCell(b, row, col) || row >= m.rows || col >= m.cols) return text;
   const double v = m.at<float>(row, col) * displayScale(maps_, kind_, style_);
-  const QString unit = kind_ == MapKind::Height ? QStringLiteral(" m")
+  const QString unit = kind_ == MapKind::Height                              ? QStringLiteral(" m")
                        : (kind_ == MapKind::Occupancy && !style_.normalised) ? QStringLiteral(" m²")
-                                                                               : QString();
+                                                                             : QString();
   const int precision = kind_ == MapKind::Occupancy && !style_.normalised ? 5 : 3;
-  return text + QStringLiteral("  %1 %2%3").arg(mapTitle(kind_).toLower(),
-                                                QString::number(v, 'g', precision), unit);
+  return text + QStringLiteral("  %1 %2%3")
+                    .arg(mapTitle(kind_).toLower(), QString::number(v, 'g', precision), unit);
 }
 
 void PlanViewCanvas::paintEvent(QPaintEvent*) {

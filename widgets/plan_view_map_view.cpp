@@ -38,9 +38,10 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
     const char* text;
     bool PlanViewLayers::*member;
   };
-  for (const Toggle& t : {Toggle{"grid", &PlanViewLayers::grid}, Toggle{"field of view", &PlanViewLayers::fov},
-                          Toggle{"candidates", &PlanViewLayers::candidates},
-                          Toggle{"tracks", &PlanViewLayers::tracks}}) {
+  for (const Toggle& t :
+       {Toggle{"grid", &PlanViewLayers::grid}, Toggle{"field of view", &PlanViewLayers::fov},
+        Toggle{"candidates", &PlanViewLayers::candidates},
+        Toggle{"tracks", &PlanViewLayers::tracks}}) {
     auto* box = new QCheckBox(tr(t.text), this);
     box->setChecked(defaults.*t.member);
     connect(box, &QCheckBox::toggled, this, [this, member = t.member](bool on) {
@@ -88,7 +89,9 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
   setDisplay(MapDisplay::Likelihood);
 }
 
-MapDisplay PlanViewMapView::display() const { return static_cast<MapDisplay>(display_->currentIndex()); }
+MapDisplay PlanViewMapView::display() const {
+  return static_cast<MapDisplay>(display_->currentIndex());
+}
 
 void PlanViewMapView::setDisplay(MapDisplay display) {
   if (display_->currentIndex() != static_cast<int>(display)) {
@@ -96,7 +99,8 @@ void PlanViewMapView::setDisplay(MapDisplay display) {
     return;
   }
   for (MapKind k : {MapKind::Occupancy, MapKind::Height, MapKind::Likelihood}) {
-    const bool shown = display == MapDisplay::SideBySide || static_cast<int>(display) == static_cast<int>(k);
+    const bool shown =
+        display == MapDisplay::SideBySide || static_cast<int>(display) == static_cast<int>(k);
     panel(k)->setVisible(shown);
   }
 }
@@ -143,7 +147,8 @@ void PlanViewMapView::setCameraFov(const CameraFov& fov) {
   refresh();
 }
 
-void PlanViewMapView::setPerception(const core::PerceptionResult& result, const core::Pose2D& pose) {
+void PlanViewMapView::setPerception(const core::PerceptionResult& result,
+                                    const core::Pose2D& pose) {
   scene_.robot_pose = pose;
   scene_.candidates = result.candidates;
   setMaps(result.maps);

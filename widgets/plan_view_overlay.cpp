@@ -62,7 +62,8 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
     p.drawLine(line);
     const QPointF at = to_screen.map(QPointF(x, 0));
     if (labelled(x) && at.y() - fm.height() > area.top())
-      haloText(p, QPointF(area.left() + 3, at.y() - 3), QStringLiteral("x %1 m").arg(metres(x)), Qt::white);
+      haloText(p, QPointF(area.left() + 3, at.y() - 3), QStringLiteral("x %1 m").arg(metres(x)),
+               Qt::white);
   }
   for (double y = std::ceil(box.top() / step) * step; y <= box.bottom(); y += step) {
     const QLineF line = to_screen.map(QLineF(box.left(), y, box.right(), y));
@@ -126,7 +127,8 @@ void drawCandidates(QPainter& p, const QTransform& to_screen,
 }
 
 Ellipse sigmaEllipse(const Eigen::Matrix2d& covariance, double sigmas) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 * (covariance + covariance.transpose()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(0.5 *
+                                                          (covariance + covariance.transpose()));
   const Eigen::Vector2d l = es.eigenvalues().cwiseMax(0.0);  // ascending
   const Eigen::Vector2d v = es.eigenvectors().col(1);
   return {sigmas * std::sqrt(l(1)), sigmas * std::sqrt(l(0)), std::atan2(v.y(), v.x())};
@@ -139,7 +141,8 @@ void drawTracks(QPainter& p, const QTransform& to_screen, const PlanViewScene& s
     const QColor colour = trackColor(t.id);
     const bool selected = t.id == scene.selected_track;
     const bool lost = t.state == core::TrackState::Lost;
-    if (auto trail = scene.trails.find(t.id); trail != scene.trails.end() && trail->second.size() > 1) {
+    if (auto trail = scene.trails.find(t.id);
+        trail != scene.trails.end() && trail->second.size() > 1) {
       QPolygonF line;
       for (const auto& o : trail->second) line << to_screen.map(pt(core::odomToBase2D(pose, o)));
       p.setPen(cosmetic(colour, selected ? 2.5 : 1.5));

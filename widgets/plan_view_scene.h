@@ -22,8 +22,8 @@ struct CameraFov {
 };
 
 struct PlanViewScene {
-  core::Pose2D robot_pose;          // odom: turns odom tracks, covariances, trails into base_link
-  double robot_radius = 0.25;       // m, footprint
+  core::Pose2D robot_pose;     // odom: turns odom tracks, covariances, trails into base_link
+  double robot_radius = 0.25;  // m, footprint
   CameraFov fov;
   std::vector<core::Track> tracks;
   std::vector<core::PersonCandidate> candidates;

@@ -29,13 +29,16 @@ class RobotView : public QWidget {
 
   void setSonarMounts(const std::vector<SonarMount>& mounts);
   void setSonarLimits(double max_range, double beam_width);  // m, rad
-  void setRobotRadius(double metres) { radius_ = metres; update(); }
+  void setRobotRadius(double metres) {
+    radius_ = metres;
+    update();
+  }
   const net::RobotState& state() const { return state_; }
   int trailLength() const { return static_cast<int>(trail_.size()); }
   // The drawing of the robot (trail, ring) in widget coordinates, and its scale.
   QRectF plotRect() const;
   QPointF toWidget(double odom_x, double odom_y) const;
-  QString statusText() const;  // skill, behaviours and E-stop as shown
+  QString statusText() const;                     // skill, behaviours and E-stop as shown
   double viewSpan() const { return view_span_; }  // m across the plot
 
   QSize sizeHint() const override { return {420, 420}; }

@@ -21,7 +21,9 @@ bool parseConjunctive(const std::string& text, ConjunctiveRule& out) {
     g.first = words[i];
     i += 2;
     while (i < words.size() && words[i] != "and" && (!end_word || words[i] != end_word)) {
-      if (words[i] == "or" || words[i] == "with" || words[i].find_first_of("()") != std::string::npos) return false;
+      if (words[i] == "or" || words[i] == "with" ||
+          words[i].find_first_of("()") != std::string::npos)
+        return false;
       g.second += (g.second.empty() ? "" : " ") + words[i++];
     }
     return !g.second.empty();
@@ -71,8 +73,9 @@ void RuleTableModel::split() {
   for (const auto& p : parsed) {
     QStringList row;
     for (const QString& v : inputs) {
-      const auto it = std::find_if(p.antecedent.begin(), p.antecedent.end(),
-                                   [&](const auto& g) { return QString::fromStdString(g.first) == v; });
+      const auto it = std::find_if(p.antecedent.begin(), p.antecedent.end(), [&](const auto& g) {
+        return QString::fromStdString(g.first) == v;
+      });
       row << (it == p.antecedent.end() ? QString() : QString::fromStdString(it->second));
     }
     row << QString::fromStdString(p.consequent.second);
@@ -90,7 +93,8 @@ int RuleTableModel::rowCount(const QModelIndex& parent) const {
 }
 
 int RuleTableModel::columnCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : FirstRuleColumn + std::max<int>(1, static_cast<int>(variables_.size()));
+  return parent.isValid() ? 0
+                          : FirstRuleColumn + std::max<int>(1, static_cast<int>(variables_.size()));
 }
 
 QVariant RuleTableModel::ruleCell(int row, int column) const {
@@ -100,7 +104,8 @@ QVariant RuleTableModel::ruleCell(int row, int column) const {
 }
 
 QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
-  if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid)) return {};
+  if (!checkIndex(index, CheckIndexOption::IndexIsValid | CheckIndexOption::ParentIsInvalid))
+    return {};
   const auto& r = rules_[size_t(index.row())];
   const int c = index.column();
   switch (role) {
@@ -112,9 +117,12 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
       if (c == Number) return index.row();
       if (c == Firing) return r.firing;
       return ruleCell(index.row(), c);
-    case Qt::UserRole: return c == Firing ? QVariant(r.firing) : QVariant();
-    case Qt::ToolTipRole: return QString::fromStdString(r.text);
-    case Qt::ForegroundRole: return r.firing <= 0 ? QVariant(QColor(140, 140, 140)) : QVariant();
+    case Qt::UserRole:
+      return c == Firing ? QVariant(r.firing) : QVariant();
+    case Qt::ToolTipRole:
+      return QString::fromStdString(r.text);
+    case Qt::ForegroundRole:
+      return r.firing <= 0 ? QVariant(QColor(140, 140, 140)) : QVariant();
     case Qt::FontRole:
       if (c == columnCount() - 1 && splitIntoVariables()) {
         QFont f;
@@ -122,7 +130,8 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
         return f;
       }
       return {};
-    default: return {};
+    default:
+      return {};
   }
 }
 
@@ -136,7 +145,8 @@ QVariant RuleTableModel::headerData(int section, Qt::Orientation orientation, in
   return variables_.value(k);
 }
 
-void FiringBarDelegate::paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const {
+void FiringBarDelegate::paint(QPainter* p, const QStyleOptionViewItem& option,
+                              const QModelIndex& index) const {
   QStyleOptionViewItem o(option);
   initStyleOption(&o, index);
   o.text.clear();
@@ -151,11 +161,13 @@ void FiringBarDelegate::paint(QPainter* p, const QStyleOptionViewItem& option, c
   p->setBrush(QColor(44, 160, 44, firing > 0 ? 200 : 0));
   p->drawRect(QRectF(cell.left(), cell.top(), cell.width() * firing, cell.height()));
   p->setPen(option.palette.color(QPalette::Text));
-  p->drawText(cell.adjusted(4, 0, -4, 0), Qt::AlignVCenter | Qt::AlignRight, QString::number(firing, 'f', 3));
+  p->drawText(cell.adjusted(4, 0, -4, 0), Qt::AlignVCenter | Qt::AlignRight,
+              QString::number(firing, 'f', 3));
   p->restore();
 }
 
-QSize FiringBarDelegate::sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const {
+QSize FiringBarDelegate::sizeHint(const QStyleOptionViewItem& option,
+                                  const QModelIndex& index) const {
   return QStyledItemDelegate::sizeHint(option, index).expandedTo(QSize(110, 20));
 }
 

@@ -39,14 +39,15 @@ class RuleTableModel : public QAbstractTableModel {
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
-  QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
 
  private:
   void split();  // fills variables_ and cells_ when every rule is a plain conjunction
   QVariant ruleCell(int row, int column) const;
 
   std::vector<core::fuzzy::RuleTrace> rules_;
-  QStringList variables_;          // the antecedent variables, then the output's
+  QStringList variables_;           // the antecedent variables, then the output's
   std::vector<QStringList> cells_;  // per rule: the term of each variable ("" = not used)
 };
 
@@ -55,7 +56,8 @@ class FiringBarDelegate : public QStyledItemDelegate {
   Q_OBJECT
  public:
   using QStyledItemDelegate::QStyledItemDelegate;
-  void paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const override;
+  void paint(QPainter* painter, const QStyleOptionViewItem& option,
+             const QModelIndex& index) const override;
   QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override;
 };
 

@@ -14,11 +14,16 @@ namespace heed::widgets {
 
 const std::vector<SkillSpec>& skillSpecs() {
   static const std::vector<SkillSpec> kSkills = {
-      {"LookForPerson", "Look For Person", false,
-       {{"max_distance", "only people nearer (d_l)", "2.0", "m"}, {"sweep_deg", "PTU sweep ±", "60", "°"}}},
+      {"LookForPerson",
+       "Look For Person",
+       false,
+       {{"max_distance", "only people nearer (d_l)", "2.0", "m"},
+        {"sweep_deg", "PTU sweep ±", "60", "°"}}},
       {"FacePerson", "Face Person", true, {}},
       {"FollowPerson", "Follow Person", true, {{"distance", "keep distance (d_fp)", "0.8", "m"}}},
-      {"Interact", "Interact", true,
+      {"Interact",
+       "Interact",
+       true,
        {{"approach_distance", "face when nearer", "0.8", "m"},
         {"follow_beyond", "follow beyond", "1.0", "m"},
         {"lost_timeout", "look again after lost for", "2.0", "s"}}},
@@ -110,7 +115,8 @@ QWidget* SkillsPanel::makeSkillBox(const SkillSpec& spec) {
 void SkillsPanel::startClicked(const SkillSpec& spec) {
   QMap<QString, QString> params;
   for (const auto& [key, edit] : skills_[spec.name].edits)
-    params[key] = edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
+    params[key] =
+        edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
   if (spec.needs_person) params[QStringLiteral("track_id")] = QString::number(selected_);
   setCommandState(spec.name, CommandState::Pending);
   emit startSkill(spec.name, params);
@@ -150,8 +156,9 @@ void SkillsPanel::updateEnabled() {
   for (const SkillSpec& s : skillSpecs()) {
     QPushButton* b = skills_[s.name].button;
     b->setEnabled(link_up_ && (!s.needs_person || selected_ >= 0));
-    b->setToolTip(!link_up_ ? tr("The link to the robot is down")
-                            : (s.needs_person && selected_ < 0) ? tr("Select a person first") : QString());
+    b->setToolTip(!link_up_                           ? tr("The link to the robot is down")
+                  : (s.needs_person && selected_ < 0) ? tr("Select a person first")
+                                                      : QString());
   }
   stop_->setEnabled(link_up_);
 }
@@ -159,8 +166,9 @@ void SkillsPanel::updateEnabled() {
 void SkillsPanel::setEmergencyStopEngaged(bool engaged) {
   engaged_ = engaged;
   estop_->setText(engaged ? tr("RELEASE EMERGENCY STOP") : tr("EMERGENCY STOP  (Space)"));
-  estop_->setStyleSheet(engaged ? QStringLiteral("QPushButton { background: #e0a000; color: black; }")
-                                : QStringLiteral("QPushButton { background: #d00000; color: white; }"));
+  estop_->setStyleSheet(engaged
+                            ? QStringLiteral("QPushButton { background: #e0a000; color: black; }")
+                            : QStringLiteral("QPushButton { background: #d00000; color: white; }"));
 }
 
 void SkillsPanel::setCommandState(const QString& key, CommandState state, const QString& message) {
@@ -168,10 +176,14 @@ void SkillsPanel::setCommandState(const QString& key, CommandState state, const 
   if (it == states_.end()) return;
   QString text;
   switch (state) {
-    case CommandState::None: break;
-    case CommandState::Pending: text = tr("<span style='color:#666'>pending…</span>"); break;
+    case CommandState::None:
+      break;
+    case CommandState::Pending:
+      text = tr("<span style='color:#666'>pending…</span>");
+      break;
     case CommandState::Ok:
-      text = tr("<span style='color:#070'>ok</span>") + (message.isEmpty() ? QString() : QStringLiteral(": ") + message.toHtmlEscaped());
+      text = tr("<span style='color:#070'>ok</span>") +
+             (message.isEmpty() ? QString() : QStringLiteral(": ") + message.toHtmlEscaped());
       break;
     case CommandState::Refused:
       text = tr("<span style='color:#b00'>refused: %1</span>").arg(message.toHtmlEscaped());

@@ -25,8 +25,8 @@ struct SkillParameter {
   QString key, label, default_value, unit;
 };
 struct SkillSpec {
-  QString name;   // as the robot knows it, e.g. "LookForPerson"
-  QString title;  // the button's text
+  QString name;               // as the robot knows it, e.g. "LookForPerson"
+  QString title;              // the button's text
   bool needs_person = false;  // acts on the selected person (adds track_id)
   std::vector<SkillParameter> parameters;
 };
@@ -51,10 +51,11 @@ class SkillsPanel : public QWidget {
 
  public slots:
   void setLinkUp(bool up);
-  void setSelectedPerson(int track_id);  // -1: none
+  void setSelectedPerson(int track_id);        // -1: none
   void setEmergencyStopEngaged(bool engaged);  // from the robot's state
   // key: a skill name, kStop or kEmergencyStop.
-  void setCommandState(const QString& key, heed::widgets::CommandState state, const QString& message = {});
+  void setCommandState(const QString& key, heed::widgets::CommandState state,
+                       const QString& message = {});
 
  signals:
   void startSkill(const QString& name, const QMap<QString, QString>& params);

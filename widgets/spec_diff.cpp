@@ -12,7 +12,9 @@ int variableCount(const fz::EngineSpec& spec) {
   return static_cast<int>(spec.inputs.size() + spec.outputs.size());
 }
 
-bool isOutput(const fz::EngineSpec& spec, int v) { return v >= static_cast<int>(spec.inputs.size()); }
+bool isOutput(const fz::EngineSpec& spec, int v) {
+  return v >= static_cast<int>(spec.inputs.size());
+}
 
 namespace {
 size_t outIndex(const fz::EngineSpec& spec, int v) { return size_t(v) - spec.inputs.size(); }
@@ -23,11 +25,13 @@ const std::string& variableName(const fz::EngineSpec& spec, int v) {
 }
 
 double variableMinimum(const fz::EngineSpec& spec, int v) {
-  return isOutput(spec, v) ? spec.outputs[outIndex(spec, v)].minimum : spec.inputs[size_t(v)].minimum;
+  return isOutput(spec, v) ? spec.outputs[outIndex(spec, v)].minimum
+                           : spec.inputs[size_t(v)].minimum;
 }
 
 double variableMaximum(const fz::EngineSpec& spec, int v) {
-  return isOutput(spec, v) ? spec.outputs[outIndex(spec, v)].maximum : spec.inputs[size_t(v)].maximum;
+  return isOutput(spec, v) ? spec.outputs[outIndex(spec, v)].maximum
+                           : spec.inputs[size_t(v)].maximum;
 }
 
 const std::vector<fz::Term>& termsOf(const fz::EngineSpec& spec, int v) {
@@ -39,17 +43,19 @@ std::vector<fz::Term>& termsOf(fz::EngineSpec& spec, int v) {
 }
 
 bool sameStructure(const fz::EngineSpec& a, const fz::EngineSpec& b) {
-  if (a.name != b.name || a.inputs.size() != b.inputs.size() || a.outputs.size() != b.outputs.size() ||
-      a.blocks.size() != b.blocks.size())
+  if (a.name != b.name || a.inputs.size() != b.inputs.size() ||
+      a.outputs.size() != b.outputs.size() || a.blocks.size() != b.blocks.size())
     return false;
   for (int v = 0; v < variableCount(a); ++v) {
-    if (variableName(a, v) != variableName(b, v) || variableMinimum(a, v) != variableMinimum(b, v) ||
+    if (variableName(a, v) != variableName(b, v) ||
+        variableMinimum(a, v) != variableMinimum(b, v) ||
         variableMaximum(a, v) != variableMaximum(b, v))
       return false;
     const auto &ta = termsOf(a, v), &tb = termsOf(b, v);
     if (ta.size() != tb.size()) return false;
     for (size_t i = 0; i < ta.size(); ++i)
-      if (ta[i].name != tb[i].name || std::string(ta[i].typeName()) != tb[i].typeName()) return false;
+      if (ta[i].name != tb[i].name || std::string(ta[i].typeName()) != tb[i].typeName())
+        return false;
   }
   for (size_t k = 0; k < a.blocks.size(); ++k) {
     const auto &ra = a.blocks[k].rules, &rb = b.blocks[k].rules;
@@ -75,19 +81,29 @@ std::vector<TermChange> changedTerms(const fz::EngineSpec& from, const fz::Engin
   return out;
 }
 
-bool sameSpec(const fz::EngineSpec& a, const fz::EngineSpec& b) { return fz::exportFll(a) == fz::exportFll(b); }
+bool sameSpec(const fz::EngineSpec& a, const fz::EngineSpec& b) {
+  return fz::exportFll(a) == fz::exportFll(b);
+}
 
 std::vector<QString> parameterNames(const fz::Term& term) {
   const std::string type = term.typeName();
   std::vector<QString> names;
-  if (type == "Triangle") names = {"a", "b", "c"};
-  else if (type == "Trapezoid") names = {"a", "b", "c", "d"};
-  else if (type == "Rectangle" || type == "Ramp") names = {"start", "end"};
-  else if (type == "Gaussian") names = {"mean", "sd"};
-  else if (type == "Bell") names = {"centre", "width", "slope"};
-  else if (type == "Sigmoid") names = {"inflection", "slope"};
+  if (type == "Triangle")
+    names = {"a", "b", "c"};
+  else if (type == "Trapezoid")
+    names = {"a", "b", "c", "d"};
+  else if (type == "Rectangle" || type == "Ramp")
+    names = {"start", "end"};
+  else if (type == "Gaussian")
+    names = {"mean", "sd"};
+  else if (type == "Bell")
+    names = {"centre", "width", "slope"};
+  else if (type == "Sigmoid")
+    names = {"inflection", "slope"};
   const size_t n = term.parameters().size();
-  while (names.size() < n) names.push_back(names.size() + 1 == n ? QStringLiteral("height") : QStringLiteral("p%1").arg(names.size()));
+  while (names.size() < n)
+    names.push_back(names.size() + 1 == n ? QStringLiteral("height")
+                                          : QStringLiteral("p%1").arg(names.size()));
   names.resize(n);
   return names;
 }

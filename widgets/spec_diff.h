@@ -28,7 +28,8 @@ struct TermChange {
 // parameters may differ.
 bool sameStructure(const core::fuzzy::EngineSpec& a, const core::fuzzy::EngineSpec& b);
 // The terms whose parameters differ from `from` to `to` (call only when sameStructure).
-std::vector<TermChange> changedTerms(const core::fuzzy::EngineSpec& from, const core::fuzzy::EngineSpec& to);
+std::vector<TermChange> changedTerms(const core::fuzzy::EngineSpec& from,
+                                     const core::fuzzy::EngineSpec& to);
 bool sameSpec(const core::fuzzy::EngineSpec& a, const core::fuzzy::EngineSpec& b);
 
 // The names of a term type's parameters ("a", "b", … / "mean", "sd" …), height last.

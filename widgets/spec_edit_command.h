@@ -14,9 +14,12 @@ class SpecEditCommand : public QUndoCommand {
  public:
   using Apply = std::function<void(const core::fuzzy::EngineSpec&)>;
   // merge_key: edits with the same non-negative key merge (e.g. variable·term·parameter).
-  SpecEditCommand(core::fuzzy::EngineSpec before, core::fuzzy::EngineSpec after, const QString& text,
-                  Apply apply, int merge_key = -1)
-      : QUndoCommand(text), before_(std::move(before)), after_(std::move(after)), apply_(std::move(apply)),
+  SpecEditCommand(core::fuzzy::EngineSpec before, core::fuzzy::EngineSpec after,
+                  const QString& text, Apply apply, int merge_key = -1)
+      : QUndoCommand(text),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        apply_(std::move(apply)),
         key_(merge_key) {}
 
   void undo() override { apply_(before_); }

@@ -59,7 +59,8 @@ class TestCameraView : public QObject {
     const QImage img = view.grab().toImage();
     // The bar moved inside the box, above its bottom edge: find its top-colour fill.
     int filled = 0;
-    for (int y = 400; y < 480; ++y) filled += QColor(img.pixel(150, y)).name() == QColor(Colormap().highest()).name();
+    for (int y = 400; y < 480; ++y)
+      filled += QColor(img.pixel(150, y)).name() == QColor(Colormap().highest()).name();
     QVERIFY2(filled >= 5, qPrintable(QString::number(filled)));
     // The label sits inside the box's top, in the track colour.
     int label = 0;
@@ -71,12 +72,14 @@ class TestCameraView : public QObject {
     CameraView view;
     view.resize(320, 240);  // the 640×480 image drawn at half size
     view.setImage(cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0)));
-    view.setPerception({}, {person(3, {100, 100, 200, 300}, 0.4), person(5, {150, 150, 50, 100}, 0.8)}, {});
+    view.setPerception(
+        {}, {person(3, {100, 100, 200, 300}, 0.4), person(5, {150, 150, 50, 100}, 0.8)}, {});
     QSignalSpy spy(&view, &CameraView::personSelected);
     QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(60, 60));  // image (120, 120): only #3
     QCOMPARE(spy.count(), 1);
     QCOMPARE(spy.takeFirst().at(0).toInt(), 3);
-    QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(85, 100));  // image (170, 200): #5 is smaller
+    QTest::mouseClick(&view, Qt::LeftButton, {},
+                      QPoint(85, 100));  // image (170, 200): #5 is smaller
     QCOMPARE(spy.takeFirst().at(0).toInt(), 5);
     QCOMPARE(view.selectedPerson(), 5);
     QTest::mouseClick(&view, Qt::LeftButton, {}, QPoint(300, 20));  // nobody there
@@ -97,7 +100,8 @@ class TestCameraView : public QObject {
     // The untracked candidate's box is dashed: bright and dark stretches along its left edge.
     int bright = 0, dark = 0;
     for (int y = 120; y < 340; ++y) (QColor(img.pixel(300, y)).lightness() > 80 ? bright : dark)++;
-    QVERIFY2(bright > 40 && dark > 40, qPrintable(QStringLiteral("%1 bright, %2 dark").arg(bright).arg(dark)));
+    QVERIFY2(bright > 40 && dark > 40,
+             qPrintable(QStringLiteral("%1 bright, %2 dark").arg(bright).arg(dark)));
   }
 };
 

@@ -48,7 +48,8 @@ class TestFuzzyInspector : public QObject {
     QCOMPARE(view.rules()->ruleCount(), 27);
     int firing = 0;
     double strongest = 0;
-    for (const auto& r : near.trace.rules) firing += r.firing > 0, strongest = std::max(strongest, r.firing);
+    for (const auto& r : near.trace.rules)
+      firing += r.firing > 0, strongest = std::max(strongest, r.firing);
     QCOMPARE(view.rules()->activeRules(), firing);
     const QModelIndex top = view.ruleTable()->model()->index(0, RuleTableModel::Firing);
     QCOMPARE(top.data(Qt::UserRole).toDouble(), strongest);
@@ -88,7 +89,8 @@ class TestFuzzyInspector : public QObject {
     const QPointF at = distance->toWidget(2.0, 0.25);  // the dashed line's first dash
     bool red = false;
     for (int dy = -2; dy <= 2 && !red; ++dy) {
-      const QColor c(img.pixel(static_cast<int>(std::lround(at.x())), static_cast<int>(at.y()) + dy));
+      const QColor c(
+          img.pixel(static_cast<int>(std::lround(at.x())), static_cast<int>(at.y()) + dy));
       red = c.red() > 150 && c.green() < 90 && c.blue() < 90;
     }
     QVERIFY(red);
@@ -96,7 +98,8 @@ class TestFuzzyInspector : public QObject {
 
   void conjunctiveRules_getOneColumnPerVariable() {
     ConjunctiveRule r;
-    QVERIFY(parseConjunctive("if Attention is High and Distance is very Low then Interest is VeryHigh", r));
+    QVERIFY(parseConjunctive(
+        "if Attention is High and Distance is very Low then Interest is VeryHigh", r));
     QCOMPARE(r.antecedent.size(), size_t(2));
     QCOMPARE(r.antecedent[1].second, std::string("very Low"));
     QCOMPARE(r.consequent.second, std::string("VeryHigh"));
@@ -106,13 +109,17 @@ class TestFuzzyInspector : public QObject {
     model.setRules(report(1, 1.0, 0.0, 0.9).trace.rules);
     QVERIFY(model.splitIntoVariables());
     QCOMPARE(model.columnCount(), RuleTableModel::FirstRuleColumn + 4);
-    QCOMPARE(model.headerData(RuleTableModel::FirstRuleColumn + 3, Qt::Horizontal).toString(), QStringLiteral("→ Interest"));
+    QCOMPARE(model.headerData(RuleTableModel::FirstRuleColumn + 3, Qt::Horizontal).toString(),
+             QStringLiteral("→ Interest"));
     // interest.fll's rule 2: High attention, Low distance, Center → VeryHigh.
-    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 1).data().toString(), QStringLiteral("Low"));
-    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 3).data().toString(), QStringLiteral("VeryHigh"));
+    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 1).data().toString(),
+             QStringLiteral("Low"));
+    QCOMPARE(model.index(1, RuleTableModel::FirstRuleColumn + 3).data().toString(),
+             QStringLiteral("VeryHigh"));
     model.setRules({{"if A is X or B is Y then C is Z", 0.5}});
     QVERIFY(!model.splitIntoVariables());
-    QCOMPARE(model.index(0, RuleTableModel::FirstRuleColumn).data().toString(), QStringLiteral("if A is X or B is Y then C is Z"));
+    QCOMPARE(model.index(0, RuleTableModel::FirstRuleColumn).data().toString(),
+             QStringLiteral("if A is X or B is Y then C is Z"));
   }
 
   void unconfirmedPerson_saysSo() {
@@ -120,7 +127,8 @@ class TestFuzzyInspector : public QObject {
     view.setSystem(estimator_->system().snapshot()->spec());
     view.setReports(1.0, {report(1, 2.0, 0.0, 0.5)});
     view.selectPerson(9);
-    QVERIFY2(view.summary().contains(QStringLiteral("not a confirmed person")), qPrintable(view.summary()));
+    QVERIFY2(view.summary().contains(QStringLiteral("not a confirmed person")),
+             qPrintable(view.summary()));
     QCOMPARE(view.rules()->ruleCount(), 0);
   }
 

@@ -20,7 +20,8 @@ class TestLinkView : public QObject {
     view.setLinkStatus(link);
     QCOMPARE(view.stateText(), QStringLiteral("connected"));
     heed::net::Stats stats;
-    stats.streams = {{"heed/maps", 15.0, 180000, 900, 3, 1, 2.0, 4.5}, {"heed/image", 30.0, 750000, 1800, 0, 0, 1.0, 2.0}};
+    stats.streams = {{"heed/maps", 15.0, 180000, 900, 3, 1, 2.0, 4.5},
+                     {"heed/image", 30.0, 750000, 1800, 0, 0, 1.0, 2.0}};
     view.setStats(stats);
     QCOMPARE(view.streams()->rowCount(), 2);
     QCOMPARE(view.streams()->item(0, 0)->text(), QStringLiteral("heed/maps"));
@@ -29,7 +30,9 @@ class TestLinkView : public QObject {
     view.setEndToEndLatency(7.5);
     QCOMPARE(view.latencyText(), QStringLiteral("7.5 ms"));
     view.setProtocolVersions(2, heed::net::kProtocolVersion);
-    QVERIFY2(view.versionText().contains(QStringLiteral("Robot speaks protocol v2, this console v1")), qPrintable(view.versionText()));
+    QVERIFY2(
+        view.versionText().contains(QStringLiteral("Robot speaks protocol v2, this console v1")),
+        qPrintable(view.versionText()));
     link.up = false;
     view.setLinkStatus(link);
     QCOMPARE(view.stateText(), QStringLiteral("down"));

@@ -54,7 +54,8 @@ class TestMembershipEditor : public QObject {
     e.setRobotSystem(fll_, 4);
     e.show();
     QVERIFY(QTest::qWaitForWindowExposed(&e));
-    QVERIFY(e.selectTerm(QStringLiteral("Distance"), QStringLiteral("Medium")));  // Triangle 1 2 3.5
+    QVERIFY(
+        e.selectTerm(QStringLiteral("Distance"), QStringLiteral("Medium")));  // Triangle 1 2 3.5
   }
 
  private slots:
@@ -124,7 +125,8 @@ class TestMembershipEditor : public QObject {
     e.apply();
     e.onRefused(QStringLiteral("Distance/Medium: c must lie inside [0, 6]"));
     QVERIFY(e.applyState() == MembershipEditor::ApplyState::Refused);
-    QVERIFY2(e.statusText().contains(QStringLiteral("c must lie inside [0, 6]")), qPrintable(e.statusText()));
+    QVERIFY2(e.statusText().contains(QStringLiteral("c must lie inside [0, 6]")),
+             qPrintable(e.statusText()));
     QVERIFY(e.modified());  // the edit is kept to fix and try again
   }
 
@@ -175,7 +177,8 @@ class TestMembershipEditor : public QObject {
     QVERIFY(!e.importFll(QStringLiteral("Engine: x\nInputVariable: A\n  range: 1 0\n")));
     QVERIFY(!e.statusText().isEmpty());
     QString other = fll_;
-    other.replace(QStringLiteral("term: Medium Triangle 1.000 2.000 3.500"), QStringLiteral("term: Medium Triangle 1.000 2.500 3.500"));
+    other.replace(QStringLiteral("term: Medium Triangle 1.000 2.000 3.500"),
+                  QStringLiteral("term: Medium Triangle 1.000 2.500 3.500"));
     QVERIFY(e.importFll(other));
     QCOMPARE(params(e, "Distance", "Medium")[1], 2.5);
     QVERIFY(e.exportFll().contains(QStringLiteral("Medium Triangle 1.000 2.500 3.500")));

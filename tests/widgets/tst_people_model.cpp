@@ -72,12 +72,14 @@ class TestPeopleModel : public QObject {
   void proxy_sortsInterestAsNumbers() {
     PeopleModel model;
     PeopleView view(&model);
-    model.setPeople({track(1, 1, 0, 0.05), track(2, 1, 0, 0.9), track(3, 1, 0, 0.3), track(4, 1, 0, -1)}, {});
+    model.setPeople(
+        {track(1, 1, 0, 0.05), track(2, 1, 0, 0.9), track(3, 1, 0, 0.3), track(4, 1, 0, -1)}, {});
     QSortFilterProxyModel* proxy = view.proxy();
     view.table()->sortByColumn(PeopleModel::Interest, Qt::DescendingOrder);
     QCOMPARE(proxy->index(0, PeopleModel::Id).data().toString(), QStringLiteral("2"));
     QCOMPARE(proxy->index(1, PeopleModel::Id).data().toString(), QStringLiteral("3"));
-    QCOMPARE(proxy->index(3, PeopleModel::Id).data().toString(), QStringLiteral("4"));  // not evaluated last
+    QCOMPARE(proxy->index(3, PeopleModel::Id).data().toString(),
+             QStringLiteral("4"));  // not evaluated last
   }
 
   void view_selection_emitsPersonSelected_andFollowsOthers() {
@@ -90,10 +92,22 @@ class TestPeopleModel : public QObject {
     QCOMPARE(spy.takeFirst().at(0).toInt(), 1);
     view.selectPerson(2);  // from the camera: no echo
     QCOMPARE(spy.count(), 0);
-    QCOMPARE(view.table()->selectionModel()->selectedRows().front().data(PeopleModel::TrackIdRole).toInt(), 2);
+    QCOMPARE(view.table()
+                 ->selectionModel()
+                 ->selectedRows()
+                 .front()
+                 .data(PeopleModel::TrackIdRole)
+                 .toInt(),
+             2);
     // A new frame that reorders the rows keeps #2 selected.
     model.setPeople({track(1, 1, 0, 0.95), track(2, 1, 0, 0.1)}, {});
-    QCOMPARE(view.table()->selectionModel()->selectedRows().front().data(PeopleModel::TrackIdRole).toInt(), 2);
+    QCOMPARE(view.table()
+                 ->selectionModel()
+                 ->selectedRows()
+                 .front()
+                 .data(PeopleModel::TrackIdRole)
+                 .toInt(),
+             2);
     QCOMPARE(spy.count(), 0);
   }
 };

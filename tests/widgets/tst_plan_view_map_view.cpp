@@ -82,11 +82,14 @@ class TestPlanViewMapView : public QObject {
     QVERIFY(bar->isVisible());
     QCOMPARE(bar->label(), QStringLiteral("likelihood (unitless)"));
     QCOMPARE(f.view.panel(MapKind::Height)->colorBar()->label(), QStringLiteral("height (m)"));
-    QCOMPARE(f.view.panel(MapKind::Occupancy)->colorBar()->label(), QStringLiteral("occupancy (m²)"));
+    QCOMPARE(f.view.panel(MapKind::Occupancy)->colorBar()->label(),
+             QStringLiteral("occupancy (m²)"));
     const QImage img = bar->grab().toImage();
     const QRect g = bar->gradientRect();
-    QCOMPARE(QColor(img.pixel(g.center().x(), g.top() + 1)).name(), QColor(bar->colormap().highest()).name());
-    QCOMPARE(QColor(img.pixel(g.center().x(), g.bottom() - 1)).name(), QColor(bar->colormap().lowest()).name());
+    QCOMPARE(QColor(img.pixel(g.center().x(), g.top() + 1)).name(),
+             QColor(bar->colormap().highest()).name());
+    QCOMPARE(QColor(img.pixel(g.center().x(), g.bottom() - 1)).name(),
+             QColor(bar->colormap().lowest()).name());
   }
 
   void occupancyAutoRange_spansZeroToTheMaximum() {

@@ -15,7 +15,8 @@ class TestRobotView : public QObject {
     s.sonar.assign(16, 5.0);
     s.sonar[3] = 0.3;  // the front sonar at +10°: something close ahead
     s.active_skill = "FollowPerson";
-    s.behaviours = {{"FixatePoint", "running"}, {"ApproachTarget", "running"}, {"InspectAround", "idle"}};
+    s.behaviours = {
+        {"FixatePoint", "running"}, {"ApproachTarget", "running"}, {"InspectAround", "idle"}};
     return s;
   }
 
@@ -32,10 +33,12 @@ class TestRobotView : public QObject {
     view.resize(700, 450);
     view.setState(state());
     const QImage img = view.grab().toImage();
-    // Ahead of the robot by 0.3 m + its mount (0.27 m) lies the near return's wedge tip; half-way is inside it.
+    // Ahead of the robot by 0.3 m + its mount (0.27 m) lies the near return's wedge tip; half-way
+    // is inside it.
     const auto mount = pioneerSonarRing()[3];
     const double a = mount.angle;
-    const QPointF inside = view.toWidget(1.0 + mount.x + 0.2 * std::cos(a), 2.0 + mount.y + 0.2 * std::sin(a));
+    const QPointF inside =
+        view.toWidget(1.0 + mount.x + 0.2 * std::cos(a), 2.0 + mount.y + 0.2 * std::sin(a));
     const QColor c(img.pixel(inside.toPoint()));
     QVERIFY2(c.red() > c.green() + 40 && c.red() > c.blue() + 40, qPrintable(c.name()));
     QVERIFY(view.statusText().contains(QStringLiteral("Skill: FollowPerson")));
@@ -51,14 +54,16 @@ class TestRobotView : public QObject {
     QVERIFY(view.statusText().startsWith(QStringLiteral("EMERGENCY STOP ENGAGED")));
     const QImage img = view.grab().toImage();
     const QRectF plot = view.plotRect();
-    const QColor banner(img.pixel(static_cast<int>(plot.left() + 14), static_cast<int>(plot.top() + 14)));
+    const QColor banner(
+        img.pixel(static_cast<int>(plot.left() + 14), static_cast<int>(plot.top() + 14)));
     QVERIFY2(banner.red() > 180 && banner.green() < 40, qPrintable(banner.name()));
   }
 
   void wheel_zoomsWithinLimits() {
     RobotView view;
     const double before = view.viewSpan();
-    QWheelEvent in(QPointF(50, 50), QPointF(50, 50), {}, QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QWheelEvent in(QPointF(50, 50), QPointF(50, 50), {}, QPoint(0, 240), Qt::NoButton,
+                   Qt::NoModifier, Qt::NoScrollPhase, false);
     QCoreApplication::sendEvent(&view, &in);
     QVERIFY(view.viewSpan() < before);
     for (int i = 0; i < 50; ++i) QCoreApplication::sendEvent(&view, &in);

@@ -23,11 +23,13 @@ class TestSkillsPanel : public QObject {
     SkillsPanel panel;
     panel.setSelectedPerson(3);
     panel.setLinkUp(false);
-    for (const SkillSpec& s : skillSpecs()) QVERIFY2(!panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    for (const SkillSpec& s : skillSpecs())
+      QVERIFY2(!panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
     QVERIFY(!panel.stopButton()->isEnabled());
     QVERIFY(panel.emergencyButton()->isEnabled());
     panel.setLinkUp(true);
-    for (const SkillSpec& s : skillSpecs()) QVERIFY2(panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    for (const SkillSpec& s : skillSpecs())
+      QVERIFY2(panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
     QVERIFY(panel.stopButton()->isEnabled());
   }
 
@@ -53,7 +55,8 @@ class TestSkillsPanel : public QObject {
     QVERIFY(!panel.skillButton(QStringLiteral("FollowPerson"))->isEnabled());
     panel.setSelectedPerson(12);
     QSignalSpy spy(&panel, &SkillsPanel::startSkill);
-    panel.parameterEdit(QStringLiteral("FollowPerson"), QStringLiteral("distance"))->setText(QStringLiteral("1.2"));
+    panel.parameterEdit(QStringLiteral("FollowPerson"), QStringLiteral("distance"))
+        ->setText(QStringLiteral("1.2"));
     QTest::mouseClick(panel.skillButton(QStringLiteral("FollowPerson")), Qt::LeftButton);
     const auto params = spy.takeFirst().at(1).value<Params>();
     QCOMPARE(params.value(QStringLiteral("track_id")), QStringLiteral("12"));
@@ -62,8 +65,10 @@ class TestSkillsPanel : public QObject {
 
   void commandStates_showOkAndTheRefusalMessage() {
     SkillsPanel panel;
-    panel.setCommandState(QStringLiteral("FacePerson"), CommandState::Refused, QStringLiteral("no track 12"));
-    QVERIFY(panel.commandText(QStringLiteral("FacePerson")).contains(QStringLiteral("refused: no track 12")));
+    panel.setCommandState(QStringLiteral("FacePerson"), CommandState::Refused,
+                          QStringLiteral("no track 12"));
+    QVERIFY(panel.commandText(QStringLiteral("FacePerson"))
+                .contains(QStringLiteral("refused: no track 12")));
     panel.setCommandState(SkillsPanel::kStop, CommandState::Ok);
     QVERIFY(panel.commandText(SkillsPanel::kStop).contains(QStringLiteral("ok")));
   }
@@ -97,7 +102,8 @@ class TestSkillsPanel : public QObject {
     SkillsPanel panel;
     panel.show();
     QVERIFY(QTest::qWaitForWindowActive(&panel));
-    QLineEdit* edit = panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("max_distance"));
+    QLineEdit* edit =
+        panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("max_distance"));
     edit->setFocus();
     edit->setValidator(nullptr);  // the number validator would refuse the space
     edit->setCursorPosition(edit->text().size());

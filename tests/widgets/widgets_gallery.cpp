@@ -41,7 +41,8 @@ bool loadFivePeople(core::SensorFrame& f) {
   f.color = cv::imread(dir + "color.png", cv::IMREAD_COLOR);
   f.depth = cv::imread(dir + "depth.png", cv::IMREAD_UNCHANGED);
   const cv::FileNode k = fs["intrinsics"];
-  f.rgbd.intrinsics = {double(k["fx"]), double(k["fy"]), double(k["cx"]), double(k["cy"]), int(k["width"]), int(k["height"])};
+  f.rgbd.intrinsics = {double(k["fx"]), double(k["fy"]), double(k["cx"]),
+                       double(k["cy"]), int(k["width"]), int(k["height"])};
   f.rgbd.depth_scale = double(k["depth_scale"]);
   std::vector<double> plane;
   fs["ground_plane"]["coefficients"] >> plane;
@@ -57,16 +58,20 @@ void save(QWidget& w, const QString& dir, const QString& name, QSize size) {
   w.show();
   QApplication::processEvents();
   if (w.size() != size)
-    std::fprintf(stderr, "%s: %dx%d instead of %dx%d (minimum %dx%d)\n", qPrintable(name), w.width(), w.height(),
-                 size.width(), size.height(), w.minimumSizeHint().width(), w.minimumSizeHint().height());
+    std::fprintf(stderr, "%s: %dx%d instead of %dx%d (minimum %dx%d)\n", qPrintable(name),
+                 w.width(), w.height(), size.width(), size.height(), w.minimumSizeHint().width(),
+                 w.minimumSizeHint().height());
   const QString path = QDir(dir).filePath(name + QStringLiteral(".png"));
-  if (!w.grab().save(path)) std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
-  else std::printf("%s\n", qPrintable(path));
+  if (!w.grab().save(path))
+    std::fprintf(stderr, "cannot write %s\n", qPrintable(path));
+  else
+    std::printf("%s\n", qPrintable(path));
 }
 
 // The frame through the pipeline a few times (tracks with a covariance), the people then
 // confirmed with hand-set attention and their interest evaluated.
-bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator, core::PerceptionResult& result) {
+bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator,
+              core::PerceptionResult& result) {
   core::PerceptionOptions options;
   options.plan_view.grid.x_max = 10.0;
   options.plan_view.z_max = 10.0;
@@ -74,7 +79,8 @@ bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator
   if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.message().c_str()), false;
   for (int i = 0; i < 8; ++i) {  // a few frames, so that tracks exist and have a covariance
     frame.stamp = 0.1 * i;
-    if (auto s = pipeline->process(frame, result); !s.ok()) return std::fprintf(stderr, "%s\n", s.message().c_str()), false;
+    if (auto s = pipeline->process(frame, result); !s.ok())
+      return std::fprintf(stderr, "%s\n", s.message().c_str()), false;
   }
   result.maps.occupancy = result.maps.occupancy.clone();
   result.maps.height = result.maps.height.clone();
@@ -90,10 +96,12 @@ bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator
   return true;
 }
 
-void renderMaps(const core::SensorFrame& frame, const core::PerceptionResult& result, int selected, const QString& out) {
-  for (auto [display, name, size] : {std::tuple{widgets::MapDisplay::SideBySide, "plan_view_side_by_side", QSize(1500, 620)},
-                                      std::tuple{widgets::MapDisplay::Likelihood, "plan_view_likelihood", QSize(760, 820)},
-                                      std::tuple{widgets::MapDisplay::Occupancy, "plan_view_occupancy", QSize(760, 820)}}) {
+void renderMaps(const core::SensorFrame& frame, const core::PerceptionResult& result, int selected,
+                const QString& out) {
+  for (auto [display, name, size] :
+       {std::tuple{widgets::MapDisplay::SideBySide, "plan_view_side_by_side", QSize(1500, 620)},
+        std::tuple{widgets::MapDisplay::Likelihood, "plan_view_likelihood", QSize(760, 820)},
+        std::tuple{widgets::MapDisplay::Occupancy, "plan_view_occupancy", QSize(760, 820)}}) {
     widgets::PlanViewMapView plan;
     widgets::CameraFov fov;
     fov.known = true;
@@ -105,10 +113,10 @@ void renderMaps(const core::SensorFrame& frame, const core::PerceptionResult& re
     plan.setDisplay(display);
     save(plan, out, QString::fromLatin1(name), size);
   }
-
 }
 
-void renderPeople(const core::SensorFrame& frame, const core::PerceptionResult& result, int selected, const QString& out) {
+void renderPeople(const core::SensorFrame& frame, const core::PerceptionResult& result,
+                  int selected, const QString& out) {
   widgets::CameraView camera;
   camera.setImage(frame.color);
   camera.setResult(result);
@@ -120,16 +128,16 @@ void renderPeople(const core::SensorFrame& frame, const core::PerceptionResult& 
   widgets::PeopleView people(&people_model);
   people.selectPerson(selected);
   save(people, out, QStringLiteral("people_view"), {720, 320});
-
 }
 
-void renderFuzzy(const core::InterestEstimator& estimator, const core::PerceptionResult& result, int selected,
-                 const QString& out) {
+void renderFuzzy(const core::InterestEstimator& estimator, const core::PerceptionResult& result,
+                 int selected, const QString& out) {
   widgets::FuzzyInspector inspector;
   inspector.setSystem(estimator.system().snapshot()->spec());
   for (int t = 0; t < 40; ++t) {  // some history: interest drifting as people move
     auto reports = result.interest;
-    for (auto& r : reports) r.interest = std::clamp(r.interest + 0.1 * std::sin(0.2 * t + r.track_id), 0.0, 1.0);
+    for (auto& r : reports)
+      r.interest = std::clamp(r.interest + 0.1 * std::sin(0.2 * t + r.track_id), 0.0, 1.0);
     inspector.setReports(0.5 * t, reports);
   }
   inspector.setReports(20.0, result.interest);
@@ -143,12 +151,12 @@ void renderFuzzy(const core::InterestEstimator& estimator, const core::Perceptio
   if (!result.interest.empty()) editor.setPersonInputs(result.interest.front());
   save(editor, out, QStringLiteral("membership_editor"), {820, 560});
   auto spec = editor.workingSpec();
-  editor.importFll(QString::fromStdString(fll.value()).replace(QStringLiteral("Medium Triangle 1.000 2.000 3.500"),
-                                                              QStringLiteral("Medium Triangle 1.000 2.600 3.500")));
+  editor.importFll(QString::fromStdString(fll.value())
+                       .replace(QStringLiteral("Medium Triangle 1.000 2.000 3.500"),
+                                QStringLiteral("Medium Triangle 1.000 2.600 3.500")));
   editor.apply();
   editor.onRefused(QStringLiteral("Distance/Medium: refused while a skill uses the system"));
   save(editor, out, QStringLiteral("membership_editor_refused"), {820, 560});
-
 }
 
 void renderRobot(int selected, const QString& out) {
@@ -157,7 +165,9 @@ void renderRobot(int selected, const QString& out) {
   state.sonar = {2.1, 1.4, 0.9, 0.45, 3.2, 5.0, 5.0, 1.1, 0.8, 5.0, 5.0, 5.0, 4.1, 5.0, 2.2, 1.9};
   state.ptu = {0.35, -0.1};
   state.active_skill = "FollowPerson";
-  state.behaviours = {{"PDetectorTracker", "running"}, {"FixatePoint", "running"}, {"ApproachTarget", "running"},
+  state.behaviours = {{"PDetectorTracker", "running"},
+                      {"FixatePoint", "running"},
+                      {"ApproachTarget", "running"},
                       {"InspectAround", "idle"}};
   for (int i = 0; i <= 60; ++i) {
     state.pose = {0.05 * i, 0.6 * std::sin(0.05 * i), std::atan(0.6 * std::cos(0.05 * i))};
@@ -173,12 +183,12 @@ void renderRobot(int selected, const QString& out) {
   skills.setLinkUp(true);
   skills.setSelectedPerson(selected);
   skills.setCommandState(QStringLiteral("LookForPerson"), widgets::CommandState::Ok);
-  skills.setCommandState(QStringLiteral("FollowPerson"), widgets::CommandState::Refused, QStringLiteral("track 9 is not confirmed"));
+  skills.setCommandState(QStringLiteral("FollowPerson"), widgets::CommandState::Refused,
+                         QStringLiteral("track 9 is not confirmed"));
   skills.setCommandState(QStringLiteral("FacePerson"), widgets::CommandState::Pending);
   save(skills, out, QStringLiteral("skills_panel"), {420, 640});
   skills.setLinkUp(false);
   save(skills, out, QStringLiteral("skills_panel_link_down"), {420, 640});
-
 }
 
 void renderLink(const QString& out) {
@@ -193,18 +203,20 @@ void renderLink(const QString& out) {
   link.setEndToEndLatency(6.4);
   net::Stats stats;
   stats.perception_rate = 25.3, stats.perception_p50 = 38.8, stats.perception_p95 = 46.0;
-  stats.streams = {{"heed/image", 30.0, 750000, 7200, 0, 0, 1.1, 2.3}, {"heed/maps", 15.0, 175000, 3600, 12, 2, 2.0, 4.9},
-                   {"heed/perception", 30.0, 240000, 7200, 0, 0, 0.9, 1.8}, {"heed/robot_state", 10.0, 4000, 2400, 0, 0, 0.5, 1.0}};
+  stats.streams = {{"heed/image", 30.0, 750000, 7200, 0, 0, 1.1, 2.3},
+                   {"heed/maps", 15.0, 175000, 3600, 12, 2, 2.0, 4.9},
+                   {"heed/perception", 30.0, 240000, 7200, 0, 0, 0.9, 1.8},
+                   {"heed/robot_state", 10.0, 4000, 2400, 0, 0, 0.5, 1.0}};
   link.setStats(stats);
   link.setProtocolVersions(2, net::kProtocolVersion);
   save(link, out, QStringLiteral("link_view"), {760, 420});
 }
 
-
 // The simulator's interest scenario, run for a few seconds through the pipeline; the views
 // are fed every frame as the console would (trails, history), then saved.
 bool renderSimulation(const QString& out) {
-  auto world = robot::sim::SimWorld::load(std::string(HEED_SOURCE_DIR) + "/resources/scenarios/interest.scn", {}, 606);
+  auto world = robot::sim::SimWorld::load(
+      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/interest.scn", {}, 606);
   if (!world.ok()) return std::fprintf(stderr, "%s\n", world.message().c_str()), false;
   robot::sim::SimWorld& w = **world;
   core::PerceptionOptions o;
@@ -226,7 +238,8 @@ bool renderSimulation(const QString& out) {
     w.step(dt);
     auto frame = w.render();
     if (!frame.ok()) return std::fprintf(stderr, "%s\n", frame.message().c_str()), false;
-    if (auto st = pipeline->process(frame->frame, result); !st.ok()) return std::fprintf(stderr, "%s\n", st.message().c_str()), false;
+    if (auto st = pipeline->process(frame->frame, result); !st.ok())
+      return std::fprintf(stderr, "%s\n", st.message().c_str()), false;
     widgets::CameraFov fov;
     fov.known = true;
     fov.heading = frame->frame.ptu.pan;
