@@ -4,7 +4,8 @@
 // Smith, 2015), as 0xRRGGBB.
 namespace heed::widgets::detail {
 
-// clang-format off: eight entries a line, as the tables are usually printed
+// Eight entries a line, as the tables are usually printed.
+// clang-format off
 extern const std::array<std::uint32_t, 256> kViridis = {
     0x440154, 0x440256, 0x450457, 0x450559, 0x46075a, 0x46085c, 0x460a5d, 0x460b5e,
     0x470d60, 0x470e61, 0x471063, 0x471164, 0x471365, 0x481467, 0x481668, 0x481769,
