@@ -171,6 +171,26 @@ void SkillsPanel::setEmergencyStopEngaged(bool engaged) {
                             : QStringLiteral("QPushButton { background: #d00000; color: white; }"));
 }
 
+void SkillsPanel::showNotice(const net::CommandNotice& notice) {
+  const QStringList words =
+      QString::fromStdString(notice.command).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+  if (words.isEmpty()) return;
+  QString key;
+  if (words[0] == QLatin1String("StartSkill") && words.size() > 1)
+    key = words[1];
+  else if (words[0] == QLatin1String("StopSkill"))
+    key = QString::fromLatin1(kStop);
+  else if (words[0] == QLatin1String("EmergencyStop"))
+    key = QString::fromLatin1(kEmergencyStop);
+  else
+    return;
+  QString message = QString::fromStdString(notice.message);
+  const QString client = QString::fromStdString(notice.client);
+  if (!client.isEmpty() && client != client_)
+    message = message.isEmpty() ? tr("by %1").arg(client) : tr("%1 (by %2)").arg(message, client);
+  setCommandState(key, notice.code == 0 ? CommandState::Ok : CommandState::Refused, message);
+}
+
 void SkillsPanel::setCommandState(const QString& key, CommandState state, const QString& message) {
   const auto it = states_.find(key);
   if (it == states_.end()) return;

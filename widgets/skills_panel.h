@@ -12,6 +12,8 @@
 #include <QString>
 #include <QWidget>
 
+#include "net/telemetry_messages.h"
+
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -54,6 +56,11 @@ class SkillsPanel : public QWidget {
   void setSelectedPerson(int track_id);        // -1: none
   void setEmergencyStopEngaged(bool engaged);  // from the robot's state
   // key: a skill name, kStop or kEmergencyStop.
+  // How a command ended, as the robot tells every console ("StartSkill LookForPerson",
+  // "StopSkill", "EmergencyStop engage" …): shown beside that command, with the issuing
+  // console's name when it was another one. Other commands are ignored.
+  void showNotice(const heed::net::CommandNotice& notice);
+  void setClientName(const QString& name) { client_ = name; }
   void setCommandState(const QString& key, heed::widgets::CommandState state,
                        const QString& message = {});
 
@@ -82,6 +89,7 @@ class SkillsPanel : public QWidget {
   bool link_up_ = false;
   bool engaged_ = false;
   int selected_ = -1;
+  QString client_ = QStringLiteral("console");  // this console's name on the command link
 };
 
 }  // namespace heed::widgets

@@ -73,6 +73,30 @@ class TestSkillsPanel : public QObject {
     QVERIFY(panel.commandText(SkillsPanel::kStop).contains(QStringLiteral("ok")));
   }
 
+  void notices_showHowCommandsEnded_andWhoSentThem() {
+    SkillsPanel panel;
+    panel.setClientName(QStringLiteral("console-a"));
+    heed::net::CommandNotice n;
+    n.client = "console-a";
+    n.command = "StartSkill LookForPerson";
+    panel.showNotice(n);
+    QVERIFY(panel.commandText(QStringLiteral("LookForPerson")).contains(QStringLiteral("ok")));
+    n.client = "console-b";
+    n.command = "EmergencyStop engage";
+    panel.showNotice(n);
+    QVERIFY2(
+        panel.commandText(SkillsPanel::kEmergencyStop).contains(QStringLiteral("by console-b")),
+        qPrintable(panel.commandText(SkillsPanel::kEmergencyStop)));
+    n.command = "StartSkill FollowPerson";
+    n.code = 3;
+    n.message = "no track 4";
+    panel.showNotice(n);
+    QVERIFY(panel.commandText(QStringLiteral("FollowPerson"))
+                .contains(QStringLiteral("refused: no track 4 (by console-b)")));
+    n.command = "SetParameter a = b";  // not a panel command
+    panel.showNotice(n);
+  }
+
   void emergencyButton_engagesThenReleases() {
     SkillsPanel panel;
     QSignalSpy spy(&panel, &SkillsPanel::emergencyStop);
