@@ -8,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include "widgets/map_panel.h"
@@ -38,12 +39,13 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
     const char* text;
     bool PlanViewLayers::*member;
   };
-  for (const Toggle& t :
-       {Toggle{"grid", &PlanViewLayers::grid}, Toggle{"field of view", &PlanViewLayers::fov},
-        Toggle{"candidates", &PlanViewLayers::candidates},
-        Toggle{"tracks", &PlanViewLayers::tracks}}) {
+  for (const Toggle& t : {Toggle{QT_TR_NOOP("grid"), &PlanViewLayers::grid},
+                          Toggle{QT_TR_NOOP("field of view"), &PlanViewLayers::fov},
+                          Toggle{QT_TR_NOOP("candidates"), &PlanViewLayers::candidates},
+                          Toggle{QT_TR_NOOP("tracks"), &PlanViewLayers::tracks}}) {
     auto* box = new QCheckBox(tr(t.text), this);
     box->setChecked(defaults.*t.member);
+    toggles_.emplace_back(box, t.member);
     connect(box, &QCheckBox::toggled, this, [this, member = t.member](bool on) {
       PlanViewLayers layers = layers_;
       layers.*member = on;
@@ -162,6 +164,10 @@ void PlanViewMapView::selectPerson(int track_id) {
 
 void PlanViewMapView::setLayers(const PlanViewLayers& layers) {
   layers_ = layers;
+  for (auto& [box, member] : toggles_) {
+    const QSignalBlocker block(box);
+    box->setChecked(layers.*member);
+  }
   for (MapPanel* p : panels_) p->canvas()->setLayers(layers);
 }
 

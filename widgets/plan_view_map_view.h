@@ -13,6 +13,7 @@
 #include "widgets/plan_view_canvas.h"
 #include "widgets/plan_view_scene.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 
@@ -62,6 +63,7 @@ class PlanViewMapView : public QWidget {
   QLabel* status_;
   PlanViewScene scene_;
   PlanViewLayers layers_;
+  std::vector<std::pair<QCheckBox*, bool PlanViewLayers::*>> toggles_;
   int trail_length_ = 150;  // points per track (~10 s at 15 Hz)
 };
 
