@@ -401,7 +401,8 @@ void MembershipEditor::setStatus(ApplyState state, const QString& text) {
 
 void MembershipEditor::apply() {
   if (!modified() || robot_version_ < 0) return;
-  const std::string system = spec_.name;
+  // The robot knows the system by its own name, whatever an imported file calls itself.
+  const std::string system = robot_spec_.name.empty() ? spec_.name : robot_spec_.name;
   if (sameStructure(robot_spec_, spec_)) {
     const auto changes = changedTerms(robot_spec_, spec_);
     QStringList names;

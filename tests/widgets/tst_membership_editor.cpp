@@ -18,6 +18,7 @@ using namespace heed::core;
 namespace fz = heed::core::fuzzy;
 
 Q_DECLARE_METATYPE(heed::net::SetTerm)
+Q_DECLARE_METATYPE(heed::net::SetFuzzySystem)
 
 namespace {
 QString interestFll() {
@@ -61,6 +62,7 @@ class TestMembershipEditor : public QObject {
  private slots:
   void initTestCase() {
     qRegisterMetaType<heed::net::SetTerm>();
+    qRegisterMetaType<heed::net::SetFuzzySystem>();
     fll_ = interestFll();
     QVERIFY(!fll_.isEmpty());
   }
@@ -182,6 +184,26 @@ class TestMembershipEditor : public QObject {
     QVERIFY(e.importFll(other));
     QCOMPARE(params(e, "Distance", "Medium")[1], 2.5);
     QVERIFY(e.exportFll().contains(QStringLiteral("Medium Triangle 1.000 2.500 3.500")));
+  }
+
+  void importedSystemWithMoreChanges_isSentWhole_underTheRobotsName() {
+    MembershipEditor e;
+    setUp(e);
+    QString other = fll_;
+    other.replace(QStringLiteral("Engine: interest"), QStringLiteral("Engine: tuned"));
+    other.replace(QStringLiteral("then Interest is VeryHigh"),
+                  QStringLiteral("then Interest is High"));
+    QVERIFY(e.importFll(other));
+    QSignalSpy terms(&e, &MembershipEditor::applyRequested);
+    QSignalSpy whole(&e, &MembershipEditor::applySystemRequested);
+    e.apply();
+    QCOMPARE(terms.count(), 0);
+    QCOMPARE(whole.count(), 1);
+    const auto sent = whole.takeFirst().at(0).value<heed::net::SetFuzzySystem>();
+    QCOMPARE(sent.system, std::string("interest"));
+    QVERIFY(QString::fromStdString(sent.fll).contains(QStringLiteral("Engine: tuned")));
+    e.onApplied(9);
+    QVERIFY(e.statusText().contains(QStringLiteral("version 9")));
   }
 };
 
