@@ -44,8 +44,7 @@ class FiringFilter : public QSortFilterProxyModel {
 
 FuzzyInspector::FuzzyInspector(QWidget* parent)
     : QWidget(parent),
-      units_{{QStringLiteral("Distance"), QStringLiteral("m")},
-             {QStringLiteral("Angle"), QStringLiteral("°, + = left")}},
+      units_(interestUnits()),
       title_(new QLabel(this)),
       share_(new QLabel(this)),
       input_box_(new QVBoxLayout),

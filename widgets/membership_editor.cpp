@@ -199,6 +199,8 @@ void MembershipEditor::showTerm(int v, int t) {
   plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v),
                      variableMaximum(spec_, v), ts);
   plot_->setSelectedTerm(t);
+  const auto unit = interestUnits().find(QString::fromStdString(variableName(spec_, v)));
+  plot_->setUnit(unit == interestUnits().end() ? QString() : unit->second);
   plot_->setInput(std::nullopt);
   for (const auto& [name, value] : inputs_)
     if (name == variableName(spec_, v)) plot_->setInput(value);

@@ -25,6 +25,13 @@ QColor termColor(int index) {
   return kColours[((index % n) + n) % n];
 }
 
+const std::map<QString, QString>& interestUnits() {
+  static const std::map<QString, QString> kUnits = {
+      {QStringLiteral("Distance"), QStringLiteral("m")},
+      {QStringLiteral("Angle"), QStringLiteral("°, + = left")}};
+  return kUnits;
+}
+
 QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum, int samples) {
   std::vector<double> xs;
   for (int i = 0; i <= samples; ++i) xs.push_back(minimum + (maximum - minimum) * i / samples);

@@ -5,6 +5,7 @@
 // dragging one moves it along the axis, never past its neighbours or the range (see
 // term_vertices.h); a drag reports live (termDragged) and once on release (termEdited).
 // GUI thread only.
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -79,5 +80,7 @@ class MembershipPlot : public QWidget {
 QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum,
                     int samples = 240);
 QColor termColor(int index);
+// Units of interest.fll's variables for the axes ("m" for Distance …); FLL carries none.
+const std::map<QString, QString>& interestUnits();
 
 }  // namespace heed::widgets
