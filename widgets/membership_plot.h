@@ -5,6 +5,7 @@
 // dragging one moves it along the axis, never past its neighbours or the range (see
 // term_vertices.h); a drag reports live (termDragged) and once on release (termEdited).
 // GUI thread only.
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -22,10 +23,16 @@ class MembershipPlot : public QWidget {
   void setVariable(const QString& name, double minimum, double maximum,
                    const std::vector<core::fuzzy::Term>& terms);
   void setTerms(const std::vector<core::fuzzy::Term>& terms);  // same variable, new shapes
-  void setUnit(const QString& unit) { unit_ = unit; update(); }
+  void setUnit(const QString& unit) {
+    unit_ = unit;
+    update();
+  }
   void setInput(std::optional<double> value);  // nullopt: no input line
   void setEditable(bool editable);
   void setSelectedTerm(int index);
+  // Shapes to compare against (e.g. the robot's, while editing), drawn dashed grey for the
+  // terms whose shape differs; empty: none.
+  void setReferenceTerms(const std::vector<core::fuzzy::Term>& terms);
   int selectedTerm() const { return selected_; }
   const std::vector<core::fuzzy::Term>& terms() const { return terms_; }
 
@@ -52,6 +59,7 @@ class MembershipPlot : public QWidget {
  private:
   void drawAxes(QPainter& p) const;
   void drawTerm(QPainter& p, int index) const;
+  void drawReference(QPainter& p) const;
   void drawInput(QPainter& p) const;
   void drawHandles(QPainter& p) const;
   int termAt(const QPointF& at) const;
@@ -59,6 +67,7 @@ class MembershipPlot : public QWidget {
   QString name_, unit_;
   double minimum_ = 0, maximum_ = 1;
   std::vector<core::fuzzy::Term> terms_;
+  std::vector<core::fuzzy::Term> reference_;
   std::optional<double> input_;
   bool editable_ = false;
   int selected_ = -1;
@@ -68,7 +77,10 @@ class MembershipPlot : public QWidget {
 
 // A term's membership as a polyline over [minimum, maximum] in value / degree coordinates
 // (exact corners for piecewise-linear shapes).
-QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum, int samples = 240);
+QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum,
+                    int samples = 240);
 QColor termColor(int index);
+// Units of interest.fll's variables for the axes ("m" for Distance …); FLL carries none.
+const std::map<QString, QString>& interestUnits();
 
 }  // namespace heed::widgets

@@ -23,6 +23,10 @@ void PlanViewCanvas::setMaps(const core::PlanViewMaps& maps) {
   maps_ = maps;
   rebuildImage();
   if (!fitted_) fitToMap();
+  if (hovering_) {  // a still cursor reads the new frame's value
+    hover_ = readout(hover_at_);
+    emit hovered(hover_);
+  }
   update();
 }
 
@@ -43,8 +47,15 @@ void PlanViewCanvas::setLayers(const PlanViewLayers& layers) {
 }
 
 void PlanViewCanvas::rebuildImage() {
-  const cv::Mat& m = mapOf(maps_, kind_);
+  // The range now (the colour bar shows it), the colours when next painted: a hidden panel
+  // costs one pass over its map per frame, not a colorized image.
   range_ = displayRange(maps_, kind_, style_);
+  image_dirty_ = true;
+}
+
+void PlanViewCanvas::colorizeMap() {
+  image_dirty_ = false;
+  const cv::Mat& m = mapOf(maps_, kind_);
   if (m.empty() || m.type() != CV_32FC1) {
     image_ = {};
     return;
@@ -73,7 +84,7 @@ void PlanViewCanvas::fitToMap() {
       const double x = c * mx - s * my, y = s * mx + c * my;
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
-  x0 -= 0.4, y0 -= 0.2, y1 += 0.2, x1 += 0.2;  // room for the robot and the labels
+  x0 -= 0.7, y0 -= 0.2, y1 += 0.2, x1 += 0.3;  // room for the robot and the labels
   const double sx = width() / std::max(0.1, y1 - y0), sy = height() / std::max(0.1, x1 - x0);
   scale_ = std::clamp(std::min(sx, sy), 2.0, 4000.0);
   centre_ = {(x0 + x1) / 2, (y0 + y1) / 2};
@@ -117,22 +128,26 @@ QString PlanViewCanvas::readout(const QPointF& screen) const {
   int row = 0, col = 0;
   if (m.empty() || !maps_.grid.toCell(b, row, col) || row >= m.rows || col >= m.cols) return text;
   const double v = m.at<float>(row, col) * displayScale(maps_, kind_, style_);
-  const QString unit = kind_ == MapKind::Height ? QStringLiteral(" m")
+  const QString unit = kind_ == MapKind::Height                              ? QStringLiteral(" m")
                        : (kind_ == MapKind::Occupancy && !style_.normalised) ? QStringLiteral(" m²")
-                                                                               : QString();
+                                                                             : QString();
   const int precision = kind_ == MapKind::Occupancy && !style_.normalised ? 5 : 3;
-  return text + QStringLiteral("  %1 %2%3").arg(mapTitle(kind_).toLower(),
-                                                QString::number(v, 'g', precision), unit);
+  return text + QStringLiteral("  %1 %2%3")
+                    .arg(mapTitle(kind_).toLower(), QString::number(v, 'g', precision), unit);
 }
 
 void PlanViewCanvas::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(40, 40, 44));
+  if (image_dirty_) colorizeMap();
   if (!image_.isNull()) {
     p.save();
     p.setTransform(imageToScreen());
     p.drawImage(QPointF(0, 0), image_);  // nearest neighbour: every cell stays a square
     p.restore();
+  } else {
+    p.setPen(Qt::lightGray);
+    p.drawText(rect(), Qt::AlignCenter, tr("no %1 map yet").arg(mapTitle(kind_).toLower()));
   }
   p.setRenderHint(QPainter::Antialiasing);
   const QTransform to_screen = baseToScreen();
@@ -149,7 +164,8 @@ void PlanViewCanvas::paintEvent(QPaintEvent*) {
 void PlanViewCanvas::drawReadout(QPainter& p) const {
   const QFontMetrics fm(font());
   const QString title = mapTitle(kind_);
-  QRect box(6, 6, fm.horizontalAdvance(title) + 12, fm.height() + 6);
+  const int w = fm.horizontalAdvance(title) + 12;
+  QRect box(width() - w - 6, 6, w, fm.height() + 6);  // top right: the x labels run down the left
   p.fillRect(box, QColor(0, 0, 0, 150));
   p.setPen(Qt::white);
   p.drawText(box, Qt::AlignCenter, title);
@@ -176,7 +192,7 @@ void PlanViewCanvas::wheelEvent(QWheelEvent* event) {
 void PlanViewCanvas::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) {
     dragging_ = true;
-    drag_from_ = event->position();
+    drag_from_ = press_at_ = event->position();
     setCursor(Qt::ClosedHandCursor);
   } else if (event->button() == Qt::MiddleButton) {
     fitted_ = false;  // follow the widget's size again
@@ -193,19 +209,31 @@ void PlanViewCanvas::mouseMoveEvent(QMouseEvent* event) {
     fitted_ = true;
     emit viewChanged(scale_, centre_);
   }
-  hover_ = readout(event->position());
+  hover_at_ = event->position();
+  hovering_ = true;
+  hover_ = readout(hover_at_);
   emit hovered(hover_);
   update();
 }
 
 void PlanViewCanvas::mouseReleaseEvent(QMouseEvent* event) {
-  if (event->button() == Qt::LeftButton) {
-    dragging_ = false;
-    setCursor(Qt::CrossCursor);
+  if (event->button() != Qt::LeftButton) return;
+  dragging_ = false;
+  setCursor(Qt::CrossCursor);
+  const QPointF at = event->position();
+  if (!scene_ || std::hypot(at.x() - press_at_.x(), at.y() - press_at_.y()) > 3) return;  // a drag
+  int best = -1;
+  double best_d = 12;  // px
+  for (const auto& t : scene_->tracks) {
+    const QPointF p = toScreen(t.base);
+    const double d = std::hypot(p.x() - at.x(), p.y() - at.y());
+    if (d < best_d) best = t.id, best_d = d;
   }
+  if (best >= 0) emit personSelected(best);
 }
 
 void PlanViewCanvas::leaveEvent(QEvent*) {
+  hovering_ = false;
   hover_.clear();
   update();
 }

@@ -8,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include "widgets/map_panel.h"
@@ -38,11 +39,13 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
     const char* text;
     bool PlanViewLayers::*member;
   };
-  for (const Toggle& t : {Toggle{"grid", &PlanViewLayers::grid}, Toggle{"field of view", &PlanViewLayers::fov},
-                          Toggle{"candidates", &PlanViewLayers::candidates},
-                          Toggle{"tracks", &PlanViewLayers::tracks}}) {
+  for (const Toggle& t : {Toggle{QT_TR_NOOP("grid"), &PlanViewLayers::grid},
+                          Toggle{QT_TR_NOOP("field of view"), &PlanViewLayers::fov},
+                          Toggle{QT_TR_NOOP("candidates"), &PlanViewLayers::candidates},
+                          Toggle{QT_TR_NOOP("tracks"), &PlanViewLayers::tracks}}) {
     auto* box = new QCheckBox(tr(t.text), this);
     box->setChecked(defaults.*t.member);
+    toggles_.emplace_back(box, t.member);
     connect(box, &QCheckBox::toggled, this, [this, member = t.member](bool on) {
       PlanViewLayers layers = layers_;
       layers.*member = on;
@@ -63,12 +66,19 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
     PlanViewCanvas* canvas = panel->canvas();
     connect(canvas, &PlanViewCanvas::viewChanged, this,
             [this, canvas](double s, const Eigen::Vector2d& c) { shareView(canvas, s, c); });
+    connect(canvas, &PlanViewCanvas::personSelected, this, [this](int id) {
+      selectPerson(id);
+      emit personSelected(id);
+    });
     connect(canvas, &PlanViewCanvas::hovered, this, [this](const QString& text) {
       status_->setText(text);
       emit hovered(text);
     });
   }
-  status_->setText(tr("Wheel: zoom · drag: pan · middle click: fit"));
+  status_->setText(tr("Wheel: zoom · drag: pan · middle click: fit · click a person to select · "
+                      "ellipses: 2σ of the position · dashed: where the person will be in %1 s")
+                       .arg(scene_.prediction_horizon, 0, 'f', 1));
+  status_->setWordWrap(true);  // the help text must not set the view's minimum width
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(top);
@@ -81,7 +91,9 @@ PlanViewMapView::PlanViewMapView(QWidget* parent)
   setDisplay(MapDisplay::Likelihood);
 }
 
-MapDisplay PlanViewMapView::display() const { return static_cast<MapDisplay>(display_->currentIndex()); }
+MapDisplay PlanViewMapView::display() const {
+  return static_cast<MapDisplay>(display_->currentIndex());
+}
 
 void PlanViewMapView::setDisplay(MapDisplay display) {
   if (display_->currentIndex() != static_cast<int>(display)) {
@@ -89,7 +101,8 @@ void PlanViewMapView::setDisplay(MapDisplay display) {
     return;
   }
   for (MapKind k : {MapKind::Occupancy, MapKind::Height, MapKind::Likelihood}) {
-    const bool shown = display == MapDisplay::SideBySide || static_cast<int>(display) == static_cast<int>(k);
+    const bool shown =
+        display == MapDisplay::SideBySide || static_cast<int>(display) == static_cast<int>(k);
     panel(k)->setVisible(shown);
   }
 }
@@ -136,7 +149,8 @@ void PlanViewMapView::setCameraFov(const CameraFov& fov) {
   refresh();
 }
 
-void PlanViewMapView::setPerception(const core::PerceptionResult& result, const core::Pose2D& pose) {
+void PlanViewMapView::setPerception(const core::PerceptionResult& result,
+                                    const core::Pose2D& pose) {
   scene_.robot_pose = pose;
   scene_.candidates = result.candidates;
   setMaps(result.maps);
@@ -150,6 +164,10 @@ void PlanViewMapView::selectPerson(int track_id) {
 
 void PlanViewMapView::setLayers(const PlanViewLayers& layers) {
   layers_ = layers;
+  for (auto& [box, member] : toggles_) {
+    const QSignalBlocker block(box);
+    box->setChecked(layers.*member);
+  }
   for (MapPanel* p : panels_) p->canvas()->setLayers(layers);
 }
 

@@ -13,6 +13,7 @@
 #include "widgets/plan_view_canvas.h"
 #include "widgets/plan_view_scene.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 
@@ -51,6 +52,7 @@ class PlanViewMapView : public QWidget {
 
  signals:
   void hovered(const QString& readout);
+  void personSelected(int track_id);
 
  private:
   void shareView(PlanViewCanvas* source, double pixels_per_metre, const Eigen::Vector2d& centre);
@@ -61,6 +63,7 @@ class PlanViewMapView : public QWidget {
   QLabel* status_;
   PlanViewScene scene_;
   PlanViewLayers layers_;
+  std::vector<std::pair<QCheckBox*, bool PlanViewLayers::*>> toggles_;
   int trail_length_ = 150;  // points per track (~10 s at 15 Hz)
 };
 

@@ -29,7 +29,10 @@ const std::vector<SkillSpec>& skillSpecs() {
 SkillsPanel::SkillsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   person_ = new QLabel(this);
+  link_ = new QLabel(tr("Link to the robot is down: skills cannot be sent"), this);
+  link_->setStyleSheet(QStringLiteral("color: white; background: #b00; padding: 4px"));
   layout->addWidget(makeEmergencyBox());
+  layout->addWidget(link_);
   layout->addWidget(person_);
   for (const SkillSpec& s : skillSpecs()) layout->addWidget(makeSkillBox(s));
   auto* stop_row = new QHBoxLayout;
@@ -107,7 +110,8 @@ QWidget* SkillsPanel::makeSkillBox(const SkillSpec& spec) {
 void SkillsPanel::startClicked(const SkillSpec& spec) {
   QMap<QString, QString> params;
   for (const auto& [key, edit] : skills_[spec.name].edits)
-    params[key] = edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
+    params[key] =
+        edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
   if (spec.needs_person) params[QStringLiteral("track_id")] = QString::number(selected_);
   setCommandState(spec.name, CommandState::Pending);
   emit startSkill(spec.name, params);
@@ -143,11 +147,13 @@ void SkillsPanel::setSelectedPerson(int track_id) {
 }
 
 void SkillsPanel::updateEnabled() {
+  link_->setVisible(!link_up_);
   for (const SkillSpec& s : skillSpecs()) {
     QPushButton* b = skills_[s.name].button;
     b->setEnabled(link_up_ && (!s.needs_person || selected_ >= 0));
-    b->setToolTip(!link_up_ ? tr("The link to the robot is down")
-                            : (s.needs_person && selected_ < 0) ? tr("Select a person first") : QString());
+    b->setToolTip(!link_up_                           ? tr("The link to the robot is down")
+                  : (s.needs_person && selected_ < 0) ? tr("Select a person first")
+                                                      : QString());
   }
   stop_->setEnabled(link_up_);
 }
@@ -155,8 +161,29 @@ void SkillsPanel::updateEnabled() {
 void SkillsPanel::setEmergencyStopEngaged(bool engaged) {
   engaged_ = engaged;
   estop_->setText(engaged ? tr("RELEASE EMERGENCY STOP") : tr("EMERGENCY STOP  (Space)"));
-  estop_->setStyleSheet(engaged ? QStringLiteral("QPushButton { background: #e0a000; color: black; }")
-                                : QStringLiteral("QPushButton { background: #d00000; color: white; }"));
+  estop_->setStyleSheet(engaged
+                            ? QStringLiteral("QPushButton { background: #e0a000; color: black; }")
+                            : QStringLiteral("QPushButton { background: #d00000; color: white; }"));
+}
+
+void SkillsPanel::showNotice(const net::CommandNotice& notice) {
+  const QStringList words =
+      QString::fromStdString(notice.command).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+  if (words.isEmpty()) return;
+  QString key;
+  if (words[0] == QLatin1String("StartSkill") && words.size() > 1)
+    key = words[1];
+  else if (words[0] == QLatin1String("StopSkill"))
+    key = QString::fromLatin1(kStop);
+  else if (words[0] == QLatin1String("EmergencyStop"))
+    key = QString::fromLatin1(kEmergencyStop);
+  else
+    return;
+  QString message = QString::fromStdString(notice.message);
+  const QString client = QString::fromStdString(notice.client);
+  if (!client.isEmpty() && client != client_)
+    message = message.isEmpty() ? tr("by %1").arg(client) : tr("%1 (by %2)").arg(message, client);
+  setCommandState(key, notice.code == 0 ? CommandState::Ok : CommandState::Refused, message);
 }
 
 void SkillsPanel::setCommandState(const QString& key, CommandState state, const QString& message) {
@@ -164,10 +191,14 @@ void SkillsPanel::setCommandState(const QString& key, CommandState state, const 
   if (it == states_.end()) return;
   QString text;
   switch (state) {
-    case CommandState::None: break;
-    case CommandState::Pending: text = tr("<span style='color:#666'>pending…</span>"); break;
+    case CommandState::None:
+      break;
+    case CommandState::Pending:
+      text = tr("<span style='color:#666'>pending…</span>");
+      break;
     case CommandState::Ok:
-      text = tr("<span style='color:#070'>ok</span>") + (message.isEmpty() ? QString() : QStringLiteral(": ") + message.toHtmlEscaped());
+      text = tr("<span style='color:#070'>ok</span>") +
+             (message.isEmpty() ? QString() : QStringLiteral(": ") + message.toHtmlEscaped());
       break;
     case CommandState::Refused:
       text = tr("<span style='color:#b00'>refused: %1</span>").arg(message.toHtmlEscaped());

@@ -12,6 +12,8 @@
 #include <QString>
 #include <QWidget>
 
+#include "net/telemetry_messages.h"
+
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -25,8 +27,8 @@ struct SkillParameter {
   QString key, label, default_value, unit;
 };
 struct SkillSpec {
-  QString name;   // as the robot knows it, e.g. "LookForPerson"
-  QString title;  // the button's text
+  QString name;               // as the robot knows it, e.g. "LookForPerson"
+  QString title;              // the button's text
   bool needs_person = false;  // acts on the selected person (adds track_id)
   std::vector<SkillParameter> parameters;
 };
@@ -51,10 +53,16 @@ class SkillsPanel : public QWidget {
 
  public slots:
   void setLinkUp(bool up);
-  void setSelectedPerson(int track_id);  // -1: none
+  void setSelectedPerson(int track_id);        // -1: none
   void setEmergencyStopEngaged(bool engaged);  // from the robot's state
   // key: a skill name, kStop or kEmergencyStop.
-  void setCommandState(const QString& key, heed::widgets::CommandState state, const QString& message = {});
+  // How a command ended, as the robot tells every console ("StartSkill LookForPerson",
+  // "StopSkill", "EmergencyStop engage" …): shown beside that command, with the issuing
+  // console's name when it was another one. Other commands are ignored.
+  void showNotice(const heed::net::CommandNotice& notice);
+  void setClientName(const QString& name) { client_ = name; }
+  void setCommandState(const QString& key, heed::widgets::CommandState state,
+                       const QString& message = {});
 
  signals:
   void startSkill(const QString& name, const QMap<QString, QString>& params);
@@ -77,9 +85,11 @@ class SkillsPanel : public QWidget {
   QPushButton* estop_ = nullptr;
   QShortcut* shortcut_ = nullptr;
   QLabel* person_ = nullptr;
+  QLabel* link_ = nullptr;
   bool link_up_ = false;
   bool engaged_ = false;
   int selected_ = -1;
+  QString client_ = QStringLiteral("console");  // this console's name on the command link
 };
 
 }  // namespace heed::widgets

@@ -18,6 +18,7 @@ using namespace heed::core;
 namespace fz = heed::core::fuzzy;
 
 Q_DECLARE_METATYPE(heed::net::SetTerm)
+Q_DECLARE_METATYPE(heed::net::SetFuzzySystem)
 
 namespace {
 QString interestFll() {
@@ -54,12 +55,14 @@ class TestMembershipEditor : public QObject {
     e.setRobotSystem(fll_, 4);
     e.show();
     QVERIFY(QTest::qWaitForWindowExposed(&e));
-    QVERIFY(e.selectTerm(QStringLiteral("Distance"), QStringLiteral("Medium")));  // Triangle 1 2 3.5
+    QVERIFY(
+        e.selectTerm(QStringLiteral("Distance"), QStringLiteral("Medium")));  // Triangle 1 2 3.5
   }
 
  private slots:
   void initTestCase() {
     qRegisterMetaType<heed::net::SetTerm>();
+    qRegisterMetaType<heed::net::SetFuzzySystem>();
     fll_ = interestFll();
     QVERIFY(!fll_.isEmpty());
   }
@@ -124,7 +127,8 @@ class TestMembershipEditor : public QObject {
     e.apply();
     e.onRefused(QStringLiteral("Distance/Medium: c must lie inside [0, 6]"));
     QVERIFY(e.applyState() == MembershipEditor::ApplyState::Refused);
-    QVERIFY2(e.statusText().contains(QStringLiteral("c must lie inside [0, 6]")), qPrintable(e.statusText()));
+    QVERIFY2(e.statusText().contains(QStringLiteral("c must lie inside [0, 6]")),
+             qPrintable(e.statusText()));
     QVERIFY(e.modified());  // the edit is kept to fix and try again
   }
 
@@ -175,10 +179,31 @@ class TestMembershipEditor : public QObject {
     QVERIFY(!e.importFll(QStringLiteral("Engine: x\nInputVariable: A\n  range: 1 0\n")));
     QVERIFY(!e.statusText().isEmpty());
     QString other = fll_;
-    other.replace(QStringLiteral("term: Medium Triangle 1.000 2.000 3.500"), QStringLiteral("term: Medium Triangle 1.000 2.500 3.500"));
+    other.replace(QStringLiteral("term: Medium Triangle 1.000 2.000 3.500"),
+                  QStringLiteral("term: Medium Triangle 1.000 2.500 3.500"));
     QVERIFY(e.importFll(other));
     QCOMPARE(params(e, "Distance", "Medium")[1], 2.5);
     QVERIFY(e.exportFll().contains(QStringLiteral("Medium Triangle 1.000 2.500 3.500")));
+  }
+
+  void importedSystemWithMoreChanges_isSentWhole_underTheRobotsName() {
+    MembershipEditor e;
+    setUp(e);
+    QString other = fll_;
+    other.replace(QStringLiteral("Engine: interest"), QStringLiteral("Engine: tuned"));
+    other.replace(QStringLiteral("then Interest is VeryHigh"),
+                  QStringLiteral("then Interest is High"));
+    QVERIFY(e.importFll(other));
+    QSignalSpy terms(&e, &MembershipEditor::applyRequested);
+    QSignalSpy whole(&e, &MembershipEditor::applySystemRequested);
+    e.apply();
+    QCOMPARE(terms.count(), 0);
+    QCOMPARE(whole.count(), 1);
+    const auto sent = whole.takeFirst().at(0).value<heed::net::SetFuzzySystem>();
+    QCOMPARE(sent.system, std::string("interest"));
+    QVERIFY(QString::fromStdString(sent.fll).contains(QStringLiteral("Engine: tuned")));
+    e.onApplied(9);
+    QVERIFY(e.statusText().contains(QStringLiteral("version 9")));
   }
 };
 

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <QCheckBox>
+#include <QSignalSpy>
 
 #include "widgets/color_bar.h"
 #include "widgets/map_panel.h"
@@ -81,11 +82,14 @@ class TestPlanViewMapView : public QObject {
     QVERIFY(bar->isVisible());
     QCOMPARE(bar->label(), QStringLiteral("likelihood (unitless)"));
     QCOMPARE(f.view.panel(MapKind::Height)->colorBar()->label(), QStringLiteral("height (m)"));
-    QCOMPARE(f.view.panel(MapKind::Occupancy)->colorBar()->label(), QStringLiteral("occupancy (m²)"));
+    QCOMPARE(f.view.panel(MapKind::Occupancy)->colorBar()->label(),
+             QStringLiteral("occupancy (m²)"));
     const QImage img = bar->grab().toImage();
     const QRect g = bar->gradientRect();
-    QCOMPARE(QColor(img.pixel(g.center().x(), g.top() + 1)).name(), QColor(bar->colormap().highest()).name());
-    QCOMPARE(QColor(img.pixel(g.center().x(), g.bottom() - 1)).name(), QColor(bar->colormap().lowest()).name());
+    QCOMPARE(QColor(img.pixel(g.center().x(), g.top() + 1)).name(),
+             QColor(bar->colormap().highest()).name());
+    QCOMPARE(QColor(img.pixel(g.center().x(), g.bottom() - 1)).name(),
+             QColor(bar->colormap().lowest()).name());
   }
 
   void occupancyAutoRange_spansZeroToTheMaximum() {
@@ -120,6 +124,11 @@ class TestPlanViewMapView : public QObject {
     QVERIFY2(c->hoverText().contains(QStringLiteral("height 1.8 m")), qPrintable(c->hoverText()));
     QVERIFY2(c->hoverText().contains(QStringLiteral("x 2.0")), qPrintable(c->hoverText()));
     QVERIFY2(c->hoverText().contains(QStringLiteral("y 0.9")), qPrintable(c->hoverText()));
+    // The next frame changes the cell under the still cursor: the read-out follows.
+    PlanViewMaps next = oneHotCell();
+    next.height.at<float>(20, 20) = 1.6f;
+    f.view.setMaps(next);
+    QVERIFY2(c->hoverText().contains(QStringLiteral("height 1.6 m")), qPrintable(c->hoverText()));
   }
 
   void wheel_zoomsAboutTheCursorInEveryPanel() {
@@ -176,6 +185,25 @@ class TestPlanViewMapView : public QObject {
     const QColor rim(img.pixel(c->toScreen(t.base + Eigen::Vector2d(0.4, 0)).toPoint()));
     QVERIFY2(rim != QColor(Colormap().lowest()), qPrintable(rim.name()));
     QCOMPARE(f.view.scene().trails.count(4), size_t(1));
+  }
+
+  void click_onATrack_selectsIt() {
+    Fixture f;
+    f.view.setMaps(oneHotCell());
+    heed::core::Track t;
+    t.id = 8;
+    t.base = {2.0, 0.5};
+    f.view.setTracks({t});
+    QVERIFY(QTest::qWaitForWindowExposed(&f.view));
+    PlanViewCanvas* c = f.canvas(MapKind::Likelihood);
+    QSignalSpy spy(&f.view, &PlanViewMapView::personSelected);
+    const QPoint at = c->toScreen(t.base).toPoint() + QPoint(3, 2);
+    QTest::mouseClick(c, Qt::LeftButton, {}, at);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.takeFirst().at(0).toInt(), 8);
+    QCOMPARE(f.view.scene().selected_track, 8);
+    QTest::mouseClick(c, Qt::LeftButton, {}, at + QPoint(60, 0));  // empty floor
+    QCOMPARE(spy.count(), 0);
   }
 
   void trails_growWithMovementAndForgetDroppedTracks() {

@@ -23,11 +23,13 @@ class TestSkillsPanel : public QObject {
     SkillsPanel panel;
     panel.setSelectedPerson(3);
     panel.setLinkUp(false);
-    for (const SkillSpec& s : skillSpecs()) QVERIFY2(!panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    for (const SkillSpec& s : skillSpecs())
+      QVERIFY2(!panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
     QVERIFY(!panel.stopButton()->isEnabled());
     QVERIFY(panel.emergencyButton()->isEnabled());
     panel.setLinkUp(true);
-    for (const SkillSpec& s : skillSpecs()) QVERIFY2(panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
+    for (const SkillSpec& s : skillSpecs())
+      QVERIFY2(panel.skillButton(s.name)->isEnabled(), qPrintable(s.name));
     QVERIFY(panel.stopButton()->isEnabled());
   }
 
@@ -53,7 +55,8 @@ class TestSkillsPanel : public QObject {
     QVERIFY(!panel.skillButton(QStringLiteral("FollowPerson"))->isEnabled());
     panel.setSelectedPerson(12);
     QSignalSpy spy(&panel, &SkillsPanel::startSkill);
-    panel.parameterEdit(QStringLiteral("FollowPerson"), QStringLiteral("distance"))->setText(QStringLiteral("1.2"));
+    panel.parameterEdit(QStringLiteral("FollowPerson"), QStringLiteral("distance"))
+        ->setText(QStringLiteral("1.2"));
     QTest::mouseClick(panel.skillButton(QStringLiteral("FollowPerson")), Qt::LeftButton);
     const auto params = spy.takeFirst().at(1).value<Params>();
     QCOMPARE(params.value(QStringLiteral("track_id")), QStringLiteral("12"));
@@ -62,10 +65,36 @@ class TestSkillsPanel : public QObject {
 
   void commandStates_showOkAndTheRefusalMessage() {
     SkillsPanel panel;
-    panel.setCommandState(QStringLiteral("FacePerson"), CommandState::Refused, QStringLiteral("no track 12"));
-    QVERIFY(panel.commandText(QStringLiteral("FacePerson")).contains(QStringLiteral("refused: no track 12")));
+    panel.setCommandState(QStringLiteral("FacePerson"), CommandState::Refused,
+                          QStringLiteral("no track 12"));
+    QVERIFY(panel.commandText(QStringLiteral("FacePerson"))
+                .contains(QStringLiteral("refused: no track 12")));
     panel.setCommandState(SkillsPanel::kStop, CommandState::Ok);
     QVERIFY(panel.commandText(SkillsPanel::kStop).contains(QStringLiteral("ok")));
+  }
+
+  void notices_showHowCommandsEnded_andWhoSentThem() {
+    SkillsPanel panel;
+    panel.setClientName(QStringLiteral("console-a"));
+    heed::net::CommandNotice n;
+    n.client = "console-a";
+    n.command = "StartSkill LookForPerson";
+    panel.showNotice(n);
+    QVERIFY(panel.commandText(QStringLiteral("LookForPerson")).contains(QStringLiteral("ok")));
+    n.client = "console-b";
+    n.command = "EmergencyStop engage";
+    panel.showNotice(n);
+    QVERIFY2(
+        panel.commandText(SkillsPanel::kEmergencyStop).contains(QStringLiteral("by console-b")),
+        qPrintable(panel.commandText(SkillsPanel::kEmergencyStop)));
+    n.command = "StartSkill FollowPerson";
+    n.code = 3;
+    n.message = "no track 4";
+    panel.showNotice(n);
+    QVERIFY(panel.commandText(QStringLiteral("FollowPerson"))
+                .contains(QStringLiteral("refused: no track 4 (by console-b)")));
+    n.command = "SetParameter a = b";  // not a panel command
+    panel.showNotice(n);
   }
 
   void emergencyButton_engagesThenReleases() {
@@ -91,6 +120,21 @@ class TestSkillsPanel : public QObject {
     panel.setEmergencyStopEngaged(true);
     QTest::keyClick(&panel, Qt::Key_Space);  // never releases
     QCOMPARE(spy.takeFirst().at(0).toBool(), true);
+  }
+
+  void space_inAParameterField_isTypedNotAStop() {
+    SkillsPanel panel;
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowActive(&panel));
+    QLineEdit* edit =
+        panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("near"));
+    edit->setFocus();
+    edit->setValidator(nullptr);  // the number validator would refuse the space
+    edit->setCursorPosition(edit->text().size());
+    QSignalSpy spy(&panel, &SkillsPanel::emergencyStop);
+    QTest::keyClick(edit, Qt::Key_Space);
+    QCOMPARE(spy.count(), 0);
+    QCOMPARE(edit->text(), QStringLiteral("2.0 "));
   }
 };
 
