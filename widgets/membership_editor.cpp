@@ -73,16 +73,20 @@ void MembershipEditor::buildUi() {
   pick->addWidget(new QLabel(tr("Term"), this));
   pick->addWidget(terms_, 1);
   pick->addWidget(type_);
-  auto* buttons = new QHBoxLayout;
-  for (QPushButton* b : {undo, redo, revert_, open, save}) buttons->addWidget(b);
+  auto* buttons = new QHBoxLayout;  // two rows, so the editor fits beside the inspector
+  for (QPushButton* b : {undo, redo, revert_}) buttons->addWidget(b);
   buttons->addStretch(1);
-  buttons->addWidget(apply_);
+  auto* files = new QHBoxLayout;
+  for (QPushButton* b : {open, save}) files->addWidget(b);
+  files->addStretch(1);
+  files->addWidget(apply_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(pick);
   layout->addWidget(plot_, 1);
   layout->addLayout(form_);
   layout->addWidget(preview_label_);
   layout->addLayout(buttons);
+  layout->addLayout(files);
   layout->addWidget(status_label_);
 
   connect(variables_, &QComboBox::currentIndexChanged, this, [this](int v) { variableChosen(v); });
@@ -242,7 +246,9 @@ void MembershipEditor::rebuildParameterBoxes() {
   const double span = variableMaximum(spec_, variable_) - variableMinimum(spec_, variable_);
   for (size_t i = 0; i < params.size(); ++i) {
     auto* box = new QDoubleSpinBox(row);
-    box->setRange(-1e9, 1e9);
+    // The variable's range and a span either side: wide enough for any valid edit, and the box
+    // stays as narrow as its numbers (a ±1e9 range made the editor wider than the screen).
+    box->setRange(variableMinimum(spec_, variable_) - span, variableMaximum(spec_, variable_) + span);
     box->setDecimals(span >= 20 ? 2 : 3);
     box->setSingleStep(span / 100.0);
     box->setKeyboardTracking(false);

@@ -105,7 +105,9 @@ int launch(int argc, char** argv) {
   MainWindow window(bridge);
   if (demo) window.setBanner(QObject::tr("DEMO — no robot: %1, running inside this console").arg(demo->description()));
   if (!demo_error.isEmpty()) window.setBanner(QObject::tr("The demo could not start: %1").arg(demo_error));
-  window.applyLayout(QString::fromStdString(cl.layout));
+  // An asked-for layout wins; otherwise the docks come back as the operator left them.
+  if (cli.count("--layout") > 0 || !window.restoreSavedLayout())
+    window.applyLayout(QString::fromStdString(cl.layout));
   int w = 1600, h = 1000;
   if (!cl.size.empty() && std::sscanf(cl.size.c_str(), "%dx%d", &w, &h) != 2) {
     std::cerr << "heed-console: --size takes WxH, e.g. 1920x1080, not '" << cl.size << "'\n";

@@ -25,6 +25,9 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   setWindowTitle(tr("heed console — %1").arg(bridge.endpoints().commands));
   setObjectName("heedConsole");
   setDockNestingEnabled(true);
+  // The left column (robot, skills with the E-stop) runs the full height, so it fits a
+  // 1080-pixel screen beside the bottom docks.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   auto* central = new QWidget(this);
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -42,8 +45,12 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   link_label_ = new QLabel(tr("connecting to %1 …").arg(bridge.endpoints().commands), this);
   statusBar()->addPermanentWidget(link_label_);
   applyLayout("Operator");
+}
+
+bool MainWindow::restoreSavedLayout() {
   QSettings settings("heed", "console");
-  if (settings.contains("window/state")) restoreState(settings.value("window/state").toByteArray());
+  return settings.contains("window/state") &&
+         restoreState(settings.value("window/state").toByteArray());
 }
 
 QDockWidget* MainWindow::dock(const QString& title, QWidget* w, Qt::DockWidgetArea area) {
@@ -88,21 +95,49 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::applyLayout(const QString& name) {
-  // Operator: see people and steer the robot. Tuning: the fuzzy reasoning large, the
-  // editor beside it. Demo: camera, maps and the interest, for an audience.
-  const QMap<QString, QStringList> shown = {
-      {"Operator", {tr("Plan-view maps"), tr("People"), tr("Robot"), tr("Skills"), tr("Link"), tr("Events")}},
-      {"Tuning", {tr("Fuzzy inspector"), tr("Membership editor"), tr("People"), tr("Skills"), tr("Events")}},
-      {"Demo", {tr("Plan-view maps"), tr("Fuzzy inspector"), tr("People"), tr("Skills")}}};
-  const QStringList want = shown.value(name, shown["Operator"]);
-  for (auto it = docks_.begin(); it != docks_.end(); ++it) it.value()->setVisible(want.contains(it.key()));
-  if (name == "Tuning") {
-    splitDockWidget(docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")], Qt::Horizontal);
-    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {520, 520}, Qt::Horizontal);
-  } else {
-    resizeDocks({docks_[tr("Plan-view maps")]}, {560}, Qt::Horizontal);
+  // Operator: see people and steer the robot. Tuning: the fuzzy reasoning large, the editor
+  // beside it. Demo: camera, maps and the interest, for an audience. Each places its docks
+  // anew, so a layout looks the same whatever was moved before.
+  struct Place {
+    QString dock;
+    Qt::DockWidgetArea area;
+  };
+  const QMap<QString, std::vector<Place>> layouts = {
+      {"Operator",
+       {{tr("Robot"), Qt::LeftDockWidgetArea}, {tr("Skills"), Qt::LeftDockWidgetArea},
+        {tr("Plan-view maps"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea},
+        {tr("Link"), Qt::BottomDockWidgetArea}, {tr("Events"), Qt::BottomDockWidgetArea}}},
+      {"Tuning",
+       {{tr("Skills"), Qt::LeftDockWidgetArea}, {tr("Fuzzy inspector"), Qt::RightDockWidgetArea},
+        {tr("Membership editor"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea},
+        {tr("Events"), Qt::BottomDockWidgetArea}}},
+      {"Demo",
+       {{tr("Skills"), Qt::LeftDockWidgetArea}, {tr("Plan-view maps"), Qt::RightDockWidgetArea},
+        {tr("Fuzzy inspector"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea}}}};
+  const std::vector<Place> places = layouts.value(name, layouts["Operator"]);
+  for (QDockWidget* d : docks_) d->hide();
+  QDockWidget* previous = nullptr;
+  Qt::DockWidgetArea previous_area = Qt::NoDockWidgetArea;
+  for (const Place& p : places) {
+    QDockWidget* d = docks_[p.dock];
+    d->setFloating(false);
+    if (previous && previous_area == p.area) {
+      // Side by side along the bottom and on the right in Tuning; stacked on the left.
+      const bool across = p.area == Qt::BottomDockWidgetArea ||
+                          (name == "Tuning" && p.area == Qt::RightDockWidgetArea);
+      splitDockWidget(previous, d, across ? Qt::Horizontal : Qt::Vertical);
+    } else {
+      addDockWidget(p.area, d);
+    }
+    d->show();
+    previous = d;
+    previous_area = p.area;
   }
-  resizeDocks({docks_[tr("Robot")], docks_[tr("Skills")]}, {300, 300}, Qt::Horizontal);
+  if (name == "Tuning")
+    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {560, 480}, Qt::Horizontal);
+  else
+    resizeDocks({docks_[tr("Plan-view maps")]}, {560}, Qt::Horizontal);
+  resizeDocks({docks_[tr("Skills")]}, {300}, Qt::Horizontal);
 }
 
 void MainWindow::setBanner(const QString& text) {

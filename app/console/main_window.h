@@ -38,6 +38,7 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(ConsoleBridge& bridge, QWidget* parent = nullptr);
   void setBanner(const QString& text);  // empty: hidden (demo mode says so here)
   void applyLayout(const QString& name);  // "Operator", "Tuning" or "Demo"
+  bool restoreSavedLayout();  // the docks as the operator left them last time; false if none
   QStringList layoutNames() const { return {"Operator", "Tuning", "Demo"}; }
   int selectedPerson() const { return selected_; }
   // For tests and the screenshot: the views.

@@ -236,7 +236,9 @@ class TestTelemetry : public QObject {
       return got_good;
     }));
     QVERIFY(!got_huge);
-    QVERIFY((*sub)->stats().links_dropped >= 1);
+    // The drop is seen through ZeroMQ's socket monitor, which may report it after the first
+    // good message of the new link has arrived (issue 13: this failed about once in 30 runs).
+    QVERIFY(test::waitFor([&] { return (*sub)->stats().links_dropped >= 1; }));
   }
 
   void serverWithoutKeys_saysWhy() {
