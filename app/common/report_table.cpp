@@ -15,7 +15,6 @@ std::string formatNumber(double value, int decimals) {
   return buf;
 }
 
-namespace {
 std::size_t displayWidth(const std::string& s) {
   std::size_t n = 0;
   for (unsigned char c : s)
@@ -28,6 +27,8 @@ std::string pad(const std::string& s, std::size_t w, bool right) {
   if (n >= w) return s;
   return right ? std::string(w - n, ' ') + s : s + std::string(w - n, ' ');
 }
+
+namespace {
 
 bool looksNumeric(const std::string& s) {
   if (s.empty()) return false;

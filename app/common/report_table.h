@@ -12,6 +12,10 @@ namespace heed::app {
 
 // `value` with `decimals` decimals; "–" when not finite.
 std::string formatNumber(double value, int decimals = 2);
+// Characters as a terminal shows them (UTF-8 continuation bytes do not count).
+std::size_t displayWidth(const std::string& s);
+// `s` padded with blanks to `width` characters, on the left when `right` (numbers).
+std::string pad(const std::string& s, std::size_t width, bool right);
 
 struct Cell {
   bool is_number = true;

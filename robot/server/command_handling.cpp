@@ -167,31 +167,30 @@ core::fuzzy::FuzzySystem* RobotServer::Impl::system(const std::string& name) {
   return nullptr;
 }
 
-net::Reply RobotServer::Impl::setTerm(std::uint64_t id, const net::SetTerm& t) {
-  core::fuzzy::FuzzySystem* sys = system(t.system);
+net::Reply RobotServer::Impl::editSystem(std::uint64_t id, const std::string& name,
+                                         const std::function<core::Status(core::fuzzy::FuzzySystem&)>& edit,
+                                         const std::string& done) {
+  core::fuzzy::FuzzySystem* sys = system(name);
   if (!sys)
     return net::Reply::failure(id, net::ErrorCode::NotFound,
-                               "no fuzzy system '" + t.system + "' (systems: interest, align)");
-  if (auto st = sys->setTerm(t.variable, t.term, t.parameters); !st)
+                               "no fuzzy system '" + name + "' (systems: interest, align)");
+  if (auto st = edit(*sys); !st)
     return net::Reply::failure(id, net::ErrorCode::InvalidArgument,
-                               t.system + ": " + st.message() + " — the system is unchanged");
-  net::Reply r = ok(id, t.system + " " + t.variable + "." + t.term + " set; version " +
-                            std::to_string(sys->version()));
+                               name + ": " + st.message() + " — the system is unchanged");
+  net::Reply r = ok(id, name + " " + done + "; version " + std::to_string(sys->version()));
   r.system_version = sys->version();
   return r;
 }
 
+net::Reply RobotServer::Impl::setTerm(std::uint64_t id, const net::SetTerm& t) {
+  return editSystem(
+      id, t.system, [&](core::fuzzy::FuzzySystem& s) { return s.setTerm(t.variable, t.term, t.parameters); },
+      t.variable + "." + t.term + " set");
+}
+
 net::Reply RobotServer::Impl::setSystem(std::uint64_t id, const net::SetFuzzySystem& s) {
-  core::fuzzy::FuzzySystem* sys = system(s.system);
-  if (!sys)
-    return net::Reply::failure(id, net::ErrorCode::NotFound,
-                               "no fuzzy system '" + s.system + "' (systems: interest, align)");
-  if (auto st = sys->loadFll(s.fll); !st)
-    return net::Reply::failure(id, net::ErrorCode::InvalidArgument,
-                               s.system + ": " + st.message() + " — the system is unchanged");
-  net::Reply r = ok(id, s.system + " replaced; version " + std::to_string(sys->version()));
-  r.system_version = sys->version();
-  return r;
+  return editSystem(
+      id, s.system, [&](core::fuzzy::FuzzySystem& sys) { return sys.loadFll(s.fll); }, "replaced");
 }
 
 net::Reply RobotServer::Impl::getConfig(std::uint64_t id) const {

@@ -92,6 +92,9 @@ struct RobotServer::Impl {
   net::Reply emergencyStop(std::uint64_t id, const net::EmergencyStop& e);
   net::Reply setTerm(std::uint64_t id, const net::SetTerm& t);
   net::Reply setSystem(std::uint64_t id, const net::SetFuzzySystem& s);
+  net::Reply editSystem(std::uint64_t id, const std::string& name,
+                        const std::function<core::Status(core::fuzzy::FuzzySystem&)>& edit,
+                        const std::string& done);
   net::Reply getConfig(std::uint64_t id) const;
   core::fuzzy::FuzzySystem* system(const std::string& name);
   void haltActive(const std::string& reason, double now);

@@ -16,6 +16,7 @@
 #include "net/record/recording_reader.h"
 #include "net/transport/command_client.h"
 #include "net/transport/telemetry_subscriber.h"
+#include "robot_process.h"
 #include "tool_run.h"
 
 using namespace heed;
@@ -47,21 +48,12 @@ struct Heard {
   }
 };
 
-QString lineValue(const QByteArray& out, const QString& key) {
-  for (const QString& line : QString::fromUtf8(out).split('\n')) {
-    const QString t = line.trimmed();
-    if (t.startsWith(key + " ")) return t.mid(key.size()).trimmed();
-  }
-  return {};
-}
-
 }  // namespace
 
 class TestHeedRobot : public QObject {
   Q_OBJECT
 
   QProcess robot_;
-  QByteArray out_;
   std::string telemetry_, commands_;
   QString record_;
   QTemporaryDir dir_;
@@ -79,18 +71,12 @@ class TestHeedRobot : public QObject {
   void initTestCase() {
     QVERIFY(dir_.isValid());
     record_ = dir_.filePath("session.mcap");
-    robot_.start(test::toolPath("heed-robot"),
-                 {"--sim", "interest", "--fast", "--duration", "600", "--telemetry", "tcp://127.0.0.1:0",
-                  "--commands", "tcp://127.0.0.1:0", "--record", record_});
-    QVERIFY(robot_.waitForStarted());
-    QVERIFY2(test::waitFor([&] {
-               robot_.waitForReadyRead(50);
-               out_ += robot_.readAllStandardOutput();
-               return out_.contains("commands  tcp://");
-             }, 60000ms),
-             out_.constData());
-    telemetry_ = lineValue(out_, "telemetry").toStdString();
-    commands_ = lineValue(out_, "commands").toStdString();
+    const auto seen = test::startRobot(
+        robot_, {"--sim", "interest", "--fast", "--duration", "600", "--telemetry", "tcp://127.0.0.1:0",
+                 "--commands", "tcp://127.0.0.1:0", "--record", record_});
+    QVERIFY2(!seen.commands.isEmpty(), seen.output.constData());
+    telemetry_ = seen.telemetry.toStdString();
+    commands_ = seen.commands.toStdString();
     QVERIFY(!telemetry_.empty() && !commands_.empty());
     net::TelemetrySubscriberOptions so;
     so.endpoint = telemetry_;

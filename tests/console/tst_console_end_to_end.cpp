@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 
+#include "../app/robot_process.h"
 #include "app/console/console_bridge.h"
 #include "app/console/main_window.h"
 #include "widgets/fuzzy_inspector.h"
@@ -18,17 +19,6 @@
 
 using namespace heed;
 
-namespace {
-
-QString lineValue(const QByteArray& out, const QString& key) {
-  for (const QString& line : QString::fromUtf8(out).split('\n')) {
-    const QString t = line.trimmed();
-    if (t.startsWith(key + " ")) return t.mid(key.size()).trimmed();
-  }
-  return {};
-}
-
-}  // namespace
 
 class TestConsoleEndToEnd : public QObject {
   Q_OBJECT
@@ -39,18 +29,10 @@ class TestConsoleEndToEnd : public QObject {
   std::unique_ptr<app::console::MainWindow> window_;
 
   bool startRobot(const QString& telemetry, const QString& commands) {
-    robot_.start(QString(HEED_BINARY_DIR) + "/bin/heed-robot",
-                 {"--sim", "interest", "--telemetry", telemetry, "--commands", commands});
-    if (!robot_.waitForStarted()) return false;
-    QByteArray out;
-    QElapsedTimer t;
-    t.start();
-    while (!out.contains("commands  tcp://") && t.elapsed() < 60000) {
-      robot_.waitForReadyRead(100);
-      out += robot_.readAllStandardOutput();
-    }
-    endpoints_.telemetry = lineValue(out, "telemetry");
-    endpoints_.commands = lineValue(out, "commands");
+    const auto seen = test::startRobot(
+        robot_, {"--sim", "interest", "--telemetry", telemetry, "--commands", commands});
+    endpoints_.telemetry = seen.telemetry;
+    endpoints_.commands = seen.commands;
     return !endpoints_.commands.isEmpty();
   }
 

@@ -1,5 +1,8 @@
 #include "app/eval/experiments/eval_common.h"
 
+#include "app/common/resource_dir.h"
+#include "robot/server/robot_devices.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -65,19 +68,7 @@ core::Result<std::vector<std::pair<std::string, robot::sim::Scenario>>> loadScen
 }
 
 core::Result<std::string> resolveScenario(const std::string& arg) {
-  std::error_code ec;
-  if (fs::is_regular_file(arg, ec)) return arg;
-  const fs::path dir = fs::path(HEED_RESOURCES_DIR) / "scenarios";
-  for (const std::string& name : {arg, arg + ".scn"}) {
-    const fs::path p = dir / name;
-    if (fs::is_regular_file(p, ec)) return p.string();
-  }
-  std::string known;
-  if (fs::is_directory(dir, ec))
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".scn") known += (known.empty() ? "" : ", ") + e.path().stem().string();
-  return makeError("scenario '" + arg + "' is neither a file nor one of the shipped scenarios (" +
-                   (known.empty() ? std::string("none found in ") + dir.string() : known) + ")");
+  return robot::resolveScenario(arg, resourcesDir());
 }
 
 std::vector<ScenarioParams> plannedRuns(const robot::sim::Scenario& scenario,

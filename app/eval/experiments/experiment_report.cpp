@@ -8,18 +8,6 @@
 namespace heed::app::eval {
 
 namespace {
-std::size_t displayWidth(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s)
-    if ((c & 0xC0) != 0x80) ++n;
-  return n;
-}
-
-std::string pad(const std::string& s, std::size_t w, bool right) {
-  const std::size_t n = displayWidth(s);
-  if (n >= w) return s;
-  return right ? std::string(w - n, ' ') + s : s + std::string(w - n, ' ');
-}
 
 void printGoalLines(std::ostream& o, const std::vector<Goal>& goals) {
   o << "\n  goals (SPEC §11):\n";
