@@ -113,7 +113,7 @@ void MainWindow::applyLayout(const QString& name) {
         {tr("Events"), Qt::BottomDockWidgetArea}}},
       {"Demo",
        {{tr("Skills"), Qt::LeftDockWidgetArea}, {tr("Plan-view maps"), Qt::RightDockWidgetArea},
-        {tr("Fuzzy inspector"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea}}}};
+        {tr("People"), Qt::BottomDockWidgetArea}, {tr("Fuzzy inspector"), Qt::BottomDockWidgetArea}}}};
   const std::vector<Place> places = layouts.value(name, layouts["Operator"]);
   for (QDockWidget* d : docks_) d->hide();
   QDockWidget* previous = nullptr;
