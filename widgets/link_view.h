@@ -8,7 +8,7 @@
 #include <QWidget>
 
 #include "net/telemetry_messages.h"
-#include "net/transport/command_client.h"
+#include "net/link_status.h"
 
 class QLabel;
 class QTableWidget;

@@ -262,6 +262,95 @@ std::string encodePerception(const core::PerceptionResult& r) {
   return m.SerializeAsString();
 }
 
+namespace {
+
+using detail::fromPb;  // beside this file's own overloads (the Rect one)
+
+core::Result<core::PersonCandidate> candidateFromPb(const heed::v1::PersonCandidate& p) {
+  if (p.color().bins_size() > kMaxBins)
+    return core::makeError("Perception: candidate colour histogram has too many bins");
+  core::PersonCandidate c;
+  c.base = vec(p.base());
+  c.odom = vec(p.odom());
+  c.occupancy_region = p.occupancy_region();
+  c.height_region = p.height_region();
+  c.likelihood = p.likelihood();
+  c.distance = p.distance();
+  c.bbox = fromPb(p.bbox());
+  c.color = fromPbColor(p.color());
+  c.head_roi = fromPb(p.head_roi());
+  c.face = p.face();
+  c.face_rect = fromPb(p.face_rect());
+  return c;
+}
+
+core::Result<core::Track> trackFromPb(const heed::v1::Track& p) {
+  if (p.covariance_size() != 16 && p.covariance_size() != 0)
+    return core::makeError("Perception: track " + std::to_string(p.id()) + " has " +
+                           std::to_string(p.covariance_size()) +
+                           " covariance entries, expected 16 (4x4)");
+  core::Track t;
+  t.id = p.id();
+  switch (p.state()) {
+    case heed::v1::Track::TENTATIVE: t.state = core::TrackState::Tentative; break;
+    case heed::v1::Track::CONFIRMED: t.state = core::TrackState::Confirmed; break;
+    case heed::v1::Track::LOST: t.state = core::TrackState::Lost; break;
+    default:
+      return core::makeError("Perception: track " + std::to_string(p.id()) +
+                             " has an unknown state");
+  }
+  t.x = {p.position().x(), p.position().y(), p.velocity().x(), p.velocity().y()};
+  if (p.covariance_size() == 16)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) t.P(i, j) = p.covariance(i * 4 + j);
+  t.base = vec(p.base());
+  t.color = fromPbColor(p.color());
+  t.matched = p.matched();
+  t.face_seen = p.face_seen();
+  t.face_this_frame = p.face_this_frame();
+  t.first_seen = p.first_seen();
+  t.last_seen = p.last_seen();
+  t.candidate_index = p.candidate_index();
+  t.height = p.height();
+  t.bbox = fromPb(p.bbox());
+  t.head_roi = fromPb(p.head_roi());
+  t.attention = p.attention();
+  t.interest = p.interest();
+  return t;
+}
+
+core::Result<core::TrackEvent> eventFromPb(const heed::v1::TrackEvent& p) {
+  core::TrackEvent e;
+  switch (p.type()) {
+    case heed::v1::TrackEvent::PERSON_DETECTED: e.type = core::TrackEventType::PersonDetected; break;
+    case heed::v1::TrackEvent::PERSON_TRACKED: e.type = core::TrackEventType::PersonTracked; break;
+    case heed::v1::TrackEvent::PERSON_LOST: e.type = core::TrackEventType::PersonLost; break;
+    default: return core::makeError("Perception: track event of unknown type");
+  }
+  e.track_id = p.track_id();
+  e.stamp = p.stamp();
+  e.position = vec(p.position());
+  e.predicted = vec(p.predicted());
+  e.sigma = p.sigma();
+  e.matched = p.matched();
+  return e;
+}
+
+core::InterestReport interestFromPb(const heed::v1::InterestReport& p) {
+  core::InterestReport i;
+  i.track_id = p.track_id();
+  i.distance = p.distance();
+  i.angle_deg = p.angle_deg();
+  i.attention = p.attention();
+  i.attention_known = p.attention_known();
+  i.interest = p.interest();
+  i.system_version = p.system_version();
+  i.trace = fromPb(p.trace());
+  return i;
+}
+
+}  // namespace
+
 core::Result<core::PerceptionResult> decodePerception(std::string_view bytes) {
   heed::v1::Perception m;
   if (auto st = detail::parse(m, bytes, "Perception"); !st) return st.error();
@@ -269,84 +358,21 @@ core::Result<core::PerceptionResult> decodePerception(std::string_view bytes) {
   r.frame = static_cast<long>(m.header().frame());
   r.stamp = m.header().stamp();
   for (const auto& p : m.candidates()) {
-    if (p.color().bins_size() > kMaxBins)
-      return core::makeError("Perception: candidate colour histogram has too many bins");
-    core::PersonCandidate c;
-    c.base = vec(p.base());
-    c.odom = vec(p.odom());
-    c.occupancy_region = p.occupancy_region();
-    c.height_region = p.height_region();
-    c.likelihood = p.likelihood();
-    c.distance = p.distance();
-    c.bbox = fromPb(p.bbox());
-    c.color = fromPbColor(p.color());
-    c.head_roi = fromPb(p.head_roi());
-    c.face = p.face();
-    c.face_rect = fromPb(p.face_rect());
-    r.candidates.push_back(std::move(c));
+    auto c = candidateFromPb(p);
+    if (!c) return c.error();
+    r.candidates.push_back(std::move(*c));
   }
   for (const auto& p : m.tracks()) {
-    if (p.covariance_size() != 16 && p.covariance_size() != 0)
-      return core::makeError("Perception: track " + std::to_string(p.id()) + " has " +
-                             std::to_string(p.covariance_size()) +
-                             " covariance entries, expected 16 (4x4)");
-    core::Track t;
-    t.id = p.id();
-    switch (p.state()) {
-      case heed::v1::Track::TENTATIVE: t.state = core::TrackState::Tentative; break;
-      case heed::v1::Track::CONFIRMED: t.state = core::TrackState::Confirmed; break;
-      case heed::v1::Track::LOST: t.state = core::TrackState::Lost; break;
-      default:
-        return core::makeError("Perception: track " + std::to_string(p.id()) +
-                               " has an unknown state");
-    }
-    t.x = {p.position().x(), p.position().y(), p.velocity().x(), p.velocity().y()};
-    if (p.covariance_size() == 16)
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) t.P(i, j) = p.covariance(i * 4 + j);
-    t.base = vec(p.base());
-    t.color = fromPbColor(p.color());
-    t.matched = p.matched();
-    t.face_seen = p.face_seen();
-    t.face_this_frame = p.face_this_frame();
-    t.first_seen = p.first_seen();
-    t.last_seen = p.last_seen();
-    t.candidate_index = p.candidate_index();
-    t.height = p.height();
-    t.bbox = fromPb(p.bbox());
-    t.head_roi = fromPb(p.head_roi());
-    t.attention = p.attention();
-    t.interest = p.interest();
-    r.tracks.push_back(std::move(t));
+    auto t = trackFromPb(p);
+    if (!t) return t.error();
+    r.tracks.push_back(std::move(*t));
   }
   for (const auto& p : m.events()) {
-    core::TrackEvent e;
-    switch (p.type()) {
-      case heed::v1::TrackEvent::PERSON_DETECTED: e.type = core::TrackEventType::PersonDetected; break;
-      case heed::v1::TrackEvent::PERSON_TRACKED: e.type = core::TrackEventType::PersonTracked; break;
-      case heed::v1::TrackEvent::PERSON_LOST: e.type = core::TrackEventType::PersonLost; break;
-      default: return core::makeError("Perception: track event of unknown type");
-    }
-    e.track_id = p.track_id();
-    e.stamp = p.stamp();
-    e.position = vec(p.position());
-    e.predicted = vec(p.predicted());
-    e.sigma = p.sigma();
-    e.matched = p.matched();
-    r.events.push_back(e);
+    auto e = eventFromPb(p);
+    if (!e) return e.error();
+    r.events.push_back(*e);
   }
-  for (const auto& p : m.interest()) {
-    core::InterestReport i;
-    i.track_id = p.track_id();
-    i.distance = p.distance();
-    i.angle_deg = p.angle_deg();
-    i.attention = p.attention();
-    i.attention_known = p.attention_known();
-    i.interest = p.interest();
-    i.system_version = p.system_version();
-    i.trace = fromPb(p.trace());
-    r.interest.push_back(std::move(i));
-  }
+  for (const auto& p : m.interest()) r.interest.push_back(interestFromPb(p));
   const auto& t = m.timings();
   r.timings = {t.stereo(), t.projection(), t.candidates(), t.faces(), t.tracking(), t.attention(),
                t.total()};
