@@ -265,56 +265,9 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   }
   stage.lap(tm.candidates, cpu.candidates);
 
-  // Face verification on head-sized candidates only. The crops are refilled in place (see
-  // FaceCrop::bgr): no allocation once as many faces of that size have been seen.
   size_t face_count = 0;
   out.face_checks = 0;
-  if (faces_) {
-    const cv::Mat* grey = &image;
-    if (image.channels() == 3) {
-      cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
-      grey = &grey_;
-    }
-    markRecentlyCheckedFaces(f.stamp, out.candidates);
-    const bool budgeted =
-        options_.face_recheck_interval > 0 && options_.max_face_checks_per_frame > 0;
-    const bool rated = options_.face_recheck_interval > 0 && options_.max_face_checks_per_second > 0;
-    if (rated) {
-      if (face_tokens_started_ && f.stamp > face_token_stamp_)
-        face_tokens_ = std::min(1.0, face_tokens_ + (f.stamp - face_token_stamp_) *
-                                                        options_.max_face_checks_per_second);
-      face_token_stamp_ = f.stamp;
-      face_tokens_started_ = true;
-    }
-    int checks = 0;
-    for (size_t i : face_order_) {
-      PersonCandidate& c = out.candidates[i];
-      if (!c.head_sized || c.head_roi.empty() || skip_face_[i]) continue;
-      if (budgeted && checks >= options_.max_face_checks_per_frame) break;
-      if (rated && face_tokens_ < 1.0) break;
-      if (rated) face_tokens_ -= 1.0;
-      ++checks;
-      ++out.face_checks;
-      face_checked_[i] = 1;
-      const auto face = faces_->verify(*grey, c.head_roi, c.distance, k.fx);
-      if (!face) continue;
-      c.face = true;
-      c.face_rect = *face;
-      if (face_count == out.faces.size()) out.faces.emplace_back();
-      if (face_count == crop_store_.size()) crop_store_.emplace_back();
-      FaceCrop& crop = out.faces[face_count];
-      crop.track_id = -1;
-      crop.candidate_index = static_cast<int>(i);
-      crop.rect = *face;
-      crop.bgr.release();  // drop this frame's hold on the store before reusing it
-      if (options_.copy_face_crops) {
-        const cv::Mat pixels = image(*face & cv::Rect(0, 0, image.cols, image.rows));
-        crop.bgr = reusedView(crop_store_[face_count], pixels.size(), pixels.type());
-        pixels.copyTo(crop.bgr);
-      }
-      ++face_count;
-    }
-  }
+  if (faces_) face_count = verifyFaces(f, image, k, out);
   out.faces.resize(face_count);
   stage.lap(tm.faces, cpu.faces);
 
@@ -347,6 +300,59 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   whole.lap(tm.total, cpu.total);
   out.timings = tm;
   return {};
+}
+
+// Face verification on head-sized candidates, as the face-check schedule allows. The crops
+// are refilled in place (see FaceCrop::bgr): no allocation once as many faces of that size
+// have been seen. Returns how many faces were found.
+size_t PerceptionPipeline::verifyFaces(const SensorFrame& f, const cv::Mat& image,
+                                       const PinholeIntrinsics& k, PerceptionResult& out) {
+  size_t face_count = 0;
+  const cv::Mat* grey = &image;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
+    grey = &grey_;
+  }
+  markRecentlyCheckedFaces(f.stamp, out.candidates);
+  const bool budgeted =
+      options_.face_recheck_interval > 0 && options_.max_face_checks_per_frame > 0;
+  const bool rated = options_.face_recheck_interval > 0 && options_.max_face_checks_per_second > 0;
+  if (rated) {
+    if (face_tokens_started_ && f.stamp > face_token_stamp_)
+      face_tokens_ = std::min(1.0, face_tokens_ + (f.stamp - face_token_stamp_) *
+                                                      options_.max_face_checks_per_second);
+    face_token_stamp_ = f.stamp;
+    face_tokens_started_ = true;
+  }
+  int checks = 0;
+  for (size_t i : face_order_) {
+    PersonCandidate& c = out.candidates[i];
+    if (!c.head_sized || c.head_roi.empty() || skip_face_[i]) continue;
+    if (budgeted && checks >= options_.max_face_checks_per_frame) break;
+    if (rated && face_tokens_ < 1.0) break;
+    if (rated) face_tokens_ -= 1.0;
+    ++checks;
+    ++out.face_checks;
+    face_checked_[i] = 1;
+    const auto face = faces_->verify(*grey, c.head_roi, c.distance, k.fx);
+    if (!face) continue;
+    c.face = true;
+    c.face_rect = *face;
+    if (face_count == out.faces.size()) out.faces.emplace_back();
+    if (face_count == crop_store_.size()) crop_store_.emplace_back();
+    FaceCrop& crop = out.faces[face_count];
+    crop.track_id = -1;
+    crop.candidate_index = static_cast<int>(i);
+    crop.rect = *face;
+    crop.bgr.release();  // drop this frame's hold on the store before reusing it
+    if (options_.copy_face_crops) {
+      const cv::Mat pixels = image(*face & cv::Rect(0, 0, image.cols, image.rows));
+      crop.bgr = reusedView(crop_store_[face_count], pixels.size(), pixels.type());
+      pixels.copyTo(crop.bgr);
+    }
+    ++face_count;
+  }
+  return face_count;
 }
 
 void PerceptionPipeline::markRecentlyCheckedFaces(double stamp,

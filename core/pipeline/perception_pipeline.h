@@ -76,6 +76,8 @@ class PerceptionPipeline {
   std::optional<InterestEstimator> interest_;
   // Which candidates belong to confirmed tracks whose face was looked for recently.
   void markRecentlyCheckedFaces(double stamp, const std::vector<PersonCandidate>& candidates);
+  size_t verifyFaces(const SensorFrame& f, const cv::Mat& image, const PinholeIntrinsics& k,
+                     PerceptionResult& out);
   void recordFaceChecks(double stamp);
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
