@@ -9,24 +9,6 @@ namespace heed::app::eval {
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-ExperimentReport skipped(const robot::sim::Scenario& sc, const std::string& title) {
-  ExperimentReport r;
-  r.scenario = sc.name;
-  r.experiment = sc.experiment;
-  r.title = title;
-  r.status = "skipped";
-  r.message = "needs skills (robot server issue): Face Person / Follow Person are not available yet";
-  return r;
-}
-
-ExperimentReport skipFacePerson(const std::string&, const robot::sim::Scenario& sc, const RunSettings&) {
-  return skipped(sc, "Table IV — Face Person");
-}
-
-ExperimentReport skipFollowPerson(const std::string&, const robot::sim::Scenario& sc, const RunSettings&) {
-  return skipped(sc, "Table V — Follow Person");
-}
-
 // Which person the PTU fixates: the scenario's first person present (tables I/II have one).
 const robot::sim::PersonTruth* fixationTarget(const robot::sim::WorldTruth& w) {
   for (const auto& p : w.people)
@@ -40,8 +22,9 @@ const std::vector<KnownExperiment>& knownExperiments() {
       {{"table1"}, "candidates-at-distance", runCandidatesAtDistance, PtuDefault::ScenarioOrChosen},
       {{"table2"}, "faces-at-distance", runFacesAtDistance, PtuDefault::ScenarioOrChosen},
       {{"table3"}, "look-for-person", runLookForPerson, PtuDefault::Sweep},
-      {{"table4"}, "face-person", skipFacePerson},
-      {{"table5"}, "follow-person", skipFollowPerson},
+      {{"table4"}, "face-person", runFacePerson},
+      {{"table5"}, "follow-person", runFollowPerson},
+      {{"interact"}, "interact", runInteract},
       {{"interest"}, "interest", runInterest},
       {{"mot", "crowd"}, "crowd", runCrowd},
   };

@@ -18,6 +18,15 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
 // Table III: Look For Person — time from < 2 m to a confirmed track, PTU sweeping.
 ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Scenario& sc,
                                   const RunSettings& settings);
+// Table IV: Face Person — frames P0 stays tracked while walking past two others.
+ExperimentReport runFacePerson(const std::string& path, const robot::sim::Scenario& sc,
+                               const RunSettings& settings);
+// Table V: Follow Person — frames tracked, restarts and collisions over an 8 m path.
+ExperimentReport runFollowPerson(const std::string& path, const robot::sim::Scenario& sc,
+                                 const RunSettings& settings);
+// Fig. 7: the Interact application's phases, in order, from the event stream.
+ExperimentReport runInteract(const std::string& path, const robot::sim::Scenario& sc,
+                             const RunSettings& settings);
 // Interest: rank of the interested person over time, AUROC of interest vs the label.
 ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario& sc,
                              const RunSettings& settings);
@@ -40,8 +49,7 @@ struct KnownExperiment {
   PtuDefault ptu = PtuDefault::Scenario;
 };
 
-// Every experiment, in the papers' order. Tables IV / V report themselves as skipped until
-// the skills exist.
+// Every experiment, in the papers' order.
 const std::vector<KnownExperiment>& knownExperiments();
 
 // The experiment a scenario declares (by Scenario::experiment, else by the scenario's name);

@@ -22,11 +22,21 @@ void record(net::SessionRecorder* rec, const core::SensorFrame& f, const core::P
 
 }  // namespace
 
+std::map<std::string, std::string> lookArguments(const RunSettings& settings, double near) {
+  return {{"near", std::to_string(near)},
+          {"amplitude_deg", std::to_string(settings.sweep_amplitude_deg)},
+          {"speed_deg_s", std::to_string(settings.sweep_speed_deg_s)},
+          {"tilt_deg", std::to_string(settings.sweep_tilt_deg)},
+          {"attend", settings.sweep_mode == "attend" ? "1" : "0"}};
+}
+
+std::vector<net::CommandBody> startSkill(const std::string& skill,
+                                         std::map<std::string, std::string> arguments) {
+  return {net::StartSkill{skill, std::move(arguments)}};
+}
+
 core::Result<RunOutcome> skillRun(const std::string& path, const robot::sim::ScenarioParams& params,
-                                  const RunSettings& settings, const std::string& skill,
-                                  const std::map<std::string, std::string>& arguments,
-                                  const std::function<bool(const FrameContext&)>& after,
-                                  double quick_seconds) {
+                                  const RunSettings& settings, const SkillScript& script) {
   auto dev = robot::simDevices(path, params, settings.seed);
   if (!dev) return dev.error();
   std::shared_ptr<robot::sim::SimWorld> world = dev->world;
@@ -40,7 +50,7 @@ core::Result<RunOutcome> skillRun(const std::string& path, const robot::sim::Sce
 
   double end = sc.duration;
   if (settings.seconds > 0) end = std::min(end, settings.seconds);
-  if (settings.quick) end = std::min(end, quick_seconds);
+  if (settings.quick) end = std::min(end, script.quick_seconds);
   net::SessionRecorder* recorder = nullptr;
   if (settings.recorder && settings.record_taken && !settings.record_taken->exchange(true))
     recorder = settings.recorder.get();
@@ -57,13 +67,27 @@ core::Result<RunOutcome> skillRun(const std::string& path, const robot::sim::Sce
       return;
     }
     FrameContext ctx{*truth, f, r, *world, out.frames++, r.timings.total, r.timings.cpu.total};
-    if (after && !after(ctx)) go_on = false;
+    if (script.after && !script.after(ctx)) go_on = false;
   });
-  const net::Reply started = (*server)->handle({1, "heed-eval", net::StartSkill{skill, arguments}});
-  if (!started.ok()) return core::makeError(skill + ": " + started.message);
+  std::vector<net::EventMessage> events;  // raised during one step, answered after it
+  (*server)->onEvent([&](const net::EventMessage& e) { events.push_back(e); });
+  std::uint64_t id = 0;
+  auto send = [&](const net::CommandBody& body) -> core::Status {
+    const net::Reply r = (*server)->handle({++id, "heed-eval", body});
+    if (!r.ok()) return core::makeError(net::describe(body) + ": " + r.message);
+    return {};
+  };
+  if (auto s = send(net::StartSkill{script.skill, script.arguments}); !s) return s.error();
   const double dt = 1.0 / sc.camera.rate;
   while (go_on && world->time() < end - 1e-9) {
     (*server)->step(world->time());
+    std::vector<net::EventMessage> raised;
+    raised.swap(events);
+    for (const auto& e : raised) {
+      if (!script.on_event) break;
+      for (const auto& body : script.on_event(e))
+        if (auto s = send(body); !s) return s.error();
+    }
     if (!go_on) break;
     world->step(dt);
   }

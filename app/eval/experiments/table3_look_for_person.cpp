@@ -85,14 +85,12 @@ LookRun lookRun(const std::string& path, const robot::sim::Scenario& sc, const r
   lr.run = paramText(params, "run");
   LookTimer timer{lr};
   // The robot's own Look For Person, with the sweep the paper's Table III describes.
-  const std::map<std::string, std::string> args = {
-      {"near", std::to_string(kNear)},
-      {"amplitude_deg", std::to_string(settings.sweep_amplitude_deg)},
-      {"speed_deg_s", std::to_string(settings.sweep_speed_deg_s)},
-      {"tilt_deg", std::to_string(settings.sweep_tilt_deg)},
-      {"attend", settings.sweep_mode == "attend" ? "1" : "0"}};
-  auto out = skillRun(path, params, settings, "LookForPerson", args,
-                      [&](const FrameContext& f) { return timer(f); }, 6.0);
+  SkillScript script;
+  script.skill = "LookForPerson";
+  script.arguments = lookArguments(settings, kNear);
+  script.after = [&](const FrameContext& f) { return timer(f); };
+  script.quick_seconds = 6.0;
+  auto out = skillRun(path, params, settings, script);
   if (!out) lr.error = out.message();
   else lr.frames = out->frames;
   if (settings.verbose)

@@ -1,0 +1,127 @@
+#include "app/eval/experiments/serve_runs.h"
+
+#include <algorithm>
+#include <functional>
+
+#include "app/eval/experiments/skill_runs.h"
+
+namespace heed::app::eval {
+
+namespace {
+
+constexpr double kGate = 0.5;  // m, track ↔ person
+
+const robot::sim::PersonTruth* personP0(const robot::sim::WorldTruth& w) {
+  for (const auto& p : w.people)
+    if (p.name == "P0") return &p;
+  return w.people.empty() ? nullptr : &w.people.front();
+}
+
+// The protocol's state machine: which skill runs, which track it serves, what was scored.
+struct ServeScript {
+  ServeRun& out;
+  const RunSettings& settings;
+  std::string skill;
+  std::map<std::string, std::string> skill_arguments;
+  double look_near;
+  int served_track = -1;
+  bool serving = false;
+
+  std::vector<net::CommandBody> onEvent(const net::EventMessage& e) {
+    const std::string from = e.data.count("skill") ? e.data.at("skill") : "";
+    if (from == "LookForPerson" && e.type == "PersonFound" && e.track_id >= 0) {
+      if (!out.found) out.t_found = e.stamp;
+      out.found = true;
+      served_track = e.track_id;
+      serving = true;
+      auto args = skill_arguments;
+      args["track_id"] = std::to_string(e.track_id);
+      return startSkill(skill, args);
+    }
+    if (from == skill && e.type == "SkillFailed" && serving) {
+      ++out.restarts;
+      serving = false;
+      return startSkill("LookForPerson", lookArguments(settings, look_near));
+    }
+    return {};
+  }
+
+  bool afterFrame(const FrameContext& f) {
+    out.collisions = f.truth.world.collisions_total;
+    if (!out.found) return true;
+    const auto* p0 = personP0(f.truth.world);
+    if (!p0 || !p0->present) return true;
+    ++out.served;
+    bool on_p0 = false;
+    for (const auto& t : f.result.tracks)
+      if (t.id == served_track && t.state == core::TrackState::Confirmed && serving)
+        on_p0 = (t.base - p0->pos_base).norm() <= kGate;
+    out.tracked += on_p0;
+    out.on_p0_at_end = on_p0;
+    const auto idx = static_cast<size_t>(p0->id);
+    if (idx < f.truth.views.size() && f.truth.views[idx].in_view) ++out.in_view;
+    out.distances.push_back(p0->distance);
+    out.min_distance = out.min_distance < 0 ? p0->distance : std::min(out.min_distance, p0->distance);
+    return true;
+  }
+};
+
+}  // namespace
+
+ServeRun serveRun(const std::string& path, const robot::sim::ScenarioParams& params,
+                  const RunSettings& settings, const std::string& skill,
+                  const std::map<std::string, std::string>& skill_arguments, double look_near) {
+  ServeRun r;
+  r.subject = paramText(params, "subject");
+  r.run = paramText(params, "run");
+  ServeScript s{r, settings, skill, skill_arguments, look_near};
+  SkillScript script;
+  script.skill = "LookForPerson";
+  script.arguments = lookArguments(settings, look_near);
+  script.after = [&](const FrameContext& f) { return s.afterFrame(f); };
+  script.on_event = [&](const net::EventMessage& e) { return s.onEvent(e); };
+  script.quick_seconds = 12.0;
+  auto outcome = skillRun(path, params, settings, script);
+  if (!outcome) r.error = outcome.message();
+  else r.frames = outcome->frames;
+  return r;
+}
+
+std::vector<ServeRun> serveRuns(const std::string& path, const robot::sim::Scenario& sc,
+                                const RunSettings& settings, const std::string& skill,
+                                const std::map<std::string, std::string>& skill_arguments,
+                                double look_near, const std::string& variant_param) {
+  const auto runs = plannedRuns(sc, settings);
+  std::vector<ServeRun> slots(runs.size());
+  std::vector<std::function<void()>> tasks;
+  for (size_t i = 0; i < runs.size(); ++i)
+    tasks.push_back([&, i] {
+      slots[i] = serveRun(path, runs[i], settings, skill, skill_arguments, look_near);
+      if (!variant_param.empty()) slots[i].variant = paramText(runs[i], variant_param);
+    });
+  const auto thrown = runParallel(settings.jobs, tasks);
+  for (size_t i = 0; i < slots.size(); ++i)
+    if (!thrown[i].empty()) slots[i].error = thrown[i];
+  return slots;
+}
+
+ServeTally tallyRuns(const std::vector<ServeRun>& all, const std::string& variant, bool no_collision) {
+  ServeTally t;
+  for (const auto& r : all) {
+    if (!variant.empty() && r.variant != variant) continue;
+    if (!r.error.empty()) {
+      ++t.failed;
+      if (t.first_error.empty()) t.first_error = r.error;
+      continue;
+    }
+    ++t.runs;
+    t.succeeded += r.succeeded(no_collision);
+    t.restarts += r.restarts;
+    t.collisions += r.collisions;
+    t.tracked.push_back(r.trackedPercent());
+    t.in_view.push_back(r.served ? 100.0 * r.in_view / r.served : 0);
+  }
+  return t;
+}
+
+}  // namespace heed::app::eval
