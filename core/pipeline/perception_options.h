@@ -8,6 +8,7 @@
 #include "core/faces/face_verifier.h"
 #include "core/geometry/frames.h"
 #include "core/interest/interest_estimator.h"
+#include "core/pipeline/face_check_schedule.h"
 #include "core/maps/candidate_options.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/stereo/stereo_options.h"
@@ -22,30 +23,10 @@ struct PerceptionOptions {
   FaceVerifierOptions faces;
   bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
   bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
-  // A confirmed person needs no face to stay tracked (SPEC §5): the cascade runs again on a
-  // candidate at a confirmed track's predicted position only when that track's face was last
-  // looked for at least this long ago (s), which refreshes its skin model. 0 = every frame
-  // (what a per-frame face detection rate, the papers' Table II, measures).
-  double face_recheck_interval = 0.5;
-  // The same for a tentative track (no face yet), whose face is still being looked for: the
-  // cascade runs on it at most this often (s). Both schedules are off when
-  // face_recheck_interval is 0.
-  double tentative_face_interval = 0.15;
-  // Each check of a tentative track that finds no face doubles its interval, up to this (s):
-  // someone whose back is turned, or a coat stand, does not cost a cascade run every few
-  // frames for as long as it is tracked. A found face resets it.
-  double tentative_face_max_interval = 0.6;
-  double face_recheck_radius = 0.4;  // m, candidate to predicted track position
-  // At most this many cascade runs per frame (0 = no limit); the candidates that waited
-  // longest since their person's last check go first (an unknown one has waited forever), the
-  // others are due on the next frame. Bounds a frame's face cost when several people are due
-  // at once. Off, like the schedules, when face_recheck_interval is 0.
-  int max_face_checks_per_frame = 1;
-  // And at most this many per second on average (0 = no limit; a token bucket holding one
-  // run): the papers' system verified faces at its 4 Hz cycle. At 10–15 Hz most frames then
-  // run no cascade, so a frame's median cost stays that of the maps and the tracker; the
-  // cascade's cost shows in the p95. Off when face_recheck_interval is 0.
-  double max_face_checks_per_second = 4.0;
+  // When the cascade runs on which candidate (FaceCheckSchedule: re-check intervals of
+  // confirmed and tentative tracks, per-frame and per-second budgets; recheck_interval 0 =
+  // every head-sized candidate every frame). The pipeline's schedule starts with these.
+  FaceCheckScheduleOptions face_schedule;
   TrackerOptions tracker;
   bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen
   FaceAttentionOptions attention;

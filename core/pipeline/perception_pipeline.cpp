@@ -70,19 +70,7 @@ Status PerceptionOptions::validate() const {
   if (auto s = prefixed("candidates", candidates.validate()); !s) return s;
   if (verify_faces)
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
-  if (!(std::isfinite(face_recheck_interval) && face_recheck_interval >= 0))
-    return makeError("options.face_recheck_interval: must be a finite number of seconds >= 0");
-  if (!(std::isfinite(tentative_face_interval) && tentative_face_interval >= 0))
-    return makeError("options.tentative_face_interval: must be a finite number of seconds >= 0");
-  if (!(std::isfinite(tentative_face_max_interval) && tentative_face_max_interval >= 0))
-    return makeError("options.tentative_face_max_interval: must be a finite number of seconds >= 0");
-  if (!(std::isfinite(max_face_checks_per_second) && max_face_checks_per_second >= 0))
-    return makeError("options.max_face_checks_per_second: must be a finite rate >= 0 (0 = no limit)");
-  if (max_face_checks_per_frame < 0)
-    return makeError("options.max_face_checks_per_frame: must be >= 0 (0 = no limit), got " +
-                     std::to_string(max_face_checks_per_frame));
-  if (!(std::isfinite(face_recheck_radius) && face_recheck_radius > 0))
-    return makeError("options.face_recheck_radius: must be a finite distance > 0 (m)");
+  if (auto s = prefixed("face_schedule", face_schedule.validate()); !s) return s;
   if (auto s = prefixed("tracker", tracker.validate()); !s) return s;
   if (estimate_attention)
     if (auto s = prefixed("attention", attention.validate()); !s) return s;
@@ -112,17 +100,14 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher
       faces_(std::move(f)),
       tracker_(o.tracker),
       attention_(o.attention),
-      interest_(std::move(i)) {
+      interest_(std::move(i)),
+      face_schedule_(o.face_schedule) {
   // Storage for reserve_people people, filled once here so that the first frames with them
   // allocate nothing: interest reports that hold a full trace, tracks whose colour model has
   // its bins, per-candidate flags.
   const auto n = static_cast<std::size_t>(o.reserve_people);
   const auto bins = static_cast<std::size_t>(o.candidates.color.binCount());
-  skip_face_.reserve(2 * n + 8);
-  face_wait_.reserve(2 * n + 8);
-  face_order_.reserve(2 * n + 8);
-  face_checked_.reserve(2 * n + 8);
-  face_checks_.reserve(2 * n + 8);
+  face_schedule_.reserve(2 * n + 8);
   crop_store_.resize(o.copy_face_crops && faces_ ? n : 0);
   for (cv::Mat& m : crop_store_) m.create(kMinCropSide, kMinCropSide, CV_8UC3);
   spare_tracks_.resize(n);
@@ -274,7 +259,7 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   // Tracking in odom.
   tracker_.update(f.stamp, out.candidates, out.events,
                   Eigen::Vector3d(f.odom_pose.x, f.odom_pose.y, f.odom_pose.theta));
-  if (faces_) recordFaceChecks(f.stamp);
+  if (faces_) face_schedule_.record(f.stamp, tracker_.tracks());
   stage.lap(tm.tracking, cpu.tracking);
 
   // Face attention of the tracks (skin in the head ROI against the expected face area).
@@ -313,27 +298,14 @@ size_t PerceptionPipeline::verifyFaces(const SensorFrame& f, const cv::Mat& imag
     cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
     grey = &grey_;
   }
-  markRecentlyCheckedFaces(f.stamp, out.candidates);
-  const bool budgeted =
-      options_.face_recheck_interval > 0 && options_.max_face_checks_per_frame > 0;
-  const bool rated = options_.face_recheck_interval > 0 && options_.max_face_checks_per_second > 0;
-  if (rated) {
-    if (face_tokens_started_ && f.stamp > face_token_stamp_)
-      face_tokens_ = std::min(1.0, face_tokens_ + (f.stamp - face_token_stamp_) *
-                                                      options_.max_face_checks_per_second);
-    face_token_stamp_ = f.stamp;
-    face_tokens_started_ = true;
-  }
-  int checks = 0;
-  for (size_t i : face_order_) {
+  face_schedule_.plan(f.stamp, out.candidates, tracker_.tracks());
+  for (size_t i : face_schedule_.order()) {
     PersonCandidate& c = out.candidates[i];
-    if (!c.head_sized || c.head_roi.empty() || skip_face_[i]) continue;
-    if (budgeted && checks >= options_.max_face_checks_per_frame) break;
-    if (rated && face_tokens_ < 1.0) break;
-    if (rated) face_tokens_ -= 1.0;
-    ++checks;
+    if (!c.head_sized || c.head_roi.empty()) continue;
+    const auto decision = face_schedule_.next(i);
+    if (decision == FaceCheckSchedule::Decision::Stop) break;
+    if (decision == FaceCheckSchedule::Decision::Skip) continue;
     ++out.face_checks;
-    face_checked_[i] = 1;
     const auto face = faces_->verify(*grey, c.head_roi, c.distance, k.fx);
     if (!face) continue;
     c.face = true;
@@ -355,67 +327,8 @@ size_t PerceptionPipeline::verifyFaces(const SensorFrame& f, const cv::Mat& imag
   return face_count;
 }
 
-void PerceptionPipeline::markRecentlyCheckedFaces(double stamp,
-                                                  const std::vector<PersonCandidate>& cands) {
-  skip_face_.assign(cands.size(), 0);
-  face_checked_.assign(cands.size(), 0);
-  face_wait_.assign(cands.size(), std::numeric_limits<double>::infinity());
-  face_order_.resize(cands.size());
-  for (size_t i = 0; i < cands.size(); ++i) face_order_[i] = i;
-  if (options_.face_recheck_interval <= 0) return;
-  const double r2 = options_.face_recheck_radius * options_.face_recheck_radius;
-  for (const Track& t : tracker_.tracks()) {
-    double last = -1e300;
-    int misses = 0;
-    for (const FaceCheck& e : face_checks_)
-      if (e.track_id == t.id) {
-        last = e.stamp;
-        misses = e.misses;
-      }
-    const double interval =
-        t.face_seen ? options_.face_recheck_interval
-                    : std::min(options_.tentative_face_interval * std::ldexp(1.0, std::min(misses, 20)),
-                               std::max(options_.tentative_face_interval,
-                                        options_.tentative_face_max_interval));
-    const double dt = stamp - t.last_seen;
-    const Eigen::Vector2d predicted = t.x.head<2>() + dt * t.x.tail<2>();
-    for (size_t i = 0; i < cands.size(); ++i) {
-      if ((cands[i].odom - predicted).squaredNorm() > r2) continue;
-      face_wait_[i] = std::min(face_wait_[i], stamp - last);
-      if (stamp - last < interval) skip_face_[i] = 1;
-    }
-  }
-  // Longest wait first; ties (e.g. two unknown candidates) keep the detector's order.
-  // Insertion sort: a handful of candidates, stable, and unlike std::stable_sort no buffer.
-  for (size_t i = 1; i < face_order_.size(); ++i)
-    for (size_t j = i; j > 0 && face_wait_[face_order_[j]] > face_wait_[face_order_[j - 1]]; --j)
-      std::swap(face_order_[j], face_order_[j - 1]);
-}
-
-void PerceptionPipeline::recordFaceChecks(double stamp) {
-  const auto& tracks = tracker_.tracks();
-  // Forget tracks that are gone (keeps the list as long as the track list).
-  std::erase_if(face_checks_, [&](const FaceCheck& e) {
-    return std::none_of(tracks.begin(), tracks.end(),
-                        [&](const Track& t) { return t.id == e.track_id; });
-  });
-  for (const Track& t : tracks) {
-    if (!t.matched || t.candidate_index < 0 ||
-        t.candidate_index >= static_cast<int>(face_checked_.size()) ||
-        !face_checked_[t.candidate_index])
-      continue;
-    auto it = std::find_if(face_checks_.begin(), face_checks_.end(),
-                           [&](const FaceCheck& e) { return e.track_id == t.id; });
-    if (it == face_checks_.end()) it = face_checks_.insert(face_checks_.end(), {t.id, stamp, 0});
-    it->stamp = stamp;
-    it->misses = t.face_this_frame ? 0 : it->misses + 1;
-  }
-}
-
 void PerceptionPipeline::reset() {
-  face_checks_.clear();
-  face_tokens_ = 1.0;
-  face_tokens_started_ = false;
+  face_schedule_.reset();
   tracker_.reset();
   attention_.reset();
   frame_count_ = 0;

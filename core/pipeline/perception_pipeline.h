@@ -59,6 +59,10 @@ class PerceptionPipeline {
   const cv::Mat& disparity() const { return matcher_.disparity(); }
   const CandidateDetector& candidateDetector() const { return detector_; }
   const PlanViewBuilder& planViewBuilder() const { return builder_; }
+  // When the face cascade runs (starts with options().face_schedule); its owner may change
+  // the options between frames.
+  FaceCheckSchedule& faceSchedule() { return face_schedule_; }
+  const FaceCheckSchedule& faceSchedule() const { return face_schedule_; }
   // The interest rule base in use (nullptr when estimate_interest is off), e.g. to edit it.
   InterestEstimator* interestEstimator() { return interest_ ? &*interest_ : nullptr; }
 
@@ -74,26 +78,11 @@ class PerceptionPipeline {
   MultiPersonTracker tracker_;
   FaceAttention attention_;
   std::optional<InterestEstimator> interest_;
-  // Which candidates belong to confirmed tracks whose face was looked for recently.
-  void markRecentlyCheckedFaces(double stamp, const std::vector<PersonCandidate>& candidates);
+  FaceCheckSchedule face_schedule_;
   size_t verifyFaces(const SensorFrame& f, const cv::Mat& image, const PinholeIntrinsics& k,
                      PerceptionResult& out);
-  void recordFaceChecks(double stamp);
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
-  std::vector<unsigned char> skip_face_;      // per candidate, this frame
-  std::vector<double> face_wait_;             // per candidate: s since its person's last check
-  std::vector<std::size_t> face_order_;       // candidates by descending face_wait_
-  std::vector<unsigned char> face_checked_;   // per candidate: the cascade ran on it
-  struct FaceCheck {
-    int track_id = 0;
-    double stamp = 0;  // of its last face check
-    int misses = 0;    // checks in a row that found no face (tentative back-off)
-  };
-  std::vector<FaceCheck> face_checks_;
-  double face_tokens_ = 1.0;      // cascade runs available now (max_face_checks_per_second)
-  double face_token_stamp_ = 0;   // stamp face_tokens_ was last refilled at
-  bool face_tokens_started_ = false;
   std::vector<cv::Mat> crop_store_;                  // memory of the face crops, per slot
   std::vector<InterestReport> spare_reports_;        // reports kept while fewer people are confirmed
   std::vector<Track> spare_tracks_;                  // result tracks kept while fewer are tracked

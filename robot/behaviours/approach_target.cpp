@@ -11,6 +11,14 @@ VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d
                                   const PlatformLimits& lim) {
   const double dist = target.norm();
   const double gap = dist - p.keep;
+  // Nearer than `keep`, the attraction would point away from the target and turn the robot's
+  // back on it: the robot stays and turns to face the target instead, so that a person who
+  // steps closer or walks round the robot stays in front of it.
+  if (gap <= 0 && dist > 1e-6) {
+    VelocityCommand c;
+    c.omega = std::clamp(p.k_turn * std::atan2(target.y(), target.x()), -lim.max_omega, lim.max_omega);
+    return c;
+  }
   Eigen::Vector2d force = dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract *
                                                         std::clamp(gap, -1.0, 1.0))
                                       : Eigen::Vector2d::Zero();

@@ -5,7 +5,20 @@ namespace heed::robot {
 PDetectorTracker::PDetectorTracker(FrameSource source, core::PerceptionPipeline pipeline,
                                    double rate_hz)
     : Agent("PDetectorTracker", {"perception.source"}, rate_hz), source_(std::move(source)),
-      pipeline_(std::move(pipeline)) {}
+      pipeline_(std::move(pipeline)), schedule_(pipeline_.faceSchedule().options()) {}
+
+core::Status PDetectorTracker::setFaceSchedule(const core::FaceCheckScheduleOptions& o) {
+  if (auto s = o.validate(); !s) return s;
+  std::lock_guard lk(mu_);
+  schedule_ = o;
+  schedule_changed_ = true;
+  return {};
+}
+
+core::FaceCheckScheduleOptions PDetectorTracker::faceSchedule() const {
+  std::lock_guard lk(mu_);
+  return schedule_;
+}
 
 std::string PDetectorTracker::lastError() const {
   std::lock_guard lk(mu_);
@@ -36,6 +49,11 @@ void PDetectorTracker::tick(double now) {
     last_error_ = why;
   };
   if (!frame) return fail(frame.message());
+  {
+    std::lock_guard lk(mu_);
+    if (schedule_changed_) (void)pipeline_.faceSchedule().setOptions(schedule_);  // validated on set
+    schedule_changed_ = false;
+  }
   auto result = std::make_shared<core::PerceptionResult>();
   if (auto st = pipeline_.process(*frame, *result); !st) return fail(st.message());
   {

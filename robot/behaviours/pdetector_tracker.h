@@ -24,6 +24,10 @@ class PDetectorTracker final : public Agent {
   // from the next frame on (every frame reads one snapshot).
   core::InterestEstimator* interest() { return pipeline_.interestEstimator(); }
   const core::PerceptionOptions& options() const { return pipeline_.options(); }
+  // The face-check schedule the detector owns (when the cascade runs, SPEC §5): a change is
+  // validated here (refused: nothing changes) and applied before the next frame.
+  core::Status setFaceSchedule(const core::FaceCheckScheduleOptions& o);
+  core::FaceCheckScheduleOptions faceSchedule() const;
   std::string lastError() const;
   std::uint64_t frames() const;
   std::uint64_t failures() const;
@@ -42,6 +46,8 @@ class PDetectorTracker final : public Agent {
   mutable std::mutex mu_;
   std::string last_error_;
   std::uint64_t frames_ = 0, failures_ = 0;
+  core::FaceCheckScheduleOptions schedule_;  // what the pipeline uses from the next frame
+  bool schedule_changed_ = false;
 };
 
 }  // namespace heed::robot

@@ -17,6 +17,47 @@ std::string snake(const std::string& name) {  // "LookForPerson" → "look_for_p
 }
 }  // namespace
 
+// The face-check schedule PDetector & Tracker owns: each key edits one field of it.
+void RobotServer::Impl::addFaceScheduleParameters() {
+  using T = ParameterRegistry::Type;
+  using O = core::FaceCheckScheduleOptions;
+  struct Field {
+    const char* key;
+    T type;
+    double min, max;
+    const char* unit;
+    double O::*number;
+    int O::*integer;
+    const char* help;
+  };
+  const Field fields[] = {
+      {"perception.face_schedule.recheck_interval", T::Double, 0, 10, "s", &O::recheck_interval, nullptr,
+       "a confirmed person's face is looked for again this often (0: every candidate, every frame)"},
+      {"perception.face_schedule.tentative_interval", T::Double, 0, 10, "s", &O::tentative_interval, nullptr,
+       "a tentative track's face is looked for this often at first"},
+      {"perception.face_schedule.tentative_max_interval", T::Double, 0, 30, "s", &O::tentative_max_interval,
+       nullptr, "the tentative interval doubles after each miss, up to this"},
+      {"perception.face_schedule.max_per_frame", T::Int, 0, 50, "", nullptr, &O::max_per_frame,
+       "cascade runs per frame at most (0: no limit)"},
+      {"perception.face_schedule.max_per_second", T::Double, 0, 200, "Hz", &O::max_per_second, nullptr,
+       "cascade runs per second on average at most (0: no limit)"}};
+  PDetectorTracker* det = pdetector.get();
+  for (const auto& f : fields) {
+    const Field field = f;
+    params.add({f.key, f.type, f.min, f.max, f.unit, f.help,
+                [det, field] {
+                  const O o = det->faceSchedule();
+                  return field.number ? o.*field.number : static_cast<double>(o.*field.integer);
+                },
+                [det, field](double v) {
+                  O o = det->faceSchedule();
+                  if (field.number) o.*field.number = v;
+                  else o.*field.integer = static_cast<int>(v);
+                  return det->setFaceSchedule(o);
+                }});
+  }
+}
+
 void RobotServer::Impl::buildParameters() {
   using T = ParameterRegistry::Type;
   struct Stream {
@@ -48,6 +89,7 @@ void RobotServer::Impl::buildParameters() {
                 "how often " + a->name() + " runs", [a] { return a->rate(); },
                 [a](double v) { return a->setRate(v); }});
   }
+  addFaceScheduleParameters();
   params.add({"safety.watchdog_timeout_s", T::Double, 0.05, 10, "s",
               "the platform stops when perception or control is silent this long",
               [this] { return gate->watchdogTimeout(); },

@@ -77,6 +77,7 @@ struct RobotServer::Impl {
   std::function<double()> clock;  // the watchdog's time: last step's, or the threaded clock
 
   core::Status build();
+  void addFaceScheduleParameters();
   void buildParameters();
   void onFrame(const core::SensorFrame& f, const core::PerceptionResult& r);
   void onAgentEvent(const AgentMessage& m);

@@ -1,6 +1,7 @@
 // `heed-eval run` and `heed-eval calibrate` on the shipped scenarios, through the real binary in
 // --quick mode: the structure of the JSON report, detection rates that are rates and sane on
-// the simulator, identical tables with one or two threads, skipped skill experiments, and the
+// the simulator, identical tables with one or two threads, the skill experiments (Tables IV, V, Fig. 7)
+// through the real skills, and the
 // refusal of bad input with a message. Timings are not asserted.
 #include <QtTest/QtTest>
 
@@ -107,12 +108,56 @@ class TestHeedEvalRun : public QObject {
     }
   }
 
-  void facePerson_withoutSkills_skippedWithReason() {
-    const Run r = runEval({"run", "face-person", "--quick", "--json"});
+  // Fig. 7 through the real Interact skill: every phase, in order, read from the events.
+  void interact_oneRun_everyTransitionInOrder() {
+    const Run r = runEval({"run", "interact", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QJsonObject ex = onlyExperiment(r);
-    QCOMPARE(ex.value("status").toString(), QString("skipped"));
-    QVERIFY(ex.value("message").toString().contains("needs skills"));
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("runs").toObject();
+    const QJsonArray rows = t.value("rows").toArray();
+    QCOMPARE(rows.size(), 1);
+    const QString phases = rows.at(0).toArray().at(column(t, "phases")).toString();
+    QVERIFY2(rows.at(0).toArray().at(column(t, "in order")).toString() == "yes", qPrintable(phases));
+    QVERIFY2(phases.startsWith("Look") && phases.contains("Face") && phases.contains("Follow") &&
+                 phases.endsWith("(gone)"),
+             qPrintable(phases));
+    QVERIFY(ex.value("goals").toArray().at(0).toObject().value("met").toBool());
+  }
+
+  // Table IV / V through the real skills, first 12 s of one run each: P0 is found and served.
+  // The bounds sit a few points under what the runs give, so that a change that loses P0
+  // (a skill, the tracker, the detector) turns this red.
+  void facePerson_oneRun_p0FoundAndTracked() {
+    const Run r = runEval({"run", "face-person", "--quick", "--set", "subject=0", "--set", "run=0",
+                            "--set", "p1dress=own", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("by_variant").toObject();
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QCOMPARE(row.at(column(t, "runs")).toInt(), 1);
+    QCOMPARE(row.at(column(t, "succeeded")).toInt(), 1);
+    QCOMPARE(row.at(column(t, "restarts")).toInt(), 0);
+    const double tracked = row.at(column(t, "tracked mean")).toDouble();
+    QVERIFY2(tracked >= 97.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
+  }
+
+  void followPerson_oneRun_p0FollowedWithoutCollision() {
+    const Run r = runEval({"run", "follow-person", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("runs").toObject();
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QCOMPARE(row.at(column(t, "runs")).toInt(), 1);
+    QCOMPARE(row.at(column(t, "restarts")).toInt(), 0);
+    QCOMPARE(row.at(column(t, "collisions")).toInt(), 0);
+    const double tracked = row.at(column(t, "tracked mean %")).toDouble();
+    // 77 % in these 12 s: P0 stops 0.5 m from the robot and is lost while passing beside it.
+    QVERIFY2(tracked >= 74.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
+    // Follow Person keeps its distance: the robot never comes within its 0.5 m safety margin.
+    QVERIFY(row.at(column(t, "closest to P0 m")).toDouble() >= 0.45);
   }
 
   void unknownScenario_refused_namingIt() {

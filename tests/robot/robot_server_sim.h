@@ -19,6 +19,7 @@ struct SimServer {
   std::vector<net::EventMessage> events;
   core::PerceptionResult last;
   std::vector<robot::sim::WorldTruth> truths;  // at each processed frame
+  long face_checks = 0;                          // cascade runs, summed over the frames
 
   // Steps the world and the server by one camera period until `until` returns true or
   // `seconds` of simulated time have passed; returns whether `until` became true.
@@ -66,6 +67,7 @@ inline std::unique_ptr<SimServer> simServer(const std::string& scenario,
   s->server->onEvent([self](const net::EventMessage& e) { self->events.push_back(e); });
   s->server->onPerception([self](const core::SensorFrame&, const core::PerceptionResult& r) {
     self->last = r;
+    self->face_checks += r.face_checks;
     self->truths.push_back(self->world->truth());
   });
   return s;

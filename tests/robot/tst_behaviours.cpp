@@ -80,6 +80,18 @@ class TestBehaviours : public QObject {
     QCOMPARE(c.v, 0.0);
   }
 
+  void forceField_targetNearerThanKeep_turnsToFaceItWithoutDriving() {
+    robot::ApproachParams p;
+    const auto ring = robot::defaultSonarRing();
+    // A person 0.5 m away on the left, and one behind on the right: face them, do not flee.
+    const auto left = robot::forceFieldCommand(p, {0.1, 0.5}, clearScan(), ring, {});
+    QCOMPARE(left.v, 0.0);
+    QVERIFY2(left.omega > 0.5, qPrintable(QString("omega = %1").arg(left.omega)));
+    const auto behind = robot::forceFieldCommand(p, {-0.5, -0.1}, clearScan(), ring, {});
+    QCOMPARE(behind.v, 0.0);
+    QVERIFY2(behind.omega < -0.5, qPrintable(QString("omega = %1").arg(behind.omega)));
+  }
+
   void forceField_obstacleInsideSafety_neverDrivesOn() {
     robot::ApproachParams p;
     const auto ring = robot::defaultSonarRing();

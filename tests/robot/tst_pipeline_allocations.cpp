@@ -29,7 +29,7 @@ Counts runWith(double face_recheck_interval, bool attention, int warmup, int cou
   auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
   auto& world = *world_p;
   core::PerceptionOptions o = test::optionsFor(world);
-  o.face_recheck_interval = face_recheck_interval;
+  o.face_schedule.recheck_interval = face_recheck_interval;
   o.estimate_attention = attention;
   auto pipe = test::makePipeline(o);
   std::vector<core::SensorFrame> frames;
@@ -115,7 +115,7 @@ class TestPipelineAllocations : public QObject {
     auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
     auto& world = *world_p;
     core::PerceptionOptions o = test::optionsFor(world);
-    o.face_recheck_interval = 0;
+    o.face_schedule.recheck_interval = 0;
     auto pipe = test::makePipeline(o);
     core::PerceptionResult out;
     cv::Mat kept, copy;

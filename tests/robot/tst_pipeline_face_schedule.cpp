@@ -1,5 +1,5 @@
 // The pipeline on the simulator's Table II scene: a confirmed person keeps being tracked
-// while the cascade runs on them only every face_recheck_interval; with interval 0 it runs
+// while the cascade runs on them only every face_schedule.recheck_interval; with interval 0 it runs
 // (and finds the face) on nearly every frame.
 #include <QtTest>
 
@@ -26,7 +26,7 @@ Run runFacesScene(double recheck_interval) {
   auto world_p = test::loadScenario("faces-at-distance", {{"d", "1.5"}, {"subject", "0"}}, 3);
   auto& world = *world_p;
   core::PerceptionOptions o = test::optionsFor(world);
-  o.face_recheck_interval = recheck_interval;
+  o.face_schedule.recheck_interval = recheck_interval;
   auto pipe = test::makePipeline(o);
   const double dt = 1.0 / world.scenario().camera.rate;
   bool seen = false;
@@ -76,7 +76,7 @@ class TestPipelineFaceSchedule : public QObject {
   }
 
   // Five people walking about (the crowd scene) at 15 Hz for 4 s: with the default budget the
-  // cascade runs at most once a frame and about max_face_checks_per_second times a second;
+  // cascade runs at most once a frame and about face_schedule.max_per_second times a second;
   // without it, several people are due at once and it runs more.
   void crowd_faceBudget_boundsCascadeRuns() {
     auto count = [](bool budget) {
@@ -84,8 +84,8 @@ class TestPipelineFaceSchedule : public QObject {
       auto& world = *world_p;
       core::PerceptionOptions o = test::optionsFor(world);
       if (!budget) {
-        o.max_face_checks_per_frame = 0;
-        o.max_face_checks_per_second = 0;
+        o.face_schedule.max_per_frame = 0;
+        o.face_schedule.max_per_second = 0;
       }
       auto pipe = test::makePipeline(o);
       std::pair<int, int> total_and_max{0, 0};
@@ -112,12 +112,12 @@ class TestPipelineFaceSchedule : public QObject {
 
   void budget_invalid_refusedWithReason() {
     core::PerceptionOptions rate, per_frame, backoff;
-    rate.max_face_checks_per_second = -1;
-    per_frame.max_face_checks_per_frame = -2;
-    backoff.tentative_face_max_interval = std::nan("");
-    for (const auto& [o, name] : {std::pair{&rate, "max_face_checks_per_second"},
-                                  std::pair{&per_frame, "max_face_checks_per_frame"},
-                                  std::pair{&backoff, "tentative_face_max_interval"}}) {
+    rate.face_schedule.max_per_second = -1;
+    per_frame.face_schedule.max_per_frame = -2;
+    backoff.face_schedule.tentative_max_interval = std::nan("");
+    for (const auto& [o, name] : {std::pair{&rate, "face_schedule.max_per_second"},
+                                  std::pair{&per_frame, "face_schedule.max_per_frame"},
+                                  std::pair{&backoff, "face_schedule.tentative_max_interval"}}) {
       const auto s = o->validate();
       QVERIFY(!s.ok());
       QVERIFY2(s.message().find(name) != std::string::npos, s.message().c_str());
@@ -126,10 +126,10 @@ class TestPipelineFaceSchedule : public QObject {
 
   void negativeInterval_refusedByValidate() {
     core::PerceptionOptions o;
-    o.face_recheck_interval = -1;
+    o.face_schedule.recheck_interval = -1;
     const auto s = o.validate();
     QVERIFY(!s.ok());
-    QVERIFY(s.message().find("face_recheck_interval") != std::string::npos);
+    QVERIFY(s.message().find("face_schedule.recheck_interval") != std::string::npos);
   }
 };
 

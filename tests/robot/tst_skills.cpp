@@ -54,6 +54,31 @@ class TestSkills : public QObject {
     QCOMPARE(s->server->activeSkill(), std::string());
   }
 
+  // The PDetector's face-check schedule is a parameter of the running robot: a lower rate
+  // spends fewer cascade runs from the next frame on; a value out of range is refused.
+  void faceSchedule_setParameter_changesTheCascadeRate() {
+    auto s = test::simServer("interest");
+    const std::string key = "perception.face_schedule.max_per_second";
+    s->run(4.0);
+    const long at_default = s->face_checks;  // default: up to 4 per second
+    QVERIFY(s->command(net::SetParameter{key, "0.5"}).ok());
+    s->face_checks = 0;
+    s->run(4.0);
+    qInfo("cascade runs in 4 s: %ld at 4/s, %ld at 0.5/s", at_default, s->face_checks);
+    QVERIFY2(at_default >= 6, qPrintable(QString::number(at_default)));
+    QVERIFY2(s->face_checks <= 3, qPrintable(QString::number(s->face_checks)));  // 4 s × 0.5/s + 1 held
+    const net::Reply bad = s->command(net::SetParameter{key, "-1"});
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.message.find(key) != std::string::npos || bad.message.find("outside") != std::string::npos,
+             bad.message.c_str());
+    QVERIFY(!s->command(net::SetParameter{"perception.face_schedule.max_per_frame", "1.5"}).ok());
+    bool listed = false;
+    const net::Reply cfg = s->command(net::GetConfig{});
+    QVERIFY(cfg.ok());
+    for (const auto& p : cfg.config->parameter_info) listed = listed || p.key == key;
+    QVERIFY(listed);
+  }
+
   void startSkill_whileAnotherRuns_preemptsIt() {
     auto s = test::simServer("interest");
     QVERIFY(s->command(net::StartSkill{"LookForPerson", {}}).ok());

@@ -105,8 +105,8 @@ core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenari
   const int needed = static_cast<int>(std::ceil(d_max / 16.0)) * 16;
   o.stereo.num_disparities = std::max(o.stereo.num_disparities, std::min(needed, 256));
   // Table II scores the face detector on every frame, so the cascade must run on every frame
-  // (a confirmed person is otherwise re-checked only every face_recheck_interval).
-  if (scenario.experiment == "table2") o.face_recheck_interval = 0;
+  // (a confirmed person is otherwise re-checked only every face_schedule.recheck_interval).
+  if (scenario.experiment == "table2") o.face_schedule.recheck_interval = 0;
   auto& lk = o.candidates.likelihood;
   if (settings.mu_o > 0) lk.mu_o = settings.mu_o;
   if (settings.sigma_o > 0) lk.sigma_o = settings.sigma_o;

@@ -1,6 +1,7 @@
 #include "app/eval/experiments/serve_runs.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 
 #include "app/eval/experiments/skill_runs.h"
@@ -40,6 +41,7 @@ struct ServeScript {
     }
     if (from == skill && e.type == "SkillFailed" && serving) {
       ++out.restarts;
+      if (settings.verbose) std::fprintf(stderr, "    %.2f s restart: %s\n", e.stamp, e.text.c_str());
       serving = false;
       return startSkill("LookForPerson", lookArguments(settings, look_near));
     }
@@ -84,6 +86,10 @@ ServeRun serveRun(const std::string& path, const robot::sim::ScenarioParams& par
   auto outcome = skillRun(path, params, settings, script);
   if (!outcome) r.error = outcome.message();
   else r.frames = outcome->frames;
+  if (settings.verbose)
+    std::fprintf(stderr, "  %s subject=%s run=%s: found at %.2f s, tracked %.1f %% of %ld frames, %d restart(s), "
+                 "%d collision(s)%s\n", skill.c_str(), r.subject.c_str(), r.run.c_str(), r.t_found,
+                 r.trackedPercent(), r.served, r.restarts, r.collisions, r.on_p0_at_end ? "" : ", not on P0 at the end");
   return r;
 }
 
