@@ -44,7 +44,9 @@ class HeaderOnly {
 
 core::Result<MessageInfo> peekHeader(std::string_view bytes) {
   HeaderOnly h;
-  if (auto st = detail::parse(h, bytes, "telemetry header"); !st) return st.error();
+  // Any version: the header is how a client learns that the publisher speaks another one
+  // (the body decoders refuse it).
+  if (auto st = detail::parseBytes(h, bytes, "telemetry header"); !st) return st.error();
   return detail::toInfo(h.header());
 }
 

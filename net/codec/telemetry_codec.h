@@ -9,7 +9,8 @@
 
 namespace heed::net {
 
-// Reads only the Header (field 1) of any heed.v1 telemetry message.
+// Reads only the Header (field 1) of any heed.v1 telemetry message, of any protocol version
+// (the body decoders refuse another version; the header says which it is).
 core::Result<MessageInfo> peekHeader(std::string_view bytes);
 
 std::string encodeRobotState(const RobotState& state);

@@ -12,6 +12,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/geometry/frames.h"
 #include "heed/v1/common.pb.h"
+#include "net/protocol.h"
 #include "net/telemetry_messages.h"
 
 namespace heed::net::detail {
@@ -36,10 +37,10 @@ template <typename Message>
 core::Status parse(Message& m, std::string_view bytes, const char* what) {
   if (auto st = parseBytes(m, bytes, what); !st) return st;
   if (m.has_header() && m.header().protocol_version() != 0 &&
-      m.header().protocol_version() != 1)
+      m.header().protocol_version() != kProtocolVersion)
     return core::makeError(std::string(what) + ": protocol version " +
                            std::to_string(m.header().protocol_version()) +
-                           " is not supported (this build speaks 1)");
+                           " is not supported (this build speaks " + std::to_string(kProtocolVersion) + ")");
   return {};
 }
 

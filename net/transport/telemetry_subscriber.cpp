@@ -8,6 +8,7 @@
 
 #include "net/codec/telemetry_codec.h"
 #include "net/detail/zmq_common.h"
+#include "net/protocol.h"
 
 namespace heed::net {
 
@@ -30,6 +31,8 @@ struct TelemetrySubscriber::Impl {
   std::map<std::string, SubscriberTopicStats> topics;
   std::map<std::string, std::uint64_t> last_seq;
   std::uint64_t mailbox_dropped = 0;
+  std::uint64_t version_mismatches = 0;
+  std::uint32_t publisher_protocol = 0;
 
   // libzmq does not reconnect a SUB that dropped a link over an oversized or malformed
   // message, which would stall telemetry for good: watch for disconnects and reconnect.
@@ -101,6 +104,8 @@ struct TelemetrySubscriber::Impl {
           auto& last = last_seq[m.topic];
           if (last && m.info.sequence > last + 1) t.gaps += m.info.sequence - last - 1;
           last = m.info.sequence;
+          publisher_protocol = m.info.protocol_version;
+          if (m.info.protocol_version != kProtocolVersion) ++version_mismatches;
         }
         if (o.on_message) {
           try {
@@ -172,6 +177,8 @@ SubscriberStats TelemetrySubscriber::stats() const {
   s.links_dropped = impl_->problems.count("link-dropped");
   s.malformed = impl_->problems.total() - s.links_dropped;
   s.mailbox_dropped = impl_->mailbox_dropped;
+  s.version_mismatches = impl_->version_mismatches;
+  s.publisher_protocol = impl_->publisher_protocol;
   return s;
 }
 

@@ -51,6 +51,13 @@ struct SubscriberStats {
   std::uint64_t malformed = 0;
   std::uint64_t mailbox_dropped = 0;
   std::uint64_t links_dropped = 0;   // disconnects (oversized data, publisher gone): reconnected
+  // Messages whose Header carries another protocol version than this client's
+  // (kProtocolVersion): still delivered, so that a client can show what it got, but their
+  // bodies may not mean what this client reads. publisher_protocol is the last version seen
+  // (0 until a message arrived): a client shows "robot speaks N, this console M".
+  std::uint64_t version_mismatches = 0;
+  std::uint32_t publisher_protocol = 0;
+  bool versionMismatch() const { return version_mismatches > 0; }
 };
 
 class TelemetrySubscriber {

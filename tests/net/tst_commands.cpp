@@ -248,6 +248,35 @@ class TestCommands : public QObject {
     QVERIFY2(ok.ok() && ok->ok(), ok.ok() ? "" : ok.message().c_str());
   }
 
+  // A console of another protocol version gets an explicit VersionMismatch naming both
+  // versions, not a timeout; the server goes on serving the others.
+  void otherProtocolVersion_getsVersionMismatch() {
+    auto server = net::CommandServer::create(serverOptions(), echoHandler);
+    QVERIFY(server.ok());
+    zmq::context_t ctx;
+    zmq::socket_t d(ctx, zmq::socket_type::dealer);
+    d.set(zmq::sockopt::linger, 0);
+    d.set(zmq::sockopt::rcvtimeo, 5000);
+    d.set(zmq::sockopt::curve_serverkey, server_.public_key);
+    d.set(zmq::sockopt::curve_publickey, a_.public_key);
+    d.set(zmq::sockopt::curve_secretkey, a_.secret_key);
+    d.connect((*server)->endpoint());
+    // Command{protocol_version = kProtocolVersion + 1, id = 1, client = "old", get_config = {}}.
+    const char version = static_cast<char>(net::kProtocolVersion + 1);
+    const std::string cmd{'\x08', version, '\x10', '\x01', '\x1a', '\x03', 'o', 'l', 'd', '\x82', '\x01', '\x00'};
+    d.send(zmq::buffer(cmd));
+    zmq::message_t m;
+    QVERIFY(d.recv(m));
+    auto r = net::decodeReply(m.to_string());
+    QVERIFY(r.ok());
+    QCOMPARE(r->code, net::ErrorCode::VersionMismatch);
+    QVERIFY2(r->message.find(std::to_string(net::kProtocolVersion + 1)) != std::string::npos, r->message.c_str());
+    auto c = net::CommandClient::create(clientOptions((*server)->endpoint(), "console-a", a_));
+    QVERIFY(c.ok());
+    auto ok = (*c)->send(net::Ping{2.0});
+    QVERIFY2(ok.ok() && ok->ok(), ok.ok() ? "" : ok.message().c_str());
+  }
+
   void unknownClientKey_isRejected() {
     auto server = net::CommandServer::create(serverOptions(), echoHandler);
     QVERIFY(server.ok());

@@ -241,6 +241,42 @@ class TestTelemetry : public QObject {
     QVERIFY(test::waitFor([&] { return (*sub)->stats().links_dropped >= 1; }));
   }
 
+  // A robot of another protocol version: the subscriber says so explicitly (its stats carry
+  // the publisher's version), instead of the client seeing nothing or garbage.
+  void otherProtocolVersion_isReportedAsAMismatch() {
+    zmq::context_t ctx;
+    zmq::socket_t raw(ctx, zmq::socket_type::pub);
+    raw.set(zmq::sockopt::linger, 0);
+    raw.bind("tcp://127.0.0.1:*");
+    net::TelemetrySubscriberOptions so;
+    so.endpoint = raw.get(zmq::sockopt::last_endpoint);
+    so.security.curve = false;
+    so.security.allow_plaintext_on_loopback = true;
+    auto sub = net::TelemetrySubscriber::create(so);
+    QVERIFY(sub.ok());
+    // A Log whose Header (field 1) says protocol_version (field 1) = kProtocolVersion + 1.
+    const std::string future{'\x0a', '\x02', '\x08', static_cast<char>(net::kProtocolVersion + 1)};
+    QVERIFY(test::waitFor([&] {
+      raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+      raw.send(zmq::buffer(future));
+      return (*sub)->receive(5ms).has_value();
+    }));
+    const auto st = (*sub)->stats();
+    QVERIFY(st.versionMismatch());
+    QCOMPARE(st.publisher_protocol, net::kProtocolVersion + 1);
+    QCOMPARE(st.malformed, std::uint64_t(0));
+    // Messages of this client's own version count as no mismatch.
+    auto same = net::TelemetrySubscriber::create(so);
+    QVERIFY(same.ok());
+    const std::string good = net::encodeLog({1, net::LogLevel::Info, "fine", "", "", 0});
+    QVERIFY(test::waitFor([&] {
+      raw.send(zmq::buffer(std::string("heed/log")), zmq::send_flags::sndmore);
+      raw.send(zmq::buffer(good));
+      return (*same)->receive(5ms).has_value();
+    }));
+    QCOMPARE((*same)->stats().publisher_protocol, net::kProtocolVersion);
+  }
+
   void serverWithoutKeys_saysWhy() {
     net::TelemetryPublisherOptions o;
     o.security.server = server_;
