@@ -28,7 +28,7 @@ endif()
 add_library(heed_warnings INTERFACE)
 target_compile_options(heed_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

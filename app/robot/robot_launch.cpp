@@ -13,6 +13,7 @@
 #include "app/robot/robot_options.h"
 #include "core/interest/interest_estimator.h"
 #include "net/transport/security.h"
+#include "robot/devices/camera_devices.h"
 #include "robot/devices/replay_devices.h"
 #include "robot/server/robot_runtime.h"
 #include "robot/server/robot_server.h"
@@ -81,8 +82,15 @@ core::Result<hr::RobotDevices> devices(const RobotCommandLine& cl, const std::st
     o.resources_dir = res;
     return hr::replayDevices(cl.replay, o);
   }
-  return core::makeError("nothing to run on: give --sim SCENARIO or --replay FILE.mcap "
-                         "(see --help)");
+  hr::CameraDeviceOptions co;
+  co.mount.height = cl.camera_height;
+  co.ptu.tilt = cl.ptu_tilt_deg * 3.14159265358979323846 / 180.0;
+  co.rate = cl.camera_rate;
+  co.loop = cl.loop;
+  if (!cl.stereo_camera.empty()) return hr::uvcStereoDevices(cl.stereo_camera, cl.calib, co);
+  if (!cl.rgbd_folder.empty()) return hr::rgbdFolderDevices(cl.rgbd_folder, cl.camera, co);
+  return core::makeError("nothing to run on: give --sim SCENARIO, --replay FILE.mcap, --stereo-camera "
+                         "DEVICE --calib FILE or --rgbd-folder DIR (see --help)");
 }
 
 core::Result<hr::RobotServerOptions> serverOptions(const RobotCommandLine& cl,

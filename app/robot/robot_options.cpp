@@ -5,11 +5,40 @@ namespace heed::app::robot {
 void defineOptions(CLI::App& app, RobotCommandLine& cl) {
   app.description(
       "heed-robot: the robot side of heed — perception, agents, skills — serving operator "
-      "consoles over ZeroMQ. Run it on the simulator (--sim) or on a recording (--replay).");
+      "consoles over ZeroMQ. Run it on the simulator (--sim), on a recording (--replay), on a "
+      "UVC stereo camera (--stereo-camera --calib) or on a folder of RGB-D frames (--rgbd-folder).");
+  app.set_config("--config", "", "read options from this file (TOML or INI: one `name = value` per long option)");
   auto* sim = app.add_option("--sim", cl.sim, "scenario file, or the name of a shipped scenario (interest, crowd, …)");
   auto* replay = app.add_option("--replay", cl.replay, "replay a recording's sensor frames (.mcap)")
                      ->check(CLI::ExistingFile);
-  sim->excludes(replay);
+  auto* stereo = app.add_option("--stereo-camera", cl.stereo_camera,
+                                 "a UVC stereo camera with side-by-side frames: its index, /dev/videoN, or a "
+                                 "video file of such frames");
+  auto* calib = app.add_option("--calib", cl.calib,
+                               "the stereo camera's calibration: cv::stereoCalibrate's K1 D1 K2 D2 R T "
+                               "image_width image_height (.yml/.xml), or a Middlebury calib.txt")
+                    ->check(CLI::ExistingFile);
+  stereo->needs(calib);
+  calib->needs(stereo);
+  auto* rgbd = app.add_option("--rgbd-folder", cl.rgbd_folder,
+                              "a folder of colour + depth PNG pairs (<name>color.png + <name>depth.png, or "
+                              "color/ + depth/)")
+                   ->check(CLI::ExistingDirectory);
+  app.add_option("--camera", cl.camera, "the RGB-D folder's camera file (default: meta.yaml in the folder)")
+      ->check(CLI::ExistingFile)
+      ->needs(rgbd);
+  for (CLI::Option* a : {sim, replay, stereo, rgbd})
+    for (CLI::Option* b : {sim, replay, stereo, rgbd})
+      if (a != b) a->excludes(b);
+  app.add_option("--camera-rate", cl.camera_rate, "real cameras: frames taken per second (Hz)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 200.0));
+  app.add_option("--camera-height", cl.camera_height, "real cameras: the PTU centre's height above the floor (m)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 5.0));
+  app.add_option("--ptu-tilt", cl.ptu_tilt_deg, "real cameras: the fixed PTU's tilt (degrees, up is positive)")
+      ->capture_default_str()
+      ->check(CLI::Range(-90.0, 90.0));
   app.add_flag("--fast", cl.fast, "simulator: run as fast as possible instead of in real time")
       ->needs(sim);
   app.add_option("--duration", cl.duration, "stop after this many seconds (0 = run until stopped)")
@@ -18,7 +47,7 @@ void defineOptions(CLI::App& app, RobotCommandLine& cl) {
   app.add_option("--set", cl.set, "simulator: scenario parameter NAME=VALUE (repeatable)")
       ->needs(sim)
       ->delimiter(',');
-  app.add_flag("--loop", cl.loop, "replay: start again at the end")->needs(replay);
+  app.add_flag("--loop", cl.loop, "replay, RGB-D folder: start again at the end");
   app.add_option("--rate", cl.rate, "replay: speed (1 = as recorded, 0 = as fast as possible)")
       ->check(CLI::Range(0.0, 100.0))
       ->needs(replay);

@@ -1,6 +1,7 @@
 #pragma once
-// heed-robot's command line: where the robot's input comes from (simulator, replay), how it
-// listens (endpoints, CURVE keys), what it records and which skill it starts with.
+// heed-robot's command line: where the robot's input comes from (simulator, replay, a UVC
+// stereo camera, a folder of RGB-D frames), how it listens (endpoints, CURVE keys), what it
+// records and which skill it starts with. Every option may also come from a --config file.
 #include <map>
 #include <string>
 
@@ -15,6 +16,13 @@ struct RobotCommandLine {
   unsigned long long seed = 0;
   std::map<std::string, std::string> set;  // scenario parameters
   std::string replay;          // .mcap
+  std::string stereo_camera;   // UVC device (index, /dev/videoN) or side-by-side video file
+  std::string calib;           // its calibration file
+  std::string rgbd_folder;     // folder of colour + depth PNG pairs
+  std::string camera;          // its camera file (default: meta.yaml in the folder)
+  double camera_rate = 15;     // Hz, real cameras
+  double camera_height = 1.0;  // m, PTU centre above the floor (real cameras)
+  double ptu_tilt_deg = 0;     // the fixed PTU's tilt (real cameras)
   bool loop = false;
   double rate = 1.0;           // replay speed
   std::string telemetry = "tcp://127.0.0.1:7701";

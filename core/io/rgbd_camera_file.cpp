@@ -40,14 +40,20 @@ Result<RgbdCameraFile> readRgbdCameraFile(const std::string& path) {
 
 Result<SensorFrame> loadRgbdFrame(const std::string& color_path, const std::string& depth_path,
                                   const std::string& camera_path) {
+  auto camera = readRgbdCameraFile(camera_path);
+  if (!camera) return camera.error();
+  return loadRgbdFrame(color_path, depth_path, *camera);
+}
+
+Result<SensorFrame> loadRgbdFrame(const std::string& color_path, const std::string& depth_path,
+                                  const RgbdCameraFile& cam) {
   SensorFrame f;
   f.kind = FrameKind::Rgbd;
   f.color = cv::imread(color_path, cv::IMREAD_COLOR);
   if (f.color.empty()) return makeError("cannot read colour image '" + color_path + "'");
   f.depth = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
   if (f.depth.empty()) return makeError("cannot read depth image '" + depth_path + "'");
-  auto camera = readRgbdCameraFile(camera_path);
-  if (!camera) return camera.error();
+  const RgbdCameraFile* camera = &cam;
   f.rgbd.intrinsics = camera->intrinsics;
   if (f.rgbd.intrinsics.width == 0) f.rgbd.intrinsics.width = f.depth.cols;
   if (f.rgbd.intrinsics.height == 0) f.rgbd.intrinsics.height = f.depth.rows;

@@ -26,5 +26,8 @@ Result<RgbdCameraFile> readRgbdCameraFile(const std::string& path);
 // one (else the frame's mount and PTU angles apply).
 Result<SensorFrame> loadRgbdFrame(const std::string& color_path, const std::string& depth_path,
                                   const std::string& camera_path);
+// The same with the camera file read already (a folder of frames reads it once).
+Result<SensorFrame> loadRgbdFrame(const std::string& color_path, const std::string& depth_path,
+                                  const RgbdCameraFile& camera);
 
 }  // namespace heed::core

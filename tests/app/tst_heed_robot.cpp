@@ -201,7 +201,16 @@ class TestHeedRobot : public QObject {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("says");
     QTest::newRow("missing scenario") << QStringList{"--sim", "no-such-room"} << "shipped scenarios";
-    QTest::newRow("nothing to run on") << QStringList{} << "--sim SCENARIO or --replay";
+    QTest::newRow("nothing to run on") << QStringList{} << "--sim SCENARIO, --replay";
+    QTest::newRow("absent stereo camera")
+        << QStringList{"--stereo-camera", "/dev/video-none", "--calib", QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
+        << "stereo camera /dev/video-none: no such device";
+    QTest::newRow("stereo camera without calibration") << QStringList{"--stereo-camera", "0"} << "--calib";
+    QTest::newRow("RGB-D folder without frames")
+        << QStringList{"--rgbd-folder", QString(HEED_SOURCE_DIR) + "/resources", "--camera", QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
+        << "camera file";
+    QTest::newRow("two inputs") << QStringList{"--sim", "interest", "--rgbd-folder", QString(HEED_SOURCE_DIR)} << "excludes";
+    QTest::newRow("config file missing") << QStringList{"--config", "no-such.toml"} << "no-such.toml";
     QTest::newRow("plaintext off loopback") << QStringList{"--sim", "interest", "--telemetry", "tcp://0.0.0.0:0"} << "heed-robot keygen";
     QTest::newRow("unknown flag") << QStringList{"--sim", "interest", "--colour"} << "--colour";
     QTest::newRow("bad number") << QStringList{"--sim", "interest", "--control-rate", "fast"} << "--control-rate";
@@ -214,6 +223,19 @@ class TestHeedRobot : public QObject {
     const auto r = test::runTool("heed-robot", args, 60000);
     QVERIFY(r.exit_code > 0);
     QVERIFY2(QString::fromUtf8(r.err + r.out).contains(says), (r.err + r.out).constData());
+  }
+
+  // Every option may come from a --config file (TOML), so a deployment keeps its settings in one place.
+  void configFile_givesTheOptions() {
+    const QString cfg = dir_.filePath("robot.toml");
+    QFile f(cfg);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("sim = \"interest\"\nfast = true\nduration = 1\ntelemetry = \"tcp://127.0.0.1:0\"\n"
+            "commands = \"tcp://127.0.0.1:0\"\nmaps-rate = 2\n");
+    f.close();
+    const auto r = test::runTool("heed-robot", {"--config", cfg}, 60000);
+    QVERIFY2(r.exit_code == 0, (r.err + r.out).constData());
+    QVERIFY2(r.out.contains("simulator") && r.out.contains("interest") && r.out.contains("maps 2 Hz"), r.out.constData());
   }
 
   void replay_corruptFile_clearErrorNonZeroExit() {

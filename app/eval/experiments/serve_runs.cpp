@@ -27,6 +27,7 @@ struct ServeScript {
   double look_near;
   int served_track = -1;
   bool serving = false;
+  bool p0_arrived = false;
 
   std::vector<net::CommandBody> onEvent(const net::EventMessage& e) {
     const std::string from = e.data.count("skill") ? e.data.at("skill") : "";
@@ -50,9 +51,12 @@ struct ServeScript {
 
   bool afterFrame(const FrameContext& f) {
     out.collisions = f.truth.world.collisions_total;
-    if (!out.found) return true;
     const auto* p0 = personP0(f.truth.world);
     if (!p0 || !p0->present) return true;
+    // Scored from PersonFound, or from when P0 first came nearer than look_near if that was
+    // earlier: a Look For Person that is late (or never finds P0) costs frames.
+    p0_arrived = p0_arrived || p0->distance < look_near;
+    if (!out.found && !p0_arrived) return true;
     ++out.served;
     bool on_p0 = false;
     for (const auto& t : f.result.tracks)

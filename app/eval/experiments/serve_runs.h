@@ -3,8 +3,9 @@
 // scenario's first person), then serves them with a person skill (Face Person, Follow
 // Person) for the rest of the run, as an operator would start it from the console on
 // PersonFound. When the skill fails (the person lost), the run restarts Look For Person and
-// then the skill — each such restart is counted, as the paper counts its restarts. A frame
-// is "tracked" when the served track is confirmed and within 0.5 m of P0.
+// then the skill — each such restart is counted, as the paper counts its restarts. Frames are
+// scored from PersonFound or from P0 first coming nearer than look_near, whichever is
+// earlier; a frame is "tracked" when the served track is confirmed and within 0.5 m of P0.
 #include <map>
 #include <string>
 #include <vector>
@@ -18,7 +19,7 @@ struct ServeRun {
   bool found = false;       // Look For Person found someone
   double t_found = -1;      // s, the first PersonFound
   long frames = 0;          // processed frames of the whole run
-  long served = 0;          // frames from the first PersonFound on
+  long served = 0;          // frames scored (from PersonFound or P0's arrival on)
   long tracked = 0;         // of those, the served track on P0
   long in_view = 0;         // of those, P0 visible in the image
   int restarts = 0;         // the skill failed and was started again

@@ -33,8 +33,9 @@ ExperimentReport runFacePerson(const std::string& path, const robot::sim::Scenar
   rep.protocol =
       "the robot runs Look For Person (people nearer " + formatNumber(kLookNear, 1) +
       " m); on PersonFound it starts Face Person on that track (robot/skills, as heed-robot does: Fixate Point + "
-      "Align Robot To PTU); a failed Face Person restarts Look For Person, then Face Person (a restart); a frame "
-      "from the first PersonFound on is tracked when the served track is confirmed and within 0.5 m of P0; a run "
+      "Align Robot To PTU); a failed Face Person restarts Look For Person, then Face Person (a restart); frames are "
+      "scored from the first PersonFound, or from P0 first coming nearer than " + formatNumber(kLookNear, 1) +
+      " m if that was earlier; a frame is tracked when the served track is confirmed and within 0.5 m of P0; a run "
       "succeeds with no restart and the served track on P0 at its end; 15 Hz camera";
   const auto runs = serveRuns(path, sc, settings, "FacePerson", {}, kLookNear, "p1dress");
   ReportTable t;
