@@ -37,6 +37,7 @@
 #include "net/mcap/mcap_writer.h"
 #include "net/protocol.h"
 #include "net/transport/telemetry_publisher.h"
+#include "app/bench/synthetic_telemetry.h"
 #include "net/transport/telemetry_subscriber.h"
 
 namespace heed::bench {
@@ -45,54 +46,6 @@ namespace {
 using app::formatNumber;
 using app::Json;
 using app::Stopwatch;
-
-cv::Mat cameraImage(int seed) {
-  cv::Mat m(480, 640, CV_8UC3);
-  cv::RNG rng(seed);
-  rng.fill(m, cv::RNG::UNIFORM, 0, 255);
-  cv::GaussianBlur(m, m, cv::Size(0, 0), 3);  // camera-like: smooth, not white noise
-  for (int i = 0; i < 8; ++i)
-    cv::rectangle(m, cv::Rect(rng.uniform(0, 560), rng.uniform(0, 300), 80, 180),
-                  cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), -1);
-  return m;
-}
-
-core::PerceptionResult perception(long frame, double stamp, int seed) {
-  core::PerceptionResult r;
-  r.frame = frame;
-  r.stamp = stamp;
-  r.maps.grid.cell = 0.03;  // 6 m × 6 m → 200 × 200 cells
-  cv::RNG rng(seed);
-  for (cv::Mat* m : {&r.maps.occupancy, &r.maps.height, &r.maps.likelihood}) {
-    *m = cv::Mat::zeros(200, 200, CV_32FC1);
-    for (int i = 0; i < 6; ++i)
-      cv::circle(*m, {rng.uniform(20, 180), rng.uniform(20, 180)}, rng.uniform(4, 12),
-                 rng.uniform(0.2, 2.0), -1);
-    cv::GaussianBlur(*m, *m, cv::Size(0, 0), 2);
-  }
-  for (int t = 0; t < 4; ++t) {
-    core::Track k;
-    k.id = t + 1;
-    k.state = core::TrackState::Confirmed;
-    k.x = {1.0 + t, 0.5 * t, 0.2, 0.1};
-    k.color.bins.assign(72, 1.0f / 72);
-    k.attention = 0.5;
-    k.interest = 0.7;
-    r.tracks.push_back(k);
-    core::PersonCandidate c;
-    c.color.bins.assign(72, 1.0f / 72);
-    r.candidates.push_back(c);
-    core::InterestReport ir;
-    ir.track_id = k.id;
-    core::fuzzy::OutputTrace o;
-    o.variable = "interest";
-    o.aggregated.assign(101, 0.5f);
-    ir.trace.outputs.push_back(o);
-    for (int q = 0; q < 9; ++q) ir.trace.rules.push_back({"if distance is near and attention is high then interest is high", 0.3});
-    r.interest.push_back(ir);
-  }
-  return r;
-}
 
 struct StreamSamples {
   std::vector<double> latency_ms;
@@ -133,11 +86,11 @@ app::Json statsJson(const std::vector<double>& v) {
 // Publishes `frames` frames at 30 Hz from the "robot" side and times them.
 void publishFrames(net::TelemetryPublisher& pub, int frames, TelemetryReport& t) {
   std::vector<cv::Mat> images;
-  for (int i = 0; i < 4; ++i) images.push_back(cameraImage(i));
+  for (int i = 0; i < 4; ++i) images.push_back(syntheticCameraImage(i));
   const auto period = std::chrono::microseconds(33333);
   auto next = std::chrono::steady_clock::now();
   for (int f = 0; f < frames; ++f) {
-    const auto r = perception(f, f / 30.0, f % 16);  // made before timing: it is the pipeline's
+    const auto r = syntheticPerception(f, f / 30.0, f % 16);  // made before timing: it is the pipeline's
     Stopwatch sw;
     const std::string maps = net::encodePlanViewMaps(r.maps, r.stamp, r.frame);
     auto image = net::encodeCameraImage(images[f % 4], r.stamp, r.frame, 80);
@@ -183,7 +136,7 @@ core::Result<TelemetryReport> measureTelemetry(int frames) {
   if (!sub) return sub.error();
   // Join: publish until the subscriber hears (PUB/SUB connects asynchronously).
   for (int i = 0; i < 500 && last_frame < 0; ++i) {
-    (*pub)->publish("heed/warmup", net::encodePerception(perception(0, 0, 0)));
+    (*pub)->publish("heed/warmup", net::encodePerception(syntheticPerception(0, 0, 0)));
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   {
@@ -221,11 +174,11 @@ struct Payload {
 std::vector<std::vector<Payload>> payloadPool() {
   std::vector<std::vector<Payload>> pool;
   for (int i = 0; i < 8; ++i) {
-    const auto r = perception(i, i / 30.0, 100 + i);
+    const auto r = syntheticPerception(i, i / 30.0, 100 + i);
     std::vector<Payload> v;
     v.push_back({net::topics::kPerception, net::encodePerception(r)});
     v.push_back({net::topics::kMaps, net::encodePlanViewMaps(r.maps, r.stamp, r.frame, {16, 1})});
-    v.push_back({net::topics::kImage, *net::encodeCameraImage(cameraImage(i % 4), r.stamp, r.frame, 80)});
+    v.push_back({net::topics::kImage, *net::encodeCameraImage(syntheticCameraImage(i % 4), r.stamp, r.frame, 80)});
     // The Foxglove grid mirror: 3 float32 per cell, as the recorder writes it.
     std::string grid(200 * 200 * 12, '\0');
     float* g = reinterpret_cast<float*>(grid.data());
