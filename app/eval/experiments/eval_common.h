@@ -142,6 +142,22 @@ int nearestWithin(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& 
 // Runs tasks[i] for every i on `jobs` threads; a task's exception becomes its error text.
 std::vector<std::string> runParallel(int jobs, const std::vector<std::function<void()>>& tasks);
 
+// Every planned run of the scenario through `run(params, index)` on settings.jobs threads:
+// the results in run order, and per run the text of an exception it threw (empty if none).
+template <class Run, class Fn>
+std::pair<std::vector<Run>, std::vector<std::string>> runPlanned(const robot::sim::Scenario& sc,
+                                                                 const RunSettings& settings, Fn run) {
+  const auto runs = plannedRuns(sc, settings);
+  std::vector<Run> slots(runs.size());
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t i = 0; i < runs.size(); ++i) tasks.push_back([&, i] { slots[i] = run(runs[i], i); });
+  auto thrown = runParallel(settings.jobs, tasks);
+  return {std::move(slots), std::move(thrown)};
+}
+
+// An experiment's report with the scenario's name, experiment and a title filled in.
+ExperimentReport newReport(const robot::sim::Scenario& sc, std::string title, std::string protocol);
+
 // Param value as a number (NaN if absent / not a number).
 double paramNumber(const robot::sim::ScenarioParams& p, const std::string& key);
 std::string paramText(const robot::sim::ScenarioParams& p, const std::string& key);

@@ -23,6 +23,15 @@ void printGoalLines(std::ostream& o, const std::vector<Goal>& goals) {
 }
 }  // namespace
 
+ExperimentReport newReport(const robot::sim::Scenario& sc, std::string title, std::string protocol) {
+  ExperimentReport r;
+  r.scenario = sc.name;
+  r.experiment = sc.experiment;
+  r.title = std::move(title);
+  r.protocol = std::move(protocol);
+  return r;
+}
+
 Goal specGoal(std::string name, double measured, double limit, std::string unit, bool higher_is_better) {
   Goal g{std::move(name), measured, limit, std::move(unit), higher_is_better};
   g.decimals = 0;

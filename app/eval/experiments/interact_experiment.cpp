@@ -79,20 +79,14 @@ std::string sequenceText(const InteractRun& r) {
 ExperimentReport runInteract(const std::string& path, const robot::sim::Scenario& sc,
                              const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Fig. 7 — the Interact application";
-  rep.protocol =
+  ExperimentReport rep = newReport(
+      sc, "Fig. 7 — the Interact application",
       "the robot runs the Interact skill (robot/skills, as heed-robot does) from t = 0; P0 comes up to it, steps "
       "back to 2 m, waits, then leaves the room; the phases are read from the InteractPhase events alone; a run "
       "is in order when it enters exactly Look → Face → Follow → Face → Follow (P0 walks off) → Look (P0 gone "
-      "for 2 s); each phase with P0's true distance when it was entered";
-  const auto runs = plannedRuns(sc, settings);
-  std::vector<InteractRun> slots(runs.size());
-  std::vector<std::function<void()>> tasks;
-  for (size_t i = 0; i < runs.size(); ++i) tasks.push_back([&, i] { slots[i] = interactRun(path, runs[i], settings); });
-  const auto thrown = runParallel(settings.jobs, tasks);
+      "for 2 s); each phase with P0's true distance when it was entered");
+  auto [slots, thrown] = runPlanned<InteractRun>(
+      sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) { return interactRun(path, p, settings); });
   ReportTable t;
   t.name = "runs";
   t.title = "phases entered, with their times";

@@ -101,15 +101,11 @@ std::vector<ServeRun> serveRuns(const std::string& path, const robot::sim::Scena
                                 const RunSettings& settings, const std::string& skill,
                                 const std::map<std::string, std::string>& skill_arguments,
                                 double look_near, const std::string& variant_param) {
-  const auto runs = plannedRuns(sc, settings);
-  std::vector<ServeRun> slots(runs.size());
-  std::vector<std::function<void()>> tasks;
-  for (size_t i = 0; i < runs.size(); ++i)
-    tasks.push_back([&, i] {
-      slots[i] = serveRun(path, runs[i], settings, skill, skill_arguments, look_near);
-      if (!variant_param.empty()) slots[i].variant = paramText(runs[i], variant_param);
-    });
-  const auto thrown = runParallel(settings.jobs, tasks);
+  auto [slots, thrown] = runPlanned<ServeRun>(sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) {
+    ServeRun r = serveRun(path, p, settings, skill, skill_arguments, look_near);
+    if (!variant_param.empty()) r.variant = paramText(p, variant_param);
+    return r;
+  });
   for (size_t i = 0; i < slots.size(); ++i)
     if (!thrown[i].empty()) slots[i].error = thrown[i];
   return slots;

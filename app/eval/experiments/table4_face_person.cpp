@@ -26,17 +26,14 @@ std::string variantName(const std::string& v) {
 ExperimentReport runFacePerson(const std::string& path, const robot::sim::Scenario& sc,
                                const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Table IV — Face Person";
-  rep.protocol =
+  ExperimentReport rep = newReport(
+      sc, "Table IV — Face Person",
       "the robot runs Look For Person (people nearer " + formatNumber(kLookNear, 1) +
       " m); on PersonFound it starts Face Person on that track (robot/skills, as heed-robot does: Fixate Point + "
       "Align Robot To PTU); a failed Face Person restarts Look For Person, then Face Person (a restart); frames are "
       "scored from the first PersonFound, or from P0 first coming nearer than " + formatNumber(kLookNear, 1) +
       " m if that was earlier; a frame is tracked when the served track is confirmed and within 0.5 m of P0; a run "
-      "succeeds with no restart and the served track on P0 at its end; 15 Hz camera";
+      "succeeds with no restart and the served track on P0 at its end; 15 Hz camera");
   const auto runs = serveRuns(path, sc, settings, "FacePerson", {}, kLookNear, "p1dress");
   ReportTable t;
   t.name = "by_variant";

@@ -18,18 +18,15 @@ constexpr double kKeep = 0.8;      // m, d_fp
 ExperimentReport runFollowPerson(const std::string& path, const robot::sim::Scenario& sc,
                                  const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Table V — Follow Person";
-  rep.protocol =
+  ExperimentReport rep = newReport(
+      sc, "Table V — Follow Person",
       "the robot runs Look For Person (people nearer " + formatNumber(kLookNear, 1) +
       " m); on PersonFound it starts Follow Person on that track, keeping " + formatNumber(kKeep, 1) +
       " m (robot/skills, as heed-robot does: Fixate Point + Approach Target with sonar repulsion); a failed Follow "
       "Person restarts Look For Person, then Follow Person (a restart); frames are scored from the first "
       "PersonFound, or from P0 first coming nearer than " + formatNumber(kLookNear, 1) + " m if that was earlier; a "
       "frame is tracked when the served track is confirmed and within 0.5 m of P0; a run succeeds with no restart, no "
-      "collision (the robot's footprint touching a wall, box or person) and the served track on P0 at its end";
+      "collision (the robot's footprint touching a wall, box or person) and the served track on P0 at its end");
   const auto runs = serveRuns(path, sc, settings, "FollowPerson", {{"distance", std::to_string(kKeep)}},
                               kLookNear, "");
   const ServeTally all = tallyRuns(runs, "", true);
