@@ -1,6 +1,9 @@
 #include "core/geometry/camera_model.h"
 
+#include "core/io/bounded_file.h"
+
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -9,6 +12,7 @@ namespace heed::core {
 
 namespace {
 bool finitePositive(double v) { return std::isfinite(v) && v > 0; }
+constexpr std::uint64_t kMaxCalibBytes = 64 << 10;
 }  // namespace
 
 Status PinholeIntrinsics::validate() const {
@@ -17,9 +21,10 @@ Status PinholeIntrinsics::validate() const {
                      std::to_string(fx) + ", fy=" + std::to_string(fy) + ")");
   if (!std::isfinite(cx) || !std::isfinite(cy))
     return makeError("camera intrinsics: cx and cy must be finite");
-  if (width <= 0 || height <= 0)
-    return makeError("camera intrinsics: width and height must be > 0 (got " +
-                     std::to_string(width) + "x" + std::to_string(height) + ")");
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
+    return makeError("camera intrinsics: width and height must be in 1.." +
+                     std::to_string(kMaxImageSide) + " (got " + std::to_string(width) + "x" +
+                     std::to_string(height) + ")");
   return {};
 }
 
@@ -42,8 +47,13 @@ Status RgbdCalibration::validate() const {
 // Middlebury 2014 calib.txt: one key=value per line; cam0/cam1 are 3x3 matrices written
 // "[f 0 cx; 0 f cy; 0 0 1]"; baseline is in millimetres.
 Result<MiddleburyCalib> loadMiddleburyCalib(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return makeError("cannot open Middlebury calibration file '" + path + "'");
+  auto text = readBoundedFile(path, kMaxCalibBytes, "Middlebury calibration file");
+  if (!text) return text.error();
+  return parseMiddleburyCalib(*text, path);
+}
+
+Result<MiddleburyCalib> parseMiddleburyCalib(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::map<std::string, std::string> kv;
   std::string line;
   while (std::getline(in, line)) {
@@ -87,6 +97,10 @@ Result<MiddleburyCalib> loadMiddleburyCalib(const std::string& path) {
   out.calib.left.cx = cam0[2];
   out.calib.left.fy = cam0[4];
   out.calib.left.cy = cam0[5];
+  for (const auto& [key, v] : {std::pair{"width", width}, {"height", height}, {"ndisp", ndisp}})
+    if (v < 0 || v > kMaxImageSide)
+      return makeError("'" + path + "': " + key + " " + std::to_string(v) + " is out of range (0.." +
+                       std::to_string(kMaxImageSide) + ")");
   out.calib.left.width = static_cast<int>(width);
   out.calib.left.height = static_cast<int>(height);
   out.calib.baseline = baseline_mm * 1e-3;

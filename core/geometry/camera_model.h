@@ -6,6 +6,10 @@
 
 namespace heed::core {
 
+// The largest image side heed accepts from a file or the network (a camera of 16384 pixels
+// across is larger than any it drives; a claim beyond is damage, refused before allocating).
+inline constexpr int kMaxImageSide = 16384;
+
 struct PinholeIntrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
@@ -33,6 +37,9 @@ struct MiddleburyCalib {
   StereoCalibration calib;
   int ndisp = 0;
 };
+// Files above 64 KB are refused; width, height and ndisp must lie in 0..kMaxImageSide.
 Result<MiddleburyCalib> loadMiddleburyCalib(const std::string& path);
+// The same from the file's text; `path` names it in messages.
+Result<MiddleburyCalib> parseMiddleburyCalib(const std::string& text, const std::string& path);
 
 }  // namespace heed::core

@@ -6,34 +6,58 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/geometry/frames.h"
+#include "core/io/bounded_file.h"
 
 namespace heed::core {
 
+namespace {
+constexpr std::uint64_t kMaxCameraFileBytes = 64 << 10;
+}  // namespace
+
 Result<RgbdCameraFile> readRgbdCameraFile(const std::string& path) {
+  auto text = readBoundedFile(path, kMaxCameraFileBytes, "camera file");
+  if (!text) return text.error();
+  return parseRgbdCameraFile(*text, path);
+}
+
+Result<RgbdCameraFile> parseRgbdCameraFile(const std::string& text, const std::string& path) {
   cv::FileStorage fs;
+  RgbdCameraFile out;
   try {
-    fs.open(path, cv::FileStorage::READ);
+    // OpenCV's YAML parser wants a header line; a file without one is read as YAML anyway.
+    const bool has_header = text.rfind("%YAML", 0) == 0;
+    fs.open(has_header ? text : "%YAML:1.0\n" + text,
+            cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) return makeError("cannot parse camera file '" + path + "'");
+    const cv::FileNode in = fs["intrinsics"];
+    if (!in.isMap()) return makeError("'" + path + "' has no 'intrinsics' section");
+    auto& k = out.intrinsics;
+    k.fx = static_cast<double>(in["fx"]);
+    k.fy = static_cast<double>(in["fy"]);
+    k.cx = static_cast<double>(in["cx"]);
+    k.cy = static_cast<double>(in["cy"]);
+    for (auto [key, side] : {std::pair{"width", &k.width}, {"height", &k.height}}) {
+      const cv::FileNode n = in[key];
+      if (n.empty()) continue;
+      const double v = static_cast<double>(n);
+      if (!(v >= 0 && v <= kMaxImageSide))
+        return makeError("'" + path + "': intrinsics." + key + " is out of range (0.." +
+                         std::to_string(kMaxImageSide) + ")");
+      *side = static_cast<int>(v);
+    }
+    if (!in["depth_scale"].empty()) out.depth_scale = static_cast<double>(in["depth_scale"]);
+    const cv::FileNode gp = fs["ground_plane"]["coefficients"];
+    if (!gp.empty()) {
+      if (!gp.isSeq() || gp.size() != 4)
+        return makeError("'" + path + "': ground_plane.coefficients needs 4 values");
+      std::vector<double> c;
+      gp >> c;
+      if (c.size() != 4)
+        return makeError("'" + path + "': ground_plane.coefficients needs 4 values");
+      out.ground_plane = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
+    }
   } catch (const cv::Exception& e) {
     return makeError("cannot parse camera file '" + path + "': " + e.what());
-  }
-  if (!fs.isOpened()) return makeError("cannot open camera file '" + path + "'");
-  const cv::FileNode in = fs["intrinsics"];
-  if (in.empty()) return makeError("'" + path + "' has no 'intrinsics' section");
-  RgbdCameraFile out;
-  auto& k = out.intrinsics;
-  k.fx = static_cast<double>(in["fx"]);
-  k.fy = static_cast<double>(in["fy"]);
-  k.cx = static_cast<double>(in["cx"]);
-  k.cy = static_cast<double>(in["cy"]);
-  k.width = in["width"].empty() ? 0 : static_cast<int>(in["width"]);
-  k.height = in["height"].empty() ? 0 : static_cast<int>(in["height"]);
-  if (!in["depth_scale"].empty()) out.depth_scale = static_cast<double>(in["depth_scale"]);
-  const cv::FileNode gp = fs["ground_plane"]["coefficients"];
-  if (!gp.empty()) {
-    std::vector<double> c;
-    gp >> c;
-    if (c.size() != 4) return makeError("'" + path + "': ground_plane.coefficients needs 4 values");
-    out.ground_plane = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
   }
   return out;
 }

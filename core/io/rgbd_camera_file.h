@@ -19,7 +19,10 @@ struct RgbdCameraFile {
   std::optional<Eigen::Vector4d> ground_plane;  // a x + b y + c z + d = 0, camera frame
 };
 
+// Files above 64 KB and sides beyond kMaxImageSide are refused.
 Result<RgbdCameraFile> readRgbdCameraFile(const std::string& path);
+// The same from the file's text; `path` names it in messages.
+Result<RgbdCameraFile> parseRgbdCameraFile(const std::string& text, const std::string& path);
 
 // Colour + depth images and their camera file as one RGB-D frame: width / height from the
 // depth image when the file has none, and the camera pose from the ground plane when it has

@@ -1,9 +1,10 @@
 #include "core/metrics/mot_challenge.h"
 
+#include "core/io/bounded_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -48,8 +49,11 @@ Result<std::vector<MotChallengeRow>> parseMotChallenge(const std::string& text,
         return makeError(where() + "field " + std::to_string(k + 1) + " '" + fields[k] +
                          "' is not a number");
     }
-    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
-      return makeError(where() + "frame and id must be integers");
+    // Beyond ±2^53 a double holds no exact integer (and beyond long the cast is undefined).
+    constexpr double kMaxInteger = 9007199254740992.0;
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || std::abs(v[0]) > kMaxInteger ||
+        std::abs(v[1]) > kMaxInteger)
+      return makeError(where() + "frame and id must be integers (|n| ≤ 2^53)");
     if (v[4] < 0 || v[5] < 0)
       return makeError(where() + "negative box width or height");
     if (v[6] < min_confidence) continue;
@@ -65,11 +69,10 @@ Result<std::vector<MotChallengeRow>> parseMotChallenge(const std::string& text,
 
 Result<std::vector<MotChallengeRow>> readMotChallenge(const std::string& path,
                                                       double min_confidence) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return makeError("cannot open MOTChallenge file '" + path + "'");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parseMotChallenge(ss.str(), path, min_confidence);
+  // A sequence's file is megabytes; 256 MB holds the longest MOTChallenge sequence many times.
+  auto text = readBoundedFile(path, 256u << 20, "MOTChallenge file");
+  if (!text) return text.error();
+  return parseMotChallenge(*text, path, min_confidence);
 }
 
 Result<MotAccumulator> evaluateMotChallenge(const std::vector<MotChallengeRow>& ground_truth,

@@ -11,9 +11,7 @@
 
 namespace heed::net::detail {
 
-namespace {
-constexpr int kMaxImageSide = 16384;
-}
+using core::kMaxImageSide;
 
 double wallClock() {
   using namespace std::chrono;

@@ -220,7 +220,8 @@ RuleBlock:
   QCOMPARE(QString::fromStdString(e.message()), QString("the interest rule base needs an input variable 'Angle'"));
   auto f = InterestEstimator::fromFile("no/such/interest.fll");
   QVERIFY(!f);
-  QCOMPARE(QString::fromStdString(f.message()), QString("cannot open 'no/such/interest.fll'"));
+  QCOMPARE(QString::fromStdString(f.message()),
+           QString("cannot open FLL file 'no/such/interest.fll': No such file or directory"));
 }
 
 void TstInterestEstimator::systemEdit_removingRequiredVariable_refused() {

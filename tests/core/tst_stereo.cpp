@@ -4,12 +4,14 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry/camera_model.h"
+#include "core/io/pfm_image.h"
 #include "core/stereo/stereo_matcher.h"
 
 using namespace heed::core;
@@ -25,9 +27,10 @@ bool loadPair(Pair& p) {
   const std::string dir = std::string(HEED_SHARED_DATA) + "/stereo/motorcycle/";
   p.left = cv::imread(dir + "left.png", cv::IMREAD_COLOR);
   p.right = cv::imread(dir + "right.png", cv::IMREAD_COLOR);
-  p.gt = cv::imread(dir + "disp0GT.pfm", cv::IMREAD_UNCHANGED);
+  auto gt = readPfm(dir + "disp0GT.pfm");
   auto c = loadMiddleburyCalib(dir + "calib.txt");
-  if (p.left.empty() || p.right.empty() || p.gt.empty() || !c) return false;
+  if (p.left.empty() || p.right.empty() || !gt || !c) return false;
+  p.gt = *gt;
   p.calib = c->calib;
   p.ndisp = c->ndisp;
   return true;
@@ -208,6 +211,22 @@ class TestStereo : public QObject {
     QCOMPARE(cv::norm(depth2, formula, cv::NORM_INF, depth2 == depth2), 0.0);
     QVERIFY(rel.size() > static_cast<size_t>(w * h / 2));
     QVERIFY(rel[rel.size() / 2] < 0.05);
+  }
+
+  // heed's own PFM reader gives the very floats OpenCV's decoder does (infinities included).
+  void pfmReader_motorcycleGroundTruth_equalsOpenCvsDecoding() {
+    const std::string path = std::string(HEED_SHARED_DATA) + "/stereo/motorcycle/disp0GT.pfm";
+    const cv::Mat ref = cv::imread(path, cv::IMREAD_UNCHANGED);
+    if (ref.empty()) QSKIP("shared data missing: stereo/motorcycle");
+    auto mine = readPfm(path);
+    QVERIFY2(mine.ok(), mine.ok() ? "" : mine.message().c_str());
+    QCOMPARE(mine->size(), ref.size());
+    QCOMPARE(mine->type(), ref.type());
+    for (int r = 0; r < ref.rows; ++r)
+      QVERIFY(std::memcmp(mine->ptr(r), ref.ptr(r), ref.cols * ref.elemSize()) == 0);
+    auto bad = decodePfm("Pf\n640 480\n-1\n" + std::string(100, '\0'), "short.pfm");
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.message().find("claims 640x480") != std::string::npos, bad.message().c_str());
   }
 
   void badInput_saysWhatIsWrong() {

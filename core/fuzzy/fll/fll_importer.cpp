@@ -1,5 +1,7 @@
 #include "core/fuzzy/fll/fll_importer.h"
 
+#include "core/io/bounded_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -291,11 +293,8 @@ Result<Engine> importFll(const std::string& text, const BuildOptions& options) {
 }
 
 Result<std::string> readTextFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return makeError("cannot open '" + path + "'");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  // An FLL rule base is kilobytes; 16 MB leaves room for generated ones.
+  return readBoundedFile(path, 16u << 20, "FLL file");
 }
 
 Result<Engine> importFllFile(const std::string& path, const BuildOptions& options) {
