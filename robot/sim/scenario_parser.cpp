@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/io/bounded_file.h"
 #include "robot/sim/scenario.h"
 #include "robot/sim/scenario_expr.h"
 
@@ -16,6 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr std::uint64_t kMaxScenarioBytes = 4u << 20;  // scenarios are kilobytes
+constexpr long kMaxSweepRuns = 100000;  // far above the runs of any evaluation
 using core::makeError;
 
 struct Line {
@@ -97,10 +100,9 @@ class ScenarioReader {
         auto path = resolve(line.positional[0], {""});
         if (path.empty())
           return makeError(line.where() + "included file '" + line.positional[0] + "' not found");
-        std::ifstream f(path);
-        std::stringstream ss;
-        ss << f.rdbuf();
-        if (auto st = readText(ss.str(), fs::path(path).filename().string(), depth + 1); !st) return st;
+        auto text = core::readBoundedFile(path, kMaxScenarioBytes, "included scenario file");
+        if (!text) return makeError(line.where() + text.message());
+        if (auto st = readText(*text, fs::path(path).filename().string(), depth + 1); !st) return st;
         continue;
       }
       if (auto st = handle(line); !st) return st;
@@ -128,7 +130,22 @@ class ScenarioReader {
     }
     if (auto st = sc_.camera.validate(); !st) return makeError(file + ": camera: " + st.message());
     if (auto st = sc_.robot.limits.validate(); !st) return makeError(file + ": robot: " + st.message());
+    if (auto st = checkSweepRuns(file); !st) return st.error();
     return sc_;
+  }
+
+  // Sweeps multiply: a few lines can ask for more runs than any evaluation makes (and than
+  // expandSweeps could hold). Refused before anything is expanded.
+  core::Status checkSweepRuns(const std::string& file) const {
+    double runs = 1;
+    for (const auto& sw : sc_.sweeps) runs *= static_cast<double>(sw.values.size());
+    if (runs > kMaxSweepRuns) {
+      char n[32];
+      std::snprintf(n, sizeof n, "%.4g", runs);
+      return makeError(file + ": the sweeps ask for " + n + " runs; at most " +
+                       std::to_string(kMaxSweepRuns) + " are allowed");
+    }
+    return {};
   }
 
  private:
@@ -374,6 +391,11 @@ core::Status ScenarioReader::handle(const Line& l) {
                     num(l, "mount_height", c.mount.height), num(l, "mount_forward", c.mount.forward_offset),
                     num(l, "camera_forward", c.mount.camera_forward), num(l, "camera_up", c.mount.camera_up)})
       if (!st) return st;
+    if (!(w >= 0 && w <= 1e6 && h >= 0 && h <= 1e6)) {  // before the cast: beyond int is undefined
+      char size[64];
+      std::snprintf(size, sizeof size, "%.6gx%.6g", w, h);
+      return makeError(l.where() + "image size " + size + " is out of range");
+    }
     c.width = static_cast<int>(w);
     c.height = static_cast<int>(h);
     if (auto st = c.validate(); !st) return makeError(l.where() + st.message());
@@ -635,12 +657,10 @@ core::Result<Scenario> parseScenario(const std::string& text, const std::string&
 }
 
 core::Result<Scenario> loadScenario(const std::string& path, const ScenarioParams& overrides) {
-  std::ifstream f(path);
-  if (!f) return makeError("cannot open scenario file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
+  auto text = core::readBoundedFile(path, kMaxScenarioBytes, "scenario file");
+  if (!text) return text.error();
   const fs::path p(path);
-  return parseScenario(ss.str(), p.filename().string(), p.parent_path().string(), overrides);
+  return parseScenario(*text, p.filename().string(), p.parent_path().string(), overrides);
 }
 
 std::vector<ScenarioParams> expandSweeps(const Scenario& scenario) {
