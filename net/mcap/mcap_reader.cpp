@@ -22,6 +22,18 @@ constexpr std::uint64_t kMaxChunk = 1ull << 31;  // refuse chunks claiming more 
 constexpr std::size_t kMaxWarnings = 1000;
 
 std::string at(std::uint64_t off) { return "offset " + std::to_string(off); }
+
+// A record's kind for messages: "chunk record", "record (opcode 42)".
+std::string recordName(std::uint8_t op) {
+  static const char* const kNames[] = {"",           "header",          "footer",
+                                       "schema",     "channel",         "message",
+                                       "chunk",      "message index",   "chunk index",
+                                       "attachment", "attachment index", "statistics",
+                                       "metadata",   "metadata index",  "summary offset",
+                                       "data end"};
+  if (op > 0 && op < std::size(kNames)) return std::string(kNames[op]) + " record";
+  return "record (opcode " + std::to_string(op) + ")";
+}
 }  // namespace
 
 struct McapReader::Impl {
@@ -39,6 +51,7 @@ struct McapReader::Impl {
   };
 
   int fd = -1;
+  std::string memory;  // the file's bytes, when opened from memory (fd < 0)
   std::uint64_t size = 0;
   std::string library;
   bool summary = false;
@@ -64,6 +77,10 @@ struct McapReader::Impl {
 
   bool readAt(std::uint64_t off, std::uint64_t n, std::string& out) {
     if (off > size || n > size - off) return false;
+    if (fd < 0) {
+      out.assign(memory, static_cast<std::size_t>(off), static_cast<std::size_t>(n));
+      return true;
+    }
     out.resize(static_cast<std::size_t>(n));
     std::size_t done = 0;
     while (done < n) {
@@ -275,9 +292,9 @@ struct McapReader::Impl {
       const auto op = h.u8();
       const auto len = h.u64();
       if (len > size - pos - 9) {
-        warn("record at " + at(pos) + " (opcode " + std::to_string(op) + ") is truncated: " +
-             std::to_string(len) + " bytes announced, " + std::to_string(size - pos - 9) +
-             " left; reading stops at the last complete chunk");
+        warn(recordName(op) + " at " + at(pos) + " claims " + std::to_string(len) +
+             " bytes, the file has " + std::to_string(size - pos - 9) +
+             " left (truncated or damaged): skipped; reading stops at the last complete chunk");
         break;
       }
       if (op == m::kDataEnd || op == m::kFooter) break;
@@ -422,9 +439,24 @@ core::Result<std::unique_ptr<McapReader>> McapReader::open(const std::string& pa
   struct stat st {};
   if (::fstat(I.fd, &st) != 0) return core::makeError("cannot stat " + path);
   I.size = static_cast<std::uint64_t>(st.st_size);
+  if (auto s = r->readStructure(path); !s) return s.error();
+  return r;
+}
+
+core::Result<std::unique_ptr<McapReader>> McapReader::openBytes(std::string bytes,
+                                                                const std::string& name) {
+  std::unique_ptr<McapReader> r(new McapReader());
+  r->impl_->memory = std::move(bytes);
+  r->impl_->size = r->impl_->memory.size();
+  if (auto s = r->readStructure(name); !s) return s.error();
+  return r;
+}
+
+core::Status McapReader::readStructure(const std::string& name) {
+  auto& I = *impl_;
   std::string head;
   if (!I.readAt(0, 8, head) || std::memcmp(head.data(), m::kMagic, 8) != 0)
-    return core::makeError(path + " is not an MCAP file (magic bytes missing)");
+    return core::makeError(name + " is not an MCAP file (magic bytes missing)");
   std::string hrec;
   if (I.readAt(8, 9, hrec)) {
     m::Cursor h{hrec};
@@ -446,8 +478,8 @@ core::Result<std::unique_ptr<McapReader>> McapReader::open(const std::string& pa
     I.scan();
   }
   I.resolveSchemas();
-  r->select({});
-  return r;
+  select({});
+  return {};
 }
 
 const std::vector<McapChannelInfo>& McapReader::channels() const { return impl_->channel_list; }

@@ -46,6 +46,9 @@ struct McapReadOptions {
 class McapReader {
  public:
   static core::Result<std::unique_ptr<McapReader>> open(const std::string& path);
+  // The same from a file's bytes held in memory; `name` is used in messages.
+  static core::Result<std::unique_ptr<McapReader>> openBytes(std::string bytes,
+                                                             const std::string& name = "<memory>");
   ~McapReader();
   McapReader(const McapReader&) = delete;
   McapReader& operator=(const McapReader&) = delete;
@@ -73,6 +76,7 @@ class McapReader {
 
  private:
   McapReader();
+  core::Status readStructure(const std::string& name);  // header, summary or scan
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
