@@ -1,5 +1,9 @@
 #include "net/mcap/mcap_writer.h"
 
+#include <stdio_ext.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -43,6 +47,8 @@ struct McapWriter::Impl {
   std::FILE* f = nullptr;
   bool closed = false;
   std::uint64_t pos = 0;        // bytes written
+  std::uint64_t committed = 0;  // end of the last record handed to the OS whole
+  std::string failure;          // set by the first failed write: the file ends at `committed`
   std::uint32_t data_crc = 0;   // running CRC of the data section
   std::vector<Schema> schemas;  // id = index + 1
   std::vector<Channel> channels;
@@ -60,12 +66,34 @@ struct McapWriter::Impl {
   std::uint64_t t_min = ~0ull, t_max = 0;
 
   core::Status put(std::string_view bytes, bool data_section) {
-    if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size())
-      return core::makeError("MCAP write failed at offset " + std::to_string(pos) +
-                             " (disk full?)");
+    if (!failure.empty()) return core::makeError(failure);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return fail("write");
     if (data_section) data_crc = detail::crc32(data_crc, bytes.data(), bytes.size());
     pos += bytes.size();
     stats.file_bytes = pos;
+    return {};
+  }
+
+  // The disk is full (or the file size limit reached): the bytes not yet on disk are dropped
+  // and the file is cut back to its last whole record, so that what was written before reads
+  // back (by scanning, as a recording cut off). Every later write returns this error at once.
+  core::Status fail(const char* what) {
+    const int err = errno;
+    failure = "recording stopped: MCAP " + std::string(what) + " failed at offset " +
+              std::to_string(pos) + " (" + std::strerror(err) + "); the file keeps the " +
+              std::to_string(committed) + " bytes written before";
+    __fpurge(f);
+    if (::ftruncate(::fileno(f), static_cast<off_t>(committed)) != 0)
+      failure += " (and could not be cut back to them: " + std::string(std::strerror(errno)) + ")";
+    pos = committed;
+    chunk.clear();
+    index.clear();
+    chunk_has_messages = false;
+    return core::makeError(failure);
+  }
+  core::Status commit() {
+    if (std::fflush(f) != 0) return fail("flush");
+    committed = pos;
     return {};
   }
 
@@ -143,8 +171,7 @@ struct McapWriter::Impl {
     chunk_has_messages = false;
     ++stats.chunks;
     // Hand the bytes to the OS: they survive a kill -9 of this process.
-    if (std::fflush(f) != 0) return core::makeError("MCAP flush failed (disk full?)");
-    return {};
+    return commit();
   }
 
   core::Status writeSummary() {
@@ -247,6 +274,7 @@ core::Result<std::unique_ptr<McapWriter>> McapWriter::open(const std::string& pa
   m::putStr(h, options.library);
   m::endRecord(h, at);
   if (auto st = w->impl_->put(h, true); !st) return st.error();
+  if (auto st = w->impl_->commit(); !st) return st.error();
   return w;
 }
 
@@ -276,6 +304,7 @@ core::Status McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time,
                                std::uint32_t sequence) {
   auto& I = *impl_;
   if (I.closed) return core::makeError("MCAP writer is closed");
+  if (!I.failure.empty()) return core::makeError(I.failure);
   if (channel_id == 0 || channel_id > I.channels.size())
     return core::makeError("MCAP write to unknown channel " + std::to_string(channel_id));
   I.openChunkIfNeeded();
@@ -317,7 +346,7 @@ core::Status McapWriter::writeMetadata(const std::string& name,
   const std::uint64_t offset = I.pos;
   if (auto st = I.put(rec, true); !st) return st;
   I.metadata_indexes.push_back({offset, rec.size(), name});
-  return {};
+  return I.commit();
 }
 
 core::Status McapWriter::flushIfDue() {
@@ -338,6 +367,11 @@ core::Status McapWriter::close() {
   auto& I = *impl_;
   if (I.closed || !I.f) return {};
   I.closed = true;
+  if (!I.failure.empty()) {  // no summary after a failed write: the reader scans the file
+    std::fclose(I.f);
+    I.f = nullptr;
+    return core::makeError(I.failure);
+  }
   core::Status st = I.flushChunk();
   if (st) {
     std::string de;
@@ -348,7 +382,8 @@ core::Status McapWriter::close() {
     st = I.put(de, false);
   }
   if (st) st = I.writeSummary();
-  if (std::fclose(I.f) != 0 && st) st = core::makeError("MCAP close failed (disk full?)");
+  if (st && std::fflush(I.f) != 0) st = I.fail("close");
+  if (std::fclose(I.f) != 0 && st) st = core::makeError("MCAP close failed: " + std::string(std::strerror(errno)));
   I.f = nullptr;
   return st;
 }
