@@ -3,11 +3,16 @@
 #include <exception>
 #include <iostream>
 
+#include <opencv2/core/utils/logger.hpp>
+
 #include "app/common/cli.h"
 
 namespace heed::app {
 
 int dispatchCommand(const std::string& tool, const std::string& description, int argc, char** argv) {
+  // OpenCV's warnings (imread's "can't open/read file" …) would precede the tool's own
+  // message, which says the same in the user's terms: only OpenCV's errors are let through.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   CLI::App app(description, tool);
   configureCommandLine(app);
   app.require_subcommand(1);

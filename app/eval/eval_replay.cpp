@@ -32,6 +32,13 @@ int fail(const std::string& m) {
   return 2;
 }
 
+// What the reader skipped (damaged chunks with their offsets and claims), for a failure message.
+std::string skipped(const net::RecordingReader& rd) {
+  std::string s;
+  for (const auto& w : rd.warnings()) s += "\n  skipped: " + w;
+  return s;
+}
+
 bool number(const std::string& s, double& out) {
   char* end = nullptr;
   out = std::strtod(s.c_str(), &end);
@@ -176,7 +183,8 @@ int replayCommand(ReplayCommand& c) {
   if (!reader) return fail(reader.message());
   auto& rd = **reader;
   if (rd.sensorFrameCount() == 0)
-    return fail(c.file + " has no " + net::topics::kSensorFrame + " messages: nothing to re-run");
+    return fail(c.file + " has no readable " + net::topics::kSensorFrame +
+                " messages: nothing to re-run" + skipped(rd));
   std::vector<std::string> notes;
   auto options = replayOptions(c, rd, notes);
   if (!options) return fail(options.message());
@@ -198,6 +206,10 @@ int replayCommand(ReplayCommand& c) {
       compare(cmp.frames, (*recorded)[static_cast<std::size_t>(cmp.frames)], now, c.tolerance, cmp);
     ++cmp.frames;
   }
+  if (cmp.frames == 0)
+    return fail(c.file + ": none of its " + std::to_string(rd.sensorFrameCount()) + " " +
+                net::topics::kSensorFrame + " messages could be read: nothing was re-run" +
+                skipped(rd));
   if (recorded->size() != rd.sensorFrameCount())
     notes.push_back(std::to_string(recorded->size()) + " perception results recorded for " +
                     std::to_string(rd.sensorFrameCount()) + " sensor frames");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/tool_run.h"
+#include "net/detail/mcap_format.h"
 
 namespace {
 
@@ -53,6 +54,51 @@ class TestCommandLines : public QObject {
     QCOMPARE(r.exit_code, 2);
     QVERIFY2(r.err.contains("unknown option '--bogus'"), r.err.constData());
     QVERIFY2(r.out.isEmpty(), r.out.constData());  // refused before doing anything
+  }
+
+  // Issue 13: the tool's own error is the first line printed, not OpenCV's imread warning.
+  void missingImage_evalFrame_toolsOwnErrorFirst() {
+    QTemporaryDir dir;
+    const QString calib = dir.path() + "/calib.txt";
+    {
+      QFile f(calib);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("cam0=[700 0 320; 0 700 240; 0 0 1]\ndoffs=0\nbaseline=120\nwidth=640\n"
+              "height=480\nndisp=64\n");
+    }
+    const ToolRun r = runTool("heed-eval", {"frame", "--stereo", "no/such/left.png",
+                                            "no/such/right.png", "--calib", calib}, 60000);
+    QVERIFY(r.exit_code > 0);
+    const QByteArray first = r.err.split('\n').value(0);
+    QVERIFY2(first.startsWith("heed-eval frame: ") && first.contains("no/such/left.png"),
+             r.err.constData());
+    QVERIFY2(!r.err.contains("imread_"), r.err.constData());
+  }
+
+  // Issue 13: a recording whose only chunk claims 1 TiB leaves replay nothing to do: it
+  // fails (exit 2) naming the chunk's offset and its claim, instead of reporting success.
+  void replay_onlyChunkClaims1TiB_failsNamingIt() {
+    QTemporaryDir dir;
+    const QString path = dir.path() + "/tib.mcap";
+    {
+      std::string s(heed::net::detail::mcap::kMagic, 8);
+      namespace m = heed::net::detail::mcap;
+      auto at = m::beginRecord(s, m::kHeader);
+      m::putStr(s, "");
+      m::putStr(s, "heed");
+      m::endRecord(s, at);
+      m::put8(s, m::kChunk);
+      m::put64(s, 1ull << 40);
+      s += std::string(64, '\0');
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(s.data(), qint64(s.size()));
+    }
+    const ToolRun r = runTool("heed-eval", {"replay", path}, 60000);
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.startsWith("heed-eval replay: ") && r.err.contains("nothing to re-run") &&
+                 r.err.contains("offset 29") && r.err.contains("1099511627776"),
+             r.err.constData());
   }
 
   void unknownCommand_refusedNamingIt() {
