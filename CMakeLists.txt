@@ -25,6 +25,21 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
+# Sanitizer trees (scripts/test.sh --sanitize): every target of the tree is instrumented.
+set(HEED_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+if(HEED_SANITIZE)
+  add_compile_options(-fsanitize=${HEED_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HEED_SANITIZE})
+endif()
+# The libFuzzer tree (scripts/fuzz.sh, clang only): libraries instrumented for coverage, the
+# harnesses of tests/fuzz linked with libFuzzer's main.
+option(HEED_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
+if(HEED_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(heed_warnings INTERFACE)
 target_compile_options(heed_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
@@ -67,5 +82,7 @@ add_subdirectory(app)
 
 if(BUILD_TESTING)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # with tests/fuzz: the harnesses' regression runners
+elseif(HEED_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages heed needs (only those missing), then configures and
-# builds Release into build/. Sourced by demo.sh and test.sh; works from any directory.
+# builds Release into build/. Sourced by demo.sh, test.sh and fuzz.sh; works from any directory.
+# Those may set, before sourcing: HEED_EXTRA_PACKAGES (array, e.g. clang for the fuzzers),
+# HEED_BUILD_DIR, HEED_BUILD_TYPE, HEED_CMAKE_ARGS (array) and HEED_BUILD_TARGETS (array;
+# empty = everything).
 set -euo pipefail
 HEED_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export HEED_ROOT
@@ -21,6 +24,8 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   HEED_PACKAGES+=(nodejs npm)
 fi
 
+HEED_PACKAGES+=(${HEED_EXTRA_PACKAGES[@]+"${HEED_EXTRA_PACKAGES[@]}"})
+
 missing=()
 for p in "${HEED_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -36,6 +41,11 @@ BUILD_DIR="${HEED_BUILD_DIR:-$HEED_ROOT/build}"
 export BUILD_DIR
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/heed-ccache}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$HEED_ROOT}"  # cache hits across checkouts at other paths
-cmake -S "$HEED_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DHEED_SHARED_DATA="${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" >/dev/null
-cmake --build "$BUILD_DIR" -j"$(nproc)"
+cmake -S "$HEED_ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="${HEED_BUILD_TYPE:-Release}" \
+  -DHEED_SHARED_DATA="${HEED_SHARED_DATA:-$HEED_ROOT/../shared/data}" \
+  ${HEED_CMAKE_ARGS[@]+"${HEED_CMAKE_ARGS[@]}"} >/dev/null
+if [ -n "${HEED_BUILD_TARGETS[*]+x}" ] && [ ${#HEED_BUILD_TARGETS[@]} -gt 0 ]; then
+  cmake --build "$BUILD_DIR" -j"$(nproc)" --target "${HEED_BUILD_TARGETS[@]}"
+else
+  cmake --build "$BUILD_DIR" -j"$(nproc)"
+fi

@@ -34,3 +34,20 @@ endif()
 foreach(layer core net robot app widgets console)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}/extra.cmake OPTIONAL)
 endforeach()
+
+# Tests with worker threads (ZeroMQ workers, the recorder, replay, agents, the robot server,
+# heed-eval --jobs): scripts/test.sh --sanitize runs them under ThreadSanitizer (label
+# "threaded"); heed_threaded_tests builds only what they need.
+set(HEED_THREADED_TESTS net.tst_telemetry net.tst_commands net.tst_recorder robot.tst_agents
+    robot.tst_skills app.tst_heed_eval_run app.tst_heed_robot core.tst_fuzzy_edits)
+add_custom_target(heed_threaded_tests)
+foreach(t ${HEED_THREADED_TESTS})
+  if(TEST ${t})
+    set_property(TEST ${t} APPEND PROPERTY LABELS threaded)
+    string(REPLACE "." "_" target ${t})
+    add_dependencies(heed_threaded_tests ${target})
+  endif()
+endforeach()
+
+# The libFuzzer harnesses' regression runners (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

@@ -47,6 +47,20 @@ inline void countAllocation(std::size_t bytes) {
 
 }  // namespace
 
+// Under a sanitizer the C entry points are left to the sanitizer's allocator: forwarding them
+// to glibc would hand it blocks it did not allocate. Only the operator new family is counted.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define HEED_COUNT_C_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define HEED_COUNT_C_ALLOCATIONS 0
+#endif
+#endif
+#ifndef HEED_COUNT_C_ALLOCATIONS
+#define HEED_COUNT_C_ALLOCATIONS 1
+#endif
+
+#if HEED_COUNT_C_ALLOCATIONS
 extern "C" {
 
 void* malloc(std::size_t size) {
@@ -89,13 +103,17 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 
 }  // extern "C"
+#endif  // HEED_COUNT_C_ALLOCATIONS
 
 namespace {
 
 void* newImpl(std::size_t size) {
   if (size == 0) size = 1;
   for (;;) {
-    if (void* p = std::malloc(size)) return p;
+    if (void* p = std::malloc(size)) {
+      if (!HEED_COUNT_C_ALLOCATIONS) countAllocation(size);
+      return p;
+    }
     std::new_handler handler = std::get_new_handler();
     if (!handler) throw std::bad_alloc();
     handler();
@@ -107,7 +125,10 @@ void* newAlignedImpl(std::size_t size, std::align_val_t al) {
   if (size == 0) size = 1;
   for (;;) {
     void* p = nullptr;
-    if (posix_memalign(&p, alignment, size) == 0) return p;
+    if (posix_memalign(&p, alignment, size) == 0) {
+      if (!HEED_COUNT_C_ALLOCATIONS) countAllocation(size);
+      return p;
+    }
     std::new_handler handler = std::get_new_handler();
     if (!handler) throw std::bad_alloc();
     handler();
