@@ -1,5 +1,6 @@
 #include "core/io/rgbd_camera_file.h"
 
+#include <exception>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -57,6 +58,9 @@ Result<RgbdCameraFile> parseRgbdCameraFile(const std::string& text, const std::s
       out.ground_plane = Eigen::Vector4d(c[0], c[1], c[2], c[3]);
     }
   } catch (const cv::Exception& e) {
+    return makeError("cannot parse camera file '" + path + "': " + e.what());
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser also lets std::length_error out of some damaged files.
     return makeError("cannot parse camera file '" + path + "': " + e.what());
   }
   return out;
