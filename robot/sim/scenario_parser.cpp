@@ -339,6 +339,9 @@ core::Status ScenarioReader::handle(const Line& l) {
       if (*r <= 0) return makeError(l.where() + "duration must be > 0 s");
       sc_.duration = *r;
     } else {
+      // A seed is a whole number the cast can hold (a negative or huge one is undefined).
+      if (!(*r >= 0 && *r < 1.8e19) || *r != std::floor(*r))
+        return makeError(l.where() + "seed must be a whole number ≥ 0");
       sc_.seed = static_cast<uint64_t>(*r);
     }
     reseed();
