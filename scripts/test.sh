@@ -40,6 +40,7 @@ HEED_CMAKE_ARGS=(-DHEED_SANITIZE=thread "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g
 HEED_BUILD_TARGETS=(heed_threaded_tests)
 source "$HEED_SCRIPTS/setup.sh"
 phase "TSan build"
-export TSAN_OPTIONS="suppressions=$SUPPRESSIONS/tsan.supp:halt_on_error=1:second_deadlock_stack=1"
+# die_after_fork=0: tests fork a recording child (kill -9 test) from a process with threads.
+export TSAN_OPTIONS="suppressions=$SUPPRESSIONS/tsan.supp:halt_on_error=1:second_deadlock_stack=1:die_after_fork=0"
 (cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 -L threaded "$@")
 phase "TSan threaded tests"
