@@ -31,7 +31,10 @@ phase "ASan+UBSan build"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$SUPPRESSIONS/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-(cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 "$@")
+# HEED_ASAN_LABELS / HEED_TSAN_LABELS (CTest label regexes) narrow a phase to the suites
+# already known clean under it; unset = everything (ASan) / every threaded test (TSan).
+(cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 \
+   ${HEED_ASAN_LABELS:+-L "$HEED_ASAN_LABELS"} "$@")
 phase "ASan+UBSan suite"
 
 HEED_BUILD_DIR="$ROOT/build-tsan"
@@ -42,5 +45,6 @@ source "$HEED_SCRIPTS/setup.sh"
 phase "TSan build"
 # die_after_fork=0: tests fork a recording child (kill -9 test) from a process with threads.
 export TSAN_OPTIONS="suppressions=$SUPPRESSIONS/tsan.supp:halt_on_error=1:second_deadlock_stack=1:die_after_fork=0"
-(cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 -L threaded "$@")
+(cd "$BUILD_DIR" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 -L threaded \
+   ${HEED_TSAN_LABELS:+-L "$HEED_TSAN_LABELS"} "$@")
 phase "TSan threaded tests"
