@@ -45,6 +45,17 @@ class TestCommands : public QObject {
     o.security.authorized_keys = {a_.public_key, b_.public_key};
     return o;
   }
+  // A raw DEALER speaking CURVE as console A, for bytes no CommandClient would send.
+  zmq::socket_t rawDealer(zmq::context_t& ctx, const std::string& endpoint) {
+    zmq::socket_t d(ctx, zmq::socket_type::dealer);
+    d.set(zmq::sockopt::linger, 0);
+    d.set(zmq::sockopt::rcvtimeo, 5000);
+    d.set(zmq::sockopt::curve_serverkey, server_.public_key);
+    d.set(zmq::sockopt::curve_publickey, a_.public_key);
+    d.set(zmq::sockopt::curve_secretkey, a_.secret_key);
+    d.connect(endpoint);
+    return d;
+  }
   net::CommandClientOptions clientOptions(const std::string& ep, const char* name,
                                           const net::CurveKeyPair& me) {
     net::CommandClientOptions o;
@@ -211,16 +222,7 @@ class TestCommands : public QObject {
     auto server = net::CommandServer::create(serverOptions(), echoHandler);
     QVERIFY(server.ok());
     zmq::context_t ctx;
-    auto dealer = [&] {
-      zmq::socket_t d(ctx, zmq::socket_type::dealer);
-      d.set(zmq::sockopt::linger, 0);
-      d.set(zmq::sockopt::rcvtimeo, 5000);
-      d.set(zmq::sockopt::curve_serverkey, server_.public_key);
-      d.set(zmq::sockopt::curve_publickey, a_.public_key);
-      d.set(zmq::sockopt::curve_secretkey, a_.secret_key);
-      d.connect((*server)->endpoint());
-      return d;
-    };
+    auto dealer = [&] { return rawDealer(ctx, (*server)->endpoint()); };
     auto d = dealer();
     d.send(zmq::buffer(std::string("\x08\x01 this is not a command")));
     zmq::message_t m;
@@ -254,13 +256,7 @@ class TestCommands : public QObject {
     auto server = net::CommandServer::create(serverOptions(), echoHandler);
     QVERIFY(server.ok());
     zmq::context_t ctx;
-    zmq::socket_t d(ctx, zmq::socket_type::dealer);
-    d.set(zmq::sockopt::linger, 0);
-    d.set(zmq::sockopt::rcvtimeo, 5000);
-    d.set(zmq::sockopt::curve_serverkey, server_.public_key);
-    d.set(zmq::sockopt::curve_publickey, a_.public_key);
-    d.set(zmq::sockopt::curve_secretkey, a_.secret_key);
-    d.connect((*server)->endpoint());
+    zmq::socket_t d = rawDealer(ctx, (*server)->endpoint());
     // Command{protocol_version = kProtocolVersion + 1, id = 1, client = "old", get_config = {}}.
     const char version = static_cast<char>(net::kProtocolVersion + 1);
     const std::string cmd{'\x08', version, '\x10', '\x01', '\x1a', '\x03', 'o', 'l', 'd', '\x82', '\x01', '\x00'};

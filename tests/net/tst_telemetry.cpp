@@ -19,6 +19,26 @@
 using namespace heed;
 using namespace std::chrono_literals;
 
+namespace {
+
+// A publisher that is not heed's (plaintext, loopback), for bytes heed would never send.
+zmq::socket_t foreignPublisher(zmq::context_t& ctx) {
+  zmq::socket_t raw(ctx, zmq::socket_type::pub);
+  raw.set(zmq::sockopt::linger, 0);
+  raw.bind("tcp://127.0.0.1:*");
+  return raw;
+}
+
+net::TelemetrySubscriberOptions plaintextSubscriber(zmq::socket_t& publisher) {
+  net::TelemetrySubscriberOptions so;
+  so.endpoint = publisher.get(zmq::sockopt::last_endpoint);
+  so.security.curve = false;
+  so.security.allow_plaintext_on_loopback = true;
+  return so;
+}
+
+}  // namespace
+
 class TestTelemetry : public QObject {
   Q_OBJECT
   net::CurveKeyPair server_, client_, stranger_;
@@ -198,13 +218,8 @@ class TestTelemetry : public QObject {
   void malformedAndOversizedMessages_areCountedAndSkipped() {
     // A foreign publisher (plaintext, loopback) sends junk; the subscriber counts and goes on.
     zmq::context_t ctx;
-    zmq::socket_t raw(ctx, zmq::socket_type::pub);
-    raw.set(zmq::sockopt::linger, 0);
-    raw.bind("tcp://127.0.0.1:*");
-    net::TelemetrySubscriberOptions so;
-    so.endpoint = raw.get(zmq::sockopt::last_endpoint);
-    so.security.curve = false;
-    so.security.allow_plaintext_on_loopback = true;
+    zmq::socket_t raw = foreignPublisher(ctx);
+    net::TelemetrySubscriberOptions so = plaintextSubscriber(raw);
     so.max_message_size = 1 << 20;
     auto sub = net::TelemetrySubscriber::create(so);
     QVERIFY(sub.ok());
@@ -245,13 +260,8 @@ class TestTelemetry : public QObject {
   // the publisher's version), instead of the client seeing nothing or garbage.
   void otherProtocolVersion_isReportedAsAMismatch() {
     zmq::context_t ctx;
-    zmq::socket_t raw(ctx, zmq::socket_type::pub);
-    raw.set(zmq::sockopt::linger, 0);
-    raw.bind("tcp://127.0.0.1:*");
-    net::TelemetrySubscriberOptions so;
-    so.endpoint = raw.get(zmq::sockopt::last_endpoint);
-    so.security.curve = false;
-    so.security.allow_plaintext_on_loopback = true;
+    zmq::socket_t raw = foreignPublisher(ctx);
+    net::TelemetrySubscriberOptions so = plaintextSubscriber(raw);
     auto sub = net::TelemetrySubscriber::create(so);
     QVERIFY(sub.ok());
     // A Log whose Header (field 1) says protocol_version (field 1) = kProtocolVersion + 1.
