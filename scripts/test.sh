@@ -24,7 +24,10 @@ phase() { echo "heed: $1 took $((SECONDS - phase_start)) s"; phase_start=$SECOND
 # -O1 -g and assertions on: readable reports at a bearable speed.
 HEED_BUILD_TYPE=RelWithDebInfo
 HEED_BUILD_DIR="$ROOT/build-asan"
-HEED_CMAKE_ARGS=(-DHEED_SANITIZE=address,undefined "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g")
+# HEED_ASAN_CONSOLE=OFF leaves the Qt console and widgets out of this tree (when their suites
+# are not among HEED_ASAN_LABELS there is no need to build them).
+HEED_CMAKE_ARGS=(-DHEED_SANITIZE=address,undefined "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+                 "-DHEED_BUILD_CONSOLE=${HEED_ASAN_CONSOLE:-ON}")
 HEED_BUILD_TARGETS=()
 source "$HEED_SCRIPTS/setup.sh"
 phase "ASan+UBSan build"
