@@ -66,68 +66,75 @@ struct TelemetrySubscriber::Impl {
           sub.connect(o.endpoint);
           reconnect_at.reset();
         }
-        if (!(items[0].revents & ZMQ_POLLIN)) continue;
-        zmq::message_t topic, payload;
-        if (!sub.recv(topic, zmq::recv_flags::dontwait)) continue;
-        if (!topic.more()) {
-          problems.report("single-frame", "a message without a payload frame was ignored");
-          continue;
-        }
-        if (!sub.recv(payload)) continue;
-        bool extra = false;
-        while (payload.more()) {  // drain frames beyond [topic][payload]
-          zmq::message_t junk;
-          if (!sub.recv(junk)) break;
-          extra = true;
-          if (!junk.more()) break;
-        }
-        if (extra) {
-          problems.report("extra-frames", "a message with more than two frames was ignored");
-          continue;
-        }
-        TelemetryMessage m;
-        m.receive_time = detail::wallTime();
-        m.topic = topic.to_string();
-        m.payload = payload.to_string();
-        auto info = peekHeader(m.payload);
-        if (!info) {
-          problems.report("malformed", "malformed message on '" + m.topic + "': " + info.message());
-          continue;
-        }
-        m.info = std::move(*info);
-        {
-          std::lock_guard lk(mu);
-          auto& t = topics[m.topic];
-          ++t.received;
-          t.bytes += m.payload.size();
-          t.last_latency_ms = (m.receive_time - m.info.publish_time) * 1e3;
-          auto& last = last_seq[m.topic];
-          if (last && m.info.sequence > last + 1) t.gaps += m.info.sequence - last - 1;
-          last = m.info.sequence;
-          publisher_protocol = m.info.protocol_version;
-          if (m.info.protocol_version != kProtocolVersion) ++version_mismatches;
-        }
-        if (o.on_message) {
-          try {
-            o.on_message(m);
-          } catch (const std::exception& e) {
-            problems.report("callback", std::string("the message callback threw: ") + e.what());
-          }
-          continue;
-        }
-        std::lock_guard lk(mu);
-        if (mailbox.size() >= o.mailbox_capacity) {
-          mailbox.pop_front();
-          ++mailbox_dropped;
-        }
-        mailbox.push_back(std::move(m));
-        cv.notify_one();
+        if (items[0].revents & ZMQ_POLLIN) receiveOne(sub);
       }
     } catch (const zmq::error_t&) {
       // ETERM: shutting down.
     } catch (const std::exception& e) {
       problems.report("thread", std::string("receive thread stopped: ") + e.what());
     }
+  }
+
+  // One [topic][payload] message: checked, counted, handed to the callback or the mailbox.
+  void receiveOne(zmq::socket_t& sub) {
+    zmq::message_t topic, payload;
+    if (!sub.recv(topic, zmq::recv_flags::dontwait)) return;
+    if (!topic.more()) {
+      problems.report("single-frame", "a message without a payload frame was ignored");
+      return;
+    }
+    if (!sub.recv(payload)) return;
+    bool extra = false;
+    while (payload.more()) {  // drain frames beyond [topic][payload]
+      zmq::message_t junk;
+      if (!sub.recv(junk)) break;
+      extra = true;
+      if (!junk.more()) break;
+    }
+    if (extra) {
+      problems.report("extra-frames", "a message with more than two frames was ignored");
+      return;
+    }
+    TelemetryMessage m;
+    m.receive_time = detail::wallTime();
+    m.topic = topic.to_string();
+    m.payload = payload.to_string();
+    auto info = peekHeader(m.payload);
+    if (!info) {
+      problems.report("malformed", "malformed message on '" + m.topic + "': " + info.message());
+      return;
+    }
+    m.info = std::move(*info);
+    count(m);
+    if (o.on_message) {
+      try {
+        o.on_message(m);
+      } catch (const std::exception& e) {
+        problems.report("callback", std::string("the message callback threw: ") + e.what());
+      }
+      return;
+    }
+    std::lock_guard lk(mu);
+    if (mailbox.size() >= o.mailbox_capacity) {
+      mailbox.pop_front();
+      ++mailbox_dropped;
+    }
+    mailbox.push_back(std::move(m));
+    cv.notify_one();
+  }
+
+  // Per-topic counts, sequence gaps, latency and the publisher's protocol version.
+  void count(const TelemetryMessage& m) {
+    std::lock_guard lk(mu);
+    auto& t = topics[m.topic];
+    ++t.received;
+    t.bytes += m.payload.size();
+    t.last_latency_ms = (m.receive_time - m.info.publish_time) * 1e3;
+    auto& last = last_seq[m.topic];
+    if (last && m.info.sequence > last + 1) t.gaps += m.info.sequence - last - 1;
+    last = m.info.sequence;
+    publisher_protocol = m.info.protocol_version;
+    if (m.info.protocol_version != kProtocolVersion) ++version_mismatches;
   }
 
   ~Impl() {
