@@ -203,14 +203,25 @@ Result<PerceptionResult> PerceptionPipeline::process(const SensorFrame& frame) {
   return r;
 }
 
-Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) {
-  StageClock whole;
-  if (auto s = checkFrame(f); !s) return s;
-  // A result seen for the first time gets room for reserve_people people (once).
-  const auto people = static_cast<std::size_t>(options_.reserve_people);
+namespace {
+// A result seen for the first time gets room for `people` people (once).
+void reservePeople(PerceptionResult& out, std::size_t people) {
   if (out.tracks.capacity() < people) out.tracks.reserve(2 * people + 8);
   if (out.interest.capacity() < people) out.interest.reserve(2 * people + 8);
   if (out.faces.capacity() < people) out.faces.reserve(people);
+}
+
+// The camera's heading on the floor (rad, base_link); 0 when it looks straight down or up.
+double cameraHeading(const Eigen::Isometry3d& cam) {
+  const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
+  return std::hypot(fwd.x(), fwd.y()) > 1e-6 ? std::atan2(fwd.y(), fwd.x()) : 0.0;
+}
+}  // namespace
+
+Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) {
+  StageClock whole;
+  if (auto s = checkFrame(f); !s) return s;
+  reservePeople(out, static_cast<std::size_t>(options_.reserve_people));
   StageTimings tm;
   StageCpuTimings& cpu = tm.cpu;
 
@@ -230,11 +241,7 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   // Plan-view maps in a frame turned with the camera's heading.
   StageClock stage;
   const Eigen::Isometry3d cam = cameraPose(f);
-  double yaw = 0;
-  if (options_.map_follows_camera) {
-    const Eigen::Vector3d fwd = cam.linear() * Eigen::Vector3d::UnitZ();
-    if (std::hypot(fwd.x(), fwd.y()) > 1e-6) yaw = std::atan2(fwd.y(), fwd.x());
-  }
+  const double yaw = options_.map_follows_camera ? cameraHeading(cam) : 0.0;
   if (auto s = builder_.build(*depth, depth_scale, k, cam, yaw, out.maps); !s)
     return makeError("frame: " + s.message());
   stage.lap(tm.projection, cpu.projection);
