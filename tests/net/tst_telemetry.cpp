@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <future>
+#include <thread>
 
 #include <zmq.hpp>
 
@@ -166,6 +167,7 @@ class TestTelemetry : public QObject {
     const double publish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     releaser();
     const std::uint64_t sent = (*pub)->stats().topics.at(net::topics::kLog).sent;
+    const auto t1 = std::chrono::steady_clock::now();
     QVERIFY(test::waitFor([&] {
       (*pub)->publish(net::topics::kLog, big);
       return last_seq > sent;
@@ -173,7 +175,9 @@ class TestTelemetry : public QObject {
     const auto s = (*sub)->stats().topics.at(net::topics::kLog);
     QVERIFY2(s.gaps > 0, "a stalled subscriber with HWM 1 should have lost messages");
     QCOMPARE(s.received + s.gaps + first_seq - 1, std::uint64_t(last_seq.load()));
-    qInfo("2000 publishes to a stalled console took %.1f ms", publish_s * 1e3);
+    const double recover_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    qInfo("2000 publishes to a stalled console took %.1f ms; a fresh message arrived %.2f s "
+          "after the release", publish_s * 1e3, recover_s);
   }
 
   void unknownClientKey_isRefused() {
@@ -295,14 +299,34 @@ class TestTelemetry : public QObject {
     QVERIFY(QString::fromStdString(p.message()).contains("no authorized client keys"));
   }
 
+  // Destroying a subscriber whose thread is busy delivering a stream returns, and no
+  // callback runs once the destructor has returned (the callback's captures may be gone).
   void destroyWhileReceiving_returnsPromptly() {
     auto pub = net::TelemetryPublisher::create(pubOptions());
-    auto sub = net::TelemetrySubscriber::create(subOptions((*pub)->endpoint(), client_));
-    QVERIFY(pub.ok() && sub.ok());
-    auto waiter = std::async(std::launch::async, [&] { return (*sub)->receive(200ms); });
-    waiter.wait();
-    sub->reset();  // its thread sits in recv()
-    pub->reset();
+    QVERIFY(pub.ok());
+    std::atomic<int> calls{0};
+    auto so = subOptions((*pub)->endpoint(), client_);
+    so.on_message = [&](const net::TelemetryMessage&) {  // a console that takes ~2 ms a message
+      const auto until = std::chrono::steady_clock::now() + 2ms;
+      while (std::chrono::steady_clock::now() < until) {}
+      ++calls;
+    };
+    auto sub = net::TelemetrySubscriber::create(so);
+    QVERIFY(sub.ok());
+    const std::string log = net::encodeLog({1, net::LogLevel::Info, "tick", "", "", 0});
+    QVERIFY(test::waitFor([&] { (*pub)->publish(net::topics::kLog, log); return calls > 10; }));
+    std::atomic<bool> stop{false};
+    std::thread streamer([&] { while (!stop) (*pub)->publish(net::topics::kLog, log); });
+    const int before = calls;
+    QVERIFY(test::waitFor([&] { return calls > before + 10; }));  // mid-stream
+    auto destroyed = std::async(std::launch::async, [&] { sub->reset(); });
+    if (destroyed.wait_for(30s) != std::future_status::ready)  // waiting on would hang the suite
+      qFatal("destroying a subscriber that is delivering messages did not return within 30 s");
+    const int at_destroy = calls;
+    for (int i = 0; i < 200; ++i) (*pub)->publish(net::topics::kLog, log);
+    stop = true;
+    streamer.join();
+    QCOMPARE(calls.load(), at_destroy);
   }
 
   void createDestroy_thousandCycles() {
