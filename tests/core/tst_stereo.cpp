@@ -38,6 +38,18 @@ bool loadPair(Pair& p) {
 
 // Bad-2px rate (%) over the pixels with a finite ground truth: a pixel is bad when the
 // estimate is missing or more than 2 px off.
+// The baseline, built the way a user of OpenCV writes it, with heed's default settings spelled
+// out here (not taken from heed's code): P1 = 8·channels·block², P2 = 32·channels·block².
+cv::Ptr<cv::StereoSGBM> plainSgbm(int num_disparities, int channels) {
+  const int block = 5;
+  return cv::StereoSGBM::create(/*minDisparity*/ 0, num_disparities, block,
+                                /*P1*/ 8 * channels * block * block,
+                                /*P2*/ 32 * channels * block * block, /*disp12MaxDiff*/ 1,
+                                /*preFilterCap*/ 63, /*uniquenessRatio*/ 10,
+                                /*speckleWindowSize*/ 100, /*speckleRange*/ 2,
+                                cv::StereoSGBM::MODE_SGBM);
+}
+
 double bad2(const cv::Mat& disp16, const cv::Mat& gt, double* valid_fraction = nullptr) {
   long total = 0, bad = 0, have = 0;
   for (int v = 0; v < gt.rows; ++v)
@@ -96,10 +108,10 @@ class TestStereo : public QObject {
     QVERIFY(m->computeDisparity(pair_.left, pair_.right, ours).ok());
     // Plain OpenCV, the way a user calls it on the colour images, same settings.
     cv::Mat plain_colour, plain_grey, gl, gr;
-    StereoMatcher::makeSgbm(o, 3)->compute(pair_.left, pair_.right, plain_colour);
+    plainSgbm(o.num_disparities, 3)->compute(pair_.left, pair_.right, plain_colour);
     cv::cvtColor(pair_.left, gl, cv::COLOR_BGR2GRAY);
     cv::cvtColor(pair_.right, gr, cv::COLOR_BGR2GRAY);
-    StereoMatcher::makeSgbm(o, 1)->compute(gl, gr, plain_grey);
+    plainSgbm(o.num_disparities, 1)->compute(gl, gr, plain_grey);
     double valid = 0;
     const double b_ours = bad2(ours, pair_.gt, &valid);
     const double b_colour = bad2(plain_colour, pair_.gt);
@@ -179,7 +191,7 @@ class TestStereo : public QObject {
     cv::Mat plain, gl, gr;
     cv::cvtColor(s.left, gl, cv::COLOR_BGR2GRAY);
     cv::cvtColor(s.right, gr, cv::COLOR_BGR2GRAY);
-    StereoMatcher::makeSgbm(o, 3)->compute(s.left, s.right, plain);
+    plainSgbm(o.num_disparities, 3)->compute(s.left, s.right, plain);
     const double b_ours = bad2(m->disparity(), s.gt), b_plain = bad2(plain, s.gt);
     std::vector<double> rel;
     for (int v = 0; v < h; ++v)

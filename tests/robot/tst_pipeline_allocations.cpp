@@ -102,7 +102,7 @@ class TestPipelineAllocations : public QObject {
   }
 
   // Without face attention (the skin model allocates, see above) only the candidate
-  // detector's rare allocations remain outside the pipeline's own code: at most one frame.
+  // detector's rare allocations remain outside the pipeline's own code; heed's own: none.
   void steadyScene_noAttention_heedAllocatesNothing() {
     const Counts c = runWith(0.0, false, 15, 30);
     qInfo("heed's code without attention: %ld allocations in %zu frames (%s)", sum(c.own),

@@ -194,13 +194,22 @@ class TestSimWorld : public QObject {
     QVERIFY(QString::fromStdString(f.message()).contains("absent"));
   }
 
-  void simulation_runsFasterThanRealTime() {
+  // Ten simulated seconds of the crowd, in the camera's 1/15 s steps: the clock reads 10 s
+  // and most of its walkers have moved. (How fast this runs is heed-bench sim's "physics" row.)
+  void crowd_tenSecondsOfPhysics_advanceTheClockAndMoveTheCrowd() {
     auto w = SimWorld::load(kDir + "/crowd.scn");
     QVERIFY(w.ok());
-    QElapsedTimer timer;
-    timer.start();
-    for (int i = 0; i < 15 * 10; ++i) (*w)->step(1.0 / 15);  // 10 s, physics only
-    qInfo("10 s of crowd physics in %lld ms", static_cast<long long>(timer.elapsed()));
+    const WorldTruth before = (*w)->truth();
+    QVERIFY(!before.people.empty());
+    for (int i = 0; i < 15 * 10; ++i) (*w)->step(1.0 / 15);
+    QVERIFY(std::abs((*w)->time() - 10.0) < 1e-6);
+    const WorldTruth after = (*w)->truth();
+    QCOMPARE(after.people.size(), before.people.size());
+    int moved = 0;
+    for (std::size_t k = 0; k < after.people.size(); ++k)
+      moved += (after.people[k].pos_odom - before.people[k].pos_odom).norm() > 0.5;
+    qInfo("%d of %zu people moved more than 0.5 m in 10 s", moved, after.people.size());
+    QVERIFY2(moved >= static_cast<int>(after.people.size()) / 2, "the crowd stood still");
   }
 };
 
