@@ -165,14 +165,19 @@ struct SessionRecorder::Impl {
         } catch (const std::exception& e) {
           st = core::makeError(std::string("recorder: ") + e.what());
         }
+        // Checked after every value, not once a batch: a long backlog must not keep a chunk
+        // open (and at risk on kill -9) for more than chunk_max_duration.
+        const core::Status flushed = writer->flushIfDue();
         std::lock_guard lk(mu);
         if (st) ++stats.written; else { ++stats.failed; stats.last_error = st.message(); }
+        if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
+        stats.file_bytes = writer->stats().file_bytes;
       }
       batch.clear();
-      auto st = writer->flushIfDue();
+      const core::Status flushed = writer->flushIfDue();
       std::lock_guard lk(mu);
       stats.file_bytes = writer->stats().file_bytes;
-      if (!st) { ++stats.failed; stats.last_error = st.message(); }
+      if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
     }
   }
 

@@ -175,8 +175,15 @@ class TestRecorder : public QObject {
     QVERIFY(!rec.writeSensorFrame(test::stereoFrame(0)));  // closed
   }
 
+  // kill -9 loses at most the last second of what the recorder thread had written (its open
+  // chunk, closed every chunk_max_duration = 1 s), plus what was still queued for it (at most
+  // 256 values / 512 MB, counted here from its stats at the kill).
   void killedRecorder_leavesAFileReadableToTheLastSecond() {
     const std::string path = (dir_.path() + "/killed.mcap").toStdString();
+    struct Report {
+      double stamp;                 // the frame just handed to the recorder
+      std::uint64_t queued, written;  // recorder stats right after it (written counts metadata)
+    };
     int fds[2];
     QVERIFY(::pipe(fds) == 0);
     const pid_t child = ::fork();
@@ -188,17 +195,19 @@ class TestRecorder : public QObject {
       for (int i = 0;; ++i) {
         core::SensorFrame f = test::stereoFrame(i * 0.01, 0);
         rec.writeSensorFrame(f);
-        double t = f.stamp;
-        if (::write(fds[1], &t, sizeof t) != sizeof t) ::_exit(2);
+        const auto st = rec.stats();
+        const Report rep{f.stamp, st.queued, st.written};
+        if (::write(fds[1], &rep, sizeof rep) != sizeof rep) ::_exit(2);
         std::this_thread::sleep_for(std::chrono::milliseconds(10));  // a 100 Hz producer
       }
     }
     ::close(fds[1]);
-    double last_sent = 0;
+    Report last{0, 0, 0};
     // Let it record ~3 s of frames (counted by the frames it reports), then kill -9.
-    while (last_sent < 3.0) QVERIFY(::read(fds[0], &last_sent, sizeof last_sent) == sizeof last_sent);
+    while (last.stamp < 3.0) QVERIFY(::read(fds[0], &last, sizeof last) == sizeof last);
     ::kill(child, SIGKILL);
     ::waitpid(child, nullptr, 0);
+    for (Report r; ::read(fds[0], &r, sizeof r) == sizeof r;) last = r;  // reports not yet read
     ::close(fds[0]);
     auto r = net::RecordingReader::open(path);
     QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
@@ -212,9 +221,17 @@ class TestRecorder : public QObject {
       ++n;
     }
     QVERIFY(n > 0);
-    // Chunks reach the OS every second; allow for the recorder thread's queue on a busy machine.
-    QVERIFY2(last_sent - last_read <= 2.0,
-             qPrintable(QString("sent up to %1 s, recovered up to %2 s").arg(last_sent).arg(last_read)));
+    // Frame k (stamp k·0.01 s) is the (k+2)-th value: the metadata came first.
+    QVERIFY(last.written >= 2);
+    const double last_written = (last.written - 2) * 0.01;
+    const std::uint64_t still_queued = last.queued - last.written;
+    qInfo("sent up to %.2f s; the recorder had written up to %.2f s, %llu frames still queued "
+          "(%.2f s); recovered up to %.2f s: %.2f s of what was written lost",
+          last.stamp, last_written, static_cast<unsigned long long>(still_queued),
+          last.stamp - last_written, last_read, last_written - last_read);
+    // One second of chunk, plus the frame being written when the chunk came due.
+    QVERIFY2(last_written - last_read <= 1.0 + 0.011,
+             qPrintable(QString("written up to %1 s, recovered up to %2 s").arg(last_written).arg(last_read)));
   }
 };
 
