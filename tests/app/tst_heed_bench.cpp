@@ -10,6 +10,7 @@
 #include <QProcess>
 
 #include "app/tool_run.h"
+#include "support/test_data.h"
 
 namespace {
 
@@ -51,6 +52,8 @@ class TestHeedBench : public QObject {
     const bool with_data = QDir(QString(HEED_SHARED_DATA) + "/rgbd/five_people").exists() &&
                            QDir(QString(HEED_SHARED_DATA) + "/stereo/motorcycle").exists();
     if (with_data) args << "--data" << QString(HEED_SHARED_DATA);
+    else if (heed::test::dataRequired())
+      QFAIL("HEED_REQUIRE_DATA: HEED_SHARED_DATA/rgbd/five_people or stereo/motorcycle is missing");
     const Run r = runBench(args);
     QVERIFY2(r.exit_code == 0, r.err.constData());
     QJsonParseError perr;

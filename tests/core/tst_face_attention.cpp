@@ -10,6 +10,7 @@
 
 #include "core/attention/face_attention.h"
 #include "core/faces/face_verifier.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -68,7 +69,7 @@ class TestFaceAttention : public QObject {
     cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
     cv::Mat gravel = cv::imread(std::string(kSkimage) + "gravel.png", cv::IMREAD_COLOR);
     if (img.empty() || gravel.empty())
-      QSKIP("public-domain photos missing: install python-matplotlib-data and python3-skimage");
+      HEED_MISSING_DATA("public-domain photos missing: install python-matplotlib-data and python3-skimage");
     const cv::Rect f(face.x(), face.y(), face.width(), face.height());
     const double z = kFx * kFaceWidth / f.width;  // distance consistent with the face size
     const cv::Rect roi = headRoiAround(f, img.size());
@@ -111,9 +112,9 @@ class TestFaceAttention : public QObject {
     QFETCH(QString, path);
     QFETCH(QRect, face);
     cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
-    if (img.empty()) QSKIP("public-domain photo missing: install python-matplotlib-data / python3-skimage");
+    if (img.empty()) HEED_MISSING_DATA("public-domain photo missing: install python-matplotlib-data / python3-skimage");
     auto verifier = FaceVerifier::create();
-    if (!verifier.ok()) QSKIP("face cascade missing (Debian package opencv-data)");
+    if (!verifier.ok()) HEED_MISSING_DATA("face cascade missing (Debian package opencv-data)");
     const double z = kFx * kFaceWidth / face.width();
     const cv::Rect roi = headRoiAround(cv::Rect(face.x(), face.y(), face.width(), face.height()),
                                        img.size());
@@ -138,7 +139,7 @@ class TestFaceAttention : public QObject {
 
   void smoothing_emaOverTime() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) QSKIP("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     const cv::Rect f(149, 102, 229, 229);
     FaceAttentionOptions o;
     o.smoothing = 0.5;
@@ -173,7 +174,7 @@ class TestFaceAttention : public QObject {
 
   void faceTooFar_noModel_attentionUnknown() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) QSKIP("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     FaceAttention fa;
     PersonCandidate c;
     c.distance = 3.0;  // beyond build_max_distance 2.5 m
@@ -189,7 +190,7 @@ class TestFaceAttention : public QObject {
 
   void darkFace_refusedWithReason() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) QSKIP("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     cv::Mat dark = img(cv::Rect(149, 102, 229, 229)) * 0.15;  // a face in a dark corridor
     auto m = SkinModel::fromFace(dark);
     QVERIFY(!m.ok());
@@ -199,7 +200,7 @@ class TestFaceAttention : public QObject {
 
   void saturatedFace_refusedWithReason() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) QSKIP("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     cv::Mat blown = img(cv::Rect(149, 102, 229, 229)) * 4.0;  // over-exposed: channels clip
     auto m = SkinModel::fromFace(blown);
     QVERIFY(!m.ok());

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/faces/face_verifier.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -66,7 +67,7 @@ class TestFaceVerifier : public QObject {
     QFETCH(QRect, face);
     bool ok = false;
     cv::Mat img = loadOrSkip(path.toStdString(), package.toUtf8().constData(), ok);
-    if (!ok) QSKIP("public-domain photo missing: install the Debian package named above");
+    if (!ok) HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
     auto v = FaceVerifier::create();
     QVERIFY2(v.ok(), v.ok() ? "" : v.message().c_str());
     const cv::Rect f(face.x(), face.y(), face.width(), face.height());
@@ -90,7 +91,7 @@ class TestFaceVerifier : public QObject {
     QFETCH(QRect, face);
     bool ok = false;
     cv::Mat img = loadOrSkip(path.toStdString(), package.toUtf8().constData(), ok);
-    if (!ok) QSKIP("public-domain photo missing: install the Debian package named above");
+    if (!ok) HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
     auto v = FaceVerifier::create();
     QVERIFY(v.ok());
     const double k = 12.0 / face.width();
@@ -123,7 +124,7 @@ class TestFaceVerifier : public QObject {
     QFETCH(QString, name);
     bool ok = false;
     cv::Mat img = loadOrSkip(std::string(kSkimage) + name.toStdString(), "python3-skimage", ok);
-    if (!ok) QSKIP("skimage data missing: install the Debian package python3-skimage");
+    if (!ok) HEED_MISSING_DATA("skimage data missing: install the Debian package python3-skimage");
     auto v = FaceVerifier::create();
     QVERIFY(v.ok());
     cv::Mat grey;
@@ -183,9 +184,9 @@ class TestFaceVerifier : public QObject {
     FaceVerifierOptions o;
     o.cascade_path = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface_improved.xml";
     auto v = FaceVerifier::create(o);
-    if (!v.ok()) QSKIP("LBP cascade missing (Debian package opencv-data)");
+    if (!v.ok()) HEED_MISSING_DATA("LBP cascade missing (Debian package opencv-data)");
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) QSKIP("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     const cv::Rect f(149, 102, 229, 229);
     const double fx = 525.0, z = fx * kFaceWidth / f.width;
     auto found = v->verify(img, headRoiAround(f, img.size()), z, fx);  // BGR accepted
@@ -207,7 +208,7 @@ class TestFaceVerifier : public QObject {
 
   void verify_badInput_noFaceNoCrash() {
     auto v = FaceVerifier::create();
-    if (!v.ok()) QSKIP("cascade missing (Debian package opencv-data)");
+    if (!v.ok()) HEED_MISSING_DATA("cascade missing (Debian package opencv-data)");
     QVERIFY(!v->verify(cv::Mat(), cv::Rect(0, 0, 10, 10), 1.0, 500).has_value());
     cv::Mat f(100, 100, CV_32FC1, cv::Scalar(0.5));
     QVERIFY(!v->verify(f, cv::Rect(0, 0, 100, 100), 1.0, 500).has_value());

@@ -7,6 +7,7 @@
 
 #include "core/geometry/camera_model.h"
 #include "core/geometry/frames.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -20,7 +21,7 @@ class TestGeometry : public QObject {
  private slots:
   void middleburyCalib_motorcycle_readsMetricBaseline() {
     const QString path = QStringLiteral(HEED_SHARED_DATA) + "/stereo/motorcycle/calib.txt";
-    if (!QFile::exists(path)) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent");
+    if (!QFile::exists(path)) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent");
     auto c = loadMiddleburyCalib(path.toStdString());
     QVERIFY2(c.ok(), c.ok() ? "" : c.message().c_str());
     QCOMPARE(c->calib.left.fx, 994.978);

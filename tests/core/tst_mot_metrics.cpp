@@ -11,6 +11,7 @@
 #include "core/metrics/mot_accumulator.h"
 #include "core/metrics/mot_challenge.h"
 #include "core/metrics/mot_distances.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -51,7 +52,7 @@ class TestMotMetrics : public QObject {
   void tudSequences_pyMotMetricsReference_reproducedTo1e6() {
     const std::string expected_path = motDir() + "/expected.yaml";
     if (!std::filesystem::exists(expected_path))
-      QSKIP("shared data folder with mot/expected.yaml not found (set HEED_SHARED_DATA)");
+      HEED_MISSING_DATA("shared data folder with mot/expected.yaml not found (set HEED_SHARED_DATA)");
     cv::FileStorage fs(expected_path, cv::FileStorage::READ);
     QVERIFY2(fs.isOpened(), "cv::FileStorage cannot read expected.yaml");
 
@@ -89,7 +90,7 @@ class TestMotMetrics : public QObject {
   void motp_devkitConvention_matchesPublishedPercentages() {
     // The devkit prints MOTP as (1 - motp) * 100: 72.3 and 65.4 on these sequences.
     if (!std::filesystem::exists(motDir() + "/TUD-Campus/gt.txt"))
-      QSKIP("shared data folder with mot/ not found (set HEED_SHARED_DATA)");
+      HEED_MISSING_DATA("shared data folder with mot/ not found (set HEED_SHARED_DATA)");
     QCOMPARE(std::round((1 - evaluateSequence("TUD-Campus").motp) * 1000) / 10, 72.3);
     QCOMPARE(std::round((1 - evaluateSequence("TUD-Stadtmitte").motp) * 1000) / 10, 65.4);
   }

@@ -12,6 +12,7 @@
 #include "core/geometry/frames.h"
 #include "core/io/rgbd_camera_file.h"
 #include "core/pipeline/perception_pipeline.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -72,7 +73,7 @@ class TestRgbdFivePeople : public QObject {
   void initTestCase() { have_ = load(data_, why_); }
 
   void fivePeople_exactlyFiveCandidates_onePerPerson_noneOnTheWall() {
-    if (!have_) QSKIP(qPrintable("HEED_SHARED_DATA/rgbd/five_people: " + why_));
+    if (!have_) HEED_MISSING_DATA(qPrintable("HEED_SHARED_DATA/rgbd/five_people: " + why_));
     auto p = PerceptionPipeline::create(options(true));
     QVERIFY2(p.ok(), p.ok() ? "" : p.message().c_str());
     auto r = p->process(data_.frame);
@@ -108,7 +109,7 @@ class TestRgbdFivePeople : public QObject {
   }
 
   void fivePeople_regionAloneMergesTheClosePair() {
-    if (!have_) QSKIP(qPrintable("HEED_SHARED_DATA/rgbd/five_people: " + why_));
+    if (!have_) HEED_MISSING_DATA(qPrintable("HEED_SHARED_DATA/rgbd/five_people: " + why_));
     // The closest pair (light-green polo and navy top) is < 0.4 m apart.
     const double gap = (data_.people[0].base - data_.people[1].base).norm();
     qInfo("closest pair %.2f m apart", gap);

@@ -11,6 +11,7 @@
 
 #include "app/common/allocation_counter.h"
 #include "core/faces/roi_resampler.h"
+#include "support/test_data.h"
 
 
 using heed::core::RoiResampler;
@@ -32,7 +33,7 @@ class TstRoiResampler : public QObject {
   void resize_headRois_matchesOpenCvWithinOneLevel() {
     QFETCH(double, factor);
     const cv::Mat img = photo();
-    if (img.empty()) QSKIP("astronaut.png not found (install python3-skimage)");
+    if (img.empty()) HEED_MISSING_DATA("astronaut.png not found (install python3-skimage)");
     RoiResampler r;
     for (const cv::Rect roi : {cv::Rect(180, 40, 60, 70), cv::Rect(0, 0, 33, 41),
                                cv::Rect(10, 100, 128, 96), cv::Rect(img.cols - 23, img.rows - 17, 23, 17)}) {
@@ -51,7 +52,7 @@ class TstRoiResampler : public QObject {
 
   void resize_repeatedRois_allocatesNothing() {
     const cv::Mat img = photo();
-    if (img.empty()) QSKIP("astronaut.png not found (install python3-skimage)");
+    if (img.empty()) HEED_MISSING_DATA("astronaut.png not found (install python3-skimage)");
     RoiResampler r;
     cv::Mat store(480, 480, CV_8UC1);
     const heed::app::AllocationScope allocations;

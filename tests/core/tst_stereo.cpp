@@ -13,6 +13,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/io/pfm_image.h"
 #include "core/stereo/stereo_matcher.h"
+#include "support/test_data.h"
 
 using namespace heed::core;
 
@@ -99,7 +100,7 @@ class TestStereo : public QObject {
   void initTestCase() { have_ = loadPair(pair_); }
 
   void motorcycle_bad2px_withinOnePointOfPlainSgbm() {
-    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    if (!have_) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
     StereoOptions o;
     o.num_disparities = pair_.ndisp;
     auto m = StereoMatcher::create(o);
@@ -135,7 +136,7 @@ class TestStereo : public QObject {
   }
 
   void motorcycle_groundTruthReprojection_matchesFormula() {
-    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    if (!have_) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
     const auto& c = pair_.calib;
     cv::Mat pts;
     StereoMatcher::disparityToPoints(pair_.gt, c, pts);
@@ -177,7 +178,7 @@ class TestStereo : public QObject {
     QTest::newRow("640x480") << 640 << 480;
   }
   void workingSizes_320x240and640x480_giveMetricDepth() {
-    if (!have_) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    if (!have_) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
     QFETCH(int, w);
     QFETCH(int, h);
     const Pair s = scaled(pair_, w, h);
@@ -229,7 +230,7 @@ class TestStereo : public QObject {
   void pfmReader_motorcycleGroundTruth_equalsOpenCvsDecoding() {
     const std::string path = std::string(HEED_SHARED_DATA) + "/stereo/motorcycle/disp0GT.pfm";
     const cv::Mat ref = cv::imread(path, cv::IMREAD_UNCHANGED);
-    if (ref.empty()) QSKIP("shared data missing: stereo/motorcycle");
+    if (ref.empty()) HEED_MISSING_DATA("shared data missing: stereo/motorcycle");
     auto mine = readPfm(path);
     QVERIFY2(mine.ok(), mine.ok() ? "" : mine.message().c_str());
     QCOMPARE(mine->size(), ref.size());

@@ -17,6 +17,7 @@
 #include "robot/devices/camera_devices.h"
 #include "robot/devices/rgbd_folder_camera.h"
 #include "robot/devices/uvc_stereo_camera.h"
+#include "support/test_data.h"
 
 using namespace heed;
 namespace fs = std::filesystem;
@@ -45,7 +46,7 @@ class TestCameraDevices : public QObject {
 
  private slots:
   void uvcStereo_sideBySideVideo_givesRectifiedPairsOfTheCalibratedSize() {
-    if (!have(kPair + "left.png")) QSKIP("HEED_SHARED_DATA/stereo/motorcycle is missing");
+    if (!have(kPair + "left.png")) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is missing");
     cv::Mat l = cv::imread(kPair + "left.png"), r = cv::imread(kPair + "right.png");
     QVERIFY(!l.empty() && !r.empty());
     const int w = 320, h = 240;
@@ -123,7 +124,7 @@ class TestCameraDevices : public QObject {
   }
 
   void rgbdFolder_fivePeople_pipelineFindsThePeople() {
-    if (!have(kFive + "color.png")) QSKIP("HEED_SHARED_DATA/rgbd/five_people is missing");
+    if (!have(kFive + "color.png")) HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
     const QString folder = dir_.filePath("frames");
     QVERIFY(QDir().mkpath(folder));
     for (const char* n : {"0001_", "0002_"}) {
@@ -160,7 +161,7 @@ class TestCameraDevices : public QObject {
     auto no_camera = robot::RgbdFolderCamera::open(empty.toStdString(), "", {}, 15, false);
     QVERIFY(!no_camera.ok());
     QVERIFY2(no_camera.message().find("--camera") != std::string::npos, no_camera.message().c_str());
-    if (!have(kFive + "meta.yaml")) QSKIP("HEED_SHARED_DATA/rgbd/five_people is missing");
+    if (!have(kFive + "meta.yaml")) HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
     auto no_pairs = robot::RgbdFolderCamera::open(empty.toStdString(), kFive + "meta.yaml", {}, 15, false);
     QVERIFY(!no_pairs.ok());
     QVERIFY2(no_pairs.message().find("color.png") != std::string::npos, no_pairs.message().c_str());

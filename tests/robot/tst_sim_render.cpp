@@ -14,6 +14,7 @@
 #include "core/geometry/frames.h"
 #include "robot/sim/sim_devices.h"
 #include "robot/sim/sim_world.h"
+#include "support/test_data.h"
 
 using namespace heed::robot;
 using namespace heed::robot::sim;
@@ -54,7 +55,7 @@ class TestSimRender : public QObject {
   void cascade_findsRenderedFace_atOneMetre() {
     QFETCH(int, subject);
     QFETCH(QString, size);
-    if (!QFile::exists(kCascade)) QSKIP("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
+    if (!QFile::exists(kCascade)) HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
     cv::CascadeClassifier cascade(kCascade);
     QVERIFY(!cascade.empty());
     auto w = load("faces-at-distance.scn", {{"d", "1"}, {"subject", std::to_string(subject)}});
@@ -93,7 +94,7 @@ class TestSimRender : public QObject {
   void cascade_findsFarFaces_onUpscaledHeadRegion() {
     QFETCH(double, d);
     QFETCH(double, min_rate);
-    if (!QFile::exists(kCascade)) QSKIP("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
+    if (!QFile::exists(kCascade)) HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
     cv::CascadeClassifier cascade(kCascade);
     int found = 0, frames = 0;
     for (int subject = 0; subject < 4; ++subject) {
