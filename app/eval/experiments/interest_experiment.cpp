@@ -24,6 +24,9 @@ struct Bin {
 struct InterestRun {
   long frames = 0;
   long interested_in_view = 0, interested_tracked = 0, ranked_first = 0, ranked_first_in_view = 0;
+  // Frames where the interested person is tracked and at least one other person is confirmed
+  // too: the only frames where "ranked first" is a choice.
+  long contested = 0, contested_first = 0;
   std::vector<double> scores;
   std::vector<bool> labels;
   std::map<int, Bin> bins;
@@ -101,6 +104,10 @@ void scoreInterested(const FrameContext& f, const std::vector<const core::Track*
     bool first = true;
     for (size_t k = 0; k < confirmed.size(); ++k)
       if (static_cast<int>(k) != mine && interest[confirmed[k]->id] >= mine_i) first = false;
+    if (confirmed.size() >= 2) {
+      ir.contested++;
+      ir.contested_first += first;
+    }
     if (first) {
       ir.ranked_first++;
       bin.first++;
@@ -149,6 +156,8 @@ void addRun(const InterestRun& s, InterestRun& all) {
   all.interested_tracked += s.interested_tracked;
   all.ranked_first += s.ranked_first;
   all.ranked_first_in_view += s.ranked_first_in_view;
+  all.contested += s.contested;
+  all.contested_first += s.contested_first;
   all.scores.insert(all.scores.end(), s.scores.begin(), s.scores.end());
   all.labels.insert(all.labels.end(), s.labels.begin(), s.labels.end());
   all.pipeline_interest = all.pipeline_interest || s.pipeline_interest;
@@ -169,8 +178,14 @@ ReportTable summaryTable(const InterestRun& all, double first_pct, double first_
   s.columns = {"measure", "value"};
   s.rows.push_back({Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
   s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"), Cell::num(all.interested_tracked, 0)});
-  s.rows.push_back({Cell::str("ranked first, % of tracked frames"), Cell::num(first_pct, 1)});
-  s.rows.push_back({Cell::str("ranked first, % of in-view frames"), Cell::num(first_view_pct, 1)});
+  s.rows.push_back({Cell::str("frames with the interested person and >= 1 other person confirmed"),
+                    Cell::num(all.contested, 0)});
+  s.rows.push_back({Cell::str("ranked first, % of those frames"),
+                    Cell::num(all.contested ? 100.0 * all.contested_first / all.contested : NAN, 1)});
+  s.rows.push_back({Cell::str("ranked first, % of tracked frames (incl. frames with no one else confirmed)"),
+                    Cell::num(first_pct, 1)});
+  s.rows.push_back({Cell::str("ranked first, % of in-view frames (incl. frames with no one else confirmed)"),
+                    Cell::num(first_view_pct, 1)});
   s.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"), Cell::num(area, 3)});
   s.rows.push_back({Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
   if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
@@ -258,7 +273,8 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   rep.tables.push_back(perPersonTable(all));
   rep.tables.push_back(timelineTable(all, sc));
   // Not in SPEC §11: our own bar for "the first must get the highest interest".
-  rep.goals.push_back(specGoal("ranked first (own target)", first_pct, 90, "%", true));
+  const double contested_pct = all.contested ? 100.0 * all.contested_first / all.contested : NAN;
+  rep.goals.push_back(specGoal("ranked first with >= 2 confirmed (own target)", contested_pct, 90, "%", true));
   rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));
   if (rep.runs == 0) {
     rep.status = "error";
