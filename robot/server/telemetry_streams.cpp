@@ -131,18 +131,25 @@ void TelemetryStreams::stats(double stamp, double rate, double p50, double p95) 
 core::Status TelemetryStreams::startRecording(const std::string& path,
                                              const std::map<std::string, std::string>& metadata) {
   if (path.empty()) return core::makeError("StartRecording needs a file path (.mcap)");
+  // The current recording is closed before the new one starts: its recorder thread has ended
+  // when the next one begins, so the allocator hands the next one the same arena (a robot
+  // rotating its recordings for hours keeps a flat RSS; open-then-close grew it by ~6 MiB at
+  // some rotations, `heed-bench soak`). The frames between the two files are not recorded.
+  const std::string previous = recordingPath();
+  const core::Status closed = stopRecording();
   auto rec = std::make_shared<net::SessionRecorder>();
-  if (auto st = rec->open(path); !st) return core::makeError("cannot record to " + path + ": " +
-                                                             st.message());
+  if (auto st = rec->open(path); !st)
+    return core::makeError("cannot record to " + path + ": " + st.message() +
+                           (previous.empty() ? "" : " (the recording " + previous + " was closed)"));
   if (!metadata.empty()) (void)rec->writeMetadata("heed.run", metadata);
-  std::shared_ptr<net::SessionRecorder> old;
   {
     std::lock_guard lk(mu_);
-    old = std::move(recorder_);
     recorder_ = rec;
     recording_path_ = path;
   }
-  if (old) (void)old->close();
+  if (!closed)  // the new recording runs: say so on the log, not as a failed StartRecording
+    log(0, net::LogLevel::Warning, "the previous recording " + previous + " ended badly: " +
+                                       closed.message() + "; now recording to " + path);
   return {};
 }
 

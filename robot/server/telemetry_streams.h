@@ -38,7 +38,7 @@ class TelemetryStreams {
   void log(double stamp, net::LogLevel level, const std::string& text);
   void stats(double stamp, double perception_rate, double p50, double p95);
 
-  // Opens a new recording (closing the current one); `metadata` goes in as "heed.run".
+  // Closes the current recording, then opens the new one; `metadata` goes in as "heed.run".
   core::Status startRecording(const std::string& path,
                               const std::map<std::string, std::string>& metadata = {});
   core::Status stopRecording();
