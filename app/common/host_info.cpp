@@ -7,6 +7,10 @@
 
 #include <unistd.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace heed::app {
 
 double loadAverage() {
@@ -41,5 +45,14 @@ double statusFieldMb(const char* key) {
 
 double peakRssMb() { return statusFieldMb("VmHWM"); }
 double currentRssMb() { return statusFieldMb("VmRSS"); }
+
+double heapInUseMb() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);
+#else
+  return -1;
+#endif
+}
 
 }  // namespace heed::app

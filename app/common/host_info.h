@@ -8,5 +8,8 @@ int onlineCpus();
 // Peak (VmHWM) and current (VmRSS) resident set size of this process, MiB.
 double peakRssMb();
 double currentRssMb();
+// Bytes the allocator has handed out and not had back (glibc mallinfo2: arenas + mmapped
+// blocks), MiB: unlike RSS, it falls when memory is freed, so it shows a leak; -1 elsewhere.
+double heapInUseMb();
 
 }  // namespace heed::app
