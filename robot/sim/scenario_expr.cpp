@@ -1,6 +1,7 @@
 #include "robot/sim/scenario_expr.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <vector>
 
@@ -77,10 +78,12 @@ class Parser {
     }
     const char c = s_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      size_t used = 0;
       double v = 0;
-      try { v = std::stod(s_.substr(pos_), &used); } catch (...) { fail("not a number"); return 0; }
-      pos_ += used;
+      const char* end = s_.data() + s_.size();
+      const auto [ptr, ec] = std::from_chars(s_.data() + pos_, end, v);
+      if (ec == std::errc::result_out_of_range) { fail("number out of range"); return 0; }
+      if (ec != std::errc()) { fail("not a number"); return 0; }
+      pos_ = static_cast<size_t>(ptr - s_.data());
       return v;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
