@@ -66,7 +66,8 @@ class TestHeedEvalRun : public QObject {
     const double rate = row.at(ours).toDouble() / 100.0;
     QVERIFY2(rate >= 0.0 && rate <= 1.0, qPrintable(QString::number(rate)));
     // A lone person 2 m in front of a still camera: most frames must show a candidate.
-    QVERIFY2(rate >= 0.5, qPrintable(QString("candidate rate at 2 m: %1").arg(rate)));
+    // 30 frames at 2 m give 100 %; two missed frames (−6.7 points) turn this red.
+    QVERIFY2(rate >= 0.95, qPrintable(QString("candidate rate at 2 m: %1").arg(rate)));
     // Each goal carries its measured value and a verdict.
     const QJsonArray goals = ex.value("goals").toArray();
     QCOMPARE(goals.size(), 1);
@@ -158,6 +159,43 @@ class TestHeedEvalRun : public QObject {
     QVERIFY2(tracked >= 74.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
     // Follow Person keeps its distance: the robot never comes within its 0.5 m safety margin.
     QVERIFY(row.at(column(t, "closest to P0 m")).toDouble() >= 0.45);
+  }
+
+  // The crowd's first 30 s (seed 707, deterministic): MOTA 64.6 %, IDF1 69.3 %, 12 identity
+  // switches. Three points of either, or three more switches, turn this red.
+  void crowd_thirtySeconds_motaIdf1AndSwitchesHold() {
+    const Run r = runEval({"run", "crowd", "--seconds", "30", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("mot").toObject();
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QCOMPARE(row.at(column(t, "tracks")).toString(), QString("tentative+confirmed"));
+    const double mota = row.at(column(t, "MOTA %")).toDouble(), idf1 = row.at(column(t, "IDF1 %")).toDouble();
+    const int idsw = row.at(column(t, "IDSW")).toInt();
+    qInfo("crowd, 30 s: MOTA %.1f %%, IDF1 %.1f %%, IDSW %d", mota, idf1, idsw);
+    QVERIFY2(mota >= 61.6, qPrintable(QString("MOTA %1 %").arg(mota)));
+    QVERIFY2(idf1 >= 66.3, qPrintable(QString("IDF1 %1 %").arg(idf1)));
+    QVERIFY2(idsw <= 15, qPrintable(QString("%1 identity switches").arg(idsw)));
+  }
+
+  // Table III through the robot's Look For Person skill, two quick runs: both people found,
+  // the median within the README's goal (≤ 200 ms; 126–128 ms measured).
+  void lookForPerson_quick_bothFoundWithinTheGoal() {
+    const Run r = runEval({"run", "look-for-person", "--quick", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("by_person").toObject();
+    const QJsonArray rows = t.value("rows").toArray();
+    const QJsonArray all = rows.last().toArray();
+    QCOMPARE(all.at(column(t, "person")).toString(), QString("all"));
+    QCOMPARE(all.at(column(t, "detected")).toInt(), all.at(column(t, "runs")).toInt());
+    QVERIFY(all.at(column(t, "runs")).toInt() >= 2);
+    const QJsonObject median = ex.value("goals").toArray().at(0).toObject();
+    QCOMPARE(median.value("name").toString(), QString("median time"));
+    QVERIFY2(median.value("met").toBool(),
+             qPrintable(QString("median %1 ms").arg(median.value("measured").toDouble())));
   }
 
   void unknownScenario_refused_namingIt() {
