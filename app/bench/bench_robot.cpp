@@ -12,6 +12,7 @@
 #include <mutex>
 #include <thread>
 
+#include "app/bench/sim_server.h"
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/goals.h"
@@ -139,18 +140,13 @@ class ConsoleLoad {
 
 core::Status measure(const RobotBenchOptions& o, const std::string& scenario_path, Consoles kind,
                      LoopSamples& out) {
-  auto dev = robot::simDevices(scenario_path);
-  if (!dev) return dev.error();
-  std::shared_ptr<robot::sim::SimWorld> world = dev->world;
-  robot::RobotServerOptions so;
-  so.align_fll = app::resourcesDir() + "/fuzzy/align_robot_to_ptu.fll";
-  so.security.curve = false;  // loopback, as heed-robot's default
-  so.security.allow_plaintext_on_loopback = true;
-  auto server = robot::RobotServer::create(std::move(*dev), so);
-  if (!server) return server.error();
-  ConsoleLoad consoles(kind, (*server)->telemetryEndpoint());
+  auto sim = startSimServer(scenario_path);
+  if (!sim) return sim.error();
+  std::shared_ptr<robot::sim::SimWorld> world = sim->world;
+  auto& server = sim->server;
+  ConsoleLoad consoles(kind, server->telemetryEndpoint());
   if (auto s = consoles.start(); !s) return s.error();
-  const net::Reply started = (*server)->handle({1, "heed-bench", net::StartSkill{o.skill, {}}});
+  const net::Reply started = server->handle({1, "heed-bench", net::StartSkill{o.skill, {}}});
   if (!started.ok()) return core::makeError(o.skill + ": " + started.message);
   const double dt = 1.0 / std::max(1.0, world->scenario().camera.rate);
   const int warmup = 15;
@@ -161,7 +157,7 @@ core::Status measure(const RobotBenchOptions& o, const std::string& scenario_pat
   for (int i = 0; world->time() < o.seconds; ++i) {
     const auto begin = Clock::now();
     app::CpuStopwatch cw;
-    (*server)->step(world->time());
+    server->step(world->time());
     world->step(dt);
     if (i > warmup) {
       cpu.push_back(cw.elapsedMs());
@@ -172,7 +168,7 @@ core::Status measure(const RobotBenchOptions& o, const std::string& scenario_pat
     const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world->time()));
     std::this_thread::sleep_until(due);
   }
-  for (const auto& d : (*server)->degraded())
+  for (const auto& d : server->degraded())
     if (d.rfind("perception:", 0) == 0) return core::makeError(d);
   consoles.stop();
   out.received += consoles.received();

@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include "app/bench/sim_server.h"
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/goals.h"
@@ -118,19 +119,14 @@ struct SoakRun {
 
 core::Status soak(const SoakOptions& o, const std::string& scenario_path, const fs::path& dir,
                   SoakRun& run) {
-  auto dev = robot::simDevices(scenario_path);
-  if (!dev) return dev.error();
-  std::shared_ptr<robot::sim::SimWorld> world = dev->world;
-  robot::RobotServerOptions so;
-  so.align_fll = app::resourcesDir() + "/fuzzy/align_robot_to_ptu.fll";
-  so.security.curve = false;  // loopback, as heed-robot's default
-  so.security.allow_plaintext_on_loopback = true;
-  auto server = robot::RobotServer::create(std::move(*dev), so);
-  if (!server) return server.error();
+  auto sim = startSimServer(scenario_path);
+  if (!sim) return sim.error();
+  std::shared_ptr<robot::sim::SimWorld> world = sim->world;
+  auto& server = sim->server;
   SoakConsole console;
-  if (auto s = console.start((*server)->telemetryEndpoint()); !s) return s;
+  if (auto s = console.start(server->telemetryEndpoint()); !s) return s;
   if (!o.skill.empty()) {
-    const net::Reply started = (*server)->handle({1, "heed-bench", net::StartSkill{o.skill, {}}});
+    const net::Reply started = server->handle({1, "heed-bench", net::StartSkill{o.skill, {}}});
     if (!started.ok()) return core::makeError(o.skill + ": " + started.message);
   }
   const double total_s = o.minutes * 60, dt = 1.0 / std::max(1.0, world->scenario().camera.rate);
@@ -146,13 +142,13 @@ core::Status soak(const SoakOptions& o, const std::string& scenario_path, const 
   for (double wall = 0; wall < total_s;) {
     if (wall >= next_rotation) {
       if (run.recordings > 0) console.recordingRotated();
-      if (auto s = rotateRecording(**server, dir, static_cast<int>(run.recordings++)); !s) return s;
+      if (auto s = rotateRecording(*server, dir, static_cast<int>(run.recordings++)); !s) return s;
       run.heap_after_rotation.emplace_back(wall, app::heapInUseMb());
       next_rotation += o.rotate_s;
     }
     const auto begin = Clock::now();
     app::CpuStopwatch cw;
-    (*server)->step(world->time());
+    server->step(world->time());
     world->step(dt);
     cpu.push_back(cw.elapsedMs());
     const double p = std::chrono::duration<double, std::milli>(begin - last).count();
@@ -180,12 +176,12 @@ core::Status soak(const SoakOptions& o, const std::string& scenario_path, const 
     cpu.clear();
     next_window += window_s;
   }
-  (void)(*server)->handle({2, "heed-bench", net::StopRecording{}});
+  (void)server->handle({2, "heed-bench", net::StopRecording{}});
   run.heap_after_rotation.emplace_back(std::chrono::duration<double>(Clock::now() - t0).count(),
                                        app::heapInUseMb());
   console.recordingRotated();
   run.windows.back().recorder_dropped = console.recorderDropped();
-  for (const auto& d : (*server)->degraded())
+  for (const auto& d : server->degraded())
     if (d.rfind("perception:", 0) == 0) return core::makeError(d);
   return {};
 }
@@ -289,8 +285,8 @@ app::CommandAction defineSoak(CLI::App& cmd) {
   cmd.add_option("--rotate", o->rotate_s, "seconds between recordings (default 60)")->check(CLI::Range(5.0, 86400.0));
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
   cmd.footer("Runs the robot server on the simulator in real time with one console subscriber and a\n"
-             "recording started anew every minute, and reports per window the resident memory, the\n"
-             "loop's period and CPU time per cycle, late cycles and every drop.");
+             "recording started anew every --rotate seconds, and reports per window the resident memory,\n"
+             "the heap in use, the loop's period and CPU time per cycle, late cycles and every drop.");
   return [o] { return runSoak(*o); };
 }
 
