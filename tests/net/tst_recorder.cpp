@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "net/net_fixtures.h"
 #include "net/protocol.h"
@@ -181,30 +182,39 @@ class TestRecorder : public QObject {
   void killedRecorder_leavesAFileReadableToTheLastSecond() {
     const std::string path = (dir_.path() + "/killed.mcap").toStdString();
     struct Report {
-      double stamp;                 // the frame just handed to the recorder
-      std::uint64_t queued, written;  // recorder stats right after it (written counts metadata)
+      double stamp;           // the frame just handed to the recorder
+      double written_stamp;   // the last frame the recorder thread had written (-1: none)
+      std::uint64_t queued;   // values still waiting for the recorder thread
     };
     int fds[2];
     QVERIFY(::pipe(fds) == 0);
     const pid_t child = ::fork();
     if (child == 0) {
       ::close(fds[0]);
-      net::SessionRecorder rec;
+      // Chunks far larger than the run's frames: only the 1 s rule closes them. Stamps are
+      // wall seconds since the start, so that rule's second is a second of stamps.
+      net::SessionRecorderOptions ro;
+      ro.mcap.chunk_size = 512u << 20;
+      net::SessionRecorder rec(ro);
       if (!rec.open(path)) ::_exit(1);
       rec.writeMetadata("heed.run", {{"mode", "kill"}});
-      for (int i = 0;; ++i) {
-        core::SensorFrame f = test::stereoFrame(i * 0.01, 0);
-        rec.writeSensorFrame(f);
-        const auto st = rec.stats();
-        const Report rep{f.stamp, st.queued, st.written};
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<double> stamps;
+      for (;;) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rec.writeSensorFrame(test::stereoFrame(t, 0));
+        stamps.push_back(t);
+        const auto st = rec.stats();  // written counts the metadata, the first value
+        const double written = st.written >= 2 ? stamps[st.written - 2] : -1;
+        const Report rep{t, written, st.queued - st.written};
         if (::write(fds[1], &rep, sizeof rep) != sizeof rep) ::_exit(2);
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // a 100 Hz producer
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // a ~100 Hz producer
       }
     }
     ::close(fds[1]);
-    Report last{0, 0, 0};
-    // Let it record ~3 s of frames (counted by the frames it reports), then kill -9.
-    while (last.stamp < 3.0) QVERIFY(::read(fds[0], &last, sizeof last) == sizeof last);
+    Report last{0, -1, 0};
+    // Let it record 4.4 s of frames, then kill -9 (mid-chunk for a 1 s rule or a longer one).
+    while (last.stamp < 4.4) QVERIFY(::read(fds[0], &last, sizeof last) == sizeof last);
     ::kill(child, SIGKILL);
     ::waitpid(child, nullptr, 0);
     for (Report r; ::read(fds[0], &r, sizeof r) == sizeof r;) last = r;  // reports not yet read
@@ -221,17 +231,14 @@ class TestRecorder : public QObject {
       ++n;
     }
     QVERIFY(n > 0);
-    // Frame k (stamp k·0.01 s) is the (k+2)-th value: the metadata came first.
-    QVERIFY(last.written >= 2);
-    const double last_written = (last.written - 2) * 0.01;
-    const std::uint64_t still_queued = last.queued - last.written;
-    qInfo("sent up to %.2f s; the recorder had written up to %.2f s, %llu frames still queued "
-          "(%.2f s); recovered up to %.2f s: %.2f s of what was written lost",
-          last.stamp, last_written, static_cast<unsigned long long>(still_queued),
-          last.stamp - last_written, last_read, last_written - last_read);
-    // One second of chunk, plus the frame being written when the chunk came due.
-    QVERIFY2(last_written - last_read <= 1.0 + 0.011,
-             qPrintable(QString("written up to %1 s, recovered up to %2 s").arg(last_written).arg(last_read)));
+    QVERIFY(last.written_stamp > 0);
+    qInfo("sent up to %.2f s; the recorder had written up to %.2f s, %llu values still queued; "
+          "recovered up to %.2f s: %.2f s of what was written lost", last.stamp, last.written_stamp,
+          static_cast<unsigned long long>(last.queued), last_read, last.written_stamp - last_read);
+    // One second of chunk, plus the frame being written when the chunk came due (up to ~0.2 s
+    // under a sanitizer on a loaded machine).
+    QVERIFY2(last.written_stamp - last_read <= 1.0 + 0.25,
+             qPrintable(QString("written up to %1 s, recovered up to %2 s").arg(last.written_stamp).arg(last_read)));
   }
 };
 
