@@ -199,6 +199,15 @@ void RobotServer::Impl::publishPeriodic(double now) {
     }
   }
   streams->stats(now, rate, p50, p95);
+  if (auto failure = streams->newRecordingFailure()) {  // told once per recording
+    net::EventMessage e;
+    e.stamp = now;
+    e.source = "server";
+    e.type = "RecordingFailed";
+    e.text = *failure;
+    emit(e);
+    streams->log(now, net::LogLevel::Error, *failure);
+  }
 }
 
 Skill* RobotServer::Impl::findSkill(const std::string& name) const {
@@ -278,6 +287,7 @@ std::vector<std::string> RobotServer::degraded() const {
     if (const auto c = a->counters(); c.errors > 0)
       out.push_back(a->name() + ": " + std::to_string(c.errors) + " errors, last: " + c.last_error);
   if (impl_->devices.read_only) out.push_back("replay: the platform and the PTU do not move");
+  if (const std::string r = impl_->streams->recordingError(); !r.empty()) out.push_back(r);
   return out;
 }
 

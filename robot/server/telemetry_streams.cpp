@@ -146,6 +146,7 @@ core::Status TelemetryStreams::startRecording(const std::string& path,
     std::lock_guard lk(mu_);
     recorder_ = rec;
     recording_path_ = path;
+    recording_failure_told_ = false;
   }
   if (!closed)  // the new recording runs: say so on the log, not as a failed StartRecording
     log(0, net::LogLevel::Warning, "the previous recording " + previous + " ended badly: " +
@@ -172,6 +173,27 @@ bool TelemetryStreams::recording() const {
 std::string TelemetryStreams::recordingPath() const {
   std::lock_guard lk(mu_);
   return recording_path_;
+}
+
+std::string TelemetryStreams::recordingError() const {
+  std::lock_guard lk(mu_);
+  if (!recorder_) return {};
+  const net::SessionRecorderStats st = recorder_->stats();
+  if (st.failed == 0) return {};
+  return "recording to " + recording_path_ + " is failing (" + std::to_string(st.failed) +
+         " values not written; last: " + st.last_error + ")";
+}
+
+std::optional<std::string> TelemetryStreams::newRecordingFailure() {
+  {
+    std::lock_guard lk(mu_);
+    if (recording_failure_told_) return std::nullopt;
+  }
+  std::string e = recordingError();
+  if (e.empty()) return std::nullopt;
+  std::lock_guard lk(mu_);
+  recording_failure_told_ = true;
+  return e + "; free space or StartRecording on another disk (what was written before reads back)";
 }
 
 std::string TelemetryStreams::endpoint() const {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "core/common/sensor_frame.h"
@@ -44,6 +45,11 @@ class TelemetryStreams {
   core::Status stopRecording();
   bool recording() const;
   std::string recordingPath() const;
+  // What went wrong with the current recording (a full disk, say): "" while it writes fine.
+  std::string recordingError() const;
+  // The same, but only the first time for each recording: for the one event and log line
+  // that tell the operator.
+  std::optional<std::string> newRecordingFailure();
 
   net::TelemetryPublisher* publisher() { return publisher_.get(); }
   std::string endpoint() const;
@@ -60,6 +66,7 @@ class TelemetryStreams {
   std::map<std::string, std::pair<std::uint64_t, std::uint64_t>> last_counts_;  // sent, bytes
   double last_counts_stamp_ = -1;
   std::string recording_path_;
+  bool recording_failure_told_ = false;
 };
 
 }  // namespace heed::robot

@@ -11,33 +11,14 @@
 #include "net/net_fixtures.h"
 #include "net/record/recording_reader.h"
 #include "net/record/session_recorder.h"
+#include "support/file_size_limit.h"
 
 using namespace heed;
 
 namespace {
 constexpr rlim_t kLimit = 1024 * 1024;  // bytes the "disk" holds
 
-// Lowers the process's file size limit for the scope of a test.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    ::getrlimit(RLIMIT_FSIZE, &saved_);
-    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit l = saved_;
-    l.rlim_cur = bytes;
-    ok_ = ::setrlimit(RLIMIT_FSIZE, &l) == 0;
-  }
-  ~FileSizeLimit() {
-    ::setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, old_handler_);
-  }
-  bool ok() const { return ok_; }
-
- private:
-  rlimit saved_{};
-  void (*old_handler_)(int) = SIG_DFL;
-  bool ok_ = false;
-};
+using test::FileSizeLimit;
 }  // namespace
 
 class TestRecorderFaults : public QObject {
