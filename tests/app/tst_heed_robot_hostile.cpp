@@ -9,7 +9,6 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <functional>
 #include <optional>
 #include <thread>
 
@@ -21,23 +20,11 @@
 #include "net/transport/command_client.h"
 #include "net/transport/security.h"
 #include "net/transport/telemetry_subscriber.h"
+#include "net/net_wait.h"
+#include "support/curve_dealer.h"
 
 using namespace heed;
 using namespace std::chrono_literals;
-
-namespace {
-
-// Bounded polling: the limit is only reached by a failure.
-bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds limit = 60s) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < end) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return condition();
-}
-
-}  // namespace
 
 class TestHeedRobotHostile : public QObject {
   Q_OBJECT
@@ -75,13 +62,7 @@ class TestHeedRobotHostile : public QObject {
 
   // A raw DEALER with the console's key, for what CommandClient would never send.
   zmq::socket_t rawDealer(zmq::context_t& ctx) const {
-    zmq::socket_t d(ctx, zmq::socket_type::dealer);
-    d.set(zmq::sockopt::linger, 0);
-    d.set(zmq::sockopt::curve_serverkey, robot_keys_.public_key);
-    d.set(zmq::sockopt::curve_publickey, console_keys_.public_key);
-    d.set(zmq::sockopt::curve_secretkey, console_keys_.secret_key);
-    d.connect(commands_);
-    return d;
+    return test::curveDealer(ctx, commands_, robot_keys_.public_key, console_keys_);
   }
 
   static std::optional<net::Reply> replyTo(zmq::socket_t& d) {
@@ -139,7 +120,7 @@ class TestHeedRobotHostile : public QObject {
     auto answer = stranger->send(net::Ping{});
     QVERIFY2(!answer.ok(), "a console with an unauthorised key got an answer");
     // By the time the authorised console has had plenty, the stranger has had nothing.
-    QVERIFY(eventually([&] { return mine.load() >= 100; }));
+    QVERIFY(test::waitFor([&] { return mine.load() >= 100; }));
     QCOMPARE(theirs.load(), 0);
     robotStillServesItsConsole();
   }

@@ -17,6 +17,7 @@
 #include "net/transport/command_server.h"
 #include "net/transport/telemetry_publisher.h"
 #include "net/transport/telemetry_subscriber.h"
+#include "support/curve_dealer.h"
 
 using namespace heed;
 using namespace std::chrono_literals;
@@ -47,14 +48,7 @@ class TestCommands : public QObject {
   }
   // A raw DEALER speaking CURVE as console A, for bytes no CommandClient would send.
   zmq::socket_t rawDealer(zmq::context_t& ctx, const std::string& endpoint) {
-    zmq::socket_t d(ctx, zmq::socket_type::dealer);
-    d.set(zmq::sockopt::linger, 0);
-    d.set(zmq::sockopt::rcvtimeo, 5000);
-    d.set(zmq::sockopt::curve_serverkey, server_.public_key);
-    d.set(zmq::sockopt::curve_publickey, a_.public_key);
-    d.set(zmq::sockopt::curve_secretkey, a_.secret_key);
-    d.connect(endpoint);
-    return d;
+    return test::curveDealer(ctx, endpoint, server_.public_key, a_, 5000);
   }
   net::CommandClientOptions clientOptions(const std::string& ep, const char* name,
                                           const net::CurveKeyPair& me) {
