@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -196,18 +197,23 @@ std::pair<const SoakWindow*, const SoakWindow*> steadyEnds(const SoakRun& r) {
 
 std::vector<app::Goal> soakGoals(const SoakRun& r) {
   const auto [first, last] = steadyEnds(r);
+  // A run too short to have two samples after its warm-up measures no growth (NaN: not met),
+  // rather than a growth of 0.
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  const bool steady = first != last;
   // Heap after the first rotation past the warm-up → after the last rotation.
-  double heap_growth = 0;
+  double heap_growth = kNone;
   const auto& h = r.heap_after_rotation;
-  for (std::size_t i = 0; i < h.size(); ++i)
+  for (std::size_t i = 0; i + 1 < h.size(); ++i)
     if (h[i].first >= r.warmup_s) {
       heap_growth = h.back().second - h[i].second;
       break;
     }
   std::vector<app::Goal> g = {
       {"heap in use after rotation, growth after warm-up", heap_growth, 1.0, "MiB"},
-      {"RSS growth after warm-up", last->rss_mib - first->rss_mib, 1.0, "MiB"},
-      {"loop CPU per cycle, last window / first after warm-up", last->cpu_median / std::max(1e-9, first->cpu_median), 1.05, "x"},
+      {"RSS growth after warm-up", steady ? last->rss_mib - first->rss_mib : kNone, 1.0, "MiB"},
+      {"loop CPU per cycle, last window / first after warm-up",
+       steady ? last->cpu_median / std::max(1e-9, first->cpu_median) : kNone, 1.05, "x"},
       {"telemetry sequence gaps at the console", static_cast<double>(last->gaps), 0, ""},
       {"values the recorder dropped", static_cast<double>(last->recorder_dropped), 0, ""},
   };
