@@ -165,20 +165,24 @@ struct SessionRecorder::Impl {
         } catch (const std::exception& e) {
           st = core::makeError(std::string("recorder: ") + e.what());
         }
+        {
+          std::lock_guard lk(mu);
+          if (st) ++stats.written; else { ++stats.failed; stats.last_error = st.message(); }
+        }
         // Checked after every value, not once a batch: a long backlog must not keep a chunk
         // open (and at risk on kill -9) for more than chunk_max_duration.
-        const core::Status flushed = writer->flushIfDue();
-        std::lock_guard lk(mu);
-        if (st) ++stats.written; else { ++stats.failed; stats.last_error = st.message(); }
-        if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
-        stats.file_bytes = writer->stats().file_bytes;
+        flushIfDue();
       }
       batch.clear();
-      const core::Status flushed = writer->flushIfDue();
-      std::lock_guard lk(mu);
-      stats.file_bytes = writer->stats().file_bytes;
-      if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
+      flushIfDue();  // also when no value came: an idle chunk still comes due
     }
+  }
+
+  void flushIfDue() {
+    const core::Status flushed = writer->flushIfDue();
+    std::lock_guard lk(mu);
+    stats.file_bytes = writer->stats().file_bytes;
+    if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
   }
 
   bool push(Item item, std::size_t bytes) {

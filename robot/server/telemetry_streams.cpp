@@ -175,23 +175,27 @@ std::string TelemetryStreams::recordingPath() const {
   return recording_path_;
 }
 
+namespace {
+// "" while the recorder writes fine; else what failed, naming the file.
+std::string failureOf(const net::SessionRecorder* recorder, const std::string& path) {
+  if (!recorder) return {};
+  const net::SessionRecorderStats st = recorder->stats();
+  if (st.failed == 0) return {};
+  return "recording to " + path + " is failing (" + std::to_string(st.failed) +
+         " values not written; last: " + st.last_error + ")";
+}
+}  // namespace
+
 std::string TelemetryStreams::recordingError() const {
   std::lock_guard lk(mu_);
-  if (!recorder_) return {};
-  const net::SessionRecorderStats st = recorder_->stats();
-  if (st.failed == 0) return {};
-  return "recording to " + recording_path_ + " is failing (" + std::to_string(st.failed) +
-         " values not written; last: " + st.last_error + ")";
+  return failureOf(recorder_.get(), recording_path_);
 }
 
 std::optional<std::string> TelemetryStreams::newRecordingFailure() {
-  {
-    std::lock_guard lk(mu_);
-    if (recording_failure_told_) return std::nullopt;
-  }
-  std::string e = recordingError();
-  if (e.empty()) return std::nullopt;
   std::lock_guard lk(mu_);
+  if (recording_failure_told_) return std::nullopt;
+  const std::string e = failureOf(recorder_.get(), recording_path_);
+  if (e.empty()) return std::nullopt;
   recording_failure_told_ = true;
   return e + "; free space or StartRecording on another disk (what was written before reads back)";
 }
