@@ -240,6 +240,7 @@ void MembershipEditor::rebuildParameterBoxes() {
   type_->setText(QString::fromLatin1(term.typeName()));
   const auto params = term.parameters();
   const auto names = parameterNames(term);
+  const auto info = term.parameterInfo();
   auto* row = new QWidget(this);
   auto* line = new QHBoxLayout(row);
   line->setContentsMargins(0, 0, 0, 0);
@@ -248,9 +249,18 @@ void MembershipEditor::rebuildParameterBoxes() {
     auto* box = new QDoubleSpinBox(row);
     // The variable's range and a span either side: wide enough for any valid edit, and the box
     // stays as narrow as its numbers (a ±1e9 range made the editor wider than the screen).
-    box->setRange(variableMinimum(spec_, variable_) - span, variableMaximum(spec_, variable_) + span);
+    using Kind = fz::TermParameter::Kind;
+    switch (info[i].kind) {
+      case Kind::Position:
+        box->setRange(variableMinimum(spec_, variable_) - span, variableMaximum(spec_, variable_) + span);
+        break;
+      case Kind::Width: box->setRange(span * 1e-3, 2 * span); break;
+      case Kind::Slope: box->setRange(-1000.0 / span, 1000.0 / span); break;
+      case Kind::Height: box->setRange(0.0, 1.0); break;
+      case Kind::Value: box->setRange(-1e6, 1e6); break;
+    }
     box->setDecimals(span >= 20 ? 2 : 3);
-    box->setSingleStep(span / 100.0);
+    box->setSingleStep(info[i].kind == Kind::Height ? 0.05 : span / 100.0);
     box->setKeyboardTracking(false);
     box->setValue(params[i]);
     box->setAccessibleName(names[i]);
@@ -261,6 +271,12 @@ void MembershipEditor::rebuildParameterBoxes() {
     boxes_.push_back(box);
   }
   form_->addRow(tr("Parameters"), row);
+  if (const auto* f = std::get_if<fz::Function>(&term.shape)) {
+    // A formula is not a list of numbers: shown, edited in the FLL file.
+    auto* formula = new QLabel(QString::fromStdString(f->formula.text()), this);
+    formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    form_->addRow(tr("Formula"), formula);
+  }
 }
 
 void MembershipEditor::pushEdit(const fz::EngineSpec& after, const QString& text, int merge_key) {

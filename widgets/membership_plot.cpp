@@ -33,6 +33,11 @@ const std::map<QString, QString>& interestUnits() {
 }
 
 QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum, int samples) {
+  // A Takagi-Sugeno Constant is a singleton at its value, not a level: draw it as a spike.
+  if (const auto* c = std::get_if<core::fuzzy::Constant>(&term.shape)) {
+    if (c->value < minimum || c->value > maximum) return {};
+    return QPolygonF{QPointF(c->value, 0.0), QPointF(c->value, 1.0)};
+  }
   std::vector<double> xs;
   for (int i = 0; i <= samples; ++i) xs.push_back(minimum + (maximum - minimum) * i / samples);
   for (const auto& v : termVertices(term))
@@ -43,7 +48,9 @@ QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximu
     // Vertical edges (Rectangle, coincident vertices) need both sides of the jump.
     const double left = term.membership(std::nextafter(x, minimum - 1));
     const double here = term.membership(x);
-    if (x > minimum && std::abs(left - here) > 1e-9) curve << QPointF(x, left);
+    // Linear and Function terms read the engine's inputs: no curve of their own.
+    if (!std::isfinite(here)) continue;
+    if (x > minimum && std::isfinite(left) && std::abs(left - here) > 1e-9) curve << QPointF(x, left);
     curve << QPointF(x, here);
   }
   return curve;

@@ -86,25 +86,8 @@ bool sameSpec(const fz::EngineSpec& a, const fz::EngineSpec& b) {
 }
 
 std::vector<QString> parameterNames(const fz::Term& term) {
-  const std::string type = term.typeName();
   std::vector<QString> names;
-  if (type == "Triangle")
-    names = {"a", "b", "c"};
-  else if (type == "Trapezoid")
-    names = {"a", "b", "c", "d"};
-  else if (type == "Rectangle" || type == "Ramp")
-    names = {"start", "end"};
-  else if (type == "Gaussian")
-    names = {"mean", "sd"};
-  else if (type == "Bell")
-    names = {"centre", "width", "slope"};
-  else if (type == "Sigmoid")
-    names = {"inflection", "slope"};
-  const size_t n = term.parameters().size();
-  while (names.size() < n)
-    names.push_back(names.size() + 1 == n ? QStringLiteral("height")
-                                          : QStringLiteral("p%1").arg(names.size()));
-  names.resize(n);
+  for (const auto& p : term.parameterInfo()) names.push_back(QString::fromStdString(p.name));
   return names;
 }
 

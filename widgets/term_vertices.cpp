@@ -10,9 +10,8 @@ namespace fz = core::fuzzy;
 
 std::vector<TermVertex> termVertices(const fz::Term& term) {
   return std::visit(
-      [](const auto& s) -> std::vector<TermVertex> {
+      [h = term.height()](const auto& s) -> std::vector<TermVertex> {
         using S = std::decay_t<decltype(s)>;
-        const double h = s.height;
         if constexpr (std::is_same_v<S, fz::Triangle>) {
           return {{s.a, 0, 0}, {s.b, h, 1}, {s.c, 0, 2}};
         } else if constexpr (std::is_same_v<S, fz::Trapezoid>) {
@@ -21,6 +20,10 @@ std::vector<TermVertex> termVertices(const fz::Term& term) {
           return {{s.start, h, 0}, {s.end, h, 1}};
         } else if constexpr (std::is_same_v<S, fz::Ramp>) {
           return {{s.start, 0, 0}, {s.end, h, 1}};
+        } else if constexpr (std::is_same_v<S, fz::Discrete>) {
+          std::vector<TermVertex> v;  // each point moves along x; its y stays
+          for (size_t i = 0; i < s.xs.size(); ++i) v.push_back({s.xs[i], h * s.ys[i], int(2 * i)});
+          return v;
         } else {
           return {};
         }

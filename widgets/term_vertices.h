@@ -1,6 +1,6 @@
 #pragma once
 // The draggable vertices of a piecewise-linear fuzzy term (Triangle, Trapezoid, Rectangle,
-// Ramp) and how moving one changes the term's parameters: a vertex stays between its
+// Ramp, Discrete) and how moving one changes the term's parameters: a vertex stays between its
 // neighbours (a ≤ b ≤ c ≤ d; a Ramp keeps its direction) and inside the variable's range, as
 // the robot's live-edit rule requires. Pure functions; any thread.
 #include <vector>
@@ -15,7 +15,7 @@ struct TermVertex {
   int parameter = 0;  // index into Term::parameters()
 };
 
-// Empty for shapes that are not piecewise linear (Gaussian, Bell, Sigmoid).
+// Empty for the other shapes (edited by their parameters).
 std::vector<TermVertex> termVertices(const core::fuzzy::Term& term);
 
 // The term's parameters after moving vertex `vertex` to `x`, clamped to its neighbours and to

@@ -1,9 +1,11 @@
 #pragma once
-// A compiled, validated Mamdani engine (SPEC §9): evaluates crisp inputs to crisp outputs and,
-// on request, a FuzzyTrace. Immutable once built: edits build a new Engine (FuzzySystem
-// publishes them). Evaluation is const and thread-safe; its scratch memory lives in a
-// per-caller Workspace, so evaluating without a trace allocates nothing once the Workspace
-// has been prepared for the engine (the first call with it does that).
+// A compiled, validated fuzzy engine (SPEC §9) — Mamdani, Takagi-Sugeno, Tsukamoto or a mix,
+// as fuzzylite 6 evaluates them: evaluates crisp inputs to crisp outputs and, on request, a
+// FuzzyTrace. Immutable once built: edits build a new Engine (FuzzySystem publishes them).
+// Evaluation is const and thread-safe; its scratch memory and its state (the output values
+// of the previous call, which lock-previous and Function terms read) live in a per-caller
+// Workspace, so evaluating without a trace allocates nothing once the Workspace has been
+// prepared for the engine (the first call with it does that).
 #include <span>
 #include <string>
 #include <vector>
@@ -37,6 +39,11 @@ class Workspace {
 
  private:
   friend class Engine;
+  std::vector<double> input_value_;    // per input: the value the terms see
+  std::vector<double> output_value_;   // per output: the last value (persists across calls)
+  std::vector<double> previous_value_;  // per output: the last finite value (lock-previous)
+  std::vector<double> term_degree_;    // per output term: degree concluded so far (chaining)
+  std::vector<std::pair<double, int>> order_;  // Highest / Lowest selection
   std::vector<double> input_degree_;   // per input term (flattened)
   std::vector<double> term_max_min_;   // per output term: max degree with Minimum implication
   std::vector<double> term_max_prod_;  // … with AlgebraicProduct implication
@@ -73,13 +80,20 @@ class Engine {
     std::vector<Rule> rules;
   };
   double antecedent(const Rule& r, int node, const RuleBlockSpec& b, const Workspace& ws) const;
+  void fireBlock(size_t block, size_t first_rule, Workspace& ws, FuzzyTrace* trace) const;
+  void trigger(const Rule& r, double firing, const RuleBlockSpec& b, Workspace& ws) const;
+  void fuzzify(std::span<const double> inputs, Workspace& ws, FuzzyTrace* trace) const;
+  double defuzzify(size_t output, Workspace& ws) const;
+  void traceOutput(size_t output, double value, const Workspace& ws, FuzzyTrace& trace) const;
+  static void bindFunctions(EngineSpec& spec);
 
   EngineSpec spec_;
   BuildOptions options_;
   std::vector<Block> blocks_;          // compiled rules, parallel to spec_.blocks
   std::vector<size_t> input_offset_;   // first flattened term of each input
   std::vector<size_t> output_offset_;  // first flattened term of each output
-  size_t input_terms_ = 0, output_terms_ = 0, rules_ = 0, consequents_ = 0;
+  size_t input_terms_ = 0, output_terms_ = 0, rules_ = 0, consequents_ = 0, most_rules_ = 0;
+  bool chained_ = false;  // some antecedent reads an output variable
 };
 
 }  // namespace heed::core::fuzzy

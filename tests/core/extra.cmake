@@ -1,13 +1,15 @@
-# The fuzzylite agreement test links Debian's libfuzzylite (fuzzylite 6) as the oracle.
-if(TARGET core_tst_fuzzylite_agreement)
-  find_library(HEED_FUZZYLITE_LIBRARY NAMES fuzzylite)
-  if(HEED_FUZZYLITE_LIBRARY)
-    target_link_libraries(core_tst_fuzzylite_agreement PRIVATE ${HEED_FUZZYLITE_LIBRARY})
-  else()
-    message(WARNING "libfuzzylite not found: core.tst_fuzzylite_agreement will not link "
-                    "(apt install libfuzzylite-dev)")
+# The fuzzylite agreement tests link Debian's libfuzzylite (fuzzylite 6) as the oracle.
+find_library(HEED_FUZZYLITE_LIBRARY NAMES fuzzylite)
+foreach(t core_tst_fuzzylite_agreement core_tst_fuzzylite_examples core_tst_fuzzylite_parts
+    core_tst_fis_import)
+  if(TARGET ${t})
+    if(HEED_FUZZYLITE_LIBRARY)
+      target_link_libraries(${t} PRIVATE ${HEED_FUZZYLITE_LIBRARY})
+    else()
+      message(WARNING "libfuzzylite not found: ${t} will not link (apt install libfuzzylite-dev)")
+    endif()
   endif()
-endif()
+endforeach()
 
 # The heed-fuzzy CLI test (tests/app) runs the tool: build it first.
 if(TARGET app_tst_heed_fuzzy AND TARGET heed-fuzzy)

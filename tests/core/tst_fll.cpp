@@ -222,17 +222,26 @@ void TstFll::truncatedFll_refusedWithReason() {
 }
 
 void TstFll::unsupportedFeatures_refusedWithReason() {
+  // Everything fuzzylite 6 writes loads (tst_fuzzylite_examples); what no fuzzylite writes is
+  // refused with what to fix.
   std::string text = kFuzzyliteExample;
   std::string w = text;
-  w.replace(w.find("Centroid 200"), 12, "WeightedAverage");
+  w.replace(w.find("Centroid 200"), 12, "WeightedMedian");
   auto a = importFll(w);
   QVERIFY(!a);
-  QVERIFY(QString::fromStdString(a.message()).contains("unsupported defuzzifier 'WeightedAverage'"));
+  QVERIFY2(QString::fromStdString(a.message()).contains("unsupported defuzzifier 'WeightedMedian' (Centroid, Bisector"),
+           a.message().c_str());
   std::string h = text;
-  h.replace(h.find("activation: General"), 19, "activation: Highest");
+  h.replace(h.find("activation: General"), 19, "activation: Highest 0");
   auto b = importFll(h);
   QVERIFY(!b);
-  QVERIFY(QString::fromStdString(b.message()).contains("activation 'Highest' is not supported"));
+  QVERIFY2(QString::fromStdString(b.message()).contains("activation Highest: the number of rules '0' must be a positive integer"),
+           b.message().c_str());
+  std::string n = text;
+  n.replace(n.find("implication: Minimum"), 20, "implication: none");
+  auto c = importFll(n);
+  QVERIFY(!c);
+  QVERIFY2(QString::fromStdString(c.message()).contains("has no implication, but its rule"), c.message().c_str());
 }
 
 QTEST_APPLESS_MAIN(TstFll)

@@ -95,7 +95,7 @@ void TstFuzzyEdits::setTerm_unknownTermOrVariable_refused() {
   const std::vector<double> p{0, 1, 2};
   expectRefused(s, s.setTerm("Distance", "VeryFar", p), "variable 'Distance' has no term 'VeryFar'");
   expectRefused(s, s.setTerm("Speed", "Low", p), "unknown variable 'Speed'");
-  expectRefused(s, s.setTerm("Distance", "Medium", "Cosine", p), "unsupported term type 'Cosine'");
+  expectRefused(s, s.setTerm("Distance", "Medium", "Cauchy", p), "unsupported term type 'Cauchy'");
   expectRefused(s, s.setTerm("Distance", "Medium", std::vector<double>{1, 2}),
                 "Triangle takes 3 parameters (or 4 with a height), got 2");
   QCOMPARE(probe(s), before);

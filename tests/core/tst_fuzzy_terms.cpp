@@ -88,9 +88,9 @@ void TstFuzzyTerms::makeTerm_badInput_refusedWithReason() {
   QVERIFY(!r);
   QCOMPARE(QString::fromStdString(r.message()),
            QString("term 'Low': Triangle takes 3 parameters (or 4 with a height), got 2"));
-  auto u = makeTerm("Low", "Cosine", two);
+  auto u = makeTerm("Low", "Cauchy", two);  // not a fuzzylite term type
   QVERIFY(!u);
-  QVERIFY(QString::fromStdString(u.message()).startsWith("term 'Low': unsupported term type 'Cosine'"));
+  QVERIFY(QString::fromStdString(u.message()).startsWith("term 'Low': unsupported term type 'Cauchy'"));
   std::vector<double> nan{0, std::nan(""), 1};
   auto n = makeTerm("Low", "Triangle", nan);
   QVERIFY(!n);
@@ -136,7 +136,20 @@ void TstFuzzyTerms::norms_handComputed_match() {
   QCOMPARE(apply(SNorm::Maximum, 0.3, 0.6), 0.6);
   QVERIFY(std::abs(apply(SNorm::AlgebraicSum, 0.3, 0.6) - 0.72) < 1e-15);
   QCOMPARE(parseTNorm("AlgebraicProduct"), std::optional<TNorm>(TNorm::AlgebraicProduct));
-  QCOMPARE(parseSNorm("EinsteinSum"), std::optional<SNorm>());
+  QCOMPARE(parseSNorm("EinsteinSum"), std::optional<SNorm>(SNorm::EinsteinSum));
+  QCOMPARE(parseSNorm("Einstein"), std::optional<SNorm>());
+  // The rest, by hand (tst_fuzzylite_parts checks every norm against fuzzylite itself).
+  QVERIFY(std::abs(apply(TNorm::BoundedDifference, 0.7, 0.6) - 0.3) < 1e-15);
+  QCOMPARE(apply(TNorm::DrasticProduct, 1.0, 0.4), 0.4);
+  QCOMPARE(apply(TNorm::DrasticProduct, 0.9, 0.4), 0.0);
+  QCOMPARE(apply(TNorm::NilpotentMinimum, 0.3, 0.6), 0.0);
+  QCOMPARE(apply(TNorm::NilpotentMinimum, 0.5, 0.6), 0.5);
+  QCOMPARE(apply(SNorm::BoundedSum, 0.7, 0.6), 1.0);
+  QCOMPARE(apply(SNorm::DrasticSum, 0.0, 0.4), 0.4);
+  QCOMPARE(apply(SNorm::DrasticSum, 0.1, 0.4), 1.0);
+  QCOMPARE(apply(SNorm::NilpotentMaximum, 0.3, 0.6), 0.6);
+  QCOMPARE(apply(SNorm::NilpotentMaximum, 0.5, 0.6), 1.0);
+  QCOMPARE(apply(SNorm::UnboundedSum, 0.7, 0.6), 1.3);
 }
 
 QTEST_APPLESS_MAIN(TstFuzzyTerms)

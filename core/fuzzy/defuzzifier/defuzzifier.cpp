@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/fuzzy/term/term.h"
+#include "core/fuzzy/tolerance.h"
 
 namespace heed::core::fuzzy {
 namespace {
@@ -12,15 +13,16 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // fuzzylite's macheps: Bisector and the maxima compare samples with this tolerance, and so do
 // we, so that plateaus of nearly equal samples are found the same way.
-constexpr double kTolerance = 1e-6;
-bool eq(double a, double b) { return a == b || std::abs(a - b) < kTolerance; }
-bool gt(double a, double b) { return !eq(a, b) && a > b; }
-bool lt(double a, double b) { return !eq(a, b) && a < b; }
+using tol::eq;
+using tol::gt;
+using tol::lt;
 
 }  // namespace
 
 const char* toString(DefuzzifierType t) {
   switch (t) {
+    case DefuzzifierType::WeightedAverage: return "WeightedAverage";
+    case DefuzzifierType::WeightedSum: return "WeightedSum";
     case DefuzzifierType::Centroid: return "Centroid";
     case DefuzzifierType::Bisector: return "Bisector";
     case DefuzzifierType::MeanOfMaximum: return "MeanOfMaximum";
@@ -33,26 +35,64 @@ const char* toString(DefuzzifierType t) {
 std::optional<DefuzzifierType> parseDefuzzifier(const std::string& n) {
   for (auto t : {DefuzzifierType::Centroid, DefuzzifierType::Bisector,
                  DefuzzifierType::MeanOfMaximum, DefuzzifierType::SmallestOfMaximum,
-                 DefuzzifierType::LargestOfMaximum}) {
+                 DefuzzifierType::LargestOfMaximum, DefuzzifierType::WeightedAverage,
+                 DefuzzifierType::WeightedSum}) {
     if (n == toString(t)) return t;
   }
   return std::nullopt;
 }
 
-double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x) {
+std::string defuzzifierNames() {
+  return "Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum (with a "
+         "resolution), WeightedAverage or WeightedSum (with Automatic, TakagiSugeno or Tsukamoto)";
+}
+
+const char* toString(WeightedType t) {
+  switch (t) {
+    case WeightedType::Automatic: return "Automatic";
+    case WeightedType::TakagiSugeno: return "TakagiSugeno";
+    case WeightedType::Tsukamoto: return "Tsukamoto";
+  }
+  return "?";
+}
+
+std::optional<WeightedType> parseWeightedType(const std::string& n) {
+  for (auto t : {WeightedType::Automatic, WeightedType::TakagiSugeno, WeightedType::Tsukamoto}) {
+    if (n == toString(t)) return t;
+  }
+  return std::nullopt;
+}
+
+double weightedDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, double minimum,
+                         double maximum, const TermContext* ctx) {
+  if (acts.empty()) return kNaN;
+  double sum = 0, weights = 0;
+  for (const Activation& a : acts) {
+    const double w = a.degree;
+    const double z = d.weighted == WeightedType::TakagiSugeno
+                         ? a.term->membership(w, ctx)
+                         : a.term->tsukamoto(w, minimum, maximum, ctx);
+    sum += w * z;
+    weights += w;
+  }
+  return d.type == DefuzzifierType::WeightedSum ? sum : sum / weights;
+}
+
+double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x,
+                            const TermContext* ctx) {
   double mu = 0.0;
   for (const Activation& a : acts) {
-    mu = apply(aggregation, mu, apply(a.implication, a.term->membership(x), a.degree));
+    mu = apply(aggregation, mu, apply(a.implication, a.degree, a.term->membership(x, ctx)));
   }
   return mu;
 }
 
 double sampledDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, SNorm agg,
-                        double minimum, double maximum) {
+                        double minimum, double maximum, const TermContext* ctx) {
   if (acts.empty() || !std::isfinite(minimum + maximum) || d.resolution <= 0) return kNaN;
   const int n = d.resolution;
   const double dx = (maximum - minimum) / n;
-  auto sample = [&](double x) { return aggregatedMembership(acts, agg, x); };
+  auto sample = [&](double x) { return aggregatedMembership(acts, agg, x, ctx); };
   switch (d.type) {
     case DefuzzifierType::Centroid: {
       double area = 0, moment = 0;
@@ -83,6 +123,8 @@ double sampledDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, 
       const double total = left_area + right_area;
       return total > 0 ? (left_area * x_right + right_area * x_left) / total : kNaN;
     }
+    case DefuzzifierType::WeightedAverage:
+    case DefuzzifierType::WeightedSum: return kNaN;  // not integral: weightedDefuzzify
     case DefuzzifierType::MeanOfMaximum:
     case DefuzzifierType::SmallestOfMaximum:
     case DefuzzifierType::LargestOfMaximum: {
@@ -121,6 +163,7 @@ bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation) {
   if (aggregation != SNorm::Maximum) return false;
   for (const Activation& a : acts) {
     if (!a.term->piecewiseLinear()) return false;
+    if (a.implication != TNorm::Minimum && a.implication != TNorm::AlgebraicProduct) return false;
   }
   return true;
 }
@@ -128,7 +171,7 @@ bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation) {
 namespace {
 
 void addVertices(const Term& t, std::vector<double>& out) {
-  std::visit(
+  visitShape(t.shape, 
       [&](const auto& s) {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Triangle>) {
@@ -137,9 +180,12 @@ void addVertices(const Term& t, std::vector<double>& out) {
           out.insert(out.end(), {s.a, s.b, s.c, s.d});
         } else if constexpr (std::is_same_v<S, Rectangle> || std::is_same_v<S, Ramp>) {
           out.insert(out.end(), {s.start, s.end});
+        } else if constexpr (std::is_same_v<S, Binary>) {
+          out.push_back(s.start);
+        } else if constexpr (std::is_same_v<S, Discrete>) {
+          out.insert(out.end(), s.xs.begin(), s.xs.end());
         }
-      },
-      t.shape);
+      });
 }
 
 // Crossing of two lines given by their values (p0, p1) and (q0, q1) at the ends of [x0, x1].

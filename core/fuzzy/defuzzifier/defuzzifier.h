@@ -1,5 +1,12 @@
 #pragma once
-// Mamdani defuzzifiers of fuzzylite 6 and the integration behind them.
+// The defuzzifiers of fuzzylite 6 and the integration behind them.
+//
+// Weighted (Takagi-Sugeno, Tsukamoto): WeightedAverage Σ w·z / Σ w and WeightedSum Σ w·z over
+// every activated consequent (one per rule that fired, not merged), z = the term at w
+// (TakagiSugeno: Constant, Linear, Function …) or Tsukamoto's inverse of a monotonic term.
+// Automatic behaves as Tsukamoto, as in fuzzylite 6 (whose Automatic infers the type from the
+// activated term, which is never a Constant/Linear/Function itself) — for non-monotonic terms
+// both give the term at w. Exact: no integration.
 //
 // Integration:
 // - Centroid on a piecewise-linear aggregated set (every activated term Triangle, Trapezoid,
@@ -19,18 +26,29 @@
 #include <vector>
 
 #include "core/fuzzy/norm/norm.h"
+#include "core/fuzzy/term/term_context.h"
 
 namespace heed::core::fuzzy {
 
 struct Term;
 
-enum class DefuzzifierType { Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum };
+enum class DefuzzifierType {
+  Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum,  // integral
+  WeightedAverage, WeightedSum,                                             // weighted
+};
+enum class WeightedType { Automatic, TakagiSugeno, Tsukamoto };
 const char* toString(DefuzzifierType t);
 std::optional<DefuzzifierType> parseDefuzzifier(const std::string& name);
+const char* toString(WeightedType t);
+std::optional<WeightedType> parseWeightedType(const std::string& name);
+// "Centroid, Bisector, …" for error messages.
+std::string defuzzifierNames();
 
 struct Defuzzifier {
   DefuzzifierType type = DefuzzifierType::Centroid;
-  int resolution = 100;  // fuzzylite's default
+  int resolution = 100;                          // integral ones; fuzzylite's default
+  WeightedType weighted = WeightedType::Automatic;  // weighted ones
+  bool integral() const { return type < DefuzzifierType::WeightedAverage; }
 };
 
 // One activated consequent term: implication(term(x), degree).
@@ -40,12 +58,18 @@ struct Activation {
   TNorm implication = TNorm::Minimum;
 };
 
-// Aggregated membership at x.
-double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x);
+// Aggregated membership at x. ctx: for terms that read the engine (Linear, Function).
+double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x,
+                            const TermContext* ctx = nullptr);
 
 // Midpoint-rule defuzzification exactly as fuzzylite 6 does it. NaN when the set is empty.
 double sampledDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, SNorm aggregation,
-                        double minimum, double maximum);
+                        double minimum, double maximum, const TermContext* ctx = nullptr);
+
+// WeightedAverage / WeightedSum over the activations as they fired. NaN when there are none
+// (and, for the average, when their weights sum to 0).
+double weightedDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, double minimum,
+                         double maximum, const TermContext* ctx);
 
 // Scratch buffers of the exact centroid (reserved once so evaluation allocates nothing).
 struct CentroidScratch {
@@ -53,7 +77,8 @@ struct CentroidScratch {
   void reserve(size_t max_activations);
 };
 
-// True when exactCentroid applies (see the header comment).
+// True when exactCentroid applies (see the header comment): Maximum aggregation, Minimum or
+// AlgebraicProduct implications, piecewise-linear terms.
 bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation);
 
 // Exact centroid of max_k implication_k(term_k(x), degree_k) over [minimum, maximum] for

@@ -21,7 +21,11 @@ void writeCommon(std::ostringstream& o, const Var& v) {
 void writeTerms(std::ostringstream& o, const std::vector<Term>& terms) {
   for (const Term& t : terms) {
     o << "  term: " << t.name << " " << t.typeName();
-    for (double p : t.parameters()) o << " " << formatFllNumber(p);
+    if (const auto* f = std::get_if<Function>(&t.shape)) {
+      o << " " << f->formula.text();
+    } else {
+      for (double p : t.parameters()) o << " " << formatFllNumber(p);
+    }
     o << "\n";
   }
 }
@@ -54,7 +58,9 @@ std::string exportFll(const EngineSpec& spec) {
     o << "OutputVariable: " << v.name << "\n";
     writeCommon(o, v);
     o << "  aggregation: " << (v.aggregation ? toString(*v.aggregation) : "none") << "\n";
-    o << "  defuzzifier: " << toString(v.defuzzifier.type) << " " << v.defuzzifier.resolution << "\n";
+    o << "  defuzzifier: " << toString(v.defuzzifier.type) << " ";
+    if (v.defuzzifier.integral()) o << v.defuzzifier.resolution << "\n";
+    else o << toString(v.defuzzifier.weighted) << "\n";
     o << "  default: " << formatFllNumber(v.default_value) << "\n";
     o << "  lock-previous: " << boolText(v.lock_previous) << "\n";
     writeTerms(o, v.terms);
@@ -66,7 +72,7 @@ std::string exportFll(const EngineSpec& spec) {
     o << "  conjunction: " << (b.conjunction ? toString(*b.conjunction) : "none") << "\n";
     o << "  disjunction: " << (b.disjunction ? toString(*b.disjunction) : "none") << "\n";
     o << "  implication: " << (b.implication ? toString(*b.implication) : "none") << "\n";
-    o << "  activation: " << b.activation << "\n";
+    o << "  activation: " << toFll(b.activation) << "\n";
     for (const auto& r : b.rules) o << "  rule: " << r.text << "\n";
   }
   return o.str();

@@ -161,19 +161,31 @@ class Reader {
       problem(value_column_, "a term is 'name Type parameters…', found '" + value_ + "'");
       return;
     }
-    std::vector<double> p;
-    for (size_t i = 2; i < w.size(); ++i) {
-      double x = 0;
-      if (!parseNumber(w[i].text, x)) {
-        problem(w[i].column, "term '" + w[0].text + "': '" + w[i].text + "' is not a number");
+    Result<Term> t = makeError("");
+    if (w[1].text == Function::kName) {
+      // The formula is the rest of the line, spaces and all.
+      const size_t at = w.size() > 2 ? static_cast<size_t>(w[2].column - value_column_) : value_.size();
+      int col = 0;
+      t = makeFunctionTerm(w[0].text, value_.substr(at), &col);
+      if (!t) {
+        problem(w.size() > 2 ? w[2].column + std::max(col, 1) - 1 : w[1].column, t.message());
         return;
       }
-      p.push_back(x);
-    }
-    auto t = makeTerm(w[0].text, w[1].text, p);
-    if (!t) {
-      problem(w[1].column, t.message());
-      return;
+    } else {
+      std::vector<double> p;
+      for (size_t i = 2; i < w.size(); ++i) {
+        double x = 0;
+        if (!parseNumber(w[i].text, x)) {
+          problem(w[i].column, "term '" + w[0].text + "': '" + w[i].text + "' is not a number");
+          return;
+        }
+        p.push_back(x);
+      }
+      t = makeTerm(w[0].text, w[1].text, p);
+      if (!t) {
+        problem(w[1].column, t.message());
+        return;
+      }
     }
     t->line = line_;
     terms.push_back(std::move(*t));
@@ -195,26 +207,10 @@ class Reader {
       } else if (auto s = parseSNorm(value_)) {
         v.aggregation = *s;
       } else {
-        problem(value_column_, "unsupported aggregation '" + value_ + "' (Maximum, AlgebraicSum or none)");
+        problem(value_column_, "unsupported aggregation '" + value_ + "' (" + sNormNames() + " or none)");
       }
     } else if (key == "defuzzifier") {
-      auto w = words(value_, value_column_);
-      auto d = w.empty() ? std::nullopt : parseDefuzzifier(w[0].text);
-      if (!d) {
-        problem(value_column_, "unsupported defuzzifier '" + value_ +
-                                   "' (a Mamdani engine uses Centroid, Bisector, MeanOfMaximum, "
-                                   "SmallestOfMaximum or LargestOfMaximum)");
-        return;
-      }
-      v.defuzzifier.type = *d;
-      if (w.size() >= 2) {
-        double r = 0;
-        if (!parseNumber(w[1].text, r) || r < 1 || r != std::floor(r) || r > 1e7) {
-          problem(w[1].column, "the resolution '" + w[1].text + "' must be a positive integer");
-        } else {
-          v.defuzzifier.resolution = static_cast<int>(r);
-        }
-      }
+      defuzzifier(v.defuzzifier);
     } else if (key == "default") {
       if (!parseNumber(value_, v.default_value)) {
         problem(value_column_, "the default value '" + value_ + "' is not a number (nan allowed)");
@@ -226,11 +222,38 @@ class Reader {
     }
   }
 
+  void defuzzifier(Defuzzifier& d) {
+    auto w = words(value_, value_column_);
+    auto type = w.empty() ? std::nullopt : parseDefuzzifier(w[0].text);
+    if (!type || w.size() > 2) {
+      problem(value_column_, "unsupported defuzzifier '" + value_ + "' (" + defuzzifierNames() + ")");
+      return;
+    }
+    d.type = *type;
+    if (w.size() < 2) return;
+    if (!d.integral()) {
+      auto t = parseWeightedType(w[1].text);
+      if (!t) {
+        problem(w[1].column, "the weighted defuzzifier's type '" + w[1].text +
+                                 "' is not Automatic, TakagiSugeno or Tsukamoto");
+      } else {
+        d.weighted = *t;
+      }
+      return;
+    }
+    double r = 0;
+    if (!parseNumber(w[1].text, r) || r < 1 || r != std::floor(r) || r > 1e7) {
+      problem(w[1].column, "the resolution '" + w[1].text + "' must be a positive integer");
+    } else {
+      d.resolution = static_cast<int>(r);
+    }
+  }
+
   void blockKey(RuleBlockSpec& b, const std::string& key, int column) {
     auto tnorm = [&](std::optional<TNorm>& slot) {
       if (value_ == "none") slot.reset();
       else if (auto n = parseTNorm(value_)) slot = *n;
-      else problem(value_column_, "unsupported " + key + " '" + value_ + "' (Minimum, AlgebraicProduct or none)");
+      else problem(value_column_, "unsupported " + key + " '" + value_ + "' (" + tNormNames() + " or none)");
     };
     if (key == "description") {
       b.description = value_;
@@ -243,12 +266,14 @@ class Reader {
     } else if (key == "disjunction") {
       if (value_ == "none") b.disjunction.reset();
       else if (auto n = parseSNorm(value_)) b.disjunction = *n;
-      else problem(value_column_, "unsupported disjunction '" + value_ + "' (Maximum, AlgebraicSum or none)");
+      else problem(value_column_, "unsupported disjunction '" + value_ + "' (" + sNormNames() + " or none)");
     } else if (key == "activation") {
       if (auto n = parseTNorm(value_)) {
         b.implication = *n;  // fuzzylite 5 called the implication "activation"
+      } else if (auto a = parseActivation(value_)) {
+        b.activation = *a;
       } else {
-        b.activation = value_ == "none" ? "General" : value_;
+        problem(value_column_, a.message());
       }
     } else if (key == "rule") {
       if (value_.empty()) problem(value_column_, "empty rule");

@@ -10,7 +10,12 @@
 namespace heed::core::fuzzy {
 
 struct Proposition {
-  int variable = -1;            // input variable index
+  int variable = -1;            // input variable index, or output index when `output`
+  bool output = false;          // an output variable: its degree so far (chained rules)
+  // Set by Engine::build: the flattened index of (variable, term) among the input (or
+  // output) terms, and whether the variable is disabled (the proposition is then 0).
+  int slot = -1;
+  bool disabled = false;
   int term = -1;                // term index; -1 for "is any"
   std::vector<Hedge> hedges;    // as written, left to right; applied right to left
 };
@@ -25,6 +30,7 @@ struct RuleNode {
 struct Consequent {
   int output = -1;
   int term = -1;
+  int slot = -1;  // set by Engine::build: flattened index among the output terms
   std::vector<Hedge> hedges;
 };
 

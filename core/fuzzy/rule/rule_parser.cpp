@@ -110,23 +110,25 @@ class Parser {
     }
     const Token& var = next();
     int vi = -1;
+    bool output = false;
     for (size_t i = 0; i < in_.size(); ++i) {
       if (in_[i].name == var.text) vi = static_cast<int>(i);
     }
-    if (vi < 0) {
-      for (const auto& o : out_) {
-        if (o.name == var.text) {
-          return failAt(var.column, "'" + var.text +
-                                        "' is an output variable; an antecedent names input variables");
-        }
+    for (size_t i = 0; vi < 0 && i < out_.size(); ++i) {
+      // An output in an antecedent reads what the rules before have concluded (fuzzylite's
+      // chained outputs).
+      if (out_[i].name == var.text) {
+        vi = static_cast<int>(i);
+        output = true;
       }
-      return failAt(var.column, "unknown input variable '" + var.text + "'");
     }
+    if (vi < 0) return failAt(var.column, "unknown input variable '" + var.text + "'");
     if (!accept("is")) return fail("expected 'is' after '" + var.text + "'");
     RuleNode n;
     n.proposition.variable = vi;
-    if (auto s = hedgesAndTerm(in_[vi].terms, var.text, n.proposition.hedges,
-                               n.proposition.term, true);
+    n.proposition.output = output;
+    const auto& terms = output ? out_[vi].terms : in_[vi].terms;
+    if (auto s = hedgesAndTerm(terms, var.text, n.proposition.hedges, n.proposition.term, true);
         !s) {
       return s.error();
     }

@@ -20,6 +20,9 @@ struct Ramp {
     if (x <= end) return height;
     return height * (start - x) / (start - end);
   }
+  // Tsukamoto's inverse as fuzzylite 6 takes it: the degree scaled from [0, 1] onto
+  // [start, end] (the height is not undone).
+  double tsukamoto(double w, double, double) const { return start + w * (end - start); }
 };
 
 }  // namespace heed::core::fuzzy
