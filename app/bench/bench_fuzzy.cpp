@@ -121,7 +121,10 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
                  " -decimals 12 -dheader false -dinputs false 2>&1",
              status);
   std::ifstream f(out_fld);
-  for (double x; f >> x;) r.outputs.push_back(x);
+  for (std::string line; std::getline(f, line);) {  // one row per input: its first output
+    std::istringstream row(line);
+    if (double x; row >> x) r.outputs.push_back(x);
+  }
   r.ok = status == 0 && static_cast<long>(r.outputs.size()) == r.evaluations;
   if (!r.ok) r.error = "fuzzylite could not export the outputs";
   return r;
@@ -141,6 +144,7 @@ struct RuleBaseResult {
   app::SampleStats plain, traced;
   double heed_rate = 0, trace_rate = 0, allocs = 0, heed_err = 0, fl_err = 0, fl_rate = NAN;
   FuzzyliteRun fuzzylite;
+  double min_ratio = 10;  // issue 3's goal for heed's own rule bases; 1 for other kinds
   double ratio() const { return heed_rate / fl_rate; }
 };
 
@@ -231,7 +235,7 @@ core::Result<RuleBaseResult> measureRuleBase(const std::string& file, const Fuzz
 }
 
 std::vector<Goal> ruleBaseGoals(const RuleBaseResult& r) {
-  return {{r.name + ": heed / fuzzylite evaluation rate", r.ratio(), 10, "x", true},
+  return {{r.name + ": heed / fuzzylite evaluation rate", r.ratio(), r.min_ratio, "x", true},
           {r.name + ": heed max error ≤ fuzzylite's (1e-6)", r.heed_err * 1e6, r.fl_err * 1e6, "", false},
           {r.name + ": allocations per evaluation (no trace)", r.allocs, 0, "", false}};
 }
@@ -266,9 +270,20 @@ void addRow(app::ReportTable& t, const RuleBaseResult& r) {
 
 int runFuzzy(const FuzzyOptions& o) {
   std::vector<std::string> files;
-  if (!o.fll.empty()) files.push_back(o.fll);
-  else files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
-                std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
+  size_t own = 1;  // the first `own` files are heed's rule bases (the 10× goal)
+  if (!o.fll.empty()) {
+    files.push_back(o.fll);
+  } else {
+    files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
+             std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
+    own = files.size();
+    // Two engines of other kinds from the examples fuzzylite ships (when installed): a
+    // first-order Takagi-Sugeno engine and the Tsukamoto one.
+    for (const char* x : {"takagi-sugeno/octave/heart_disease_risk.fll", "tsukamoto/tsukamoto.fll"}) {
+      const std::string path = std::string("/usr/share/doc/fuzzylite/examples/") + x;
+      if (std::filesystem::exists(path)) files.push_back(path);
+    }
+  }
   const auto dir = std::filesystem::temp_directory_path() / ("heed-bench-fuzzy-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   app::ReportTable table({"rule base", "rules", "heed evals/s", "+trace evals/s", "fuzzylite evals/s", "ratio",
@@ -278,7 +293,8 @@ int runFuzzy(const FuzzyOptions& o) {
   Json results = Json::array();
   std::vector<Goal> goals;
   int rc = 0;
-  for (const std::string& file : files) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string& file = files[i];
     auto r = measureRuleBase(file, o, dir);
     if (!r) {
       std::cerr << r.message() << "\n";
@@ -289,6 +305,7 @@ int runFuzzy(const FuzzyOptions& o) {
       std::cerr << r->fuzzylite.error << "\n";
       rc = 1;
     }
+    if (i >= own) r->min_ratio = 1;  // another kind of engine: at least fuzzylite's rate
     addRow(table, *r);
     for (auto& g : ruleBaseGoals(*r)) goals.push_back(std::move(g));
     results.push_back(ruleBaseJson(*r, o));
@@ -309,7 +326,7 @@ int runFuzzy(const FuzzyOptions& o) {
 
 app::CommandAction defineFuzzy(CLI::App& cmd) {
   auto o = std::make_shared<FuzzyOptions>();
-  cmd.add_option("--fll", o->fll, "one FLL file (default: the shipped interest.fll and align_robot_to_ptu.fll)")
+  cmd.add_option("--fll", o->fll, "one FLL file (default: the shipped interest.fll and align_robot_to_ptu.fll, and two of fuzzylite's examples)")
       ->check(CLI::ExistingFile);
   cmd.add_option("--n", o->n, "random inputs per rule base")->check(CLI::Range(1, 10000000));
   cmd.add_option("--runs", o->runs, "timed runs over all inputs")->check(CLI::Range(1, 10000));

@@ -3,11 +3,19 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/fuzzy/fis/fis_importer.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
 namespace heed::app::fuzzy {
 
-core::Result<core::fuzzy::Engine> loadEngine(const std::string& path) { return core::fuzzy::importFllFile(path); }
+bool isFis(const std::string& path) {
+  return path.size() >= 4 && (path.compare(path.size() - 4, 4, ".fis") == 0 ||
+                              path.compare(path.size() - 4, 4, ".FIS") == 0);
+}
+
+core::Result<core::fuzzy::Engine> loadEngine(const std::string& path) {
+  return isFis(path) ? core::fuzzy::importFisFile(path) : core::fuzzy::importFllFile(path);
+}
 
 std::vector<std::string> splitRow(const std::string& line) {
   std::vector<std::string> out;

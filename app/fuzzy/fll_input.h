@@ -1,5 +1,6 @@
 #pragma once
-// What heed-fuzzy's commands share: loading an FLL engine with a readable error, and reading
+// What heed-fuzzy's commands share: loading an engine (FLL, or MATLAB .fis by its extension)
+// with a readable error, and reading
 // and printing numbers the way the CSV input and the traces use them. Plain functions.
 #include <string>
 #include <vector>
@@ -9,6 +10,8 @@
 
 namespace heed::app::fuzzy {
 
+// True for a path ending in .fis: read as MATLAB FIS, anything else as FLL.
+bool isFis(const std::string& path);
 core::Result<core::fuzzy::Engine> loadEngine(const std::string& path);
 
 // Cells of one input row: comma, semicolon, tab or space separated.

@@ -34,6 +34,7 @@ class TstHeedFuzzy : public QObject {
   void trace_namedInputs_readable();
   void trace_unknownInput_refused();
   void bench_reportsBothRates();
+  void fis_checkEvalExport_sameEngineAsItsFll();
 };
 
 void TstHeedFuzzy::check_shippedFiles_ok() {
@@ -104,6 +105,72 @@ void TstHeedFuzzy::bench_reportsBothRates() {
   QCOMPARE(r.code, 0);
   QVERIFY(r.out.contains("without trace"));
   QVERIFY(r.out.contains("with trace"));
+}
+
+void TstHeedFuzzy::fis_checkEvalExport_sameEngineAsItsFll() {
+  // A MATLAB FIS file: checked (with the warning for the premise-less rule fuzzylite writes
+  // for chained rules), evaluated, exported as FLL; the FLL evaluates to the same numbers.
+  const char* fis = R"([System]
+Name='tip'
+Type='sugeno'
+NumInputs=2
+NumOutputs=1
+NumRules=4
+AndMethod='prod'
+OrMethod='max'
+ImpMethod='prod'
+AggMethod='sum'
+DefuzzMethod='wtaver'
+
+[Input1]
+Name='service'
+Range=[0 10]
+NumMFs=2
+MF1='poor':'gaussmf',[1.5 0]
+MF2='good':'gbellmf',[2 4 10]
+
+[Input2]
+Name='food'
+Range=[0 10]
+NumMFs=2
+MF1='rancid':'trapmf',[-2 0 1 3]
+MF2='delicious':'trapmf',[7 9 10 12]
+
+[Output1]
+Name='tip'
+Range=[0 30]
+NumMFs=2
+MF1='cheap':'constant',[5]
+MF2='generous':'linear',[1 1.5 2]
+
+[Rules]
+1 1, 1 (1) : 2
+2 -2, 2 (0.5) : 1
+2.2 0, 2 (1) : 1
+0 0, 1 (1) : 1
+)";
+  QTemporaryDir dir;
+  const QString path = dir.filePath("tip.fis");
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(fis);
+  f.close();
+  const Run check = heedFuzzy({"check", path});
+  QCOMPARE(check.code, 0);
+  QVERIFY2(check.out.endsWith("OK\n"), qPrintable(check.out));
+  QVERIFY2(check.out.contains(path + ":38:1: warning: "), qPrintable(check.out));
+  const QString out = dir.filePath("tip.fll");
+  const Run exported = heedFuzzy({"export", path, "-o", out});
+  QCOMPARE(exported.code, 0);
+  QCOMPARE(heedFuzzy({"check", out}).out, QString("OK\n"));
+  const QByteArray rows = "service,food\n1,2\n5,5\n9.5,8\n";
+  const Run a = heedFuzzy({"eval", path, "--input", "-"}, rows);
+  const Run b = heedFuzzy({"eval", out, "--input", "-"}, rows);
+  QCOMPARE(a.code, 0);
+  QCOMPARE(a.out.trimmed().split('\n').size(), 4);
+  QCOMPARE(a.out, b.out);
+  const Run missing = heedFuzzy({"check", dir.filePath("nothing.fis")});
+  QCOMPARE(missing.code, 1);
 }
 
 QTEST_MAIN(TstHeedFuzzy)

@@ -81,6 +81,15 @@ double weightedDefuzzify(const Defuzzifier& d, std::span<const Activation> acts,
 double aggregatedMembership(std::span<const Activation> acts, SNorm aggregation, double x,
                             const TermContext* ctx) {
   double mu = 0.0;
+  if (aggregation == SNorm::Maximum) {  // the usual case, without the norm dispatch per term
+    for (const Activation& a : acts) {
+      const double m = a.term->membership(x, ctx);
+      const double g = a.implication == TNorm::Minimum ? (m < a.degree ? m : a.degree)
+                                                       : apply(a.implication, a.degree, m);
+      mu = g > mu ? g : mu;
+    }
+    return mu;
+  }
   for (const Activation& a : acts) {
     mu = apply(aggregation, mu, apply(a.implication, a.degree, a.term->membership(x, ctx)));
   }
