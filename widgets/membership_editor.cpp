@@ -202,6 +202,10 @@ void MembershipEditor::showTerm(int v, int t) {
   terms_->setCurrentIndex(t);
   plot_->setVariable(QString::fromStdString(variableName(spec_, v)), variableMinimum(spec_, v),
                      variableMaximum(spec_, v), ts);
+  // The robot's shapes of this variable (another variable's would be drawn on this axis).
+  const bool comparable =
+      v < variableCount(robot_spec_) && variableName(robot_spec_, v) == variableName(spec_, v);
+  plot_->setReferenceTerms(comparable ? termsOf(robot_spec_, v) : std::vector<fz::Term>{});
   plot_->setSelectedTerm(t);
   const auto unit = interestUnits().find(QString::fromStdString(variableName(spec_, v)));
   plot_->setUnit(unit == interestUnits().end() ? QString() : unit->second);

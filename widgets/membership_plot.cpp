@@ -191,8 +191,20 @@ void MembershipPlot::drawTerm(QPainter& p, int index) const {
   const QColor colour = termColor(index);
   QPolygonF line;
   for (const QPointF& v : termCurve(term, minimum_, maximum_)) line << toWidget(v.x(), v.y());
+  if (line.isEmpty()) {
+    // No curve of its own (Linear, a Function of the inputs, a Constant outside the range):
+    // its name and type in the plot's top-left corner, one line per such term.
+    const QFontMetrics fm(font());
+    p.setPen(colour.darker(130));
+    p.drawText(QPointF(plotRect().left() + 6, plotRect().top() + (index + 1) * fm.height()),
+               QStringLiteral("%1 (%2 %3)").arg(QString::fromStdString(term.name),
+                                                QString::fromLatin1(term.typeName()),
+                                                QString::fromStdString(term.parameterText())));
+    return;
+  }
   QPolygonF area = line;
   area << toWidget(maximum_, 0) << toWidget(minimum_, 0);
+  if (std::holds_alternative<core::fuzzy::Constant>(term.shape)) area.clear();  // a spike: no area
   QColor fill = colour;
   fill.setAlpha(index == selected_ ? 70 : 30);
   p.setPen(Qt::NoPen);

@@ -1,7 +1,7 @@
 // Every example engine Debian's fuzzylite package ships (Mamdani, Takagi-Sugeno, Tsukamoto,
 // hybrid, chained, and the "original" fuzzylite 5 spellings) loads in heed and evaluates as
 // fuzzylite 6 does: 2,000 inputs per engine, both discretising at resolution 20,000 where they
-// discretise (heed integrates piecewise-linear centroids exactly), outputs within 1e-4. heed's
+// discretise (heed integrates piecewise-linear centroids exactly), outputs within 1e-6. heed's
 // FLL export of each engine read back by fuzzylite gives fuzzylite's own outputs (issue 14).
 #include <QtTest>
 
@@ -120,10 +120,10 @@ class TstFuzzyliteExamples : public QObject {
   Q_OBJECT
  private slots:
   void theExamples_areAllThere();
-  void example_loads_agreesWithFuzzylite_within1e4_data();
-  void example_loads_agreesWithFuzzylite_within1e4();
+  void example_loads_agreesWithFuzzylite_within1e6_data();
+  void example_loads_agreesWithFuzzylite_within1e6();
   void example_heedExport_fuzzyliteReadsTheSameEngine_data() {
-    example_loads_agreesWithFuzzylite_within1e4_data();
+    example_loads_agreesWithFuzzylite_within1e6_data();
   }
   void example_heedExport_fuzzyliteReadsTheSameEngine();
 };
@@ -135,7 +135,7 @@ void TstFuzzyliteExamples::theExamples_areAllThere() {
   QCOMPARE(static_cast<int>(files.size()), 31);
 }
 
-void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e4_data() {
+void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e6_data() {
   QTest::addColumn<QString>("path");
   for (const auto& f : exampleFiles()) {
     const std::string rel = f.substr(std::string(kExamples).size() + 1);
@@ -143,7 +143,7 @@ void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e4_data() {
   }
 }
 
-void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e4() {
+void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e6() {
   QFETCH(QString, path);
   auto text = readTextFile(path.toStdString());
   QVERIFY2(text.ok(), text.ok() ? "" : text.message().c_str());
@@ -168,7 +168,7 @@ void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e4() {
     auto theirs_again = fuzzylite(*text, kResolution);
     QVERIFY(compare(*heed, *theirs_again, rows).worst > 1e-2);
   }
-  QVERIFY2(c.worst <= 1e-4, qPrintable(QString("output %1 differs by %2 at (%3)")
+  QVERIFY2(c.worst <= 1e-6, qPrintable(QString("output %1 differs by %2 at (%3)")
                                            .arg(QString::fromStdString(ours->spec().outputs[c.output].name))
                                            .arg(c.worst)
                                            .arg(describe(c.at))));

@@ -4,10 +4,12 @@
 #include <QtTest>
 
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
 
 #include "core/fuzzy/fll/fll_importer.h"
+#include "support/every_term_fll.h"
 #include "core/interest/interest_estimator.h"
 #include "widgets/membership_editor.h"
 #include "widgets/membership_plot.h"
@@ -171,6 +173,48 @@ class TestMembershipEditor : public QObject {
     QVERIFY2(e.previewText().contains(QStringLiteral("#6")), qPrintable(e.previewText()));
     drag(e.plot(), 1, 3.0);  // Medium's peak moves away: 1.5 m is less Medium
     QVERIFY(std::abs(*e.previewInterest() - r.interest) > 1e-3);
+  }
+
+  void everyTermType_editedByItsParameters_withinTheirRanges() {
+    // Piecewise-linear terms keep their draggable vertices; every other type gets one box per
+    // parameter, named as FLL names it, with a range for its kind; a Function shows its formula.
+    MembershipEditor e;
+    e.resize(820, 560);
+    e.setRobotSystem(QString::fromLatin1(heed::test::kEveryTermFll), 1);
+    e.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&e));
+    const fz::EngineSpec spec = e.workingSpec();
+    int kinds = 0;
+    auto checkTerms = [&](const std::string& variable, const std::vector<fz::Term>& terms) {
+      for (const fz::Term& t : terms) {
+        QVERIFY2(e.selectTerm(QString::fromStdString(variable), QString::fromStdString(t.name)), t.name.c_str());
+        QCoreApplication::processEvents();
+        const auto boxes = e.findChildren<QDoubleSpinBox*>();
+        const auto p = t.parameters();
+        const auto info = t.parameterInfo();
+        QCOMPARE(static_cast<size_t>(boxes.size()), p.size());
+        for (size_t i = 0; i < p.size(); ++i) {
+          QCOMPARE(boxes[int(i)]->accessibleName(), QString::fromStdString(info[i].name));
+          QVERIFY2(p[i] >= boxes[int(i)]->minimum() && p[i] <= boxes[int(i)]->maximum(),
+                   qPrintable(QString("%1 %2 = %3 outside its box").arg(t.typeName()).arg(info[i].name.c_str()).arg(p[i])));
+          QCOMPARE(boxes[int(i)]->value(), p[i]);
+        }
+        const bool formula = std::holds_alternative<fz::Function>(t.shape);
+        bool shown = false;
+        for (auto* l : e.findChildren<QLabel*>()) shown = shown || (formula && l->text() == QString::fromStdString(t.parameterText()));
+        QCOMPARE(shown, formula);
+        QVERIFY(!e.grab().isNull());  // paints every type without failing
+        ++kinds;
+      }
+    };
+    checkTerms("x", spec.inputs[0].terms);
+    checkTerms("sugeno", spec.outputs[1].terms);
+    QCOMPARE(kinds, 23);
+    // Typing a Bell's slope edits it like any other parameter.
+    QVERIFY(e.selectTerm(QStringLiteral("x"), QStringLiteral("M")));
+    auto boxes = e.findChildren<QDoubleSpinBox*>();
+    boxes[2]->setValue(2.0);
+    QCOMPARE(params(e, "x", "M")[2], 2.0);
   }
 
   void importFll_replacesTheWorkingCopyOrShowsProblems() {

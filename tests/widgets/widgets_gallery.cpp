@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/fuzzy/fll/fll_importer.h"
+#include "support/every_term_fll.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/protocol.h"
 #include "robot/sim/sim_world.h"
@@ -157,6 +158,12 @@ void renderFuzzy(const core::InterestEstimator& estimator, const core::Perceptio
   editor.apply();
   editor.onRefused(QStringLiteral("Distance/Medium: refused while a skill uses the system"));
   save(editor, out, QStringLiteral("membership_editor_refused"), {820, 560});
+  widgets::MembershipEditor every;  // all 21 term types of fuzzylite 6
+  every.setRobotSystem(QString::fromLatin1(test::kEveryTermFll), 1);
+  every.selectTerm(QStringLiteral("x"), QStringLiteral("K"));
+  save(every, out, QStringLiteral("membership_editor_every_term"), {820, 560});
+  every.selectTerm(QStringLiteral("sugeno"), QStringLiteral("curve"));
+  save(every, out, QStringLiteral("membership_editor_sugeno"), {820, 560});
 }
 
 void renderRobot(int selected, const QString& out) {
