@@ -1,9 +1,7 @@
 // The FLL importer (rule bases a user loads or a console sends): parse, check, build, and
 // evaluate what builds at the corners and the middle of its input ranges.
-#include <vector>
-
-#include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
+#include "fuzz_engine.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -11,15 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text = heed::fuzz::text(data, size);
   (void)fz::checkFll(text);
   auto engine = fz::importFll(text);
-  if (!engine) return 0;
-  fz::Workspace ws(*engine);
-  std::vector<double> in(engine->inputCount()), out(engine->outputCount());
-  for (double t : {0.0, 0.5, 1.0}) {
-    for (std::size_t i = 0; i < in.size(); ++i) {
-      const auto& v = engine->spec().inputs[i];
-      in[i] = v.minimum + t * (v.maximum - v.minimum);
-    }
-    engine->evaluate(in, out, ws);
-  }
+  if (engine) heed::fuzz::evaluateCorners(*engine);
   return 0;
 }

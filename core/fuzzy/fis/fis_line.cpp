@@ -1,5 +1,7 @@
 #include "core/fuzzy/fis/fis_line.h"
 
+#include "core/fuzzy/number_text.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -28,13 +30,7 @@ std::string numberText(double v) {
   return o.str();
 }
 
-bool parseNumber(std::string t, double& v) {
-  if (!t.empty() && t[0] == '+') t.erase(0, 1);
-  if (t.empty()) return false;
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size();
-}
+bool parseNumber(std::string t, double& v) { return parseFuzzyNumber(std::move(t), v); }
 
 std::string validName(const std::string& s) {
   if (trim(s).empty()) return "unnamed";

@@ -1,5 +1,6 @@
 #include "core/fuzzy/fll/fll_importer.h"
 
+#include "core/fuzzy/number_text.h"
 #include "core/io/bounded_file.h"
 
 #include <algorithm>
@@ -32,13 +33,7 @@ std::vector<Word> words(const std::string& s, int first_column) {
   return out;
 }
 
-bool parseNumber(std::string t, double& v) {
-  if (!t.empty() && t[0] == '+') t.erase(0, 1);
-  if (t.empty()) return false;
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size();
-}
+bool parseNumber(const std::string& t, double& v) { return parseFuzzyNumber(t, v); }
 
 enum class Section { None, Engine, Input, Output, Block };
 
