@@ -110,7 +110,7 @@ void Engine::fireBlock(size_t bi, size_t first, Workspace& ws, FuzzyTrace* trace
     firing[k] = b.enabled ? r.weight * antecedent(r, r.root, b, ws) : 0.0;
     // General fires each rule before the next is evaluated (a later rule may read an output
     // an earlier one concluded); the other methods choose among all degrees first.
-    if (b.enabled && a.kind == Kind::General) trigger(r, firing[k], b, ws);
+    if (b.enabled && a.kind == Kind::General && fires(firing[k])) trigger(r, firing[k], b, ws);
   }
   if (b.enabled) {
     switch (a.kind) {
