@@ -32,7 +32,7 @@ struct SkillSpec {
   bool needs_person = false;  // acts on the selected person (adds track_id)
   std::vector<SkillParameter> parameters;
 };
-// The skills and their parameters with the defaults of SPEC §10.
+// The skills and their parameters with the defaults of core/README.md §10.
 const std::vector<SkillSpec>& skillSpecs();
 
 class SkillsPanel : public QWidget {

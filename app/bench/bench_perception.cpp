@@ -1,4 +1,4 @@
-// heed-bench perception: per-stage cost of the perception pipeline (SPEC §12, issue 2) on one
+// heed-bench perception: per-stage cost of the perception pipeline (core/README.md §12, issue 2) on one
 // core, at 320x240 and 640x480, against the number of people, the cell size and the region
 // size; allocations per frame after warm-up; peak resident memory; optionally the real
 // frames of the shared data folder. Prints a table beside the papers' figures (or --json).

@@ -1,4 +1,4 @@
-// The budgets of issue 2 / SPEC §12 from a `heed-bench perception` report.
+// The budgets of issue 2 / core/README.md §12 from a `heed-bench perception` report.
 #include <algorithm>
 #include <limits>
 

@@ -59,7 +59,7 @@ std::vector<NamedRun> otherRuns(const PerceptionReport& r);
 // Cost of each extra person from 1 to 10 people without face detection (ms; wall or CPU).
 double extraPersonMs(const PerceptionReport& r, bool cpu);
 
-// Issue 2 / SPEC §12 budgets.
+// Issue 2 / core/README.md §12 budgets.
 std::vector<app::Goal> perceptionGoals(const PerceptionReport& r);
 
 app::Json perceptionJson(const PerceptionReport& r, const std::vector<app::Goal>& goals);

@@ -92,7 +92,7 @@ void printStageAllocations(std::ostream& os, const StageCosts& costs) {
      << "\n";
   os << "allocations inside OpenCV are those of cv::StereoSGBM::compute (cost buffers, "
         "medianBlur copy) and cv::CascadeClassifier::detectMultiScale (pyramid, candidate "
-        "lists), the calls SPEC §2 and §5 mandate; they take no buffers from the caller.\n";
+        "lists), the calls core/README.md §2 and §5 mandate; they take no buffers from the caller.\n";
 }
 
 void printStages(std::ostream& os, const PerceptionReport& r) {
@@ -208,7 +208,7 @@ void printAllocatingParts(std::ostream& os, const PerceptionReport& r) {
 }
 
 void printGoalsAndMemory(std::ostream& os, const PerceptionReport& r, const std::vector<app::Goal>& goals) {
-  app::printGoals(os, goals, "Goals (issue 2; SPEC §12; synthetic frames)");
+  app::printGoals(os, goals, "Goals (issue 2; core/README.md §12; synthetic frames)");
   os << "allocations: heed's own code only (the pipeline's process() minus what OpenCV's "
         "StereoSGBM::compute and detectMultiScale allocate inside; those: 320x240 "
      << formatNumber(app::mean(r.resolution[0].second.opencv_allocations), 1) << " per frame, 640x480 "

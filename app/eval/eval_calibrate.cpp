@@ -1,5 +1,5 @@
-// heed-eval calibrate SCENARIO… : fits the likelihood's μo, σo (SPEC §4) and the face
-// attention area A_f (SPEC §8) from the simulator's ground truth — the papers tuned them by
+// heed-eval calibrate SCENARIO… : fits the likelihood's μo, σo (core/README.md §4) and the face
+// attention area A_f (core/README.md §8) from the simulator's ground truth — the papers tuned them by
 // hand — and prints them with the option fields they go into.
 #include <algorithm>
 #include <chrono>
@@ -66,7 +66,7 @@ struct Samples {
 
 double quantile(const std::vector<double>& v, double q) { return heed::app::percentile(v, 100 * q); }
 
-// SPEC §8 skin count with the pipeline's own skin model: built from the verified face, counted
+// core/README.md §8 skin count with the pipeline's own skin model: built from the verified face, counted
 // over the head ROI (FaceAttention's options: dark/bright limits, τ).
 int skinPixels(const cv::Mat& bgr, const cv::Rect& face, const cv::Rect& roi, const core::FaceAttentionOptions& o) {
   const cv::Rect img(0, 0, bgr.cols, bgr.rows);
@@ -373,7 +373,7 @@ Json calibrationJson(const Samples& all, const Fit& fit, double secs) {
 }
 
 void printLikelihoodFit(std::ostream& o, const Samples& all, const Fit& fit, const core::PerceptionOptions& defaults) {
-  o << "likelihood (SPEC §4), OR = occupancy of the " << formatNumber(defaults.candidates.likelihood.zeta_r, 1)
+  o << "likelihood (core/README.md §4), OR = occupancy of the " << formatNumber(defaults.candidates.likelihood.zeta_r, 1)
     << " m region (m²):\n";
   o << "  at the true person positions: mean " << formatNumber(fit.mu_m, 3) << ", std " << formatNumber(fit.sigma_m, 3)
     << ", p5 " << formatNumber(quantile(all.or_person, 0.05), 3) << ", median "
@@ -407,11 +407,11 @@ void printLikelihoodFit(std::ostream& o, const Samples& all, const Fit& fit, con
 }
 
 void printFaceArea(std::ostream& o, const Samples& all, const Fit& fit, const core::PerceptionOptions& defaults) {
-  o << "face attention area A_f (SPEC §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
+  o << "face attention area A_f (core/README.md §8: A_img = A_f · fx·fy / Z²), from " << all.face_area.size()
     << " verified frontal faces nearer than " << formatNumber(defaults.attention.build_max_distance, 1) << " m:\n";
   o << "  N_skin · Z² / (fx·fy): median " << formatNumber(fit.face_area_median, 4) << " m², p25 "
     << formatNumber(quantile(all.face_area, 0.25), 4) << ", p75 " << formatNumber(quantile(all.face_area, 0.75), 4)
-    << " (current " << formatNumber(defaults.attention.face_area, 3) << ", SPEC guess 0.025)\n";
+    << " (current " << formatNumber(defaults.attention.face_area, 3) << ", the papers' guess 0.025)\n";
   o << "  N_skin by the pipeline's SkinModel from the verified face, counted over the head ROI (τ "
     << formatNumber(defaults.attention.tau, 2) << "); Z = true depth of the head\n"
     << "  → put into PerceptionOptions::attention.face_area (core/attention/face_attention.h): face_area = "
@@ -460,7 +460,7 @@ heed::app::CommandAction defineCalibrate(CLI::App& cmd) {
       "- μo, σo: OR (m²) of the region at the true person positions (mean / standard deviation),\n"
       "  and the pair that maximises candidate detection F1 (real CandidateDetector, θ_min of the\n"
       "  options, 0.5 m gate) over a grid;\n"
-      "- A_f: N_skin · Z² / (fx · fy) at verified frontal faces (SPEC §8), N_skin counted with\n"
+      "- A_f: N_skin · Z² / (fx · fy) at verified frontal faces (core/README.md §8), N_skin counted with\n"
       "  the pipeline's SkinModel.");
   return [c] { return calibrateCommand(*c); };
 }

@@ -1,5 +1,5 @@
 // heed-eval run SCENARIO… : replays the papers' experiments in the simulator, headless and
-// faster than real time, and prints each table beside the paper's numbers and SPEC §11's goals.
+// faster than real time, and prints each table beside the paper's numbers and core/README.md §11's goals.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

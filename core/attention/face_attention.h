@@ -1,5 +1,5 @@
 #pragma once
-// Face attention of every tracked person (SPEC §8, fuzzy paper §V-A): a skin model per track,
+// Face attention of every tracked person (core/README.md §8, fuzzy paper §V-A): a skin model per track,
 // built from its verified face when nearer than build_max_distance and refreshed whenever the
 // face is seen again; each frame the skin pixels in the person's head ROI are counted and
 // compared with the frontal skin area expected at that distance,
@@ -26,7 +26,7 @@ struct FaceAttentionOptions {
   // A_f: frontal skin area of a face (+ neck where visible) in m². Calibrated on Debian's
   // public-domain portraits with a 0.16 m detector face box: the visible frontal skin measured
   // 0.014 m² (Grace Hopper: glasses, cap, collar) and 0.019 m² (astronaut: neck covered), so
-  // 0.018 m² makes a fully visible frontal face ≈ 1 and the harder portrait ≈ 0.77. SPEC §8's
+  // 0.018 m² makes a fully visible frontal face ≈ 1 and the harder portrait ≈ 0.77. core/README.md §8's
   // 0.025 m² would assume a bare neck, which indoor clothing rarely shows.
   double face_area = 0.018;
   double dark_limit = 50;        // V below: too dark (model and count)

@@ -58,7 +58,7 @@ Result<SkinModel> SkinModel::fromFace(const cv::Mat& face, const SkinModelOption
                       std::max(1, face.rows * 3 / 5));
   const cv::Mat c = face(core & cv::Rect(0, 0, face.cols, face.rows));
 
-  // On the stack: building a model allocates nothing (SPEC §12).
+  // On the stack: building a model allocates nothing (core/README.md §12).
   std::array<int, kHueBins> hue_hist{};
   std::array<int, kSatBins> sat_hist{};
   std::array<int, 256> val_hist{};

@@ -1,5 +1,5 @@
 #pragma once
-// Per-person skin colour model in the H–S plane (SPEC §8, fuzzy paper §V-A): the median hue
+// Per-person skin colour model in the H–S plane (core/README.md §8, fuzzy paper §V-A): the median hue
 // (circular: the wrap at red is handled) and median saturation of a verified face's pixels,
 // with too-dark and clipped pixels discarded. The H–S distance of a pixel to the model is
 //   d = sqrt((Δh / 60°)² + (Δs)²),  Δh the circular hue difference, s ∈ [0, 1],
@@ -49,7 +49,7 @@ class SkinModel {
   SkinModelOptions options_;
 };
 
-// FaceAttention = min(1, N_skin / A_img) with A_img = A_f · fx · fy / Z² (SPEC §8 fix: the
+// FaceAttention = min(1, N_skin / A_img) with A_img = A_f · fx · fy / Z² (core/README.md §8 fix: the
 // paper's inverted fraction would give full attention to someone turned away). Returns 0 when
 // Z, fx, fy or A_f is not positive and finite.
 double faceAttention(int n_skin, double distance_z, double fx, double fy, double face_area);

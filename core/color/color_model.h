@@ -1,5 +1,5 @@
 #pragma once
-// HSV colour model of a person's clothes (SPEC §6): n_h × n_s chromatic bins plus n_v grey
+// HSV colour model of a person's clothes (core/README.md §6): n_h × n_s chromatic bins plus n_v grey
 // bins for pixels too dark or unsaturated to carry hue; normalised to sum 1.
 #include <vector>
 

@@ -2,7 +2,7 @@
 // Resizing a vector of values that own buffers (strings, vectors, Mats) without freeing or
 // allocating them: elements the vector no longer needs are parked in `spare` and taken back
 // from there when it grows again, so once a size has been seen a frame allocates nothing
-// (SPEC §12). Header-only; not thread-safe (the caller owns both vectors).
+// (core/README.md §12). Header-only; not thread-safe (the caller owns both vectors).
 #include <cstddef>
 #include <utility>
 #include <vector>

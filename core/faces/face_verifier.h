@@ -1,5 +1,5 @@
 #pragma once
-// Face verification in a candidate's head ROI (SPEC §5): a Viola–Jones cascade from Debian's
+// Face verification in a candidate's head ROI (core/README.md §5): a Viola–Jones cascade from Debian's
 // opencv-data run on the grey ROI only, with the face size bounded by the distance (a real
 // face is 0.12–0.22 m wide → fx·w/Z px) and small ROIs upscaled so the expected face is at
 // least min_face_px wide (the paper's detector misses faces under 15 px, i.e. beyond 2 m at
@@ -31,7 +31,7 @@ struct FaceVerifierOptions {
   double face_width_min = 0.12;  // m, smallest real face (detector box) width
   double face_width_max = 0.22;  // m, largest
   // Upscale target: the smallest expected face (face_width_min at the distance) is brought to
-  // at least this many px. SPEC §5 asks for ≥ 24; 32 is what was measured to work best with
+  // at least this many px. core/README.md §5 asks for ≥ 24; 32 is what was measured to work best with
   // alt2: with it a 10–12 px face (0.16 m at 3–4 m, fx = 240) verifies at every ±2 px ROI
   // offset on both test photos, while at 24 the 12-px faces are found in only 0–25 % of them.
   int min_face_px = 32;

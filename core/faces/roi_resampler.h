@@ -5,7 +5,7 @@
 // grey level — but into caller-owned memory: its tap tables and row buffer grow to the
 // largest image seen and are reused, so after warm-up a call allocates nothing (cv::resize
 // allocates its coefficient tables on every call). Used to upscale / shrink head ROIs
-// before the face cascade (SPEC §5).
+// before the face cascade (core/README.md §5).
 // Threading: not thread-safe (one per FaceVerifier scratch).
 #include <vector>
 

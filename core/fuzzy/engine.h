@@ -1,5 +1,5 @@
 #pragma once
-// A compiled, validated fuzzy engine (SPEC §9) — Mamdani, Takagi-Sugeno, Tsukamoto or a mix,
+// A compiled, validated fuzzy engine (core/README.md §9) — Mamdani, Takagi-Sugeno, Tsukamoto or a mix,
 // as fuzzylite 6 evaluates them: evaluates crisp inputs to crisp outputs and, on request, a
 // FuzzyTrace. Immutable once built: edits build a new Engine (FuzzySystem publishes them).
 // Evaluation is const and thread-safe; its scratch memory and its state (the output values

@@ -1,5 +1,5 @@
 #pragma once
-// A live, editable fuzzy engine (SPEC §9): holds the current Engine as an immutable snapshot
+// A live, editable fuzzy engine (core/README.md §9): holds the current Engine as an immutable snapshot
 // and replaces it whole on every accepted edit.
 //
 // Threading: every member is safe to call from any thread. snapshot() returns a

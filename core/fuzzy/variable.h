@@ -32,7 +32,7 @@ struct OutputVariable {
   std::optional<SNorm> aggregation = SNorm::Maximum;
   Defuzzifier defuzzifier;
   double default_value = std::numeric_limits<double>::quiet_NaN();  // when no rule fires
-  bool lock_previous = false;  // accepted only false: evaluation is stateless
+  bool lock_previous = false;  // no rule fired: keep the last value (state in the Workspace)
   std::vector<Term> terms;
   int line = 0;
 };

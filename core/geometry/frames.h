@@ -1,6 +1,6 @@
 #pragma once
-// Frames (SPEC §1): camera (optical) → base_link via mount · pan · tilt, base_link → odom via
-// the robot pose. Plain values; functions are pure and thread-safe.
+// Frames (core/README.md §1): camera (optical) → base_link via mount · pan · tilt,
+// base_link → odom via the robot pose. Plain values; functions are pure and thread-safe.
 #include <Eigen/Geometry>
 
 #include "core/common/result.h"

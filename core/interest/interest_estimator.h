@@ -1,5 +1,5 @@
 #pragma once
-// InterestEstimator (SPEC §9, fuzzy paper §V-B): for every Confirmed track, Distance = |base|,
+// InterestEstimator (core/README.md §9, fuzzy paper §V-B): for every Confirmed track, Distance = |base|,
 // Angle = atan2(y, x) in degrees (+ = left) and the track's FaceAttention go through the
 // interest rule base (resources/fuzzy/interest.fll by default); the crisp Interest is stored
 // in Track::interest and an InterestReport with the full trace is appended.

@@ -1,5 +1,5 @@
 #pragma once
-// Interest of one tracked person (SPEC §9): the fuzzy inputs, the crisp interest, and the
+// Interest of one tracked person (core/README.md §9): the fuzzy inputs, the crisp interest, and the
 // reasoning behind it. Plain value attached to each frame's PerceptionResult.
 #include <cstdint>
 

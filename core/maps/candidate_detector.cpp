@@ -13,7 +13,7 @@ namespace heed::core {
 
 // How candidates are found
 // ------------------------
-// SPEC §4's greedy loop: take the cell c* of maximum L; stop below θ_min; record a candidate;
+// core/README.md §4's greedy loop: take the cell c* of maximum L; stop below θ_min; record a candidate;
 // suppress L over R(c*); repeat. On its own, the suppression region (ζ_R = 0.6 m) merges two
 // people standing closer than ~0.4 m, and a single region straddling two people puts one
 // candidate between them.
@@ -45,7 +45,7 @@ namespace heed::core {
 // suppressed — the neighbour's cells stay available to the next step. A cell counts for one
 // candidate at most. A maximum inside the territory of a head handled already is skipped
 // at once. A maximum owned by no head (e.g. a person shorter than min_head_height) behaves
-// exactly as in SPEC §4, on the cells of no head.
+// exactly as in core/README.md §4, on the cells of no head.
 // A single person has one distinct head, so the rule never splits one person.
 
 namespace {

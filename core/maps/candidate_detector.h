@@ -1,5 +1,5 @@
 #pragma once
-// CandidateDetector (SPEC §4): likelihood map → person candidates with sub-cell position,
+// CandidateDetector (core/README.md §4): likelihood map → person candidates with sub-cell position,
 // OR, HR, L; then, in the image, each candidate's bounding box, colour model, head ROI and
 // head width. Scratch buffers are reused between frames. Not thread-safe: one per pipeline.
 #include <array>
@@ -37,7 +37,7 @@ class CandidateDetector {
                 const PinholeIntrinsics& intrinsics, const Eigen::Isometry3d& camera_to_base,
                 std::vector<PersonCandidate>& candidates);
 
-  // Head ROI of SPEC §5 for a candidate at `base` with top at `top` (m); empty if the box is
+  // Head ROI of core/README.md §5 for a candidate at `base` with top at `top` (m); empty if the box is
   // behind the camera or outside the image.
   cv::Rect headRoi(const Eigen::Vector2d& base, double top, const PinholeIntrinsics& k,
                    const Eigen::Isometry3d& camera_to_base) const;

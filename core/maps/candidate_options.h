@@ -1,5 +1,5 @@
 #pragma once
-// Options of the candidate stage (SPEC §4, §5 head ROI): likelihood map, greedy extraction,
+// Options of the candidate stage (core/README.md §4, §5 head ROI): likelihood map, greedy extraction,
 // the head-peak rule that separates people standing closer than ζ_R, and what is measured
 // in the image for each candidate. Plain value.
 #include "core/color/color_model.h"
@@ -30,7 +30,7 @@ struct CandidateOptions {
   // the floor ray, so that its position is the person's centre (what tracking and ground
   // truth use). 0 reports the centroid itself.
   double surface_offset = 0.12;       // m
-  // Head ROI (SPEC §5): a box head_box_width × head_box_height whose top is at HR.
+  // Head ROI (core/README.md §5): a box head_box_width × head_box_height whose top is at HR.
   double head_box_width = 0.25;   // m
   double head_box_height = 0.30;  // m
   double head_roi_scale = 1.3;

@@ -1,5 +1,5 @@
 #pragma once
-// LikelihoodMap (SPEC §4): OR = region sum of O, HR = region max of H over ζ_M × ζ_M cells,
+// LikelihoodMap (core/README.md §4): OR = region sum of O, HR = region max of H over ζ_M × ζ_M cells,
 // L = exp(−((OR−μo)²/(2σo²) + (HR−μh)²/(2σh²))) ∈ [0, 1]. O(cells) whatever ζ_R.
 // With LikelihoodOptions::visibility_correction, O is first divided per cell by the visible
 // fraction of its column (see likelihood_options.h); occupancy() is the O actually summed.

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the likelihood map (SPEC §4). Plain value.
+// Parameters of the likelihood map (core/README.md §4). Plain value.
 #include "core/common/result.h"
 
 namespace heed::core {

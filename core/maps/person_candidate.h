@@ -1,5 +1,5 @@
 #pragma once
-// A person candidate found in the likelihood map (SPEC §4), before or after face check.
+// A person candidate found in the likelihood map (core/README.md §4), before or after face check.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 

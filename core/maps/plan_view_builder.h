@@ -1,5 +1,5 @@
 #pragma once
-// PlanViewBuilder (SPEC §3): projects camera points into the plan-view occupancy map
+// PlanViewBuilder (core/README.md §3): projects camera points into the plan-view occupancy map
 // O = Σ Z²/(fx·fy) (m², the floor-plane area each pixel covers) and height map H = max z.
 // Also keeps, per pixel, the map cell it fell in (or −1) and its height, so that the
 // candidate stage can find a candidate's pixels without another projection, and fills

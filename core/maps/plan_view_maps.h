@@ -1,5 +1,5 @@
 #pragma once
-// Plan-view occupancy and height maps (SPEC §3) and the likelihood map (§4) on a floor grid.
+// Plan-view occupancy and height maps (core/README.md §3) and the likelihood map (§4) on a floor grid.
 // The grid lives in a "map frame": base_link rotated about z by the PTU pan, so the camera's
 // field of view always falls inside it when the PTU pans. Cell (row, col) has its centre at
 // map-frame x = x_min + (row + 0.5)·δ, y = y_max − (col + 0.5)·δ (row = forward, col = right).

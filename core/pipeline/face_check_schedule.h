@@ -1,6 +1,6 @@
 #pragma once
 // FaceCheckSchedule: which person candidates the face cascade runs on in a frame — a rate
-// policy, not a perception stage. A confirmed person needs no face to stay tracked (SPEC §5),
+// policy, not a perception stage. A confirmed person needs no face to stay tracked (core/README.md §5),
 // so their face is looked for again only every recheck_interval; a tentative track (no face
 // yet) at most every tentative_interval, doubling after each check that finds none, up to
 // tentative_max_interval; at most max_per_frame runs per frame (longest wait first) and

@@ -28,18 +28,18 @@ struct PerceptionOptions {
   // every head-sized candidate every frame). The pipeline's schedule starts with these.
   FaceCheckScheduleOptions face_schedule;
   TrackerOptions tracker;
-  bool estimate_attention = true;  // FaceAttention (SPEC §8) of every track with a face seen
+  bool estimate_attention = true;  // FaceAttention (core/README.md §8) of every track with a face seen
   FaceAttentionOptions attention;
-  bool estimate_interest = true;  // fuzzy interest (SPEC §9) of every confirmed track
+  bool estimate_interest = true;  // fuzzy interest (core/README.md §9) of every confirmed track
   std::string interest_file = InterestEstimator::defaultPath();  // FLL rule base
   CameraMount mount;
   PtuLimits ptu_limits;
   // The map frame turns with the camera's heading (the PTU pan), so that the field of view
-  // stays inside the map's extent (SPEC §3).
+  // stays inside the map's extent (core/README.md §3).
   bool map_follows_camera = true;
   // Result storage (tracks, interest reports with their traces, per-candidate flags) is
   // prepared at creation for this many people, so that the first frames showing up to that
-  // many allocate nothing in heed's code either (SPEC §12); more people still work, the
+  // many allocate nothing in heed's code either (core/README.md §12); more people still work, the
   // storage then grows once.
   int reserve_people = 10;
   Status validate() const;

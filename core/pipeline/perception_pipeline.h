@@ -3,7 +3,7 @@
 // pose) → depth → plan-view maps → likelihood → person candidates (bbox, colour, head ROI) →
 // face verification → multi-person tracking → face attention → fuzzy interest, with
 // per-stage timings
-// (SPEC §2–7, §9).
+// (core/README.md §2–7, §9).
 // No globals: several pipelines can run side by side, each used from one thread at a time.
 // A bad frame returns an error and leaves the pipeline's state (tracks) untouched.
 #include <optional>
@@ -38,7 +38,7 @@ class PerceptionPipeline {
   // One frame. Returns a fresh result (its maps are not shared with the pipeline).
   Result<PerceptionResult> process(const SensorFrame& frame);
   // One frame into `out`, reusing its buffers: after warm-up heed's code allocates nothing
-  // per frame (SPEC §12; the remaining allocations are inside OpenCV's StereoSGBM::compute
+  // per frame (core/README.md §12; the remaining allocations are inside OpenCV's StereoSGBM::compute
   // and CascadeClassifier::detectMultiScale, marked with ExternalCallScope), except when more
   // candidates, faces or confirmed people appear than were seen before. out.maps are
   // rewritten in place at the next call: clone them to keep them. Timings: wall and thread

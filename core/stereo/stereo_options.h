@@ -1,5 +1,5 @@
 #pragma once
-// Options of the stereo stage (SPEC §2): cv::StereoSGBM's parameters. Plain value.
+// Options of the stereo stage (core/README.md §2): cv::StereoSGBM's parameters. Plain value.
 #include "core/common/result.h"
 
 namespace heed::core {

@@ -1,6 +1,6 @@
 #pragma once
 // Optimal assignment (Hungarian / Kuhn–Munkres with potentials, O(n²·m) ≤ O(N³)) for the
-// joint track–candidate association of SPEC §7. Rectangular matrices are fine; a cost that
+// joint track–candidate association of core/README.md §7. Rectangular matrices are fine; a cost that
 // is +inf or NaN marks a forbidden pair (outside the gate), never returned.
 // Semantics: among the assignments that use only allowed pairs, pick one with the largest
 // number of pairs and, among those, the smallest total cost.

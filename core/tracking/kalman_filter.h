@@ -1,8 +1,8 @@
 #pragma once
-// Constant-velocity Kalman filter on the floor plane (SPEC §7): state (x, y, vx, vy) in
+// Constant-velocity Kalman filter on the floor plane (core/README.md §7): state (x, y, vx, vy) in
 // odom, F built from the real time step, process noise Q = q²·dt·I (q² is the variance added
 // per second, so the growth of uncertainty does not depend on the frame rate; at dt = 1 s it
-// is the SPEC's Q = q²·I), measurement noise R = r²·I on the position.
+// is the papers' Q = q²·I), measurement noise R = r²·I on the position.
 // Pure functions on a state and covariance held by the caller; thread-safe.
 #include <Eigen/Core>
 

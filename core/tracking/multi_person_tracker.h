@@ -1,5 +1,5 @@
 #pragma once
-// Multi-person tracker (SPEC §7): one constant-velocity Kalman filter per track in odom,
+// Multi-person tracker (core/README.md §7): one constant-velocity Kalman filter per track in odom,
 // association by the paper's position + colour likelihood S with the gate θv, solved jointly
 // for all tracks and candidates (Hungarian on −log S), tentative → confirmed (face seen) →
 // lost → dropped, colour model blending and PersonDetected / PersonTracked / PersonLost events.
@@ -42,7 +42,7 @@ struct TrackerOptions {
   double drop_after = 2.0;  // s unseen before a track is dropped
   double max_sigma = 1.0;   // m; a track whose position σ exceeds it is dropped
   bool require_face = true; // false: every track is confirmed at once (no face check)
-  // λc. SPEC §7 / the paper say 0.1; with 0.05 one frame whose blob holds a neighbour's
+  // λc. core/README.md §7 / the paper say 0.1; with 0.05 one frame whose blob holds a neighbour's
   // pixels moves the model half as much (crowd IDF1 over seeds 707 / 11 / 12: 51.7 / 40.5 /
   // 46.6 % with 0.1, 52.9 / 46.1 / 48.5 % with 0.05, 42.0 % on seed 707 with 0.03).
   double color_update = 0.05;
@@ -68,7 +68,7 @@ struct TrackerOptions {
   //    colour is within reassociate_max_color: a second blob of the same person (split by a
   //    hole in the disparity), not a second person. 0 turns it off.
   double birth_exclusion = 0.5;  // m
-  // 3. Re-identification: a dropped track (PersonLost as SPEC §7 says) is remembered for
+  // 3. Re-identification: a dropped track (PersonLost as core/README.md §7 says) is remembered for
   //    reid_window s after it was last seen; a new track that starts within reach of it
   //    (reassociate_noise + max_speed·elapsed) with colour distance ≤ reid_max_color takes
   //    its id back (and its face: confirmed at once, PersonDetected again). In the crowd

@@ -1,5 +1,5 @@
 #pragma once
-// A tracked person (SPEC §7): Kalman state in odom, colour model, lifecycle, and what the
+// A tracked person (core/README.md §7): Kalman state in odom, colour model, lifecycle, and what the
 // later stages (attention, interest) attach to it. Plain value, copied into results.
 #include <string>
 #include <vector>

@@ -24,7 +24,7 @@ class PDetectorTracker final : public Agent {
   // from the next frame on (every frame reads one snapshot).
   core::InterestEstimator* interest() { return pipeline_.interestEstimator(); }
   const core::PerceptionOptions& options() const { return pipeline_.options(); }
-  // The face-check schedule the detector owns (when the cascade runs, SPEC §5): a change is
+  // The face-check schedule the detector owns (when the cascade runs, core/README.md §5): a change is
   // validated here (refused: nothing changes) and applied before the next frame.
   core::Status setFaceSchedule(const core::FaceCheckScheduleOptions& o);
   core::FaceCheckScheduleOptions faceSchedule() const;

@@ -1,5 +1,5 @@
 #pragma once
-// Ptu (SPEC §10): the pan-tilt unit carrying the camera. Absolute position commands, speed
+// Ptu (core/README.md §10): the pan-tilt unit carrying the camera. Absolute position commands, speed
 // limited motion, limits from core::PtuLimits (pan ±139°, tilt −47°…+31°). Implementations
 // are thread-safe.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// RgbdCamera (SPEC §2, §10): grabs colour + registered depth as core::SensorFrame (kind =
+// RgbdCamera (core/README.md §2, §10): grabs colour + registered depth as core::SensorFrame (kind =
 // Rgbd; depth CV_16UC1 in units of rgbd.depth_scale or CV_32FC1 metres, 0 = no reading).
 // grab() is called from one thread at a time; calibration()/mount() are thread-safe.
 #include <string>

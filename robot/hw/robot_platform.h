@@ -1,5 +1,5 @@
 #pragma once
-// RobotPlatform (SPEC §10): the mobile base as the rest of heed sees it — velocity commands,
+// RobotPlatform (core/README.md §10): the mobile base as the rest of heed sees it — velocity commands,
 // odometry and the 16-sonar ring. Implemented by the simulator (SimRobotPlatform) and by
 // replay / real drivers. Implementations are thread-safe: agents on different threads may
 // command and read the same platform.

@@ -1,5 +1,5 @@
 #pragma once
-// The hardware interfaces of SPEC §10 implemented on a SimWorld, so that nothing above
+// The hardware interfaces of core/README.md §10 implemented on a SimWorld, so that nothing above
 // knows it is simulated. They share the world (shared_ptr) and are thread-safe like it.
 #include <memory>
 #include <optional>

@@ -1,4 +1,4 @@
-// Person candidates (SPEC §4) on synthetic scenes rendered by ray casting: a person-sized
+// Person candidates (core/README.md §4) on synthetic scenes rendered by ray casting: a person-sized
 // column gives one candidate at its centre, two columns 0.7 m apart give two, two people
 // closer than ζ_R are told apart by their heads, a single person is never split (also close
 // to a camera tilted up at them, which sees only their upper body), the head is measured on

@@ -1,4 +1,4 @@
-// HSV colour model (SPEC §6): known colours land in the right bins, grey and dark pixels in
+// HSV colour model (core/README.md §6): known colours land in the right bins, grey and dark pixels in
 // the grey bins, the histogram sums to 1, Bhattacharyya behaves as a distance in [0, 1].
 #include <QtTest>
 

@@ -1,4 +1,4 @@
-// Face attention (SPEC §8) on Debian's public-domain portraits: a frontal head ROI scores
+// Face attention (core/README.md §8) on Debian's public-domain portraits: a frontal head ROI scores
 // ≥ 0.7, the same ROI with the face covered by a hair-coloured texture ≤ 0.3, dark or
 // saturated faces build no skin model (with the reason), hue wraps at red.
 #include <QtTest>

@@ -1,4 +1,4 @@
-// Face verification (SPEC §5) on Debian's public-domain photos: a head ROI around a real face
+// Face verification (core/README.md §5) on Debian's public-domain photos: a head ROI around a real face
 // verifies at native size and when the face is only ~12 px wide (3 m at 320×240), textures
 // and a cat do not, and a missing cascade is a clear error.
 #include <QtTest>

@@ -1,7 +1,7 @@
 // The Mamdani engine: rule evaluation (norms, hedges, weights, parentheses), defuzzifiers on
 // hand-integrated sets, exact vs midpoint integration, NaN / out-of-range inputs, the trace,
 // and that evaluation without a trace allocates nothing, nor with a trace that is refilled in
-// place (issue 3, SPEC §12).
+// place (issue 3, core/README.md §12).
 #include <QtTest>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // heed's engine against fuzzylite 6 (Debian libfuzzylite-dev) on the same FLL files: the
 // same crisp outputs within 1e-3 over ≥ 2,000 inputs spread over the ranges, with fuzzylite's
-// centroid at a fine resolution (issue 3, SPEC §9). Also: fuzzylite reads heed's export.
+// centroid at a fine resolution (issue 3, core/README.md §9). Also: fuzzylite reads heed's export.
 #include <QtTest>
 
 #include <fl/Headers.h>

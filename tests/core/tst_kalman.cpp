@@ -1,4 +1,4 @@
-// Constant-velocity Kalman filter (SPEC §7): predict and update checked by hand with a
+// Constant-velocity Kalman filter (core/README.md §7): predict and update checked by hand with a
 // non-unit time step.
 #include <QtTest>
 

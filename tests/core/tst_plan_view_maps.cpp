@@ -1,4 +1,4 @@
-// Plan-view maps (SPEC §3) and region operations (§4) on synthetic scenes of known size:
+// Plan-view maps (core/README.md §3) and region operations (§4) on synthetic scenes of known size:
 // exact per-pixel weights, the visible area of a box, heights, invalid depth, region
 // sum / max equal to brute force for every region size, the lowest visible height of each
 // cell's column, and the likelihood's visibility correction.

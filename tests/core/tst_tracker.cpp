@@ -1,4 +1,4 @@
-// Multi-person tracker (SPEC §7) on synthetic candidates at 10 Hz: crossings keep identities
+// Multi-person tracker (core/README.md §7) on synthetic candidates at 10 Hz: crossings keep identities
 // (by colour and motion, even with identical position noise), a person hidden 1 s is kept and
 // re-associated, one hidden 2.5 s is dropped with PersonLost (and re-identified by colour when
 // back), a face-less column never becomes a person, ten people are tracked at once; the

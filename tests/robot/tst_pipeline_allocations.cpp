@@ -1,4 +1,4 @@
-// SPEC §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in heed's
+// core/README.md §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in heed's
 // own code. Counted with the allocation counter heed-bench uses (every new, malloc / calloc /
 // realloc / aligned allocation, so std containers and cv::Mat buffers alike), on the
 // simulator's one-person scene (stereo, face found and tracked, interest evaluated). The

@@ -82,7 +82,7 @@ class TestSimRender : public QObject {
   }
 
   // The faces stay faces further away: the cascade on the head region, upscaled so the face
-  // is ≥ 24 px (SPEC §5), finds them in most frames up to 3 m at 320x240.
+  // is ≥ 24 px (core/README.md §5), finds them in most frames up to 3 m at 320x240.
   void cascade_findsFarFaces_onUpscaledHeadRegion_data() {
     QTest::addColumn<double>("d");
     QTest::addColumn<double>("min_rate");

@@ -169,7 +169,7 @@ ReportTable motTable(const core::MotMetrics& a, const core::MotMetrics& c, const
   t.rows.push_back(row("tentative+confirmed", a));
   t.rows.push_back(row("confirmed only", c));
   t.notes.push_back("MOTP = mean floor position error of the matches (lower is better); GT = person-frames "
-                    "scored; SPEC §11 sets no number for these");
+                    "scored; core/README.md §11 sets no number for these");
   if (!first_error.empty()) t.notes.push_back("failed runs: " + first_error);
   return t;
 }

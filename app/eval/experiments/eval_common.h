@@ -74,7 +74,7 @@ struct ExperimentReport {
   double wall_seconds = 0;
 };
 
-// A goal of SPEC §11 as the experiments state it: "≥ 98 %", a whole-number limit.
+// A goal of core/README.md §11 as the experiments state it: "≥ 98 %", a whole-number limit.
 Goal specGoal(std::string name, double measured, double limit, std::string unit, bool higher_is_better);
 
 // A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.

@@ -1,4 +1,4 @@
-// An experiment report as text (tables, then the goals of SPEC §11) and as JSON.
+// An experiment report as text (tables, then the goals of core/README.md §11) and as JSON.
 #include <algorithm>
 #include <ostream>
 #include <sstream>
@@ -10,7 +10,7 @@ namespace heed::app::eval {
 namespace {
 
 void printGoalLines(std::ostream& o, const std::vector<Goal>& goals) {
-  o << "\n  goals (SPEC §11):\n";
+  o << "\n  goals (core/README.md §11):\n";
   std::size_t w = 0;
   for (const auto& g : goals) w = std::max(w, displayWidth(g.name));
   int met = 0;

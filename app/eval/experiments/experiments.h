@@ -1,5 +1,5 @@
 #pragma once
-// The experiments `heed-eval run` knows (multi-agent paper §6, SPEC §11), one function per
+// The experiments `heed-eval run` knows (multi-agent paper §6, core/README.md §11), one function per
 // table, each running all the runs of one scenario and returning its report.
 // Threading: each function may start settings.jobs threads of its own; call one at a time.
 #include <string>

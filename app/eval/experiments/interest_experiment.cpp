@@ -272,7 +272,7 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   rep.tables.push_back(summaryTable(all, first_pct, first_view_pct, area, first_error));
   rep.tables.push_back(perPersonTable(all));
   rep.tables.push_back(timelineTable(all, sc));
-  // Not in SPEC §11: our own bar for "the first must get the highest interest".
+  // Not in core/README.md §11: our own bar for "the first must get the highest interest".
   const double contested_pct = all.contested ? 100.0 * all.contested_first / all.contested : NAN;
   rep.goals.push_back(specGoal("ranked first with >= 2 confirmed (own target)", contested_pct, 90, "%", true));
   rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));

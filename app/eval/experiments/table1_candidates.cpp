@@ -13,7 +13,7 @@ namespace {
 const std::map<double, double> kPaperTable1 = {{1.0, 95.3}, {1.5, 94.1}, {2.0, 94.2}, {2.5, 85.3},
                                                {3.0, 83.2}, {3.5, 80.1}, {4.0, 68.4}};
 
-// SPEC §11: ≥ 98 % to 3 m, ≥ 95 % @ 4 m, ≥ 90 % @ 5 m (no goal stated in between).
+// core/README.md §11: ≥ 98 % to 3 m, ≥ 95 % @ 4 m, ≥ 90 % @ 5 m (no goal stated in between).
 double goalTable1(double d) {
   if (d <= 3.0 + 1e-9) return 98.0;
   if (std::abs(d - 4.0) < 1e-9) return 95.0;

@@ -13,7 +13,7 @@ namespace {
 
 const std::map<double, double> kPaperTable2 = {{1.0, 95.2}, {1.5, 83.4}, {2.0, 70.8}, {2.5, 14.7}, {3.0, 0.0}};
 
-// SPEC §11: ≥ 95 % to 2.5 m, ≥ 80 % @ 3 m, ≥ 50 % @ 3.5 m at 320×240.
+// core/README.md §11: ≥ 95 % to 2.5 m, ≥ 80 % @ 3 m, ≥ 50 % @ 3.5 m at 320×240.
 double goalTable2(double d) {
   if (d <= 2.5 + 1e-9) return 95.0;
   if (std::abs(d - 3.0) < 1e-9) return 80.0;
