@@ -7,6 +7,7 @@
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_exporter.h"
 #include "core/fuzzy/fll/fll_importer.h"
+#include "core/fuzzy/rule/rule_parser.h"
 
 using namespace heed::core::fuzzy;
 
@@ -64,6 +65,7 @@ class TstFll : public QObject {
   void check_reportsEveryProblem();
   void truncatedFll_refusedWithReason();
   void unsupportedFeatures_refusedWithReason();
+  void deeplyNestedRule_refusedNotOverflowing();
 };
 
 void TstFll::fuzzyliteExport_loadsUnchanged_andEvaluatesAsFuzzylite() {
@@ -242,6 +244,23 @@ void TstFll::unsupportedFeatures_refusedWithReason() {
   auto c = importFll(n);
   QVERIFY(!c);
   QVERIFY2(QString::fromStdString(c.message()).contains("has no implication, but its rule"), c.message().c_str());
+}
+
+void TstFll::deeplyNestedRule_refusedNotOverflowing() {
+  // 64 levels of parentheses parse; deeper is refused with the limit (a fuzzed rule of 1,500
+  // levels overflowed the stack under ASan).
+  auto engine = importFll(kFuzzyliteExample);
+  QVERIFY(engine.ok());
+  const auto& in = engine->spec().inputs;
+  const auto& out = engine->spec().outputs;
+  const std::string prop = in[0].name + " is " + in[0].terms[0].name;
+  const std::string then = " then " + out[0].name + " is " + out[0].terms[0].name;
+  auto nested = [&](int n) { return "if " + std::string(n, '(') + prop + std::string(n, ')') + then; };
+  QVERIFY(parseRule(nested(64), in, out).ok());
+  auto deep = parseRule(nested(65), in, out);
+  QVERIFY(!deep.ok());
+  QVERIFY2(QString::fromStdString(deep.message()).contains("nested deeper than 64 levels"), deep.message().c_str());
+  QVERIFY(!parseRule(nested(20000), in, out).ok());
 }
 
 QTEST_APPLESS_MAIN(TstFll)

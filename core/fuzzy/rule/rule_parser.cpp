@@ -102,8 +102,13 @@ class Parser {
   Result<int> primary(Rule& rule) {
     if (atEnd()) return fail("the rule ends where a proposition ('Variable is Term') is expected");
     if (peek().text == "(") {
+      // Each level recurses: a bound keeps a rule of 30,000 '(' from overflowing the stack.
+      if (++depth_ > kMaxDepth) {
+        return fail("parentheses nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
       next();
       auto inner = antecedent(rule);
+      --depth_;
       if (!inner) return inner;
       if (!accept(")")) return fail(atEnd() ? "missing ')'" : "expected ')', found '" + peek().text + "'");
       return inner;
@@ -204,6 +209,8 @@ class Parser {
   size_t pos_ = 0;
   int end_column_;
   int error_column_ = 0;
+  static constexpr int kMaxDepth = 64;
+  int depth_ = 0;
   std::span<const InputVariable> in_;
   std::span<const OutputVariable> out_;
 };
