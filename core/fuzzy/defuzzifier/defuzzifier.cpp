@@ -207,27 +207,32 @@ void addCrossing(double p0, double p1, double q0, double q1, double x0, double x
   }
 }
 
+// The range's ends and every term's finite vertices strictly inside it, sorted, once each.
+void collectBreaks(std::span<const Activation> acts, double minimum, double maximum,
+                   std::vector<double>& breaks) {
+  breaks.clear();
+  breaks.push_back(minimum);
+  breaks.push_back(maximum);
+  for (const Activation& a : acts) {
+    const size_t from = breaks.size();
+    addVertices(*a.term, breaks);
+    size_t w = from;
+    for (size_t i = from; i < breaks.size(); ++i) {
+      const double v = breaks[i];
+      if (std::isfinite(v) && v > minimum && v < maximum) breaks[w++] = v;
+    }
+    breaks.resize(w);
+  }
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+}
+
 }  // namespace
 
 double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
                      CentroidScratch& s) {
   if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return kNaN;
-  s.breaks.clear();
-  s.breaks.push_back(minimum);
-  s.breaks.push_back(maximum);
-  for (const Activation& a : acts) {
-    const size_t from = s.breaks.size();
-    addVertices(*a.term, s.breaks);
-    // keep only finite vertices strictly inside the range
-    size_t w = from;
-    for (size_t i = from; i < s.breaks.size(); ++i) {
-      const double v = s.breaks[i];
-      if (std::isfinite(v) && v > minimum && v < maximum) s.breaks[w++] = v;
-    }
-    s.breaks.resize(w);
-  }
-  std::sort(s.breaks.begin(), s.breaks.end());
-  s.breaks.erase(std::unique(s.breaks.begin(), s.breaks.end()), s.breaks.end());
+  collectBreaks(acts, minimum, maximum, s.breaks);
 
   const size_t k = acts.size();
   double area = 0, moment = 0;

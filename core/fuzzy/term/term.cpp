@@ -102,14 +102,13 @@ bool Term::monotonic() const {
   return std::visit([](const auto& s) { return requires { s.tsukamoto(0.0, 0.0, 1.0); }; }, shape);
 }
 
+// Per activation of a weighted output: visitShape, not std::visit (see term.h).
 double Term::tsukamoto(double w, double minimum, double maximum, const TermContext* ctx) const {
-  return std::visit(
-      [&](const auto& s) {
-        if constexpr (requires { s.tsukamoto(w, minimum, maximum); }) return s.tsukamoto(w, minimum, maximum);
-        else if constexpr (requires { s.membership(w, ctx); }) return s.membership(w, ctx);
-        else return s.membership(w);
-      },
-      shape);
+  return visitShape(shape, [&](const auto& s) {
+    if constexpr (requires { s.tsukamoto(w, minimum, maximum); }) return s.tsukamoto(w, minimum, maximum);
+    else if constexpr (requires { s.membership(w, ctx); }) return s.membership(w, ctx);
+    else return s.membership(w);
+  });
 }
 
 std::vector<double> Term::parameters() const {
