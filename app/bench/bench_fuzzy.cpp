@@ -222,7 +222,7 @@ core::Result<RuleBaseResult> measureRuleBase(const std::string& file, const Fuzz
   // Reference: the midpoint rule at 50,000 samples.
   core::fuzzy::EngineSpec fine = e.spec();
   for (auto& out : fine.outputs) out.defuzzifier.resolution = 50000;
-  auto ref = Engine::build(fine, BuildOptions{.exact_centroid = false});
+  auto ref = Engine::build(fine, BuildOptions{.exact_integration = false});
   const std::vector<double> reference = evaluateAll(*ref, in, o.n, nullptr);
   r.fuzzylite = runFuzzylite(file, fld, (dir / (r.name + ".out.fld")).string(), o.runs);
   for (int i = 0; i < o.n; ++i) {

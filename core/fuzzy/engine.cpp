@@ -199,7 +199,8 @@ void Engine::fuzzify(std::span<const double> inputs, Workspace& ws, FuzzyTrace* 
   }
 }
 
-double Engine::defuzzify(size_t o, Workspace& ws) const {
+double Engine::defuzzify(size_t o, Workspace& ws, bool trace) const {
+  ws.pieces_recorded_ = false;
   const OutputVariable& out = spec_.outputs[o];
   auto& acts = ws.per_output_[o];
   for (size_t t = 0; t < out.terms.size(); ++t) {
@@ -220,9 +221,15 @@ double Engine::defuzzify(size_t o, Workspace& ws) const {
       value = weightedDefuzzify(out.defuzzifier, acts, out.minimum, out.maximum, &ctx);
     } else {
       const SNorm agg = out.aggregation.value_or(SNorm::Maximum);
-      if (out.defuzzifier.type == DefuzzifierType::Centroid && options_.exact_centroid &&
-          exactCentroidApplies(acts, agg)) {
+      const DefuzzifierType type = out.defuzzifier.type;
+      const bool exact = options_.exact_integration && exactCentroidApplies(acts, agg) &&
+                         (type == DefuzzifierType::Centroid || type == DefuzzifierType::Bisector);
+      ws.scratch_.record = trace && exact;
+      ws.pieces_recorded_ = ws.scratch_.record;
+      if (exact && type == DefuzzifierType::Centroid) {
         value = exactCentroid(acts, out.minimum, out.maximum, ws.scratch_);
+      } else if (exact && type == DefuzzifierType::Bisector) {
+        value = exactBisector(acts, out.minimum, out.maximum, ws.scratch_);
       } else {
         value = sampledDefuzzify(out.defuzzifier, acts, agg, out.minimum, out.maximum, &ctx);
       }
@@ -252,17 +259,15 @@ void Engine::traceOutput(size_t o, double value, const Workspace& ws, FuzzyTrace
     const size_t t = static_cast<size_t>(a.term - out.terms.data());
     ot.clipped[t].degree = std::max(ot.clipped[t].degree, a.degree);
   }
-  const int n = options_.trace_samples;
-  ot.aggregated.resize(n);
-  const SNorm agg = out.aggregation.value_or(SNorm::Maximum);
-  const TermContext ctx{ws.input_value_, ws.output_value_};
-  for (int i = 0; i < n; ++i) {
-    const double x = out.minimum + (out.maximum - out.minimum) * i / (n - 1);
+  ot.aggregated.resize(static_cast<size_t>(options_.trace_samples));
+  if (!out.defuzzifier.integral()) {
     // A weighted output has no fuzzy set to draw: its activations are points (z, w).
-    ot.aggregated[i] = out.defuzzifier.integral()
-                           ? static_cast<float>(aggregatedMembership(acts, agg, x, &ctx))
-                           : 0.0f;
+    std::fill(ot.aggregated.begin(), ot.aggregated.end(), 0.0f);
+    return;
   }
+  const TermContext ctx{ws.input_value_, ws.output_value_};
+  sampleAggregated(acts, out.aggregation.value_or(SNorm::Maximum), out.minimum, out.maximum,
+                   ot.aggregated, &ctx, ws.pieces_recorded_ ? &ws.scratch_ : nullptr);
 }
 
 void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs, Workspace& ws,
@@ -292,7 +297,7 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
     first += blocks_[bi].rules.size();
   }
   for (size_t o = 0; o < spec_.outputs.size(); ++o) {
-    outputs[o] = defuzzify(o, ws);
+    outputs[o] = defuzzify(o, ws, trace != nullptr);
     if (trace) traceOutput(o, outputs[o], ws, *trace);
   }
 }

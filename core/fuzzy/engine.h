@@ -22,9 +22,9 @@ struct BuildOptions {
   // Live edits require every vertex / centre inside its variable's range; files written by
   // fuzzylite may put vertices outside, so importing alone does not.
   bool require_inside_range = false;
-  // Exact integration of piecewise-linear centroids (see defuzzifier.h); false forces
+  // Exact integration of piecewise-linear centroids and bisectors (see defuzzifier.h); false forces
   // fuzzylite's midpoint rule at the file's resolution everywhere.
-  bool exact_centroid = true;
+  bool exact_integration = true;
   int trace_samples = 101;  // points of the aggregated set in a trace
 };
 
@@ -50,6 +50,7 @@ class Workspace {
   std::vector<double> rule_firing_;    // per rule (flattened over blocks)
   std::vector<std::vector<Activation>> per_output_;  // activations of each output
   CentroidScratch scratch_;
+  bool pieces_recorded_ = false;  // the last defuzzify left the set's pieces in scratch_
 };
 
 class Engine {
@@ -83,7 +84,8 @@ class Engine {
   void fireBlock(size_t block, size_t first_rule, Workspace& ws, FuzzyTrace* trace) const;
   void trigger(const Rule& r, double firing, const RuleBlockSpec& b, Workspace& ws) const;
   void fuzzify(std::span<const double> inputs, Workspace& ws, FuzzyTrace* trace) const;
-  double defuzzify(size_t output, Workspace& ws) const;
+  // trace: keep the exact integration's pieces for traceOutput to sample.
+  double defuzzify(size_t output, Workspace& ws, bool trace) const;
   void traceOutput(size_t output, double value, const Workspace& ws, FuzzyTrace& trace) const;
   static void bindFunctions(EngineSpec& spec);
 

@@ -133,7 +133,7 @@ Result<Engine> heedEngine(EngineSpec spec, fl::Engine& theirs) {
   for (size_t o = 0; o < spec.outputs.size(); ++o) {
     if (const int r = resolutionOf(theirs, o); r > 0) spec.outputs[o].defuzzifier.resolution = r;
   }
-  return Engine::build(std::move(spec), BuildOptions{.exact_centroid = false});
+  return Engine::build(std::move(spec), BuildOptions{.exact_integration = false});
 }
 
 Result<Engine> heedEngine(const std::string& fis, fl::Engine& theirs) {
@@ -281,7 +281,7 @@ void TstFisImport::example_agreesWithItsFllTwin_whereFuzzyliteDoes() {
     if (r > 0) fll_parse.spec.outputs[o].defuzzifier.resolution = r;
   }
   auto ours_fis = heedEngine(*fis, *theirs_fis);
-  auto ours_fll = Engine::build(std::move(fll_parse.spec), BuildOptions{.exact_centroid = false});
+  auto ours_fll = Engine::build(std::move(fll_parse.spec), BuildOptions{.exact_integration = false});
   QVERIFY2(ours_fis.ok(), ours_fis.ok() ? "" : ours_fis.message().c_str());
   QVERIFY2(ours_fll.ok(), ours_fll.ok() ? "" : ours_fll.message().c_str());
   const auto rows = randomInputs(ours_fis->spec(), kRows, static_cast<unsigned>(qHash(name)) + 1u);

@@ -70,7 +70,7 @@ class TstFll : public QObject {
 
 void TstFll::fuzzyliteExport_loadsUnchanged_andEvaluatesAsFuzzylite() {
   BuildOptions mid;
-  mid.exact_centroid = false;  // fuzzylite's own method, to compare with its printed values
+  mid.exact_integration = false;  // fuzzylite's own method, to compare with its printed values
   auto e = importFll(kFuzzyliteExample, mid);
   QVERIFY2(e.ok(), e.ok() ? "" : e.message().c_str());
   QCOMPARE(e->name(), std::string("simple-dimmer"));

@@ -72,7 +72,9 @@ class TstFuzzyEngine : public QObject {
   void aggregation_maximumAndAlgebraicSum_handIntegrated();
   void bisector_clippedRamp_halvesTheArea();
   void maxima_clippedRamp_plateauEnds();
-  void exactCentroid_interestEngine_matchesFineMidpoint();
+  void exactIntegration_interestEngine_matchesFineMidpoint_data();
+  void exactIntegration_interestEngine_matchesFineMidpoint();
+  void trace_aggregatedSet_samePointsAsEvaluatedOneByOne();
   void noRuleFires_defaultValue();
   void nanInput_flaggedAndNoEvidence();
   void outOfRange_lockRange_clampedAndFlagged();
@@ -119,7 +121,7 @@ void TstFuzzyEngine::centroid_clippedRamp_isElevenEighteenths() {
   const Engine e = build(engineText(kRampTerm, "  rule: if a is X then o is R\n"));
   QVERIFY(std::abs(eval(e, 0.5) - 11.0 / 18.0) < 1e-14);
   BuildOptions mid;
-  mid.exact_centroid = false;  // fuzzylite's midpoint rule at 1000 samples: error O(dx²)
+  mid.exact_integration = false;  // fuzzylite's midpoint rule at 1000 samples: error O(dx²)
   QVERIFY(std::abs(eval(build(engineText(kRampTerm, "  rule: if a is X then o is R\n"), mid), 0.5) -
                    11.0 / 18.0) < 1e-6);
 }
@@ -143,10 +145,14 @@ void TstFuzzyEngine::aggregation_maximumAndAlgebraicSum_handIntegrated() {
 }
 
 void TstFuzzyEngine::bisector_clippedRamp_halvesTheArea() {
-  // min(x, 0.5): area 3/8; half 3/16 is reached at 0.625.
-  const Engine e = build(engineText(kRampTerm, "  rule: if a is X then o is R\n", "Minimum",
-                                    "Maximum", "Minimum", "Maximum", "Bisector 1000"));
-  QVERIFY(std::abs(eval(e, 0.5) - 0.625) <= 1e-3);
+  // min(x, 0.5): area 3/8; half 3/16 is reached at 0.625 — exactly, and within the sample
+  // spacing by fuzzylite's midpoint method.
+  const std::string text = engineText(kRampTerm, "  rule: if a is X then o is R\n", "Minimum",
+                                      "Maximum", "Minimum", "Maximum", "Bisector 1000");
+  QVERIFY(std::abs(eval(build(text), 0.5) - 0.625) <= 1e-14);
+  BuildOptions mid;
+  mid.exact_integration = false;
+  QVERIFY(std::abs(eval(build(text, mid), 0.5) - 0.625) <= 1e-3);
 }
 
 void TstFuzzyEngine::maxima_clippedRamp_plateauEnds() {
@@ -161,13 +167,28 @@ void TstFuzzyEngine::maxima_clippedRamp_plateauEnds() {
   QVERIFY(std::abs(run("LargestOfMaximum") - 1.0) <= 5e-4 + 1e-9);
 }
 
-void TstFuzzyEngine::exactCentroid_interestEngine_matchesFineMidpoint() {
-  auto exact = importFllFile(std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll");
-  QVERIFY2(exact.ok(), exact.ok() ? "" : exact.message().c_str());
-  EngineSpec fine = exact->spec();
+void TstFuzzyEngine::exactIntegration_interestEngine_matchesFineMidpoint_data() {
+  QTest::addColumn<int>("type");
+  QTest::addColumn<double>("bound");
+  // Midpoint error at 200,000 samples over [0, 1]: O(dx²) for the centroid; the bisector's
+  // interpolated meeting point within dx = 5e-6.
+  QTest::newRow("Centroid") << int(DefuzzifierType::Centroid) << 1e-8;
+  QTest::newRow("Bisector") << int(DefuzzifierType::Bisector) << 5e-6;
+}
+
+void TstFuzzyEngine::exactIntegration_interestEngine_matchesFineMidpoint() {
+  QFETCH(int, type);
+  QFETCH(double, bound);
+  auto file = importFllFile(std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll");
+  QVERIFY2(file.ok(), file.ok() ? "" : file.message().c_str());
+  EngineSpec spec = file->spec();
+  spec.outputs[0].defuzzifier.type = static_cast<DefuzzifierType>(type);
+  auto exact = Engine::build(spec);
+  QVERIFY(exact.ok());
+  EngineSpec fine = spec;
   fine.outputs[0].defuzzifier.resolution = 200000;
   BuildOptions mid;
-  mid.exact_centroid = false;
+  mid.exact_integration = false;
   auto sampled = Engine::build(fine, mid);
   QVERIFY(sampled.ok());
   Workspace w1(*exact), w2(*sampled);
@@ -181,8 +202,8 @@ void TstFuzzyEngine::exactCentroid_interestEngine_matchesFineMidpoint() {
     sampled->evaluate(in, o2, w2);
     worst = std::max(worst, std::abs(o1[0] - o2[0]));
   }
-  qInfo("exact vs 200000-sample midpoint centroid: max |diff| = %.3g", worst);
-  QVERIFY(worst < 1e-8);
+  qInfo("exact vs 200000-sample midpoint %s: max |diff| = %.3g", QTest::currentDataTag(), worst);
+  QVERIFY(worst < bound);
 }
 
 void TstFuzzyEngine::noRuleFires_defaultValue() {
@@ -307,6 +328,39 @@ void TstFuzzyEngine::evaluate_reusedTrace_allocatesNothingAfterFirst() {
     QCOMPARE(t.rules[r].firing, again.rules[r].firing);
   }
   QCOMPARE(t.outputs[0].aggregated, again.outputs[0].aggregated);
+}
+
+void TstFuzzyEngine::trace_aggregatedSet_samePointsAsEvaluatedOneByOne() {
+  // The trace samples the set from the exact integration's pieces; the midpoint engine
+  // evaluates every point: the two drawings agree (to float precision) on every input.
+  auto file = importFllFile(std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll");
+  QVERIFY(file.ok());
+  for (auto type : {DefuzzifierType::Centroid, DefuzzifierType::Bisector}) {
+    EngineSpec spec = file->spec();
+    spec.outputs[0].defuzzifier.type = type;
+    auto pieces = Engine::build(spec);
+    BuildOptions mid;
+    mid.exact_integration = false;
+    auto points = Engine::build(spec, mid);
+    QVERIFY(pieces.ok() && points.ok());
+    Workspace w1(*pieces), w2(*points);
+    FuzzyTrace t1, t2;
+    std::srand(11);
+    double worst = 0;
+    for (int i = 0; i < 500; ++i) {
+      double in[3] = {6.0 * std::rand() / RAND_MAX, -90 + 180.0 * std::rand() / RAND_MAX,
+                      1.0 * std::rand() / RAND_MAX};
+      double o1[1], o2[1];
+      pieces->evaluate(in, o1, w1, &t1);
+      points->evaluate(in, o2, w2, &t2);
+      QCOMPARE(t1.outputs[0].aggregated.size(), t2.outputs[0].aggregated.size());
+      for (size_t k = 0; k < t1.outputs[0].aggregated.size(); ++k) {
+        worst = std::max(worst, double(std::abs(t1.outputs[0].aggregated[k] -
+                                                t2.outputs[0].aggregated[k])));
+      }
+    }
+    QVERIFY2(worst <= 1e-6, qPrintable(QString("%1: %2").arg(toString(type)).arg(worst)));
+  }
 }
 
 QTEST_APPLESS_MAIN(TstFuzzyEngine)

@@ -113,7 +113,7 @@ void TstFuzzyliteAgreement::agreement_sameMidpointMethod_sameResolution_within1e
   QFETCH(QString, file);
   const std::string text = *readTextFile(resource(file.toStdString().c_str()));
   BuildOptions mid;
-  mid.exact_centroid = false;  // the file's resolution, fuzzylite's midpoint samples
+  mid.exact_integration = false;  // the file's resolution, fuzzylite's midpoint samples
   auto ours = importFll(text, mid);
   QVERIFY(ours.ok());
   auto theirs = fuzzylite(text, 0);
@@ -194,7 +194,7 @@ RuleBlock: minimum
   rule: if a is S then bis is somewhat H
 )";
   BuildOptions mid;
-  mid.exact_centroid = false;
+  mid.exact_integration = false;
   auto ours = importFll(text, mid);
   QVERIFY2(ours.ok(), ours.ok() ? "" : ours.message().c_str());
   auto theirs = fuzzylite(text, 0);

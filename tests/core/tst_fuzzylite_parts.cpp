@@ -218,7 +218,7 @@ void TstFuzzyliteParts::everyActivationMethod_andLockPrevious_asFuzzylite() {
   std::string text = kActivationEngine;
   text.replace(text.find("METHOD"), 6, method.toStdString());
   BuildOptions mid;
-  mid.exact_centroid = false;  // the same midpoint method as fuzzylite at the same resolution
+  mid.exact_integration = false;  // the same midpoint method as fuzzylite at the same resolution
   auto ours = importFll(text, mid);
   QVERIFY2(ours.ok(), ours.ok() ? "" : ours.message().c_str());
   std::unique_ptr<fl::Engine> theirs(fl::FllImporter().fromString(text));

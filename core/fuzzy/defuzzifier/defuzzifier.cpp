@@ -166,6 +166,7 @@ void CentroidScratch::reserve(size_t k) {
   breaks.reserve(4 * k + 2);
   splits.reserve(2 + k + 3 * k * (k > 0 ? k - 1 : 0) / 2 + 4);
   lines.reserve(2 * k);
+  pieces.reserve(4 * 16 * (k + 1));
 }
 
 bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation) {
@@ -227,52 +228,72 @@ void collectBreaks(std::span<const Activation> acts, double minimum, double maxi
   breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
 }
 
-}  // namespace
+// Each term is linear inside (x0, x0 + len): its line from two interior samples, so a jump at
+// a vertex (Rectangle) is seen from the inside; stores the implied g_k's values at both ends.
+// False when no term is above zero there.
+bool impliedLines(std::span<const Activation> acts, double x0, double len,
+                  std::vector<double>& lines) {
+  lines.clear();
+  bool any = false;
+  for (const Activation& a : acts) {
+    const double ta = a.term->membership(x0 + 0.25 * len);
+    const double tb = a.term->membership(x0 + 0.75 * len);
+    double v0 = 1.5 * ta - 0.5 * tb, v1 = 1.5 * tb - 0.5 * ta;  // line values at x0, x1
+    if (a.implication == TNorm::AlgebraicProduct) {
+      v0 *= a.degree;
+      v1 *= a.degree;
+    }
+    lines.push_back(v0);
+    lines.push_back(v1);
+    any = any || ta > 0 || tb > 0;
+  }
+  return any;
+}
 
-double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
-                     CentroidScratch& s) {
-  if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return kNaN;
-  collectBreaks(acts, minimum, maximum, s.breaks);
-
+// [x0, x1] split at every crossing of two implied lines and of a line with its clip level.
+void collectSplits(std::span<const Activation> acts, const std::vector<double>& lines, double x0,
+                   double x1, std::vector<double>& splits) {
   const size_t k = acts.size();
-  double area = 0, moment = 0;
+  splits.clear();
+  splits.push_back(x0);
+  splits.push_back(x1);
+  for (size_t i = 0; i < k; ++i) {
+    const bool clip_i = acts[i].implication == TNorm::Minimum;
+    const double p0 = lines[2 * i], p1 = lines[2 * i + 1], wi = acts[i].degree;
+    if (clip_i) addCrossing(p0, p1, wi, wi, x0, x1, splits);
+    for (size_t j = i + 1; j < k; ++j) {
+      const bool clip_j = acts[j].implication == TNorm::Minimum;
+      const double q0 = lines[2 * j], q1 = lines[2 * j + 1], wj = acts[j].degree;
+      addCrossing(p0, p1, q0, q1, x0, x1, splits);
+      if (clip_j) addCrossing(p0, p1, wj, wj, x0, x1, splits);
+      if (clip_i) addCrossing(wi, wi, q0, q1, x0, x1, splits);
+    }
+  }
+  std::sort(splits.begin(), splits.end());
+}
+
+// Calls piece(xa, fa, xb, fb) for every linear piece of the aggregated set max_k g_k(x) on
+// [minimum, maximum], left to right. Returns false when nothing can be integrated.
+template <class Piece>
+bool forEachLinearPiece(std::span<const Activation> acts, double minimum, double maximum,
+                        CentroidScratch& s, Piece&& piece) {
+  s.pieces.clear();
+  if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return false;
+  collectBreaks(acts, minimum, maximum, s.breaks);
+  const size_t k = acts.size();
+  auto emit = [&](double xa, double fa, double xb, double fb) {
+    if (s.record) s.pieces.insert(s.pieces.end(), {xa, fa, xb, fb});
+    piece(xa, fa, xb, fb);
+  };
   for (size_t b = 0; b + 1 < s.breaks.size(); ++b) {
     const double x0 = s.breaks[b], x1 = s.breaks[b + 1];
     const double len = x1 - x0;
     if (!(len > 0)) continue;
-    // Each term is linear inside (x0, x1): recover its line from two interior samples, so a
-    // jump at a vertex (Rectangle) is seen from the inside. Store the implied g_k's line.
-    s.lines.clear();
-    bool any = false;
-    for (const Activation& a : acts) {
-      const double ta = a.term->membership(x0 + 0.25 * len);
-      const double tb = a.term->membership(x0 + 0.75 * len);
-      double v0 = 1.5 * ta - 0.5 * tb, v1 = 1.5 * tb - 0.5 * ta;  // line values at x0, x1
-      if (a.implication == TNorm::AlgebraicProduct) {
-        v0 *= a.degree;
-        v1 *= a.degree;
-      }
-      s.lines.push_back(v0);
-      s.lines.push_back(v1);
-      any = any || ta > 0 || tb > 0;
+    if (!impliedLines(acts, x0, len, s.lines)) {  // every term is 0 here
+      emit(x0, 0.0, x1, 0.0);
+      continue;
     }
-    if (!any) continue;
-    s.splits.clear();
-    s.splits.push_back(x0);
-    s.splits.push_back(x1);
-    for (size_t i = 0; i < k; ++i) {
-      const bool clip_i = acts[i].implication == TNorm::Minimum;
-      const double p0 = s.lines[2 * i], p1 = s.lines[2 * i + 1], wi = acts[i].degree;
-      if (clip_i) addCrossing(p0, p1, wi, wi, x0, x1, s.splits);
-      for (size_t j = i + 1; j < k; ++j) {
-        const bool clip_j = acts[j].implication == TNorm::Minimum;
-        const double q0 = s.lines[2 * j], q1 = s.lines[2 * j + 1], wj = acts[j].degree;
-        addCrossing(p0, p1, q0, q1, x0, x1, s.splits);
-        if (clip_j) addCrossing(p0, p1, wj, wj, x0, x1, s.splits);
-        if (clip_i) addCrossing(wi, wi, q0, q1, x0, x1, s.splits);
-      }
-    }
-    std::sort(s.splits.begin(), s.splits.end());
+    collectSplits(acts, s.lines, x0, x1, s.splits);
     auto f = [&](double x) {  // the aggregated set on [x0, x1] from the lines
       const double t = (x - x0) / len;
       double mu = 0;
@@ -287,16 +308,84 @@ double exactCentroid(std::span<const Activation> acts, double minimum, double ma
     for (size_t i = 1; i < s.splits.size(); ++i) {
       const double xb = s.splits[i];
       const double fb = f(xb);
-      const double h = xb - xa;
-      if (h > 0) {
-        area += 0.5 * (fa + fb) * h;
-        moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
-      }
+      if (xb > xa) emit(xa, fa, xb, fb);
       xa = xb;
       fa = fb;
     }
   }
+  return true;
+}
+
+}  // namespace
+
+double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
+                     CentroidScratch& s) {
+  double area = 0, moment = 0;
+  forEachLinearPiece(acts, minimum, maximum, s, [&](double xa, double fa, double xb, double fb) {
+    const double h = xb - xa;
+    area += 0.5 * (fa + fb) * h;
+    moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
+  });
   return area > 0 ? moment / area : kNaN;
+}
+
+double exactBisector(std::span<const Activation> acts, double minimum, double maximum,
+                     CentroidScratch& s) {
+  double total = 0;
+  auto trapezoid = [](double xa, double fa, double xb, double fb) {
+    return 0.5 * (fa + fb) * (xb - xa);
+  };
+  forEachLinearPiece(acts, minimum, maximum, s, [&](double xa, double fa, double xb, double fb) {
+    total += trapezoid(xa, fa, xb, fb);
+  });
+  if (!(total > 0)) return kNaN;
+  // The first x whose left area is half the total: inside the piece where the running area
+  // reaches it, A(t) = fa·t + (fb − fa)·t²/(2h) = r solved in the form that stays stable as
+  // the slope goes to zero.
+  double need = 0.5 * total, found = kNaN;
+  auto locate = [&](double xa, double fa, double xb, double fb) {
+    if (!std::isnan(found)) return;
+    const double a = trapezoid(xa, fa, xb, fb);
+    if (a < need) {
+      need -= a;
+      return;
+    }
+    const double h = xb - xa;
+    const double root = std::sqrt(std::max(0.0, fa * fa + 2.0 * (fb - fa) * need / h));
+    const double t = fa + root > 0 ? 2.0 * need / (fa + root) : 0.0;
+    found = xa + std::clamp(t, 0.0, h);
+  };
+  if (s.record) {  // the pieces are kept: walk them instead of integrating again
+    for (size_t i = 0; i + 3 < s.pieces.size(); i += 4) {
+      locate(s.pieces[i], s.pieces[i + 1], s.pieces[i + 2], s.pieces[i + 3]);
+    }
+  } else {
+    forEachLinearPiece(acts, minimum, maximum, s, locate);
+  }
+  return std::isnan(found) ? maximum : found;
+}
+
+void sampleAggregated(std::span<const Activation> acts, SNorm aggregation, double minimum,
+                      double maximum, std::span<float> out, const TermContext* ctx,
+                      const CentroidScratch* recorded) {
+  const size_t n = out.size();
+  auto at = [&](size_t i) {
+    return n > 1 ? minimum + (maximum - minimum) * static_cast<double>(i) / static_cast<double>(n - 1)
+                 : minimum;
+  };
+  size_t i = 0;
+  if (recorded) {
+    const auto& p = recorded->pieces;
+    for (size_t j = 0; j + 3 < p.size() && i < n; j += 4) {
+      const double xa = p[j], fa = p[j + 1], xb = p[j + 2], fb = p[j + 3];
+      for (double x = at(i); i < n && x <= xb; x = at(++i)) {
+        out[i] = x > xa && x < xb
+                     ? static_cast<float>(fa + (fb - fa) * (x - xa) / (xb - xa))
+                     : static_cast<float>(aggregatedMembership(acts, aggregation, x, ctx));
+      }
+    }
+  }
+  for (; i < n; ++i) out[i] = static_cast<float>(aggregatedMembership(acts, aggregation, at(i), ctx));
 }
 
 }  // namespace heed::core::fuzzy

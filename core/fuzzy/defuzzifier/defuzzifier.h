@@ -9,13 +9,14 @@
 // both give the term at w. Exact: no integration.
 //
 // Integration:
-// - Centroid on a piecewise-linear aggregated set (every activated term Triangle, Trapezoid,
-//   Rectangle or Ramp; implication Minimum or AlgebraicProduct; aggregation Maximum) is
-//   integrated EXACTLY: the range is split at every vertex, clip point and crossing, and each
-//   linear piece is integrated in closed form (error: floating-point rounding, ~1e-15
-//   relative). The resolution is then unused (kept for export).
-// - Every other case (Gaussian/Bell/Sigmoid terms, AlgebraicSum aggregation, Bisector and the
-//   maxima) uses fuzzylite 6's own method: the midpoint rule at `resolution` samples
+// - Centroid and Bisector on a piecewise-linear aggregated set (every activated term Triangle,
+//   Trapezoid, Rectangle, Ramp, Binary, Discrete or Constant; implication Minimum or AlgebraicProduct;
+//   aggregation Maximum) are integrated EXACTLY: the range is split at every vertex, clip point
+//   and crossing, and each linear piece is integrated in closed form — the bisector solves the
+//   quadratic of the piece where the running area reaches half (error: floating-point
+//   rounding, ~1e-15 relative). The resolution is then unused (kept for export).
+// - Every other case (Gaussian/Bell/Sigmoid terms, AlgebraicSum aggregation, the maxima)
+//   uses fuzzylite 6's own method: the midpoint rule at `resolution` samples
 //   x_i = min + (i + ½)·dx, dx = (max − min)/resolution, i < resolution. For a set with
 //   Lipschitz constant L and k kinks its centroid error is O(L·dx²) plus O(k·dx²) — at the
 //   default 100 samples over [0, 1] about 1e-4; Bisector and the maxima are within dx/2.
@@ -72,12 +73,15 @@ double weightedDefuzzify(const Defuzzifier& d, std::span<const Activation> acts,
                          double maximum, const TermContext* ctx);
 
 // Scratch buffers of the exact centroid (reserved once so evaluation allocates nothing).
+// With `record` set, the exact integrations also keep the set's linear pieces (xa, fa, xb, fb
+// per piece, left to right, covering the range) for sampleAggregated.
 struct CentroidScratch {
-  std::vector<double> breaks, splits, lines;
+  std::vector<double> breaks, splits, lines, pieces;
+  bool record = false;
   void reserve(size_t max_activations);
 };
 
-// True when exactCentroid applies (see the header comment): Maximum aggregation, Minimum or
+// True when exactCentroid / exactBisector apply (see the header comment): Maximum aggregation, Minimum or
 // AlgebraicProduct implications, piecewise-linear terms.
 bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation);
 
@@ -85,5 +89,17 @@ bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation);
 // piecewise-linear terms. NaN when the area is zero.
 double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
                      CentroidScratch& scratch);
+// Exact bisector of the same set: the first x whose left area is half the total. NaN when the
+// area is zero.
+double exactBisector(std::span<const Activation> acts, double minimum, double maximum,
+                     CentroidScratch& scratch);
+
+// The aggregated set at n evenly spaced points from minimum to maximum (both included), as a
+// trace draws it. From the pieces an exact integration recorded when `recorded` (points
+// strictly inside a piece interpolated on its line, points on a vertex evaluated, since a
+// Rectangle jumps there), else evaluated point by point.
+void sampleAggregated(std::span<const Activation> acts, SNorm aggregation, double minimum,
+                      double maximum, std::span<float> out, const TermContext* ctx,
+                      const CentroidScratch* recorded);
 
 }  // namespace heed::core::fuzzy
