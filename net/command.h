@@ -30,6 +30,7 @@ struct SetFuzzySystem {
 struct SetTerm {
   std::string system, variable, term;
   std::vector<double> parameters;
+  std::string formula;  // non-empty: the term becomes a Function of this formula
 };
 struct SetParameter {
   std::string key, value;

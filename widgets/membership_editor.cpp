@@ -10,6 +10,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
@@ -218,9 +219,9 @@ void MembershipEditor::showTerm(int v, int t) {
 void MembershipEditor::rebuildParameterBoxes() {
   const bool valid =
       variable_ >= 0 && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size());
-  if (valid && !boxes_.empty()) {
-    // Same shape as shown: only the numbers change. This also keeps the spin box alive that
-    // is emitting the edit being applied.
+  if (valid && (!boxes_.empty() || formula_)) {
+    // Same shape as shown: only the numbers change. This also keeps the spin box (or formula
+    // field) alive that is emitting the edit being applied.
     const fz::Term& term = termsOf(spec_, variable_)[size_t(term_)];
     const auto params = term.parameters();
     if (type_->text() == QString::fromLatin1(term.typeName()) && params.size() == boxes_.size() &&
@@ -229,6 +230,9 @@ void MembershipEditor::rebuildParameterBoxes() {
         const QSignalBlocker block(boxes_[i]);
         boxes_[i]->setValue(params[i]);
       }
+      if (const auto* f = std::get_if<fz::Function>(&term.shape); f && formula_) {
+        formula_->setText(QString::fromStdString(f->formula.text()));
+      }
       return;
     }
   }
@@ -236,6 +240,7 @@ void MembershipEditor::rebuildParameterBoxes() {
   shown_variable_ = variable_;
   while (form_->rowCount() > 0) form_->removeRow(0);
   boxes_.clear();
+  formula_ = nullptr;
   if (variable_ < 0 || term_ < 0 || term_ >= static_cast<int>(termsOf(spec_, variable_).size())) {
     type_->clear();
     return;
@@ -276,10 +281,12 @@ void MembershipEditor::rebuildParameterBoxes() {
   }
   form_->addRow(tr("Parameters"), row);
   if (const auto* f = std::get_if<fz::Function>(&term.shape)) {
-    // A formula is not a list of numbers: shown, edited in the FLL file.
-    auto* formula = new QLabel(QString::fromStdString(f->formula.text()), this);
-    formula->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    form_->addRow(tr("Formula"), formula);
+    // A formula is not a list of numbers: its text, checked when the operator leaves the field.
+    formula_ = new QLineEdit(QString::fromStdString(f->formula.text()), this);
+    formula_->setAccessibleName(tr("Formula"));
+    connect(formula_, &QLineEdit::editingFinished, this,
+            [this] { formulaTyped(formula_->text()); });
+    form_->addRow(tr("Formula"), formula_);
   }
 }
 
@@ -303,6 +310,23 @@ void MembershipEditor::parameterTyped(int parameter, double value) {
                .arg(QString::fromStdString(term.name), parameterNames(term)[size_t(parameter)])
                .arg(value),
            key);
+}
+
+void MembershipEditor::formulaTyped(const QString& text) {
+  if (variable_ < 0 || term_ < 0) return;
+  fz::EngineSpec after = spec_;
+  fz::Term& term = termsOf(after, variable_)[size_t(term_)];
+  int column = 0;
+  auto made = fz::makeFunctionTerm(term.name, text.toStdString(), &column);
+  if (!made) {
+    setStatus(ApplyState::Refused, tr("<span style='color:#b00'>Formula not changed: %1 (column %2)</span>")
+                                       .arg(QString::fromStdString(made.message()).toHtmlEscaped())
+                                       .arg(column));
+    return;
+  }
+  made->line = term.line;
+  term = std::move(*made);
+  pushEdit(after, tr("%1 = %2").arg(QString::fromStdString(term.name), text));
 }
 
 void MembershipEditor::termDragged(int t, const std::vector<double>& params) {
@@ -441,7 +465,7 @@ void MembershipEditor::apply() {
     setStatus(ApplyState::Pending,
               tr("Pending: %1 sent to the robot…").arg(names.join(QStringLiteral(", "))));
     for (const auto& c : changes)
-      emit applyRequested(net::SetTerm{system, c.variable, c.term, c.parameters});
+      emit applyRequested(net::SetTerm{system, c.variable, c.term, c.parameters, c.formula});
     return;
   }
   pending_ = 1;

@@ -21,6 +21,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 
 namespace heed::widgets {
@@ -78,6 +79,7 @@ class MembershipEditor : public QWidget {
   void showTerm(int variable, int term);  // combos, plot and parameter boxes
   void rebuildParameterBoxes();
   void parameterTyped(int parameter, double value);
+  void formulaTyped(const QString& text);
   void termDragged(int term, const std::vector<double>& params);
   void termDropped(int term, const std::vector<double>& before, const std::vector<double>& after);
   void refresh();  // plot, boxes, preview, status, buttons
@@ -106,6 +108,7 @@ class MembershipEditor : public QWidget {
   MembershipPlot* plot_ = nullptr;
   QFormLayout* form_ = nullptr;
   std::vector<QDoubleSpinBox*> boxes_;
+  QLineEdit* formula_ = nullptr;  // a Function term's formula, else none
   QLabel* preview_label_ = nullptr;
   QLabel* status_label_ = nullptr;
   QPushButton* apply_ = nullptr;

@@ -18,6 +18,10 @@ bool isOutput(const fz::EngineSpec& spec, int v) {
 
 namespace {
 size_t outIndex(const fz::EngineSpec& spec, int v) { return size_t(v) - spec.inputs.size(); }
+std::string formulaOf(const fz::Term& t) {
+  const auto* f = std::get_if<fz::Function>(&t.shape);
+  return f ? f->formula.text() : std::string();
+}
 }  // namespace
 
 const std::string& variableName(const fz::EngineSpec& spec, int v) {
@@ -74,9 +78,11 @@ std::vector<TermChange> changedTerms(const fz::EngineSpec& from, const fz::Engin
   std::vector<TermChange> out;
   for (int v = 0; v < variableCount(to) && v < variableCount(from); ++v) {
     const auto &tf = termsOf(from, v), &tt = termsOf(to, v);
-    for (size_t i = 0; i < tt.size() && i < tf.size(); ++i)
-      if (tf[i].parameters() != tt[i].parameters())
-        out.push_back({variableName(to, v), tt[i].name, tt[i].parameters()});
+    for (size_t i = 0; i < tt.size() && i < tf.size(); ++i) {
+      const std::string formula = formulaOf(tt[i]);
+      if (tf[i].parameters() != tt[i].parameters() || formulaOf(tf[i]) != formula)
+        out.push_back({variableName(to, v), tt[i].name, tt[i].parameters(), formula});
+    }
   }
   return out;
 }

@@ -22,6 +22,7 @@ std::vector<core::fuzzy::Term>& termsOf(core::fuzzy::EngineSpec& spec, int varia
 struct TermChange {
   std::string variable, term;
   std::vector<double> parameters;  // the new ones, as Term::parameters() orders them
+  std::string formula;             // a Function's new formula (it has no parameters)
 };
 
 // Same variables (names, ranges, flags), same terms (names, types), same rules: only term

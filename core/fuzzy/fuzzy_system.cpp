@@ -108,6 +108,23 @@ Status FuzzySystem::setTerm(const std::string& variable, const std::string& term
 
 Status FuzzySystem::setTerm(const std::string& variable, const std::string& term,
                             const std::string& type, std::span<const double> params) {
+  return replaceTerm(variable, term, [&] { return makeTerm(term, type, params); });
+}
+
+Status FuzzySystem::setFunction(const std::string& variable, const std::string& term,
+                                const std::string& formula) {
+  return replaceTerm(variable, term, [&]() -> Result<Term> {
+    int column = 0;
+    auto made = makeFunctionTerm(term, formula, &column);
+    if (!made && column > 0) {
+      return makeError(made.message() + " (formula column " + std::to_string(column) + ")");
+    }
+    return made;
+  });
+}
+
+Status FuzzySystem::replaceTerm(const std::string& variable, const std::string& term,
+                                const std::function<Result<Term>()>& make) {
   std::lock_guard edit(state_->edit_mutex);
   EngineSpec spec = snapshot()->spec();
   auto replace = [&](auto& vars) -> std::optional<Status> {
@@ -115,7 +132,7 @@ Status FuzzySystem::setTerm(const std::string& variable, const std::string& term
       if (v.name != variable) continue;
       for (auto& t : v.terms) {
         if (t.name != term) continue;
-        auto made = makeTerm(term, type, params);
+        auto made = make();
         if (!made) return Status(made.error());
         made->line = t.line;
         if (auto s = validateTerm(*made, v.minimum, v.maximum, true); !s) {

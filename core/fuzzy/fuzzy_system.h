@@ -40,6 +40,9 @@ class FuzzySystem {
   Status setTerm(const std::string& variable, const std::string& term, std::span<const double> params);
   Status setTerm(const std::string& variable, const std::string& term, const std::string& type,
                  std::span<const double> params);
+  // Makes the term Function <formula> (fuzzylite's syntax; names the engine's variables and x).
+  Status setFunction(const std::string& variable, const std::string& term,
+                     const std::string& formula);
   Status setRule(size_t index, const std::string& text, size_t block = 0);
   Status addRule(const std::string& text, size_t block = 0);
   Status removeRule(size_t index, size_t block = 0);
@@ -49,6 +52,9 @@ class FuzzySystem {
  private:
   struct State;
   Status publish(EngineSpec spec);
+  // Replaces the named term by make()'s, validated in its variable's range, and publishes.
+  Status replaceTerm(const std::string& variable, const std::string& term,
+                     const std::function<Result<Term>()>& make);
   std::unique_ptr<State> state_;
 };
 

@@ -49,6 +49,7 @@ std::string describe(const CommandBody& body) {
             std::ostringstream s;
             s << "SetTerm " << c.system << "." << c.variable << "." << c.term;
             for (double p : c.parameters) s << " " << p;
+            if (!c.formula.empty()) s << " Function " << c.formula;
             return s.str();
           },
           [](const SetParameter& c) { return "SetParameter " + c.key + " = " + c.value; },
@@ -101,6 +102,7 @@ std::string encodeCommand(const Command& c) {
                    p->set_variable(b.variable);
                    p->set_term(b.term);
                    p->mutable_parameters()->Add(b.parameters.begin(), b.parameters.end());
+                   p->set_formula(b.formula);
                  },
                  [&](const SetParameter& b) {
                    m.mutable_set_parameter()->set_key(b.key);
@@ -142,7 +144,8 @@ core::Result<Command> decodeCommand(std::string_view bytes) {
     case B::kSetTerm: {
       const auto& p = m.set_term();
       c.body = SetTerm{p.system(), p.variable(), p.term(),
-                       std::vector<double>(p.parameters().begin(), p.parameters().end())};
+                       std::vector<double>(p.parameters().begin(), p.parameters().end()),
+                       p.formula()};
       break;
     }
     case B::kSetParameter:

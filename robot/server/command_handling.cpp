@@ -184,7 +184,16 @@ net::Reply RobotServer::Impl::editSystem(std::uint64_t id, const std::string& na
 
 net::Reply RobotServer::Impl::setTerm(std::uint64_t id, const net::SetTerm& t) {
   return editSystem(
-      id, t.system, [&](core::fuzzy::FuzzySystem& s) { return s.setTerm(t.variable, t.term, t.parameters); },
+      id, t.system,
+      [&](core::fuzzy::FuzzySystem& s) {
+        if (!t.formula.empty()) {
+          if (!t.parameters.empty()) {
+            return core::Status(core::makeError("a Function term takes a formula, not parameters"));
+          }
+          return s.setFunction(t.variable, t.term, t.formula);
+        }
+        return s.setTerm(t.variable, t.term, t.parameters);
+      },
       t.variable + "." + t.term + " set");
 }
 

@@ -57,6 +57,7 @@ class TstFuzzyEdits : public QObject {
   void setTerm_cLessThanB_refusedEngineUnchanged();
   void setTerm_unknownTermOrVariable_refused();
   void setTerm_outsideRangeOrNaN_refused();
+  void setFunction_formula_evaluatedOrRefusedWithWhere();
   void setRule_unknownVariable_refusedEngineUnchanged();
   void addRemoveRule_valid_applied();
   void loadFll_truncated_refusedEngineUnchanged();
@@ -75,6 +76,20 @@ void TstFuzzyEdits::setTerm_valid_publishesNewEngine() {
   const std::vector<double> tri{0.0, 0.5, 1.5};
   QVERIFY(s.setTerm("Distance", "Low", "Triangle", tri).ok());  // type change
   QCOMPARE(std::string(s.snapshot()->spec().inputs[0].terms[0].typeName()), std::string("Triangle"));
+}
+
+void TstFuzzyEdits::setFunction_formula_evaluatedOrRefusedWithWhere() {
+  FuzzySystem s = makeSystem();
+  // "Low" distance as a formula of x: 1 at 0 m, falling to e^-2 at 2 m.
+  QVERIFY(s.setFunction("Distance", "Low", "exp(-x)").ok());
+  const Term& low = s.snapshot()->spec().inputs[0].terms[0];
+  QCOMPARE(std::string(low.typeName()), std::string("Function"));
+  QVERIFY(std::abs(low.membership(2.0) - std::exp(-2.0)) < 1e-12);
+  const auto version = s.version();
+  expectRefused(s, s.setFunction("Distance", "Low", "exp(-x"), "column");
+  expectRefused(s, s.setFunction("Distance", "Low", "exp(-Speed)"), "Speed");
+  expectRefused(s, s.setFunction("Distance", "Far", "x"), "no term 'Far'");
+  QCOMPARE(s.version(), version);  // nothing refused was published
 }
 
 void TstFuzzyEdits::setTerm_cLessThanB_refusedEngineUnchanged() {

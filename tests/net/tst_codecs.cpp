@@ -227,6 +227,9 @@ class TestCodecs : public QObject {
     }
     auto term = net::decodeCommand(net::encodeCommand({1, "c", net::SetTerm{"s", "v", "t", {1, 2}}}));
     QCOMPARE(std::get<net::SetTerm>(term->body).parameters, (std::vector<double>{1, 2}));
+    auto function = net::decodeCommand(
+        net::encodeCommand({2, "c", net::SetTerm{"s", "v", "t", {}, "exp(-x * y)"}}));
+    QCOMPARE(std::get<net::SetTerm>(function->body).formula, std::string("exp(-x * y)"));
   }
 
   void replies_roundTrip() {

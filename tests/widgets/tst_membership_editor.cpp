@@ -5,6 +5,7 @@
 
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 
@@ -201,7 +202,7 @@ class TestMembershipEditor : public QObject {
         }
         const bool formula = std::holds_alternative<fz::Function>(t.shape);
         bool shown = false;
-        for (auto* l : e.findChildren<QLabel*>()) shown = shown || (formula && l->text() == QString::fromStdString(t.parameterText()));
+        for (auto* l : e.findChildren<QLineEdit*>()) shown = shown || (formula && l->text() == QString::fromStdString(t.parameterText()));
         QCOMPARE(shown, formula);
         QVERIFY(!e.grab().isNull());  // paints every type without failing
         ++kinds;
@@ -215,6 +216,35 @@ class TestMembershipEditor : public QObject {
     auto boxes = e.findChildren<QDoubleSpinBox*>();
     boxes[2]->setValue(2.0);
     QCOMPARE(params(e, "x", "M")[2], 2.0);
+  }
+
+  void functionFormula_typed_appliedAsSetTermFormula_badOneRefusedWithColumn() {
+    MembershipEditor e;
+    e.setRobotSystem(QString::fromLatin1(heed::test::kEveryTermFll), 1);
+    QVERIFY(e.selectTerm(QStringLiteral("x"), QStringLiteral("T")));
+    auto* field = e.findChild<QLineEdit*>();
+    QVERIFY(field);
+    // A formula that does not parse: refused here, with where; the working system unchanged.
+    field->setText(QStringLiteral("exp(-((x - 5) / 0.3)^"));
+    emit field->editingFinished();
+    QVERIFY2(e.statusText().contains(QStringLiteral("Formula not changed")) &&
+                 e.statusText().contains(QStringLiteral("column")),
+             qPrintable(e.statusText()));
+    QVERIFY(!e.modified());
+    // A good one: the working term changes and Apply sends it as the SetTerm's formula.
+    field = e.findChild<QLineEdit*>();
+    field->setText(QStringLiteral("exp(-((x - 5) / 0.3)^2)"));
+    emit field->editingFinished();
+    QVERIFY(e.modified());
+    QSignalSpy spy(&e, &MembershipEditor::applyRequested);
+    QVERIFY2(e.applyButton()->isEnabled(), qPrintable(e.statusText()));
+    QTest::mouseClick(e.applyButton(), Qt::LeftButton);
+    QCOMPARE(spy.count(), 1);
+    const auto edit = spy.takeFirst().at(0).value<heed::net::SetTerm>();
+    QCOMPARE(edit.variable, std::string("x"));
+    QCOMPARE(edit.term, std::string("T"));
+    QVERIFY(edit.parameters.empty());
+    QCOMPARE(QString::fromStdString(edit.formula), QStringLiteral("exp(-((x - 5) / 0.3)^2)"));
   }
 
   void importFll_replacesTheWorkingCopyOrShowsProblems() {
