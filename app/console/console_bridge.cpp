@@ -8,6 +8,7 @@ ConsoleBridge::ConsoleBridge(const RobotEndpoints& e, QObject* parent)
   qRegisterMetaType<net::CommandBody>();
   qRegisterMetaType<net::Reply>();
   qRegisterMetaType<net::LinkStatus>();
+  qRegisterMetaType<RecordingStatus>();
   net::TelemetrySubscriberOptions so;
   so.endpoint = e.telemetry.toStdString();
   so.security.curve = false;
@@ -28,6 +29,7 @@ ConsoleBridge::ConsoleBridge(const RobotEndpoints& e, QObject* parent)
   connect(&command_thread_, &QThread::finished, commands_, &QObject::deleteLater);
   connect(telemetry_, &TelemetryWorker::snapshot, this, &ConsoleBridge::snapshot);
   connect(telemetry_, &TelemetryWorker::failed, this, &ConsoleBridge::failed);
+  connect(telemetry_, &TelemetryWorker::recording, this, &ConsoleBridge::recording);
   connect(commands_, &CommandWorker::replied, this, &ConsoleBridge::replied);
   connect(commands_, &CommandWorker::failed, this, &ConsoleBridge::failed);
   connect(commands_, &CommandWorker::link, this, [this](const net::LinkStatus& s) {
@@ -51,6 +53,16 @@ ConsoleBridge::~ConsoleBridge() {
 void ConsoleBridge::command(const QString& tag, const net::CommandBody& body) {
   QMetaObject::invokeMethod(
       commands_, [w = commands_, tag, body] { w->send(tag, body); }, Qt::QueuedConnection);
+}
+
+void ConsoleBridge::startRecording(const QString& path) {
+  QMetaObject::invokeMethod(
+      telemetry_, [w = telemetry_, path] { w->startRecording(path); }, Qt::QueuedConnection);
+}
+
+void ConsoleBridge::stopRecording() {
+  QMetaObject::invokeMethod(
+      telemetry_, [w = telemetry_] { w->stopRecording(); }, Qt::QueuedConnection);
 }
 
 }  // namespace heed::app::console

@@ -27,12 +27,16 @@ class ConsoleBridge : public QObject {
 
  public slots:
   void command(const QString& tag, const heed::net::CommandBody& body);
+  // Records every telemetry payload received from now on to an MCAP file (on the console).
+  void startRecording(const QString& path);
+  void stopRecording();
 
  signals:
   void snapshot(const heed::app::console::ConsoleSnapshot& s);
   void replied(const QString& tag, const heed::net::Reply& reply);
   void link(const heed::net::LinkStatus& status);
   void failed(const QString& message);
+  void recording(const heed::app::console::RecordingStatus& status);
 
  private:
   RobotEndpoints endpoints_;

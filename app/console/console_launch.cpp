@@ -26,6 +26,7 @@ struct ConsoleCommandLine {
   std::string screenshot;
   double quit_after = 0;
   std::string size;  // WxH
+  std::string play, record;  // .mcap files
 };
 
 void define(CLI::App& app, ConsoleCommandLine& cl) {
@@ -47,6 +48,8 @@ void define(CLI::App& app, ConsoleCommandLine& cl) {
   app.add_option("--quit-after", cl.quit_after, "quit after this many seconds (0 = stay)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--size", cl.size, "window size WxH, e.g. 1920x1080");
+  app.add_option("--play", cl.play, "open this recording (.mcap) on the playback timeline");
+  app.add_option("--record", cl.record, "record what arrives from the robot to this .mcap file");
 }
 
 RobotEndpoints endpointsOf(const ConsoleCommandLine& cl) {
@@ -115,6 +118,8 @@ int launch(int argc, char** argv) {
   }
   window.resize(w, h);
   window.show();
+  if (!cl.record.empty()) window.startRecording(QString::fromStdString(cl.record));
+  if (!cl.play.empty()) window.openRecording(QString::fromStdString(cl.play));
   scheduleScreenshot(window, cl);
   const int rc = app.exec();
   return rc;

@@ -37,10 +37,13 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   banner_->hide();
   camera_ = new widgets::CameraView(central);
   layout->addWidget(banner_);
+  buildPlayback();
+  layout->addWidget(playback_bar_);
   layout->addWidget(camera_, 1);
   setCentralWidget(central);
   buildDocks();
   buildMenus();
+  buildRecordingMenu();
   connectViews();
   link_label_ = new QLabel(tr("connecting to %1 …").arg(bridge.endpoints().commands), this);
   statusBar()->addPermanentWidget(link_label_);
@@ -141,6 +144,8 @@ void MainWindow::applyLayout(const QString& name) {
 }
 
 void MainWindow::setBanner(const QString& text) {
+  banner_text_ = text;
+  if (playing_back_) return;  // the playback banner stays until the operator goes back to live
   banner_->setText(text);
   banner_->setVisible(!text.isEmpty());
 }
@@ -148,7 +153,10 @@ void MainWindow::setBanner(const QString& text) {
 void MainWindow::connectViews() {
   connect(camera_, &widgets::CameraView::personSelected, this, &MainWindow::selectPerson);
   connect(people_, &widgets::PeopleView::personSelected, this, &MainWindow::selectPerson);
-  connect(&bridge_, &ConsoleBridge::snapshot, this, &MainWindow::onSnapshot);
+  connect(&bridge_, &ConsoleBridge::snapshot, this, [this](const ConsoleSnapshot& s) {
+    if (!playing_back_) onSnapshot(s);  // a playing recording owns the views
+  });
+  connect(&bridge_, &ConsoleBridge::recording, this, &MainWindow::onRecording);
   connect(&bridge_, &ConsoleBridge::link, this, &MainWindow::onLink);
   connect(&bridge_, &ConsoleBridge::replied, this, &MainWindow::onReply);
   connect(&bridge_, &ConsoleBridge::failed, this, [this](const QString& m) {

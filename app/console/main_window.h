@@ -2,14 +2,18 @@
 // The operator console's main window: every view as a dock (camera, plan-view maps, people,
 // fuzzy inspector, membership editor, robot, skills, link, events), the named layouts
 // "Operator", "Tuning" and "Demo", the selected person shared by every view, and the
-// commands the views ask for sent through the ConsoleBridge.
+// commands the views ask for sent through the ConsoleBridge. It records what arrives to MCAP
+// and plays recordings back on a timeline (main_window_playback.cpp): while a recording plays,
+// the views show it instead of the live robot, and a banner says so.
 // Threading: GUI thread only.
 #include <QMainWindow>
 #include <QMap>
+#include <QThread>
 
 #include <optional>
 
 #include "app/console/console_bridge.h"
+#include "app/console/console_player.h"
 #include "core/pipeline/perception_result.h"
 #include "net/command.h"
 
@@ -27,6 +31,7 @@ class MembershipEditor;
 class RobotView;
 class SkillsPanel;
 class LinkView;
+class PlaybackBar;
 }  // namespace heed::widgets
 
 namespace heed::app::console {
@@ -36,6 +41,7 @@ class MainWindow : public QMainWindow {
 
  public:
   explicit MainWindow(ConsoleBridge& bridge, QWidget* parent = nullptr);
+  ~MainWindow() override;
   void setBanner(const QString& text);  // empty: hidden (demo mode says so here)
   void applyLayout(const QString& name);  // "Operator", "Tuning" or "Demo"
   bool restoreSavedLayout();  // the docks as the operator left them last time; false if none
@@ -53,9 +59,17 @@ class MainWindow : public QMainWindow {
   QString eventsText() const;
   const std::optional<core::PerceptionResult>& lastPerception() const { return last_; }
   const std::optional<net::RobotState>& lastState() const { return state_; }
+  widgets::PlaybackBar* playbackBar() const { return playback_bar_; }
+  bool inPlayback() const { return playing_back_; }
+  QString recordingText() const;
 
  public slots:
   void selectPerson(int track_id);
+  // Recording what arrives, and playing a recording back (main_window_playback.cpp).
+  void startRecording(const QString& path);
+  void stopRecording();
+  void openRecording(const QString& path);
+  void backToLive();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -72,6 +86,12 @@ class MainWindow : public QMainWindow {
   void onReply(const QString& tag, const net::Reply& reply);
   void onConfig(const net::Config& config);
   void logEvent(double stamp, const QString& source, const QString& text);
+  // Playback (main_window_playback.cpp).
+  void buildPlayback();
+  void buildRecordingMenu();
+  void onRecording(const RecordingStatus& status);
+  void onPlaybackOpened(const PlaybackInfo& info);
+  void onPlaybackFailed(const QString& message);
 
   ConsoleBridge& bridge_;
   QLabel* banner_ = nullptr;
@@ -95,6 +115,12 @@ class MainWindow : public QMainWindow {
   std::optional<core::PerceptionResult> last_;
   std::optional<net::RobotState> state_;
   double camera_hfov_ = 1.0;
+  QString banner_text_;  // the live banner (demo), restored after a playback
+  QThread player_thread_;
+  ConsolePlayer* player_ = nullptr;
+  widgets::PlaybackBar* playback_bar_ = nullptr;
+  QLabel* recording_label_ = nullptr;
+  bool playing_back_ = false;
 };
 
 }  // namespace heed::app::console

@@ -1,14 +1,9 @@
 #include "app/console/telemetry_worker.h"
 
-#include "net/codec/perception_codec.h"
-#include "net/codec/telemetry_codec.h"
+#include "app/console/snapshot_decoder.h"
 #include "net/protocol.h"
 
 namespace heed::app::console {
-
-namespace {
-constexpr std::size_t kKeepEvents = 200;  // per hand-over, in case the GUI stalls
-}  // namespace
 
 TelemetryWorker::TelemetryWorker(net::TelemetrySubscriberOptions options)
     : options_(std::move(options)) {}
@@ -33,59 +28,76 @@ void TelemetryWorker::start() {
 void TelemetryWorker::stop() {
   if (timer_) timer_->stop();
   sub_.reset();  // joins the subscriber thread: no callback runs after this
+  stopRecording();
+}
+
+void TelemetryWorker::startRecording(const QString& path) {
+  stopRecording();
+  auto rec = std::make_unique<net::SessionRecorder>();
+  if (auto st = rec->open(path.toStdString()); !st) {
+    RecordingStatus s;
+    s.path = path;
+    s.error = QString::fromStdString("cannot record: " + st.message());
+    emit recording(s);
+    return;
+  }
+  recording_path_ = path;
+  {
+    std::lock_guard lk(mu_);
+    recorder_ = std::move(rec);
+  }
+  RecordingStatus s;
+  s.on = true;
+  s.path = path;
+  emit recording(s);
+}
+
+void TelemetryWorker::stopRecording() {
+  std::unique_ptr<net::SessionRecorder> rec;
+  {
+    std::lock_guard lk(mu_);
+    rec = std::move(recorder_);
+  }
+  if (!rec) return;
+  const core::Status closed = rec->close();  // drains the queue and writes the summary
+  const auto st = rec->stats();
+  RecordingStatus s;
+  s.path = recording_path_;
+  s.written = st.written;
+  s.dropped = st.dropped;
+  s.bytes = st.file_bytes;
+  if (!closed) s.error = QString::fromStdString(closed.message());
+  emit recording(s);
 }
 
 void TelemetryWorker::take(const net::TelemetryMessage& m) {
-  const std::string& t = m.topic;
   std::lock_guard lk(mu_);
   box_.robot_protocol = m.info.protocol_version;
-  auto bad = [&] { ++box_.malformed; };
-  if (t == net::topics::kPerception) {
-    auto r = net::decodePerception(m.payload);
-    if (!r) return bad();
-    // Sent (robot wall clock, in the header) → received here, with the clocks' offset.
-    if (m.info.publish_time > 0)
-      box_.end_to_end_ms = (m.receive_time + offset_.load() - m.info.publish_time) * 1e3;
-    box_.perception = std::move(*r);
-  } else if (t == net::topics::kMaps) {
-    auto r = net::decodePlanViewMaps(m.payload);
-    if (!r) return bad();
-    box_.maps = std::move(*r);
-  } else if (t == net::topics::kImage) {
-    auto r = net::decodeCameraImage(m.payload);
-    if (!r) return bad();
-    box_.image = std::move(*r);
-  } else if (t == net::topics::kFaces) {
-    auto r = net::decodeFaceCrops(m.payload);
-    if (!r) return bad();
-    box_.faces = std::move(*r);
-  } else if (t == net::topics::kRobotState) {
-    auto r = net::decodeRobotState(m.payload);
-    if (!r) return bad();
-    box_.state = std::move(*r);
-  } else if (t == net::topics::kStats) {
-    auto r = net::decodeStats(m.payload);
-    if (!r) return bad();
-    box_.stats = std::move(*r);
-  } else if (t == net::topics::kEvent) {
-    auto r = net::decodeEvent(m.payload);
-    if (!r) return bad();
-    if (box_.events.size() < kKeepEvents) box_.events.push_back(std::move(*r));
-  } else if (t == net::topics::kCommandNotice) {
-    auto r = net::decodeCommandNotice(m.payload);
-    if (!r) return bad();
-    if (box_.notices.size() < kKeepEvents) box_.notices.push_back(std::move(*r));
-  } else if (t == net::topics::kLog) {
-    auto r = net::decodeLog(m.payload);
-    if (!r) return bad();
-    if (box_.logs.size() < kKeepEvents) box_.logs.push_back(std::move(*r));
+  if (recorder_) (void)recorder_->writeRaw(m.topic, m.receive_time, m.payload);
+  if (!decodeInto(box_, m.topic, m.payload)) {
+    ++box_.malformed;
+    return;
   }
+  // Sent (robot wall clock, in the header) → received here, with the clocks' offset.
+  if (m.topic == net::topics::kPerception && m.info.publish_time > 0)
+    box_.end_to_end_ms = (m.receive_time + offset_.load() - m.info.publish_time) * 1e3;
 }
 
 void TelemetryWorker::flush() {
   ConsoleSnapshot out;
   {
     std::lock_guard lk(mu_);
+    if (recorder_ && ++flushes_ % 15 == 0) {  // about twice a second
+      const auto st = recorder_->stats();
+      RecordingStatus s;
+      s.on = true;
+      s.path = recording_path_;
+      s.written = st.written;
+      s.dropped = st.dropped;
+      s.bytes = st.file_bytes;
+      if (st.failed) s.error = QString::fromStdString(st.last_error);
+      emit recording(s);  // queued to the GUI: emitting under the lock waits on nothing
+    }
     if (box_.empty()) return;
     out = std::move(box_);
     box_ = ConsoleSnapshot{};

@@ -25,6 +25,25 @@ namespace {
 std::uint64_t toNs(double s) { return s > 0 && std::isfinite(s) ? static_cast<std::uint64_t>(std::llround(s * 1e9)) : 0; }
 
 std::size_t pixelBytes(const cv::Mat& m) { return m.empty() ? 0 : m.total() * m.elemSize(); }
+
+// The schema of each heed telemetry topic, embedded in the file when a raw payload is written.
+const google::protobuf::Descriptor* topicSchema(const std::string& topic) {
+  static const std::map<std::string, const google::protobuf::Descriptor*> kSchemas = {
+      {topics::kSensorFrame, heed::v1::SensorFrame::descriptor()},
+      {topics::kPerception, heed::v1::Perception::descriptor()},
+      {topics::kMaps, heed::v1::PlanViewMaps::descriptor()},
+      {topics::kFaces, heed::v1::FaceCrops::descriptor()},
+      {topics::kImage, heed::v1::CameraImage::descriptor()},
+      {topics::kRobotState, heed::v1::RobotState::descriptor()},
+      {topics::kEvent, heed::v1::Event::descriptor()},
+      {topics::kLog, heed::v1::Log::descriptor()},
+      {topics::kHeartbeat, heed::v1::Heartbeat::descriptor()},
+      {topics::kStats, heed::v1::Stats::descriptor()},
+      {topics::kCommandNotice, heed::v1::CommandNotice::descriptor()},
+  };
+  const auto it = kSchemas.find(topic);
+  return it == kSchemas.end() ? nullptr : it->second;
+}
 }  // namespace
 
 core::Status SessionRecorderOptions::validate() const {
@@ -42,8 +61,13 @@ struct SessionRecorder::Impl {
     std::string name;
     std::map<std::string, std::string> values;
   };
+  struct Raw {
+    std::string topic;
+    double stamp = 0;
+    std::string payload;
+  };
   using Item = std::variant<core::SensorFrame, core::PerceptionResult, RobotState, EventMessage,
-                            LogMessage, Metadata>;
+                            LogMessage, Metadata, Raw>;
   SessionRecorderOptions o;
   mutable std::mutex mu;
   std::condition_variable cv;
@@ -147,6 +171,9 @@ struct SessionRecorder::Impl {
   }
 
   core::Status write(const Metadata& m) { return writer->writeMetadata(m.name, m.values); }
+  core::Status write(const Raw& r) {
+    return writer->write(channel(r.topic, topicSchema(r.topic)), toNs(r.stamp), r.payload);
+  }
 
   void run() {
     std::deque<std::pair<Item, std::size_t>> batch;
@@ -241,6 +268,11 @@ bool SessionRecorder::writeEvent(const EventMessage& e) { return impl_->push(e, 
 bool SessionRecorder::writeMetadata(const std::string& name,
                                     const std::map<std::string, std::string>& values) {
   return impl_->push(Impl::Metadata{name, values}, 256);
+}
+bool SessionRecorder::writeRaw(const std::string& topic, double stamp, std::string payload) {
+  if (!topicSchema(topic)) return false;
+  const std::size_t b = payload.size();
+  return impl_->push(Impl::Raw{topic, stamp, std::move(payload)}, b);
 }
 bool SessionRecorder::writeLog(const LogMessage& l) { return impl_->push(l, l.message.size()); }
 bool SessionRecorder::writeLog(double stamp, LogLevel level, const std::string& message,

@@ -1,7 +1,8 @@
 #pragma once
 // Records a session to an MCAP file: raw SensorFrames (to re-run perception later), the full
 // perception telemetry, robot state, events and logs, plus Foxglove mirror channels
-// (foxglove.Grid, CompressedImage, SceneUpdate, FrameTransform, Log).
+// (foxglove.Grid, CompressedImage, SceneUpdate, FrameTransform, Log) — or, for a console,
+// the telemetry payloads exactly as they arrived (writeRaw).
 // Threading: write*() may be called from any thread and never blocks on disk: values are
 // queued (bounded; a full queue drops and counts) and encoded + written by the recorder's
 // own thread. A chunk reaches the OS at least every mcap.chunk_max_duration (1 s), so a
@@ -60,6 +61,10 @@ class SessionRecorder {
   bool writeLog(const LogMessage& log);
   bool writeLog(double stamp, LogLevel level, const std::string& message,
                 const std::string& name = "heed");
+  // A payload as it arrived on a telemetry topic (what a console receives), under that topic
+  // with its heed schema embedded; stamp: when it arrived (s). false for a topic that is not
+  // one of net/protocol.h's (no schema to embed), when not open or when the queue is full.
+  bool writeRaw(const std::string& topic, double stamp, std::string payload);
   // Settings of the recorded run (e.g. "heed.run": scenario, options) as an MCAP Metadata
   // record, so that a replay can rebuild them.
   bool writeMetadata(const std::string& name, const std::map<std::string, std::string>& values);

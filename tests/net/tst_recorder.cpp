@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "net/codec/telemetry_codec.h"
 #include "net/net_fixtures.h"
 #include "net/protocol.h"
 #include "net/record/recording_reader.h"
@@ -115,6 +116,42 @@ class TestRecorder : public QObject {
     QCOMPARE(got.maps.likelihood.size(), want.maps.likelihood.size());
     QVERIFY(cv::norm(got.maps.likelihood, want.maps.likelihood, cv::NORM_INF) < 1e-3);
     QCOMPARE((*r)->readLogs().size(), std::size_t(kLogs));
+  }
+
+  void rawPayloads_recordedAsReceived_withTheirSchemas() {
+    // A console records the telemetry bytes it received: they come back byte for byte under
+    // their topics, each channel with its heed schema, decodable by the reader.
+    const std::string path = dir_.filePath("console.mcap").toStdString();
+    net::SessionRecorder rec;
+    QVERIFY(rec.open(path).ok());
+    std::vector<std::string> sent;
+    for (int i = 0; i < 10; ++i) {
+      sent.push_back(net::encodePerception(test::perceptionResult(i, 50.0 + i * 0.1)));
+      QVERIFY(rec.writeRaw(net::topics::kPerception, 50.0 + i * 0.1, sent.back()));
+    }
+    QVERIFY(rec.writeRaw(net::topics::kEvent, 50.2,
+                         net::encodeEvent({50.2, "tracker", "PersonDetected", "found", 3, {}})));
+    QVERIFY(!rec.writeRaw("heed/unknown", 50.3, "x"));  // no schema to embed: refused
+    QVERIFY(rec.close().ok());
+    auto r = net::RecordingReader::open(path);
+    QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
+    QCOMPARE((*r)->channels().size(), std::size_t(2));
+    for (const auto& c : (*r)->channels()) {
+      QCOMPARE(c.schema, std::string(c.topic == net::topics::kEvent ? "heed.v1.Event"
+                                                                    : "heed.v1.Perception"));
+    }
+    auto& mcap = (*r)->mcap();
+    mcap.select({0, ~0ull, {net::topics::kPerception}});
+    for (const std::string& want : sent) {
+      const auto m = mcap.next();
+      QVERIFY(m);
+      QCOMPARE(std::string(m->data), want);
+    }
+    QVERIFY(!mcap.next());
+    auto p = (*r)->readPerception();
+    QVERIFY(p.ok());
+    QCOMPARE(p->size(), sent.size());
+    QCOMPARE(p->back().frame, 9L);
   }
 
   void stepReplay_givesTheRecordedFramesExactly() {
