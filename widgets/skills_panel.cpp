@@ -109,9 +109,18 @@ QWidget* SkillsPanel::makeSkillBox(const SkillSpec& spec) {
 
 void SkillsPanel::startClicked(const SkillSpec& spec) {
   QMap<QString, QString> params;
-  for (const auto& [key, edit] : skills_[spec.name].edits)
+  for (const auto& [key, edit] : skills_[spec.name].edits) {
+    if (!edit->text().trimmed().isEmpty() && !edit->hasAcceptableInput()) {
+      // Outside the robot's range (or not a number): say so here rather than send it.
+      const auto* v = qobject_cast<const QDoubleValidator*>(edit->validator());
+      setCommandState(spec.name, CommandState::Refused,
+                      v ? tr("%1 must be from %2 to %3").arg(key).arg(v->bottom()).arg(v->top())
+                        : tr("%1 is not a number").arg(key));
+      return;
+    }
     params[key] =
         edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
+  }
   if (spec.needs_person) params[QStringLiteral("track_id")] = QString::number(selected_);
   setCommandState(spec.name, CommandState::Pending);
   emit startSkill(spec.name, params);
@@ -150,12 +159,53 @@ void SkillsPanel::updateEnabled() {
   link_->setVisible(!link_up_);
   for (const SkillSpec& s : skillSpecs()) {
     QPushButton* b = skills_[s.name].button;
-    b->setEnabled(link_up_ && (!s.needs_person || selected_ >= 0));
+    const bool offered = !robot_known_ || offered_[s.name];
+    b->setEnabled(link_up_ && offered && (!s.needs_person || selected_ >= 0));
     b->setToolTip(!link_up_                           ? tr("The link to the robot is down")
+                  : !offered                          ? tr("This robot does not offer %1").arg(s.name)
                   : (s.needs_person && selected_ < 0) ? tr("Select a person first")
                                                       : QString());
   }
   stop_->setEnabled(link_up_);
+}
+
+void SkillsPanel::setRobotSkills(const std::vector<net::SkillInfo>& skills) {
+  robot_known_ = true;
+  offered_.clear();
+  for (const net::SkillInfo& info : skills) {
+    const QString name = QString::fromStdString(info.name);
+    offered_[name] = true;
+    auto it = skills_.find(name);
+    if (it == skills_.end()) continue;
+    for (const net::ParameterInfo& p : info.parameters) {
+      auto e = it->second.edits.find(QString::fromStdString(p.key));
+      if (e == it->second.edits.end()) continue;
+      QLineEdit* edit = e->second;
+      bool number = false;
+      const double value = QString::fromStdString(p.value).toDouble(&number);
+      if (!number) continue;
+      const QString robot_default = QString::number(value, 'g', 6);
+      // Untouched (still showing the default it had): the robot's default replaces it.
+      if (edit->text().trimmed().isEmpty() || edit->text() == edit->placeholderText())
+        edit->setText(robot_default);
+      edit->setPlaceholderText(robot_default);
+      if (p.max > p.min) {
+        auto* v = new QDoubleValidator(p.min, p.max, 3, edit);
+        v->setNotation(QDoubleValidator::StandardNotation);
+        edit->setValidator(v);
+      }
+      edit->setToolTip(tr("%1 — the robot's default %2 %3, from %4 to %5")
+                           .arg(QString::fromStdString(p.help), robot_default,
+                                QString::fromStdString(p.unit))
+                           .arg(p.min)
+                           .arg(p.max));
+    }
+  }
+  for (const SkillSpec& s : skillSpecs()) {
+    if (!offered_[s.name])
+      states_[s.name]->setText(tr("<span style='color:#666'>not offered by this robot</span>"));
+  }
+  updateEnabled();
 }
 
 void SkillsPanel::setEmergencyStopEngaged(bool engaged) {

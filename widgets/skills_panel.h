@@ -5,13 +5,17 @@
 // link is down; the emergency stop never is (pressing it then is still tried and its
 // outcome shown). Space engages the emergency stop from anywhere in the window (it never
 // releases it: that takes the button). Each command shows pending, ok or refused with the
-// robot's message. GUI thread only.
+// robot's message. Once the robot's configuration arrives (setRobotSkills) the forms take the
+// robot's own defaults and ranges (a value the operator typed is kept; one outside the range
+// is refused as it is typed), and a skill the robot does not offer is disabled and says so.
+// GUI thread only.
 #include <map>
 
 #include <QMap>
 #include <QString>
 #include <QWidget>
 
+#include "net/command.h"
 #include "net/telemetry_messages.h"
 
 class QLabel;
@@ -55,6 +59,8 @@ class SkillsPanel : public QWidget {
   void setLinkUp(bool up);
   void setSelectedPerson(int track_id);        // -1: none
   void setEmergencyStopEngaged(bool engaged);  // from the robot's state
+  // The skills the robot offers, with their parameters (GetConfig).
+  void setRobotSkills(const std::vector<heed::net::SkillInfo>& skills);
   // key: a skill name, kStop or kEmergencyStop.
   // How a command ended, as the robot tells every console ("StartSkill LookForPerson",
   // "StopSkill", "EmergencyStop engage" …): shown beside that command, with the issuing
@@ -87,6 +93,8 @@ class SkillsPanel : public QWidget {
   QLabel* person_ = nullptr;
   QLabel* link_ = nullptr;
   bool link_up_ = false;
+  bool robot_known_ = false;       // setRobotSkills was called
+  std::map<QString, bool> offered_;  // by the robot, per skill name
   bool engaged_ = false;
   int selected_ = -1;
   QString client_ = QStringLiteral("console");  // this console's name on the command link

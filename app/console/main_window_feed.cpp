@@ -120,6 +120,7 @@ void MainWindow::onConfig(const net::Config& c) {
   std::vector<widgets::SonarMount> mounts;
   for (const auto& p : c.sonar_poses) mounts.push_back({p.x, p.y, p.angle});
   if (!mounts.empty()) robot_->setSonarMounts(mounts);
+  skills_->setRobotSkills(c.skills);
   for (const auto& s : c.systems) {
     if (s.name != "interest") continue;
     auto parsed = core::fuzzy::parseFll(s.fll);

@@ -49,6 +49,40 @@ class TestSkillsPanel : public QObject {
              qPrintable(panel.commandText(QStringLiteral("LookForPerson"))));
   }
 
+  void robotConfig_givesDefaultsAndRanges_keepsTypedValues_disablesWhatItLacks() {
+    SkillsPanel panel;
+    panel.setLinkUp(true);
+    panel.parameterEdit("Interact", "far")->setText("1.5");  // typed before the config came
+    // A robot with other defaults, no Follow Person, and Look For Person's near in 0.3..8 m.
+    std::vector<heed::net::SkillInfo> robot = {
+        {"LookForPerson",
+         {{"near", "double", 0.3, 8.0, "m", "people nearer than this are taken", "2.500000"},
+          {"amplitude_deg", "double", 5, 139, "deg", "half-width of the sweep", "45"}}},
+        {"FacePerson", {}},
+        {"Interact", {{"far", "double", 0.5, 6.0, "m", "followed beyond", "1.2"}}}};
+    panel.setRobotSkills(robot);
+    QCOMPARE(panel.parameterEdit("LookForPerson", "near")->text(), QStringLiteral("2.5"));
+    QCOMPARE(panel.parameterEdit("LookForPerson", "amplitude_deg")->text(), QStringLiteral("45"));
+    QCOMPARE(panel.parameterEdit("Interact", "far")->text(), QStringLiteral("1.5"));  // kept
+    QVERIFY(panel.parameterEdit("LookForPerson", "near")->toolTip().contains("0.3"));
+    panel.setSelectedPerson(4);
+    QVERIFY(!panel.skillButton("FollowPerson")->isEnabled());
+    QVERIFY(panel.skillButton("FollowPerson")->toolTip().contains("does not offer"));
+    QVERIFY(panel.commandText("FollowPerson").contains("not offered"));
+    QVERIFY(panel.skillButton("FacePerson")->isEnabled());
+    // Outside the robot's range: refused here with the range, nothing sent.
+    QSignalSpy spy(&panel, &SkillsPanel::startSkill);
+    panel.parameterEdit("LookForPerson", "near")->setText("12");
+    QTest::mouseClick(panel.skillButton("LookForPerson"), Qt::LeftButton);
+    QCOMPARE(spy.count(), 0);
+    QVERIFY2(panel.commandText("LookForPerson").contains("from 0.3 to 8"),
+             qPrintable(panel.commandText("LookForPerson")));
+    panel.parameterEdit("LookForPerson", "near")->setText("3");
+    QTest::mouseClick(panel.skillButton("LookForPerson"), Qt::LeftButton);
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.takeFirst().at(1).value<Params>().value("near"), QStringLiteral("3"));
+  }
+
   void personSkills_needASelection_andCarryItsTrack() {
     SkillsPanel panel;
     panel.setLinkUp(true);
