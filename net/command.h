@@ -30,7 +30,7 @@ struct SetFuzzySystem {
 struct SetTerm {
   std::string system, variable, term;
   std::vector<double> parameters;
-  std::string formula;  // non-empty: the term becomes a Function of this formula
+  std::string formula = {};  // non-empty: the term becomes a Function of this formula
 };
 struct SetParameter {
   std::string key, value;
@@ -93,13 +93,13 @@ struct SkillInfo {
 };
 
 struct Config {
-  std::vector<FuzzySystemText> systems;
-  std::map<std::string, std::string> parameters;
-  core::PinholeIntrinsics camera;
-  std::vector<ParameterInfo> parameter_info;
-  std::vector<SonarPoseInfo> sonar_poses;
-  std::vector<SkillInfo> skills;
-  std::string robot;
+  std::vector<FuzzySystemText> systems = {};
+  std::map<std::string, std::string> parameters = {};
+  core::PinholeIntrinsics camera = {};
+  std::vector<ParameterInfo> parameter_info = {};
+  std::vector<SonarPoseInfo> sonar_poses = {};
+  std::vector<SkillInfo> skills = {};
+  std::string robot = {};
 };
 
 struct Pong {
