@@ -83,22 +83,29 @@ void TelemetryWorker::take(const net::TelemetryMessage& m) {
     box_.end_to_end_ms = (m.receive_time + offset_.load() - m.info.publish_time) * 1e3;
 }
 
+void TelemetryWorker::reportRecording() {
+  const auto st = recorder_->stats();
+  RecordingStatus s;
+  s.on = true;
+  s.path = recording_path_;
+  s.written = st.written;
+  s.dropped = st.dropped;
+  s.bytes = st.file_bytes;
+  if (st.failed) s.error = QString::fromStdString(st.last_error);
+  emit recording(s);  // queued to the GUI: emitting under the lock waits on nothing
+}
+
 void TelemetryWorker::flush() {
   ConsoleSnapshot out;
   {
     std::lock_guard lk(mu_);
-    if (recorder_ && ++flushes_ % 15 == 0) {  // about twice a second
-      const auto st = recorder_->stats();
-      RecordingStatus s;
-      s.on = true;
-      s.path = recording_path_;
-      s.written = st.written;
-      s.dropped = st.dropped;
-      s.bytes = st.file_bytes;
-      if (st.failed) s.error = QString::fromStdString(st.last_error);
-      emit recording(s);  // queued to the GUI: emitting under the lock waits on nothing
-    }
-    if (box_.empty()) return;
+    if (recorder_ && ++flushes_ % 15 == 0) reportRecording();  // about twice a second
+    // A robot of another protocol version sends nothing this console decodes: its version
+    // (and the count of what could not be decoded) must reach the window all the same.
+    const bool news = box_.robot_protocol != shown_protocol_ || box_.malformed != shown_malformed_;
+    if (box_.empty() && !news) return;
+    shown_protocol_ = box_.robot_protocol;
+    shown_malformed_ = box_.malformed;
     out = std::move(box_);
     box_ = ConsoleSnapshot{};
     box_.malformed = out.malformed;

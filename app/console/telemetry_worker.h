@@ -49,6 +49,7 @@ class TelemetryWorker : public QObject {
  private:
   void take(const net::TelemetryMessage& m);
   void flush();
+  void reportRecording();  // under mu_, while recording
   net::TelemetrySubscriberOptions options_;
   std::unique_ptr<net::TelemetrySubscriber> sub_;
   QTimer* timer_ = nullptr;
@@ -58,6 +59,8 @@ class TelemetryWorker : public QObject {
   std::unique_ptr<net::SessionRecorder> recorder_;  // under mu_ (take() writes to it)
   QString recording_path_;
   int flushes_ = 0;
+  std::uint32_t shown_protocol_ = 0;  // what the GUI was last told (under mu_)
+  std::uint64_t shown_malformed_ = 0;
 };
 
 }  // namespace heed::app::console
