@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "app/common/command_registry.h"
 #include "app/eval/experiments/experiments.h"
 #include "core/maps/candidate_detector.h"
+#include "core/maps/likelihood_map.h"
 #include "core/maps/region_ops.h"
 #include "core/attention/skin_model.h"
 
@@ -38,7 +40,7 @@ constexpr double kNearRadius = 0.2;   // m, OR is taken as its maximum this clos
 constexpr double kClear = 0.8;        // m, a non-person region is this far from every person
 
 struct StoredFrame {
-  core::PlanViewMaps maps;  // occupancy and height (owned copies)
+  core::PlanViewMaps maps;  // occupancy, height and visible_low (owned copies)
   Eigen::Vector2d camera_xy{0, 0};
   std::vector<Eigen::Vector2d> counted, others;  // true positions (base_link)
 };
@@ -126,20 +128,32 @@ void sampleFaceArea(const FrameContext& f, const sim::PersonTruth& p, const sim:
 }
 
 // One processed frame: the regions at the people, the strongest clear region, face areas,
-// and the maps kept for the F1 grid.
+// and the maps kept for the F1 grid. OR is the region sum the likelihood itself uses (the
+// visibility-corrected occupancy when the options correct it), so μo is fitted on it.
 struct FrameSampler {
   const core::PerceptionOptions& opts;
   double d_param;
   Samples& out;
-  core::RegionOps ops;
+  std::optional<core::LikelihoodMap> likelihood;
   cv::Mat or_map, hr_map;
 
   void operator()(const FrameContext& f) {
     ++out.processed;
     const auto& maps = f.result.maps;
-    const int k = core::RegionOps::windowCells(opts.candidates.likelihood.zeta_r, opts.plan_view.grid.cell);
-    ops.regionSum(maps.occupancy, k, or_map);
-    ops.regionMax(maps.height, k, hr_map);
+    if (!likelihood) {
+      auto lm = core::LikelihoodMap::create(opts.candidates.likelihood);
+      if (!lm) return out.errors.push_back(lm.message());
+      likelihood = std::move(*lm);
+    }
+    core::PlanViewMaps view;  // the frame's maps, with a likelihood of our own
+    view.grid = maps.grid;
+    view.h_min = maps.h_min;
+    view.occupancy = maps.occupancy;
+    view.height = maps.height;
+    view.visible_low = maps.visible_low;
+    likelihood->compute(view);
+    or_map = likelihood->regionOccupancy();
+    hr_map = likelihood->regionHeight();
     const auto& g = maps.grid;
     const int rad = std::max(1, static_cast<int>(std::round(kNearRadius / g.cell)));
     StoredFrame sf;
@@ -165,6 +179,8 @@ struct FrameSampler {
     sf.maps.grid = g;
     sf.maps.occupancy = maps.occupancy.clone();
     sf.maps.height = maps.height.clone();
+    sf.maps.visible_low = maps.visible_low.clone();
+    sf.maps.h_min = maps.h_min;
     sf.camera_xy = heed::core::cameraToBase(opts.mount, f.frame.ptu).translation().head<2>();
     out.frames.push_back(std::move(sf));
   }
@@ -174,7 +190,7 @@ Samples sampleRun(const std::string& path, const sim::Scenario& sc, const sim::S
                   const RunSettings& settings, int stride) {
   Samples out;
   const core::PerceptionOptions opts = perceptionOptionsFor(sc, settings);
-  auto sampler = std::make_shared<FrameSampler>(FrameSampler{opts, paramNumber(params, "d"), out, {}, {}, {}});
+  auto sampler = std::make_shared<FrameSampler>(FrameSampler{opts, paramNumber(params, "d"), out, std::nullopt, {}, {}});
   RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
   hooks.after = [sampler](const FrameContext& f) {
     (*sampler)(f);
@@ -203,6 +219,8 @@ F1 scoreDetector(const std::vector<StoredFrame>& frames, core::CandidateOptions 
     m.grid = f.maps.grid;
     m.occupancy = f.maps.occupancy;
     m.height = f.maps.height;
+    m.visible_low = f.maps.visible_low;
+    m.h_min = f.maps.h_min;
     det->detect(m, f.camera_xy, cands);
     std::vector<char> used(cands.size(), 0);
     for (const auto& p : f.counted) {

@@ -15,8 +15,8 @@ struct LikelihoodOptions {
   // falls beyond 1.6σ. On the five-people Kinect frame the five people have OR 0.35–0.75 m²
   // (L ≥ 0.55) and the best non-person region 0.1 m² (L ≈ 0.26, below θ_min = 0.4).
   // Calibrate both from labelled runs: `heed-eval calibrate candidates-at-distance crowd`
-  // fits μo = 0.38, σo = 0.24 on 6,000 simulated frames (near people show only the upper
-  // body, crowds hide each other). Those values are not the default because on the real
+  // fits μo = 0.38, σo = 0.26 on 6,000 simulated frames, on the visibility-corrected OR the
+  // likelihood uses (crowds hide each other; best F1 0.946 against 0.932 for 0.5 / 0.25). Those values are not the default because on the real
   // five-people frame they also lift a 0.1 m² fragment 4.8 m away over θ_min (L 0.48): the
   // simulator's people are cleaner than the real world. Pass them with --mu-o/--sigma-o.
   double mu_o = 0.5;
