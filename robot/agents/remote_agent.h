@@ -11,7 +11,9 @@
 //   service of the robot's ("events", …), they forward what they receive to the robot.
 // A link that is down or slow drops and counts instead of blocking an agent (the bounded
 // queue of kQueue messages per direction), like a full inbox.
-// Threading: as Agent; constructors and destructors from one thread.
+// Threading: as Agent; constructors and destructors from one thread. The link's I/O thread
+// delivers into the Facilitator until the proxy or host is destroyed: the Facilitator and the
+// agents it may deliver to must outlive it.
 #include <atomic>
 #include <cstdint>
 #include <deque>

@@ -68,12 +68,14 @@ class TestRemoteAgent : public QObject {
     const QString endpoint = test::lineValue(out, "agents");
     QVERIFY2(!endpoint.isEmpty(), (out + host.readAllStandardError()).constData());
 
+    // The agents the link delivers to are made before the proxy, so that they outlive its
+    // I/O thread (destroyed first, with the proxy).
     Facilitator here;
+    FacePerson face;
+    Collector events;
     auto proxy = RemoteAgentProxy::connect("FixatePoint", {"behaviour.fixate_point"},
                                            endpoint.toStdString(), here);
     QVERIFY2(proxy.ok(), proxy.ok() ? "" : proxy.message().c_str());
-    FacePerson face;
-    Collector events;
     SteppedRunner runner;
     for (Agent* a : {static_cast<Agent*>(&face), static_cast<Agent*>(proxy->get()),
                      static_cast<Agent*>(&events)}) {
