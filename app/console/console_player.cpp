@@ -102,13 +102,14 @@ void ConsolePlayer::index(PlaybackInfo& info) {
       else ++malformed_;
     }
   }
-  start_ = ~0ull;
-  end_ = 0;
+  // The timeline is the file's whole time range (streams the console does not show count too:
+  // t = 0 is the recording's first message, as any MCAP tool counts it).
+  start_ = reader_->startTime();
+  end_ = std::max(start_, reader_->endTime());
   for (const auto& [topic, t] : times_) {
     start_ = std::min(start_, t.front());
     end_ = std::max(end_, t.back());
   }
-  if (times_.empty()) start_ = end_ = 0;
   info.start = 0;
   info.end = toSeconds(end_ - start_);
   info.frames = frames_.size();

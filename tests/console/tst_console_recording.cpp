@@ -91,12 +91,14 @@ class TestConsoleRecording : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(look->isEnabled(), 10000);  // once the command link is up
     look->click();
     QTRY_VERIFY_WITH_TIMEOUT(window_->eventsText().contains("SkillStarted"), 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(shownFrame(*window_) >= first + 40, 30000);
+    // The robot publishes perception at its stream rate, not every frame: frame numbers have
+    // gaps, so wait for more frame numbers than the frames the checks below need.
+    QTRY_VERIFY_WITH_TIMEOUT(shownFrame(*window_) >= first + 60, 30000);
     window_->stopRecording();
     QTRY_VERIFY_WITH_TIMEOUT(window_->recordingText().startsWith("recorded"), 10000);
     QVERIFY2(window_->recordingText().contains("0 dropped"), qPrintable(window_->recordingText()));
     frames_ = recordedFrames(path_.toStdString());
-    QVERIFY2(frames_.size() >= 40, qPrintable(QString::number(frames_.size())));
+    QVERIFY2(frames_.size() >= 20, qPrintable(QString::number(frames_.size())));
     for (size_t i = 1; i < frames_.size(); ++i) QVERIFY(frames_[i].frame > frames_[i - 1].frame);
   }
 
@@ -167,7 +169,9 @@ class TestConsoleRecording : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window_->inPlayback(), 10000);
     QTRY_VERIFY_WITH_TIMEOUT(window_->eventsText().contains("cut.mcap: "), 5000);
     const auto readable = recordedFrames(cut.toStdString());
-    QVERIFY(!readable.empty() && readable.size() < frames_.size());
+    QVERIFY(readable.size() >= 2 && readable.size() < frames_.size());
+    emit window_->playbackBar()->seekRequested(readable[0].t);
+    QTRY_COMPARE_WITH_TIMEOUT(shownFrame(*window_), readable[0].frame, 5000);
     emit window_->playbackBar()->stepRequested(+1);
     QTRY_COMPARE_WITH_TIMEOUT(shownFrame(*window_), readable[1].frame, 5000);
     window_->backToLive();
