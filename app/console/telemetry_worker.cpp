@@ -5,6 +5,20 @@
 
 namespace heed::app::console {
 
+namespace {
+RecordingStatus statusOf(const net::SessionRecorder& rec, bool on, const QString& path) {
+  const auto st = rec.stats();
+  RecordingStatus s;
+  s.on = on;
+  s.path = path;
+  s.written = st.written;
+  s.dropped = st.dropped;
+  s.bytes = st.file_bytes;
+  if (st.failed) s.error = QString::fromStdString(st.last_error);
+  return s;
+}
+}  // namespace
+
 TelemetryWorker::TelemetryWorker(net::TelemetrySubscriberOptions options)
     : options_(std::move(options)) {}
 
@@ -42,13 +56,11 @@ void TelemetryWorker::startRecording(const QString& path) {
     return;
   }
   recording_path_ = path;
+  const RecordingStatus s = statusOf(*rec, true, path);
   {
     std::lock_guard lk(mu_);
     recorder_ = std::move(rec);
   }
-  RecordingStatus s;
-  s.on = true;
-  s.path = path;
   emit recording(s);
 }
 
@@ -60,12 +72,7 @@ void TelemetryWorker::stopRecording() {
   }
   if (!rec) return;
   const core::Status closed = rec->close();  // drains the queue and writes the summary
-  const auto st = rec->stats();
-  RecordingStatus s;
-  s.path = recording_path_;
-  s.written = st.written;
-  s.dropped = st.dropped;
-  s.bytes = st.file_bytes;
+  RecordingStatus s = statusOf(*rec, false, recording_path_);
   if (!closed) s.error = QString::fromStdString(closed.message());
   emit recording(s);
 }
@@ -84,15 +91,8 @@ void TelemetryWorker::take(const net::TelemetryMessage& m) {
 }
 
 void TelemetryWorker::reportRecording() {
-  const auto st = recorder_->stats();
-  RecordingStatus s;
-  s.on = true;
-  s.path = recording_path_;
-  s.written = st.written;
-  s.dropped = st.dropped;
-  s.bytes = st.file_bytes;
-  if (st.failed) s.error = QString::fromStdString(st.last_error);
-  emit recording(s);  // queued to the GUI: emitting under the lock waits on nothing
+  // Queued to the GUI: emitting under the lock waits on nothing.
+  emit recording(statusOf(*recorder_, true, recording_path_));
 }
 
 void TelemetryWorker::flush() {

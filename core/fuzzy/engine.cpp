@@ -200,7 +200,7 @@ void Engine::fuzzify(std::span<const double> inputs, Workspace& ws, FuzzyTrace* 
 }
 
 double Engine::defuzzify(size_t o, Workspace& ws, bool trace) const {
-  ws.pieces_recorded_ = false;
+  ws.scratch_.record = false;  // set below when an exact integration keeps its pieces
   const OutputVariable& out = spec_.outputs[o];
   auto& acts = ws.per_output_[o];
   for (size_t t = 0; t < out.terms.size(); ++t) {
@@ -225,7 +225,6 @@ double Engine::defuzzify(size_t o, Workspace& ws, bool trace) const {
       const bool exact = options_.exact_integration && exactCentroidApplies(acts, agg) &&
                          (type == DefuzzifierType::Centroid || type == DefuzzifierType::Bisector);
       ws.scratch_.record = trace && exact;
-      ws.pieces_recorded_ = ws.scratch_.record;
       if (exact && type == DefuzzifierType::Centroid) {
         value = exactCentroid(acts, out.minimum, out.maximum, ws.scratch_);
       } else if (exact && type == DefuzzifierType::Bisector) {
@@ -267,7 +266,7 @@ void Engine::traceOutput(size_t o, double value, const Workspace& ws, FuzzyTrace
   }
   const TermContext ctx{ws.input_value_, ws.output_value_};
   sampleAggregated(acts, out.aggregation.value_or(SNorm::Maximum), out.minimum, out.maximum,
-                   ot.aggregated, &ctx, ws.pieces_recorded_ ? &ws.scratch_ : nullptr);
+                   ot.aggregated, &ctx, ws.scratch_.record ? &ws.scratch_ : nullptr);
 }
 
 void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs, Workspace& ws,

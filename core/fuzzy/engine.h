@@ -50,7 +50,6 @@ class Workspace {
   std::vector<double> rule_firing_;    // per rule (flattened over blocks)
   std::vector<std::vector<Activation>> per_output_;  // activations of each output
   CentroidScratch scratch_;
-  bool pieces_recorded_ = false;  // the last defuzzify left the set's pieces in scratch_
 };
 
 class Engine {

@@ -231,8 +231,8 @@ void collectBreaks(std::span<const Activation> acts, double minimum, double maxi
 // Each term is linear inside (x0, x0 + len): its line from two interior samples, so a jump at
 // a vertex (Rectangle) is seen from the inside; stores the implied g_k's values at both ends.
 // False when no term is above zero there.
-[[gnu::always_inline]] inline bool impliedLines(std::span<const Activation> acts, double x0, double len,
-                  std::vector<double>& lines) {
+[[gnu::always_inline]] inline bool impliedLines(std::span<const Activation> acts, double x0,
+                                                double len, std::vector<double>& lines) {
   lines.clear();
   bool any = false;
   for (const Activation& a : acts) {
@@ -251,8 +251,9 @@ void collectBreaks(std::span<const Activation> acts, double minimum, double maxi
 }
 
 // [x0, x1] split at every crossing of two implied lines and of a line with its clip level.
-[[gnu::always_inline]] inline void collectSplits(std::span<const Activation> acts, const std::vector<double>& lines, double x0,
-                   double x1, std::vector<double>& splits) {
+[[gnu::always_inline]] inline void collectSplits(std::span<const Activation> acts,
+                                                 const std::vector<double>& lines, double x0,
+                                                 double x1, std::vector<double>& splits) {
   const size_t k = acts.size();
   splits.clear();
   splits.push_back(x0);
@@ -275,16 +276,16 @@ void collectBreaks(std::span<const Activation> acts, double minimum, double maxi
 // (The two helpers above are forced inline: called per vertex interval, a call each cost the
 // 5-rule engine ~10 % of its rate.)
 // Calls piece(xa, fa, xb, fb) for every linear piece of the aggregated set max_k g_k(x) on
-// [minimum, maximum], left to right. Returns false when nothing can be integrated.
+// [minimum, maximum], left to right; with `keep`, also stores them in s.pieces.
 template <class Piece>
-bool forEachLinearPiece(std::span<const Activation> acts, double minimum, double maximum,
-                        CentroidScratch& s, Piece&& piece) {
+void forEachLinearPiece(std::span<const Activation> acts, double minimum, double maximum,
+                        CentroidScratch& s, bool keep, Piece&& piece) {
   s.pieces.clear();
-  if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return false;
+  if (acts.empty() || !std::isfinite(minimum + maximum) || !(maximum > minimum)) return;
   collectBreaks(acts, minimum, maximum, s.breaks);
   const size_t k = acts.size();
   auto emit = [&](double xa, double fa, double xb, double fb) {
-    if (s.record) s.pieces.insert(s.pieces.end(), {xa, fa, xb, fb});
+    if (keep) s.pieces.insert(s.pieces.end(), {xa, fa, xb, fb});
     piece(xa, fa, xb, fb);
   };
   for (size_t b = 0; b + 1 < s.breaks.size(); ++b) {
@@ -315,7 +316,6 @@ bool forEachLinearPiece(std::span<const Activation> acts, double minimum, double
       fa = fb;
     }
   }
-  return true;
 }
 
 }  // namespace
@@ -323,7 +323,8 @@ bool forEachLinearPiece(std::span<const Activation> acts, double minimum, double
 double exactCentroid(std::span<const Activation> acts, double minimum, double maximum,
                      CentroidScratch& s) {
   double area = 0, moment = 0;
-  forEachLinearPiece(acts, minimum, maximum, s, [&](double xa, double fa, double xb, double fb) {
+  forEachLinearPiece(acts, minimum, maximum, s, s.record,
+                     [&](double xa, double fa, double xb, double fb) {
     const double h = xb - xa;
     area += 0.5 * (fa + fb) * h;
     moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
@@ -333,38 +334,31 @@ double exactCentroid(std::span<const Activation> acts, double minimum, double ma
 
 double exactBisector(std::span<const Activation> acts, double minimum, double maximum,
                      CentroidScratch& s) {
+  // One integration, its pieces kept: the total area, then the walk to where half of it is.
   double total = 0;
-  auto trapezoid = [](double xa, double fa, double xb, double fb) {
-    return 0.5 * (fa + fb) * (xb - xa);
-  };
-  forEachLinearPiece(acts, minimum, maximum, s, [&](double xa, double fa, double xb, double fb) {
-    total += trapezoid(xa, fa, xb, fb);
+  forEachLinearPiece(acts, minimum, maximum, s, true,
+                     [&](double xa, double fa, double xb, double fb) {
+    total += 0.5 * (fa + fb) * (xb - xa);
   });
   if (!(total > 0)) return kNaN;
   // The first x whose left area is half the total: inside the piece where the running area
   // reaches it, A(t) = fa·t + (fb − fa)·t²/(2h) = r solved in the form that stays stable as
   // the slope goes to zero.
-  double need = 0.5 * total, found = kNaN;
-  auto locate = [&](double xa, double fa, double xb, double fb) {
-    if (!std::isnan(found)) return;
-    const double a = trapezoid(xa, fa, xb, fb);
+  double need = 0.5 * total;
+  const auto& p = s.pieces;
+  for (size_t i = 0; i + 3 < p.size(); i += 4) {
+    const double xa = p[i], fa = p[i + 1], xb = p[i + 2], fb = p[i + 3];
+    const double h = xb - xa;
+    const double a = 0.5 * (fa + fb) * h;
     if (a < need) {
       need -= a;
-      return;
+      continue;
     }
-    const double h = xb - xa;
     const double root = std::sqrt(std::max(0.0, fa * fa + 2.0 * (fb - fa) * need / h));
     const double t = fa + root > 0 ? 2.0 * need / (fa + root) : 0.0;
-    found = xa + std::clamp(t, 0.0, h);
-  };
-  if (s.record) {  // the pieces are kept: walk them instead of integrating again
-    for (size_t i = 0; i + 3 < s.pieces.size(); i += 4) {
-      locate(s.pieces[i], s.pieces[i + 1], s.pieces[i + 2], s.pieces[i + 3]);
-    }
-  } else {
-    forEachLinearPiece(acts, minimum, maximum, s, locate);
+    return xa + std::clamp(t, 0.0, h);
   }
-  return std::isnan(found) ? maximum : found;
+  return maximum;
 }
 
 void sampleAggregated(std::span<const Activation> acts, SNorm aggregation, double minimum,

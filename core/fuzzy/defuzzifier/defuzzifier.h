@@ -73,8 +73,8 @@ double weightedDefuzzify(const Defuzzifier& d, std::span<const Activation> acts,
                          double maximum, const TermContext* ctx);
 
 // Scratch buffers of the exact centroid (reserved once so evaluation allocates nothing).
-// With `record` set, the exact integrations also keep the set's linear pieces (xa, fa, xb, fb
-// per piece, left to right, covering the range) for sampleAggregated.
+// With `record` set, exactCentroid also keeps the set's linear pieces (xa, fa, xb, fb per
+// piece, left to right, covering the range) for sampleAggregated; exactBisector always does.
 struct CentroidScratch {
   std::vector<double> breaks, splits, lines, pieces;
   bool record = false;
