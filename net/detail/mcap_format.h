@@ -49,7 +49,7 @@ struct Cursor {
   std::size_t pos = 0;
   bool ok = true;
   bool need(std::size_t n) {
-    if (!ok || d.size() - pos < n) { ok = false; return false; }
+    if (!ok || pos > d.size() || d.size() - pos < n) { ok = false; return false; }
     return true;
   }
   template <typename T>
