@@ -63,7 +63,8 @@ struct Cursor {
   std::uint32_t u32() { return get<std::uint32_t>(); }
   std::uint64_t u64() { return get<std::uint64_t>(); }
   std::string_view bytes(std::uint64_t n) {
-    if (n > d.size() || !need(static_cast<std::size_t>(n))) return {};
+    if (n > d.size()) ok = false;
+    if (!need(static_cast<std::size_t>(std::min<std::uint64_t>(n, d.size())))) return {};
     auto v = d.substr(pos, static_cast<std::size_t>(n));
     pos += static_cast<std::size_t>(n);
     return v;
