@@ -11,11 +11,23 @@ namespace heed::net::detail::mcap {
 
 inline constexpr char kMagic[8] = {'\x89', 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
-enum Op : std::uint8_t {
-  kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05,
-  kChunk = 0x06, kMessageIndex = 0x07, kChunkIndex = 0x08, kAttachment = 0x09,
-  kAttachmentIndex = 0x0A, kStatistics = 0x0B, kMetadata = 0x0C, kMetadataIndex = 0x0D,
-  kSummaryOffset = 0x0E, kDataEnd = 0x0F,
+// Record opcodes (the spec's table); records of other opcodes are skipped by readers.
+enum class OpCode : std::uint8_t {
+  Header = 0x01,
+  Footer = 0x02,
+  Schema = 0x03,
+  Channel = 0x04,
+  Message = 0x05,
+  Chunk = 0x06,
+  MessageIndex = 0x07,
+  ChunkIndex = 0x08,
+  Attachment = 0x09,
+  AttachmentIndex = 0x0A,
+  Statistics = 0x0B,
+  Metadata = 0x0C,
+  MetadataIndex = 0x0D,
+  SummaryOffset = 0x0E,
+  DataEnd = 0x0F,
 };
 
 inline void put8(std::string& s, std::uint8_t v) { s.push_back(static_cast<char>(v)); }
@@ -32,8 +44,8 @@ inline void putMap(std::string& s, const std::map<std::string, std::string>& m) 
   putStr(s, body);
 }
 // Starts a record: opcode + placeholder length; returns the position to patch.
-inline std::size_t beginRecord(std::string& s, std::uint8_t op) {
-  put8(s, op);
+inline std::size_t beginRecord(std::string& s, OpCode op) {
+  put8(s, static_cast<std::uint8_t>(op));
   const std::size_t at = s.size();
   put64(s, 0);
   return at;

@@ -1,39 +1,29 @@
 #include "net/mcap/mcap_reader.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <set>
 
 #include "net/detail/crc32.h"
-#include "net/detail/mcap_format.h"
 #include "net/detail/zstd_util.h"
+#include "net/mcap/byte_source.h"
+#include "net/mcap/mcap_records.h"
 
 namespace heed::net {
 
-namespace m = detail::mcap;
-
 namespace {
+namespace d = detail::mcap;
+using mcap::OpCode;
+
 constexpr std::uint64_t kMaxChunk = 1ull << 31;  // refuse chunks claiming more than 2 GiB
+constexpr std::uint64_t kMaxMetadata = 64u << 20;
+constexpr std::uint64_t kMaxHeader = 1u << 20;
 constexpr std::size_t kMaxWarnings = 1000;
+constexpr std::uint64_t kRecordHead = 1 + 8;  // opcode + length
+constexpr std::uint64_t kFooterRecord = kRecordHead + mcap::Footer::kContentLength;
 
 std::string at(std::uint64_t off) { return "offset " + std::to_string(off); }
-
-// A record's kind for messages: "chunk record", "record (opcode 42)".
-std::string recordName(std::uint8_t op) {
-  static const char* const kNames[] = {"",           "header",          "footer",
-                                       "schema",     "channel",         "message",
-                                       "chunk",      "message index",   "chunk index",
-                                       "attachment", "attachment index", "statistics",
-                                       "metadata",   "metadata index",  "summary offset",
-                                       "data end"};
-  if (op > 0 && op < std::size(kNames)) return std::string(kNames[op]) + " record";
-  return "record (opcode " + std::to_string(op) + ")";
-}
+constexpr std::uint8_t op(OpCode c) { return static_cast<std::uint8_t>(c); }
 }  // namespace
 
 struct McapReader::Impl {
@@ -49,16 +39,19 @@ struct McapReader::Impl {
     std::uint32_t offset;  // within the uncompressed records (chunks ≤ 2 GiB)
     std::uint16_t channel;
   };
+  // What a summary's Statistics record (or, without one, the chunk indexes) says.
+  struct SummaryTotals {
+    std::map<std::uint16_t, std::uint64_t> counts;
+    bool stats = false;
+  };
 
-  int fd = -1;
-  std::string memory;  // the file's bytes, when opened from memory (fd < 0)
+  std::unique_ptr<mcap::ByteSource> src;
   std::uint64_t size = 0;
   std::string library;
   bool summary = false;
   std::vector<McapChannelInfo> channel_list;
   std::map<std::uint16_t, std::size_t> channel_at;  // id → index in channel_list
-  struct Schema { std::string name, encoding, data; };
-  std::map<std::uint16_t, Schema> schemas;
+  std::map<std::uint16_t, mcap::Schema> schemas;
   std::vector<Chunk> chunks;
   std::vector<Loc> scanned;  // every message location, when the file was scanned
   std::uint64_t t0 = 0, t1 = 0, count = 0;
@@ -69,57 +62,39 @@ struct McapReader::Impl {
   long cached = -1;
   std::string cache, raw;
 
-  ~Impl() { if (fd >= 0) ::close(fd); }
-
   void warn(std::string w) {
     if (warnings.size() < kMaxWarnings) warnings.push_back(std::move(w));
   }
-
   bool readAt(std::uint64_t off, std::uint64_t n, std::string& out) {
-    if (off > size || n > size - off) return false;
-    if (fd < 0) {
-      out.assign(memory, static_cast<std::size_t>(off), static_cast<std::size_t>(n));
-      return true;
-    }
-    out.resize(static_cast<std::size_t>(n));
-    std::size_t done = 0;
-    while (done < n) {
-      const ssize_t r = ::pread(fd, out.data() + done, n - done, static_cast<off_t>(off + done));
-      if (r <= 0) { if (r < 0 && errno == EINTR) continue; return false; }
-      done += static_cast<std::size_t>(r);
-    }
-    return true;
+    return src->read(off, n, out);
   }
 
-  void addSchema(m::Cursor& c) {
-    const auto id = c.u16();
-    Schema s{std::string(c.str()), std::string(c.str()), std::string(c.str())};
-    if (c.ok && id != 0 && !schemas.count(id)) schemas[id] = std::move(s);
+  // ---- schemas, channels, metadata: the first of each id (name) wins ----
+
+  void addSchema(mcap::Schema s) {
+    if (s.id != 0 && !schemas.count(s.id)) schemas[s.id] = std::move(s);
   }
-  void addChannel(m::Cursor& c) {
+  void addChannel(mcap::Channel c) {
+    if (channel_at.count(c.id)) return;
     McapChannelInfo ch;
-    ch.id = c.u16();
-    ch.schema_id = c.u16();
-    ch.topic = c.str();
-    ch.message_encoding = c.str();
-    m::Cursor mc{c.str()};
-    while (mc.ok && mc.left() > 0) {
-      std::string k(mc.str()), v(mc.str());
-      if (mc.ok) ch.metadata[k] = v;
-    }
-    if (!c.ok || channel_at.count(ch.id)) return;
+    ch.id = c.id;
+    ch.schema_id = c.schema_id;
+    ch.topic = std::move(c.topic);
+    ch.message_encoding = std::move(c.message_encoding);
+    ch.metadata = std::move(c.metadata);
     channel_at[ch.id] = channel_list.size();
     channel_list.push_back(std::move(ch));
   }
-  void addMetadata(m::Cursor& c) {
-    const std::string name(c.str());
-    m::Cursor mc{c.str()};
-    std::map<std::string, std::string> values;
-    while (mc.ok && mc.left() > 0) {
-      std::string k(mc.str()), v(mc.str());
-      if (mc.ok) values[k] = v;
+  void addMetadata(mcap::Metadata m) { metadata[m.name] = std::move(m.metadata); }
+  // Adds a Schema, Channel or Metadata record; a malformed one is left out.
+  void addDefinition(std::uint8_t opcode, std::string_view content) {
+    if (opcode == op(OpCode::Schema)) {
+      if (auto s = mcap::parse<mcap::Schema>(content)) addSchema(std::move(*s));
+    } else if (opcode == op(OpCode::Channel)) {
+      if (auto c = mcap::parse<mcap::Channel>(content)) addChannel(std::move(*c));
+    } else if (opcode == op(OpCode::Metadata)) {
+      if (auto m = mcap::parse<mcap::Metadata>(content)) addMetadata(std::move(*m));
     }
-    if (c.ok) metadata[name] = std::move(values);
   }
   void resolveSchemas() {
     for (auto& ch : channel_list) {
@@ -130,6 +105,8 @@ struct McapReader::Impl {
       ch.schema_data = it->second.data;
     }
   }
+
+  // ---- chunks ----
 
   // Decompresses chunk i into `out` and checks its CRC. Marks it bad on failure.
   bool loadChunk(std::size_t i, std::string& out) {
@@ -142,166 +119,181 @@ struct McapReader::Impl {
     };
     if (ck.length > kMaxChunk + 1024) return fail("claims an implausible length");
     if (!readAt(ck.offset, ck.length, raw)) return fail("truncated (the file ends inside it)");
-    m::Cursor c{raw};
-    const auto op = c.u8();
-    const auto len = c.u64();
-    if (op != m::kChunk || len != ck.length - 9) return fail("is not a chunk record");
-    c.u64();
-    c.u64();
-    const auto usize = c.u64();
-    const auto crc = c.u32();
-    const std::string comp(c.str());
-    const auto rlen = c.u64();
-    const auto records = c.bytes(rlen);
-    if (!c.ok) return fail("has a truncated header");
-    if (usize > kMaxChunk) return fail("claims " + std::to_string(usize) + " uncompressed bytes");
-    if (comp == "zstd") {
-      if (auto st = detail::zstdDecompressExact(records, static_cast<std::size_t>(usize), out); !st)
-        return fail("does not decompress (" + st.message() + ")");
-    } else if (comp.empty()) {
-      if (records.size() != usize) return fail("size differs from its uncompressed size");
-      out.assign(records);
-    } else {
-      return fail("uses unsupported compression '" + comp + "'");
-    }
-    if (crc != 0 && detail::crc32(0, out.data(), out.size()) != crc) return fail("CRC mismatch");
+    d::Cursor c{raw};
+    const auto rec = mcap::readRecord(c);
+    if (!rec || rec->opcode != op(OpCode::Chunk) || rec->content.size() != ck.length - kRecordHead)
+      return fail("is not a chunk record");
+    const auto chunk = mcap::parse<mcap::Chunk>(rec->content, ck.offset);
+    if (!chunk) return fail("has a truncated header");
+    if (auto why = decompress(*chunk, out); !why.empty()) return fail(why);
     return true;
+  }
+  // The chunk's records into `out`, CRC checked; else why not.
+  static std::string decompress(const mcap::Chunk& ck, std::string& out) {
+    const auto usize = ck.uncompressed_size;
+    if (usize > kMaxChunk) return "claims " + std::to_string(usize) + " uncompressed bytes";
+    if (ck.compression == "zstd") {
+      if (auto st = detail::zstdDecompressExact(ck.records, static_cast<std::size_t>(usize), out);
+          !st)
+        return "does not decompress (" + st.message() + ")";
+    } else if (ck.compression.empty()) {
+      if (ck.records.size() != usize) return "size differs from its uncompressed size";
+      out.assign(ck.records);
+    } else {
+      return "uses unsupported compression '" + ck.compression + "'";
+    }
+    if (ck.uncompressed_crc != 0 &&
+        detail::crc32(0, out.data(), out.size()) != ck.uncompressed_crc)
+      return "CRC mismatch";
+    return {};
   }
 
   // Records inside a decompressed chunk: schemas, channels and message locations.
-  void parseChunkRecords(std::size_t i, const std::string& rec, std::vector<Loc>* out) {
-    m::Cursor c{rec};
+  void parseChunkRecords(std::size_t i, const std::string& records, std::vector<Loc>* out) {
+    d::Cursor c{records};
     while (c.left() > 0) {
       const std::size_t start = c.pos;
-      const auto op = c.u8();
-      const auto len = c.u64();
-      m::Cursor body{c.bytes(len)};
-      if (!c.ok) {
+      const auto rec = mcap::readRecord(c);
+      if (!rec) {
         warn("chunk at " + at(chunks[i].offset) + ": record at " + std::to_string(start) +
              " of its data is truncated; rest of the chunk skipped");
         return;
       }
-      if (op == m::kSchema) addSchema(body);
-      else if (op == m::kChannel) addChannel(body);
-      else if (op == m::kMessage && out) {
-        const auto ch = body.u16();
-        body.u32();
-        const auto t = body.u64();
-        if (body.ok) out->push_back({t, static_cast<std::uint32_t>(i),
-                                     static_cast<std::uint32_t>(start), ch});
+      if (rec->opcode == op(OpCode::Schema) || rec->opcode == op(OpCode::Channel)) {
+        addDefinition(rec->opcode, rec->content);
+      } else if (rec->opcode == op(OpCode::Message) && out) {
+        if (auto m = mcap::parse<mcap::Message>(rec->content))
+          out->push_back({m->log_time, static_cast<std::uint32_t>(i),
+                          static_cast<std::uint32_t>(start), m->channel_id});
       }
+    }
+  }
+
+  // ---- summary ----
+
+  // The footer, when the file ends with one (else the file is scanned).
+  std::optional<mcap::Footer> readFooter() {
+    if (size < 8 + kRecordHead + kFooterRecord + 8) return std::nullopt;
+    std::string tail;
+    if (!readAt(size - 8 - kFooterRecord, kFooterRecord + 8, tail)) return std::nullopt;
+    if (std::memcmp(tail.data() + kFooterRecord, d::kMagic, 8) != 0) return std::nullopt;
+    auto f = mcap::parseRecord<mcap::Footer>(std::string_view(tail).substr(0, kFooterRecord));
+    if (!f) return std::nullopt;
+    return *f;
+  }
+
+  // The summary section's bytes (up to the footer), CRC checked; nullopt: scan the file.
+  std::optional<std::string> readSummaryBytes(const mcap::Footer& f, std::uint64_t footer_at) {
+    const auto start = f.summary_start;
+    if (start == 0) return std::nullopt;
+    if (start < 8 || start > footer_at) {
+      warn("footer at " + at(footer_at) + ": summary offset out of range; file scanned instead");
+      return std::nullopt;
+    }
+    // The CRC covers the summary and the footer up to its own CRC field.
+    std::string s;
+    if (!readAt(start, footer_at - start + kFooterRecord - 4, s)) return std::nullopt;
+    if (f.summary_crc != 0 && detail::crc32(0, s.data(), s.size()) != f.summary_crc) {
+      warn("summary at " + at(start) + ": CRC mismatch; file scanned instead");
+      return std::nullopt;
+    }
+    s.resize(static_cast<std::size_t>(footer_at - start));
+    return s;
+  }
+
+  void addMetadataAt(const mcap::MetadataIndex& mi) {
+    std::string rec;
+    if (mi.length < kRecordHead || mi.length >= kMaxMetadata || !readAt(mi.offset, mi.length, rec))
+      return;
+    d::Cursor r{rec};
+    if (r.u8() != op(OpCode::Metadata) || r.u64() != mi.length - kRecordHead) {
+      warn("metadata at " + at(mi.offset) + ": not a metadata record; skipped");
+      return;
+    }
+    addDefinition(op(OpCode::Metadata), r.rest());
+  }
+
+  void addChunkIndex(const mcap::ChunkIndex& ci) {
+    Chunk ck;
+    ck.start = ci.message_start_time;
+    ck.end = ci.message_end_time;
+    ck.offset = ci.chunk_start_offset;
+    ck.length = ci.chunk_length;
+    ck.index_offsets = ci.message_index_offsets;
+    ck.index_length = ci.message_index_length;
+    chunks.push_back(std::move(ck));
+  }
+
+  void addSummaryRecord(const mcap::RecordView& rec, SummaryTotals& totals) {
+    switch (static_cast<OpCode>(rec.opcode)) {
+      case OpCode::Schema:
+      case OpCode::Channel:
+        addDefinition(rec.opcode, rec.content);
+        break;
+      case OpCode::ChunkIndex:
+        if (auto ci = mcap::parse<mcap::ChunkIndex>(rec.content)) addChunkIndex(*ci);
+        break;
+      case OpCode::MetadataIndex:
+        if (auto mi = mcap::parse<mcap::MetadataIndex>(rec.content)) addMetadataAt(*mi);
+        break;
+      case OpCode::Statistics:
+        if (auto st = mcap::parse<mcap::Statistics>(rec.content)) {
+          count = st->message_count;
+          t0 = st->message_start_time;
+          t1 = st->message_end_time;
+          totals.counts = st->channel_message_counts;
+          totals.stats = true;
+        }
+        break;
+      default:
+        break;
     }
   }
 
   bool readSummary() {
-    constexpr std::uint64_t kFooterRecord = 1 + 8 + 8 + 8 + 4;
-    if (size < 8 + 9 + kFooterRecord + 8) return false;
-    std::string tail;
-    if (!readAt(size - 8 - kFooterRecord, kFooterRecord + 8, tail)) return false;
-    if (std::memcmp(tail.data() + kFooterRecord, m::kMagic, 8) != 0) return false;
-    m::Cursor f{tail};
-    if (f.u8() != m::kFooter || f.u64() != 20) return false;
-    const auto summary_start = f.u64();
-    f.u64();
-    const auto crc = f.u32();
+    const auto footer = readFooter();
+    if (!footer) return false;
     const std::uint64_t footer_at = size - 8 - kFooterRecord;
-    if (summary_start == 0) return false;
-    if (summary_start < 8 || summary_start > footer_at) {
-      warn("footer at " + at(footer_at) + ": summary offset out of range; file scanned instead");
-      return false;
-    }
-    std::string s;
-    if (!readAt(summary_start, footer_at - summary_start + 1 + 8 + 16, s)) return false;
-    if (crc != 0 && detail::crc32(0, s.data(), s.size()) != crc) {
-      warn("summary at " + at(summary_start) + ": CRC mismatch; file scanned instead");
-      return false;
-    }
-    m::Cursor c{std::string_view(s).substr(0, static_cast<std::size_t>(footer_at - summary_start))};
-    std::map<std::uint16_t, std::uint64_t> counts;
-    bool stats = false;
+    const auto bytes = readSummaryBytes(*footer, footer_at);
+    if (!bytes) return false;
+    d::Cursor c{*bytes};
+    SummaryTotals totals;
     while (c.left() > 0) {
-      const auto op = c.u8();
-      const auto len = c.u64();
-      m::Cursor b{c.bytes(len)};
-      if (!c.ok) { warn("summary at " + at(summary_start) + ": truncated record"); return false; }
-      if (op == m::kSchema) addSchema(b);
-      else if (op == m::kChannel) addChannel(b);
-      else if (op == m::kChunkIndex) {
-        Chunk ck;
-        ck.start = b.u64();
-        ck.end = b.u64();
-        ck.offset = b.u64();
-        ck.length = b.u64();
-        m::Cursor io{b.str()};
-        while (io.ok && io.left() > 0) {
-          const auto ch = io.u16();
-          const auto off = io.u64();
-          if (io.ok) ck.index_offsets[ch] = off;
-        }
-        ck.index_length = b.u64();
-        if (b.ok) chunks.push_back(std::move(ck));
-      } else if (op == m::kMetadataIndex) {
-        const auto off = b.u64();
-        const auto len = b.u64();
-        std::string rec;
-        if (b.ok && len >= 9 && len < (64u << 20) && readAt(off, len, rec)) {
-          m::Cursor r{rec};
-          if (r.u8() == m::kMetadata && r.u64() == len - 9) {
-            m::Cursor body{r.rest()};
-            addMetadata(body);
-          } else {
-            warn("metadata at " + at(off) + ": not a metadata record; skipped");
-          }
-        }
-      } else if (op == m::kStatistics) {
-        count = b.u64();
-        b.u16(); b.u32(); b.u32(); b.u32(); b.u32();
-        t0 = b.u64();
-        t1 = b.u64();
-        m::Cursor mc{b.str()};
-        while (mc.ok && mc.left() > 0) {
-          const auto ch = mc.u16();
-          const auto n = mc.u64();
-          if (mc.ok) counts[ch] = n;
-        }
-        stats = b.ok;
+      const auto rec = mcap::readRecord(c, footer->summary_start);
+      if (!rec) {
+        warn("summary at " + at(footer->summary_start) + ": truncated record");
+        return false;
       }
+      addSummaryRecord(*rec, totals);
     }
     std::sort(chunks.begin(), chunks.end(),
               [](const Chunk& a, const Chunk& b) { return a.offset < b.offset; });
-    for (auto& ch : channel_list) ch.message_count = counts.count(ch.id) ? counts[ch.id] : 0;
-    if (!stats && !chunks.empty()) {
+    for (auto& ch : channel_list)
+      ch.message_count = totals.counts.count(ch.id) ? totals.counts[ch.id] : 0;
+    if (!totals.stats && !chunks.empty()) {
       t0 = chunks.front().start;
       t1 = 0;
-      for (const auto& ck : chunks) { t0 = std::min(t0, ck.start); t1 = std::max(t1, ck.end); }
+      for (const auto& ck : chunks) {
+        t0 = std::min(t0, ck.start);
+        t1 = std::max(t1, ck.end);
+      }
     }
     return true;
   }
 
-  void scan() {
-    std::uint64_t pos = 8;
+  // ---- scan (no summary) ----
+
+  // Handles the record at `pos` with content length `len`; false: reading stops here.
+  bool scanRecord(std::uint8_t opcode, std::uint64_t pos, std::uint64_t len, std::size_t& good) {
     std::string rec;
-    std::size_t good = 0;
-    while (pos < size) {
-      std::string head;
-      if (!readAt(pos, 9, head)) {
-        warn("record at " + at(pos) + " is truncated (the file ends inside its header)");
-        break;
-      }
-      m::Cursor h{head};
-      const auto op = h.u8();
-      const auto len = h.u64();
-      if (len > size - pos - 9) {
-        warn(recordName(op) + " at " + at(pos) + " claims " + std::to_string(len) +
-             " bytes, the file has " + std::to_string(size - pos - 9) +
-             " left (truncated or damaged): skipped; reading stops at the last complete chunk");
-        break;
-      }
-      if (op == m::kDataEnd || op == m::kFooter) break;
-      if (op == m::kChunk) {
+    switch (static_cast<OpCode>(opcode)) {
+      case OpCode::DataEnd:
+      case OpCode::Footer:
+        return false;
+      case OpCode::Chunk: {
         Chunk ck;
         ck.offset = pos;
-        ck.length = 9 + len;
+        ck.length = kRecordHead + len;
         chunks.push_back(ck);
         const std::size_t i = chunks.size() - 1;
         if (loadChunk(i, rec)) {
@@ -309,22 +301,43 @@ struct McapReader::Impl {
           parseChunkRecords(i, rec, &scanned);
           if (scanned.size() > before) ++good;
         }
-      } else if (op == m::kSchema || op == m::kChannel || op == m::kMetadata) {
-        if (len < kMaxChunk && readAt(pos + 9, len, rec)) {
-          m::Cursor b{rec};
-          if (op == m::kSchema) addSchema(b);
-          else if (op == m::kChannel) addChannel(b);
-          else addMetadata(b);
-        }
-      } else if (op == m::kHeader || op == m::kMessageIndex || op == m::kAttachment) {
-        // not needed to read messages
-      } else if (op == m::kMessage) {
+        return true;
+      }
+      case OpCode::Schema:
+      case OpCode::Channel:
+      case OpCode::Metadata:
+        if (len < kMaxChunk && readAt(pos + kRecordHead, len, rec)) addDefinition(opcode, rec);
+        return true;
+      case OpCode::Message:
         warn("message at " + at(pos) + " outside a chunk: not supported, skipped");
-      } else if (op == 0) {
+        return true;
+      default:
+        if (opcode != 0) return true;  // not needed to read messages
         warn("invalid record (opcode 0) at " + at(pos) + "; reading stops");
+        return false;
+    }
+  }
+
+  void scan() {
+    std::uint64_t pos = 8;
+    std::size_t good = 0;
+    while (pos < size) {
+      std::string head;
+      if (!readAt(pos, kRecordHead, head)) {
+        warn("record at " + at(pos) + " is truncated (the file ends inside its header)");
         break;
       }
-      pos += 9 + len;
+      d::Cursor h{head};
+      const auto opcode = h.u8();
+      const auto len = h.u64();
+      if (len > size - pos - kRecordHead) {
+        warn(mcap::recordName(opcode) + " at " + at(pos) + " claims " + std::to_string(len) +
+             " bytes, the file has " + std::to_string(size - pos - kRecordHead) +
+             " left (truncated or damaged): skipped; reading stops at the last complete chunk");
+        break;
+      }
+      if (!scanRecord(opcode, pos, len, good)) break;
+      pos += kRecordHead + len;
     }
     warn("no summary (the file was not closed, e.g. cut off while recording): scanned " +
          std::to_string(chunks.size()) + " chunks, " + std::to_string(good) +
@@ -339,58 +352,65 @@ struct McapReader::Impl {
         ++channel_list[it->second].message_count;
   }
 
+  // ---- selection and iteration ----
+
+  struct Selection {
+    std::set<std::uint16_t> channels;
+    std::uint64_t start = 0, end = 0;
+    bool keeps(const Loc& l) const {
+      return channels.count(l.channel) && l.time >= start && l.time <= end;
+    }
+  };
+
+  // Adds chunk i's selected messages to locs: from its message indexes, else by reading it.
+  void selectInChunk(std::size_t i, const Selection& sel) {
+    const Chunk& ck = chunks[i];
+    if (ck.end < sel.start || ck.start > sel.end || ck.bad) return;
+    bool any = false;
+    for (const auto& [ch, off] : ck.index_offsets) any = any || sel.channels.count(ch);
+    if (!any && !ck.index_offsets.empty()) return;
+    std::string buf;
+    if (ck.index_offsets.empty() || !readAt(ck.offset + ck.length, ck.index_length, buf)) {
+      // No usable message index: find the messages by reading the chunk itself.
+      std::vector<Loc> found;
+      std::string rec;
+      if (loadChunk(i, rec)) parseChunkRecords(i, rec, &found);
+      for (const auto& l : found)
+        if (sel.keeps(l)) locs.push_back(l);
+      return;
+    }
+    d::Cursor c{buf};
+    while (c.left() > 0) {
+      const auto rec = mcap::readRecord(c);
+      if (!rec) {
+        warn("message index after chunk at " + at(ck.offset) + " is truncated");
+        break;
+      }
+      if (rec->opcode != op(OpCode::MessageIndex)) continue;
+      const auto index = mcap::parse<mcap::MessageIndex>(rec->content);
+      if (!index) continue;
+      for (const auto& [t, off] : index->records) {
+        Loc l{t, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(off),
+              index->channel_id};
+        if (off < kMaxChunk && sel.keeps(l)) locs.push_back(l);
+      }
+    }
+  }
+
   void select(const McapReadOptions& o) {
-    std::set<std::uint16_t> want;
+    Selection sel{{}, o.start_time, o.end_time};
     for (const auto& ch : channel_list)
       if (o.topics.empty() ||
           std::find(o.topics.begin(), o.topics.end(), ch.topic) != o.topics.end())
-        want.insert(ch.id);
+        sel.channels.insert(ch.id);
     locs.clear();
     cursor = 0;
-    auto keep = [&](const Loc& l) {
-      return want.count(l.channel) && l.time >= o.start_time && l.time <= o.end_time;
-    };
     if (!summary) {
       for (const auto& l : scanned)
-        if (keep(l)) locs.push_back(l);
+        if (sel.keeps(l)) locs.push_back(l);
       return;
     }
-    std::string buf, rec;
-    for (std::size_t i = 0; i < chunks.size(); ++i) {
-      const Chunk& ck = chunks[i];
-      if (ck.end < o.start_time || ck.start > o.end_time || ck.bad) continue;
-      bool any = false;
-      for (const auto& [ch, off] : ck.index_offsets) any = any || want.count(ch);
-      if (!any && !ck.index_offsets.empty()) continue;
-      const std::uint64_t first = ck.offset + ck.length;
-      if (ck.index_offsets.empty() || !readAt(first, ck.index_length, buf)) {
-        // No usable message index: find the messages by reading the chunk itself.
-        std::vector<Loc> found;
-        if (loadChunk(i, rec)) parseChunkRecords(i, rec, &found);
-        for (const auto& l : found)
-          if (keep(l)) locs.push_back(l);
-        continue;
-      }
-      m::Cursor c{buf};
-      while (c.left() > 0) {
-        const auto op = c.u8();
-        const auto len = c.u64();
-        m::Cursor b{c.bytes(len)};
-        if (!c.ok) {
-          warn("message index after chunk at " + at(ck.offset) + " is truncated");
-          break;
-        }
-        if (op != m::kMessageIndex) continue;
-        const auto ch = b.u16();
-        m::Cursor e{b.str()};
-        while (e.ok && e.left() >= 16) {
-          const auto t = e.u64();
-          const auto off = e.u64();
-          Loc l{t, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(off), ch};
-          if (e.ok && off < kMaxChunk && keep(l)) locs.push_back(l);
-        }
-      }
-    }
+    for (std::size_t i = 0; i < chunks.size(); ++i) selectInChunk(i, sel);
     std::stable_sort(locs.begin(), locs.end(), [](const Loc& a, const Loc& b) {
       return a.time != b.time ? a.time < b.time
                               : (a.chunk != b.chunk ? a.chunk < b.chunk : a.offset < b.offset);
@@ -406,25 +426,34 @@ struct McapReader::Impl {
         if (!loadChunk(l.chunk, cache)) continue;
         cached = static_cast<long>(l.chunk);
       }
-      m::Cursor c{cache};
+      d::Cursor c{cache};
       c.pos = l.offset;
-      const auto op = c.u8();
-      const auto len = c.u64();
-      m::Cursor b{c.bytes(len)};
-      McapMessage msg;
-      msg.channel_id = b.u16();
-      msg.sequence = b.u32();
-      msg.log_time = b.u64();
-      msg.publish_time = b.u64();
-      msg.data = b.rest();
-      if (!c.ok || !b.ok || op != m::kMessage || msg.channel_id != l.channel) {
+      const auto rec = mcap::readRecord(c);
+      std::optional<mcap::Message> m;
+      if (rec && rec->opcode == op(OpCode::Message))
+        if (auto parsed = mcap::parse<mcap::Message>(rec->content)) m = *parsed;
+      if (!m || m->channel_id != l.channel) {
         warn("chunk at " + at(chunks[l.chunk].offset) + ": no valid message at " +
              std::to_string(l.offset) + " of its data (bad message index); skipped");
         continue;
       }
-      return msg;
+      return McapMessage{m->channel_id, m->sequence, m->log_time, m->publish_time, m->data};
     }
     return std::nullopt;
+  }
+
+  // ---- opening ----
+
+  // Header.library, when the file starts with a readable header record.
+  void readHeader() {
+    std::string head, content;
+    if (!readAt(8, kRecordHead, head)) return;
+    d::Cursor h{head};
+    const auto opcode = h.u8();
+    const auto len = h.u64();
+    if (opcode != op(OpCode::Header) || len >= kMaxHeader || !readAt(8 + kRecordHead, len, content))
+      return;
+    if (auto header = mcap::parse<mcap::Header>(content)) library = header->library;
   }
 };
 
@@ -432,13 +461,11 @@ McapReader::McapReader() : impl_(std::make_unique<Impl>()) {}
 McapReader::~McapReader() = default;
 
 core::Result<std::unique_ptr<McapReader>> McapReader::open(const std::string& path) {
+  auto src = mcap::openFileSource(path);
+  if (!src) return src.error();
   std::unique_ptr<McapReader> r(new McapReader());
-  auto& I = *r->impl_;
-  I.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (I.fd < 0) return core::makeError("cannot open " + path + ": " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(I.fd, &st) != 0) return core::makeError("cannot stat " + path);
-  I.size = static_cast<std::uint64_t>(st.st_size);
+  r->impl_->src = std::move(*src);
+  r->impl_->size = r->impl_->src->size();
   if (auto s = r->readStructure(path); !s) return s.error();
   return r;
 }
@@ -446,8 +473,8 @@ core::Result<std::unique_ptr<McapReader>> McapReader::open(const std::string& pa
 core::Result<std::unique_ptr<McapReader>> McapReader::openBytes(std::string bytes,
                                                                 const std::string& name) {
   std::unique_ptr<McapReader> r(new McapReader());
-  r->impl_->memory = std::move(bytes);
-  r->impl_->size = r->impl_->memory.size();
+  r->impl_->src = mcap::memorySource(std::move(bytes));
+  r->impl_->size = r->impl_->src->size();
   if (auto s = r->readStructure(name); !s) return s.error();
   return r;
 }
@@ -455,19 +482,9 @@ core::Result<std::unique_ptr<McapReader>> McapReader::openBytes(std::string byte
 core::Status McapReader::readStructure(const std::string& name) {
   auto& I = *impl_;
   std::string head;
-  if (!I.readAt(0, 8, head) || std::memcmp(head.data(), m::kMagic, 8) != 0)
+  if (!I.readAt(0, 8, head) || std::memcmp(head.data(), d::kMagic, 8) != 0)
     return core::makeError(name + " is not an MCAP file (magic bytes missing)");
-  std::string hrec;
-  if (I.readAt(8, 9, hrec)) {
-    m::Cursor h{hrec};
-    const auto op = h.u8();
-    const auto len = h.u64();
-    if (op == m::kHeader && len < (1u << 20) && I.readAt(17, len, hrec)) {
-      m::Cursor b{hrec};
-      b.str();
-      I.library = b.str();
-    }
-  }
+  I.readHeader();
   I.summary = I.readSummary();
   if (!I.summary) {
     I.metadata.clear();

@@ -10,12 +10,14 @@
 #include <vector>
 
 #include "net/detail/crc32.h"
-#include "net/detail/mcap_format.h"
 #include "net/detail/zstd_util.h"
+#include "net/mcap/mcap_records.h"
 
 namespace heed::net {
 
-namespace m = detail::mcap;
+namespace {
+using mcap::OpCode;
+}  // namespace
 
 core::Status McapWriterOptions::validate() const {
   if (chunk_size < 1024 || chunk_size > (1u << 30))
@@ -30,17 +32,10 @@ core::Status McapWriterOptions::validate() const {
 }
 
 struct McapWriter::Impl {
-  struct Schema { std::string name, encoding, data; };
   struct Channel {
-    std::uint16_t schema_id;
-    std::string topic, encoding;
-    std::map<std::string, std::string> metadata;
+    mcap::Channel record;
     std::uint32_t sequence = 0;
     std::uint64_t count = 0;
-  };
-  struct ChunkIndex {
-    std::uint64_t start, end, offset, length, index_length, compressed, uncompressed;
-    std::map<std::uint16_t, std::uint64_t> index_offsets;
   };
 
   McapWriterOptions o;
@@ -50,7 +45,7 @@ struct McapWriter::Impl {
   std::uint64_t committed = 0;  // end of the last record handed to the OS whole
   std::string failure;          // set by the first failed write: the file ends at `committed`
   std::uint32_t data_crc = 0;   // running CRC of the data section
-  std::vector<Schema> schemas;  // id = index + 1
+  std::vector<mcap::Schema> schemas;  // id = index + 1
   std::vector<Channel> channels;
   // open chunk
   std::string chunk;
@@ -58,9 +53,8 @@ struct McapWriter::Impl {
   bool chunk_has_messages = false;
   std::chrono::steady_clock::time_point chunk_opened;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;
-  std::vector<ChunkIndex> chunk_indexes;
-  struct MetadataIndex { std::uint64_t offset, length; std::string name; };
-  std::vector<MetadataIndex> metadata_indexes;
+  std::vector<mcap::ChunkIndex> chunk_indexes;
+  std::vector<mcap::MetadataIndex> metadata_indexes;
   std::string scratch, compressed;
   McapWriterStats stats;
   std::uint64_t t_min = ~0ull, t_max = 0;
@@ -97,25 +91,8 @@ struct McapWriter::Impl {
     return {};
   }
 
-  void schemaRecord(std::string& s, std::uint16_t id) {
-    const auto& sc = schemas[id - 1];
-    const auto at = m::beginRecord(s, m::kSchema);
-    m::put16(s, id);
-    m::putStr(s, sc.name);
-    m::putStr(s, sc.encoding);
-    m::putStr(s, sc.data);
-    m::endRecord(s, at);
-  }
-  void channelRecord(std::string& s, std::uint16_t id) {
-    const auto& c = channels[id - 1];
-    const auto at = m::beginRecord(s, m::kChannel);
-    m::put16(s, id);
-    m::put16(s, c.schema_id);
-    m::putStr(s, c.topic);
-    m::putStr(s, c.encoding);
-    m::putMap(s, c.metadata);
-    m::endRecord(s, at);
-  }
+  void schemaRecord(std::string& s, std::uint16_t id) { mcap::write(s, schemas[id - 1]); }
+  void channelRecord(std::string& s, std::uint16_t id) { mcap::write(s, channels[id - 1].record); }
 
   void openChunkIfNeeded() {
     if (!chunk.empty()) return;
@@ -130,41 +107,27 @@ struct McapWriter::Impl {
 
   core::Status flushChunk() {
     if (!chunk_has_messages) return {};
-    ChunkIndex ci{};
-    ci.start = chunk_start;
-    ci.end = chunk_end;
-    ci.offset = pos;
-    ci.uncompressed = chunk.size();
-    const std::uint32_t crc = o.chunk_crc ? detail::crc32(0, chunk.data(), chunk.size()) : 0;
-    const bool z = o.zstd_level > 0;
-    if (z) detail::zstdCompressInto(chunk, o.zstd_level, compressed);
-    const std::string& records = z ? compressed : chunk;
-    ci.compressed = records.size();
+    mcap::ChunkIndex ci;
+    ci.message_start_time = chunk_start;
+    ci.message_end_time = chunk_end;
+    ci.chunk_start_offset = pos;
+    ci.uncompressed_size = chunk.size();
+    ci.compression = o.zstd_level > 0 ? "zstd" : "";
+    if (o.zstd_level > 0) detail::zstdCompressInto(chunk, o.zstd_level, compressed);
+    mcap::Chunk ck;
+    ck.message_start_time = chunk_start;
+    ck.message_end_time = chunk_end;
+    ck.uncompressed_size = chunk.size();
+    ck.uncompressed_crc = o.chunk_crc ? detail::crc32(0, chunk.data(), chunk.size()) : 0;
+    ck.compression = ci.compression;
+    ck.records = o.zstd_level > 0 ? std::string_view(compressed) : std::string_view(chunk);
+    ci.compressed_size = ck.records.size();
     scratch.clear();
-    const auto at = m::beginRecord(scratch, m::kChunk);
-    m::put64(scratch, ci.start);
-    m::put64(scratch, ci.end);
-    m::put64(scratch, ci.uncompressed);
-    m::put32(scratch, crc);
-    m::putStr(scratch, z ? "zstd" : "");
-    m::put64(scratch, records.size());
-    const std::uint64_t len = scratch.size() - at - 8 + records.size();
-    std::memcpy(scratch.data() + at, &len, 8);
+    mcap::writeChunkHead(scratch, ck);
     if (auto st = put(scratch, true); !st) return st;
-    if (auto st = put(records, true); !st) return st;
-    ci.length = pos - ci.offset;
-    const std::uint64_t index_start = pos;
-    for (const auto& [ch, entries] : index) {
-      ci.index_offsets[ch] = pos;
-      scratch.clear();
-      const auto a = m::beginRecord(scratch, m::kMessageIndex);
-      m::put16(scratch, ch);
-      m::put32(scratch, static_cast<std::uint32_t>(entries.size() * 16));
-      for (const auto& [t, off] : entries) { m::put64(scratch, t); m::put64(scratch, off); }
-      m::endRecord(scratch, a);
-      if (auto st = put(scratch, true); !st) return st;
-    }
-    ci.index_length = pos - index_start;
+    if (auto st = put(ck.records, true); !st) return st;
+    ci.chunk_length = pos - ci.chunk_start_offset;
+    if (auto st = writeMessageIndexes(ci); !st) return st;
     chunk_indexes.push_back(std::move(ci));
     chunk.clear();
     index.clear();
@@ -174,84 +137,64 @@ struct McapWriter::Impl {
     return commit();
   }
 
+  // One MessageIndex record per channel after the chunk; their offsets go in its index.
+  core::Status writeMessageIndexes(mcap::ChunkIndex& ci) {
+    const std::uint64_t index_start = pos;
+    for (auto& [ch, entries] : index) {
+      ci.message_index_offsets[ch] = pos;
+      scratch.clear();
+      mcap::write(scratch, mcap::MessageIndex{ch, std::move(entries)});
+      if (auto st = put(scratch, true); !st) return st;
+    }
+    ci.message_index_length = pos - index_start;
+    return {};
+  }
+
+  mcap::Statistics statistics() const {
+    mcap::Statistics st;
+    st.message_count = stats.messages;
+    st.schema_count = static_cast<std::uint16_t>(schemas.size());
+    st.channel_count = static_cast<std::uint32_t>(channels.size());
+    st.metadata_count = static_cast<std::uint32_t>(metadata_indexes.size());
+    st.chunk_count = static_cast<std::uint32_t>(chunk_indexes.size());
+    st.message_start_time = stats.messages ? t_min : 0;
+    st.message_end_time = stats.messages ? t_max : 0;
+    for (std::size_t i = 0; i < channels.size(); ++i)
+      st.channel_message_counts[static_cast<std::uint16_t>(i + 1)] = channels[i].count;
+    return st;
+  }
+
+  // Summary (one group per record kind, each indexed by a SummaryOffset), footer, magic.
   core::Status writeSummary() {
     std::string s;
     const std::uint64_t summary_start = pos;
-    struct Group { std::uint8_t op; std::uint64_t start, length; };
-    std::vector<Group> groups;
-    auto group = [&](std::uint8_t op, auto&& body) {
+    std::vector<mcap::SummaryOffset> groups;
+    auto group = [&](OpCode op, auto&& body) {
       const std::uint64_t start = summary_start + s.size();
       body();
       const std::uint64_t len = summary_start + s.size() - start;
-      if (len) groups.push_back({op, start, len});
+      if (len) groups.push_back({static_cast<std::uint8_t>(op), start, len});
     };
-    group(m::kSchema, [&] {
-      for (std::size_t i = 0; i < schemas.size(); ++i)
-        schemaRecord(s, static_cast<std::uint16_t>(i + 1));
+    group(OpCode::Schema, [&] {
+      for (const auto& sc : schemas) mcap::write(s, sc);
     });
-    group(m::kChannel, [&] {
-      for (std::size_t i = 0; i < channels.size(); ++i)
-        channelRecord(s, static_cast<std::uint16_t>(i + 1));
+    group(OpCode::Channel, [&] {
+      for (const auto& ch : channels) mcap::write(s, ch.record);
     });
-    group(m::kStatistics, [&] {
-      const auto at = m::beginRecord(s, m::kStatistics);
-      m::put64(s, stats.messages);
-      m::put16(s, static_cast<std::uint16_t>(schemas.size()));
-      m::put32(s, static_cast<std::uint32_t>(channels.size()));
-      m::put32(s, 0);
-      m::put32(s, static_cast<std::uint32_t>(metadata_indexes.size()));
-      m::put32(s, static_cast<std::uint32_t>(chunk_indexes.size()));
-      m::put64(s, stats.messages ? t_min : 0);
-      m::put64(s, stats.messages ? t_max : 0);
-      std::string counts;
-      for (std::size_t i = 0; i < channels.size(); ++i) {
-        m::put16(counts, static_cast<std::uint16_t>(i + 1));
-        m::put64(counts, channels[i].count);
-      }
-      m::putStr(s, counts);
-      m::endRecord(s, at);
+    group(OpCode::Statistics, [&] { mcap::write(s, statistics()); });
+    group(OpCode::ChunkIndex, [&] {
+      for (const auto& ci : chunk_indexes) mcap::write(s, ci);
     });
-    group(m::kChunkIndex, [&] {
-      for (const auto& ci : chunk_indexes) {
-        const auto at = m::beginRecord(s, m::kChunkIndex);
-        m::put64(s, ci.start);
-        m::put64(s, ci.end);
-        m::put64(s, ci.offset);
-        m::put64(s, ci.length);
-        std::string offs;
-        for (const auto& [ch, off] : ci.index_offsets) { m::put16(offs, ch); m::put64(offs, off); }
-        m::putStr(s, offs);
-        m::put64(s, ci.index_length);
-        m::putStr(s, o.zstd_level > 0 ? "zstd" : "");
-        m::put64(s, ci.compressed);
-        m::put64(s, ci.uncompressed);
-        m::endRecord(s, at);
-      }
-    });
-    group(m::kMetadataIndex, [&] {
-      for (const auto& mi : metadata_indexes) {
-        const auto at = m::beginRecord(s, m::kMetadataIndex);
-        m::put64(s, mi.offset);
-        m::put64(s, mi.length);
-        m::putStr(s, mi.name);
-        m::endRecord(s, at);
-      }
+    group(OpCode::MetadataIndex, [&] {
+      for (const auto& mi : metadata_indexes) mcap::write(s, mi);
     });
     const std::uint64_t offsets_start = summary_start + s.size();
-    for (const auto& g : groups) {
-      const auto at = m::beginRecord(s, m::kSummaryOffset);
-      m::put8(s, g.op);
-      m::put64(s, g.start);
-      m::put64(s, g.length);
-      m::endRecord(s, at);
-    }
-    m::put8(s, m::kFooter);
-    m::put64(s, 8 + 8 + 4);  // the footer's length is fixed; the CRC below covers it
-    m::put64(s, summary_start);
-    m::put64(s, offsets_start);
-    const std::uint32_t crc = detail::crc32(0, s.data(), s.size());
-    m::put32(s, crc);
-    s.append(m::kMagic, 8);
+    for (const auto& g : groups) mcap::write(s, g);
+    // The footer's CRC covers the summary and the footer up to the CRC itself.
+    mcap::write(s, mcap::Footer{summary_start, offsets_start, 0});
+    const std::uint32_t crc = detail::crc32(0, s.data(), s.size() - 4);
+    std::memcpy(s.data() + s.size() - 4, &crc, 4);
+    s.append(detail::mcap::kMagic, 8);
     return put(s, false);
   }
 };
@@ -268,11 +211,8 @@ core::Result<std::unique_ptr<McapWriter>> McapWriter::open(const std::string& pa
   std::unique_ptr<McapWriter> w(new McapWriter());
   w->impl_->o = options;
   w->impl_->f = f;
-  std::string h(m::kMagic, 8);
-  const auto at = m::beginRecord(h, m::kHeader);
-  m::putStr(h, options.profile);
-  m::putStr(h, options.library);
-  m::endRecord(h, at);
+  std::string h(detail::mcap::kMagic, 8);
+  mcap::write(h, mcap::Header{options.profile, options.library});
   if (auto st = w->impl_->put(h, true); !st) return st.error();
   if (auto st = w->impl_->commit(); !st) return st.error();
   return w;
@@ -284,8 +224,8 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s[i].name == name && s[i].encoding == encoding && s[i].data == data)
       return static_cast<std::uint16_t>(i + 1);
-  s.push_back({name, encoding, std::string(data)});
-  const auto id = static_cast<std::uint16_t>(s.size());
+  const auto id = static_cast<std::uint16_t>(s.size() + 1);
+  s.push_back({id, name, encoding, std::string(data)});
   if (!impl_->chunk.empty()) impl_->schemaRecord(impl_->chunk, id);
   return id;
 }
@@ -293,8 +233,8 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
 std::uint16_t McapWriter::addChannel(std::uint16_t schema_id, const std::string& topic,
                                      const std::string& message_encoding,
                                      const std::map<std::string, std::string>& metadata) {
-  impl_->channels.push_back({schema_id, topic, message_encoding, metadata});
-  const auto id = static_cast<std::uint16_t>(impl_->channels.size());
+  const auto id = static_cast<std::uint16_t>(impl_->channels.size() + 1);
+  impl_->channels.push_back({mcap::Channel{id, schema_id, topic, message_encoding, metadata}});
   if (!impl_->chunk.empty()) impl_->channelRecord(impl_->chunk, id);
   return id;
 }
@@ -311,14 +251,8 @@ core::Status McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time,
   auto& ch = I.channels[channel_id - 1];
   if (!sequence) sequence = ++ch.sequence;
   const std::uint64_t offset = I.chunk.size();
-  std::string& c = I.chunk;
-  m::put8(c, m::kMessage);
-  m::put64(c, 2 + 4 + 8 + 8 + data.size());
-  m::put16(c, channel_id);
-  m::put32(c, sequence);
-  m::put64(c, log_time);
-  m::put64(c, publish_time ? publish_time : log_time);
-  c.append(data);
+  mcap::write(I.chunk, mcap::Message{channel_id, sequence, log_time,
+                                     publish_time ? publish_time : log_time, data});
   I.index[channel_id].push_back({log_time, offset});
   if (!I.chunk_has_messages) { I.chunk_start = I.chunk_end = log_time; }
   I.chunk_start = std::min(I.chunk_start, log_time);
@@ -339,10 +273,7 @@ core::Status McapWriter::writeMetadata(const std::string& name,
   if (I.closed) return core::makeError("MCAP writer is closed");
   if (auto st = I.flushChunk(); !st) return st;  // metadata may not sit inside a chunk
   std::string rec;
-  const auto at = m::beginRecord(rec, m::kMetadata);
-  m::putStr(rec, name);
-  m::putMap(rec, values);
-  m::endRecord(rec, at);
+  mcap::write(rec, mcap::Metadata{name, values});
   const std::uint64_t offset = I.pos;
   if (auto st = I.put(rec, true); !st) return st;
   I.metadata_indexes.push_back({offset, rec.size(), name});
@@ -375,15 +306,14 @@ core::Status McapWriter::close() {
   core::Status st = I.flushChunk();
   if (st) {
     std::string de;
-    const auto at = m::beginRecord(de, m::kDataEnd);
     // The CRC covers everything before the DataEnd record.
-    m::put32(de, I.data_crc);
-    m::endRecord(de, at);
+    mcap::write(de, mcap::DataEnd{I.data_crc});
     st = I.put(de, false);
   }
   if (st) st = I.writeSummary();
   if (st && std::fflush(I.f) != 0) st = I.fail("close");
-  if (std::fclose(I.f) != 0 && st) st = core::makeError("MCAP close failed: " + std::string(std::strerror(errno)));
+  if (std::fclose(I.f) != 0 && st)
+    st = core::makeError("MCAP close failed: " + std::string(std::strerror(errno)));
   I.f = nullptr;
   return st;
 }

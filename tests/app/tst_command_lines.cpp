@@ -83,11 +83,11 @@ class TestCommandLines : public QObject {
     {
       std::string s(heed::net::detail::mcap::kMagic, 8);
       namespace m = heed::net::detail::mcap;
-      auto at = m::beginRecord(s, m::kHeader);
+      auto at = m::beginRecord(s, m::OpCode::Header);
       m::putStr(s, "");
       m::putStr(s, "heed");
       m::endRecord(s, at);
-      m::put8(s, m::kChunk);
+      m::put8(s, static_cast<std::uint8_t>(m::OpCode::Chunk));
       m::put64(s, 1ull << 40);
       s += std::string(64, '\0');
       QFile f(path);

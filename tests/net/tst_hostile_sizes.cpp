@@ -24,7 +24,7 @@ constexpr std::uint64_t kTiB = 1ull << 40;
 // The start of an MCAP file: magic and Header record.
 std::string mcapStart() {
   std::string s(m::kMagic, 8);
-  const auto at = m::beginRecord(s, m::kHeader);
+  const auto at = m::beginRecord(s, m::OpCode::Header);
   m::putStr(s, "");
   m::putStr(s, "hostile");
   m::endRecord(s, at);
@@ -35,7 +35,7 @@ std::string mcapStart() {
 std::string chunk(std::uint64_t uncompressed, const std::string& compression,
                   const std::string& records, std::uint64_t claimed_length = 0) {
   std::string s;
-  const auto at = m::beginRecord(s, m::kChunk);
+  const auto at = m::beginRecord(s, m::OpCode::Chunk);
   m::put64(s, 0);
   m::put64(s, 1000);
   m::put64(s, uncompressed);
