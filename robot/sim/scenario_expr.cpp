@@ -3,23 +3,30 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace heed::robot::sim {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
+// Bounds on what one value may ask of the parser: parentheses and powers nest at most
+// kMaxNesting deep (each level is a few stack frames), and the params it refers to are
+// expanded at most kMaxExpansions times in all (a param naming another ten times, eight
+// deep, would otherwise be evaluated 10^8 times).
+constexpr int kMaxNesting = 64;
+constexpr int kMaxExpansions = 10000;
 
 class Parser {
  public:
   Parser(const std::string& s, const std::map<std::string, std::string>& params,
-         std::mt19937_64& rng, int depth)
-      : s_(s), params_(params), rng_(rng), depth_(depth) {}
+         std::mt19937_64& rng, int depth, int& expansions)
+      : s_(s), params_(params), rng_(rng), depth_(depth), expansions_(expansions) {}
 
   core::Result<double> parse() {
     double v = expr();
     skipSpace();
-    if (error_.empty() && pos_ != s_.size()) fail("unexpected '" + s_.substr(pos_) + "'");
+    if (error_.empty() && pos_ != s_.size()) fail("unexpected '" + s_.substr(pos_, 40) + "'");
     if (!error_.empty()) return core::makeError(error_);
     if (!std::isfinite(v)) return core::makeError("'" + s_ + "' is not a finite number");
     return v;
@@ -27,7 +34,10 @@ class Parser {
 
  private:
   void fail(const std::string& m) {
-    if (error_.empty()) error_ = "bad number '" + s_ + "': " + m;
+    if (!error_.empty()) return;
+    // A long value is quoted by its start: the message names it, it does not repeat it.
+    const std::string shown = s_.size() <= 80 ? s_ : s_.substr(0, 60) + "... (" + std::to_string(s_.size()) + " characters)";
+    error_ = "bad number '" + shown + "': " + m;
   }
   void skipSpace() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
@@ -59,14 +69,24 @@ class Parser {
     return v;
   }
   double power() {
-    double b = unary();
-    if (eat('^')) return std::pow(b, power());
-    return b;
+    if (nesting_ >= kMaxNesting) {
+      fail("nests deeper than " + std::to_string(kMaxNesting) + " levels");
+      return 0;
+    }
+    ++nesting_;
+    const double b = unary();
+    const double v = eat('^') ? std::pow(b, power()) : b;
+    --nesting_;
+    return v;
   }
-  double unary() {
-    if (eat('-')) return -unary();
-    if (eat('+')) return unary();
-    return primary();
+  double unary() {  // a run of signs, read in a loop (no recursion per sign)
+    bool negative = false;
+    for (;;) {
+      if (eat('-')) negative = !negative;
+      else if (!eat('+')) break;
+    }
+    const double v = primary();
+    return negative ? -v : v;
   }
   double primary() {
     skipSpace();
@@ -92,11 +112,15 @@ class Parser {
         ++pos_;
       const std::string id = s_.substr(start, pos_ - start);
       if (eat('(')) return call(id);
-      if (id == "pi") return 3.14159265358979323846;
+      if (id == "pi") return std::numbers::pi;
       auto it = params_.find(id);
       if (it == params_.end()) { fail("unknown name '" + id + "' (not a declared param)"); return 0; }
       if (depth_ > 8) { fail("params refer to each other too deeply"); return 0; }
-      Parser inner(it->second, params_, rng_, depth_ + 1);
+      if (++expansions_ > kMaxExpansions) {
+        fail("params expand to more than " + std::to_string(kMaxExpansions) + " references");
+        return 0;
+      }
+      Parser inner(it->second, params_, rng_, depth_ + 1, expansions_);
       auto r = inner.parse();
       if (!r) { fail("param '" + id + "': " + r.message()); return 0; }
       return *r;
@@ -130,6 +154,10 @@ class Parser {
     if (f == "max") return need(2) ? std::max(a[0], a[1]) : 0;
     if (f == "rand") {
       if (!need(2)) return 0;
+      if (!(a[0] <= a[1]) || !std::isfinite(a[1] - a[0])) {
+        fail("rand(a, b) needs finite a <= b");
+        return 0;
+      }
       std::uniform_real_distribution<double> u(a[0], a[1]);
       return u(rng_);
     }
@@ -141,6 +169,8 @@ class Parser {
   const std::map<std::string, std::string>& params_;
   std::mt19937_64& rng_;
   int depth_;
+  int& expansions_;  // shared by the parsers of one value
+  int nesting_ = 0;
   size_t pos_ = 0;
   std::string error_;
 };
@@ -150,7 +180,8 @@ class Parser {
 core::Result<double> evalExpression(const std::string& text,
                                     const std::map<std::string, std::string>& params,
                                     std::mt19937_64& rng) {
-  Parser p(text, params, rng, 0);
+  int expansions = 0;
+  Parser p(text, params, rng, 0, expansions);
   return p.parse();
 }
 

@@ -1,6 +1,7 @@
 // Hostile sizes in scenario files (issue 13): sweeps that multiply to more runs than any
 // evaluation makes, a camera of 100000 x 100000 pixels, a scenario file of 1 TiB and an
-// include of an endless file are refused before anything that size is built, with the claim
+// include of an endless file, a value nested 100000 parentheses deep and params that expand
+// to 10^8 references are refused before anything that size is built, with the claim
 // in the message; the process's peak resident memory is watched while each is read.
 #include <QtTest>
 
@@ -25,10 +26,26 @@ std::string hugeSweeps() {
   std::string s;
   for (int p = 0; p < 8; ++p) {
     s += "param p" + std::to_string(p) + " 0\nsweep p" + std::to_string(p);
-    for (int v = 0; v < 10; ++v) s += " " + std::to_string(v);
+    for (int v = 0; v < 10; ++v) s.append(" ").append(std::to_string(v));
     s += "\n";
   }
   return s;
+}
+// A value nested 100000 parentheses deep (each level is a few stack frames of the parser).
+std::string deepParentheses() {
+  return "person P1 x=" + std::string(100000, '(') + "1" + std::string(100000, ')') +
+         " y=1 face=astronaut_face.png\n";
+}
+// Params that name the one before ten times, eight deep: 10^8 references to expand.
+std::string explodingParams() {
+  std::string s = "param a0 1\n";
+  for (int p = 1; p <= 8; ++p) {
+    const std::string prev = std::string("a") + std::to_string(p - 1);
+    s.append("param a").append(std::to_string(p)).append(" ").append(prev);
+    for (int k = 1; k < 10; ++k) s.append("+").append(prev);
+    s += "\n";
+  }
+  return s + "person P1 x=a8 y=1 face=astronaut_face.png\n";
 }
 }  // namespace
 
@@ -43,6 +60,12 @@ class TestScenarioHostileSizes : public QObject {
     QTest::addColumn<QString>("reported");
     QTest::newRow("sweeps of 1e8 runs") << QString::fromStdString(scenario(hugeSweeps()))
                                         << qint64(0) << "ask for 1e+08 runs";
+    QTest::newRow("parentheses 100000 deep")
+        << QString::fromStdString(scenario(deepParentheses())) << qint64(0)
+        << "nests deeper than 64 levels";
+    QTest::newRow("params expanding 1e8 times")
+        << QString::fromStdString(scenario(explodingParams())) << qint64(0)
+        << "expand to more than 10000 references";
     QTest::newRow("camera 100000 x 100000")
         << QString::fromStdString(scenario("camera width=100000 height=100000\n")) << qint64(0)
         << "100000x100000";
