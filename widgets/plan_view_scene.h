@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/geometry/frames.h"
-#include "core/maps/person_candidate.h"
+#include "core/candidates/person_candidate.h"
 #include "core/tracking/track.h"
 
 namespace heed::widgets {

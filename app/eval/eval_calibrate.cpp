@@ -19,7 +19,7 @@
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/eval/experiments/experiments.h"
-#include "core/maps/candidate_detector.h"
+#include "core/candidates/candidate_detector.h"
 #include "core/maps/likelihood_map.h"
 #include "core/maps/region_ops.h"
 #include "core/attention/skin_model.h"

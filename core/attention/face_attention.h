@@ -15,7 +15,7 @@
 #include "core/attention/skin_model.h"
 #include "core/common/result.h"
 #include "core/geometry/camera_model.h"
-#include "core/maps/person_candidate.h"
+#include "core/candidates/person_candidate.h"
 #include "core/tracking/track.h"
 
 namespace heed::core {

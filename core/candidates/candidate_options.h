@@ -12,14 +12,14 @@ struct CandidateOptions {
   LikelihoodOptions likelihood;
   double theta_min = 0.4;      // θ_min: stop when the best remaining L is below
   int max_candidates = 32;     // hard cap per frame (≤ 250)
-  // Head peaks: how people closer than ζ_R are told apart (rule in candidate_detector.cpp).
+  // Head peaks: how people closer than ζ_R are told apart (rule in head_peaks.cpp).
   bool separate_heads = true;
   double head_peak_radius = 0.15;     // m
   double min_head_height = 1.1;       // m, lower maxima are not heads
   double max_head_height = 2.25;      // m, keep below PlanViewOptions::h_max (cut-off tops)
   double saddle_drop = 0.15;          // m, a second head stands this much above the saddle
   double min_head_separation = 0.25;  // m, two heads are never closer (head width ~0.2 m)
-  // A head is solid (rule in candidate_detector.cpp): the cells within head_peak_radius
+  // A head is solid (rule in head_peaks.cpp): the cells within head_peak_radius
   // of a maximum that reach within saddle_drop of it hold at least this much O.
   double min_head_occupancy = 0.008;  // m²
   int refine_iterations = 3;          // O-weighted centroid re-centring steps

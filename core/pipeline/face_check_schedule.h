@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/common/result.h"
-#include "core/maps/person_candidate.h"
+#include "core/candidates/person_candidate.h"
 #include "core/tracking/track.h"
 
 namespace heed::core {

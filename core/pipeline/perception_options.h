@@ -9,7 +9,7 @@
 #include "core/geometry/frames.h"
 #include "core/interest/interest_estimator.h"
 #include "core/pipeline/face_check_schedule.h"
-#include "core/maps/candidate_options.h"
+#include "core/candidates/candidate_options.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/stereo/stereo_options.h"
 #include "core/tracking/multi_person_tracker.h"

@@ -16,7 +16,7 @@
 #include "core/common/sensor_frame.h"
 #include "core/faces/face_verifier.h"
 #include "core/interest/interest_estimator.h"
-#include "core/maps/candidate_detector.h"
+#include "core/candidates/candidate_detector.h"
 #include "core/maps/plan_view_builder.h"
 #include "core/pipeline/perception_options.h"
 #include "core/pipeline/perception_result.h"

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/interest/interest_report.h"
-#include "core/maps/person_candidate.h"
+#include "core/candidates/person_candidate.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/tracking/track.h"
 

@@ -27,7 +27,7 @@
 #include <Eigen/Core>
 
 #include "core/common/result.h"
-#include "core/maps/person_candidate.h"
+#include "core/candidates/person_candidate.h"
 #include "core/tracking/hungarian.h"
 #include "core/tracking/kalman_filter.h"
 #include "core/tracking/track.h"
@@ -125,8 +125,21 @@ class MultiPersonTracker {
   void reassociate(const std::vector<PersonCandidate>& candidates, double now);
   bool isDuplicate(const PersonCandidate& c) const;
   void reidentify(const std::vector<PersonCandidate>& candidates, double now);
+  // One frame, in passes: clock, predict, associate (paper's gate, then the second pass),
+  // correct, drop, birth / re-identify, report.
   void run(double stamp, const std::vector<PersonCandidate>& candidates,
            std::vector<TrackEvent>& events, const Eigen::Vector3d* pose);
+  double advanceClock(double stamp);  // dt of this frame
+  void predictAll(double dt);
+  void associate(const std::vector<PersonCandidate>& candidates, double now);
+  void correctMatched(const std::vector<PersonCandidate>& candidates, double now,
+                      std::vector<TrackEvent>& events);
+  void dropStale(double now, std::vector<TrackEvent>& events);
+  void startTracks(const std::vector<PersonCandidate>& candidates, double now,
+                   std::vector<TrackEvent>& events);
+  Track birth(const PersonCandidate& cand, size_t c, double now);
+  void report(double now, const Eigen::Vector3d* pose, std::vector<TrackEvent>& events);
+  static void adopt(Track& tr, const PersonCandidate& cand, int c, double now);
 
   TrackerOptions options_;
   KalmanFilter kf_;

@@ -6,9 +6,10 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/geometry/frames.h"
-#include "core/maps/candidate_detector.h"
+#include "core/candidates/candidate_detector.h"
 #include "core/maps/plan_view_builder.h"
 #include "perception_scene.h"
 
@@ -179,7 +180,7 @@ class TestCandidates : public QObject {
     QFETCH(double, x);
     QFETCH(double, y);
     QFETCH(double, height);
-    const double tilt = std::min(20.0 * M_PI / 180, std::atan2(0.35, std::hypot(x, y)));
+    const double tilt = std::min(20.0 * std::numbers::pi / 180, std::atan2(0.35, std::hypot(x, y)));
     const Run r = detect(heed::test::person(x, y, height, {60, 60, 200}), {}, 1.0, tilt, 320);
     QCOMPARE(r.candidates.size(), size_t(1));
     QVERIFY((r.candidates[0].base - Eigen::Vector2d(x, y)).norm() < 0.1);
