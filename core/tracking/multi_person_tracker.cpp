@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include "core/geometry/frames.h"
+
 namespace heed::core {
 
 namespace {
@@ -217,44 +219,61 @@ bool MultiPersonTracker::isPerson(const Track& t) const {
   return t.face_seen || !options_.require_face;
 }
 
-void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& candidates,
-                             std::vector<TrackEvent>& events, const Eigen::Vector3d* pose) {
-  events.clear();
+// A track takes what this frame's candidate says about the person.
+void MultiPersonTracker::adopt(Track& tr, const PersonCandidate& cand, int c, double now) {
+  tr.matched = true;
+  tr.candidate_index = c;
+  tr.last_seen = now;
+  tr.last_position = cand.odom;
+  tr.height = cand.height_region;
+  tr.bbox = cand.bbox;
+  tr.head_roi = cand.head_roi;
+  tr.base = cand.base;
+}
+
+// The frame's time: a stamp that is not finite or goes backwards gives dt = 0.
+double MultiPersonTracker::advanceClock(double stamp) {
   double dt = 0;
   if (std::isfinite(stamp)) {
     if (has_stamp_ && stamp > last_stamp_) dt = stamp - last_stamp_;
     if (!has_stamp_ || stamp > last_stamp_) last_stamp_ = stamp;
     has_stamp_ = true;
   }
-  const double now = last_stamp_;
+  return dt;
+}
 
-  // 1. Predict every track with the real dt.
-  const size_t nt = tracks_.size(), nc = candidates.size();
-  predicted_.resize(nt);
-  for (size_t t = 0; t < nt; ++t) {
+// 1. Predict every track with the real dt.
+void MultiPersonTracker::predictAll(double dt) {
+  predicted_.resize(tracks_.size());
+  for (size_t t = 0; t < tracks_.size(); ++t) {
     kf_.predict(tracks_[t].x, tracks_[t].P, dt);
     predicted_[t] = tracks_[t].x.head<2>();
   }
+}
 
-  // 2. Cost −log S over the valid pairs (S > θv), forbidden otherwise.
+// 2. Cost −log S over the valid pairs (S > θv), forbidden otherwise; then the second pass.
+void MultiPersonTracker::associate(const std::vector<PersonCandidate>& candidates, double now) {
+  const size_t nt = tracks_.size(), nc = candidates.size();
   cand_used_.assign(nc, 0);
   row_to_col_.assign(nt, -1);
-  if (nt > 0 && nc > 0) {
-    auto cost = reusedMatrix(cost_, Eigen::Index(nt), Eigen::Index(nc));
-    const double inf = std::numeric_limits<double>::infinity();
-    for (size_t t = 0; t < nt; ++t)
-      for (size_t c = 0; c < nc; ++c) {
-        const double s = likelihood(tracks_[t], candidates[c]);
-        cost(Eigen::Index(t), Eigen::Index(c)) = s > options_.gate ? -std::log(s) : inf;
-      }
-    solver_.solve(cost, row_to_col_);
-    for (size_t t = 0; t < nt; ++t)
-      if (row_to_col_[t] >= 0) cand_used_[size_t(row_to_col_[t])] = 1;
-    reassociate(candidates, now);
-  }
+  if (nt == 0 || nc == 0) return;
+  auto cost = reusedMatrix(cost_, Eigen::Index(nt), Eigen::Index(nc));
+  const double inf = std::numeric_limits<double>::infinity();
+  for (size_t t = 0; t < nt; ++t)
+    for (size_t c = 0; c < nc; ++c) {
+      const double s = likelihood(tracks_[t], candidates[c]);
+      cost(Eigen::Index(t), Eigen::Index(c)) = s > options_.gate ? -std::log(s) : inf;
+    }
+  solver_.solve(cost, row_to_col_);
+  for (size_t t = 0; t < nt; ++t)
+    if (row_to_col_[t] >= 0) cand_used_[size_t(row_to_col_[t])] = 1;
+  reassociate(candidates, now);
+}
 
-  // 3. Correct matched tracks, predict the others.
-  for (size_t t = 0; t < nt; ++t) {
+// 3. Correct matched tracks; the others are lost for this frame (their prediction stands).
+void MultiPersonTracker::correctMatched(const std::vector<PersonCandidate>& candidates, double now,
+                                        std::vector<TrackEvent>& events) {
+  for (size_t t = 0; t < tracks_.size(); ++t) {
     Track& tr = tracks_[t];
     const int c = row_to_col_[t];
     tr.face_this_frame = false;
@@ -267,14 +286,7 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
     const PersonCandidate& cand = candidates[size_t(c)];
     kf_.update(tr.x, tr.P, cand.odom);
     if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
-    tr.matched = true;
-    tr.candidate_index = c;
-    tr.last_seen = now;
-    tr.last_position = cand.odom;
-    tr.height = cand.height_region;
-    tr.bbox = cand.bbox;
-    tr.head_roi = cand.head_roi;
-    tr.base = cand.base;
+    adopt(tr, cand, c, now);
     const bool was_person = isPerson(tr);
     if (cand.face) {
       tr.face_this_frame = true;
@@ -285,10 +297,13 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
       events.push_back({TrackEventType::PersonDetected, tr.id, now, tr.x.head<2>(), predicted_[t],
                         tr.sigma(), true});
   }
+}
 
-  // 4. Drop tracks unseen too long or too uncertain (PersonLost for persons).
+// 4. Drop tracks unseen too long or too uncertain (PersonLost for persons); what has a colour
+// is remembered for re-identification.
+void MultiPersonTracker::dropStale(double now, std::vector<TrackEvent>& events) {
   size_t keep = 0;
-  for (size_t t = 0; t < nt; ++t) {
+  for (size_t t = 0; t < tracks_.size(); ++t) {
     Track& tr = tracks_[t];
     const bool drop = !tr.matched && (now - tr.last_seen > options_.drop_after ||
                                       tr.sigma() > options_.max_sigma || !tr.x.allFinite());
@@ -311,9 +326,35 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
   }
   tracks_.resize(keep);
   predicted_.resize(keep);
+}
 
-  // 5. Unmatched candidates start tracks (not a second blob of a tracked person): tentative,
-  // confirmed at once with a face, or the id of a dropped track they are re-identified as.
+// A new track from candidate c: a fresh id, or the remembered person birth_id_[c] names.
+Track MultiPersonTracker::birth(const PersonCandidate& cand, size_t c, double now) {
+  Track tr;
+  tr.id = birth_id_[c] > 0 ? memory_[size_t(birth_id_[c] - 1)].id : next_id_++;
+  kf_.init(tr.x, tr.P, cand.odom, options_.initial_velocity_sigma);
+  tr.color.bins = takeBins(cand.color.bins);
+  tr.face_seen = cand.face;
+  tr.first_seen = now;
+  if (birth_id_[c] > 0) {  // re-identified: the remembered person again
+    const Remembered& m = memory_[size_t(birth_id_[c] - 1)];
+    forget_[size_t(birth_id_[c] - 1)] = 1;
+    tr.color.bins.assign(m.color.bins.begin(), m.color.bins.end());
+    if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
+    tr.face_seen = tr.face_seen || m.face_seen;
+    tr.first_seen = m.first_seen;
+  }
+  adopt(tr, cand, int(c), now);
+  tr.face_this_frame = cand.face;
+  tr.state = isPerson(tr) ? TrackState::Confirmed : TrackState::Tentative;
+  return tr;
+}
+
+// 5. Unmatched candidates start tracks (not a second blob of a tracked person): tentative,
+// confirmed at once with a face, or the id of a dropped track they are re-identified as.
+void MultiPersonTracker::startTracks(const std::vector<PersonCandidate>& candidates, double now,
+                                     std::vector<TrackEvent>& events) {
+  const size_t nc = candidates.size();
   birth_id_.assign(nc, -1);
   for (size_t c = 0; c < nc; ++c)
     if (!cand_used_[c] && finiteVec(candidates[c].odom) && !isDuplicate(candidates[c])) birth_id_[c] = 0;
@@ -322,30 +363,7 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
   for (size_t c = 0; c < nc; ++c) {
     if (birth_id_[c] < 0) continue;
     const PersonCandidate& cand = candidates[c];
-    Track tr;
-    tr.id = birth_id_[c] > 0 ? memory_[size_t(birth_id_[c] - 1)].id : next_id_++;
-    kf_.init(tr.x, tr.P, cand.odom, options_.initial_velocity_sigma);
-    tr.color.bins = takeBins(cand.color.bins);
-    tr.face_seen = cand.face;
-    tr.first_seen = now;
-    if (birth_id_[c] > 0) {  // re-identified: the remembered person again
-      const Remembered& m = memory_[size_t(birth_id_[c] - 1)];
-      forget_[size_t(birth_id_[c] - 1)] = 1;
-      tr.color.bins.assign(m.color.bins.begin(), m.color.bins.end());
-      if (!cand.color.empty()) blendColorModel(tr.color, cand.color, options_.color_update);
-      tr.face_seen = tr.face_seen || m.face_seen;
-      tr.first_seen = m.first_seen;
-    }
-    tr.matched = true;
-    tr.face_this_frame = cand.face;
-    tr.state = isPerson(tr) ? TrackState::Confirmed : TrackState::Tentative;
-    tr.last_seen = now;
-    tr.last_position = cand.odom;
-    tr.candidate_index = int(c);
-    tr.height = cand.height_region;
-    tr.bbox = cand.bbox;
-    tr.head_roi = cand.head_roi;
-    tr.base = cand.base;
+    Track tr = birth(cand, c, now);
     if (isPerson(tr))
       events.push_back({TrackEventType::PersonDetected, tr.id, now, cand.odom, cand.odom,
                         tr.sigma(), true});
@@ -357,19 +375,32 @@ void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& c
       keepBins(std::move(memory_[i].color.bins));
       memory_.erase(memory_.begin() + std::ptrdiff_t(i));
     }
+}
 
-  // 6. Base-link positions of predicted tracks, and PersonTracked for every person.
+// 6. Base-link positions of predicted tracks, and PersonTracked for every person.
+void MultiPersonTracker::report(double now, const Eigen::Vector3d* pose,
+                                std::vector<TrackEvent>& events) {
   for (size_t t = 0; t < tracks_.size(); ++t) {
     Track& tr = tracks_[t];
-    if (pose && !tr.matched) {
-      const double ct = std::cos((*pose)(2)), st = std::sin((*pose)(2));
-      const double dx = tr.x(0) - (*pose)(0), dy = tr.x(1) - (*pose)(1);
-      tr.base = Eigen::Vector2d(ct * dx + st * dy, -st * dx + ct * dy);
-    }
+    if (pose && !tr.matched)
+      tr.base = odomToBase2D({(*pose)(0), (*pose)(1), (*pose)(2)}, tr.x.head<2>());
     if (isPerson(tr))
       events.push_back({TrackEventType::PersonTracked, tr.id, now, tr.x.head<2>(), predicted_[t],
                         tr.sigma(), tr.matched});
   }
+}
+
+void MultiPersonTracker::run(double stamp, const std::vector<PersonCandidate>& candidates,
+                             std::vector<TrackEvent>& events, const Eigen::Vector3d* pose) {
+  events.clear();
+  const double dt = advanceClock(stamp);
+  const double now = last_stamp_;
+  predictAll(dt);
+  associate(candidates, now);
+  correctMatched(candidates, now, events);
+  dropStale(now, events);
+  startTracks(candidates, now, events);
+  report(now, pose, events);
 }
 
 }  // namespace heed::core
