@@ -121,33 +121,102 @@ void MotAccumulator::record(long frame, MotEventType type, long oid, long hid, d
   }
 }
 
-Status MotAccumulator::update(long frame, const std::vector<long>& gt_ids,
-                              const std::vector<long>& hyp_ids,
-                              const std::vector<double>& distances) {
+namespace {
+Status checkFrameIds(long frame, const std::vector<long>& ids, const char* what) {
+  std::set<long> seen;
+  for (long id : ids) {
+    if (id < 0)
+      return makeError("MOT frame " + std::to_string(frame) + ": negative " + what + " id " +
+                       std::to_string(id));
+    if (!seen.insert(id).second)
+      return makeError("MOT frame " + std::to_string(frame) + ": " + what + " id " +
+                       std::to_string(id) + " appears twice");
+  }
+  return {};
+}
+}  // namespace
+
+Status MotAccumulator::checkFrame(long frame, const std::vector<long>& gt_ids,
+                                  const std::vector<long>& hyp_ids, std::size_t distances) const {
   const std::size_t no = gt_ids.size(), nh = hyp_ids.size();
   if (has_frame_ && frame <= last_frame_)
     return makeError("MOT frame " + std::to_string(frame) + " does not follow frame " +
                      std::to_string(last_frame_) + ": frames must be given in increasing order");
-  if (distances.size() != no * nh)
+  if (distances != no * nh)
     return makeError("MOT frame " + std::to_string(frame) + ": the distance matrix has " +
-                     std::to_string(distances.size()) + " entries, expected " +
+                     std::to_string(distances) + " entries, expected " +
                      std::to_string(no) + " objects x " + std::to_string(nh) +
                      " hypotheses = " + std::to_string(no * nh));
-  auto checkIds = [&](const std::vector<long>& ids, const char* what) -> Status {
-    std::set<long> seen;
-    for (long id : ids) {
-      if (id < 0)
-        return makeError("MOT frame " + std::to_string(frame) + ": negative " + what + " id " +
-                         std::to_string(id));
-      if (!seen.insert(id).second)
-        return makeError("MOT frame " + std::to_string(frame) + ": " + what + " id " +
-                         std::to_string(id) + " appears twice");
-    }
-    return {};
-  };
-  if (Status s = checkIds(gt_ids, "object"); !s) return s;
-  if (Status s = checkIds(hyp_ids, "hypothesis"); !s) return s;
+  if (Status s = checkFrameIds(frame, gt_ids, "object"); !s) return s;
+  return checkFrameIds(frame, hyp_ids, "hypothesis");
+}
 
+// 1. Keep the previous correspondences that are still allowed.
+void MotAccumulator::keepPrevious(long frame, const std::vector<long>& gt_ids,
+                                  const std::vector<long>& hyp_ids,
+                                  const std::vector<double>& distances) {
+  const std::size_t no = gt_ids.size(), nh = hyp_ids.size();
+  for (std::size_t i = 0; i < no; ++i) {
+    auto it = object_to_hyp_.find(gt_ids[i]);
+    if (it == object_to_hyp_.end()) continue;
+    for (std::size_t j = 0; j < nh; ++j) {
+      if (hyp_used_[j] || hyp_ids[j] != it->second) continue;
+      const double d = distances[i * nh + j];
+      if (std::isfinite(d)) {
+        gt_used_[i] = hyp_used_[j] = 1;
+        record(frame, MotEventType::Match, gt_ids[i], hyp_ids[j], d);
+        last_match_[gt_ids[i]] = frame;
+        hyp_last_match_[hyp_ids[j]] = frame;
+      }
+      break;
+    }
+  }
+}
+
+// 2. Min-cost assignment over the rest: matches, switches, transfers, ascends, migrations.
+void MotAccumulator::assignRest(long frame, const std::vector<long>& gt_ids,
+                                const std::vector<long>& hyp_ids,
+                                const std::vector<double>& distances) {
+  const std::size_t no = gt_ids.size(), nh = hyp_ids.size();
+  cost_.assign(distances.begin(), distances.end());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < no; ++i)
+    for (std::size_t j = 0; j < nh; ++j)
+      if (gt_used_[i] || hyp_used_[j]) cost_[i * nh + j] = nan;
+  const std::vector<double> masked = cost_;
+  const std::vector<int> col =
+      assignWithForbidden(cost_, static_cast<int>(no), static_cast<int>(nh));
+  for (std::size_t i = 0; i < no; ++i) {
+    if (col[i] < 0) continue;
+    const auto j = static_cast<std::size_t>(col[i]);
+    const double d = masked[i * nh + j];
+    if (!std::isfinite(d)) continue;
+    const long o = gt_ids[i], h = hyp_ids[j];
+    auto prev = object_to_hyp_.find(o);
+    const bool is_switch =
+        prev != object_to_hyp_.end() && prev->second != h &&
+        std::fabs(static_cast<double>(frame - last_occurrence_[o])) <= max_switch_time_;
+    if (is_switch && !hyp_last_match_.count(h)) record(frame, MotEventType::Ascend, o, h, d);
+    auto owner = hyp_to_object_.find(h);
+    const bool is_transfer = owner != hyp_to_object_.end() && owner->second != o;
+    if (is_transfer) {
+      if (!last_match_.count(o)) record(frame, MotEventType::Migrate, o, h, d);
+      record(frame, MotEventType::Transfer, o, h, d);
+    }
+    hyp_last_match_[h] = frame;
+    last_match_[o] = frame;
+    record(frame, is_switch ? MotEventType::Switch : MotEventType::Match, o, h, d);
+    gt_used_[i] = hyp_used_[j] = 1;
+    object_to_hyp_[o] = h;
+    hyp_to_object_[h] = o;
+  }
+}
+
+Status MotAccumulator::update(long frame, const std::vector<long>& gt_ids,
+                              const std::vector<long>& hyp_ids,
+                              const std::vector<double>& distances) {
+  if (Status s = checkFrame(frame, gt_ids, hyp_ids, distances.size()); !s) return s;
+  const std::size_t no = gt_ids.size(), nh = hyp_ids.size();
   has_frame_ = true;
   last_frame_ = frame;
   if (no + nh > 0) ++num_frames_;  // py-motmetrics counts frames that have events
@@ -160,55 +229,8 @@ Status MotAccumulator::update(long frame, const std::vector<long>& gt_ids,
   gt_used_.assign(no, 0);
   hyp_used_.assign(nh, 0);
   if (no > 0 && nh > 0) {
-    // 1. Keep the previous correspondences that are still allowed.
-    for (std::size_t i = 0; i < no; ++i) {
-      auto it = object_to_hyp_.find(gt_ids[i]);
-      if (it == object_to_hyp_.end()) continue;
-      for (std::size_t j = 0; j < nh; ++j) {
-        if (hyp_used_[j] || hyp_ids[j] != it->second) continue;
-        const double d = distances[i * nh + j];
-        if (std::isfinite(d)) {
-          gt_used_[i] = hyp_used_[j] = 1;
-          record(frame, MotEventType::Match, gt_ids[i], hyp_ids[j], d);
-          last_match_[gt_ids[i]] = frame;
-          hyp_last_match_[hyp_ids[j]] = frame;
-        }
-        break;
-      }
-    }
-    // 2. Min-cost assignment over the rest.
-    cost_.assign(distances.begin(), distances.end());
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t i = 0; i < no; ++i)
-      for (std::size_t j = 0; j < nh; ++j)
-        if (gt_used_[i] || hyp_used_[j]) cost_[i * nh + j] = nan;
-    const std::vector<double> masked = cost_;
-    const std::vector<int> col =
-        assignWithForbidden(cost_, static_cast<int>(no), static_cast<int>(nh));
-    for (std::size_t i = 0; i < no; ++i) {
-      if (col[i] < 0) continue;
-      const auto j = static_cast<std::size_t>(col[i]);
-      const double d = masked[i * nh + j];
-      if (!std::isfinite(d)) continue;
-      const long o = gt_ids[i], h = hyp_ids[j];
-      auto prev = object_to_hyp_.find(o);
-      const bool is_switch =
-          prev != object_to_hyp_.end() && prev->second != h &&
-          std::fabs(static_cast<double>(frame - last_occurrence_[o])) <= max_switch_time_;
-      if (is_switch && !hyp_last_match_.count(h)) record(frame, MotEventType::Ascend, o, h, d);
-      auto owner = hyp_to_object_.find(h);
-      const bool is_transfer = owner != hyp_to_object_.end() && owner->second != o;
-      if (is_transfer) {
-        if (!last_match_.count(o)) record(frame, MotEventType::Migrate, o, h, d);
-        record(frame, MotEventType::Transfer, o, h, d);
-      }
-      hyp_last_match_[h] = frame;
-      last_match_[o] = frame;
-      record(frame, is_switch ? MotEventType::Switch : MotEventType::Match, o, h, d);
-      gt_used_[i] = hyp_used_[j] = 1;
-      object_to_hyp_[o] = h;
-      hyp_to_object_[h] = o;
-    }
+    keepPrevious(frame, gt_ids, hyp_ids, distances);
+    assignRest(frame, gt_ids, hyp_ids, distances);
   }
   // 3. Misses, 4. false positives, 5. occurrences.
   for (std::size_t i = 0; i < no; ++i)

@@ -78,6 +78,12 @@ class MotAccumulator {
     bool last_missed = false;
   };
   void record(long frame, MotEventType type, long oid, long hid, double d);
+  Status checkFrame(long frame, const std::vector<long>& gt_ids, const std::vector<long>& hyp_ids,
+                    std::size_t distances) const;
+  void keepPrevious(long frame, const std::vector<long>& gt_ids, const std::vector<long>& hyp_ids,
+                    const std::vector<double>& distances);
+  void assignRest(long frame, const std::vector<long>& gt_ids, const std::vector<long>& hyp_ids,
+                  const std::vector<double>& distances);
 
   double max_switch_time_;
   std::vector<MotEvent> events_;

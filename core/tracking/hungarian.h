@@ -18,6 +18,8 @@ class HungarianSolver {
   double solve(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col);
 
  private:
+  bool buildSquare(const Eigen::Ref<const Eigen::MatrixXd>& cost, int n);
+  void augment(int i, int n);
   std::vector<double> a_;  // square working matrix, row-major, 1-based padding
   std::vector<double> u_, v_, minv_;
   std::vector<int> p_, way_;

@@ -62,128 +62,162 @@ BodyDims bodyDims(const PersonSpec& p) {
   return b;
 }
 
-core::Status SceneBuilder::build(const Scenario& sc, SceneRenderer& r) {
-  std::map<std::string, int> textures;
-  auto tex = [&](const std::string& path) -> core::Result<int> {
+// Textures loaded once per path, and renderer materials made from the scenario's.
+class SceneBuilder::Materials {
+ public:
+  Materials(const Scenario& sc, SceneRenderer& r)
+      : sc_(sc), r_(r), cloth_(r.addTexture(clothTexture())) {}
+  SceneRenderer& renderer() { return r_; }
+  int cloth() const { return cloth_; }
+
+  core::Result<int> texture(const std::string& path) {
     if (path.empty()) return -1;
-    if (auto it = textures.find(path); it != textures.end()) return it->second;
+    if (auto it = textures_.find(path); it != textures_.end()) return it->second;
     auto t = Texture::load(path);
-    if (!t) return core::makeError(sc.file + ": " + t.message());
-    const int i = r.addTexture(std::move(*t));
-    textures[path] = i;
+    if (!t) return core::makeError(sc_.file + ": " + t.message());
+    const int i = r_.addTexture(std::move(*t));
+    textures_[path] = i;
     return i;
-  };
-  const int cloth = r.addTexture(clothTexture());
-  auto material = [&](const Material& m, float contrast_if_none) -> core::Result<int16_t> {
+  }
+
+  // A material without a texture gets the cloth weave at `contrast_if_none`.
+  core::Result<int16_t> material(const Material& m, float contrast_if_none) {
     RenderMaterial rm;
     rm.bgr = bgr(m.color);
     rm.bgr2 = bgr(m.color2);
     rm.pattern = m.pattern;
     rm.pattern_scale = static_cast<float>(m.pattern_scale);
-    auto t = tex(m.texture);
+    auto t = texture(m.texture);
     if (!t) return t.error();
     if (*t >= 0) {
       rm.texture = *t;
-      rm.texels_per_m = static_cast<float>(r.texture(*t).width() / m.texture_scale);
+      rm.texels_per_m = static_cast<float>(r_.texture(*t).width() / m.texture_scale);
       rm.contrast = 1.f;
     } else {
-      rm.texture = cloth;
+      rm.texture = cloth_;
       rm.texels_per_m = 256.f / 0.25f;
       rm.contrast = contrast_if_none;
     }
-    return static_cast<int16_t>(r.addMaterial(rm));
-  };
+    return static_cast<int16_t>(r_.addMaterial(rm));
+  }
 
-  scenery_.clear();
-  scenery_names_.clear();
-  auto floor = material(sc.floor, 0.5f);
+ private:
+  const Scenario& sc_;
+  SceneRenderer& r_;
+  int cloth_;
+  std::map<std::string, int> textures_;
+};
+
+// Floor, ceiling and walls.
+core::Status SceneBuilder::addRoom(const Scenario& sc, Materials& mk) {
+  auto floor = mk.material(sc.floor, 0.5f);
   if (!floor) return floor.error();
   Primitive fp = makePrim(Shape::Plane, 0, 0, 0, 0, 0, 0, 0, *floor);
   fp.up = 1;
   scenery_.push_back(fp);
   scenery_names_.push_back("floor");
-  auto ceil = material(sc.ceiling, 0.3f);
+  auto ceil = mk.material(sc.ceiling, 0.3f);
   if (!ceil) return ceil.error();
   Primitive cp = makePrim(Shape::Plane, 0, 0, static_cast<float>(sc.ceiling_height), 0, 0, 0, 0, *ceil);
   cp.up = -1;
   scenery_.push_back(cp);
   scenery_names_.push_back("ceiling");
   for (const auto& w : sc.walls) {
-    auto m = material(w.material, 0.4f);
+    auto m = mk.material(w.material, 0.4f);
     if (!m) return m.error();
     const Eigen::Vector2d c = (w.a + w.b) / 2, d = w.b - w.a;
     scenery_.push_back(makePrim(Shape::Box, c.x(), c.y(), w.height / 2, std::atan2(d.y(), d.x()),
                                 d.norm() / 2, w.thickness / 2, w.height / 2, *m));
     scenery_names_.push_back("wall '" + w.name + "'");
   }
-  for (const auto& b : sc.boxes) {
-    auto m = material(b.material, 0.4f);
-    if (!m) return m.error();
-    const float x = b.center.x(), y = b.center.y(), yaw = b.yaw;
-    if (b.kind == "coatstand") {
-      const float h = b.size.z();
-      Material coat = b.material;
-      coat.color = {0.25f, 0.28f, 0.3f};
-      auto mc = material(coat, 0.6f);
-      if (!mc) return mc.error();
-      scenery_.push_back(makePrim(Shape::Cylinder, x, y, 0.015f, yaw, 0.22f, 0.22f, 0.015f, *m));
-      scenery_.push_back(makePrim(Shape::Cylinder, x, y, h / 2, yaw, 0.025f, 0.025f, h / 2, *m));
-      // A long coat and a hat hanging on it: human-sized, but no face.
-      scenery_.push_back(makePrim(Shape::Cylinder, x, y, 0.55f * h, yaw, 0.13f, 0.22f, 0.28f * h, *mc));
-      scenery_.push_back(makePrim(Shape::Ellipsoid, x, y, h - 0.06f, yaw, 0.14f, 0.14f, 0.07f, *mc));
-      scenery_names_.resize(scenery_.size(), b.kind + " '" + b.name + "'");
-      continue;
-    }
+  return {};
+}
+
+// A box, or a coat stand (a long coat and a hat hanging on it: human-sized, but no face).
+core::Status SceneBuilder::addBox(const BoxSpec& b, Materials& mk) {
+  auto m = mk.material(b.material, 0.4f);
+  if (!m) return m.error();
+  const float x = b.center.x(), y = b.center.y(), yaw = b.yaw;
+  if (b.kind != "coatstand") {
     scenery_.push_back(makePrim(Shape::Box, x, y, b.z0 + b.size.z() / 2, yaw, b.size.x() / 2,
                                 b.size.y() / 2, b.size.z() / 2, *m));
     scenery_names_.push_back(b.kind + " '" + b.name + "'");
+    return {};
   }
+  const float h = b.size.z();
+  Material coat = b.material;
+  coat.color = {0.25f, 0.28f, 0.3f};
+  auto mc = mk.material(coat, 0.6f);
+  if (!mc) return mc.error();
+  scenery_.push_back(makePrim(Shape::Cylinder, x, y, 0.015f, yaw, 0.22f, 0.22f, 0.015f, *m));
+  scenery_.push_back(makePrim(Shape::Cylinder, x, y, h / 2, yaw, 0.025f, 0.025f, h / 2, *m));
+  scenery_.push_back(makePrim(Shape::Cylinder, x, y, 0.55f * h, yaw, 0.13f, 0.22f, 0.28f * h, *mc));
+  scenery_.push_back(makePrim(Shape::Ellipsoid, x, y, h - 0.06f, yaw, 0.14f, 0.14f, 0.07f, *mc));
+  scenery_names_.resize(scenery_.size(), b.kind + " '" + b.name + "'");
+  return {};
+}
 
+// A person's materials: clothes from the scenario, skin sampled from the face photo.
+core::Result<SceneBuilder::PersonMaterials> SceneBuilder::personMaterials(const PersonSpec& p,
+                                                                          Materials& mk) {
+  SceneRenderer& r = mk.renderer();
+  PersonMaterials pm{};
+  auto shirt = mk.material(p.shirt, 0.45f);
+  auto pants = mk.material(p.pants, 0.45f);
+  if (!shirt) return shirt.error();
+  if (!pants) return pants.error();
+  auto face = mk.texture(p.face);
+  if (!face) return face.error();
+  // Skin from the middle of the face photo (cheeks and nose), tinted like the face.
+  const cv::Mat& f0 = r.texture(*face).level(0);
+  const cv::Scalar sk = cv::mean(f0(cv::Rect(f0.cols * 3 / 10, f0.rows * 4 / 10, f0.cols * 4 / 10, f0.rows * 2 / 10)));
+  const Eigen::Vector3f tint = bgr(p.face_tint);
+  const Eigen::Vector3f skin(sk[0] * tint.x(), sk[1] * tint.y(), sk[2] * tint.z());
+  RenderMaterial legs = r.material(*pants);
+  legs.band_bgr = bgr(p.shoes);
+  legs.band_height = 0.08f;
+  pm.legs = static_cast<int16_t>(r.addMaterial(legs));
+  RenderMaterial torso = r.material(*shirt);
+  torso.band_bgr = r.material(*pants).bgr;
+  torso.band_height = 0.07f;
+  pm.torso = static_cast<int16_t>(r.addMaterial(torso));
+  pm.shoulders = *shirt;
+  RenderMaterial arms = r.material(*shirt);
+  arms.band_bgr = skin;
+  arms.band_height = 0.09f;
+  pm.arms = static_cast<int16_t>(r.addMaterial(arms));
+  RenderMaterial neck;
+  neck.bgr = skin * 0.85f;  // in the shadow of the chin
+  neck.texture = mk.cloth();
+  neck.texels_per_m = 1024.f;
+  neck.contrast = 0.08f;
+  pm.neck = static_cast<int16_t>(r.addMaterial(neck));
+  RenderMaterial head;
+  head.head = true;
+  head.face_texture = *face;
+  head.face_flip = p.face_flip;
+  head.tint = tint;
+  head.hair_bgr = bgr(p.hair);
+  head.skin_bgr = skin;
+  head.texture = mk.cloth();
+  head.texels_per_m = 2048.f;
+  head.contrast = 0.5f;
+  pm.head = static_cast<int16_t>(r.addMaterial(head));
+  return pm;
+}
+
+core::Status SceneBuilder::build(const Scenario& sc, SceneRenderer& r) {
+  Materials mk(sc, r);
+  scenery_.clear();
+  scenery_names_.clear();
+  if (auto st = addRoom(sc, mk); !st) return st;
+  for (const auto& b : sc.boxes)
+    if (auto st = addBox(b, mk); !st) return st;
   people_.clear();
   for (const auto& p : sc.people) {
-    PersonMaterials pm{};
-    auto shirt = material(p.shirt, 0.45f);
-    auto pants = material(p.pants, 0.45f);
-    if (!shirt) return shirt.error();
-    if (!pants) return pants.error();
-    auto face = tex(p.face);
-    if (!face) return face.error();
-    // Skin from the middle of the face photo (cheeks and nose), tinted like the face.
-    const cv::Mat& f0 = r.texture(*face).level(0);
-    const cv::Scalar sk = cv::mean(f0(cv::Rect(f0.cols * 3 / 10, f0.rows * 4 / 10, f0.cols * 4 / 10, f0.rows * 2 / 10)));
-    const Eigen::Vector3f tint = bgr(p.face_tint);
-    const Eigen::Vector3f skin(sk[0] * tint.x(), sk[1] * tint.y(), sk[2] * tint.z());
-    RenderMaterial legs = r.material(*pants);
-    legs.band_bgr = bgr(p.shoes);
-    legs.band_height = 0.08f;
-    pm.legs = static_cast<int16_t>(r.addMaterial(legs));
-    RenderMaterial torso = r.material(*shirt);
-    torso.band_bgr = r.material(*pants).bgr;
-    torso.band_height = 0.07f;
-    pm.torso = static_cast<int16_t>(r.addMaterial(torso));
-    pm.shoulders = *shirt;
-    RenderMaterial arms = r.material(*shirt);
-    arms.band_bgr = skin;
-    arms.band_height = 0.09f;
-    pm.arms = static_cast<int16_t>(r.addMaterial(arms));
-    RenderMaterial neck;
-    neck.bgr = skin * 0.85f;  // in the shadow of the chin
-    neck.texture = cloth;
-    neck.texels_per_m = 1024.f;
-    neck.contrast = 0.08f;
-    pm.neck = static_cast<int16_t>(r.addMaterial(neck));
-    RenderMaterial head;
-    head.head = true;
-    head.face_texture = *face;
-    head.face_flip = p.face_flip;
-    head.tint = tint;
-    head.hair_bgr = bgr(p.hair);
-    head.skin_bgr = skin;
-    head.texture = cloth;
-    head.texels_per_m = 2048.f;
-    head.contrast = 0.5f;
-    pm.head = static_cast<int16_t>(r.addMaterial(head));
-    people_.push_back(pm);
+    auto pm = personMaterials(p, mk);
+    if (!pm) return pm.error();
+    people_.push_back(*pm);
   }
   return {};
 }

@@ -31,6 +31,10 @@ class SceneBuilder {
 
  private:
   struct PersonMaterials { int16_t legs, torso, shoulders, arms, neck, head; };
+  class Materials;  // the textures and materials of one build()
+  core::Status addRoom(const Scenario& sc, Materials& m);
+  core::Status addBox(const BoxSpec& b, Materials& m);
+  core::Result<PersonMaterials> personMaterials(const PersonSpec& p, Materials& m);
   std::vector<Primitive> scenery_;
   std::vector<std::string> scenery_names_;
   std::vector<PersonMaterials> people_;

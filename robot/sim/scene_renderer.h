@@ -67,6 +67,17 @@ class SceneRenderer {
  private:
   void shade(const Primitive& p, const struct Hit& h, const float d[3], float t, float fx,
              const RenderLight& light, float out[3]) const;
+  void headBase(const RenderMaterial& m, const Primitive& p, const struct Hit& h, float footprint,
+                float base[3], bool& photo) const;
+  void surfaceBase(const RenderMaterial& m, const Primitive& p, const struct Hit& h, float wz,
+                   float footprint, float base[3]) const;
+  void prepare(const RenderView& view, int people, bool truth, RenderOutput& out);
+  void subsampled(const std::vector<Primitive>& prims, const std::vector<int>& list,
+                  const float o[3], const Eigen::Vector3f& dv, const RenderView& view,
+                  const RenderLight& light, float c[3]) const;
+  static void recordTruth(const std::vector<Primitive>& prims, int u, int v, int bi, float best,
+                          const struct Hit& bh, uint64_t seen, uint64_t face_seen, int people,
+                          RenderOutput& out);
   void cull(const std::vector<Primitive>& prims, const RenderView& view);
 
   std::vector<Texture> textures_;
