@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "widgets/clothes_swatch.h"
@@ -11,7 +12,7 @@
 namespace heed::widgets {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr int kFaceSize = 40;  // px, the face thumbnail's height
 
 QString number(double v, int decimals) {

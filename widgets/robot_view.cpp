@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <QPainter>
 #include <QPainterPath>
@@ -10,7 +11,7 @@
 namespace heed::widgets {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 constexpr int kTrailMax = 2000;      // poses kept
 constexpr double kTrailStep = 0.02;  // m between kept poses

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
@@ -15,7 +16,7 @@ namespace heed::bench {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kWallX = 7.0, kWallY = 4.0, kCeiling = 2.8;
 
 inline std::uint32_t hash3(std::int32_t x, std::int32_t y, std::uint32_t seed) {

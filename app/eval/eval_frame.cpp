@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -127,7 +128,7 @@ int runFrame(const FrameCommand& c) {
   auto loaded = loadFrame(c, options);
   if (!loaded) return fail(loaded.message());
   SensorFrame frame = std::move(*loaded);
-  frame.ptu.tilt = c.tilt_deg * 3.14159265358979323846 / 180.0;
+  frame.ptu.tilt = c.tilt_deg * std::numbers::pi / 180.0;
   auto pipeline = PerceptionPipeline::create(options);
   if (!pipeline) return fail(pipeline.message());
   auto r = processRepeated(*pipeline, frame, c.repeat);

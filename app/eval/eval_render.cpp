@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,7 @@ void printViews(const heed::robot::sim::RenderedFrame& frame) {
   for (const auto& v : frame.truth.views) {
     const auto& p = frame.truth.world.people[v.id];
     std::printf("  %s at %.2f m, %.0f deg: visible %.0f%% (%d px), face %s %.1f px, looking %s, interact %s\n",
-                p.name.c_str(), p.distance, p.angle * 180 / 3.14159265358979323846, 100 * v.visible_fraction,
+                p.name.c_str(), p.distance, p.angle * 180 / std::numbers::pi, 100 * v.visible_fraction,
                 v.visible_pixels, v.face_visible ? "visible" : "hidden", v.face_size_px,
                 p.looking_at_robot ? "yes" : "no", p.wants_to_interact ? "yes" : "no");
   }

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <numbers>
 
 #include <opencv2/core/utils/logger.hpp>
 
@@ -84,7 +85,7 @@ core::Result<hr::RobotDevices> devices(const RobotCommandLine& cl, const std::st
   }
   hr::CameraDeviceOptions co;
   co.mount.height = cl.camera_height;
-  co.ptu.tilt = cl.ptu_tilt_deg * 3.14159265358979323846 / 180.0;
+  co.ptu.tilt = cl.ptu_tilt_deg * std::numbers::pi / 180.0;
   co.rate = cl.camera_rate;
   co.loop = cl.loop;
   if (!cl.stereo_camera.empty()) return hr::uvcStereoDevices(cl.stereo_camera, cl.calib, co);

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <array>
+#include <numbers>
 
 #include "core/color/hsv_pixel.h"
 
 namespace heed::core {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kHueScale = 60.0;  // degrees of hue that weigh as much as Δs = 1
 constexpr int kHueBins = 720;       // 0.5° histogram for the circular median
 constexpr int kSatBins = 1000;

@@ -1,12 +1,13 @@
 #include "core/geometry/frames.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace heed::core {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 std::string deg(double rad) { return std::to_string(rad * kRadToDeg) + " deg"; }
 
 // Optical frame (x right, y down, z forward) → body frame (x forward, y left, z up).

@@ -1,6 +1,8 @@
 #pragma once
 // Frames (core/README.md §1): camera (optical) → base_link via mount · pan · tilt,
 // base_link → odom via the robot pose. Plain values; functions are pure and thread-safe.
+#include <numbers>
+
 #include <Eigen/Geometry>
 
 #include "core/common/result.h"
@@ -18,10 +20,10 @@ struct PtuAngles {
 };
 
 struct PtuLimits {
-  double pan_min = -139.0 * 3.14159265358979323846 / 180.0;
-  double pan_max = 139.0 * 3.14159265358979323846 / 180.0;
-  double tilt_min = -47.0 * 3.14159265358979323846 / 180.0;
-  double tilt_max = 31.0 * 3.14159265358979323846 / 180.0;
+  double pan_min = -139.0 * std::numbers::pi / 180.0;
+  double pan_max = 139.0 * std::numbers::pi / 180.0;
+  double tilt_min = -47.0 * std::numbers::pi / 180.0;
+  double tilt_max = 31.0 * std::numbers::pi / 180.0;
   Status check(const PtuAngles& a) const;
 };
 

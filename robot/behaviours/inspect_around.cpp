@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace heed::robot {
 
 namespace {
-constexpr double kTurnMargin = 0.5 * 3.14159265358979323846 / 180.0;  // rad before the end
+constexpr double kTurnMargin = 0.5 * std::numbers::pi / 180.0;  // rad before the end
 }
 
 InspectAround::InspectAround(Ptu& ptu, double rate_hz)

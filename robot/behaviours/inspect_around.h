@@ -2,6 +2,8 @@
 // Inspect Around (multi-agent paper §3): pans the PTU back and forth around a direction so
 // that the camera sweeps the room. Activate numbers: centre (rad, pan of the middle of the
 // sweep), amplitude (rad, half-width), speed (rad/s), tilt (rad).
+#include <numbers>
+
 #include "robot/behaviours/behaviour.h"
 #include "robot/hw/ptu.h"
 
@@ -9,9 +11,9 @@ namespace heed::robot {
 
 struct InspectAroundParams {
   double centre = 0;
-  double amplitude = 60.0 * 3.14159265358979323846 / 180.0;
-  double speed = 110.0 * 3.14159265358979323846 / 180.0;
-  double tilt = 10.0 * 3.14159265358979323846 / 180.0;
+  double amplitude = 60.0 * std::numbers::pi / 180.0;
+  double speed = 110.0 * std::numbers::pi / 180.0;
+  double tilt = 10.0 * std::numbers::pi / 180.0;
 };
 
 class InspectAround final : public Behaviour {

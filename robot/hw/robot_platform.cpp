@@ -1,6 +1,7 @@
 #include "robot/hw/robot_platform.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace heed::robot {
 
@@ -17,14 +18,14 @@ core::Status PlatformLimits::validate() const {
 }
 
 std::vector<SonarPose> defaultSonarRing() {
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kDeg = std::numbers::pi / 180.0;
   const double front[8] = {90, 50, 30, 10, -10, -30, -50, -90};
   std::vector<SonarPose> ring;
   const double r = 0.22;
   for (double a : front) ring.push_back({0.05 + r * std::cos(a * kDeg), r * std::sin(a * kDeg), 0.3, a * kDeg});
   for (double a : front) {
     const double b = (180.0 - a) * kDeg;  // rear ring, mirrored: -90 … 90 seen from behind
-    ring.push_back({-0.05 + r * std::cos(b), r * std::sin(b), 0.3, std::remainder(b, 2 * 3.14159265358979323846)});
+    ring.push_back({-0.05 + r * std::cos(b), r * std::sin(b), 0.3, std::remainder(b, 2 * std::numbers::pi)});
   }
   return ring;
 }

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace heed::robot::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 double turnTowards(double from, double to, double max_step) {
   const double d = wrap(to - from);

@@ -4,6 +4,7 @@
 // resources/scenarios/README.md). Plain values; the parser is pure and thread-safe.
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -101,7 +102,7 @@ struct LightSpec {
 struct CameraSpec {
   bool rgbd = false;
   int width = 320, height = 240;
-  double hfov = 60.0 * 3.14159265358979323846 / 180.0;  // rad
+  double hfov = 60.0 * std::numbers::pi / 180.0;  // rad
   double baseline = 0.12;       // m
   double noise = 2.0;           // grey levels, sigma of Gaussian pixel noise
   double depth_noise = 0.0015;  // RGB-D: sigma = depth_noise · Z² (m)

@@ -6,6 +6,7 @@
 // their paths in scenario_people.cpp. Every error names the file and line.
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 #include <string>
@@ -17,7 +18,7 @@
 
 namespace heed::robot::sim::detail {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::uint64_t kMaxScenarioBytes = 4u << 20;  // scenarios are kilobytes
 constexpr long kMaxSweepRuns = 100000;  // far above the runs of any evaluation
 

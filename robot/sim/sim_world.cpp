@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "robot/sim/person_script.h"
 #include "robot/sim/primitive.h"
@@ -12,7 +13,7 @@
 namespace heed::robot::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kMaxStep = 0.01;   // s, internal integration step
 constexpr double kPersonRadius = 0.2;
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "core/geometry/camera_model.h"
 #include "core/geometry/frames.h"
@@ -12,7 +13,7 @@
 using namespace heed::core;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 const Eigen::Vector4d kFivePeoplePlane(-0.0103586, 0.997011, 0.0765573, -1.26614);
 }  // namespace
 

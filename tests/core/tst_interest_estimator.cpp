@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
+#include <numbers>
 
 #include "app/common/allocation_counter.h"
 #include "core/interest/interest_estimator.h"
@@ -22,7 +23,7 @@ InterestEstimator make() {
 
 // A person at distance d, angle a (deg, + = left) in base_link.
 double interest(const InterestEstimator& est, double d, double a_deg, double attention) {
-  const double a = a_deg * M_PI / 180.0;
+  const double a = a_deg * std::numbers::pi / 180.0;
   return est.evaluateOne(d * std::cos(a), d * std::sin(a), attention).interest;
 }
 

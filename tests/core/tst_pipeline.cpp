@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/geometry/frames.h"
 #include "core/pipeline/perception_pipeline.h"
@@ -13,7 +14,7 @@
 using namespace heed::core;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 PerceptionOptions quickOptions() {
   PerceptionOptions o;

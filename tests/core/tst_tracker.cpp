@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include "core/tracking/multi_person_tracker.h"
@@ -409,7 +410,7 @@ class TestTracker : public QObject {
     t.update(0.0, {candidate({2.0, 0.0}, red)}, ev);
     // Best S of a fresh track = 1/((2π)^{3/2} p_x p_y σc) = 1/(15.75 · 0.02 · 0.3) ≈ 10.6.
     QVERIFY(std::abs(t.likelihood(t.tracks()[0], candidate({2.0, 0.0}, red)) -
-                     1.0 / (std::pow(2 * 3.14159265358979323846, 1.5) * 0.02 * 0.3)) < 1e-9);
+                     1.0 / (std::pow(2 * std::numbers::pi, 1.5) * 0.02 * 0.3)) < 1e-9);
     t.update(0.1, {candidate({2.2, 0.0}, red)}, ev);
     QCOMPARE(int(t.tracks().size()), 1);
     QVERIFY(t.tracks()[0].matched);

@@ -2,6 +2,7 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <numbers>
 
 #include "robot/sim/scenario.h"
 #include "robot/sim/sim_world.h"
@@ -62,7 +63,7 @@ class TestSimScenario : public QObject {
     for (int run = 0; run < 10; ++run) {
       auto r = loadScenario(kDir + "/look-for-person.scn", {{"run", std::to_string(run)}});
       QVERIFY(r.ok());
-      const double angle = std::atan2(r->people[0].start.y(), r->people[0].start.x()) * 180 / M_PI;
+      const double angle = std::atan2(r->people[0].start.y(), r->people[0].start.x()) * 180 / std::numbers::pi;
       QVERIFY(std::abs(angle) <= 60.0 + 1e-9);
     }
   }

@@ -3,6 +3,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 #include "robot/sim/sim_devices.h"
 #include "robot/sim/sim_world.h"
@@ -78,17 +79,17 @@ class TestSimWorld : public QObject {
     w->step(0.2);
     auto s = ptu.state();
     QVERIFY(s.ok());
-    QVERIFY(std::abs(s->angles.pan - 0.2 * M_PI / 2) < 1e-9);
-    QVERIFY(std::abs(s->angles.tilt - 0.2 * M_PI / 3) < 1e-9);
+    QVERIFY(std::abs(s->angles.pan - 0.2 * std::numbers::pi / 2) < 1e-9);
+    QVERIFY(std::abs(s->angles.tilt - 0.2 * std::numbers::pi / 3) < 1e-9);
     QVERIFY(s->moving);
     w->step(2.0);
     s = ptu.state();
     QVERIFY(std::abs(s->angles.pan - 1.0) < 1e-9 && !s->moving);
-    auto bad = ptu.setTarget({150 * M_PI / 180, 0});
+    auto bad = ptu.setTarget({150 * std::numbers::pi / 180, 0});
     QVERIFY(!bad.ok());
     QVERIFY2(QString::fromStdString(bad.message()).contains("outside its limits"), bad.message().c_str());
     QCOMPARE(ptu.state()->target.pan, 1.0);  // old target kept
-    QVERIFY(!ptu.setTarget({0, -50 * M_PI / 180}).ok());
+    QVERIFY(!ptu.setTarget({0, -50 * std::numbers::pi / 180}).ok());
   }
 
   void sonars_measureKnownWallDistances() {
@@ -106,12 +107,12 @@ class TestSimWorld : public QObject {
     }
     // Front sonars at ±10°: the nearest echo in the 25° cone comes from 2.5° off the normal.
     for (int i : {3, 4}) {
-      const double expect = (2.94 - poses[i].x) / std::cos(2.5 * M_PI / 180);
+      const double expect = (2.94 - poses[i].x) / std::cos(2.5 * std::numbers::pi / 180);
       QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03, qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
     }
     // Rear ones see the west wall at x = −2.94.
     for (int i : {11, 12}) {
-      const double expect = (2.94 + poses[i].x) / std::cos(2.5 * M_PI / 180);
+      const double expect = (2.94 + poses[i].x) / std::cos(2.5 * std::numbers::pi / 180);
       QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03, qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
     }
   }

@@ -2,6 +2,8 @@
 // PTU against its limits and the emergency-stop state.
 #include <QtTest>
 
+#include <numbers>
+
 #include "widgets/robot_view.h"
 
 using namespace heed::widgets;
@@ -24,7 +26,7 @@ class TestRobotView : public QObject {
   void pioneerRing_hasSixteenSonarsOnTheRing() {
     const auto ring = pioneerSonarRing();
     QCOMPARE(ring.size(), size_t(16));
-    QVERIFY(std::abs(ring[0].angle - 3.14159265358979 / 2) < 1e-9);
+    QVERIFY(std::abs(ring[0].angle - std::numbers::pi / 2) < 1e-9);
     QVERIFY(std::abs(std::hypot(ring[0].x - 0.05, ring[0].y) - 0.22) < 1e-9);
   }
 

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 namespace heed::app::eval {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Which person the PTU fixates: the scenario's first person present (tables I/II have one).
 const robot::sim::PersonTruth* fixationTarget(const robot::sim::WorldTruth& w) {
