@@ -1,4 +1,2 @@
 heed_library(heed_core core)
 target_link_libraries(heed_core PUBLIC ${OpenCV_LIBS} Eigen3::Eigen Threads::Threads)
-target_compile_definitions(heed_core PUBLIC
-  HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources")

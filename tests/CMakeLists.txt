@@ -12,6 +12,7 @@ function(heed_add_tests layer)
     target_compile_definitions(${target} PRIVATE
       HEED_SHARED_DATA="${HEED_SHARED_DATA}"
       HEED_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources"
       HEED_BINARY_DIR="${CMAKE_BINARY_DIR}")
     add_test(NAME ${layer}.${unit} COMMAND ${target})
     set_tests_properties(${layer}.${unit} PROPERTIES

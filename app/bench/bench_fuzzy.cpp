@@ -24,6 +24,7 @@
 #include "app/common/goals.h"
 #include "app/common/json_output.h"
 #include "app/common/report_table.h"
+#include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
 #include "core/fuzzy/engine.h"
@@ -274,8 +275,7 @@ int runFuzzy(const FuzzyOptions& o) {
   if (!o.fll.empty()) {
     files.push_back(o.fll);
   } else {
-    files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
-             std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
+    files = {app::interestFile(), app::resourcePath("fuzzy/align_robot_to_ptu.fll")};
     own = files.size();
     // Two engines of other kinds from the examples fuzzylite ships (when installed): a
     // first-order Takagi-Sugeno engine and the Tsukamoto one.

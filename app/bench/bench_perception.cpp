@@ -14,6 +14,7 @@
 #include "app/bench/synthetic_scene.h"
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
+#include "app/common/resource_dir.h"
 
 namespace heed::bench {
 namespace {
@@ -64,7 +65,7 @@ int runPerception(PerceptionCommand& c) {
 
 app::CommandAction definePerception(CLI::App& cmd) {
   auto c = std::make_shared<PerceptionCommand>();
-  c->options.scenario_path = std::string(HEED_RESOURCES_DIR) + "/scenarios/crowd.scn";
+  c->options.scenario_path = app::resourcePath("scenarios/crowd.scn");
   c->frames_option = cmd.add_option("--frames", c->options.frames,
                                     "measured frames per run, after a warm-up (default 200, --quick 40)")
                          ->check(CLI::Range(1, 1000000))

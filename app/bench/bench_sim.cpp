@@ -10,6 +10,7 @@
 #include "app/common/goals.h"
 #include "app/common/json_output.h"
 #include "app/common/report_table.h"
+#include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
 #include "robot/sim/sim_world.h"
@@ -33,12 +34,7 @@ struct RenderTiming {
   app::SampleStats wall, cpu;
 };
 
-std::string defaultScenario() {
-  for (const char* p : {"resources/scenarios/crowd.scn", "../resources/scenarios/crowd.scn",
-                        "../../resources/scenarios/crowd.scn"})
-    if (fs::exists(p)) return p;
-  return "resources/scenarios/crowd.scn";
-}
+std::string defaultScenario() { return app::resourcePath("scenarios/crowd.scn"); }
 
 Json statsJson(const app::SampleStats& s) {
   return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/common/allocation_counter.h"
+#include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
 #include "core/attention/face_attention.h"
@@ -66,6 +67,7 @@ struct SimSource {
 
 PerceptionOptions optionsFor(const RunSpec& spec) {
   PerceptionOptions o;
+  o.interest_file = app::interestFile();
   o.plan_view.grid.cell = spec.cell;
   o.candidates.likelihood.zeta_r = spec.zeta_r;
   o.verify_faces = spec.verify_faces;
@@ -216,6 +218,7 @@ core::Result<Samples> runSimulator(const std::string& scenario_path, int width, 
   src.camera.width = width;
   src.camera.height = height;
   PerceptionOptions o;
+  o.interest_file = app::interestFile();
   o.mount = src.camera.mount;
   auto r = runPipeline(
       o, frames, [&](int) { return src.next(); },

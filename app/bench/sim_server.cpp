@@ -10,7 +10,8 @@ core::Result<SimServer> startSimServer(const std::string& scenario_path) {
   SimServer s;
   s.world = dev->world;
   robot::RobotServerOptions so;
-  so.align_fll = app::resourcesDir() + "/fuzzy/align_robot_to_ptu.fll";
+  so.align_fll = app::resourcePath("fuzzy/align_robot_to_ptu.fll");
+  so.perception.interest_file = app::interestFile();
   so.security.curve = false;  // loopback, as heed-robot's default
   so.security.allow_plaintext_on_loopback = true;
   auto server = robot::RobotServer::create(std::move(*dev), so);

@@ -13,6 +13,7 @@
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/json_output.h"
+#include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "core/geometry/camera_model.h"
 #include "core/io/rgbd_camera_file.h"
@@ -122,6 +123,7 @@ Json frameJson(const std::string& mode, const SensorFrame& frame, const Percepti
 int runFrame(const FrameCommand& c) {
   if (c.rgbd.empty() && c.stereo.empty()) return fail("give --rgbd or --stereo (see --help)");
   PerceptionOptions options;
+  options.interest_file = heed::app::interestFile();
   options.verify_faces = !c.no_faces;
   options.mount.height = c.height;
   auto loaded = loadFrame(c, options);

@@ -16,6 +16,7 @@
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/json_output.h"
+#include "app/common/resource_dir.h"
 #include "app/common/stopwatch.h"
 #include "app/eval/experiments/eval_common.h"
 #include "core/pipeline/perception_pipeline.h"
@@ -120,7 +121,9 @@ core::Result<core::PerceptionOptions> replayOptions(ReplayCommand& c, net::Recor
   metaNumber("theta_min", c.theta_min, c.theta_option);
   if (c.scenario.empty()) {
     notes.push_back("no scenario given or recorded: default perception options (camera mount) used");
-    return core::PerceptionOptions{};
+    core::PerceptionOptions defaults;
+    defaults.interest_file = app::interestFile();
+    return defaults;
   }
   auto path = app::eval::resolveScenario(c.scenario);
   if (!path) return path.error();

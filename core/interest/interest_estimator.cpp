@@ -13,10 +13,6 @@ constexpr const char* kOutput = "Interest";
 
 }  // namespace
 
-std::string InterestEstimator::defaultPath() {
-  return std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll";
-}
-
 Status InterestEstimator::requirement(const fuzzy::Engine& e) {
   for (const char* n : kInputs) {
     if (e.inputIndex(n) < 0) return makeError(std::string("the interest rule base needs an input variable '") + n + "'");

@@ -1,7 +1,7 @@
 #pragma once
 // InterestEstimator (core/README.md §9, fuzzy paper §V-B): for every Confirmed track, Distance = |base|,
 // Angle = atan2(y, x) in degrees (+ = left) and the track's FaceAttention go through the
-// interest rule base (resources/fuzzy/interest.fll by default); the crisp Interest is stored
+// interest rule base (the tools use resources/fuzzy/interest.fll); the crisp Interest is stored
 // in Track::interest and an InterestReport with the full trace is appended.
 //
 // No attention evidence yet (Track::attention < 0): the person is evaluated with Attention at
@@ -25,7 +25,7 @@ namespace heed::core {
 
 class InterestEstimator {
  public:
-  static std::string defaultPath();  // HEED_RESOURCES_DIR/fuzzy/interest.fll
+  // The rule base is given by the caller (the tools ship resources/fuzzy/interest.fll).
   static Result<InterestEstimator> fromFile(const std::string& fll_path);
   static Result<InterestEstimator> fromText(const std::string& fll);
 

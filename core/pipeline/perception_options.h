@@ -31,7 +31,9 @@ struct PerceptionOptions {
   bool estimate_attention = true;  // FaceAttention (core/README.md §8) of every track with a face seen
   FaceAttentionOptions attention;
   bool estimate_interest = true;  // fuzzy interest (core/README.md §9) of every confirmed track
-  std::string interest_file = InterestEstimator::defaultPath();  // FLL rule base
+  // FLL rule base of the interest; required when estimate_interest (the tools pass their
+  // installed resources/fuzzy/interest.fll).
+  std::string interest_file;
   CameraMount mount;
   PtuLimits ptu_limits;
   // The map frame turns with the camera's heading (the PTU pan), so that the field of view

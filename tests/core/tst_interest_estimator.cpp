@@ -8,6 +8,7 @@
 
 #include "app/common/allocation_counter.h"
 #include "core/interest/interest_estimator.h"
+#include "support/resources.h"
 
 
 using namespace heed::core;
@@ -15,7 +16,7 @@ using namespace heed::core;
 namespace {
 
 InterestEstimator make() {
-  auto e = InterestEstimator::fromFile(InterestEstimator::defaultPath());
+  auto e = InterestEstimator::fromFile(heed::test::interestFll());
   if (!e) qFatal("%s", e.message().c_str());
   return std::move(*e);
 }

@@ -8,6 +8,7 @@
 
 #include "core/geometry/frames.h"
 #include "core/pipeline/perception_pipeline.h"
+#include "support/resources.h"
 #include "perception_scene.h"
 
 using namespace heed::core;
@@ -17,6 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 PerceptionOptions quickOptions() {
   PerceptionOptions o;
+  o.interest_file = heed::test::interestFll();
   o.verify_faces = false;           // rendered heads carry no face
   o.tracker.require_face = false;   // so a track is confirmed at once
   return o;

@@ -8,6 +8,7 @@
 
 #include "core/geometry/frames.h"
 #include "core/pipeline/perception_pipeline.h"
+#include "support/resources.h"
 #include "perception_scene.h"
 
 using namespace heed::core;
@@ -17,6 +18,7 @@ Q_DECLARE_METATYPE(Mutator)
 namespace {
 PerceptionOptions quickOptions() {
   PerceptionOptions o;
+  o.interest_file = heed::test::interestFll();
   o.verify_faces = false;
   o.tracker.require_face = false;
   return o;

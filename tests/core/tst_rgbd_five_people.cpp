@@ -12,6 +12,7 @@
 #include "core/geometry/frames.h"
 #include "core/io/rgbd_camera_file.h"
 #include "core/pipeline/perception_pipeline.h"
+#include "support/resources.h"
 #include "support/test_data.h"
 
 using namespace heed::core;
@@ -55,6 +56,7 @@ bool load(FivePeople& d, QString& why) {
 
 PerceptionOptions options(bool separate_heads) {
   PerceptionOptions o;
+  o.interest_file = heed::test::interestFll();
   // The frame reaches 9.8 m: map all of it, not only the default 6 m.
   o.plan_view.grid.x_max = 10.0;
   o.plan_view.z_max = 10.0;

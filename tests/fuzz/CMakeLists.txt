@@ -72,6 +72,7 @@ foreach(src ${HEED_FUZZ_HARNESSES})
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   target_link_libraries(${target} PRIVATE heed_warnings ${libs})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources")
   # The seed lists, for scripts/fuzz.sh.
   string(REPLACE ";" "\n" seed_lines "${seeds}")
   file(WRITE ${CMAKE_BINARY_DIR}/fuzz/${harness}.seeds "${seed_lines}\n")

@@ -10,6 +10,7 @@
 
 #include "robot/server/robot_server.h"
 #include "robot/sim/sim_world.h"
+#include "support/resources.h"
 
 namespace heed::test {
 
@@ -47,7 +48,7 @@ inline robot::RobotServerOptions simServerOptions() {
   robot::RobotServerOptions o;
   o.network = false;
   o.align_fll = std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/align_robot_to_ptu.fll";
-  o.perception.interest_file = std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll";
+  o.perception.interest_file = interestFll();
   return o;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/pipeline/perception_pipeline.h"
 #include "robot/sim/sim_world.h"
+#include "support/resources.h"
 
 namespace heed::test {
 
@@ -24,6 +25,7 @@ inline std::shared_ptr<robot::sim::SimWorld> loadScenario(
 // Default options with the scenario camera's mount.
 inline core::PerceptionOptions optionsFor(const robot::sim::SimWorld& world) {
   core::PerceptionOptions o;
+  o.interest_file = resourcePath("fuzzy/interest.fll");
   o.mount = world.scenario().camera.mount;
   return o;
 }

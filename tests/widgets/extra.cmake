@@ -7,5 +7,5 @@ if(TARGET heed_widgets)
   target_link_libraries(widgets_gallery PRIVATE heed_warnings heed_widgets heed_robot)
   target_include_directories(widgets_gallery PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(widgets_gallery PRIVATE HEED_SHARED_DATA="${HEED_SHARED_DATA}"
-    HEED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    HEED_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources")
 endif()

@@ -8,6 +8,7 @@
 #include <QTableView>
 
 #include "core/interest/interest_estimator.h"
+#include "support/resources.h"
 #include "widgets/fuzzy_inspector.h"
 #include "widgets/interest_history_chart.h"
 #include "widgets/membership_plot.h"
@@ -29,7 +30,7 @@ class TestFuzzyInspector : public QObject {
 
  private slots:
   void initTestCase() {
-    auto e = InterestEstimator::fromFile(InterestEstimator::defaultPath());
+    auto e = InterestEstimator::fromFile(heed::test::interestFll());
     QVERIFY2(e.ok(), e.ok() ? "" : e.message().c_str());
     estimator_.emplace(std::move(e).value());
   }

@@ -12,6 +12,7 @@
 #include "core/fuzzy/fll/fll_importer.h"
 #include "support/every_term_fll.h"
 #include "core/interest/interest_estimator.h"
+#include "support/resources.h"
 #include "widgets/membership_editor.h"
 #include "widgets/membership_plot.h"
 #include "widgets/term_vertices.h"
@@ -25,7 +26,7 @@ Q_DECLARE_METATYPE(heed::net::SetFuzzySystem)
 
 namespace {
 QString interestFll() {
-  auto text = fz::readTextFile(InterestEstimator::defaultPath());
+  auto text = fz::readTextFile(heed::test::interestFll());
   return text.ok() ? QString::fromStdString(text.value()) : QString();
 }
 

@@ -16,6 +16,7 @@
 
 #include "core/fuzzy/fll/fll_importer.h"
 #include "support/every_term_fll.h"
+#include "support/resources.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/protocol.h"
 #include "robot/sim/sim_world.h"
@@ -74,6 +75,7 @@ void save(QWidget& w, const QString& dir, const QString& name, QSize size) {
 bool perceive(core::SensorFrame& frame, const core::InterestEstimator& estimator,
               core::PerceptionResult& result) {
   core::PerceptionOptions options;
+  options.interest_file = heed::test::interestFll();
   options.plan_view.grid.x_max = 10.0;
   options.plan_view.z_max = 10.0;
   auto pipeline = core::PerceptionPipeline::create(options);
@@ -146,7 +148,7 @@ void renderFuzzy(const core::InterestEstimator& estimator, const core::Perceptio
   save(inspector, out, QStringLiteral("fuzzy_inspector"), {1200, 820});
 
   widgets::MembershipEditor editor;
-  auto fll = core::fuzzy::readTextFile(core::InterestEstimator::defaultPath());
+  auto fll = core::fuzzy::readTextFile(heed::test::interestFll());
   editor.setRobotSystem(QString::fromStdString(fll.value()), 3);
   editor.selectTerm(QStringLiteral("Distance"), QStringLiteral("Medium"));
   if (!result.interest.empty()) editor.setPersonInputs(result.interest.front());
@@ -227,6 +229,7 @@ bool renderSimulation(const QString& out) {
   if (!world.ok()) return std::fprintf(stderr, "%s\n", world.message().c_str()), false;
   robot::sim::SimWorld& w = **world;
   core::PerceptionOptions o;
+  o.interest_file = heed::test::interestFll();
   o.mount = w.scenario().camera.mount;
   auto pipeline = core::PerceptionPipeline::create(o);
   if (!pipeline.ok()) return std::fprintf(stderr, "%s\n", pipeline.message().c_str()), false;
@@ -298,7 +301,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot load the five-people frame from %s\n", HEED_SHARED_DATA);
     return 1;
   }
-  auto estimator = core::InterestEstimator::fromFile(core::InterestEstimator::defaultPath());
+  auto estimator = core::InterestEstimator::fromFile(heed::test::interestFll());
   core::PerceptionResult result;
   if (!estimator.ok() || !perceive(frame, *estimator, result)) return 1;
   const int selected = result.tracks.empty() ? -1 : result.tracks.front().id;

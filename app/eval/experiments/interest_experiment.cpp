@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "app/eval/experiments/experiments.h"
+#include "app/common/resource_dir.h"
 #include "core/interest/interest_estimator.h"
 
 namespace heed::app::eval {
@@ -241,7 +242,7 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   rep.scenario = sc.name;
   rep.experiment = sc.experiment;
   rep.title = "interest — who wants to interact";
-  auto estimator = core::InterestEstimator::fromFile(core::InterestEstimator::defaultPath());
+  auto estimator = core::InterestEstimator::fromFile(interestFile());
   if (!estimator) {
     rep.status = "error";
     rep.message = "interest rule base: " + estimator.message();
