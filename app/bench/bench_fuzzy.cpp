@@ -27,6 +27,7 @@
 #include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
+#include "core/common/system_files.h"
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
@@ -280,7 +281,7 @@ int runFuzzy(const FuzzyOptions& o) {
     // Two engines of other kinds from the examples fuzzylite ships (when installed): a
     // first-order Takagi-Sugeno engine and the Tsukamoto one.
     for (const char* x : {"takagi-sugeno/octave/heart_disease_risk.fll", "tsukamoto/tsukamoto.fll"}) {
-      const std::string path = std::string("/usr/share/doc/fuzzylite/examples/") + x;
+      const std::string path = std::string(core::kFuzzyliteExamples.path) + "/" + x;
       if (std::filesystem::exists(path)) files.push_back(path);
     }
   }

@@ -1,6 +1,7 @@
 // The measurements of `heed-bench perception`, one function per sweep.
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include <opencv2/core/utility.hpp>
@@ -167,6 +168,9 @@ core::Result<PerceptionReport> measurePerception(const PerceptionBenchOptions& o
   PerceptionReport r;
   r.options = options;
   r.face_photo = SyntheticScene::findFacePhoto();
+  if (r.face_photo.empty())
+    std::cerr << "heed-bench perception: " << SyntheticScene::missingFacePhotoMessage()
+              << "; the synthetic people are measured without faces\n";
   r.load_start = app::loadAverage();
   if (auto st = measureResolutions(r); !st) return st.error();
   if (auto st = measurePeople(r); !st) return st.error();

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <iostream>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +10,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "core/geometry/frames.h"
+#include "core/common/system_files.h"
 
 namespace heed::bench {
 
@@ -68,7 +69,11 @@ cv::Mat loadFaceCrop(const std::string& path) {
   if (img.empty()) return {};
   cv::Rect face(img.cols / 4, img.rows / 5, img.cols / 2, img.rows / 2);
   cv::CascadeClassifier cascade;
-  if (cascade.load("/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml")) {
+  // Without the cascade the crop is a fixed box of the photo (the figures then differ).
+  if (!cascade.load(core::kHaarFaceCascade.path)) {
+    std::cerr << "synthetic scene: face cascade " << core::missingFileMessage(core::kHaarFaceCascade)
+              << "; the face crop is a fixed box\n";
+  } else {
     cv::Mat grey;
     cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
     std::vector<cv::Rect> faces;
@@ -208,10 +213,12 @@ class Renderer {
 }  // namespace
 
 std::string SyntheticScene::findFacePhoto() {
-  for (const char* p : {"/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg",
-                        "/usr/lib/python3/dist-packages/skimage/data/astronaut.png"})
-    if (std::filesystem::exists(p)) return p;
-  return {};
+  return core::firstExisting({core::kGraceHopperPhoto, core::kAstronautPhoto});
+}
+
+std::string SyntheticScene::missingFacePhotoMessage() {
+  return "no face photo: " + core::missingFileMessage(core::kGraceHopperPhoto) + ", and " +
+         core::missingFileMessage(core::kAstronautPhoto);
 }
 
 SyntheticScene SyntheticScene::make(const SyntheticSceneOptions& o) {

@@ -49,6 +49,8 @@ class SyntheticScene {
 
   // First existing public-domain face photo among the Debian paths heed knows, or "".
   static std::string findFacePhoto();
+  // What to install when findFacePhoto() finds none (the files and their Debian packages).
+  static std::string missingFacePhotoMessage();
 
  private:
   SyntheticSceneOptions options_;

@@ -63,9 +63,10 @@ FaceVerifier::FaceVerifier(const FaceVerifierOptions& o, std::shared_ptr<cv::Cas
 
 Result<FaceVerifier> FaceVerifier::create(const FaceVerifierOptions& o) {
   if (auto st = o.validate(); !st) return st.error();
-  const std::string hint =
-      " (the face cascades come with the Debian package opencv-data: "
-      "sudo apt-get install opencv-data; or set FaceVerifierOptions::cascade_path)";
+  const std::string pkg = kHaarFaceCascade.package;
+  const std::string hint = " (the face cascades come with the Debian package " + pkg +
+                           ": sudo apt-get install " + pkg +
+                           "; or set FaceVerifierOptions::cascade_path)";
   if (!std::ifstream(o.cascade_path).good())
     return makeError("face cascade file not found or not readable: " + o.cascade_path + hint);
   auto cascade = std::make_shared<cv::CascadeClassifier>();

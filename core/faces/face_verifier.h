@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/common/result.h"
+#include "core/common/system_files.h"
 
 namespace cv {
 class CascadeClassifier;
@@ -25,9 +26,8 @@ class CascadeClassifier;
 namespace heed::core {
 
 struct FaceVerifierOptions {
-  // Haar (default) or LBP:
-  // /usr/share/opencv4/lbpcascades/lbpcascade_frontalface_improved.xml
-  std::string cascade_path = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
+  // Haar (default) or LBP (kLbpFaceCascade), both from the Debian package opencv-data.
+  std::string cascade_path = kHaarFaceCascade.path;
   double face_width_min = 0.12;  // m, smallest real face (detector box) width
   double face_width_max = 0.22;  // m, largest
   // Upscale target: the smallest expected face (face_width_min at the distance) is brought to

@@ -15,7 +15,7 @@
 using namespace heed::core;
 
 namespace {
-const char* kGrace = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+const char* kGrace = heed::core::kGraceHopperPhoto.path;
 const char* kSkimage = "/usr/lib/python3/dist-packages/skimage/data/";
 constexpr double kFaceWidth = 0.16;  // m, the detector's face box on a real face
 constexpr double kFx = 525.0;

@@ -15,7 +15,7 @@
 using namespace heed::core;
 
 namespace {
-const char* kGrace = "/usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg";
+const char* kGrace = heed::core::kGraceHopperPhoto.path;
 const char* kSkimage = "/usr/lib/python3/dist-packages/skimage/data/";
 constexpr double kFaceWidth = 0.16;  // m: the width of the detector's face box on a real face
 
@@ -182,7 +182,7 @@ class TestFaceVerifier : public QObject {
 
   void create_lbpCascade_loadsAndVerifies() {
     FaceVerifierOptions o;
-    o.cascade_path = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface_improved.xml";
+    o.cascade_path = heed::core::kLbpFaceCascade.path;
     auto v = FaceVerifier::create(o);
     if (!v.ok()) HEED_MISSING_DATA("LBP cascade missing (Debian package opencv-data)");
     cv::Mat img = cv::imread(kGrace);

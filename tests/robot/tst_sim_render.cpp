@@ -11,6 +11,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "core/common/cpu_clock.h"
+#include "core/common/system_files.h"
 #include "core/geometry/frames.h"
 #include "robot/sim/sim_devices.h"
 #include "robot/sim/sim_world.h"
@@ -21,7 +22,7 @@ using namespace heed::robot::sim;
 
 namespace {
 const std::string kDir = std::string(HEED_SOURCE_DIR) + "/resources/scenarios";
-const char* kCascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml";
+const char* kCascade = heed::core::kHaarFaceCascade.path;
 
 std::shared_ptr<SimWorld> load(const std::string& name, const ScenarioParams& p = {}) {
   auto w = SimWorld::load(kDir + "/" + name, p);
