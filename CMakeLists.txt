@@ -52,9 +52,18 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(Protobuf REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)           # the tools' command lines (app/common)
 find_package(nlohmann_json 3 CONFIG REQUIRED)  # the tools' JSON output (app/common)
-find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Test)
+# Qt only for the Qt Test suites and the console: a headless build (robot, eval, bench, fuzzy
+# with -DBUILD_TESTING=OFF -DHEED_BUILD_CONSOLE=OFF) needs no Qt at all.
+set(HEED_QT_COMPONENTS)
+if(BUILD_TESTING)
+  list(APPEND HEED_QT_COMPONENTS Core Gui Test)
+endif()
 if(HEED_BUILD_CONSOLE)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets)
+  list(APPEND HEED_QT_COMPONENTS Core Gui Widgets)
+endif()
+if(HEED_QT_COMPONENTS)
+  list(REMOVE_DUPLICATES HEED_QT_COMPONENTS)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS ${HEED_QT_COMPONENTS})
 endif()
 
 # Sources of a library: every .cpp below its folder (one main type per file).
