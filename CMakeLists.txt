@@ -89,6 +89,8 @@ if(HEED_BUILD_CONSOLE)
 endif()
 add_subdirectory(app)
 
+include(cmake/install.cmake)  # install() of the tools and resources, CPack's Debian package
+
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)  # with tests/fuzz: the harnesses' regression runners

@@ -30,6 +30,7 @@ foreach(dir ${HEED_APPS})
       if(EXISTS ${dir}/link.cmake)
         include(${dir}/link.cmake)
       endif()
+      install(TARGETS heed-${tool} RUNTIME DESTINATION bin)  # beside PREFIX/share/heed
     endif()
   endif()
 endforeach()

@@ -17,6 +17,7 @@ HEED_PACKAGES=(
   libfuzzylite-dev fuzzylite
   python3-skimage python-matplotlib-data
   xvfb xauth
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps works out the package's dependencies
 )
 # Node.js runs the official MCAP reader in one test. A Node.js that did not come from
 # Debian's packages (its own npm included) is used as it is; else Debian's is installed.
