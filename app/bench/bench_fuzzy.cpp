@@ -24,8 +24,10 @@
 #include "app/common/goals.h"
 #include "app/common/json_output.h"
 #include "app/common/report_table.h"
+#include "app/common/resource_dir.h"
 #include "app/common/statistics.h"
 #include "app/common/stopwatch.h"
+#include "core/common/system_files.h"
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
@@ -274,13 +276,12 @@ int runFuzzy(const FuzzyOptions& o) {
   if (!o.fll.empty()) {
     files.push_back(o.fll);
   } else {
-    files = {std::string(HEED_RESOURCES_DIR) + "/fuzzy/interest.fll",
-             std::string(HEED_RESOURCES_DIR) + "/fuzzy/align_robot_to_ptu.fll"};
+    files = {app::interestFile(), app::resourcePath("fuzzy/align_robot_to_ptu.fll")};
     own = files.size();
     // Two engines of other kinds from the examples fuzzylite ships (when installed): a
     // first-order Takagi-Sugeno engine and the Tsukamoto one.
     for (const char* x : {"takagi-sugeno/octave/heart_disease_risk.fll", "tsukamoto/tsukamoto.fll"}) {
-      const std::string path = std::string("/usr/share/doc/fuzzylite/examples/") + x;
+      const std::string path = std::string(core::kFuzzyliteExamples.path) + "/" + x;
       if (std::filesystem::exists(path)) files.push_back(path);
     }
   }
