@@ -15,9 +15,12 @@ struct ToolRun {
 
 inline QString toolPath(const QString& tool) { return QString(HEED_BINARY_DIR) + "/bin/" + tool; }
 
-inline ToolRun runTool(const QString& tool, const QStringList& args, int timeout_ms = 600000) {
+// Runs `program` (any executable) with `cwd` as the working directory (empty: this one).
+inline ToolRun runProgram(const QString& program, const QStringList& args, const QString& cwd = {},
+                          int timeout_ms = 600000) {
   QProcess p;
-  p.start(toolPath(tool), args);
+  if (!cwd.isEmpty()) p.setWorkingDirectory(cwd);
+  p.start(program, args);
   ToolRun r;
   if (!p.waitForFinished(timeout_ms)) {
     p.kill();
@@ -29,6 +32,10 @@ inline ToolRun runTool(const QString& tool, const QStringList& args, int timeout
   r.out = p.readAllStandardOutput();
   r.err = p.readAllStandardError();
   return r;
+}
+
+inline ToolRun runTool(const QString& tool, const QStringList& args, int timeout_ms = 600000) {
+  return runProgram(toolPath(tool), args, {}, timeout_ms);
 }
 
 }  // namespace heed::test

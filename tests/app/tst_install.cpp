@@ -19,20 +19,7 @@ using heed::test::ToolRun;
 
 // Runs `program` with `cwd` as the working directory (never the source or build tree).
 ToolRun runIn(const QString& cwd, const QString& program, const QStringList& args) {
-  QProcess p;
-  p.setWorkingDirectory(cwd);
-  p.start(program, args);
-  ToolRun r;
-  if (!p.waitForFinished(600000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
+  return heed::test::runProgram(program, args, cwd);
 }
 
 QString report(const ToolRun& r) { return QString::fromUtf8(r.out + "\n" + r.err); }
