@@ -31,7 +31,7 @@
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 using app::formatNumber;
@@ -336,7 +336,7 @@ app::CommandAction defineFuzzy(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("fuzzy", "fuzzy engine vs fuzzylite 6 on the same FLL and inputs (rate, accuracy)",
-             heed::bench::defineFuzzy);
+             heed::app::bench::defineFuzzy);

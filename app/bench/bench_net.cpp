@@ -40,7 +40,7 @@
 #include "app/bench/synthetic_telemetry.h"
 #include "net/transport/telemetry_subscriber.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 using app::formatNumber;
@@ -379,4 +379,4 @@ app::CommandAction defineNet(CLI::App& cmd) {
 HEED_COMMAND("net", "telemetry on loopback (publish cost, latency, bandwidth) and MCAP write/read/seek",
              defineNet);
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

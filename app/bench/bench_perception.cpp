@@ -16,7 +16,7 @@
 #include "app/common/command_registry.h"
 #include "app/common/resource_dir.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -90,8 +90,8 @@ app::CommandAction definePerception(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("perception",
              "per-stage timing, allocations and memory of the perception pipeline (one core)",
-             heed::bench::definePerception);
+             heed::app::bench::definePerception);

@@ -25,7 +25,7 @@
 #include "robot/server/robot_server.h"
 #include "robot/sim/sim_world.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 using app::formatNumber;
@@ -255,7 +255,7 @@ app::CommandAction defineRobot(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("robot", "robot server loop period and CPU with 0, 1, 4, stalled and reconnecting consoles",
-             heed::bench::defineRobot);
+             heed::app::bench::defineRobot);

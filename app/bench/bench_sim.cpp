@@ -15,7 +15,7 @@
 #include "app/common/stopwatch.h"
 #include "robot/sim/sim_world.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -135,7 +135,7 @@ app::CommandAction defineSim(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("sim", "simulator speed: stereo / RGB-D rendering with ground truth, physics, sonars",
-             heed::bench::defineSim);
+             heed::app::bench::defineSim);

@@ -33,7 +33,7 @@
 #include "robot/server/robot_server.h"
 #include "robot/sim/sim_world.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -297,7 +297,7 @@ app::CommandAction defineSoak(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("soak", "robot server + console + rotated recording for N minutes: RSS, loop drift, drops",
-             heed::bench::defineSoak);
+             heed::app::bench::defineSoak);

@@ -6,7 +6,7 @@
 #include "app/common/report_table.h"
 #include "app/common/statistics.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 using app::Goal;
 
@@ -74,4 +74,4 @@ std::vector<Goal> perceptionGoals(const PerceptionReport& r) {
   };
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -5,7 +5,7 @@
 #include "app/common/host_info.h"
 #include "app/common/statistics.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 using app::Json;
 
@@ -111,4 +111,4 @@ Json perceptionJson(const PerceptionReport& r, const std::vector<app::Goal>& goa
   return j;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -12,7 +12,7 @@
 #include "core/maps/likelihood_map.h"
 #include "core/pipeline/perception_pipeline.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 namespace fs = std::filesystem;
@@ -183,4 +183,4 @@ core::Result<PerceptionReport> measurePerception(const PerceptionBenchOptions& o
   return r;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -13,7 +13,7 @@
 #include "app/common/stopwatch.h"
 #include "core/common/result.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 struct PerceptionBenchOptions {
   int frames = 200;           // measured frames per run (after kWarmupFrames)
@@ -66,4 +66,4 @@ app::Json perceptionJson(const PerceptionReport& r, const std::vector<app::Goal>
 void printPerceptionText(std::ostream& os, const PerceptionReport& r,
                          const std::vector<app::Goal>& goals);
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -16,7 +16,7 @@
 #include "core/io/rgbd_camera_file.h"
 #include "robot/sim/sim_world.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 namespace fs = std::filesystem;
 using app::AllocationCounts;
@@ -318,4 +318,4 @@ std::optional<SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndis
   return f;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -13,7 +13,7 @@
 #include "core/common/result.h"
 #include "core/pipeline/perception_pipeline.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 constexpr int kWarmupFrames = 10;
 
@@ -81,4 +81,4 @@ std::optional<core::SensorFrame> loadMotorcycle(const std::string& data_dir, int
 // {frames, warmup_frames, stages_ms, stages_thread_cpu_ms, allocations_per_frame, …}
 app::Json samplesJson(const Samples& s);
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -9,7 +9,7 @@
 #include "app/common/report_table.h"
 #include "app/common/statistics.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 using app::formatNumber;
@@ -239,4 +239,4 @@ void printPerceptionText(std::ostream& os, const PerceptionReport& r, const std:
   printGoalsAndMemory(os, r, goals);
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

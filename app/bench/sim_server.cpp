@@ -2,7 +2,7 @@
 
 #include "app/common/resource_dir.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 core::Result<SimServer> startSimServer(const std::string& scenario_path) {
   auto dev = robot::simDevices(scenario_path);
@@ -20,4 +20,4 @@ core::Result<SimServer> startSimServer(const std::string& scenario_path) {
   return s;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

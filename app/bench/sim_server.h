@@ -8,7 +8,7 @@
 #include "robot/server/robot_server.h"
 #include "robot/sim/sim_world.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 struct SimServer {
   std::shared_ptr<robot::sim::SimWorld> world;
@@ -17,4 +17,4 @@ struct SimServer {
 
 core::Result<SimServer> startSimServer(const std::string& scenario_path);
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

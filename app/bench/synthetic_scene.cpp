@@ -13,7 +13,7 @@
 #include "core/geometry/frames.h"
 #include "core/common/system_files.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 namespace {
 
@@ -318,4 +318,4 @@ std::size_t SyntheticScene::pixelBytes() const {
   return bytes;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

@@ -14,7 +14,7 @@
 
 #include "core/common/sensor_frame.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 struct SyntheticSceneOptions {
   int width = 320, height = 240;
@@ -58,4 +58,4 @@ class SyntheticScene {
   std::vector<std::vector<SyntheticPersonTruth>> truth_;
 };
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

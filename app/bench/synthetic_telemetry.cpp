@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace heed::bench {
+namespace heed::app::bench {
 
 cv::Mat syntheticCameraImage(int seed) {
   cv::Mat m(480, 640, CV_8UC3);
@@ -52,4 +52,4 @@ core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, i
   return r;
 }
 
-}  // namespace heed::bench
+}  // namespace heed::app::bench

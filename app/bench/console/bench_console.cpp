@@ -28,7 +28,7 @@
 #include "net/protocol.h"
 #include "net/transport/telemetry_publisher.h"
 
-namespace heed::bench {
+namespace heed::app::bench {
 namespace {
 
 using app::formatNumber;
@@ -222,7 +222,7 @@ app::CommandAction defineConsole(CLI::App& cmd) {
 }
 
 }  // namespace
-}  // namespace heed::bench
+}  // namespace heed::app::bench
 
 HEED_COMMAND("console", "operator console frame time and event-loop latency at 30 Hz of 640x480 maps + image",
-             heed::bench::defineConsole);
+             heed::app::bench::defineConsole);
