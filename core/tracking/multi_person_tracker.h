@@ -43,8 +43,8 @@ struct TrackerOptions {
   double max_sigma = 1.0;   // m; a track whose position σ exceeds it is dropped
   bool require_face = true; // false: every track is confirmed at once (no face check)
   // λc. core/README.md §7 / the paper say 0.1; with 0.05 one frame whose blob holds a neighbour's
-  // pixels moves the model half as much (crowd IDF1 over seeds 707 / 11 / 12: 51.7 / 40.5 /
-  // 46.6 % with 0.1, 52.9 / 46.1 / 48.5 % with 0.05, 42.0 % on seed 707 with 0.03).
+  // pixels moves the model half as much (the crowd figures that chose it: README, Identity
+  // keeping).
   double color_update = 0.05;
   double initial_velocity_sigma = 0.5;  // m/s, velocity std of a new track
 
@@ -75,9 +75,9 @@ struct TrackerOptions {
   //    scenario people leave the view for up to ~5 s, and one id per absence caps IDF1 at
   //    49 % even for a perfect detector. 0 turns it off.
   //    The window is long because the reach soon covers the whole room anyway and colour
-  //    decides; 0.4 as in the second pass (crowd, seed 707: IDF1 36 % with 0.3, 52 % with 0.4;
-  //    the colour of a candidate 4–5 m away is noisy). Two people in the same clothes can
-  //    swap ids this way; nothing but colour tells them apart after a long absence.
+  //    decides; 0.4 as in the second pass (the colour of a candidate 4–5 m away is noisy; a
+  //    tighter threshold loses people it should find again). Two people in the same clothes
+  //    can swap ids this way; nothing but colour tells them apart after a long absence.
   double reid_window = 30.0;     // s
   double reid_max_color = 0.4;   // Bhattacharyya distance ∈ [0, 1]
   Status validate() const;
