@@ -157,9 +157,11 @@ bool faceBox(const PersonState& ps, const BodyDims& b, const Eigen::Isometry3d& 
 }
 
 // What the camera shows of person i: pixels, box, distance, face size, box and visibility.
+// `to_cam` is cam.inverse(), computed once per frame.
 PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox,
                       const PersonState& ps, const PersonSpec& spec,
-                      const core::PinholeIntrinsics& k, const Eigen::Isometry3d& cam) {
+                      const core::PinholeIntrinsics& k, const Eigen::Isometry3d& cam,
+                      const Eigen::Isometry3d& to_cam) {
   PersonView pv;
   pv.id = i;
   pv.visible_pixels = left.visible[i];
@@ -169,7 +171,6 @@ PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox,
   pv.bbox = bbox;
   if (!ps.present) return pv;
   const BodyDims b = bodyDims(spec);
-  const Eigen::Isometry3d to_cam = cam.inverse();
   const Eigen::Vector3d head(ps.pos.x(), ps.pos.y(), b.head_cz);
   const Eigen::Vector3d hc = to_cam * head;
   pv.camera_distance = hc.z();
@@ -236,9 +237,10 @@ core::Result<RenderedFrame> SimWorld::render(const CameraSpec& camera) {
   ft.depth = left.depth;
   ft.ids = left.ids;
   const std::vector<cv::Rect> boxes = personBoxes(left.ids, people);
+  const Eigen::Isometry3d to_cam = cam.inverse();
   for (int i = 0; i < people; ++i)
     ft.views.push_back(personView(i, left, boxes[size_t(i)], snap.people[size_t(i)],
-                                  scenario_.people[size_t(i)], k, cam));
+                                  scenario_.people[size_t(i)], k, cam, to_cam));
   FrameTruth kept = ft;
   kept.depth.release();
   kept.ids.release();
