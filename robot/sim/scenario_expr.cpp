@@ -36,7 +36,8 @@ class Parser {
   void fail(const std::string& m) {
     if (!error_.empty()) return;
     // A long value is quoted by its start: the message names it, it does not repeat it.
-    const std::string shown = s_.size() <= 80 ? s_ : s_.substr(0, 60) + "... (" + std::to_string(s_.size()) + " characters)";
+    const std::string shown =
+        s_.size() <= 80 ? s_ : s_.substr(0, 60) + "... (" + std::to_string(s_.size()) + " characters)";
     error_ = "bad number '" + shown + "': " + m;
   }
   void skipSpace() {
