@@ -7,7 +7,8 @@ add_test(NAME net.mcap_js
           ${CMAKE_CURRENT_SOURCE_DIR}/net/mcap_js ${HEED_MCAP_JS_DIR}/node
           ${HEED_MCAP_JS_DIR}/session.mcap ${HEED_MCAP_JS_DIR}/session.expected.json)
 set_tests_properties(net.mcap_js PROPERTIES
-  SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS net FIXTURES_REQUIRED heed_mcap_session)
+  SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS net FIXTURES_REQUIRED heed_mcap_session
+  RESOURCE_LOCK heed_mcap_js_node)
 if(TEST net.tst_recorder)
   set_tests_properties(net.tst_recorder PROPERTIES FIXTURES_SETUP heed_mcap_session)
 endif()
@@ -33,6 +34,6 @@ if(TARGET heed-eval)
             ${CMAKE_CURRENT_SOURCE_DIR}/net/mcap_js ${HEED_MCAP_JS_DIR}/node
             ${HEED_INTEREST_MCAP} ${HEED_INTEREST_MCAP}.replay.json)
   set_tests_properties(net.mcap_js_interest PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS net
+    SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS net RESOURCE_LOCK heed_mcap_js_node
     FIXTURES_REQUIRED "heed_interest_recording;heed_interest_replay")
 endif()

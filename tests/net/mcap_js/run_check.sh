@@ -13,11 +13,17 @@ if [ ! -f "$file" ]; then
 fi
 mkdir -p "$work" || exit 1
 cp "$src/package.json" "$src/read_mcap.mjs" "$work/" || exit 1
-if [ ! -d "$work/node_modules/@mcap/core" ] || [ ! -d "$work/node_modules/protobufjs" ] || [ ! -d "$work/node_modules/fzstd" ]; then
+# The stamp is written only after a complete install, so a run killed mid-install (or one
+# whose install failed) installs again instead of reading half a node_modules. The two CTest
+# entries that use this folder hold the same RESOURCE_LOCK, so they never install at once.
+stamp="$work/node_modules/.heed-installed"
+if [ ! -f "$stamp" ] || ! cmp -s "$src/package.json" "$stamp"; then
   echo "installing @mcap/core, protobufjs and fzstd into $work"
+  rm -rf "$work/node_modules"
   if ! (cd "$work" && npm install --no-audit --no-fund --ignore-scripts --loglevel=error); then
     echo "SKIPPED: npm install failed (is the npm registry reachable?); the official @mcap/core check did not run"
     exit 77
   fi
+  cp "$src/package.json" "$stamp" || exit 1
 fi
 cd "$work" && exec node read_mcap.mjs "$file" $expected
