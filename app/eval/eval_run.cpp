@@ -122,6 +122,11 @@ void addTableOptions(CLI::App& cmd, RunSettings& s) {
                  "Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate' (the PTU "
                  "follows the true person)")
       ->check(CLI::IsMember({"scenario", "fixate"}));
+  cmd.add_option("--detector", s.detector,
+                 "where candidates come from: 'likelihood' (default, the multi-agent paper's "
+                 "likelihood map) or 'background' (the fuzzy paper: objects above a background "
+                 "height map registered before the people enter)")
+      ->check(CLI::IsMember({"likelihood", "background"}));
   cmd.add_option("--dump", s.dump_dir,
                  "Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR; crowd: one "
                  "CSV per run with per-frame truth, candidates and tracks");

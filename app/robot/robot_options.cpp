@@ -62,6 +62,13 @@ void defineOptions(CLI::App& app, RobotCommandLine& cl) {
   app.add_option("--skill", cl.skill, "start this skill at launch (LookForPerson, FacePerson, FollowPerson, Interact)");
   app.add_option("--interest", cl.interest, "interest rule base (FLL); default: the shipped one")
       ->check(CLI::ExistingFile);
+  app.add_option("--detector", cl.detector,
+                 "where person candidates come from: 'likelihood' (the likelihood map) or "
+                 "'background' (objects above a background height map registered over the first "
+                 "frames, with no one in view; SetParameter perception.background.register=1 "
+                 "registers again)")
+      ->check(CLI::IsMember({"likelihood", "background"}))
+      ->capture_default_str();
   app.add_option("--align", cl.align, "Align Robot To PTU rule base (FLL); default: the shipped one")
       ->check(CLI::ExistingFile);
   app.add_option("--control-rate", cl.control_rate, "behaviours and skills (Hz)")->capture_default_str()

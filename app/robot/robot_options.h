@@ -33,6 +33,7 @@ struct RobotCommandLine {
   std::string skill;           // started at launch
   std::string interest;        // interest rule base (FLL)
   std::string align;           // Align Robot To PTU rule base (FLL)
+  std::string detector = "likelihood";  // candidate source: likelihood | background
   double control_rate = 15;
   double watchdog = 0.5;
   double maps_rate = 5, image_rate = 10;

@@ -35,6 +35,14 @@ class CandidateDetector {
     image_.describe(map_.regions(), bgr, depth, depth_scale, pixel_cells, pixel_heights,
                     intrinsics, camera_to_base, candidates);
   }
+  // The same for candidates another source found (`regions`, `pixel_cells` of its pixels).
+  void describe(const CandidateRegions& regions, const cv::Mat& bgr, const cv::Mat& depth,
+                double depth_scale, const cv::Mat& pixel_cells, const cv::Mat& pixel_heights,
+                const PinholeIntrinsics& intrinsics, const Eigen::Isometry3d& camera_to_base,
+                std::vector<PersonCandidate>& candidates) {
+    image_.describe(regions, bgr, depth, depth_scale, pixel_cells, pixel_heights, intrinsics,
+                    camera_to_base, candidates);
+  }
   cv::Rect headRoi(const Eigen::Vector2d& base, double top, const PinholeIntrinsics& k,
                    const Eigen::Isometry3d& camera_to_base) const {
     return image_.headRoi(base, top, k, camera_to_base);

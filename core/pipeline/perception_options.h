@@ -9,6 +9,7 @@
 #include "core/geometry/frames.h"
 #include "core/interest/interest_estimator.h"
 #include "core/pipeline/face_check_schedule.h"
+#include "core/candidates/background_options.h"
 #include "core/candidates/candidate_options.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/stereo/stereo_options.h"
@@ -16,10 +17,19 @@
 
 namespace heed::core {
 
+// Where person candidates come from (core/README.md §4, §4b): the multi-agent paper's
+// likelihood map, or the fuzzy paper's objects above a registered background height map.
+enum class CandidateSource { Likelihood, Background };
+const char* candidateSourceName(CandidateSource s);  // "likelihood" / "background"
+// Parses "likelihood" / "background"; false for anything else.
+bool parseCandidateSource(const std::string& text, CandidateSource& out);
+
 struct PerceptionOptions {
   StereoOptions stereo;
   PlanViewOptions plan_view;
   CandidateOptions candidates;
+  CandidateSource detector = CandidateSource::Likelihood;
+  BackgroundOptions background;  // used when detector is Background
   FaceVerifierOptions faces;
   bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
   bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels

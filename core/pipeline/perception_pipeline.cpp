@@ -68,6 +68,8 @@ Status PerceptionOptions::validate() const {
   if (auto s = prefixed("stereo", stereo.validate()); !s) return s;
   if (auto s = prefixed("plan_view", plan_view.validate()); !s) return s;
   if (auto s = prefixed("candidates", candidates.validate()); !s) return s;
+  if (detector == CandidateSource::Background)
+    if (auto s = prefixed("background", background.validate()); !s) return s;
   if (verify_faces)
     if (auto s = prefixed("faces", faces.validate()); !s) return s;
   if (auto s = prefixed("face_schedule", face_schedule.validate()); !s) return s;
@@ -91,12 +93,14 @@ Status PerceptionOptions::validate() const {
 
 PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m,
                                        PlanViewBuilder b, CandidateDetector d,
+                                       std::optional<BackgroundCandidateDetector> bg,
                                        std::optional<FaceVerifier> f,
                                        std::optional<InterestEstimator> i)
     : options_(o),
       matcher_(std::move(m)),
       builder_(std::move(b)),
       detector_(std::move(d)),
+      background_(std::move(bg)),
       faces_(std::move(f)),
       tracker_(o.tracker),
       attention_(o.attention),
@@ -128,6 +132,12 @@ Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o
   if (!b) return b.error();
   auto d = CandidateDetector::create(o.candidates);
   if (!d) return d.error();
+  std::optional<BackgroundCandidateDetector> bg;
+  if (o.detector == CandidateSource::Background) {
+    auto b2 = BackgroundCandidateDetector::create(o.background, o.candidates);
+    if (!b2) return b2.error();
+    bg.emplace(std::move(*b2));
+  }
   std::optional<FaceVerifier> f;
   if (o.verify_faces) {
     auto fv = FaceVerifier::create(o.faces);
@@ -140,8 +150,8 @@ Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o
     if (!ie) return makeError("interest: " + ie.message());
     interest.emplace(std::move(*ie));
   }
-  return PerceptionPipeline(o, std::move(*m), std::move(*b), std::move(*d), std::move(f),
-                            std::move(interest));
+  return PerceptionPipeline(o, std::move(*m), std::move(*b), std::move(*d), std::move(bg),
+                            std::move(f), std::move(interest));
 }
 
 Eigen::Isometry3d PerceptionPipeline::cameraPose(const SensorFrame& frame) const {
@@ -246,15 +256,9 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
     return makeError("frame: " + s.message());
   stage.lap(tm.projection, cpu.projection);
 
-  // Likelihood and candidates.
-  detector_.detect(out.maps, cam.translation().head<2>(), out.candidates);
+  // Candidates, from the likelihood map or from the objects above the background.
+  findCandidates(f, *depth, depth_scale, cam, out);
   const cv::Mat& image = f.image();
-  detector_.describe(image.type() == CV_8UC3 ? image : cv::Mat(), *depth, depth_scale,
-                     builder_.pixelCells(), builder_.pixelHeights(), k, cam, out.candidates);
-  for (auto& c : out.candidates) {
-    const Eigen::Vector2d p = baseToOdom2D(f.odom_pose, c.base);
-    c.odom = p;
-  }
   stage.lap(tm.candidates, cpu.candidates);
 
   size_t face_count = 0;
@@ -292,6 +296,52 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   whole.lap(tm.total, cpu.total);
   out.timings = tm;
   return {};
+}
+
+void PerceptionPipeline::findCandidates(const SensorFrame& f, const cv::Mat& depth,
+                                        double depth_scale, const Eigen::Isometry3d& cam,
+                                        PerceptionResult& out) {
+  const Eigen::Vector2d camera_xy = cam.translation().head<2>();
+  const cv::Mat& image = f.image();
+  const cv::Mat bgr = image.type() == CV_8UC3 ? image : cv::Mat();
+  const PinholeIntrinsics& k = f.intrinsics();
+  if (background_) {
+    const auto& pv = options_.plan_view;
+    const BackgroundFrame bf{DepthImage{depth, depth_scale, pv.z_min, pv.z_max}, k, cam,
+                             f.odom_pose, builder_.pixelCells(), builder_.pixelHeights()};
+    out.background_registering = background_->registering();
+    background_->detect(bf, out.maps, camera_xy, out.candidates);
+    out.background_frames = background_->registeredFrames();
+    detector_.describe(background_->regions(), bgr, depth, depth_scale,
+                       background_->foregroundCells(), builder_.pixelHeights(), k, cam,
+                       out.candidates);
+  } else {
+    out.background_frames = -1;
+    out.background_registering = false;
+    detector_.detect(out.maps, camera_xy, out.candidates);
+    detector_.describe(bgr, depth, depth_scale, builder_.pixelCells(), builder_.pixelHeights(),
+                       k, cam, out.candidates);
+  }
+  for (auto& c : out.candidates) c.odom = baseToOdom2D(f.odom_pose, c.base);
+}
+
+Status PerceptionPipeline::reregisterBackground() {
+  if (!background_)
+    return makeError("the background cannot be registered: this pipeline finds candidates by "
+                     "likelihood (set the detector to background)");
+  background_->reregister();
+  return {};
+}
+
+const char* candidateSourceName(CandidateSource s) {
+  return s == CandidateSource::Background ? "background" : "likelihood";
+}
+
+bool parseCandidateSource(const std::string& text, CandidateSource& out) {
+  if (text == "likelihood") out = CandidateSource::Likelihood;
+  else if (text == "background") out = CandidateSource::Background;
+  else return false;
+  return true;
 }
 
 // Face verification on head-sized candidates, as the face-check schedule allows. The crops

@@ -16,6 +16,7 @@
 #include "core/common/sensor_frame.h"
 #include "core/faces/face_verifier.h"
 #include "core/interest/interest_estimator.h"
+#include "core/candidates/background_candidate_detector.h"
 #include "core/candidates/candidate_detector.h"
 #include "core/maps/plan_view_builder.h"
 #include "core/pipeline/perception_options.h"
@@ -50,7 +51,15 @@ class PerceptionPipeline {
   // camera optical frame → base_link used for a frame.
   Eigen::Isometry3d cameraPose(const SensorFrame& frame) const;
 
-  void reset();  // forget all tracks
+  void reset();  // forget all tracks (the background, once registered, is kept)
+  // Background source: registers the background anew from the next frame on (the next
+  // options().background.registration_frames frames yield no candidates). Error with the
+  // likelihood source.
+  Status reregisterBackground();
+  // The background source, nullptr with the likelihood source.
+  const BackgroundCandidateDetector* backgroundDetector() const {
+    return background_ ? &*background_ : nullptr;
+  }
   const PerceptionOptions& options() const { return options_; }
   const std::vector<Track>& tracks() const { return tracker_.tracks(); }
   // Last frame's intermediate images (for display and tests): depth (CV_32FC1 m for stereo,
@@ -68,12 +77,15 @@ class PerceptionPipeline {
 
  private:
   PerceptionPipeline(const PerceptionOptions& o, StereoMatcher m, PlanViewBuilder b,
-                     CandidateDetector d, std::optional<FaceVerifier> f,
-                     std::optional<InterestEstimator> i);
+                     CandidateDetector d, std::optional<BackgroundCandidateDetector> bg,
+                     std::optional<FaceVerifier> f, std::optional<InterestEstimator> i);
+  void findCandidates(const SensorFrame& f, const cv::Mat& depth, double depth_scale,
+                      const Eigen::Isometry3d& cam, PerceptionResult& out);
   PerceptionOptions options_;
   StereoMatcher matcher_;
   PlanViewBuilder builder_;
   CandidateDetector detector_;
+  std::optional<BackgroundCandidateDetector> background_;
   std::optional<FaceVerifier> faces_;
   MultiPersonTracker tracker_;
   FaceAttention attention_;

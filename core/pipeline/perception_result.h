@@ -46,6 +46,11 @@ struct PerceptionResult {
   std::vector<TrackEvent> events;
   std::vector<InterestReport> interest;  // one per confirmed track
   int face_checks = 0;                   // cascade runs this frame (see the face schedule)
+  // Background source (CandidateSource::Background): frames registered into the background
+  // so far, and whether this frame was one of them (no candidates then). −1 / false with
+  // the likelihood source.
+  int background_frames = -1;
+  bool background_registering = false;
   StageTimings timings;
 };
 

@@ -20,6 +20,20 @@ core::FaceCheckScheduleOptions PDetectorTracker::faceSchedule() const {
   return schedule_;
 }
 
+core::Status PDetectorTracker::reregisterBackground() {
+  if (pipeline_.options().detector != core::CandidateSource::Background)
+    return core::makeError("the background cannot be registered: perception finds candidates by "
+                           "likelihood (start heed-robot with --detector background)");
+  std::lock_guard lk(mu_);
+  reregister_ = true;
+  return {};
+}
+
+bool PDetectorTracker::backgroundRegistering() const {
+  std::lock_guard lk(mu_);
+  return registering_ || reregister_;
+}
+
 std::string PDetectorTracker::lastError() const {
   std::lock_guard lk(mu_);
   return last_error_;
@@ -39,6 +53,7 @@ void PDetectorTracker::resetTracks() { pipeline_.reset(); }
 
 void PDetectorTracker::handle(const AgentMessage& m) {
   if (m.type == "Reset") resetTracks();
+  if (m.type == "RegisterBackground") (void)reregisterBackground();
 }
 
 void PDetectorTracker::tick(double now) {
@@ -53,6 +68,8 @@ void PDetectorTracker::tick(double now) {
     std::lock_guard lk(mu_);
     if (schedule_changed_) (void)pipeline_.faceSchedule().setOptions(schedule_);  // validated on set
     schedule_changed_ = false;
+    if (reregister_) (void)pipeline_.reregisterBackground();  // the source was checked on set
+    reregister_ = false;
   }
   auto result = std::make_shared<core::PerceptionResult>();
   if (auto st = pipeline_.process(*frame, *result); !st) return fail(st.message());
@@ -60,6 +77,7 @@ void PDetectorTracker::tick(double now) {
     std::lock_guard lk(mu_);
     ++frames_;
     last_error_.clear();
+    registering_ = result->background_registering;
   }
   if (observer_) observer_(*frame, *result);
   AgentMessage m = message(msg::kPerception, now);

@@ -28,6 +28,11 @@ class PDetectorTracker final : public Agent {
   // validated here (refused: nothing changes) and applied before the next frame.
   core::Status setFaceSchedule(const core::FaceCheckScheduleOptions& o);
   core::FaceCheckScheduleOptions faceSchedule() const;
+  // Background source (PerceptionOptions::detector): registers the background anew from the
+  // next frame on (also on a "RegisterBackground" message). Refused with the likelihood source.
+  core::Status reregisterBackground();
+  // Whether the last frame was a background registration frame.
+  bool backgroundRegistering() const;
   std::string lastError() const;
   std::uint64_t frames() const;
   std::uint64_t failures() const;
@@ -48,6 +53,8 @@ class PDetectorTracker final : public Agent {
   std::uint64_t frames_ = 0, failures_ = 0;
   core::FaceCheckScheduleOptions schedule_;  // what the pipeline uses from the next frame
   bool schedule_changed_ = false;
+  bool reregister_ = false;      // applied before the next frame
+  bool registering_ = false;     // the last frame's background_registering
 };
 
 }  // namespace heed::robot

@@ -90,6 +90,19 @@ void RobotServer::Impl::buildParameters() {
                 [a](double v) { return a->setRate(v); }});
   }
   addFaceScheduleParameters();
+  {
+    PDetectorTracker* det = pdetector.get();
+    params.add({"perception.background.register", ParameterRegistry::Type::Bool, 0, 1, "",
+                "background source: 1 registers the background anew from the next frame on "
+                "(people in view then become part of it); reads 1 while registering",
+                [det] { return det->backgroundRegistering() ? 1.0 : 0.0; },
+                [det](double v) -> core::Status {
+                  if (v < 0.5)
+                    return core::makeError("a registration cannot be cut short: it ends by itself "
+                                           "after perception.background registration_frames");
+                  return det->reregisterBackground();
+                }});
+  }
   params.add({"safety.watchdog_timeout_s", T::Double, 0.05, 10, "s",
               "the platform stops when perception or control is silent this long",
               [this] { return gate->watchdogTimeout(); },

@@ -112,25 +112,49 @@ core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenari
   if (settings.mu_o > 0) lk.mu_o = settings.mu_o;
   if (settings.sigma_o > 0) lk.sigma_o = settings.sigma_o;
   if (settings.theta_min > 0) o.candidates.theta_min = settings.theta_min;
+  core::parseCandidateSource(settings.detector, o.detector);  // CLI-checked; else likelihood
   return o;
 }
+
+namespace {
+// The background source registers the room before anyone is in it: every person enters
+// (and starts walking) `seconds` later than the scenario says, and the run lasts as much
+// longer, so the people's part of the run is the scenario's.
+void delayPeople(robot::sim::Scenario& sc, double seconds) {
+  for (auto& p : sc.people) {
+    p.start_time += seconds;
+    if (std::isfinite(p.end_time)) p.end_time += seconds;
+  }
+  sc.duration += seconds;
+}
+}  // namespace
 
 core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioParams& params,
                                      const RunSettings& settings, const RunHooks& hooks, int stride,
                                      double quick_seconds, net::SessionRecorder* recorder,
                                      const core::PerceptionOptions* options) {
-  auto world_r = robot::sim::SimWorld::load(path, params, settings.seed);
+  ScenarioParams p = params;
+  if (settings.seed != 0) p["seed"] = std::to_string(settings.seed);
+  auto loaded = robot::sim::loadScenario(path, p);
+  if (!loaded) return loaded.error();
+  const core::PerceptionOptions opts = options ? *options : perceptionOptionsFor(*loaded, settings);
+  const double dt = std::max(1, stride) / loaded->camera.rate;
+  // Background source: its registration frames see the empty room.
+  const double registration = opts.detector == core::CandidateSource::Background
+                                  ? (opts.background.registration_frames + 1) * dt
+                                  : 0.0;
+  if (registration > 0) delayPeople(*loaded, registration);
+  auto world_r = robot::sim::SimWorld::create(*loaded, settings.seed);
   if (!world_r) return world_r.error();
   robot::sim::SimWorld& world = **world_r;
   const auto& sc = world.scenario();
-  auto pipe_r = core::PerceptionPipeline::create(options ? *options : perceptionOptionsFor(sc, settings));
+  auto pipe_r = core::PerceptionPipeline::create(opts);
   if (!pipe_r) return makeError("perception: " + pipe_r.message());
   core::PerceptionPipeline& pipeline = *pipe_r;
 
   double end = sc.duration;
-  if (settings.seconds > 0) end = std::min(end, settings.seconds);
-  if (settings.quick) end = std::min(end, quick_seconds);
-  const double dt = std::max(1, stride) / sc.camera.rate;
+  if (settings.seconds > 0) end = std::min(end, settings.seconds + registration);
+  if (settings.quick) end = std::min(end, quick_seconds + registration);
 
   if (!recorder && settings.recorder && settings.record_taken && !settings.record_taken->exchange(true))
     recorder = settings.recorder.get();

@@ -58,6 +58,10 @@ struct RunSettings {
   // "attend": the sweep stops on a tentative track (a candidate without a face yet) to let
   // its face be verified, as Look For Person would; "plain": sweep only.
   std::string sweep_mode = "attend";
+  // Where candidates come from: "likelihood" (the multi-agent paper's map) or "background"
+  // (the fuzzy paper's objects above a background height map; every run then starts with
+  // its registration, the people entering only after it).
+  std::string detector = "likelihood";
 };
 
 // One experiment's result: its tables and goals, printed as text or JSON.
