@@ -7,6 +7,7 @@
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "widgets/camera_view.h"
@@ -45,6 +46,18 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   buildMenus();
   buildRecordingMenu();
   connectViews();
+  background_label_ = new QLabel(this);
+  background_button_ = new QToolButton(this);
+  background_button_->setText(tr("Register background"));
+  background_button_->setToolTip(tr("The robot registers the room anew over its next frames: "
+                                    "keep people out of view, what stands still becomes the room"));
+  connect(background_button_, &QToolButton::clicked, this, [this] {
+    bridge_.command("SetParameter", net::SetParameter{"perception.background.register", "1"});
+  });
+  statusBar()->addPermanentWidget(background_label_);
+  statusBar()->addPermanentWidget(background_button_);
+  background_label_->hide();
+  background_button_->hide();
   link_label_ = new QLabel(tr("connecting to %1 …").arg(bridge.endpoints().commands), this);
   statusBar()->addPermanentWidget(link_label_);
   applyLayout("Operator");
@@ -208,5 +221,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 QString MainWindow::linkText() const { return link_label_->text(); }
 QString MainWindow::eventsText() const { return events_->toPlainText(); }
+QString MainWindow::backgroundText() const {
+  return background_label_->isVisible() ? background_label_->text() : QString();
+}
 
 }  // namespace heed::app::console

@@ -20,6 +20,7 @@
 class QDockWidget;
 class QLabel;
 class QPlainTextEdit;
+class QToolButton;
 
 namespace heed::widgets {
 class CameraView;
@@ -62,6 +63,10 @@ class MainWindow : public QMainWindow {
   widgets::PlaybackBar* playbackBar() const { return playback_bar_; }
   bool inPlayback() const { return playing_back_; }
   QString recordingText() const;
+  // The background source's status in the status bar ("" with the likelihood source), and
+  // its "Register background" button (sends SetParameter perception.background.register 1).
+  QString backgroundText() const;
+  QToolButton* backgroundButton() const { return background_button_; }
 
  public slots:
   void selectPerson(int track_id);
@@ -82,6 +87,7 @@ class MainWindow : public QMainWindow {
   // Telemetry and replies (main_window_feed.cpp).
   void onSnapshot(const ConsoleSnapshot& s);
   void onPerception(const core::PerceptionResult& r);
+  void showBackground(const core::PerceptionResult& r);
   void onLink(const net::LinkStatus& link);
   void onReply(const QString& tag, const net::Reply& reply);
   void onConfig(const net::Config& config);
@@ -96,6 +102,8 @@ class MainWindow : public QMainWindow {
   ConsoleBridge& bridge_;
   QLabel* banner_ = nullptr;
   QLabel* link_label_ = nullptr;
+  QLabel* background_label_ = nullptr;
+  QToolButton* background_button_ = nullptr;
   widgets::CameraView* camera_ = nullptr;
   widgets::PlanViewMapView* maps_ = nullptr;
   widgets::PeopleModel* people_model_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QStatusBar>
+#include <QToolButton>
 
 #include "app/console/main_window.h"
 #include "core/fuzzy/fll/fll_importer.h"
@@ -58,6 +59,7 @@ void MainWindow::onPerception(const core::PerceptionResult& r) {
   people_model_->setPeople(r.tracks, r.faces);
   maps_->setTracks(r.tracks);
   maps_->setCandidates(r.candidates);
+  showBackground(r);
   inspector_->setReports(r.stamp, r.interest);
   for (const auto& rep : r.interest)
     if (rep.track_id == selected_) editor_->setPersonInputs(rep);
@@ -70,6 +72,23 @@ void MainWindow::onPerception(const core::PerceptionResult& r) {
     selectPerson(best->track_id);
   }
   last_ = r;
+}
+
+// The background source (heed-robot --detector background): registering or registered.
+void MainWindow::showBackground(const core::PerceptionResult& r) {
+  const bool shown = r.background_frames >= 0;
+  background_label_->setVisible(shown);
+  background_button_->setVisible(shown);
+  if (!shown) return;
+  if (r.background_registering) {
+    background_label_->setText(tr("registering the background (%1 frames) — keep people out of view")
+                                   .arg(r.background_frames));
+    background_label_->setStyleSheet("QLabel { background: #b36b00; color: white; padding: 2px; }");
+  } else {
+    background_label_->setText(tr("background: %1 frames registered").arg(r.background_frames));
+    background_label_->setStyleSheet(QString());
+  }
+  background_button_->setEnabled(!r.background_registering && !playing_back_);
 }
 
 void MainWindow::onLink(const net::LinkStatus& link) {

@@ -12,12 +12,14 @@
 
 #include "app/common/resource_dir.h"
 #include "app/robot/robot_options.h"
+#include "core/candidates/background_options.h"
 #include "core/interest/interest_estimator.h"
 #include "net/transport/security.h"
 #include "robot/devices/camera_devices.h"
 #include "robot/devices/replay_devices.h"
 #include "robot/server/robot_runtime.h"
 #include "robot/server/robot_server.h"
+#include "robot/sim/scenario.h"
 #include "robot/skills/skill.h"
 
 namespace heed::app::robot {
@@ -74,7 +76,17 @@ core::Result<hr::RobotDevices> devices(const RobotCommandLine& cl, const std::st
   if (!cl.sim.empty()) {
     auto file = hr::resolveScenario(cl.sim, res);
     if (!file) return file.error();
-    return hr::simDevices(*file, cl.set, cl.seed);
+    double delay = cl.people_enter_after;
+    if (delay < 0) {  // auto: the background source's registration sees the empty room
+      delay = 0;
+      if (cl.detector == "background") {
+        auto sc = hr::sim::loadScenario(*file, cl.set);
+        if (!sc) return sc.error();
+        // Twice the registration's frames and a second: perception may run behind the camera.
+        delay = 1.0 + 2.0 * core::BackgroundOptions{}.registration_frames / sc->camera.rate;
+      }
+    }
+    return hr::simDevices(*file, cl.set, cl.seed, delay);
   }
   if (!cl.replay.empty()) {
     hr::ReplayDeviceOptions o;

@@ -69,6 +69,14 @@ void defineOptions(CLI::App& app, RobotCommandLine& cl) {
                  "registers again)")
       ->check(CLI::IsMember({"likelihood", "background"}))
       ->capture_default_str();
+  app.add_option("--people-enter-after", cl.people_enter_after,
+                 "simulator: every person enters this many seconds later than the scenario says "
+                 "(default: 0, or with --detector background twice the registration's 20 frames and "
+                 "a second, so that the robot registers the empty room as it would before people "
+                 "arrive)")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->needs(sim)
+      ->default_str("auto");
   app.add_option("--align", cl.align, "Align Robot To PTU rule base (FLL); default: the shipped one")
       ->check(CLI::ExistingFile);
   app.add_option("--control-rate", cl.control_rate, "behaviours and skills (Hz)")->capture_default_str()

@@ -34,6 +34,7 @@ struct RobotCommandLine {
   std::string interest;        // interest rule base (FLL)
   std::string align;           // Align Robot To PTU rule base (FLL)
   std::string detector = "likelihood";  // candidate source: likelihood | background
+  double people_enter_after = -1;       // s, simulator; < 0: auto (see the option)
   double control_rate = 15;
   double watchdog = 0.5;
   double maps_rate = 5, image_rate = 10;

@@ -259,6 +259,10 @@ std::string encodePerception(const core::PerceptionResult& r) {
   t->set_tracking(r.timings.tracking);
   t->set_attention(r.timings.attention);
   t->set_total(r.timings.total);
+  if (r.background_frames >= 0) {
+    m.mutable_background()->set_registered_frames(r.background_frames);
+    m.mutable_background()->set_registering(r.background_registering);
+  }
   return m.SerializeAsString();
 }
 
@@ -376,6 +380,13 @@ core::Result<core::PerceptionResult> decodePerception(std::string_view bytes) {
   const auto& t = m.timings();
   r.timings = {t.stereo(), t.projection(), t.candidates(), t.faces(), t.tracking(), t.attention(),
                t.total()};
+  if (m.has_background()) {
+    if (m.background().registered_frames() < 0)
+      return core::makeError("perception: background.registered_frames is negative (" +
+                             std::to_string(m.background().registered_frames()) + ")");
+    r.background_frames = m.background().registered_frames();
+    r.background_registering = m.background().registering();
+  }
   return r;
 }
 

@@ -28,8 +28,14 @@ core::Result<std::string> resolveScenario(const std::string& arg, const std::str
 }
 
 core::Result<RobotDevices> simDevices(const std::string& scenario_path,
-                                      const sim::ScenarioParams& params, uint64_t seed) {
-  auto world = sim::SimWorld::load(scenario_path, params, seed);
+                                      const sim::ScenarioParams& params, uint64_t seed,
+                                      double people_delay) {
+  sim::ScenarioParams p = params;
+  if (seed != 0) p["seed"] = std::to_string(seed);
+  auto sc = sim::loadScenario(scenario_path, p);
+  if (!sc) return sc.error();
+  if (people_delay > 0) sim::delayPeople(*sc, people_delay);
+  auto world = sim::SimWorld::create(*sc, seed);
   if (!world) return world.error();
   std::shared_ptr<sim::SimWorld> w = *world;
   const sim::CameraSpec& spec = w->scenario().camera;
@@ -42,6 +48,7 @@ core::Result<RobotDevices> simDevices(const std::string& scenario_path,
   d.description = "simulator: " + w->scenario().name;
   d.run_metadata = {{"scenario", w->scenario().name}, {"seed", std::to_string(w->seed())}};
   for (const auto& [k, v] : params) d.run_metadata["param." + k] = v;
+  if (people_delay > 0) d.run_metadata["people_delay"] = std::to_string(people_delay);
   if (spec.rgbd) {
     auto cam = std::make_shared<sim::SimRgbdCamera>(w);
     d.intrinsics = cam->calibration().intrinsics;

@@ -149,6 +149,11 @@ struct Scenario {
   std::vector<PersonSpec> people;
 };
 
+// Every person enters (and starts walking) `seconds` later than the scenario says, and the
+// scenario lasts as much longer, so the people's part of it is unchanged: the room is empty
+// meanwhile (e.g. for the background candidate source to register it).
+void delayPeople(Scenario& scenario, double seconds);
+
 // Reads a scenario file. Errors name the file, the line and the problem, e.g.
 // "look.scn:12: unknown key 'sped' for 'waypoint' (known: x y speed pause face look interact)".
 // Overrides replace the file's `param` defaults; an override of an undeclared param is an error.

@@ -137,3 +137,15 @@ core::Status ScenarioReader::checkPath(const PersonSpec& p, const std::string& f
 }
 
 }  // namespace heed::robot::sim::detail
+
+namespace heed::robot::sim {
+
+void delayPeople(Scenario& scenario, double seconds) {
+  for (auto& p : scenario.people) {
+    p.start_time += seconds;
+    p.end_time += seconds;
+  }
+  scenario.duration += seconds;
+}
+
+}  // namespace heed::robot::sim

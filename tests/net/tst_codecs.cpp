@@ -115,6 +115,25 @@ class TestCodecs : public QObject {
     QCOMPARE(tr.outputs[0].aggregated, r.interest[0].trace.outputs[0].aggregated);
     QCOMPARE(d->interest[0].angle_deg, 12.5);
     QCOMPARE(d->timings.total, 21.0);
+    QCOMPARE(d->background_frames, -1);  // likelihood source: no background status on the wire
+    QVERIFY(!d->background_registering);
+  }
+
+  // The background source's status; a negative count on the wire is refused.
+  void perception_backgroundStatus_roundTrips() {
+    auto r = test::perceptionResult(3, 1.0);
+    r.background_frames = 7;
+    r.background_registering = true;
+    auto d = net::decodePerception(net::encodePerception(r));
+    QVERIFY2(d.ok(), d.ok() ? "" : d.message().c_str());
+    QCOMPARE(d->background_frames, 7);
+    QVERIFY(d->background_registering);
+    // Field 7 (BackgroundStatus) appended by hand: registered_frames (field 1) = −2, a
+    // 10-byte varint; a later occurrence of a message field merges into the first.
+    const std::string negative("\x3a\x0b\x08\xfe\xff\xff\xff\xff\xff\xff\xff\xff\x01", 13);
+    auto bad = net::decodePerception(net::encodePerception(r) + negative);
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.message().find("registered_frames") != std::string::npos, bad.message().c_str());
   }
 
   void planViewMaps_quantised_withinHalfAStep_data() {

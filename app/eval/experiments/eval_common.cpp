@@ -116,18 +116,6 @@ core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenari
   return o;
 }
 
-namespace {
-// The background source registers the room before anyone is in it: every person enters
-// (and starts walking) `seconds` later than the scenario says, and the run lasts as much
-// longer, so the people's part of the run is the scenario's.
-void delayPeople(robot::sim::Scenario& sc, double seconds) {
-  for (auto& p : sc.people) {
-    p.start_time += seconds;
-    if (std::isfinite(p.end_time)) p.end_time += seconds;
-  }
-  sc.duration += seconds;
-}
-}  // namespace
 
 core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioParams& params,
                                      const RunSettings& settings, const RunHooks& hooks, int stride,
@@ -143,7 +131,7 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
   const double registration = opts.detector == core::CandidateSource::Background
                                   ? (opts.background.registration_frames + 1) * dt
                                   : 0.0;
-  if (registration > 0) delayPeople(*loaded, registration);
+  if (registration > 0) robot::sim::delayPeople(*loaded, registration);
   auto world_r = robot::sim::SimWorld::create(*loaded, settings.seed);
   if (!world_r) return world_r.error();
   robot::sim::SimWorld& world = **world_r;
