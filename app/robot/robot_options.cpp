@@ -2,12 +2,9 @@
 
 namespace heed::app::robot {
 
-void defineOptions(CLI::App& app, RobotCommandLine& cl) {
-  app.description(
-      "heed-robot: the robot side of heed — perception, agents, skills — serving operator "
-      "consoles over ZeroMQ. Run it on the simulator (--sim), on a recording (--replay), on a "
-      "UVC stereo camera (--stereo-camera --calib) or on a folder of RGB-D frames (--rgbd-folder).");
-  app.set_config("--config", "", "read options from this file (TOML or INI: one `name = value` per long option)");
+namespace {
+// Where the frames come from: simulator, replay, stereo camera, RGB-D folder. Returns --sim.
+CLI::Option* defineSources(CLI::App& app, RobotCommandLine& cl) {
   auto* sim = app.add_option("--sim", cl.sim, "scenario file, or the name of a shipped scenario (interest, crowd, …)");
   auto* replay = app.add_option("--replay", cl.replay, "replay a recording's sensor frames (.mcap)")
                      ->check(CLI::ExistingFile);
@@ -51,6 +48,12 @@ void defineOptions(CLI::App& app, RobotCommandLine& cl) {
   app.add_option("--rate", cl.rate, "replay: speed (1 = as recorded, 0 = as fast as possible)")
       ->check(CLI::Range(0.0, 100.0))
       ->needs(replay);
+  return sim;
+}
+
+// How the robot serves consoles and what it runs: endpoints, keys, recording, skills, rule
+// bases, the candidate source, rates.
+void defineService(CLI::App& app, RobotCommandLine& cl, CLI::Option* sim) {
   app.add_option("--telemetry", cl.telemetry, "telemetry endpoint (PUB)")->capture_default_str();
   app.add_option("--commands", cl.commands, "command endpoint (ROUTER)")->capture_default_str();
   app.add_option("--keys", cl.keys, "the robot's CURVE key pair (from `heed-robot keygen`)")
@@ -87,6 +90,17 @@ void defineOptions(CLI::App& app, RobotCommandLine& cl) {
       ->check(CLI::Range(0.0, 100.0));
   app.add_option("--image-rate", cl.image_rate, "camera image on the wire (Hz)")->capture_default_str()
       ->check(CLI::Range(0.0, 100.0));
+}
+}  // namespace
+
+void defineOptions(CLI::App& app, RobotCommandLine& cl) {
+  app.description(
+      "heed-robot: the robot side of heed — perception, agents, skills — serving operator "
+      "consoles over ZeroMQ. Run it on the simulator (--sim), on a recording (--replay), on a "
+      "UVC stereo camera (--stereo-camera --calib) or on a folder of RGB-D frames (--rgbd-folder).");
+  app.set_config("--config", "", "read options from this file (TOML or INI: one `name = value` per long option)");
+  CLI::Option* sim = defineSources(app, cl);
+  defineService(app, cl, sim);
   auto* keygen = app.add_subcommand("keygen", "write a new CURVE key pair (FILE and FILE.pub)");
   keygen->add_option("--out", cl.keygen_out, "the secret key file to write")->required();
   app.require_subcommand(0, 1);

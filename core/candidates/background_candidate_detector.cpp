@@ -68,6 +68,21 @@ void BackgroundCandidateDetector::measureObjects(int count) {
     }
 }
 
+// The head is measured around the object's highest solid head peak (head_peaks.h), as the
+// likelihood source does, where it has one; else around its highest cell.
+void BackgroundCandidateDetector::placeHeads() {
+  if (!candidates_.separate_heads) return;
+  heads_.find(hgt_, occ_, regions_.cell, candidates_);
+  for (const cv::Point& h : heads_.heads()) {  // highest first
+    const int l = labels_.at<int>(h.y, h.x);
+    if (l <= 0) continue;
+    Object& ob = objects_[static_cast<std::size_t>(l)];
+    if (ob.head) continue;
+    ob.head = true;
+    ob.top = h;
+  }
+}
+
 void BackgroundCandidateDetector::detect(const BackgroundFrame& f, PlanViewMaps& maps,
                                          const Eigen::Vector2d& camera_xy,
                                          std::vector<PersonCandidate>& out) {
@@ -99,6 +114,7 @@ void BackgroundCandidateDetector::detect(const BackgroundFrame& f, PlanViewMaps&
     mask_.copyTo(closed_);
   }
   measureObjects(cv::connectedComponents(closed_, labels_, 8, CV_32S));
+  placeHeads();
   keepObjects(maps, camera_xy, out);
 }
 

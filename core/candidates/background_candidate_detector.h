@@ -15,6 +15,7 @@
 #include "core/candidates/background_height_map.h"
 #include "core/candidates/background_options.h"
 #include "core/candidates/candidate_options.h"
+#include "core/candidates/head_peaks.h"
 #include "core/candidates/map_candidate_detector.h"
 #include "core/candidates/person_candidate.h"
 #include "core/common/result.h"
@@ -60,16 +61,19 @@ class BackgroundCandidateDetector {
   // Per connected object: its area, top, O-weighted centre and the cell of its top.
   struct Object {
     double area = 0, height = 0, row = 0, col = 0;
-    cv::Point top;
+    cv::Point top;   // the cell of its top, or of its highest solid head peak
+    bool head = false;
   };
   void accumulate(const BackgroundFrame& f, const PlanViewGeometry& grid);
   void measureObjects(int count);
+  void placeHeads();
   void keepObjects(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
             std::vector<PersonCandidate>& out);
 
   BackgroundHeightMap background_;
   CandidateOptions candidates_;
   CandidateRegions regions_;
+  HeadPeaks heads_;
   cv::Mat fg_cells_, occ_, hgt_, mask_, closed_, labels_, kernel_;
   std::vector<Object> objects_;
   std::vector<int> kept_;             // object index per candidate

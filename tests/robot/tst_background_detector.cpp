@@ -52,17 +52,32 @@ core::PerceptionResult step(robot::sim::SimWorld& world, core::PerceptionPipelin
   return std::move(*res);
 }
 
-// Candidates within the gate of the present person / farther than it from everyone.
-void score(const core::PerceptionResult& r, const robot::sim::FrameTruth& t, int& hits, int& stray) {
-  bool hit = false;
-  for (const auto& c : r.candidates) {
-    bool near = false;
-    for (const auto& p : t.world.people)
-      if (p.present && (c.base - p.pos_base).norm() <= kGate) near = true;
-    hit |= near;
-    stray += !near;
+// Frames until `until` (s) in which someone is present, with a candidate within the gate of
+// them, with candidates farther than it from everyone, and with a verified face.
+struct Score {
+  int frames = 0, hits = 0, stray = 0, faces = 0;
+};
+Score scoreUntil(robot::sim::SimWorld& world, core::PerceptionPipeline& pipe, double until) {
+  Score s;
+  robot::sim::FrameTruth t;
+  while (world.time() < until) {
+    const auto r = step(world, pipe, &t);
+    bool present = false;
+    for (const auto& p : t.world.people) present |= p.present;
+    if (!present) continue;
+    ++s.frames;
+    bool hit = false;
+    for (const auto& c : r.candidates) {
+      bool near = false;
+      for (const auto& p : t.world.people)
+        if (p.present && (c.base - p.pos_base).norm() <= kGate) near = true;
+      hit |= near;
+      s.stray += !near;
+    }
+    s.hits += hit;
+    s.faces += !r.faces.empty();
   }
-  hits += hit;
+  return s;
 }
 }  // namespace
 
@@ -72,7 +87,6 @@ class TestBackgroundDetector : public QObject {
   void registersTheRoom_thenFindsOnlyThePerson() {
     auto world = delayedWorld(2.5, 2.0);
     auto pipe = backgroundPipeline(*world);
-    robot::sim::FrameTruth truth;
     for (int i = 0; i < 12; ++i) {
       const auto r = step(*world, pipe);
       QVERIFY2(r.background_registering, "the first 12 frames register the background");
@@ -90,16 +104,7 @@ class TestBackgroundDetector : public QObject {
     QVERIFY(empty_frames >= 5);
     QCOMPARE(empty_candidates, 0);
     // The person walks in: found within the gate, nothing else is.
-    int frames = 0, hits = 0, stray = 0, faces = 0;
-    while (world->time() < 8.0) {
-      const auto r = step(*world, pipe, &truth);
-      bool present = false;
-      for (const auto& p : truth.world.people) present |= p.present;
-      if (!present) continue;
-      ++frames;
-      score(r, truth, hits, stray);
-      faces += !r.faces.empty();
-    }
+    const auto [frames, hits, stray, faces] = scoreUntil(*world, pipe, 8.0);
     qInfo("person at 2.5 m: %d/%d frames with a candidate, %d stray candidates, %d with a face",
           hits, frames, stray, faces);
     QVERIFY(frames >= 80);
@@ -122,20 +127,11 @@ class TestBackgroundDetector : public QObject {
     QVERIFY(pose.pose.x > 0.4);
     QCOMPARE(candidates, 0);
     // The person (3 m from where the robot started) is found where they are.
-    robot::sim::FrameTruth truth;
-    int frames = 0, hits = 0, stray = 0;
-    while (world->time() < 10.0) {
-      const auto r = step(*world, pipe, &truth);
-      bool present = false;
-      for (const auto& p : truth.world.people) present |= p.present;
-      if (!present) continue;
-      ++frames;
-      score(r, truth, hits, stray);
-    }
+    const auto [frames, hits, stray, faces] = scoreUntil(*world, pipe, 10.0);
     QVERIFY(frames >= 30);
     QVERIFY2(hits >= frames * 9 / 10, qPrintable(QString("%1/%2").arg(hits).arg(frames)));
-    qInfo("person at 2.4 m after driving: %d/%d frames with a candidate, %d stray", hits, frames,
-          stray);
+    qInfo("person at 2.4 m after driving: %d/%d frames with a candidate, %d stray, %d with a face",
+          hits, frames, stray, faces);
     QVERIFY(stray <= frames / 50);
   }
 
