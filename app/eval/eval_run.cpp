@@ -129,7 +129,8 @@ void addTableOptions(CLI::App& cmd, RunSettings& s) {
       ->check(CLI::IsMember({"likelihood", "background"}));
   cmd.add_option("--dump", s.dump_dir,
                  "Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR; crowd: one "
-                 "CSV per run with per-frame truth, candidates and tracks");
+                 "CSV per run with per-frame truth, candidates and tracks; interest: one PNG per run "
+                 "of each person's interest over time");
   cmd.add_option("--sweep-speed", s.sweep_speed_deg_s, "Table III's sweep speed (°/s)")
       ->check(heed::app::aboveAndAtMost(0, 139));
   cmd.add_option("--sweep-amplitude", s.sweep_amplitude_deg, "Table III's sweep amplitude (±°)")

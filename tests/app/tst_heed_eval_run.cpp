@@ -5,11 +5,14 @@
 // refusal of bad input with a message. Timings are not asserted.
 #include <QtTest/QtTest>
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "app/tool_run.h"
 
@@ -177,6 +180,33 @@ class TestHeedEvalRun : public QObject {
     QVERIFY2(mota >= 61.6, qPrintable(QString("MOTA %1 %").arg(mota)));
     QVERIFY2(idf1 >= 66.3, qPrintable(QString("IDF1 %1 %").arg(idf1)));
     QVERIFY2(idsw <= 15, qPrintable(QString("%1 identity switches").arg(idsw)));
+  }
+
+  // Interest with both classes, run 0 of interest-classes (deterministic): the interested
+  // person ranked first in 77.0 % of the frames where someone else is confirmed too, AUROC
+  // 0.782; three points less turns this red. --dump writes the run's interest-over-time PNG.
+  void interestClasses_runZero_rankingAndAurocHold() {
+    const QString dir = QDir::temp().filePath("heed_interest_plot_%1").arg(QCoreApplication::applicationPid());
+    QDir(dir).removeRecursively();
+    const Run r = runEval({"run", "interest-classes", "--set", "run=0", "--json", "--dump", dir});
+    QVERIFY2(r.exit_code == 0 || r.exit_code == 1, r.err.constData());  // 1: goals not met
+    const QJsonObject ex = onlyExperiment(r);
+    QCOMPARE(ex.value("status").toString(), QString("ok"));
+    const QJsonObject t = ex.value("tables").toObject().value("summary").toObject();
+    double first = -1, area = -1;
+    for (const auto& v : t.value("rows").toArray()) {
+      const QJsonArray row = v.toArray();
+      if (row.at(0).toString() == "ranked first, % of those frames") first = row.at(1).toDouble();
+      if (row.at(0).toString() == "AUROC interest vs wants-to-interact") area = row.at(1).toDouble();
+    }
+    qInfo("interest-classes run 0: ranked first %.1f %%, AUROC %.3f", first, area);
+    QVERIFY2(first >= 74.0, qPrintable(QString("ranked first %1 %").arg(first)));
+    QVERIFY2(area >= 0.752, qPrintable(QString("AUROC %1").arg(area)));
+    const cv::Mat plot = cv::imread((dir + "/interest-classes_run0_interest.png").toStdString());
+    QVERIFY2(!plot.empty(), "the interest plot was not written");
+    QCOMPARE(plot.cols, 960);
+    QCOMPARE(plot.rows, 440);
+    QDir(dir).removeRecursively();
   }
 
   // Table III through the robot's Look For Person skill, two quick runs: both people found,

@@ -1,5 +1,6 @@
-// The interest experiment: three people (one approaches looking at the robot, one walks past,
-// one stands near with their back turned); the first must get the highest interest.
+// The interest experiments (interest.scn, interest-classes.scn): who wants to interact gets
+// the highest interest; AUROC of interest against the wants-to-interact label; with --dump
+// DIR one interest-over-time PNG per run.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <optional>
 
 #include "app/eval/experiments/experiments.h"
+#include "app/eval/experiments/interest_plot.h"
 #include "app/common/resource_dir.h"
 #include "core/interest/interest_estimator.h"
 
@@ -32,6 +34,7 @@ struct InterestRun {
   std::vector<bool> labels;
   std::map<int, Bin> bins;
   std::map<std::string, std::vector<double>> per_person;
+  std::map<std::string, InterestSeries> series;  // per person, this run only (for the plot)
   bool pipeline_interest = false;
   std::string error;
 };
@@ -133,6 +136,9 @@ void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator,
     ir.scores.push_back(v);
     ir.labels.push_back(p.wants_to_interact);
     ir.per_person[p.name].push_back(v);
+    InterestSeries& line = ir.series[p.name];
+    line.points.emplace_back(f.truth.world.stamp, v);
+    line.wants_to_interact = line.wants_to_interact || p.wants_to_interact;
     ir.bins[binOf(f.truth.world.stamp)].interest[p.name].push_back(v);
   }
 }
@@ -149,6 +155,18 @@ InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc,
   auto out = simulateRun(path, params, settings, hooks, 1, 4.0);
   if (!out) ir.error = out.message();
   else ir.frames = out->frames;
+  if (out && !settings.dump_dir.empty()) {
+    std::string tag = sc.name, where;
+    for (const auto& [k, v] : params) {
+      tag += "_" + k + v;
+      where += " " + k + "=" + v;
+    }
+    if (auto st = writeInterestPlot(settings.dump_dir + "/" + tag + "_interest.png",
+                                    sc.name + where + ": interest of the confirmed tracks",
+                                    ir.series, out->sim_seconds);
+        !st)
+      ir.error = st.message();
+  }
   return ir;
 }
 
