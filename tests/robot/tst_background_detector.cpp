@@ -135,6 +135,47 @@ class TestBackgroundDetector : public QObject {
     QVERIFY(stray <= frames / 50);
   }
 
+  // Two people side by side, 0.28 m apart (centres) at 2.5 m: still two objects after the
+  // closing, so each is one candidate within 0.3 m of where they stand.
+  void twoPeopleSideBySide_areTwoCandidates() {
+    const std::string dir = std::string(HEED_SOURCE_DIR) + "/resources/scenarios";
+    const std::string text =
+        "scenario side-by-side\nexperiment demo\nseed 5\nduration 8\ninclude lab.inc\n"
+        "include people.inc\n"
+        "camera mode=stereo width=320 height=240 hfov=60 baseline=0.12 noise=2 rate=15\n"
+        "robot x=0 y=0 theta=0 tilt=10\n"
+        "person L appearance=subject0 x=2.5 y=0.14 facing=180 start_time=2 look=yes\n"
+        "waypoint x=2.5 y=0.14 pause=60 face=robot look=yes\n"
+        "person R appearance=subject3 x=2.5 y=-0.14 facing=180 start_time=2 look=yes\n"
+        "waypoint x=2.5 y=-0.14 pause=60 face=robot look=yes\n";
+    auto sc = robot::sim::parseScenario(text, "side-by-side.scn", dir);
+    QVERIFY2(sc.ok(), sc.ok() ? "" : sc.message().c_str());
+    auto world = robot::sim::SimWorld::create(*sc, 5);
+    QVERIFY2(world.ok(), world.ok() ? "" : world.message().c_str());
+    auto pipe = backgroundPipeline(**world);
+    for (int i = 0; i < 12; ++i) step(**world, pipe);
+    int frames = 0, both = 0, stray = 0;
+    robot::sim::FrameTruth t;
+    while ((*world)->time() < 7.0) {
+      const auto r = step(**world, pipe, &t);
+      if (t.world.people.size() < 2 || !t.world.people[0].present) continue;
+      ++frames;
+      int found = 0;
+      for (const auto& p : t.world.people) {
+        int near = 0;
+        for (const auto& c : r.candidates) near += (c.base - p.pos_base).norm() <= 0.3;
+        found += near == 1;
+      }
+      both += found == 2;
+      stray += std::max(0, static_cast<int>(r.candidates.size()) - 2);
+    }
+    qInfo("two people 0.28 m apart at 2.5 m: both found in %d/%d frames, %d extra candidates",
+          both, frames, stray);
+    QVERIFY(frames >= 60);
+    QVERIFY2(both >= frames * 9 / 10, "each of the two is one candidate within 0.3 m");
+    QVERIFY(stray <= frames / 50);
+  }
+
   void reregistering_makesWhatStandsThereBackground() {
     auto world = delayedWorld(2.0, 0.0);
     auto pipe = backgroundPipeline(*world, 3);
