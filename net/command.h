@@ -44,9 +44,9 @@ struct Ping {
   double send_time = 0;  // s, client wall clock
 };
 
-using CommandBody = std::variant<StartSkill, StopSkill, EmergencyStop, SetFuzzySystem, SetTerm,
-                                 SetParameter, GetConfig, StartRecording, StopRecording, Ping,
-                                 Heartbeat>;
+using CommandBody =
+    std::variant<StartSkill, StopSkill, EmergencyStop, SetFuzzySystem, SetTerm, SetParameter,
+                 GetConfig, StartRecording, StopRecording, Ping, Heartbeat>;
 
 struct Command {
   std::uint64_t id = 0;
@@ -112,10 +112,10 @@ struct Reply {
   std::uint64_t id = 0;
   ErrorCode code = ErrorCode::Ok;
   std::string message;
-  std::optional<Config> config;       // GetConfig
-  std::optional<Pong> pong;           // Ping
-  std::optional<Heartbeat> heartbeat; // Heartbeat
-  std::uint64_t system_version = 0;   // SetTerm / SetFuzzySystem: the system's version after it
+  std::optional<Config> config;        // GetConfig
+  std::optional<Pong> pong;            // Ping
+  std::optional<Heartbeat> heartbeat;  // Heartbeat
+  std::uint64_t system_version = 0;    // SetTerm / SetFuzzySystem: the system's version after it
   bool ok() const { return code == ErrorCode::Ok; }
   static Reply success(std::uint64_t id) { return Reply{id, ErrorCode::Ok, {}, {}, {}, {}, 0}; }
   static Reply failure(std::uint64_t id, ErrorCode c, std::string msg) {

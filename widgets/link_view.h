@@ -7,8 +7,8 @@
 
 #include <QWidget>
 
-#include "net/telemetry_messages.h"
 #include "net/link_status.h"
+#include "net/telemetry_messages.h"
 
 class QLabel;
 class QTableWidget;

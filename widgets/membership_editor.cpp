@@ -216,6 +216,32 @@ void MembershipEditor::showTerm(int v, int t) {
   rebuildParameterBoxes();
 }
 
+namespace {
+// The variable's range and a span either side: wide enough for any valid edit, and the box stays
+// as narrow as its numbers (a ±1e9 range made the editor wider than the screen).
+void setParameterRange(QDoubleSpinBox* box, fz::TermParameter::Kind kind, double lo, double hi) {
+  const double span = hi - lo;
+  using Kind = fz::TermParameter::Kind;
+  switch (kind) {
+    case Kind::Position:
+      box->setRange(lo - span, hi + span);
+      break;
+    case Kind::Width:
+      box->setRange(span * 1e-3, 2 * span);
+      break;
+    case Kind::Slope:
+      box->setRange(-1000.0 / span, 1000.0 / span);
+      break;
+    case Kind::Height:
+      box->setRange(0.0, 1.0);
+      break;
+    case Kind::Value:
+      box->setRange(-1e6, 1e6);
+      break;
+  }
+}
+}  // namespace
+
 void MembershipEditor::rebuildParameterBoxes() {
   const bool valid =
       variable_ >= 0 && term_ >= 0 && term_ < static_cast<int>(termsOf(spec_, variable_).size());
@@ -256,18 +282,9 @@ void MembershipEditor::rebuildParameterBoxes() {
   const double span = variableMaximum(spec_, variable_) - variableMinimum(spec_, variable_);
   for (size_t i = 0; i < params.size(); ++i) {
     auto* box = new QDoubleSpinBox(row);
-    // The variable's range and a span either side: wide enough for any valid edit, and the box
-    // stays as narrow as its numbers (a ±1e9 range made the editor wider than the screen).
+    setParameterRange(box, info[i].kind, variableMinimum(spec_, variable_),
+                      variableMaximum(spec_, variable_));
     using Kind = fz::TermParameter::Kind;
-    switch (info[i].kind) {
-      case Kind::Position:
-        box->setRange(variableMinimum(spec_, variable_) - span, variableMaximum(spec_, variable_) + span);
-        break;
-      case Kind::Width: box->setRange(span * 1e-3, 2 * span); break;
-      case Kind::Slope: box->setRange(-1000.0 / span, 1000.0 / span); break;
-      case Kind::Height: box->setRange(0.0, 1.0); break;
-      case Kind::Value: box->setRange(-1e6, 1e6); break;
-    }
     box->setDecimals(span >= 20 ? 2 : 3);
     box->setSingleStep(info[i].kind == Kind::Height ? 0.05 : span / 100.0);
     box->setKeyboardTracking(false);
@@ -319,9 +336,10 @@ void MembershipEditor::formulaTyped(const QString& text) {
   int column = 0;
   auto made = fz::makeFunctionTerm(term.name, text.toStdString(), &column);
   if (!made) {
-    setStatus(ApplyState::Refused, tr("<span style='color:#b00'>Formula not changed: %1 (column %2)</span>")
-                                       .arg(QString::fromStdString(made.message()).toHtmlEscaped())
-                                       .arg(column));
+    setStatus(ApplyState::Refused,
+              tr("<span style='color:#b00'>Formula not changed: %1 (column %2)</span>")
+                  .arg(QString::fromStdString(made.message()).toHtmlEscaped())
+                  .arg(column));
     return;
   }
   made->line = term.line;

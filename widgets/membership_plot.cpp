@@ -50,7 +50,8 @@ QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximu
     const double here = term.membership(x);
     // Linear and Function terms read the engine's inputs: no curve of their own.
     if (!std::isfinite(here)) continue;
-    if (x > minimum && std::isfinite(left) && std::abs(left - here) > 1e-9) curve << QPointF(x, left);
+    if (x > minimum && std::isfinite(left) && std::abs(left - here) > 1e-9)
+      curve << QPointF(x, left);
     curve << QPointF(x, here);
   }
   return curve;
@@ -197,9 +198,9 @@ void MembershipPlot::drawTerm(QPainter& p, int index) const {
     const QFontMetrics fm(font());
     p.setPen(colour.darker(130));
     p.drawText(QPointF(plotRect().left() + 6, plotRect().top() + (index + 1) * fm.height()),
-               QStringLiteral("%1 (%2 %3)").arg(QString::fromStdString(term.name),
-                                                QString::fromLatin1(term.typeName()),
-                                                QString::fromStdString(term.parameterText())));
+               QStringLiteral("%1 (%2 %3)")
+                   .arg(QString::fromStdString(term.name), QString::fromLatin1(term.typeName()),
+                        QString::fromStdString(term.parameterText())));
     return;
   }
   QPolygonF area = line;

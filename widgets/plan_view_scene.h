@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "core/geometry/frames.h"
 #include "core/candidates/person_candidate.h"
+#include "core/geometry/frames.h"
 #include "core/tracking/track.h"
 
 namespace heed::widgets {

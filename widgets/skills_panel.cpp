@@ -14,11 +14,16 @@ namespace heed::widgets {
 
 const std::vector<SkillSpec>& skillSpecs() {
   static const std::vector<SkillSpec> kSkills = {
-      {"LookForPerson", "Look For Person", false,
-       {{"near", "only people nearer (d_l)", "2.0", "m"}, {"amplitude_deg", "PTU sweep ±", "60", "°"}}},
+      {"LookForPerson",
+       "Look For Person",
+       false,
+       {{"near", "only people nearer (d_l)", "2.0", "m"},
+        {"amplitude_deg", "PTU sweep ±", "60", "°"}}},
       {"FacePerson", "Face Person", true, {}},
       {"FollowPerson", "Follow Person", true, {{"distance", "keep distance (d_fp)", "0.8", "m"}}},
-      {"Interact", "Interact", false,
+      {"Interact",
+       "Interact",
+       false,
        {{"look_near", "face when nearer", "0.8", "m"},
         {"far", "follow beyond", "1.0", "m"},
         {"lost_timeout", "look again after lost for", "2.0", "s"}}},
@@ -161,8 +166,8 @@ void SkillsPanel::updateEnabled() {
     QPushButton* b = skills_[s.name].button;
     const bool offered = !robot_known_ || offered_[s.name];
     b->setEnabled(link_up_ && offered && (!s.needs_person || selected_ >= 0));
-    b->setToolTip(!link_up_                           ? tr("The link to the robot is down")
-                  : !offered                          ? tr("This robot does not offer %1").arg(s.name)
+    b->setToolTip(!link_up_  ? tr("The link to the robot is down")
+                  : !offered ? tr("This robot does not offer %1").arg(s.name)
                   : (s.needs_person && selected_ < 0) ? tr("Select a person first")
                                                       : QString());
   }
@@ -194,11 +199,11 @@ void SkillsPanel::setRobotSkills(const std::vector<net::SkillInfo>& skills) {
         v->setNotation(QDoubleValidator::StandardNotation);
         edit->setValidator(v);
       }
-      edit->setToolTip(tr("%1 — the robot's default %2 %3, from %4 to %5")
-                           .arg(QString::fromStdString(p.help), robot_default,
-                                QString::fromStdString(p.unit))
-                           .arg(p.min)
-                           .arg(p.max));
+      edit->setToolTip(
+          tr("%1 — the robot's default %2 %3, from %4 to %5")
+              .arg(QString::fromStdString(p.help), robot_default, QString::fromStdString(p.unit))
+              .arg(p.min)
+              .arg(p.max));
     }
   }
   for (const SkillSpec& s : skillSpecs()) {

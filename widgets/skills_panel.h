@@ -93,7 +93,7 @@ class SkillsPanel : public QWidget {
   QLabel* person_ = nullptr;
   QLabel* link_ = nullptr;
   bool link_up_ = false;
-  bool robot_known_ = false;       // setRobotSkills was called
+  bool robot_known_ = false;         // setRobotSkills was called
   std::map<QString, bool> offered_;  // by the robot, per skill name
   bool engaged_ = false;
   int selected_ = -1;

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <span>
 #include <random>
+#include <span>
 #include <sstream>
 
 #include <unistd.h>
@@ -79,13 +79,13 @@ std::vector<std::string> splitTabs(const std::string& line) {
   return cells;
 }
 
-FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const std::string& out_fld,
-                          int runs) {
+FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld,
+                          const std::string& out_fld, int runs) {
   FuzzyliteRun r;
   int status = 0;
   const std::string q = "'";
-  const std::string text = runCommand("fuzzylite benchmark " + q + fll + q + " " + q + fld + q + " " +
-                                          std::to_string(runs) + " 2>&1",
+  const std::string text = runCommand("fuzzylite benchmark " + q + fll + q + " " + q + fld + q +
+                                          " " + std::to_string(runs) + " 2>&1",
                                       status);
   std::stringstream lines(text);
   std::string header, values;
@@ -102,7 +102,8 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
     if (v[i] == "nanoseconds") units = i;
   }
   if (status != 0 || ev == 0 || units == 0 || v.size() < units + 3) {
-    r.error = "fuzzylite benchmark failed (is Debian's fuzzylite installed?): " + text.substr(0, 300);
+    r.error =
+        "fuzzylite benchmark failed (is Debian's fuzzylite installed?): " + text.substr(0, 300);
     return r;
   }
   const double evaluations = cellNumber(v[ev]);
@@ -119,8 +120,8 @@ FuzzyliteRun runFuzzylite(const std::string& fll, const std::string& fld, const 
     return r;
   }
   r.evaluations = static_cast<long>(evaluations);
-  runCommand("fuzzylite -i " + q + fll + q + " -of fld -d " + q + fld + q + " -o " + q + out_fld + q +
-                 " -decimals 12 -dheader false -dinputs false 2>&1",
+  runCommand("fuzzylite -i " + q + fll + q + " -of fld -d " + q + fld + q + " -o " + q + out_fld +
+                 q + " -decimals 12 -dheader false -dinputs false 2>&1",
              status);
   std::ifstream f(out_fld);
   for (std::string line; std::getline(f, line);) {  // one row per input: its first output
@@ -174,26 +175,29 @@ std::vector<double> writeInputs(const Engine& e, int n, const std::string& fld) 
 }
 
 // First output for every input row.
-std::vector<double> evaluateAll(const Engine& e, const std::vector<double>& in, int n, FuzzyTrace* trace) {
+std::vector<double> evaluateAll(const Engine& e, const std::vector<double>& in, int n,
+                                FuzzyTrace* trace) {
   Workspace ws(e);
   std::vector<double> out(e.outputCount()), first(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()),
+    e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(),
+                                                   e.inputCount()),
                out, ws, trace);
     first[static_cast<size_t>(i)] = out[0];
   }
   return first;
 }
 
-void measureHeed(const Engine& e, const std::vector<double>& in, const FuzzyOptions& o, RuleBaseResult& r,
-                 std::vector<double>& ours) {
+void measureHeed(const Engine& e, const std::vector<double>& in, const FuzzyOptions& o,
+                 RuleBaseResult& r, std::vector<double>& ours) {
   Workspace ws(e);
   FuzzyTrace trace;
   std::vector<double> out(e.outputCount());
   ours.assign(static_cast<size_t>(o.n), 0);
   auto pass = [&](bool traced) {
     for (int i = 0; i < o.n; ++i) {
-      e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()),
+      e.evaluate(std::span<const double>(in).subspan(static_cast<size_t>(i) * e.inputCount(),
+                                                     e.inputCount()),
                  out, ws, traced ? &trace : nullptr);
       ours[static_cast<size_t>(i)] = out[0];
     }
@@ -230,7 +234,8 @@ core::Result<RuleBaseResult> measureRuleBase(const std::string& file, const Fuzz
   for (int i = 0; i < o.n; ++i) {
     const auto k = static_cast<size_t>(i);
     r.heed_err = std::max(r.heed_err, std::abs(ours[k] - reference[k]));
-    if (r.fuzzylite.ok) r.fl_err = std::max(r.fl_err, std::abs(r.fuzzylite.outputs[k] - reference[k]));
+    if (r.fuzzylite.ok)
+      r.fl_err = std::max(r.fl_err, std::abs(r.fuzzylite.outputs[k] - reference[k]));
   }
   if (r.fuzzylite.ok) r.fl_rate = r.fuzzylite.evaluations / (r.fuzzylite.median_ns_per_run * 1e-9);
   return r;
@@ -238,7 +243,8 @@ core::Result<RuleBaseResult> measureRuleBase(const std::string& file, const Fuzz
 
 std::vector<Goal> ruleBaseGoals(const RuleBaseResult& r) {
   return {{r.name + ": heed / fuzzylite evaluation rate", r.ratio(), r.min_ratio, "x", true},
-          {r.name + ": heed max error ≤ fuzzylite's (1e-6)", r.heed_err * 1e6, r.fl_err * 1e6, "", false},
+          {r.name + ": heed max error ≤ fuzzylite's (1e-6)", r.heed_err * 1e6, r.fl_err * 1e6, "",
+           false},
           {r.name + ": allocations per evaluation (no trace)", r.allocs, 0, "", false}};
 }
 
@@ -252,8 +258,13 @@ Json ruleBaseJson(const RuleBaseResult& r, const FuzzyOptions& o) {
           {"heed_evals_per_s", r.heed_rate},
           {"heed_trace_evals_per_s", r.trace_rate},
           {"heed_run_ms",
-           {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
-            {"min", s.min}, {"max", s.max}, {"stddev", s.stddev}}},
+           {{"count", s.count},
+            {"median", s.median},
+            {"p95", s.p95},
+            {"mean", s.mean},
+            {"min", s.min},
+            {"max", s.max},
+            {"stddev", s.stddev}}},
           {"fuzzylite_evals_per_s", r.fl_rate},
           {"ratio", r.ratio()},
           {"heed_max_error", r.heed_err},
@@ -264,10 +275,11 @@ Json ruleBaseJson(const RuleBaseResult& r, const FuzzyOptions& o) {
 
 void addRow(app::ReportTable& t, const RuleBaseResult& r) {
   const bool fl = r.fuzzylite.ok;
-  t.addRow({r.name, std::to_string(r.rules), formatNumber(r.heed_rate, 0), formatNumber(r.trace_rate, 0),
-            fl ? formatNumber(r.fl_rate, 0) : "n/a", fl ? formatNumber(r.ratio(), 1) + "x" : "n/a",
-            formatNumber(r.heed_err * 1e6, 3) + "e-6", fl ? formatNumber(r.fl_err * 1e6, 1) + "e-6" : "n/a",
-            formatNumber(r.allocs, 1)});
+  t.addRow({r.name, std::to_string(r.rules), formatNumber(r.heed_rate, 0),
+            formatNumber(r.trace_rate, 0), fl ? formatNumber(r.fl_rate, 0) : "n/a",
+            fl ? formatNumber(r.ratio(), 1) + "x" : "n/a",
+            formatNumber(r.heed_err * 1e6, 3) + "e-6",
+            fl ? formatNumber(r.fl_err * 1e6, 1) + "e-6" : "n/a", formatNumber(r.allocs, 1)});
 }
 
 int runFuzzy(const FuzzyOptions& o) {
@@ -280,17 +292,20 @@ int runFuzzy(const FuzzyOptions& o) {
     own = files.size();
     // Two engines of other kinds from the examples fuzzylite ships (when installed): a
     // first-order Takagi-Sugeno engine and the Tsukamoto one.
-    for (const char* x : {"takagi-sugeno/octave/heart_disease_risk.fll", "tsukamoto/tsukamoto.fll"}) {
+    for (const char* x :
+         {"takagi-sugeno/octave/heart_disease_risk.fll", "tsukamoto/tsukamoto.fll"}) {
       const std::string path = std::string(core::kFuzzyliteExamples.path) + "/" + x;
       if (std::filesystem::exists(path)) files.push_back(path);
     }
   }
-  const auto dir = std::filesystem::temp_directory_path() / ("heed-bench-fuzzy-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("heed-bench-fuzzy-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  app::ReportTable table({"rule base", "rules", "heed evals/s", "+trace evals/s", "fuzzylite evals/s", "ratio",
-                          "heed max err", "fuzzylite max err", "allocs/eval"},
-                         "fuzzy engine: heed vs fuzzylite 6 (" + std::to_string(o.n) + " inputs, " +
-                             std::to_string(o.runs) + " runs, one thread)");
+  app::ReportTable table(
+      {"rule base", "rules", "heed evals/s", "+trace evals/s", "fuzzylite evals/s", "ratio",
+       "heed max err", "fuzzylite max err", "allocs/eval"},
+      "fuzzy engine: heed vs fuzzylite 6 (" + std::to_string(o.n) + " inputs, " +
+          std::to_string(o.runs) + " runs, one thread)");
   Json results = Json::array();
   std::vector<Goal> goals;
   int rc = 0;
@@ -316,8 +331,9 @@ int runFuzzy(const FuzzyOptions& o) {
     app::printJson(std::cout, Json{{"results", std::move(results)}, {"goals", app::toJson(goals)}});
   } else {
     table.print(std::cout);
-    std::cout << "errors: max |output − midpoint reference at 50000 samples| over the inputs; fuzzylite "
-                 "uses the file's resolution, heed integrates piecewise-linear centroids exactly.\n\n";
+    std::cout
+        << "errors: max |output − midpoint reference at 50000 samples| over the inputs; fuzzylite "
+           "uses the file's resolution, heed integrates piecewise-linear centroids exactly.\n\n";
     app::printGoals(std::cout, goals, "goals");
   }
   for (const auto& g : goals)
@@ -327,7 +343,9 @@ int runFuzzy(const FuzzyOptions& o) {
 
 app::CommandAction defineFuzzy(CLI::App& cmd) {
   auto o = std::make_shared<FuzzyOptions>();
-  cmd.add_option("--fll", o->fll, "one FLL file (default: the shipped interest.fll and align_robot_to_ptu.fll, and two of fuzzylite's examples)")
+  cmd.add_option("--fll", o->fll,
+                 "one FLL file (default: the shipped interest.fll and align_robot_to_ptu.fll, and "
+                 "two of fuzzylite's examples)")
       ->check(CLI::ExistingFile);
   cmd.add_option("--n", o->n, "random inputs per rule base")->check(CLI::Range(1, 10000000));
   cmd.add_option("--runs", o->runs, "timed runs over all inputs")->check(CLI::Range(1, 10000));

@@ -12,9 +12,9 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
-#include <iostream>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -23,6 +23,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "app/bench/synthetic_telemetry.h"
 #include "app/common/cli.h"
 #include "app/common/command_registry.h"
 #include "app/common/goals.h"
@@ -37,7 +38,6 @@
 #include "net/mcap/mcap_writer.h"
 #include "net/protocol.h"
 #include "net/transport/telemetry_publisher.h"
-#include "app/bench/synthetic_telemetry.h"
 #include "net/transport/telemetry_subscriber.h"
 
 namespace heed::app::bench {
@@ -53,9 +53,9 @@ struct StreamSamples {
 };
 
 struct NetOptions {
-  int frames = 300;      // telemetry frames at 30 Hz
-  double minutes = 10;   // length of the synthetic recording
-  std::string dir;       // where the recording is written; empty: a temporary folder
+  int frames = 300;     // telemetry frames at 30 Hz
+  double minutes = 10;  // length of the synthetic recording
+  std::string dir;      // where the recording is written; empty: a temporary folder
   bool json = false;
 };
 
@@ -77,7 +77,7 @@ struct McapReport {
 
 app::Json statsJson(const std::vector<double>& v) {
   const app::SampleStats s = app::summarize(v);
-  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95},      {"mean", s.mean},
           {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
 }
 
@@ -90,7 +90,8 @@ void publishFrames(net::TelemetryPublisher& pub, int frames, TelemetryReport& t)
   const auto period = std::chrono::microseconds(33333);
   auto next = std::chrono::steady_clock::now();
   for (int f = 0; f < frames; ++f) {
-    const auto r = syntheticPerception(f, f / 30.0, f % 16);  // made before timing: it is the pipeline's
+    const auto r =
+        syntheticPerception(f, f / 30.0, f % 16);  // made before timing: it is the pipeline's
     Stopwatch sw;
     const std::string maps = net::encodePlanViewMaps(r.maps, r.stamp, r.frame);
     auto image = net::encodeCameraImage(images[f % 4], r.stamp, r.frame, 80);
@@ -153,15 +154,20 @@ core::Result<TelemetryReport> measureTelemetry(int frames) {
 
 std::vector<double> allLatencies(const TelemetryReport& t) {
   std::vector<double> all;
-  for (const auto& [topic, s] : t.streams) all.insert(all.end(), s.latency_ms.begin(), s.latency_ms.end());
+  for (const auto& [topic, s] : t.streams)
+    all.insert(all.end(), s.latency_ms.begin(), s.latency_ms.end());
   return all;
 }
 
 std::uint64_t lost(const TelemetryReport& t, const StreamSamples& s) {
   return t.frames > 0 ? static_cast<std::uint64_t>(t.frames) - s.messages : 0;
 }
-double kibPerMessage(const StreamSamples& s) { return s.messages ? s.bytes / 1024.0 / s.messages : 0; }
-double mbitPerS(const StreamSamples& s) { return s.messages ? s.bytes * 8.0 / s.messages * 30 / 1e6 : 0; }
+double kibPerMessage(const StreamSamples& s) {
+  return s.messages ? s.bytes / 1024.0 / s.messages : 0;
+}
+double mbitPerS(const StreamSamples& s) {
+  return s.messages ? s.bytes * 8.0 / s.messages * 30 / 1e6 : 0;
+}
 
 // ---- 2. MCAP --------------------------------------------------------------------------------
 
@@ -178,7 +184,8 @@ std::vector<std::vector<Payload>> payloadPool() {
     std::vector<Payload> v;
     v.push_back({net::topics::kPerception, net::encodePerception(r)});
     v.push_back({net::topics::kMaps, net::encodePlanViewMaps(r.maps, r.stamp, r.frame, {16, 1})});
-    v.push_back({net::topics::kImage, *net::encodeCameraImage(syntheticCameraImage(i % 4), r.stamp, r.frame, 80)});
+    v.push_back({net::topics::kImage,
+                 *net::encodeCameraImage(syntheticCameraImage(i % 4), r.stamp, r.frame, 80)});
     // The Foxglove grid mirror: 3 float32 per cell, as the recorder writes it.
     std::string grid(200 * 200 * 12, '\0');
     float* g = reinterpret_cast<float*>(grid.data());
@@ -198,12 +205,14 @@ core::Status writeRecording(const std::string& file, double minutes, McapReport&
   const auto pool = payloadPool();
   const long n_frames = static_cast<long>(minutes * 60 * 30);
   Stopwatch ws;
-  app::CpuStopwatch wcpu;  // the writer is single-threaded: its CPU time is the cost on an idle core
+  app::CpuStopwatch
+      wcpu;  // the writer is single-threaded: its CPU time is the cost on an idle core
   auto w = net::McapWriter::open(file);
   if (!w) return w.error();
   std::map<std::string, std::uint16_t> ch;
   for (const auto& pl : pool[0])
-    ch[pl.topic] = (*w)->addChannel((*w)->addSchema(pl.topic, "protobuf", "x"), pl.topic, "protobuf");
+    ch[pl.topic] =
+        (*w)->addChannel((*w)->addSchema(pl.topic, "protobuf", "x"), pl.topic, "protobuf");
   for (long f = 0; f < n_frames; ++f) {
     const std::uint64_t t = 1'000'000'000ull + static_cast<std::uint64_t>(f) * 33'333'333ull;
     for (const auto& pl : pool[f % pool.size()]) {
@@ -234,7 +243,8 @@ core::Status readRecording(const std::string& file, McapReport& m) {
   (*rd)->select({0, ~0ull, {net::topics::kImage}});
   m.select_ms = sel.elapsedMs();
   for (int i = 0; i < 50; ++i) {
-    const std::uint64_t t = (*rd)->startTime() + rng() % ((*rd)->endTime() - (*rd)->startTime() + 1);
+    const std::uint64_t t =
+        (*rd)->startTime() + rng() % ((*rd)->endTime() - (*rd)->startTime() + 1);
     Stopwatch s1;
     (*rd)->seek(t);
     auto msg = (*rd)->next();
@@ -247,7 +257,8 @@ core::Status readRecording(const std::string& file, McapReport& m) {
 core::Result<McapReport> measureMcap(double minutes, const std::string& dir_option) {
   namespace fs = std::filesystem;
   const fs::path dir = !dir_option.empty() ? fs::path(dir_option)
-                                           : fs::temp_directory_path() / ("heed-bench-net-" + std::to_string(::getpid()));
+                                           : fs::temp_directory_path() /
+                                                 ("heed-bench-net-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string file = (dir / "recording.mcap").string();
   McapReport m;
@@ -265,10 +276,12 @@ core::Result<McapReport> measureMcap(double minutes, const std::string& dir_opti
 // ---- goals and printing ----------------------------------------------------------------------
 
 std::vector<app::Goal> netGoals(const TelemetryReport& t, const McapReport& m) {
-  app::Goal write{"MCAP write throughput (messages before compression)", m.writeMbPerS(), 200, "MB/s", true};
+  app::Goal write{"MCAP write throughput (messages before compression)", m.writeMbPerS(), 200,
+                  "MB/s", true};
   write.measured_cpu = m.writeMbPerCpuS();
-  return {{"telemetry publish -> receive latency, p95", app::percentile(allLatencies(t), 95), 10, "ms"},
-          write};
+  return {
+      {"telemetry publish -> receive latency, p95", app::percentile(allLatencies(t), 95), 10, "ms"},
+      write};
 }
 
 Json telemetryJson(const TelemetryReport& t) {
@@ -303,11 +316,13 @@ Json mcapJson(const McapReport& m) {
 }
 
 void printTelemetry(std::ostream& os, const TelemetryReport& t) {
-  app::ReportTable streams({"stream", "messages", "lost", "size KiB", "Mbit/s @30Hz", "latency p50 ms", "p95 ms"},
-                           "telemetry on loopback (CURVE), " + std::to_string(t.frames) + " frames at 30 Hz");
+  app::ReportTable streams(
+      {"stream", "messages", "lost", "size KiB", "Mbit/s @30Hz", "latency p50 ms", "p95 ms"},
+      "telemetry on loopback (CURVE), " + std::to_string(t.frames) + " frames at 30 Hz");
   for (const auto& [topic, s] : t.streams)
-    streams.addRow({topic, std::to_string(s.messages), std::to_string(lost(t, s)), formatNumber(kibPerMessage(s), 1),
-                    formatNumber(mbitPerS(s), 2), formatNumber(app::median(s.latency_ms), 2),
+    streams.addRow({topic, std::to_string(s.messages), std::to_string(lost(t, s)),
+                    formatNumber(kibPerMessage(s), 1), formatNumber(mbitPerS(s), 2),
+                    formatNumber(app::median(s.latency_ms), 2),
                     formatNumber(app::percentile(s.latency_ms, 95), 2)});
   streams.print(os);
   os << "\n";
@@ -359,8 +374,8 @@ int runNet(const NetOptions& o) {
   printTelemetry(std::cout, *telemetry);
   std::cout << "\n";
   printMcap(std::cout, *mcap);
-  std::cout << "\nload average " << formatNumber(app::loadAverage(), 2) << " on " << app::onlineCpus()
-            << " CPUs\n";
+  std::cout << "\nload average " << formatNumber(app::loadAverage(), 2) << " on "
+            << app::onlineCpus() << " CPUs\n";
   app::printGoals(std::cout, goals, "goals (issue 5)");
   return 0;
 }
@@ -368,15 +383,18 @@ int runNet(const NetOptions& o) {
 app::CommandAction defineNet(CLI::App& cmd) {
   auto o = std::make_shared<NetOptions>();
   cmd.add_option("--frames", o->frames, "telemetry frames at 30 Hz")->check(CLI::Range(1, 1000000));
-  cmd.add_option("--minutes", o->minutes, "minutes of the synthetic MCAP recording")->check(app::aboveAndAtMost(0, 600));
-  cmd.add_option("--dir", o->dir, "folder for the recording (default: a temporary folder; removed after)");
+  cmd.add_option("--minutes", o->minutes, "minutes of the synthetic MCAP recording")
+      ->check(app::aboveAndAtMost(0, 600));
+  cmd.add_option("--dir", o->dir,
+                 "folder for the recording (default: a temporary folder; removed after)");
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
   return [o] { return runNet(*o); };
 }
 
 }  // namespace
 
-HEED_COMMAND("net", "telemetry on loopback (publish cost, latency, bandwidth) and MCAP write/read/seek",
+HEED_COMMAND("net",
+             "telemetry on loopback (publish cost, latency, bandwidth) and MCAP write/read/seek",
              defineNet);
 
 }  // namespace heed::app::bench

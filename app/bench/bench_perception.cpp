@@ -1,5 +1,5 @@
-// heed-bench perception: per-stage cost of the perception pipeline (core/README.md §12, issue 2) on one
-// core, at 320x240 and 640x480, against the number of people, the cell size and the region
+// heed-bench perception: per-stage cost of the perception pipeline (core/README.md §12, issue 2) on
+// one core, at 320x240 and 640x480, against the number of people, the cell size and the region
 // size; allocations per frame after warm-up; peak resident memory; optionally the real
 // frames of the shared data folder. Prints a table beside the papers' figures (or --json).
 #include <filesystem>
@@ -58,19 +58,23 @@ int runPerception(PerceptionCommand& c) {
     return 1;
   }
   const auto goals = perceptionGoals(*report);
-  if (c.json) app::printJson(std::cout, perceptionJson(*report, goals));
-  else printPerceptionText(std::cout, *report, goals);
+  if (c.json)
+    app::printJson(std::cout, perceptionJson(*report, goals));
+  else
+    printPerceptionText(std::cout, *report, goals);
   return 0;
 }
 
 app::CommandAction definePerception(CLI::App& cmd) {
   auto c = std::make_shared<PerceptionCommand>();
   c->options.scenario_path = app::resourcePath("scenarios/crowd.scn");
-  c->frames_option = cmd.add_option("--frames", c->options.frames,
-                                    "measured frames per run, after a warm-up (default 200, --quick 40)")
-                         ->check(CLI::Range(1, 1000000))
-                         ->default_str("200");
-  cmd.add_flag("--quick", c->quick, "40 frames per run (fewer than the 200 the budgets are stated for)");
+  c->frames_option =
+      cmd.add_option("--frames", c->options.frames,
+                     "measured frames per run, after a warm-up (default 200, --quick 40)")
+          ->check(CLI::Range(1, 1000000))
+          ->default_str("200");
+  cmd.add_flag("--quick", c->quick,
+               "40 frames per run (fewer than the 200 the budgets are stated for)");
   cmd.add_option("--data", c->options.data_dir,
                  "the shared data folder: also time rgbd/five_people and stereo/motorcycle")
       ->check(CLI::ExistingDirectory);

@@ -46,11 +46,16 @@ const Consoles kConditions[] = {Consoles::None, Consoles::One, Consoles::Four, C
 
 const char* conditionName(Consoles c) {
   switch (c) {
-    case Consoles::None: return "no console";
-    case Consoles::One: return "1 console";
-    case Consoles::Four: return "4 consoles";
-    case Consoles::Stalled: return "1 console that stops reading";
-    case Consoles::Reconnecting: return "1 console reconnecting every 1 s";
+    case Consoles::None:
+      return "no console";
+    case Consoles::One:
+      return "1 console";
+    case Consoles::Four:
+      return "4 consoles";
+    case Consoles::Stalled:
+      return "1 console that stops reading";
+    case Consoles::Reconnecting:
+      return "1 console reconnecting every 1 s";
   }
   return "?";
 }
@@ -165,7 +170,8 @@ core::Status measure(const RobotBenchOptions& o, const std::string& scenario_pat
     }
     last = begin;
     // Real time: the loop waits for the wall clock, as heed-robot --sim does.
-    const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(world->time()));
+    const auto due = t0 + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(world->time()));
     std::this_thread::sleep_until(due);
   }
   for (const auto& d : server->degraded())
@@ -176,15 +182,18 @@ core::Status measure(const RobotBenchOptions& o, const std::string& scenario_pat
 }
 
 Json statsJson(const app::SampleStats& s) {
-  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean}, {"max", s.max}};
+  return {
+      {"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean}, {"max", s.max}};
 }
 
 std::vector<app::Goal> robotGoals(const std::vector<LoopFigures>& f) {
   std::vector<app::Goal> goals;
   const double base_cpu = f.front().cpu.p95, base_period = f.front().period.p95;
   for (std::size_t i = 1; i < f.size(); ++i) {
-    goals.push_back({"loop CPU p95 vs no console, " + f[i].condition, f[i].cpu.p95 / base_cpu, 1.05, "x"});
-    goals.push_back({"loop period p95 vs no console, " + f[i].condition, f[i].period.p95 / base_period, 1.05, "x"});
+    goals.push_back(
+        {"loop CPU p95 vs no console, " + f[i].condition, f[i].cpu.p95 / base_cpu, 1.05, "x"});
+    goals.push_back({"loop period p95 vs no console, " + f[i].condition,
+                     f[i].period.p95 / base_period, 1.05, "x"});
   }
   for (auto& g : goals) g.decimals = 3;
   return goals;
@@ -206,7 +215,8 @@ int runRobot(RobotBenchOptions& o) {
   for (int round = 0; round < o.rounds; ++round)
     for (std::size_t i = 0; i < samples.size(); ++i)
       if (auto s = measure(o, *path, kConditions[i], samples[i]); !s) {
-        std::cerr << "heed-bench robot: " << conditionName(kConditions[i]) << ": " << s.message() << "\n";
+        std::cerr << "heed-bench robot: " << conditionName(kConditions[i]) << ": " << s.message()
+                  << "\n";
         return 1;
       }
   std::vector<LoopFigures> figures;
@@ -217,22 +227,32 @@ int runRobot(RobotBenchOptions& o) {
   if (o.json) {
     Json rows = Json::array();
     for (const auto& f : figures)
-      rows.push_back({{"condition", f.condition}, {"period_ms", statsJson(f.period)}, {"cpu_ms", statsJson(f.cpu)},
+      rows.push_back({{"condition", f.condition},
+                      {"period_ms", statsJson(f.period)},
+                      {"cpu_ms", statsJson(f.cpu)},
                       {"messages_received", f.received}});
-    app::printJson(std::cout, Json{{"command", "heed-bench robot"}, {"scenario", o.scenario}, {"skill", o.skill},
-                                   {"seconds", o.seconds}, {"rounds", o.rounds}, {"conditions", std::move(rows)},
+    app::printJson(std::cout, Json{{"command", "heed-bench robot"},
+                                   {"scenario", o.scenario},
+                                   {"skill", o.skill},
+                                   {"seconds", o.seconds},
+                                   {"rounds", o.rounds},
+                                   {"conditions", std::move(rows)},
                                    {"goals", app::toJson(goals)}});
     return 0;
   }
-  app::ReportTable t({"consoles", "cycles", "period median ms", "period p95 ms", "CPU median ms", "CPU p95 ms",
-                      "CPU p95 ratio", "messages to consoles"},
-                     "Robot loop on the simulator, real time (perception + behaviours + skills + telemetry)");
+  app::ReportTable t(
+      {"consoles", "cycles", "period median ms", "period p95 ms", "CPU median ms", "CPU p95 ms",
+       "CPU p95 ratio", "messages to consoles"},
+      "Robot loop on the simulator, real time (perception + behaviours + skills + telemetry)");
   for (const auto& f : figures)
     t.addRow({f.condition, std::to_string(f.cpu.count), formatNumber(f.period.median, 1),
-              formatNumber(f.period.p95, 1), formatNumber(f.cpu.median, 1), formatNumber(f.cpu.p95, 1),
-              formatNumber(f.cpu.p95 / figures.front().cpu.p95, 3), std::to_string(f.received)});
-  std::cout << "scenario " << o.scenario << ", skill " << o.skill << ", " << o.rounds << " round(s) of "
-            << formatNumber(o.seconds, 0) << " s per condition, conditions in turn; CPU = the loop thread's own CPU time per cycle\n\n";
+              formatNumber(f.period.p95, 1), formatNumber(f.cpu.median, 1),
+              formatNumber(f.cpu.p95, 1), formatNumber(f.cpu.p95 / figures.front().cpu.p95, 3),
+              std::to_string(f.received)});
+  std::cout
+      << "scenario " << o.scenario << ", skill " << o.skill << ", " << o.rounds << " round(s) of "
+      << formatNumber(o.seconds, 0)
+      << " s per condition, conditions in turn; CPU = the loop thread's own CPU time per cycle\n\n";
   t.print(std::cout);
   std::cout << "\n";
   app::printGoals(std::cout, goals, "Goals (robot server issue)");
@@ -245,17 +265,20 @@ app::CommandAction defineRobot(CLI::App& cmd) {
   cmd.add_option("--skill", o->skill, "skill started at t = 0 (default Interact)");
   cmd.add_option("--seconds", o->seconds, "simulated (= wall) seconds per condition (default 20)")
       ->check(CLI::Range(2.0, 3600.0));
-  cmd.add_option("--rounds", o->rounds, "rounds over all conditions (default 3)")->check(CLI::Range(1, 100));
+  cmd.add_option("--rounds", o->rounds, "rounds over all conditions (default 3)")
+      ->check(CLI::Range(1, 100));
   cmd.add_flag("--quick", o->quick, "one round of 6 s per condition");
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
-  cmd.footer("Runs the robot server on the simulator in real time five times: with no console, one,\n"
-             "four, one that stops reading and one that reconnects every second (real ZeroMQ\n"
-             "subscribers on loopback tcp), and compares the loop's period and CPU time per cycle.");
+  cmd.footer(
+      "Runs the robot server on the simulator in real time five times: with no console, one,\n"
+      "four, one that stops reading and one that reconnects every second (real ZeroMQ\n"
+      "subscribers on loopback tcp), and compares the loop's period and CPU time per cycle.");
   return [o] { return runRobot(*o); };
 }
 
 }  // namespace
 }  // namespace heed::app::bench
 
-HEED_COMMAND("robot", "robot server loop period and CPU with 0, 1, 4, stalled and reconnecting consoles",
+HEED_COMMAND("robot",
+             "robot server loop period and CPU with 0, 1, 4, stalled and reconnecting consoles",
              heed::app::bench::defineRobot);

@@ -37,11 +37,12 @@ struct RenderTiming {
 std::string defaultScenario() { return app::resourcePath("scenarios/crowd.scn"); }
 
 Json statsJson(const app::SampleStats& s) {
-  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95},      {"mean", s.mean},
           {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
 }
 
-core::Result<RenderTiming> timeRendering(robot::sim::SimWorld& world, int frames, int w, int h, bool rgbd) {
+core::Result<RenderTiming> timeRendering(robot::sim::SimWorld& world, int frames, int w, int h,
+                                         bool rgbd) {
   robot::sim::CameraSpec cam = world.scenario().camera;
   cam.width = w;
   cam.height = h;
@@ -58,7 +59,8 @@ core::Result<RenderTiming> timeRendering(robot::sim::SimWorld& world, int frames
       cpu.push_back(cw.elapsedMs());
     }
   }
-  const std::string mode = std::string(rgbd ? "RGB-D " : "stereo pair ") + std::to_string(w) + "x" + std::to_string(h);
+  const std::string mode =
+      std::string(rgbd ? "RGB-D " : "stereo pair ") + std::to_string(w) + "x" + std::to_string(h);
   return RenderTiming{mode, app::summarize(wall), app::summarize(cpu)};
 }
 
@@ -96,10 +98,12 @@ int runSim(SimOptions& o) {
   render_goal.measured_cpu = renders[0].cpu.median;
   const std::vector<app::Goal> goals = {
       render_goal,
-      {"physics: simulated s per wall s", (1.0 / 15) / std::max(1e-9, st.median / 1000), 1.0, "x", true}};
+      {"physics: simulated s per wall s", (1.0 / 15) / std::max(1e-9, st.median / 1000), 1.0, "x",
+       true}};
   if (o.json) {
     Json modes = Json::array();
-    for (const auto& r : renders) modes.push_back({{"mode", r.mode}, {"wall", statsJson(r.wall)}, {"cpu", statsJson(r.cpu)}});
+    for (const auto& r : renders)
+      modes.push_back({{"mode", r.mode}, {"wall", statsJson(r.wall)}, {"cpu", statsJson(r.cpu)}});
     app::printJson(std::cout, Json{{"command", "heed-bench sim"},
                                    {"scenario", o.scenario},
                                    {"frames", o.frames},
@@ -109,28 +113,34 @@ int runSim(SimOptions& o) {
                                    {"goals", app::toJson(goals)}});
     return 0;
   }
-  app::ReportTable table({"mode", "frames", "wall median ms", "wall p95 ms", "CPU median ms", "CPU p95 ms"},
-                         "Simulator rendering (one core, ground truth included)");
+  app::ReportTable table(
+      {"mode", "frames", "wall median ms", "wall p95 ms", "CPU median ms", "CPU p95 ms"},
+      "Simulator rendering (one core, ground truth included)");
   for (const auto& r : renders)
-    table.addRow({r.mode, std::to_string(o.frames), formatNumber(r.wall.median, 1), formatNumber(r.wall.p95, 1),
-                  formatNumber(r.cpu.median, 1), formatNumber(r.cpu.p95, 1)});
-  std::cout << "scenario " << o.scenario << " (" << world->scenario().people.size() << " people)\n\n";
+    table.addRow({r.mode, std::to_string(o.frames), formatNumber(r.wall.median, 1),
+                  formatNumber(r.wall.p95, 1), formatNumber(r.cpu.median, 1),
+                  formatNumber(r.cpu.p95, 1)});
+  std::cout << "scenario " << o.scenario << " (" << world->scenario().people.size()
+            << " people)\n\n";
   table.print(std::cout);
-  std::cout << "\nphysics step of 1/15 s: median " << formatNumber(st.median, 3) << " ms; 16-sonar scan: median "
-            << formatNumber(so.median, 3) << " ms\n\n";
+  std::cout << "\nphysics step of 1/15 s: median " << formatNumber(st.median, 3)
+            << " ms; 16-sonar scan: median " << formatNumber(so.median, 3) << " ms\n\n";
   app::printGoals(std::cout, goals, "Goals (issue 4)");
   return 0;
 }
 
 app::CommandAction defineSim(CLI::App& cmd) {
   auto o = std::make_shared<SimOptions>();
-  cmd.add_option("--scenario", o->scenario, "scenario file (default resources/scenarios/crowd.scn)");
-  o->frames_option = cmd.add_option("--frames", o->frames, "rendered frames per mode (default 200, --quick 40)")
-                         ->check(CLI::Range(1, 1000000));
+  cmd.add_option("--scenario", o->scenario,
+                 "scenario file (default resources/scenarios/crowd.scn)");
+  o->frames_option =
+      cmd.add_option("--frames", o->frames, "rendered frames per mode (default 200, --quick 40)")
+          ->check(CLI::Range(1, 1000000));
   cmd.add_flag("--quick", o->quick, "40 frames per mode");
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
-  cmd.footer("Renders frames of a scenario while its people walk, at 320x240 and 640x480, stereo and\n"
-             "RGB-D, with ground truth; times physics steps and sonar scans too.");
+  cmd.footer(
+      "Renders frames of a scenario while its people walk, at 320x240 and 640x480, stereo and\n"
+      "RGB-D, with ground truth; times physics steps and sonar scans too.");
   return [o] { return runSim(*o); };
 }
 

@@ -90,7 +90,9 @@ class SoakConsole {
   }
   // The recording that just ended adds its drops to the total.
   void recordingRotated() { recorder_dropped_before_ += recorder_dropped_now_.exchange(0); }
-  std::uint64_t recorderDropped() const { return recorder_dropped_before_ + recorder_dropped_now_.load(); }
+  std::uint64_t recorderDropped() const {
+    return recorder_dropped_before_ + recorder_dropped_now_.load();
+  }
 
  private:
   std::unique_ptr<net::TelemetrySubscriber> sub_;
@@ -101,8 +103,8 @@ class SoakConsole {
 // Starts recording file `index` in `dir`, deletes the one before (closed by the start).
 core::Status rotateRecording(robot::RobotServer& server, const fs::path& dir, int index) {
   const fs::path file = dir / ("soak-" + std::to_string(index) + ".mcap");
-  const net::Reply r = server.handle({static_cast<std::uint64_t>(1000 + index), "heed-bench",
-                                      net::StartRecording{file.string()}});
+  const net::Reply r = server.handle(
+      {static_cast<std::uint64_t>(1000 + index), "heed-bench", net::StartRecording{file.string()}});
   if (!r.ok()) return core::makeError("StartRecording " + file.string() + ": " + r.message);
   std::error_code ec;
   if (index > 0) fs::remove(dir / ("soak-" + std::to_string(index - 1) + ".mcap"), ec);
@@ -191,7 +193,10 @@ core::Status soak(const SoakOptions& o, const std::string& scenario_path, const 
 std::pair<const SoakWindow*, const SoakWindow*> steadyEnds(const SoakRun& r) {
   const SoakWindow* first = &r.windows.back();
   for (const auto& w : r.windows)
-    if (w.end_s > r.warmup_s) { first = &w; break; }
+    if (w.end_s > r.warmup_s) {
+      first = &w;
+      break;
+    }
   return {first, &r.windows.back()};
 }
 
@@ -222,18 +227,18 @@ std::vector<app::Goal> soakGoals(const SoakRun& r) {
 }
 
 void printSoak(const SoakOptions& o, const SoakRun& r, const std::vector<app::Goal>& goals) {
-  app::ReportTable t({"until s", "RSS MiB", "heap MiB", "cycles", "late", "period median ms", "CPU median ms",
-                      "console msgs", "gaps", "recorder dropped"},
+  app::ReportTable t({"until s", "RSS MiB", "heap MiB", "cycles", "late", "period median ms",
+                      "CPU median ms", "console msgs", "gaps", "recorder dropped"},
                      "Soak: robot server on the simulator, real time, console + rotated recording");
   for (const auto& w : r.windows)
     t.addRow({formatNumber(w.end_s, 0), formatNumber(w.rss_mib, 2), formatNumber(w.heap_mib, 2),
-              std::to_string(w.cycles),
-              std::to_string(w.late), formatNumber(w.period_median, 1), formatNumber(w.cpu_median, 2),
-              std::to_string(w.received), std::to_string(w.gaps), std::to_string(w.recorder_dropped)});
+              std::to_string(w.cycles), std::to_string(w.late), formatNumber(w.period_median, 1),
+              formatNumber(w.cpu_median, 2), std::to_string(w.received), std::to_string(w.gaps),
+              std::to_string(w.recorder_dropped)});
   std::cout << "scenario " << o.scenario << (o.skill.empty() ? "" : ", skill " + o.skill) << ", "
             << formatNumber(o.minutes, 1) << " min, warm-up " << formatNumber(r.warmup_s, 0)
-            << " s, " << r.recordings << " recordings (rotated every " << formatNumber(o.rotate_s, 0)
-            << " s)\n\n";
+            << " s, " << r.recordings << " recordings (rotated every "
+            << formatNumber(o.rotate_s, 0) << " s)\n\n";
   t.print(std::cout);
   std::cout << "\n";
   app::printGoals(std::cout, goals, "Goals (reliability issue)");
@@ -242,16 +247,23 @@ void printSoak(const SoakOptions& o, const SoakRun& r, const std::vector<app::Go
 Json soakJson(const SoakOptions& o, const SoakRun& r, const std::vector<app::Goal>& goals) {
   Json windows = Json::array();
   for (const auto& w : r.windows)
-    windows.push_back({{"end_s", w.end_s}, {"rss_mib", w.rss_mib}, {"heap_mib", w.heap_mib},
-                       {"cycles", w.cycles}, {"late", w.late},
-                       {"period_median_ms", w.period_median}, {"cpu_median_ms", w.cpu_median},
-                       {"received", w.received}, {"gaps", w.gaps}, {"recorder_dropped", w.recorder_dropped}});
+    windows.push_back({{"end_s", w.end_s},
+                       {"rss_mib", w.rss_mib},
+                       {"heap_mib", w.heap_mib},
+                       {"cycles", w.cycles},
+                       {"late", w.late},
+                       {"period_median_ms", w.period_median},
+                       {"cpu_median_ms", w.cpu_median},
+                       {"received", w.received},
+                       {"gaps", w.gaps},
+                       {"recorder_dropped", w.recorder_dropped}});
   Json rotations = Json::array();
-  for (const auto& [t, mib] : r.heap_after_rotation) rotations.push_back({{"at_s", t}, {"heap_mib", mib}});
-  return Json{{"command", "heed-bench soak"}, {"scenario", o.scenario}, {"minutes", o.minutes},
-              {"heap_after_rotation", std::move(rotations)},
-              {"warmup_s", r.warmup_s}, {"recordings", r.recordings}, {"windows", std::move(windows)},
-              {"goals", app::toJson(goals)}};
+  for (const auto& [t, mib] : r.heap_after_rotation)
+    rotations.push_back({{"at_s", t}, {"heap_mib", mib}});
+  return Json{{"command", "heed-bench soak"},  {"scenario", o.scenario},
+              {"minutes", o.minutes},          {"heap_after_rotation", std::move(rotations)},
+              {"warmup_s", r.warmup_s},        {"recordings", r.recordings},
+              {"windows", std::move(windows)}, {"goals", app::toJson(goals)}};
 }
 
 int runSoak(const SoakOptions& o) {
@@ -261,9 +273,9 @@ int runSoak(const SoakOptions& o) {
     return 2;
   }
   std::error_code ec;
-  const fs::path dir = o.record_dir.empty()
-                           ? fs::temp_directory_path(ec) / ("heed-soak-" + std::to_string(::getpid()))
-                           : fs::path(o.record_dir);
+  const fs::path dir = o.record_dir.empty() ? fs::temp_directory_path(ec) /
+                                                  ("heed-soak-" + std::to_string(::getpid()))
+                                            : fs::path(o.record_dir);
   fs::create_directories(dir, ec);
   if (ec) {
     std::cerr << "heed-bench soak: cannot create " << dir.string() << ": " << ec.message() << "\n";
@@ -277,27 +289,35 @@ int runSoak(const SoakOptions& o) {
     return 1;
   }
   const auto goals = soakGoals(run);
-  if (o.json) app::printJson(std::cout, soakJson(o, run, goals));
-  else printSoak(o, run, goals);
+  if (o.json)
+    app::printJson(std::cout, soakJson(o, run, goals));
+  else
+    printSoak(o, run, goals);
   return 0;
 }
 
 app::CommandAction defineSoak(CLI::App& cmd) {
   auto o = std::make_shared<SoakOptions>();
-  cmd.add_option("--minutes", o->minutes, "wall minutes to run (default 1)")->check(CLI::Range(0.2, 1440.0));
-  cmd.add_option("--scenario", o->scenario, "scenario name or .scn file (default crowd: people walk for ever)");
+  cmd.add_option("--minutes", o->minutes, "wall minutes to run (default 1)")
+      ->check(CLI::Range(0.2, 1440.0));
+  cmd.add_option("--scenario", o->scenario,
+                 "scenario name or .scn file (default crowd: people walk for ever)");
   cmd.add_option("--skill", o->skill, "skill started at t = 0 (default none)");
-  cmd.add_option("--record-dir", o->record_dir, "where the rotated recordings go (default a temporary folder, removed)");
-  cmd.add_option("--rotate", o->rotate_s, "seconds between recordings (default 60)")->check(CLI::Range(5.0, 86400.0));
+  cmd.add_option("--record-dir", o->record_dir,
+                 "where the rotated recordings go (default a temporary folder, removed)");
+  cmd.add_option("--rotate", o->rotate_s, "seconds between recordings (default 60)")
+      ->check(CLI::Range(5.0, 86400.0));
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
-  cmd.footer("Runs the robot server on the simulator in real time with one console subscriber and a\n"
-             "recording started anew every --rotate seconds, and reports per window the resident memory,\n"
-             "the heap in use, the loop's period and CPU time per cycle, late cycles and every drop.");
+  cmd.footer(
+      "Runs the robot server on the simulator in real time with one console subscriber and a\n"
+      "recording started anew every --rotate seconds, and reports per window the resident memory,\n"
+      "the heap in use, the loop's period and CPU time per cycle, late cycles and every drop.");
   return [o] { return runSoak(*o); };
 }
 
 }  // namespace
 }  // namespace heed::app::bench
 
-HEED_COMMAND("soak", "robot server + console + rotated recording for N minutes: RSS, loop drift, drops",
+HEED_COMMAND("soak",
+             "robot server + console + rotated recording for N minutes: RSS, loop drift, drops",
              heed::app::bench::defineSoak);

@@ -48,7 +48,8 @@ std::vector<Goal> perceptionGoals(const PerceptionReport& r) {
   const Samples& r320 = r.resolution[0].second;
   const Samples& r640 = r.resolution[1].second;
   const double zeta_ratio = median(r.zetas[2].likelihood) / median(r.zetas[0].likelihood);
-  const double zeta_ratio_cpu = median(r.zetas[2].likelihood_cpu) / median(r.zetas[0].likelihood_cpu);
+  const double zeta_ratio_cpu =
+      median(r.zetas[2].likelihood_cpu) / median(r.zetas[0].likelihood_cpu);
   // Allocations after warm-up in heed's own code (the goal; OpenCV's SGBM and cascade apart),
   // in the resolution runs and in every other run, where the candidates change per frame.
   std::vector<const Samples*> others;

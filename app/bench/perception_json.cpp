@@ -13,15 +13,19 @@ namespace {
 
 Json statsJson(const std::vector<double>& v) {
   const app::SampleStats s = app::summarize(v);
-  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95},      {"mean", s.mean},
           {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
 }
 
 Json stagesJson(const StageAllocations& a) {
-  return {{"stereo", a.stereo},       {"projection", a.projection},
-          {"likelihood_candidates", a.detect}, {"candidate_description", a.describe},
-          {"faces", a.faces},         {"tracking", a.tracking},
-          {"attention", a.attention}, {"interest", a.interest}};
+  return {{"stereo", a.stereo},
+          {"projection", a.projection},
+          {"likelihood_candidates", a.detect},
+          {"candidate_description", a.describe},
+          {"faces", a.faces},
+          {"tracking", a.tracking},
+          {"attention", a.attention},
+          {"interest", a.interest}};
 }
 
 template <typename Key>
@@ -37,8 +41,9 @@ Json runsJson(const std::vector<std::pair<Key, Samples>>& runs, const char* key)
 
 Json allocationsJson(const PerceptionReport& r) {
   Json by_stage = {{"frames", r.stage_allocs.frames},
-                   {"note", "stages called one by one; the cascade runs on every head-sized "
-                            "candidate in every frame"},
+                   {"note",
+                    "stages called one by one; the cascade runs on every head-sized "
+                    "candidate in every frame"},
                    {"all", stagesJson(r.stage_allocs.all)},
                    {"inside_opencv", stagesJson(r.stage_allocs.opencv)}};
   Json others = Json::array();
@@ -79,14 +84,10 @@ Json simulatorJson(const PerceptionReport& r) {
 }  // namespace
 
 Json perceptionJson(const PerceptionReport& r, const std::vector<app::Goal>& goals) {
-  Json j = {{"command", "heed-bench perception"},
-            {"threads", 1},
-            {"opencv_threads", cv::getNumThreads()},
-            {"frames_per_run", r.options.frames},
-            {"warmup_frames", kWarmupFrames},
-            {"face_photo", r.face_photo},
-            {"load_average_at_start", r.load_start},
-            {"online_cpus", app::onlineCpus()}};
+  Json j = {{"command", "heed-bench perception"},    {"threads", 1},
+            {"opencv_threads", cv::getNumThreads()}, {"frames_per_run", r.options.frames},
+            {"warmup_frames", kWarmupFrames},        {"face_photo", r.face_photo},
+            {"load_average_at_start", r.load_start}, {"online_cpus", app::onlineCpus()}};
   Json resolution = Json::object();
   for (const auto& [name, s] : r.resolution) resolution[name] = samplesJson(s);
   j["stereo_3_people"] = std::move(resolution);
@@ -102,7 +103,8 @@ Json perceptionJson(const PerceptionReport& r, const std::vector<app::Goal>& goa
   j["real_frames"] = runsJson(r.real, "name");
   j["real_frames_missing"] = r.real_notes;
   j["simulator"] = simulatorJson(r);
-  j["papers"] = {{"stereo_ms_320x240", 120.0}, {"detection_tracking_ms_320x240", 100.0}, {"rate_hz", 4.0}};
+  j["papers"] = {
+      {"stereo_ms_320x240", 120.0}, {"detection_tracking_ms_320x240", 100.0}, {"rate_hz", 4.0}};
   j["goals"] = app::toJson(goals);
   j["peak_rss_mb"] = r.rss;
   j["peak_rss_after_640x480_mb"] = r.rss_after_640;

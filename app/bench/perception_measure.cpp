@@ -49,7 +49,8 @@ Status measureResolutions(PerceptionReport& r) {
     r.resolution.emplace_back(sizeName(w, h), std::move(*s));
   }
   r.rss_after_640 = app::peakRssMb();
-  auto a = costsByStage(optionsFor(kBase), scene(r, 320, 240, 3, true), std::min(r.options.frames, 100));
+  auto a =
+      costsByStage(optionsFor(kBase), scene(r, 320, 240, 3, true), std::min(r.options.frames, 100));
   if (!a) return failed("stages one by one", a.message());
   r.stage_allocs = std::move(*a);
   return {};
@@ -109,7 +110,8 @@ Status measureZetas(PerceptionReport& r, const SyntheticScene& rgbd3) {
   return {};
 }
 
-core::Result<Samples> repeatFrame(const core::PerceptionOptions& o, int frames, const SensorFrame& f) {
+core::Result<Samples> repeatFrame(const core::PerceptionOptions& o, int frames,
+                                  const SensorFrame& f) {
   return runPipeline(o, frames, [&](int i) {
     SensorFrame g = f;
     g.stamp = i * 0.1;

@@ -36,7 +36,7 @@ struct PerceptionReport {
   app::Stopwatch wall;
   std::vector<std::pair<std::string, Samples>> resolution;  // stereo, 3 people: 320x240, 640x480
   double rss_after_640 = -1;
-  StageCosts stage_allocs;                                   // stages one by one, 320x240
+  StageCosts stage_allocs;                                      // stages one by one, 320x240
   std::vector<std::pair<int, Samples>> people, people_nofaces;  // RGB-D 320x240, 1 / 3 / 10
   std::vector<std::pair<double, Samples>> cells;                // cell size, m
   std::vector<ZetaResult> zetas;

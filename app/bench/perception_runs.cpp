@@ -122,7 +122,10 @@ core::Result<Samples> runPipeline(const PerceptionOptions& options, int frames,
     for (const auto& p : truthAt(i)) {
       ++expected;
       for (const auto& c : out.candidates)
-        if (std::hypot(c.base.x() - p.x, c.base.y() - p.y) < 0.3) { ++detected; break; }
+        if (std::hypot(c.base.x() - p.x, c.base.y() - p.y) < 0.3) {
+          ++detected;
+          break;
+        }
     }
   }
   s.frames = frames;
@@ -170,8 +173,8 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
     count(&S::projection, [&] { (void)builder->build(depth, 1.0, k, cam, yaw, maps); });
     count(&S::detect, [&] { detector->detect(maps, cam.translation().head<2>(), candidates); });
     count(&S::describe, [&] {
-      detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k,
-                         cam, candidates);
+      detector->describe(f.left, depth, 1.0, builder->pixelCells(), builder->pixelHeights(), k, cam,
+                         candidates);
     });
     count(&S::faces, [&] {
       cv::cvtColor(f.left, grey, cv::COLOR_BGR2GRAY);
@@ -190,9 +193,8 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
         f.left(*face).copyTo(view);
       }
     });
-    count(&S::tracking, [&] {
-      tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0));
-    });
+    count(&S::tracking,
+          [&] { tracker.update(f.stamp, candidates, events, Eigen::Vector3d(0, 0, 0)); });
     count(&S::attention, [&] {
       attention.update(f.left, tracker.mutableTracks(), candidates, k, f.stamp);
       for (const auto& e : events)
@@ -203,8 +205,8 @@ core::Result<StageCosts> costsByStage(const PerceptionOptions& o, const Syntheti
   }
   const double n = std::max(frames, 1);
   for (StageAllocations* s : {&a.all, &a.opencv})
-    for (double* v : {&s->stereo, &s->projection, &s->detect, &s->describe, &s->faces,
-                      &s->tracking, &s->attention, &s->interest})
+    for (double* v : {&s->stereo, &s->projection, &s->detect, &s->describe, &s->faces, &s->tracking,
+                      &s->attention, &s->interest})
       *v /= n;
   a.frames = frames;
   return a;
@@ -239,7 +241,7 @@ core::Result<Samples> runSynthetic(const RunSpec& spec, const SyntheticScene& sc
 namespace {
 Json statsJson(const std::vector<double>& v) {
   const app::SampleStats s = app::summarize(v);
-  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95}, {"mean", s.mean},
+  return {{"count", s.count}, {"median", s.median}, {"p95", s.p95},      {"mean", s.mean},
           {"min", s.min},     {"max", s.max},       {"stddev", s.stddev}};
 }
 }  // namespace
@@ -267,7 +269,9 @@ Json samplesJson(const Samples& s) {
   const app::SampleStats a = app::summarize(s.allocations);
   const app::SampleStats own = app::summarize(s.own_allocations);
   const app::SampleStats cvs = app::summarize(s.opencv_allocations);
-  Json o = {{"frames", s.frames}, {"warmup_frames", kWarmupFrames}, {"stages_ms", st},
+  Json o = {{"frames", s.frames},
+            {"warmup_frames", kWarmupFrames},
+            {"stages_ms", st},
             {"stages_thread_cpu_ms", cpu}};
   o["allocations_per_frame"] = {{"mean", a.mean},
                                 {"max", a.max},
@@ -299,7 +303,8 @@ std::optional<SensorFrame> loadFivePeople(const std::string& data_dir, std::stri
   return std::move(*f);
 }
 
-std::optional<SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndisp, std::string& why) {
+std::optional<SensorFrame> loadMotorcycle(const std::string& data_dir, int& ndisp,
+                                          std::string& why) {
   const fs::path dir(data_dir);
   const fs::path d = dir / "stereo" / "motorcycle";
   cv::Mat left = cv::imread((d / "left.png").string(), cv::IMREAD_COLOR);

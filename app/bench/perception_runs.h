@@ -20,9 +20,9 @@ constexpr int kWarmupFrames = 10;
 struct Samples {
   // Wall time per stage from the pipeline's timings (ms).
   std::vector<double> stereo, projection, candidates, faces, tracking, interest, total;
-  std::vector<double> non_stereo;         // total − stereo
-  std::vector<double> non_stereo_faces;   // total − stereo − faces
-  std::vector<double> cpu_total;          // thread CPU time of process(), measured around it
+  std::vector<double> non_stereo;        // total − stereo
+  std::vector<double> non_stereo_faces;  // total − stereo − faces
+  std::vector<double> cpu_total;         // thread CPU time of process(), measured around it
   // Thread CPU time per stage from the pipeline's timings (StageTimings::cpu), i.e. what the
   // pipeline pays with its face schedule (ms); interest = face attention + fuzzy interest.
   struct Cpu {

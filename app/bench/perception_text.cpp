@@ -23,7 +23,8 @@ void printHeader(std::ostream& os, const PerceptionReport& r) {
   os << "heed-bench perception: one core (cv::setNumThreads(1)), " << r.options.frames
      << " frames per run after " << kWarmupFrames << " warm-up frames; median / p95 in ms.\n"
      << "Synthetic scene: ray-cast people (legs, torso, head"
-     << (r.face_photo.empty() ? "" : " with a face photo") << ") walking 1.8-5.2 m away on a textured "
+     << (r.face_photo.empty() ? "" : " with a face photo")
+     << ") walking 1.8-5.2 m away on a textured "
      << "floor between textured walls; SGBM 64 disparities, cell 0.03 m, zeta_R 0.6 m.\n";
   const double load = std::max(r.load_start, app::loadAverage());
   os << "Load average " << formatNumber(load, 1) << " on " << app::onlineCpus() << " CPUs";
@@ -55,8 +56,8 @@ void addStageRows(ReportTable& t, const Samples& r320, const Samples& r640) {
 }
 
 void addCountRows(ReportTable& t, const Samples& r320, const Samples& r640) {
-  t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / app::median(r320.total), 1), "", "",
-            formatNumber(1000.0 / app::median(r640.total), 1), "", "", "4"});
+  t.addRow({"rate (1 / median total, Hz)", formatNumber(1000.0 / app::median(r320.total), 1), "",
+            "", formatNumber(1000.0 / app::median(r640.total), 1), "", "", "4"});
   auto allocRow = [&](const char* name, std::vector<double> Samples::*member) {
     auto cell = [&](const Samples& s) {
       return formatNumber(app::mean(s.*member), 1) + ", " + formatNumber(maxOf(s.*member), 0);
@@ -84,20 +85,22 @@ void printStageAllocations(std::ostream& os, const StageCosts& costs) {
   };
   os << "allocations per frame by stage (320x240, stages called one by one, the cascade on "
         "every head-sized candidate; heed's code, + inside OpenCV): stereo "
-     << split(all.stereo, in_cv.stereo) << ", projection " << split(all.projection, in_cv.projection)
-     << ", likelihood + candidates " << split(all.detect, in_cv.detect) << ", candidate bbox/colour "
+     << split(all.stereo, in_cv.stereo) << ", projection "
+     << split(all.projection, in_cv.projection) << ", likelihood + candidates "
+     << split(all.detect, in_cv.detect) << ", candidate bbox/colour "
      << split(all.describe, in_cv.describe) << ", faces " << split(all.faces, in_cv.faces)
      << ", tracking " << split(all.tracking, in_cv.tracking) << ", attention "
-     << split(all.attention, in_cv.attention) << ", interest " << split(all.interest, in_cv.interest)
-     << "\n";
+     << split(all.attention, in_cv.attention) << ", interest "
+     << split(all.interest, in_cv.interest) << "\n";
   os << "allocations inside OpenCV are those of cv::StereoSGBM::compute (cost buffers, "
         "medianBlur copy) and cv::CascadeClassifier::detectMultiScale (pyramid, candidate "
-        "lists), the calls core/README.md §2 and §5 mandate; they take no buffers from the caller.\n";
+        "lists), the calls core/README.md §2 and §5 mandate; they take no buffers from the "
+        "caller.\n";
 }
 
 void printStages(std::ostream& os, const PerceptionReport& r) {
-  ReportTable t({"stage (stereo, 3 people)", "320x240 med", "p95", "CPU", "640x480 med", "p95", "CPU",
-                 "paper 320x240"},
+  ReportTable t({"stage (stereo, 3 people)", "320x240 med", "p95", "CPU", "640x480 med", "p95",
+                 "CPU", "paper 320x240"},
                 "Per stage (the pipeline's own timings: wall time, and CPU = its thread CPU time "
                 "per stage, median; faces as the pipeline schedules them)");
   addStageRows(t, r.resolution[0].second, r.resolution[1].second);
@@ -113,8 +116,9 @@ void printPeople(std::ostream& os, const PerceptionReport& r) {
   for (std::size_t i = 0; i < r.people.size(); ++i) {
     const Samples& s = r.people_nofaces[i].second;
     const Samples& f = r.people[i].second;
-    t.addRow({std::to_string(r.people[i].first), med(s.non_stereo), p95(s.non_stereo), med(s.cpu_total),
-              med(f.non_stereo), med(f.faces), formatNumber(s.candidates_per_frame, 1),
+    t.addRow({std::to_string(r.people[i].first), med(s.non_stereo), p95(s.non_stereo),
+              med(s.cpu_total), med(f.non_stereo), med(f.faces),
+              formatNumber(s.candidates_per_frame, 1),
               formatNumber(100 * s.detected_fraction, 1) + "%"});
   }
   t.addRow({"per extra person (1 -> 10)", formatNumber(extraPersonMs(r, false), 3), "",
@@ -138,8 +142,9 @@ void printCellsAndZetas(std::ostream& os, const PerceptionReport& r) {
                      "candidates stage", "no stereo"},
                     "Cost against region size (no face verification)");
   for (const auto& z : r.zetas)
-    zetas.addRow({formatNumber(z.zeta, 1) + " m", std::to_string(z.window) + " cells", med(z.likelihood),
-                  p95(z.likelihood), med(z.likelihood_cpu), med(z.run.candidates), med(z.run.non_stereo)});
+    zetas.addRow({formatNumber(z.zeta, 1) + " m", std::to_string(z.window) + " cells",
+                  med(z.likelihood), p95(z.likelihood), med(z.likelihood_cpu),
+                  med(z.run.candidates), med(z.run.non_stereo)});
   zetas.print(os);
 }
 
@@ -202,16 +207,21 @@ void printAllocatingParts(std::ostream& os, const PerceptionReport& r) {
       {"stereo", all.stereo - in_cv.stereo}};
   std::string list;
   for (const auto& [name, n] : stages)
-    if (n > 0) list += (list.empty() ? "" : ", ") + std::string(name) + " " + formatNumber(n, n < 0.1 ? 2 : 1);
+    if (n > 0)
+      list +=
+          (list.empty() ? "" : ", ") + std::string(name) + " " + formatNumber(n, n < 0.1 ? 2 : 1);
   if (!list.empty())
-    os << "stages of heed's code that still allocate (per frame, 320x240, one by one): " << list << ".\n";
+    os << "stages of heed's code that still allocate (per frame, 320x240, one by one): " << list
+       << ".\n";
 }
 
-void printGoalsAndMemory(std::ostream& os, const PerceptionReport& r, const std::vector<app::Goal>& goals) {
+void printGoalsAndMemory(std::ostream& os, const PerceptionReport& r,
+                         const std::vector<app::Goal>& goals) {
   app::printGoals(os, goals, "Goals (issue 2; core/README.md §12; synthetic frames)");
   os << "allocations: heed's own code only (the pipeline's process() minus what OpenCV's "
         "StereoSGBM::compute and detectMultiScale allocate inside; those: 320x240 "
-     << formatNumber(app::mean(r.resolution[0].second.opencv_allocations), 1) << " per frame, 640x480 "
+     << formatNumber(app::mean(r.resolution[0].second.opencv_allocations), 1)
+     << " per frame, 640x480 "
      << formatNumber(app::mean(r.resolution[1].second.opencv_allocations), 1) << ").\n";
   printAllocatingParts(os, r);
   os << "the pipeline's own result storage (tracks, interest reports with their traces, face "
@@ -226,7 +236,8 @@ void printGoalsAndMemory(std::ostream& os, const PerceptionReport& r, const std:
 
 }  // namespace
 
-void printPerceptionText(std::ostream& os, const PerceptionReport& r, const std::vector<app::Goal>& goals) {
+void printPerceptionText(std::ostream& os, const PerceptionReport& r,
+                         const std::vector<app::Goal>& goals) {
   printHeader(os, r);
   printStages(os, r);
   os << "\n";

@@ -10,8 +10,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
-#include "core/geometry/frames.h"
 #include "core/common/system_files.h"
+#include "core/geometry/frames.h"
 
 namespace heed::app::bench {
 
@@ -47,10 +47,10 @@ inline double texture(double u, double v, std::uint32_t seed) {
 
 struct Column {  // a vertical cylinder part of a person
   double r, z0, z1;
-  int part;      // 0 legs, 1 torso, 2 neck, 3 head
+  int part;  // 0 legs, 1 torso, 2 neck, 3 head
 };
-const Column kBody[] = {{0.16, 0.0, 0.86, 0}, {0.22, 0.86, 1.46, 1}, {0.06, 1.46, 1.52, 2},
-                        {0.10, 1.52, 1.76, 3}};
+const Column kBody[] = {
+    {0.16, 0.0, 0.86, 0}, {0.22, 0.86, 1.46, 1}, {0.06, 1.46, 1.52, 2}, {0.10, 1.52, 1.76, 3}};
 
 struct Person {
   double x0, y0, vx, vy;
@@ -72,7 +72,8 @@ cv::Mat loadFaceCrop(const std::string& path) {
   cv::CascadeClassifier cascade;
   // Without the cascade the crop is a fixed box of the photo (the figures then differ).
   if (!cascade.load(core::kHaarFaceCascade.path)) {
-    std::cerr << "synthetic scene: face cascade " << core::missingFileMessage(core::kHaarFaceCascade)
+    std::cerr << "synthetic scene: face cascade "
+              << core::missingFileMessage(core::kHaarFaceCascade)
               << "; the face crop is a fixed box\n";
   } else {
     cv::Mat grey;
@@ -80,8 +81,9 @@ cv::Mat loadFaceCrop(const std::string& path) {
     std::vector<cv::Rect> faces;
     cascade.detectMultiScale(grey, faces, 1.1, 3, 0, cv::Size(40, 40));
     if (!faces.empty())
-      face = *std::max_element(faces.begin(), faces.end(),
-                               [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
+      face = *std::max_element(
+          faces.begin(), faces.end(),
+          [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
   }
   // Hairline to chin, as on a head 0.24 m tall whose front 0.18 m shows the face.
   const int cx = face.x + face.width / 2, cy = face.y + face.height / 2;
@@ -181,10 +183,14 @@ class Renderer {
     const double theta = std::atan2(hy, hx);
     const double s = theta * c.r;
     switch (c.part) {
-      case 0: return shade(p.legs, texture(s, z, p.seed));
-      case 1: return shade(p.torso, texture(s, z, p.seed + 5));
-      case 2: return shade({120, 150, 200}, texture(s, z, 21));
-      default: break;
+      case 0:
+        return shade(p.legs, texture(s, z, p.seed));
+      case 1:
+        return shade(p.torso, texture(s, z, p.seed + 5));
+      case 2:
+        return shade({120, 150, 200}, texture(s, z, 21));
+      default:
+        break;
     }
     // Head: the face looks towards the robot (base origin), hair elsewhere.
     const double to_robot = std::atan2(-at.y(), -at.x());
@@ -283,8 +289,8 @@ SyntheticScene SyntheticScene::make(const SyntheticSceneOptions& o) {
     scene.frames_.push_back(frame);
     std::vector<SyntheticPersonTruth> truth;
     for (std::size_t i = 0; i < people.size(); ++i)
-      truth.push_back({static_cast<int>(i), people[i].x0 + people[i].vx * t,
-                       people[i].y0 + people[i].vy * t});
+      truth.push_back(
+          {static_cast<int>(i), people[i].x0 + people[i].vx * t, people[i].y0 + people[i].vy * t});
     scene.truth_.push_back(std::move(truth));
   }
   return scene;

@@ -19,12 +19,12 @@ namespace heed::app::bench {
 struct SyntheticSceneOptions {
   int width = 320, height = 240;
   int people = 3;
-  int frames = 24;            // distinct frames rendered; frame(i) plays them back and forth
+  int frames = 24;  // distinct frames rendered; frame(i) plays them back and forth
   double fps = 10.0;
-  bool stereo = true;         // false: colour + depth (CV_32FC1, m)
-  double baseline = 0.12;     // m
-  double hfov_deg = 66.0;     // horizontal field of view
-  double camera_height = 1.0; // m (PTU at mount height, tilt 0)
+  bool stereo = true;          // false: colour + depth (CV_32FC1, m)
+  double baseline = 0.12;      // m
+  double hfov_deg = 66.0;      // horizontal field of view
+  double camera_height = 1.0;  // m (PTU at mount height, tilt 0)
   std::uint32_t seed = 1;
   // A face photo put on the front of every head (grey or colour). Empty: plain skin colour.
   std::string face_image_path;

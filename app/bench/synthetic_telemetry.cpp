@@ -15,7 +15,8 @@ cv::Mat syntheticCameraImage(int seed) {
   return m;
 }
 
-core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, int map_cols, int map_rows) {
+core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, int map_cols,
+                                           int map_rows) {
   core::PerceptionResult r;
   r.frame = frame;
   r.stamp = stamp;
@@ -24,7 +25,9 @@ core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, i
   for (cv::Mat* m : {&r.maps.occupancy, &r.maps.height, &r.maps.likelihood}) {
     *m = cv::Mat::zeros(map_rows, map_cols, CV_32FC1);
     for (int i = 0; i < 6; ++i)
-      cv::circle(*m, {rng.uniform(map_cols / 10, map_cols * 9 / 10), rng.uniform(map_rows / 10, map_rows * 9 / 10)},
+      cv::circle(*m,
+                 {rng.uniform(map_cols / 10, map_cols * 9 / 10),
+                  rng.uniform(map_rows / 10, map_rows * 9 / 10)},
                  rng.uniform(map_cols / 50, map_cols / 16), rng.uniform(0.2, 2.0), -1);
     cv::GaussianBlur(*m, *m, cv::Size(0, 0), 2);
   }
@@ -46,7 +49,9 @@ core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, i
     o.variable = "interest";
     o.aggregated.assign(101, 0.5f);
     ir.trace.outputs.push_back(o);
-    for (int q = 0; q < 9; ++q) ir.trace.rules.push_back({"if distance is near and attention is high then interest is high", 0.3});
+    for (int q = 0; q < 9; ++q)
+      ir.trace.rules.push_back(
+          {"if distance is near and attention is high then interest is high", 0.3});
     r.interest.push_back(ir);
   }
   return r;

@@ -10,6 +10,7 @@ namespace heed::app::bench {
 
 cv::Mat syntheticCameraImage(int seed);
 // Maps of map_cols × map_rows cells over 6 m (200 × 200 is the robot's default size).
-core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, int map_cols = 200, int map_rows = 200);
+core::PerceptionResult syntheticPerception(long frame, double stamp, int seed, int map_cols = 200,
+                                           int map_rows = 200);
 
 }  // namespace heed::app::bench

@@ -140,18 +140,34 @@ void* newAlignedImpl(std::size_t size, std::align_val_t al) {
 void* operator new(std::size_t size) { return newImpl(size); }
 void* operator new[](std::size_t size) { return newImpl(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try { return newImpl(size); } catch (...) { return nullptr; }
+  try {
+    return newImpl(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try { return newImpl(size); } catch (...) { return nullptr; }
+  try {
+    return newImpl(size);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new(std::size_t size, std::align_val_t al) { return newAlignedImpl(size, al); }
 void* operator new[](std::size_t size, std::align_val_t al) { return newAlignedImpl(size, al); }
 void* operator new(std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
-  try { return newAlignedImpl(size, al); } catch (...) { return nullptr; }
+  try {
+    return newAlignedImpl(size, al);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
-  try { return newAlignedImpl(size, al); } catch (...) { return nullptr; }
+  try {
+    return newAlignedImpl(size, al);
+  } catch (...) {
+    return nullptr;
+  }
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }

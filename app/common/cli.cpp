@@ -37,8 +37,8 @@ std::vector<std::string> extraArguments(const CLI::ParseError& e) {
   return out;
 }
 
-CLI::Validator numeric(const std::string& description, bool (*ok)(double, double, double), double lo,
-                       double hi) {
+CLI::Validator numeric(const std::string& description, bool (*ok)(double, double, double),
+                       double lo, double hi) {
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         char* end = nullptr;
@@ -65,9 +65,12 @@ std::string describeParseError(const CLI::App& app, const CLI::ParseError& e) {
     std::string out;
     for (const auto& a : extraArguments(e)) {
       if (!out.empty()) out += "\n";
-      if (!a.empty() && a[0] == '-') out += who + ": unknown option '" + a + "'";
-      else if (app.get_subcommands().empty()) out += who + ": unknown command '" + a + "'";
-      else out += who + ": unexpected argument '" + a + "'";
+      if (!a.empty() && a[0] == '-')
+        out += who + ": unknown option '" + a + "'";
+      else if (app.get_subcommands().empty())
+        out += who + ": unknown command '" + a + "'";
+      else
+        out += who + ": unexpected argument '" + a + "'";
     }
     if (!out.empty()) return out;
   }
@@ -90,36 +93,43 @@ int parseCommandLine(CLI::App& app, int argc, const char* const* argv) {
       std::cerr << app.get_name() << ": unknown command '" << argv[1] << "'\n";
     else
       std::cerr << describeParseError(app, e) << "\n";
-    if (argc < 2) std::cerr << app.help();
-    else std::cerr << "Run with --help for the options.\n";
+    if (argc < 2)
+      std::cerr << app.help();
+    else
+      std::cerr << "Run with --help for the options.\n";
     return kUsageError;
   }
 }
 
 CLI::Validator inRange(double lo, double hi) {
-  return numeric("in [" + number(lo) + ", " + number(hi) + "]",
-                 [](double v, double a, double b) { return v >= a && v <= b; }, lo, hi);
+  return numeric(
+      "in [" + number(lo) + ", " + number(hi) + "]",
+      [](double v, double a, double b) { return v >= a && v <= b; }, lo, hi);
 }
 
 CLI::Validator aboveAndAtMost(double lo, double hi) {
-  return numeric("in (" + number(lo) + ", " + number(hi) + "]",
-                 [](double v, double a, double b) { return v > a && v <= b; }, lo, hi);
+  return numeric(
+      "in (" + number(lo) + ", " + number(hi) + "]",
+      [](double v, double a, double b) { return v > a && v <= b; }, lo, hi);
 }
 
 CLI::Validator strictlyBetween(double lo, double hi) {
-  return numeric("in (" + number(lo) + ", " + number(hi) + ")",
-                 [](double v, double a, double b) { return v > a && v < b; }, lo, hi);
+  return numeric(
+      "in (" + number(lo) + ", " + number(hi) + ")",
+      [](double v, double a, double b) { return v > a && v < b; }, lo, hi);
 }
 
 CLI::Validator positive() {
-  return numeric("positive", [](double v, double, double) { return v > 0; }, 0, 0);
+  return numeric(
+      "positive", [](double v, double, double) { return v > 0; }, 0, 0);
 }
 
 CLI::Validator nameEqualsValue() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         const auto eq = text.find('=');
-        if (eq == std::string::npos || eq == 0) return "needs NAME=VALUE (e.g. d=2.5), got '" + text + "'";
+        if (eq == std::string::npos || eq == 0)
+          return "needs NAME=VALUE (e.g. d=2.5), got '" + text + "'";
         return {};
       },
       "NAME=VALUE");

@@ -24,10 +24,10 @@ int parseCommandLine(CLI::App& app, int argc, const char* const* argv);
 std::string describeParseError(const CLI::App& app, const CLI::ParseError& e);
 
 // Validators with messages in the project's words (the numbers as the user would write them).
-CLI::Validator inRange(double lo, double hi);           // lo ≤ v ≤ hi
-CLI::Validator aboveAndAtMost(double lo, double hi);    // lo < v ≤ hi
-CLI::Validator strictlyBetween(double lo, double hi);   // lo < v < hi
-CLI::Validator positive();                              // v > 0
-CLI::Validator nameEqualsValue();                       // NAME=VALUE with a non-empty NAME
+CLI::Validator inRange(double lo, double hi);          // lo ≤ v ≤ hi
+CLI::Validator aboveAndAtMost(double lo, double hi);   // lo < v ≤ hi
+CLI::Validator strictlyBetween(double lo, double hi);  // lo < v < hi
+CLI::Validator positive();                             // v > 0
+CLI::Validator nameEqualsValue();                      // NAME=VALUE with a non-empty NAME
 
 }  // namespace heed::app

@@ -9,7 +9,8 @@
 
 namespace heed::app {
 
-int dispatchCommand(const std::string& tool, const std::string& description, int argc, char** argv) {
+int dispatchCommand(const std::string& tool, const std::string& description, int argc,
+                    char** argv) {
   // OpenCV's warnings (imread's "can't open/read file" …) would precede the tool's own
   // message, which says the same in the user's terms: only OpenCV's errors are let through.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);

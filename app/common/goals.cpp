@@ -14,13 +14,17 @@ std::string withUnit(const std::string& number, const std::string& unit) {
 }  // namespace
 
 std::string Goal::limitText() const {
-  return std::string(higher_is_better ? "≥ " : "≤ ") + withUnit(formatNumber(limit, shownDecimals(*this)), unit);
+  return std::string(higher_is_better ? "≥ " : "≤ ") +
+         withUnit(formatNumber(limit, shownDecimals(*this)), unit);
 }
 
 Json toJson(const Goal& g) {
-  Json o = {{"name", g.name},   {"measured", g.measured},
-            {"limit", g.limit}, {"unit", g.unit},
-            {"higher_is_better", g.higher_is_better}, {"goal", g.limitText()},
+  Json o = {{"name", g.name},
+            {"measured", g.measured},
+            {"limit", g.limit},
+            {"unit", g.unit},
+            {"higher_is_better", g.higher_is_better},
+            {"goal", g.limitText()},
             {"met", g.met()}};
   if (g.hasCpu()) {
     o["measured_cpu"] = g.measured_cpu;

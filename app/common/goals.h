@@ -1,7 +1,8 @@
 #pragma once
 // A goal of core/README.md §11–12 or an issue: a measured figure against a limit (≤, or ≥
 // when higher is better), optionally measured a second time in thread CPU time so that a
-// result on a loaded machine can be judged. A missing measurement (NaN) never meets its goal. Plain values.
+// result on a loaded machine can be judged. A missing measurement (NaN) never meets its goal. Plain
+// values.
 #include <iosfwd>
 #include <limits>
 #include <string>

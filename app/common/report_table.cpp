@@ -56,12 +56,14 @@ void ReportTable::print(std::ostream& os, int indent) const {
       w[c] = std::max(w[c], displayWidth(row[c].display()));
   auto rule = [&] {
     os << margin;
-    for (std::size_t c = 0; c < columns.size(); ++c) os << (c ? "  " : "") << std::string(w[c], '-');
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      os << (c ? "  " : "") << std::string(w[c], '-');
     os << "\n";
   };
   if (!title.empty()) os << margin << title << "\n";
   os << margin;
-  for (std::size_t c = 0; c < columns.size(); ++c) os << (c ? "  " : "") << pad(columns[c], w[c], c > 0);
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    os << (c ? "  " : "") << pad(columns[c], w[c], c > 0);
   os << "\n";
   rule();
   for (const auto& row : rows) {
@@ -89,13 +91,17 @@ Json ReportTable::toJson() const {
     if (row.empty()) continue;
     Json r = Json::array();
     for (const auto& cell : row) {
-      if (!cell.is_number) r.push_back(cell.text);
-      else if (std::isfinite(cell.number)) r.push_back(cell.number);
-      else r.push_back(nullptr);
+      if (!cell.is_number)
+        r.push_back(cell.text);
+      else if (std::isfinite(cell.number))
+        r.push_back(cell.number);
+      else
+        r.push_back(nullptr);
     }
     rows_json.push_back(std::move(r));
   }
-  return Json{{"title", title}, {"columns", columns}, {"rows", std::move(rows_json)}, {"notes", notes}};
+  return Json{
+      {"title", title}, {"columns", columns}, {"rows", std::move(rows_json)}, {"notes", notes}};
 }
 
 }  // namespace heed::app

@@ -59,7 +59,8 @@ SampleStats summarize(std::vector<double> samples) {
 
 double auroc(const std::vector<double>& scores, const std::vector<bool>& labels) {
   std::vector<std::pair<double, bool>> v;
-  for (std::size_t i = 0; i < scores.size() && i < labels.size(); ++i) v.emplace_back(scores[i], labels[i]);
+  for (std::size_t i = 0; i < scores.size() && i < labels.size(); ++i)
+    v.emplace_back(scores[i], labels[i]);
   std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   double pos = 0, neg = 0, rank_sum = 0;
   for (std::size_t i = 0; i < v.size();) {

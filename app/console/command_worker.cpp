@@ -4,8 +4,10 @@ namespace heed::app::console {
 
 CommandWorker::CommandWorker(net::CommandClientOptions options) {
   auto c = net::CommandClient::create(options);
-  if (c) client_ = std::move(*c);
-  else error_ = QString::fromStdString(c.message());
+  if (c)
+    client_ = std::move(*c);
+  else
+    error_ = QString::fromStdString(c.message());
 }
 
 CommandWorker::~CommandWorker() { stop(); }

@@ -25,13 +25,14 @@ struct ConsoleCommandLine {
   std::string layout = "Operator";
   std::string screenshot;
   double quit_after = 0;
-  std::string size;  // WxH
+  std::string size;          // WxH
   std::string play, record;  // .mcap files
 };
 
 void define(CLI::App& app, ConsoleCommandLine& cl) {
-  app.description("heed-console: watch and steer a heed robot — live maps, people, interest "
-                  "and its fuzzy reasoning, skills and the emergency stop.");
+  app.description(
+      "heed-console: watch and steer a heed robot — live maps, people, interest "
+      "and its fuzzy reasoning, skills and the emergency stop.");
   app.add_option("--robot", cl.robot, "the robot's host (ports 7701 telemetry, 7702 commands)")
       ->capture_default_str();
   app.add_option("--telemetry", cl.telemetry, "telemetry endpoint, e.g. tcp://10.0.0.5:7701");
@@ -44,7 +45,8 @@ void define(CLI::App& app, ConsoleCommandLine& cl) {
   app.add_option("--layout", cl.layout, "Operator, Tuning or Demo")
       ->check(CLI::IsMember({"Operator", "Tuning", "Demo"}))
       ->capture_default_str();
-  app.add_option("--screenshot", cl.screenshot, "write a PNG of the main window (see --quit-after)");
+  app.add_option("--screenshot", cl.screenshot,
+                 "write a PNG of the main window (see --quit-after)");
   app.add_option("--quit-after", cl.quit_after, "quit after this many seconds (0 = stay)")
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--size", cl.size, "window size WxH, e.g. 1920x1080");
@@ -67,8 +69,10 @@ void scheduleScreenshot(MainWindow& w, const ConsoleCommandLine& cl) {
   QTimer::singleShot(static_cast<int>(after * 1000), &w, [&w, cl] {
     if (!cl.screenshot.empty()) {
       const bool ok = w.grab().save(QString::fromStdString(cl.screenshot));
-      if (ok) std::cout << "heed-console: screenshot written to " << cl.screenshot << std::endl;
-      else std::cerr << "heed-console: cannot write the screenshot to " << cl.screenshot << std::endl;
+      if (ok)
+        std::cout << "heed-console: screenshot written to " << cl.screenshot << std::endl;
+      else
+        std::cerr << "heed-console: cannot write the screenshot to " << cl.screenshot << std::endl;
     }
     if (cl.quit_after > 0) QApplication::quit();
   });
@@ -106,8 +110,11 @@ int launch(int argc, char** argv) {
   }
   ConsoleBridge bridge(endpoints);
   MainWindow window(bridge);
-  if (demo) window.setBanner(QObject::tr("DEMO — no robot: %1, running inside this console").arg(demo->description()));
-  if (!demo_error.isEmpty()) window.setBanner(QObject::tr("The demo could not start: %1").arg(demo_error));
+  if (demo)
+    window.setBanner(
+        QObject::tr("DEMO — no robot: %1, running inside this console").arg(demo->description()));
+  if (!demo_error.isEmpty())
+    window.setBanner(QObject::tr("The demo could not start: %1").arg(demo_error));
   // An asked-for layout wins; otherwise the docks come back as the operator left them.
   if (cli.count("--layout") > 0 || !window.restoreSavedLayout())
     window.applyLayout(QString::fromStdString(cl.layout));

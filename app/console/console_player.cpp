@@ -17,9 +17,9 @@ namespace topics = net::topics;
 // counts) are never skipped.
 const std::vector<std::string>& shownTopics() {
   static const std::vector<std::string> kTopics = {
-      topics::kPerception, topics::kMaps,  topics::kImage, topics::kFaces,
-      topics::kRobotState, topics::kStats, topics::kEvent, topics::kCommandNotice,
-      topics::kLog};
+      topics::kPerception, topics::kMaps,          topics::kImage,
+      topics::kFaces,      topics::kRobotState,    topics::kStats,
+      topics::kEvent,      topics::kCommandNotice, topics::kLog};
   return kTopics;
 }
 
@@ -65,8 +65,9 @@ void ConsolePlayer::open(const QString& path) {
   }
   if (topics_.empty()) {
     reader_.reset();
-    emit failed(tr("%1 holds no telemetry the console shows (its topics: %2)")
-                    .arg(path, present.isEmpty() ? tr("none") : present.join(QStringLiteral(", "))));
+    emit failed(
+        tr("%1 holds no telemetry the console shows (its topics: %2)")
+            .arg(path, present.isEmpty() ? tr("none") : present.join(QStringLiteral(", "))));
     return;
   }
   PlaybackInfo info;
@@ -75,8 +76,9 @@ void ConsolePlayer::open(const QString& path) {
   if (frames_.empty() && times_.empty()) {
     reader_.reset();
     emit failed(tr("%1 holds no readable messages%2")
-                    .arg(path, info.warnings.isEmpty() ? QString()
-                                                       : QStringLiteral(": ") + info.warnings.front()));
+                    .arg(path, info.warnings.isEmpty()
+                                   ? QString()
+                                   : QStringLiteral(": ") + info.warnings.front()));
     return;
   }
   if (!timer_) {
@@ -98,8 +100,10 @@ void ConsolePlayer::index(PlaybackInfo& info) {
     if (c->topic == topics::kPerception) frames_.push_back(m->log_time);
     if (c->topic == topics::kEvent) {
       auto e = net::decodeEvent(m->data);
-      if (e) events.emplace_back(std::move(*e), m->log_time);
-      else ++malformed_;
+      if (e)
+        events.emplace_back(std::move(*e), m->log_time);
+      else
+        ++malformed_;
     }
   }
   // The timeline is the file's whole time range (streams the console does not show count too:

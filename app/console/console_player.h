@@ -29,10 +29,10 @@ namespace heed::app::console {
 
 struct PlaybackInfo {
   QString path;
-  double start = 0, end = 0;           // s, recording time
+  double start = 0, end = 0;  // s, recording time
   std::vector<widgets::PlaybackMarker> markers;
-  std::size_t frames = 0;              // perception frames
-  QStringList warnings;                // damaged chunks, missing summary, undecodable messages
+  std::size_t frames = 0;  // perception frames
+  QStringList warnings;    // damaged chunks, missing summary, undecodable messages
 };
 
 class ConsolePlayer : public QObject {
@@ -45,9 +45,9 @@ class ConsolePlayer : public QObject {
  public slots:
   void open(const QString& path);  // opened() or failed()
   void play(bool on);
-  void seek(double t);             // s, recording time, clamped to the recording
-  void step(int direction);        // pauses; the next (+1) or previous (−1) perception frame
-  void setSpeed(double speed);     // > 0
+  void seek(double t);          // s, recording time, clamped to the recording
+  void step(int direction);     // pauses; the next (+1) or previous (−1) perception frame
+  void setSpeed(double speed);  // > 0
   void setLoop(bool on);
   void close();
 
@@ -65,7 +65,7 @@ class ConsolePlayer : public QObject {
   double toSeconds(std::uint64_t ns) const { return static_cast<double>(ns) * 1e-9; }
 
   std::unique_ptr<net::McapReader> reader_;
-  std::vector<std::string> topics_;                         // shown topics present in the file
+  std::vector<std::string> topics_;                          // shown topics present in the file
   std::map<std::string, std::vector<std::uint64_t>> times_;  // per topic, log times (ns)
   std::vector<std::uint64_t> frames_;                        // perception log times
   std::uint64_t start_ = 0, end_ = 0, now_ = 0;

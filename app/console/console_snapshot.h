@@ -23,8 +23,8 @@ struct ConsoleSnapshot {
   std::vector<net::EventMessage> events;
   std::vector<net::CommandNotice> notices;
   std::vector<net::LogMessage> logs;
-  double end_to_end_ms = -1;   // last perception: robot's send → here (clock offset applied)
-  std::uint64_t malformed = 0; // undecodable messages so far
+  double end_to_end_ms = -1;    // last perception: robot's send → here (clock offset applied)
+  std::uint64_t malformed = 0;  // undecodable messages so far
   std::uint32_t robot_protocol = 0;  // 0 until a message arrived
   bool empty() const {
     return !perception && !maps && !image && !faces && !state && !stats && events.empty() &&

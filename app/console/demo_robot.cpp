@@ -50,7 +50,9 @@ RobotEndpoints DemoRobot::endpoints() const {
           QString::fromStdString(server_->commandEndpoint())};
 }
 
-QString DemoRobot::description() const { return QString::fromStdString(server_->devices().description); }
+QString DemoRobot::description() const {
+  return QString::fromStdString(server_->devices().description);
+}
 
 std::string DemoRobot::error() const { return error_; }
 

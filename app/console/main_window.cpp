@@ -22,7 +22,8 @@
 
 namespace heed::app::console {
 
-MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(parent), bridge_(bridge) {
+MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent)
+    : QMainWindow(parent), bridge_(bridge) {
   setWindowTitle(tr("heed console — %1").arg(bridge.endpoints().commands));
   setObjectName("heedConsole");
   setDockNestingEnabled(true);
@@ -34,7 +35,8 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   layout->setContentsMargins(2, 2, 2, 2);
   banner_ = new QLabel(central);
   banner_->setAlignment(Qt::AlignCenter);
-  banner_->setStyleSheet("QLabel { background: #b36b00; color: white; font-weight: bold; padding: 4px; }");
+  banner_->setStyleSheet(
+      "QLabel { background: #b36b00; color: white; font-weight: bold; padding: 4px; }");
   banner_->hide();
   camera_ = new widgets::CameraView(central);
   layout->addWidget(banner_);
@@ -49,8 +51,9 @@ MainWindow::MainWindow(ConsoleBridge& bridge, QWidget* parent) : QMainWindow(par
   background_label_ = new QLabel(this);
   background_button_ = new QToolButton(this);
   background_button_->setText(tr("Register background"));
-  background_button_->setToolTip(tr("The robot registers the room anew over its next frames: "
-                                    "keep people out of view, what stands still becomes the room"));
+  background_button_->setToolTip(
+      tr("The robot registers the room anew over its next frames: "
+         "keep people out of view, what stands still becomes the room"));
   connect(background_button_, &QToolButton::clicked, this, [this] {
     bridge_.command("SetParameter", net::SetParameter{"perception.background.register", "1"});
   });
@@ -120,16 +123,23 @@ void MainWindow::applyLayout(const QString& name) {
   };
   const QMap<QString, std::vector<Place>> layouts = {
       {"Operator",
-       {{tr("Robot"), Qt::LeftDockWidgetArea}, {tr("Skills"), Qt::LeftDockWidgetArea},
-        {tr("Plan-view maps"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea},
-        {tr("Link"), Qt::BottomDockWidgetArea}, {tr("Events"), Qt::BottomDockWidgetArea}}},
+       {{tr("Robot"), Qt::LeftDockWidgetArea},
+        {tr("Skills"), Qt::LeftDockWidgetArea},
+        {tr("Plan-view maps"), Qt::RightDockWidgetArea},
+        {tr("People"), Qt::BottomDockWidgetArea},
+        {tr("Link"), Qt::BottomDockWidgetArea},
+        {tr("Events"), Qt::BottomDockWidgetArea}}},
       {"Tuning",
-       {{tr("Skills"), Qt::LeftDockWidgetArea}, {tr("Fuzzy inspector"), Qt::RightDockWidgetArea},
-        {tr("Membership editor"), Qt::RightDockWidgetArea}, {tr("People"), Qt::BottomDockWidgetArea},
+       {{tr("Skills"), Qt::LeftDockWidgetArea},
+        {tr("Fuzzy inspector"), Qt::RightDockWidgetArea},
+        {tr("Membership editor"), Qt::RightDockWidgetArea},
+        {tr("People"), Qt::BottomDockWidgetArea},
         {tr("Events"), Qt::BottomDockWidgetArea}}},
       {"Demo",
-       {{tr("Skills"), Qt::LeftDockWidgetArea}, {tr("Plan-view maps"), Qt::RightDockWidgetArea},
-        {tr("People"), Qt::BottomDockWidgetArea}, {tr("Fuzzy inspector"), Qt::BottomDockWidgetArea}}}};
+       {{tr("Skills"), Qt::LeftDockWidgetArea},
+        {tr("Plan-view maps"), Qt::RightDockWidgetArea},
+        {tr("People"), Qt::BottomDockWidgetArea},
+        {tr("Fuzzy inspector"), Qt::BottomDockWidgetArea}}}};
   const std::vector<Place> places = layouts.value(name, layouts["Operator"]);
   for (QDockWidget* d : docks_) d->hide();
   QDockWidget* previous = nullptr;
@@ -150,7 +160,8 @@ void MainWindow::applyLayout(const QString& name) {
     previous_area = p.area;
   }
   if (name == "Tuning")
-    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {560, 480}, Qt::Horizontal);
+    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {560, 480},
+                Qt::Horizontal);
   else
     resizeDocks({docks_[tr("Plan-view maps")]}, {560}, Qt::Horizontal);
   resizeDocks({docks_[tr("Skills")]}, {300}, Qt::Horizontal);
@@ -180,7 +191,8 @@ void MainWindow::connectViews() {
           [this](const QString& name, const QMap<QString, QString>& params) {
             net::StartSkill s{name.toStdString(), {}};
             for (auto it = params.begin(); it != params.end(); ++it)
-              if (!it.value().isEmpty()) s.parameters[it.key().toStdString()] = it.value().toStdString();
+              if (!it.value().isEmpty())
+                s.parameters[it.key().toStdString()] = it.value().toStdString();
             bridge_.command(name, s);
           });
   connect(skills_, &widgets::SkillsPanel::stopSkill, this,

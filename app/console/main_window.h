@@ -43,7 +43,7 @@ class MainWindow : public QMainWindow {
  public:
   explicit MainWindow(ConsoleBridge& bridge, QWidget* parent = nullptr);
   ~MainWindow() override;
-  void setBanner(const QString& text);  // empty: hidden (demo mode says so here)
+  void setBanner(const QString& text);    // empty: hidden (demo mode says so here)
   void applyLayout(const QString& name);  // "Operator", "Tuning" or "Demo"
   bool restoreSavedLayout();  // the docks as the operator left them last time; false if none
   QStringList layoutNames() const { return {"Operator", "Tuning", "Demo"}; }

@@ -81,8 +81,9 @@ void MainWindow::showBackground(const core::PerceptionResult& r) {
   background_button_->setVisible(shown);
   if (!shown) return;
   if (r.background_registering) {
-    background_label_->setText(tr("registering the background (%1 frames) — keep people out of view")
-                                   .arg(r.background_frames));
+    background_label_->setText(
+        tr("registering the background (%1 frames) — keep people out of view")
+            .arg(r.background_frames));
     background_label_->setStyleSheet("QLabel { background: #b36b00; color: white; padding: 2px; }");
   } else {
     background_label_->setText(tr("background: %1 frames registered").arg(r.background_frames));
@@ -106,7 +107,8 @@ void MainWindow::onLink(const net::LinkStatus& link) {
     logEvent(0, "console", tr("connected to %1").arg(bridge_.endpoints().commands));
     bridge_.command("GetConfig", net::GetConfig{});
   } else if (!link.up && link_up_) {
-    link_label_->setText(tr("disconnected from %1 — reconnecting …").arg(bridge_.endpoints().commands));
+    link_label_->setText(
+        tr("disconnected from %1 — reconnecting …").arg(bridge_.endpoints().commands));
     logEvent(0, "console", tr("disconnected; reconnecting"));
     have_config_ = false;
   }
@@ -119,17 +121,22 @@ void MainWindow::onReply(const QString& tag, const net::Reply& r) {
     link_label_->setText(tr("the robot speaks another protocol version: %1").arg(msg));
   }
   if (tag == "GetConfig") {
-    if (r.ok() && r.config) onConfig(*r.config);
-    else logEvent(0, "console", tr("GetConfig failed: %1").arg(msg));
+    if (r.ok() && r.config)
+      onConfig(*r.config);
+    else
+      logEvent(0, "console", tr("GetConfig failed: %1").arg(msg));
     return;
   }
   if (tag == "SetTerm" || tag == "SetFuzzySystem") {
-    if (r.ok()) editor_->onApplied(static_cast<int>(r.system_version));
-    else editor_->onRefused(msg);
+    if (r.ok())
+      editor_->onApplied(static_cast<int>(r.system_version));
+    else
+      editor_->onRefused(msg);
     logEvent(0, "console", tr("%1: %2").arg(tag, msg));
     return;
   }
-  skills_->setCommandState(tag, r.ok() ? widgets::CommandState::Ok : widgets::CommandState::Refused, msg);
+  skills_->setCommandState(tag, r.ok() ? widgets::CommandState::Ok : widgets::CommandState::Refused,
+                           msg);
   if (!r.ok()) logEvent(0, "console", tr("%1 refused: %2").arg(tag, msg));
 }
 
@@ -146,7 +153,8 @@ void MainWindow::onConfig(const net::Config& c) {
     inspector_->setSystem(parsed.spec);
     editor_->setRobotSystem(QString::fromStdString(s.fll), static_cast<int>(s.version));
   }
-  if (!c.robot.empty()) setWindowTitle(tr("heed console — %1").arg(QString::fromStdString(c.robot)));
+  if (!c.robot.empty())
+    setWindowTitle(tr("heed console — %1").arg(QString::fromStdString(c.robot)));
 }
 
 void MainWindow::logEvent(double stamp, const QString& source, const QString& text) {

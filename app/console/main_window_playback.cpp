@@ -65,8 +65,9 @@ void MainWindow::buildRecordingMenu() {
   m->addAction(tr("Stop recording"), this, &MainWindow::stopRecording);
   m->addSeparator();
   m->addAction(tr("Open recording…"), QKeySequence::Open, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Play a recording"), QDir::homePath(),
-                                                      tr("MCAP recordings (*.mcap);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Play a recording"), QDir::homePath(),
+                                     tr("MCAP recordings (*.mcap);;All files (*)"));
     if (!path.isEmpty()) openRecording(path);
   });
   m->addAction(tr("Back to live"), this, &MainWindow::backToLive);
@@ -86,17 +87,22 @@ void MainWindow::onRecording(const RecordingStatus& s) {
   if (s.on && s.written == 0 && s.bytes == 0) {
     logEvent(0, "console", tr("recording what arrives to %1").arg(s.path));
   }
-  recording_label_->setText(
-      s.on ? tr("● REC %1 — %2 messages, %3 MB, %4 dropped")
-                 .arg(file).arg(s.written).arg(megabytes(s.bytes)).arg(s.dropped)
-           : tr("recorded %1 messages to %2 (%3 MB, %4 dropped)")
-                 .arg(s.written).arg(file, megabytes(s.bytes)).arg(s.dropped));
+  recording_label_->setText(s.on ? tr("● REC %1 — %2 messages, %3 MB, %4 dropped")
+                                       .arg(file)
+                                       .arg(s.written)
+                                       .arg(megabytes(s.bytes))
+                                       .arg(s.dropped)
+                                 : tr("recorded %1 messages to %2 (%3 MB, %4 dropped)")
+                                       .arg(s.written)
+                                       .arg(file, megabytes(s.bytes))
+                                       .arg(s.dropped));
   if (!s.on) logEvent(0, "console", recording_label_->text());
 }
 
 void MainWindow::openRecording(const QString& path) {
   statusBar()->showMessage(tr("opening %1 …").arg(path));
-  QMetaObject::invokeMethod(player_, [p = player_, path] { p->open(path); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      player_, [p = player_, path] { p->open(path); }, Qt::QueuedConnection);
 }
 
 void MainWindow::onPlaybackOpened(const PlaybackInfo& info) {
@@ -109,10 +115,13 @@ void MainWindow::onPlaybackOpened(const PlaybackInfo& info) {
   playback_bar_->setPlaying(false);
   playback_bar_->show();
   banner_->setText(tr("PLAYBACK of %1 — %2 frames, %3 s; not live (commands still go to the robot)")
-                       .arg(file).arg(info.frames).arg(info.end - info.start, 0, 'f', 1));
+                       .arg(file)
+                       .arg(info.frames)
+                       .arg(info.end - info.start, 0, 'f', 1));
   banner_->show();
   statusBar()->showMessage(tr("playing %1").arg(info.path), 5000);
-  logEvent(0, "console", tr("playing %1 (%2 events on the timeline)").arg(info.path).arg(info.markers.size()));
+  logEvent(0, "console",
+           tr("playing %1 (%2 events on the timeline)").arg(info.path).arg(info.markers.size()));
   for (const QString& w : info.warnings) logEvent(0, "console", tr("%1: %2").arg(file, w));
 }
 
@@ -124,7 +133,8 @@ void MainWindow::onPlaybackFailed(const QString& message) {
 }
 
 void MainWindow::backToLive() {
-  QMetaObject::invokeMethod(player_, [p = player_] { p->close(); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      player_, [p = player_] { p->close(); }, Qt::QueuedConnection);
   playing_back_ = false;
   playback_bar_->hide();
   setBanner(banner_text_);

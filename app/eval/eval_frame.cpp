@@ -63,7 +63,8 @@ Result<SensorFrame> loadFrame(const FrameCommand& c, PerceptionOptions& options)
 
 // Runs the frame `repeat` times; the timings are the median of each stage (the first run pays
 // for warm-up).
-Result<PerceptionResult> processRepeated(PerceptionPipeline& pipeline, SensorFrame& frame, int repeat) {
+Result<PerceptionResult> processRepeated(PerceptionPipeline& pipeline, SensorFrame& frame,
+                                         int repeat) {
   auto r = pipeline.process(frame);
   if (!r || repeat <= 1) return r;
   std::vector<StageTimings> all{r->timings};
@@ -89,36 +90,43 @@ Result<PerceptionResult> processRepeated(PerceptionPipeline& pipeline, SensorFra
 void printText(const PerceptionResult& r) {
   std::printf("%zu candidates\n", r.candidates.size());
   for (const auto& c : r.candidates)
-    std::printf("  x %.2f m  y %.2f m  height %.2f m  L %.3f  bbox [%d %d %d %d]  face %s\n", c.base.x(),
-                c.base.y(), c.height_region, c.likelihood, c.bbox.x, c.bbox.y, c.bbox.width, c.bbox.height,
-                c.face ? "yes" : "no");
+    std::printf("  x %.2f m  y %.2f m  height %.2f m  L %.3f  bbox [%d %d %d %d]  face %s\n",
+                c.base.x(), c.base.y(), c.height_region, c.likelihood, c.bbox.x, c.bbox.y,
+                c.bbox.width, c.bbox.height, c.face ? "yes" : "no");
   const auto& t = r.timings;
-  std::printf("timings (ms): stereo %.2f  projection %.2f  candidates %.2f  faces %.2f  "
-              "tracking %.2f  total %.2f\n",
-              t.stereo, t.projection, t.candidates, t.faces, t.tracking, t.total);
+  std::printf(
+      "timings (ms): stereo %.2f  projection %.2f  candidates %.2f  faces %.2f  "
+      "tracking %.2f  total %.2f\n",
+      t.stereo, t.projection, t.candidates, t.faces, t.tracking, t.total);
 }
 
 Json frameJson(const std::string& mode, const SensorFrame& frame, const PerceptionResult& r) {
   Json candidates = Json::array();
   for (const auto& c : r.candidates)
-    candidates.push_back({{"x", c.base.x()},
-                          {"y", c.base.y()},
-                          {"height", c.height_region},
-                          {"likelihood", c.likelihood},
-                          {"occupancy_region", c.occupancy_region},
-                          {"distance", c.distance},
-                          {"bbox", {c.bbox.x, c.bbox.y, c.bbox.width, c.bbox.height}},
-                          {"head_roi", {c.head_roi.x, c.head_roi.y, c.head_roi.width, c.head_roi.height}},
-                          {"face", c.face}});
+    candidates.push_back(
+        {{"x", c.base.x()},
+         {"y", c.base.y()},
+         {"height", c.height_region},
+         {"likelihood", c.likelihood},
+         {"occupancy_region", c.occupancy_region},
+         {"distance", c.distance},
+         {"bbox", {c.bbox.x, c.bbox.y, c.bbox.width, c.bbox.height}},
+         {"head_roi", {c.head_roi.x, c.head_roi.y, c.head_roi.width, c.head_roi.height}},
+         {"face", c.face}});
   const auto& t = r.timings;
   return {{"mode", mode},
           {"width", frame.image().cols},
           {"height", frame.image().rows},
           {"candidates", std::move(candidates)},
           {"timings_ms",
-           {{"stereo", t.stereo}, {"projection", t.projection}, {"candidates", t.candidates},
-            {"faces", t.faces}, {"tracking", t.tracking}, {"attention", t.attention},
-            {"interest", t.interest}, {"total", t.total}}}};
+           {{"stereo", t.stereo},
+            {"projection", t.projection},
+            {"candidates", t.candidates},
+            {"faces", t.faces},
+            {"tracking", t.tracking},
+            {"attention", t.attention},
+            {"interest", t.interest},
+            {"total", t.total}}}};
 }
 
 int runFrame(const FrameCommand& c) {
@@ -135,8 +143,11 @@ int runFrame(const FrameCommand& c) {
   if (!pipeline) return fail(pipeline.message());
   auto r = processRepeated(*pipeline, frame, c.repeat);
   if (!r) return fail(r.message());
-  if (c.json) heed::app::printJson(std::cout, frameJson(c.rgbd.empty() ? "stereo" : "rgbd", frame, *r), 9, -1);
-  else printText(*r);
+  if (c.json)
+    heed::app::printJson(std::cout, frameJson(c.rgbd.empty() ? "stereo" : "rgbd", frame, *r), 9,
+                         -1);
+  else
+    printText(*r);
   return 0;
 }
 
@@ -145,16 +156,20 @@ heed::app::CommandAction defineFrame(CLI::App& cmd) {
   auto* rgbd = cmd.add_option("--rgbd", c->rgbd, "colour and depth image of an RGB-D frame")
                    ->expected(2)
                    ->type_name("COLOR.png DEPTH.png");
-  auto* stereo = cmd.add_option("--stereo", c->stereo, "left and right image of a rectified stereo pair")
-                     ->expected(2)
-                     ->type_name("LEFT.png RIGHT.png");
+  auto* stereo =
+      cmd.add_option("--stereo", c->stereo, "left and right image of a rectified stereo pair")
+          ->expected(2)
+          ->type_name("LEFT.png RIGHT.png");
   rgbd->excludes(stereo);
-  cmd.add_option("--camera", c->camera,
-                 "YAML with intrinsics {fx, fy, cx, cy, width, height, depth_scale} and optionally "
-                 "ground_plane.coefficients [a, b, c, d] (camera frame), which then gives the camera pose");
+  cmd.add_option(
+      "--camera", c->camera,
+      "YAML with intrinsics {fx, fy, cx, cy, width, height, depth_scale} and optionally "
+      "ground_plane.coefficients [a, b, c, d] (camera frame), which then gives the camera pose");
   cmd.add_option("--calib", c->calib, "Middlebury 2014 calib.txt");
-  cmd.add_option("--height", c->height, "camera height above the floor (m)")->check(heed::app::inRange(0, 10));
-  cmd.add_option("--tilt-deg", c->tilt_deg, "camera tilt (degrees, up positive)")->check(heed::app::inRange(-90, 90));
+  cmd.add_option("--height", c->height, "camera height above the floor (m)")
+      ->check(heed::app::inRange(0, 10));
+  cmd.add_option("--tilt-deg", c->tilt_deg, "camera tilt (degrees, up positive)")
+      ->check(heed::app::inRange(-90, 90));
   cmd.add_option("--repeat", c->repeat, "run the frame N times and report the median timings")
       ->check(CLI::Range(1, 10000));
   cmd.add_flag("--no-faces", c->no_faces, "skip face verification");
@@ -164,4 +179,5 @@ heed::app::CommandAction defineFrame(CLI::App& cmd) {
 
 }  // namespace
 
-HEED_COMMAND("frame", "run perception once on an RGB-D or stereo frame (JSON with --json)", defineFrame);
+HEED_COMMAND("frame", "run perception once on an RGB-D or stereo frame (JSON with --json)",
+             defineFrame);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -61,7 +61,8 @@ Rendered renderTimed(SimWorld& w, const CameraSpec& cam, int repeat) {
   return {std::move(frame), heed::app::median(times), heed::app::median(cpu)};
 }
 
-void writeImages(const RenderCommand& c, const std::string& tag, const heed::robot::sim::RenderedFrame& frame) {
+void writeImages(const RenderCommand& c, const std::string& tag,
+                 const heed::robot::sim::RenderedFrame& frame) {
   std::filesystem::create_directories(c.out);
   auto write = [&](const std::string& name, const cv::Mat& m) {
     const std::string p = (std::filesystem::path(c.out) / (name + "_" + tag + ".png")).string();
@@ -90,18 +91,22 @@ void writeImages(const RenderCommand& c, const std::string& tag, const heed::rob
 void printViews(const heed::robot::sim::RenderedFrame& frame) {
   for (const auto& v : frame.truth.views) {
     const auto& p = frame.truth.world.people[v.id];
-    std::printf("  %s at %.2f m, %.0f deg: visible %.0f%% (%d px), face %s %.1f px, looking %s, interact %s\n",
-                p.name.c_str(), p.distance, p.angle * 180 / std::numbers::pi, 100 * v.visible_fraction,
-                v.visible_pixels, v.face_visible ? "visible" : "hidden", v.face_size_px,
-                p.looking_at_robot ? "yes" : "no", p.wants_to_interact ? "yes" : "no");
+    std::printf(
+        "  %s at %.2f m, %.0f deg: visible %.0f%% (%d px), face %s %.1f px, looking %s, interact "
+        "%s\n",
+        p.name.c_str(), p.distance, p.angle * 180 / std::numbers::pi, 100 * v.visible_fraction,
+        v.visible_pixels, v.face_visible ? "visible" : "hidden", v.face_size_px,
+        p.looking_at_robot ? "yes" : "no", p.wants_to_interact ? "yes" : "no");
   }
 }
 
 int run(const RenderCommand& c) {
   int width = 0, height = 0;
   char rest = 0;
-  if (std::sscanf(c.size.c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width < 16 || height < 16) {
-    std::fprintf(stderr, "heed-eval render: --size needs WIDTHxHEIGHT (e.g. 640x480), got '%s'\n", c.size.c_str());
+  if (std::sscanf(c.size.c_str(), "%dx%d%c", &width, &height, &rest) != 2 || width < 16 ||
+      height < 16) {
+    std::fprintf(stderr, "heed-eval render: --size needs WIDTHxHEIGHT (e.g. 640x480), got '%s'\n",
+                 c.size.c_str());
     return 2;
   }
   heed::robot::sim::ScenarioParams params;
@@ -125,8 +130,9 @@ int run(const RenderCommand& c) {
   }
   const std::string tag = std::to_string(width) + "x" + std::to_string(height);
   writeImages(c, tag, *r.frame);
-  std::printf("t = %.3f s, %s %s rendered in %.1f ms wall, %.1f ms CPU (median of %d)\n", r.frame->frame.stamp,
-              c.rgbd ? "rgb-d" : "stereo", tag.c_str(), r.ms, r.cpu_ms, c.repeat);
+  std::printf("t = %.3f s, %s %s rendered in %.1f ms wall, %.1f ms CPU (median of %d)\n",
+              r.frame->frame.stamp, c.rgbd ? "rgb-d" : "stereo", tag.c_str(), r.ms, r.cpu_ms,
+              c.repeat);
   printViews(*r.frame);
   return 0;
 }
@@ -137,14 +143,17 @@ heed::app::CommandAction defineRender(CLI::App& cmd) {
   cmd.add_option("--out", c->out, "folder for the PNGs")->required();
   cmd.add_option("--size", c->size, "image size WIDTHxHEIGHT");
   cmd.add_flag("--rgbd", c->rgbd, "colour + depth instead of a stereo pair");
-  cmd.add_option("--time", c->time, "simulated time of the frame (s)")->check(heed::app::inRange(0, 1e6));
+  cmd.add_option("--time", c->time, "simulated time of the frame (s)")
+      ->check(heed::app::inRange(0, 1e6));
   cmd.add_option("--param", c->params, "scenario parameter NAME=VALUE (repeatable)")
       ->check(heed::app::nameEqualsValue());
   cmd.add_option("--seed", c->seed, "seed (default: the scenario's own)");
-  cmd.add_option("--repeat", c->repeat, "render N times and print the median time")->check(CLI::Range(1, 100000));
+  cmd.add_option("--repeat", c->repeat, "render N times and print the median time")
+      ->check(CLI::Range(1, 100000));
   return [c] { return run(*c); };
 }
 
 }  // namespace
 
-HEED_COMMAND("render", "render one frame of a scenario to PNGs (stereo pair or RGB-D)", defineRender);
+HEED_COMMAND("render", "render one frame of a scenario to PNGs (stereo pair or RGB-D)",
+             defineRender);

@@ -7,10 +7,10 @@
 // "heed.run" metadata when it has one (keys scenario, mu_o, sigma_o, theta_min), else from
 // --scenario and the override flags; without a scenario the defaults are used (and tracks
 // will differ if the camera mount differs).
-#include <cstdlib>
-#include <memory>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/common/cli.h"
@@ -91,7 +91,8 @@ void compare(long index, const core::PerceptionResult& rec, const core::Percepti
       }
     }
   }
-  if (reason.empty()) ++c.identical;
+  if (reason.empty())
+    ++c.identical;
   else if (c.first_diff < 0) {
     c.first_diff = index;
     c.first_reason = reason;
@@ -120,7 +121,8 @@ core::Result<core::PerceptionOptions> replayOptions(ReplayCommand& c, net::Recor
   metaNumber("sigma_o", c.sigma_o, c.sigma_option);
   metaNumber("theta_min", c.theta_min, c.theta_option);
   if (c.scenario.empty()) {
-    notes.push_back("no scenario given or recorded: default perception options (camera mount) used");
+    notes.push_back(
+        "no scenario given or recorded: default perception options (camera mount) used");
     core::PerceptionOptions defaults;
     defaults.interest_file = app::interestFile();
     return defaults;
@@ -136,11 +138,12 @@ core::Result<core::PerceptionOptions> replayOptions(ReplayCommand& c, net::Recor
   return app::eval::perceptionOptionsFor(*sc, settings);
 }
 
-app::Json replayJson(const ReplayCommand& c, const Comparison& cmp, double ms, net::RecordingReader& rd,
-                     const std::vector<std::string>& notes) {
+app::Json replayJson(const ReplayCommand& c, const Comparison& cmp, double ms,
+                     net::RecordingReader& rd, const std::vector<std::string>& notes) {
   // What this project's reader sees, in the form the @mcap/core check compares against.
   app::Json channels = app::Json::object();
-  for (const auto& ch : rd.channels()) channels[ch.topic] = {{"schema", ch.schema}, {"count", ch.messages}};
+  for (const auto& ch : rd.channels())
+    channels[ch.topic] = {{"schema", ch.schema}, {"count", ch.messages}};
   app::Json first = nullptr;
   if (cmp.first_diff >= 0) first = {{"frame", cmp.first_diff}, {"reason", cmp.first_reason}};
   return {{"file", c.file},
@@ -165,20 +168,24 @@ app::Json replayJson(const ReplayCommand& c, const Comparison& cmp, double ms, n
 
 void printText(const ReplayCommand& c, const Comparison& cmp, double ms, net::RecordingReader& rd,
                const std::vector<std::string>& notes) {
-  std::cout << "replay of " << c.file << (c.scenario.empty() ? "" : " (scenario " + c.scenario + ")") << "\n"
+  std::cout << "replay of " << c.file
+            << (c.scenario.empty() ? "" : " (scenario " + c.scenario + ")") << "\n"
             << "  frames replayed      " << cmp.frames << "\n"
             << "  frames compared      " << cmp.compared << ", identical " << cmp.identical << "\n"
-            << "  tracks               " << cmp.recorded_tracks << " recorded, " << cmp.replayed_tracks
-            << " replayed\n"
-            << "  count/id mismatches  " << cmp.id_mismatch << ", state mismatches " << cmp.state_mismatch << "\n"
+            << "  tracks               " << cmp.recorded_tracks << " recorded, "
+            << cmp.replayed_tracks << " replayed\n"
+            << "  count/id mismatches  " << cmp.id_mismatch << ", state mismatches "
+            << cmp.state_mismatch << "\n"
             << "  max difference       " << cmp.max_position << " m position, " << cmp.max_interest
             << " interest, " << cmp.max_attention << " attention\n"
             << "  perception           " << (cmp.frames ? ms / cmp.frames : 0) << " ms per frame\n";
   if (cmp.first_diff >= 0)
-    std::cout << "  first difference     frame " << cmp.first_diff << ": " << cmp.first_reason << "\n";
+    std::cout << "  first difference     frame " << cmp.first_diff << ": " << cmp.first_reason
+              << "\n";
   for (const auto& n : notes) std::cout << "  note: " << n << "\n";
   for (const auto& w : rd.warnings()) std::cout << "  warning: " << w << "\n";
-  std::cout << (cmp.compared > 0 && cmp.identical == cmp.compared ? "identical tracks\n" : "tracks differ\n");
+  std::cout << (cmp.compared > 0 && cmp.identical == cmp.compared ? "identical tracks\n"
+                                                                  : "tracks differ\n");
 }
 
 int replayCommand(ReplayCommand& c) {
@@ -216,26 +223,35 @@ int replayCommand(ReplayCommand& c) {
   if (recorded->size() != rd.sensorFrameCount())
     notes.push_back(std::to_string(recorded->size()) + " perception results recorded for " +
                     std::to_string(rd.sensorFrameCount()) + " sensor frames");
-  if (c.json) app::printJson(std::cout, replayJson(c, cmp, ms, rd, notes));
-  else printText(c, cmp, ms, rd, notes);
+  if (c.json)
+    app::printJson(std::cout, replayJson(c, cmp, ms, rd, notes));
+  else
+    printText(c, cmp, ms, rd, notes);
   return cmp.compared > 0 && cmp.identical == cmp.compared ? 0 : 1;
 }
 
 app::CommandAction defineReplay(CLI::App& cmd) {
   auto c = std::make_shared<ReplayCommand>();
   cmd.add_option("recording", c->file, "the recording (.mcap)")->required();
-  cmd.add_option("--scenario", c->scenario,
-                 "the scenario the recording was made with (camera mount and calibration), when the "
-                 "recording does not say it itself");
-  c->mu_option = cmd.add_option("--mu-o", c->mu_o, "override the likelihood's μo (m²)")->default_str("");
-  c->sigma_option = cmd.add_option("--sigma-o", c->sigma_o, "override the likelihood's σo (m²)")->default_str("");
-  c->theta_option = cmd.add_option("--theta-min", c->theta_min, "override the candidates' θ_min")->default_str("");
-  cmd.add_option("--frames", c->max_frames, "replay only the first N frames")->check(CLI::Range(0L, 100000000L))->default_str("all");
+  cmd.add_option(
+      "--scenario", c->scenario,
+      "the scenario the recording was made with (camera mount and calibration), when the "
+      "recording does not say it itself");
+  c->mu_option =
+      cmd.add_option("--mu-o", c->mu_o, "override the likelihood's μo (m²)")->default_str("");
+  c->sigma_option =
+      cmd.add_option("--sigma-o", c->sigma_o, "override the likelihood's σo (m²)")->default_str("");
+  c->theta_option = cmd.add_option("--theta-min", c->theta_min, "override the candidates' θ_min")
+                        ->default_str("");
+  cmd.add_option("--frames", c->max_frames, "replay only the first N frames")
+      ->check(CLI::Range(0L, 100000000L))
+      ->default_str("all");
   cmd.add_option("--tolerance", c->tolerance, "position difference still called identical (m)")
       ->check(heed::app::inRange(0, 1e6));
   cmd.add_flag("--json", c->json, "print JSON instead of text");
-  cmd.footer("Re-runs perception on the recorded sensor frames and compares the tracks with the\n"
-             "recorded ones (ids, states, positions, attention, interest).");
+  cmd.footer(
+      "Re-runs perception on the recorded sensor frames and compares the tracks with the\n"
+      "recorded ones (ids, states, positions, attention, interest).");
   return [c] { return replayCommand(*c); };
 }
 

@@ -1,5 +1,6 @@
 // heed-eval run SCENARIO… : replays the papers' experiments in the simulator, headless and
-// faster than real time, and prints each table beside the paper's numbers and core/README.md §11's goals.
+// faster than real time, and prints each table beside the paper's numbers and core/README.md §11's
+// goals.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -62,7 +63,8 @@ void printSummary(const std::vector<ExperimentReport>& reports, int errors, doub
       ++goals;
       met += g.met();
     }
-  std::cout << "summary: " << met << "/" << goals << " goals met, " << reports.size() << " experiment(s)";
+  std::cout << "summary: " << met << "/" << goals << " goals met, " << reports.size()
+            << " experiment(s)";
   if (errors) std::cout << ", " << errors << " failed";
   std::cout << ", " << heed::app::formatNumber(total, 1) << " s wall, jobs " << settings.jobs
             << (settings.quick ? ", quick" : "") << "\n";
@@ -109,47 +111,60 @@ int runCommand(RunCommand& c) {
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (settings.recorder) closeRecorder(c);
-  if (c.json) printReportsJson(std::cout, reports, total);
-  else printSummary(reports, errors, total, settings);
+  if (c.json)
+    printReportsJson(std::cout, reports, total);
+  else
+    printSummary(reports, errors, total, settings);
   return errors ? 1 : 0;
 }
 
 void addTableOptions(CLI::App& cmd, RunSettings& s) {
-  cmd.add_option("--mu-o", s.mu_o, "override the likelihood's μo (m²)")->check(heed::app::positive())->default_str("");
-  cmd.add_option("--sigma-o", s.sigma_o, "override the likelihood's σo (m²)")->check(heed::app::positive())->default_str("");
-  cmd.add_option("--theta-min", s.theta_min, "override the candidates' θ_min")->check(heed::app::positive())->default_str("");
-  cmd.add_option("--ptu", s.ptu,
-                 "Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate' (the PTU "
-                 "follows the true person)")
+  cmd.add_option("--mu-o", s.mu_o, "override the likelihood's μo (m²)")
+      ->check(heed::app::positive())
+      ->default_str("");
+  cmd.add_option("--sigma-o", s.sigma_o, "override the likelihood's σo (m²)")
+      ->check(heed::app::positive())
+      ->default_str("");
+  cmd.add_option("--theta-min", s.theta_min, "override the candidates' θ_min")
+      ->check(heed::app::positive())
+      ->default_str("");
+  cmd.add_option(
+         "--ptu", s.ptu,
+         "Tables I/II: 'scenario' (default: still camera, as the paper) or 'fixate' (the PTU "
+         "follows the true person)")
       ->check(CLI::IsMember({"scenario", "fixate"}));
   cmd.add_option("--detector", s.detector,
                  "where candidates come from: 'likelihood' (default, the multi-agent paper's "
                  "likelihood map) or 'background' (the fuzzy paper: objects above a background "
                  "height map registered before the people enter)")
       ->check(CLI::IsMember({"likelihood", "background"}));
-  cmd.add_option("--dump", s.dump_dir,
-                 "Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR; crowd: one "
-                 "CSV per run with per-frame truth, candidates and tracks; interest: one PNG per run "
-                 "of each person's interest over time");
+  cmd.add_option(
+      "--dump", s.dump_dir,
+      "Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR; crowd: one "
+      "CSV per run with per-frame truth, candidates and tracks; interest: one PNG per run "
+      "of each person's interest over time");
   cmd.add_option("--sweep-speed", s.sweep_speed_deg_s, "Table III's sweep speed (°/s)")
       ->check(heed::app::aboveAndAtMost(0, 139));
   cmd.add_option("--sweep-amplitude", s.sweep_amplitude_deg, "Table III's sweep amplitude (±°)")
       ->check(heed::app::inRange(0, 139));
   cmd.add_option("--sweep-tilt", s.sweep_tilt_deg, "Table III's sweep tilt (°, up positive)")
       ->check(heed::app::strictlyBetween(-47, 31));
-  cmd.add_option("--sweep-mode", s.sweep_mode,
-                 "'attend': stop on a tentative track within 3 m to verify its face; 'plain': never")
+  cmd.add_option(
+         "--sweep-mode", s.sweep_mode,
+         "'attend': stop on a tentative track within 3 m to verify its face; 'plain': never")
       ->check(CLI::IsMember({"attend", "plain"}));
 }
 
 heed::app::CommandAction defineRun(CLI::App& cmd) {
   auto c = std::make_shared<RunCommand>();
-  cmd.add_option("scenario", c->scenarios,
-                 "a .scn file or the name of a shipped scenario (candidates-at-distance, "
-                 "faces-at-distance, look-for-person, face-person, follow-person, interest, crowd); "
-                 "'all' runs every shipped scenario that has an experiment");
+  cmd.add_option(
+      "scenario", c->scenarios,
+      "a .scn file or the name of a shipped scenario (candidates-at-distance, "
+      "faces-at-distance, look-for-person, face-person, follow-person, interest, crowd); "
+      "'all' runs every shipped scenario that has an experiment");
   addSharedRunOptions(cmd, c->settings, c->json);
-  cmd.add_option("--record", c->record_path, "write the first run's sensor frames and perception to an MCAP file");
+  cmd.add_option("--record", c->record_path,
+                 "write the first run's sensor frames and perception to an MCAP file");
   addTableOptions(cmd, c->settings);
   return [c] { return runCommand(*c); };
 }

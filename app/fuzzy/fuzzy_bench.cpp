@@ -37,8 +37,8 @@ int runBench(const BenchCommand& c) {
   auto run = [&](bool traced) {
     Stopwatch sw;
     for (int i = 0; i < c.n; ++i) {
-      e.evaluate(std::span(inputs).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()), y, ws,
-                 traced ? &t : nullptr);
+      e.evaluate(std::span(inputs).subspan(static_cast<size_t>(i) * e.inputCount(), e.inputCount()),
+                 y, ws, traced ? &t : nullptr);
       sink += y[0];
     }
     return sw.elapsedMs() / 1e3;
@@ -46,8 +46,10 @@ int runBench(const BenchCommand& c) {
   run(false);  // warm
   const double plain = run(false), traced = run(true);
   std::printf("%s: %d random inputs, one thread\n", c.file.c_str(), c.n);
-  std::printf("  without trace  %12.0f evaluations/s  (%.3f us each)\n", c.n / plain, 1e6 * plain / c.n);
-  std::printf("  with trace     %12.0f evaluations/s  (%.3f us each)\n", c.n / traced, 1e6 * traced / c.n);
+  std::printf("  without trace  %12.0f evaluations/s  (%.3f us each)\n", c.n / plain,
+              1e6 * plain / c.n);
+  std::printf("  with trace     %12.0f evaluations/s  (%.3f us each)\n", c.n / traced,
+              1e6 * traced / c.n);
   if (std::isnan(sink)) std::printf("  (some outputs were NaN: no rule fired)\n");
   return 0;
 }
@@ -62,4 +64,5 @@ CommandAction defineBench(CLI::App& cmd) {
 }  // namespace
 }  // namespace heed::app::fuzzy
 
-HEED_COMMAND("bench", "evaluations per second, with and without trace", heed::app::fuzzy::defineBench);
+HEED_COMMAND("bench", "evaluations per second, with and without trace",
+             heed::app::fuzzy::defineBench);

@@ -19,7 +19,9 @@ struct CheckCommand {
 
 void print(const std::string& file, const core::fuzzy::Diagnostic& p, const char* kind) {
   const std::string where =
-      p.line > 0 ? std::to_string(p.line) + (p.column > 0 ? ":" + std::to_string(p.column) : "") + ": " : " ";
+      p.line > 0
+          ? std::to_string(p.line) + (p.column > 0 ? ":" + std::to_string(p.column) : "") + ": "
+          : " ";
   std::printf("%s:%s%s%s\n", file.c_str(), where.c_str(), kind, p.message.c_str());
 }
 
@@ -52,7 +54,8 @@ int runCheck(const CheckCommand& c) {
 CommandAction defineCheck(CLI::App& cmd) {
   auto c = std::make_shared<CheckCommand>();
   cmd.add_option("file", c->file, "the rule base (.fll, or MATLAB .fis)")->required();
-  cmd.add_flag("--strict", c->strict, "also apply the live-edit rule: every vertex inside its range");
+  cmd.add_flag("--strict", c->strict,
+               "also apply the live-edit rule: every vertex inside its range");
   return [c] { return runCheck(*c); };
 }
 

@@ -17,12 +17,15 @@ struct EvalCommand {
   std::string file, input = "-";
 };
 
-// Maps the engine's inputs to the header's columns by name; false (and a message) if one is missing.
-bool mapHeader(const Engine& e, const std::vector<std::string>& cells, int row, std::vector<int>& column_of) {
+// Maps the engine's inputs to the header's columns by name; false (and a message) if one is
+// missing.
+bool mapHeader(const Engine& e, const std::vector<std::string>& cells, int row,
+               std::vector<int>& column_of) {
   for (size_t k = 0; k < column_of.size(); ++k) {
     auto it = std::find(cells.begin(), cells.end(), e.spec().inputs[k].name);
     if (it == cells.end()) {
-      std::fprintf(stderr, "line %d: the header has no column '%s'\n", row, e.spec().inputs[k].name.c_str());
+      std::fprintf(stderr, "line %d: the header has no column '%s'\n", row,
+                   e.spec().inputs[k].name.c_str());
       return false;
     }
     column_of[k] = static_cast<int>(it - cells.begin());
@@ -35,7 +38,8 @@ int evaluateRows(const Engine& e, std::istream& in) {
   for (size_t k = 0; k < column_of.size(); ++k) column_of[k] = static_cast<int>(k);
   core::fuzzy::Workspace ws(e);
   std::vector<double> x(e.inputCount()), y(e.outputCount());
-  for (size_t o = 0; o < y.size(); ++o) std::printf("%s%s", o ? "," : "", e.spec().outputs[o].name.c_str());
+  for (size_t o = 0; o < y.size(); ++o)
+    std::printf("%s%s", o ? "," : "", e.spec().outputs[o].name.c_str());
   std::printf("\n");
   std::string line;
   int row = 0;
@@ -60,7 +64,8 @@ int evaluateRows(const Engine& e, std::istream& in) {
       }
     }
     e.evaluate(x, y, ws);
-    for (size_t o = 0; o < y.size(); ++o) std::printf("%s%s", o ? "," : "", formatValue(y[o]).c_str());
+    for (size_t o = 0; o < y.size(); ++o)
+      std::printf("%s%s", o ? "," : "", formatValue(y[o]).c_str());
     std::printf("\n");
   }
   return 0;
@@ -85,9 +90,10 @@ CommandAction defineEval(CLI::App& cmd) {
   auto c = std::make_shared<EvalCommand>();
   cmd.add_option("file", c->file, "the rule base (.fll)")->required();
   cmd.add_option("--input", c->input, "CSV of input rows, '-' for stdin");
-  cmd.footer("Reads rows of input values (comma, semicolon, tab or space separated; an optional header\n"
-             "line of input names picks and orders the columns) and prints one CSV row of output values\n"
-             "per row.");
+  cmd.footer(
+      "Reads rows of input values (comma, semicolon, tab or space separated; an optional header\n"
+      "line of input names picks and orders the columns) and prints one CSV row of output values\n"
+      "per row.");
   return [c] { return runEval(*c); };
 }
 

@@ -31,7 +31,8 @@ int runExport(const ExportCommand& c) {
   f << fll;
   f.close();
   if (!f) {
-    std::fprintf(stderr, "cannot write %s: check the folder exists and is writable\n", c.out.c_str());
+    std::fprintf(stderr, "cannot write %s: check the folder exists and is writable\n",
+                 c.out.c_str());
     return 1;
   }
   return 0;

@@ -67,8 +67,9 @@ core::Result<net::ServerSecurity> security(const RobotCommandLine& cl) {
   s.server = *pair;
   s.authorized_keys_file = cl.authorized_keys;
   if (cl.authorized_keys.empty())
-    return core::makeError("--keys needs --authorized-keys FILE: the consoles' public keys "
-                           "(one per line) that may connect");
+    return core::makeError(
+        "--keys needs --authorized-keys FILE: the consoles' public keys "
+        "(one per line) that may connect");
   return s;
 }
 
@@ -102,8 +103,9 @@ core::Result<hr::RobotDevices> devices(const RobotCommandLine& cl, const std::st
   co.loop = cl.loop;
   if (!cl.stereo_camera.empty()) return hr::uvcStereoDevices(cl.stereo_camera, cl.calib, co);
   if (!cl.rgbd_folder.empty()) return hr::rgbdFolderDevices(cl.rgbd_folder, cl.camera, co);
-  return core::makeError("nothing to run on: give --sim SCENARIO, --replay FILE.mcap, --stereo-camera "
-                         "DEVICE --calib FILE or --rgbd-folder DIR (see --help)");
+  return core::makeError(
+      "nothing to run on: give --sim SCENARIO, --replay FILE.mcap, --stereo-camera "
+      "DEVICE --calib FILE or --rgbd-folder DIR (see --help)");
 }
 
 core::Result<hr::RobotServerOptions> serverOptions(const RobotCommandLine& cl,
@@ -130,11 +132,11 @@ void printBanner(hr::RobotServer& s, const RobotCommandLine& cl) {
             << "  telemetry " << s.telemetryEndpoint() << "\n"
             << "  commands  " << s.commandEndpoint() << "\n"
             << "  camera "
-            << (s.devices().read_only ? std::string("as recorded")
-                                      : std::to_string(static_cast<int>(s.devices().camera_rate)) + " Hz")
-            << ", control " << cl.control_rate
-            << " Hz, maps " << cl.maps_rate << " Hz, image " << cl.image_rate << " Hz, watchdog "
-            << cl.watchdog << " s\n"
+            << (s.devices().read_only
+                    ? std::string("as recorded")
+                    : std::to_string(static_cast<int>(s.devices().camera_rate)) + " Hz")
+            << ", control " << cl.control_rate << " Hz, maps " << cl.maps_rate << " Hz, image "
+            << cl.image_rate << " Hz, watchdog " << cl.watchdog << " s\n"
             << "  security " << (cl.keys.empty() ? "plaintext (loopback only)" : "CURVE") << "\n";
   if (!cl.record.empty()) std::cout << "  recording to " << cl.record << "\n";
   for (const auto& d : s.degraded()) std::cout << "  degraded: " << d << "\n";
@@ -197,8 +199,8 @@ int launch(int argc, char** argv) {
   }
   if (auto st = (*server)->streams().stopRecording(); !st)
     std::cerr << "heed-robot: the recording did not close cleanly: " << st.message() << "\n";
-  std::cout << "heed-robot: stopped after " << done->device_seconds << " s ("
-            << done->wall_seconds << " s wall)" << (g_stop ? ", on a signal" : "") << "\n";
+  std::cout << "heed-robot: stopped after " << done->device_seconds << " s (" << done->wall_seconds
+            << " s wall)" << (g_stop ? ", on a signal" : "") << "\n";
   return 0;
 }
 

@@ -10,7 +10,8 @@ Status FaceAttentionOptions::validate() const {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(build_max_distance))
     return bad("build_max_distance (m) must be > 0, got " + std::to_string(build_max_distance));
-  if (!positive(tau) || tau > 2) return bad("tau (H-S distance) must be in (0, 2], got " + std::to_string(tau));
+  if (!positive(tau) || tau > 2)
+    return bad("tau (H-S distance) must be in (0, 2], got " + std::to_string(tau));
   if (!positive(face_area) || face_area > 1)
     return bad("face_area (A_f, m^2) must be in (0, 1], got " + std::to_string(face_area));
   if (!std::isfinite(smoothing) || smoothing < 0)
@@ -75,8 +76,8 @@ void FaceAttention::update(const cv::Mat& bgr, std::vector<Track>& tracks,
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   for (Track& t : tracks) {
     Person* p = find(t.id);
-    const bool matched = t.matched && t.candidate_index >= 0 &&
-                         size_t(t.candidate_index) < candidates.size();
+    const bool matched =
+        t.matched && t.candidate_index >= 0 && size_t(t.candidate_index) < candidates.size();
     if (!image_ok || !matched) {
       t.attention = p ? p->attention : -1;
       continue;
@@ -93,7 +94,8 @@ void FaceAttention::update(const cv::Mat& bgr, std::vector<Track>& tracks,
         p->id = t.id;
       }
       auto m = fr.area() > 0 ? SkinModel::fromFace(bgr(fr), options_.skinOptions())
-                             : Result<SkinModel>(makeError("no skin model: the face rectangle lies outside the image"));
+                             : Result<SkinModel>(makeError(
+                                   "no skin model: the face rectangle lies outside the image"));
       if (m.ok()) {
         p->model = *m;
         p->has_model = true;

@@ -1,7 +1,7 @@
 #pragma once
-// Face attention of every tracked person (core/README.md §8, fuzzy paper §V-A): a skin model per track,
-// built from its verified face when nearer than build_max_distance and refreshed whenever the
-// face is seen again; each frame the skin pixels in the person's head ROI are counted and
+// Face attention of every tracked person (core/README.md §8, fuzzy paper §V-A): a skin model per
+// track, built from its verified face when nearer than build_max_distance and refreshed whenever
+// the face is seen again; each frame the skin pixels in the person's head ROI are counted and
 // compared with the frontal skin area expected at that distance,
 //   attention = min(1, N_skin / (A_f · fx · fy / Z²)),
 // then smoothed over time with an exponential moving average of time constant `smoothing`.
@@ -13,9 +13,9 @@
 #include <opencv2/core.hpp>
 
 #include "core/attention/skin_model.h"
+#include "core/candidates/person_candidate.h"
 #include "core/common/result.h"
 #include "core/geometry/camera_model.h"
-#include "core/candidates/person_candidate.h"
 #include "core/tracking/track.h"
 
 namespace heed::core {
@@ -26,12 +26,12 @@ struct FaceAttentionOptions {
   // A_f: frontal skin area of a face (+ neck where visible) in m². Calibrated on Debian's
   // public-domain portraits with a 0.16 m detector face box: the visible frontal skin measured
   // 0.014 m² (Grace Hopper: glasses, cap, collar) and 0.019 m² (astronaut: neck covered), so
-  // 0.018 m² makes a fully visible frontal face ≈ 1 and the harder portrait ≈ 0.77. core/README.md §8's
-  // 0.025 m² would assume a bare neck, which indoor clothing rarely shows.
+  // 0.018 m² makes a fully visible frontal face ≈ 1 and the harder portrait ≈ 0.77. core/README.md
+  // §8's 0.025 m² would assume a bare neck, which indoor clothing rarely shows.
   double face_area = 0.018;
-  double dark_limit = 50;        // V below: too dark (model and count)
-  double bright_limit = 250;     // channel at or above: clipped (model and count)
-  double smoothing = 0.5;        // s, EMA time constant; 0 = no smoothing
+  double dark_limit = 50;     // V below: too dark (model and count)
+  double bright_limit = 250;  // channel at or above: clipped (model and count)
+  double smoothing = 0.5;     // s, EMA time constant; 0 = no smoothing
   Status validate() const;
   SkinModelOptions skinOptions() const;
 };

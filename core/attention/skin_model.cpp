@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <array>
 #include <numbers>
 
 #include "core/color/hsv_pixel.h"
@@ -50,6 +49,21 @@ Status SkinModelOptions::validate() const {
   return {};
 }
 
+namespace {
+// Why a face crop gave too few usable pixels: the largest of the three rejections.
+std::string unusableReason(int dark, int clipped, int grey, int total, const SkinModelOptions& o) {
+  if (dark >= clipped && dark >= grey)
+    return "too dark: " + percent(dark, total) + " of the face pixels have V < " +
+           std::to_string(int(o.dark_limit));
+  if (clipped >= grey)
+    return "saturated: " + percent(clipped, total) +
+           " of the face pixels are clipped (a channel >= " + std::to_string(int(o.bright_limit)) +
+           ")";
+  return "no colour: " + percent(grey, total) + " of the face pixels are grey (S < " +
+         std::to_string(o.min_saturation) + ")";
+}
+}  // namespace
+
 Result<SkinModel> SkinModel::fromFace(const cv::Mat& face, const SkinModelOptions& o) {
   if (auto st = o.validate(); !st) return st.error();
   if (face.empty()) return makeError("no skin model: the face crop is empty");
@@ -70,9 +84,18 @@ Result<SkinModel> SkinModel::fromFace(const cv::Mat& face, const SkinModelOption
     for (int x = 0; x < c.cols; ++x, p += 3) {
       ++total;
       const HsvPixel hsv = bgrToHsv(p[0], p[1], p[2]);
-      if (std::max({p[0], p[1], p[2]}) >= o.bright_limit) { ++clipped; continue; }
-      if (hsv.v < o.dark_limit) { ++dark; continue; }
-      if (hsv.s < o.min_saturation) { ++grey; continue; }
+      if (std::max({p[0], p[1], p[2]}) >= o.bright_limit) {
+        ++clipped;
+        continue;
+      }
+      if (hsv.v < o.dark_limit) {
+        ++dark;
+        continue;
+      }
+      if (hsv.s < o.min_saturation) {
+        ++grey;
+        continue;
+      }
       ++usable;
       hue_hist[std::min(kHueBins - 1, int(hsv.h * kHueBins / 360.0f))]++;
       sat_hist[std::min(kSatBins - 1, int(hsv.s * kSatBins))]++;
@@ -84,18 +107,10 @@ Result<SkinModel> SkinModel::fromFace(const cv::Mat& face, const SkinModelOption
   }
   const int needed = std::max(o.min_pixels, int(std::ceil(o.min_usable_fraction * total)));
   if (usable < needed) {
-    std::string why;
-    if (dark >= clipped && dark >= grey)
-      why = "too dark: " + percent(dark, total) + " of the face pixels have V < " +
-            std::to_string(int(o.dark_limit));
-    else if (clipped >= grey)
-      why = "saturated: " + percent(clipped, total) + " of the face pixels are clipped (a channel >= " +
-            std::to_string(int(o.bright_limit)) + ")";
-    else
-      why = "no colour: " + percent(grey, total) + " of the face pixels are grey (S < " +
-            std::to_string(o.min_saturation) + ")";
-    return makeError("no skin model: " + why + "; " + std::to_string(usable) + " usable pixels of " +
-                     std::to_string(total) + ", need " + std::to_string(needed));
+    const std::string why = unusableReason(dark, clipped, grey, total, o);
+    return makeError("no skin model: " + why + "; " + std::to_string(usable) +
+                     " usable pixels of " + std::to_string(total) + ", need " +
+                     std::to_string(needed));
   }
 
   // Circular median: cut the circle opposite the mean direction, take the linear median.

@@ -1,6 +1,6 @@
 #pragma once
-// Per-person skin colour model in the H–S plane (core/README.md §8, fuzzy paper §V-A): the median hue
-// (circular: the wrap at red is handled) and median saturation of a verified face's pixels,
+// Per-person skin colour model in the H–S plane (core/README.md §8, fuzzy paper §V-A): the median
+// hue (circular: the wrap at red is handled) and median saturation of a verified face's pixels,
 // with too-dark and clipped pixels discarded. The H–S distance of a pixel to the model is
 //   d = sqrt((Δh / 60°)² + (Δs)²),  Δh the circular hue difference, s ∈ [0, 1],
 // i.e. 60° of hue weigh as much as the full saturation range. Counting also ignores pixels
@@ -16,11 +16,11 @@
 namespace heed::core {
 
 struct SkinModelOptions {
-  double dark_limit = 50;        // V (0–255) below: too dark to carry colour
-  double bright_limit = 250;     // any channel at or above: clipped / saturated sensor
-  double min_saturation = 0.05;  // S below: grey (glasses, teeth, specular), not skin
-  double relative_dark = 0.5;    // counting: V below this × the face's median V is not skin
-  int min_pixels = 30;           // usable pixels needed to build a model
+  double dark_limit = 50;             // V (0–255) below: too dark to carry colour
+  double bright_limit = 250;          // any channel at or above: clipped / saturated sensor
+  double min_saturation = 0.05;       // S below: grey (glasses, teeth, specular), not skin
+  double relative_dark = 0.5;         // counting: V below this × the face's median V is not skin
+  int min_pixels = 30;                // usable pixels needed to build a model
   double min_usable_fraction = 0.25;  // of the face's central pixels
   Status validate() const;
 };
@@ -38,10 +38,10 @@ class SkinModel {
   // H–S distance of one pixel's hue (deg) and saturation ([0, 1]) to the model.
   double distance(double hue_deg, double saturation) const;
 
-  double hue() const { return hue_; }            // degrees [0, 360)
-  double saturation() const { return sat_; }     // [0, 1]
-  double value() const { return value_; }        // median V of the face (0–255)
-  int pixels() const { return pixels_; }         // usable pixels the model was built from
+  double hue() const { return hue_; }         // degrees [0, 360)
+  double saturation() const { return sat_; }  // [0, 1]
+  double value() const { return value_; }     // median V of the face (0–255)
+  int pixels() const { return pixels_; }      // usable pixels the model was built from
 
  private:
   double hue_ = 0, sat_ = 0, value_ = 0;
@@ -49,8 +49,8 @@ class SkinModel {
   SkinModelOptions options_;
 };
 
-// FaceAttention = min(1, N_skin / A_img) with A_img = A_f · fx · fy / Z² (core/README.md §8 fix: the
-// paper's inverted fraction would give full attention to someone turned away). Returns 0 when
+// FaceAttention = min(1, N_skin / A_img) with A_img = A_f · fx · fy / Z² (core/README.md §8 fix:
+// the paper's inverted fraction would give full attention to someone turned away). Returns 0 when
 // Z, fx, fy or A_f is not positive and finite.
 double faceAttention(int n_skin, double distance_z, double fx, double fy, double face_area);
 

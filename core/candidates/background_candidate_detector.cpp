@@ -19,7 +19,8 @@ Result<BackgroundCandidateDetector> BackgroundCandidateDetector::create(
 }
 
 // O and H of the foreground pixels on the plan-view grid (as PlanViewBuilder weighs them).
-void BackgroundCandidateDetector::accumulate(const BackgroundFrame& f, const PlanViewGeometry& grid) {
+void BackgroundCandidateDetector::accumulate(const BackgroundFrame& f,
+                                             const PlanViewGeometry& grid) {
   const int rows = grid.rows(), cols = grid.cols();
   occ_.create(rows, cols, CV_32FC1);
   fillMat(occ_, 0.0f);
@@ -120,7 +121,7 @@ void BackgroundCandidateDetector::detect(const BackgroundFrame& f, PlanViewMaps&
 
 // The objects large and tall enough, largest first, become candidates.
 void BackgroundCandidateDetector::keepObjects(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
-                                       std::vector<PersonCandidate>& out) {
+                                              std::vector<PersonCandidate>& out) {
   for (int i = 1; i < static_cast<int>(objects_.size()); ++i) {
     const Object& ob = objects_[static_cast<std::size_t>(i)];
     if (ob.area >= options().min_area && ob.height >= options().min_height) kept_.push_back(i);

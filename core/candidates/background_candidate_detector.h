@@ -28,9 +28,9 @@ struct BackgroundFrame {
   DepthImage depth;
   const PinholeIntrinsics& intrinsics;
   const Eigen::Isometry3d& camera_to_base;
-  const Pose2D& pose;             // robot in odom
-  const cv::Mat& pixel_cells;     // PlanViewBuilder::pixelCells()
-  const cv::Mat& pixel_heights;   // PlanViewBuilder::pixelHeights()
+  const Pose2D& pose;            // robot in odom
+  const cv::Mat& pixel_cells;    // PlanViewBuilder::pixelCells()
+  const cv::Mat& pixel_heights;  // PlanViewBuilder::pixelHeights()
 };
 
 class BackgroundCandidateDetector {
@@ -61,14 +61,14 @@ class BackgroundCandidateDetector {
   // Per connected object: its area, top, O-weighted centre and the cell of its top.
   struct Object {
     double area = 0, height = 0, row = 0, col = 0;
-    cv::Point top;   // the cell of its top, or of its highest solid head peak
+    cv::Point top;  // the cell of its top, or of its highest solid head peak
     bool head = false;
   };
   void accumulate(const BackgroundFrame& f, const PlanViewGeometry& grid);
   void measureObjects(int count);
   void placeHeads();
   void keepObjects(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
-            std::vector<PersonCandidate>& out);
+                   std::vector<PersonCandidate>& out);
 
   BackgroundHeightMap background_;
   CandidateOptions candidates_;
@@ -76,8 +76,8 @@ class BackgroundCandidateDetector {
   HeadPeaks heads_;
   cv::Mat fg_cells_, occ_, hgt_, mask_, closed_, labels_, kernel_;
   std::vector<Object> objects_;
-  std::vector<int> kept_;             // object index per candidate
-  std::vector<short> label_index_;    // candidate index per object, −1 dropped
+  std::vector<int> kept_;           // object index per candidate
+  std::vector<short> label_index_;  // candidate index per object, −1 dropped
   std::vector<PersonCandidate> spare_;
 };
 

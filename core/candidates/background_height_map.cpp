@@ -53,8 +53,8 @@ bool BackgroundHeightMap::toCell(const Eigen::Vector2d& odom, int& row, int& col
 
 template <typename F>
 void BackgroundHeightMap::forEachPoint(const DepthImage& d, const PinholeIntrinsics& k,
-                                       const Eigen::Isometry3d& camera_to_base,
-                                       const Pose2D& pose, F&& f) const {
+                                       const Eigen::Isometry3d& camera_to_base, const Pose2D& pose,
+                                       F&& f) const {
   // camera → odom in one affine map; a pixel's ray is ((u − cx)/fx, (v − cy)/fy, 1).
   const Eigen::Isometry3d cam_to_odom = baseToOdom(pose) * camera_to_base;
   const Eigen::Matrix3d r = cam_to_odom.linear();

@@ -53,8 +53,10 @@ bool CandidateDescriber::headColumns(int i, int width, PixelStats& s) const {
   auto extend = [&](int step) {
     int last = peak;
     for (int u = peak + step, gap = 0; u >= 0 && u < width; u += step) {
-      if (cnt[u] >= need) last = u, gap = 0;
-      else if (++gap > kGap) break;
+      if (cnt[u] >= need)
+        last = u, gap = 0;
+      else if (++gap > kGap)
+        break;
     }
     return last;
   };
@@ -136,8 +138,8 @@ void CandidateDescriber::describe(const CandidateRegions& regions, const cv::Mat
     if (s.hn > 0 && headColumns(i, width, s)) {
       cand.head_width = (s.hu1 - s.hu0 + 1) * (s.hz / s.hn) / k.fx;
       cand.head_rect = cv::Rect(s.hu0, s.hv0, s.hu1 - s.hu0 + 1, s.hv1 - s.hv0 + 1);
-      cand.head_sized = cand.head_width >= options_.head_width_min &&
-                        cand.head_width <= options_.head_width_max;
+      cand.head_sized =
+          cand.head_width >= options_.head_width_min && cand.head_width <= options_.head_width_max;
     }
     if (colour) {
       cv::Mat m = mask_(cand.bbox);

@@ -32,8 +32,8 @@ class CandidateDetector {
                 const cv::Mat& pixel_cells, const cv::Mat& pixel_heights,
                 const PinholeIntrinsics& intrinsics, const Eigen::Isometry3d& camera_to_base,
                 std::vector<PersonCandidate>& candidates) {
-    image_.describe(map_.regions(), bgr, depth, depth_scale, pixel_cells, pixel_heights,
-                    intrinsics, camera_to_base, candidates);
+    image_.describe(map_.regions(), bgr, depth, depth_scale, pixel_cells, pixel_heights, intrinsics,
+                    camera_to_base, candidates);
   }
   // The same for candidates another source found (`regions`, `pixel_cells` of its pixels).
   void describe(const CandidateRegions& regions, const cv::Mat& bgr, const cv::Mat& depth,
@@ -54,8 +54,7 @@ class CandidateDetector {
   const std::vector<cv::Point>& headPeaks() const { return map_.headPeaks(); }
 
  private:
-  explicit CandidateDetector(MapCandidateDetector m)
-      : map_(std::move(m)), image_(map_.options()) {}
+  explicit CandidateDetector(MapCandidateDetector m) : map_(std::move(m)), image_(map_.options()) {}
   MapCandidateDetector map_;
   CandidateDescriber image_;
 };

@@ -13,9 +13,10 @@ Status CandidateOptions::validate() const {
   if (max_candidates < 1 || max_candidates > 250)
     return makeError("candidates: max_candidates must be in [1, 250] (got " +
                      std::to_string(max_candidates) + ")");
-  for (double v : {head_peak_radius, min_head_height, max_head_height, saddle_drop, surface_offset, min_head_separation,
-                   head_box_width, head_box_height, head_roi_scale, head_band, head_width_min,
-                   head_width_max, head_reach, head_column_fraction, min_head_occupancy})
+  for (double v :
+       {head_peak_radius, min_head_height, max_head_height, saddle_drop, surface_offset,
+        min_head_separation, head_box_width, head_box_height, head_roi_scale, head_band,
+        head_width_min, head_width_max, head_reach, head_column_fraction, min_head_occupancy})
     if (!std::isfinite(v) || v < 0)
       return makeError("candidates: head parameters must be finite and >= 0");
   if (head_peak_radius <= 0) return makeError("candidates: head_peak_radius must be > 0 m");

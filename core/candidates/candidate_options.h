@@ -1,7 +1,7 @@
 #pragma once
-// Options of the candidate stage (core/README.md §4, §5 head ROI): likelihood map, greedy extraction,
-// the head-peak rule that separates people standing closer than ζ_R, and what is measured
-// in the image for each candidate. Plain value.
+// Options of the candidate stage (core/README.md §4, §5 head ROI): likelihood map, greedy
+// extraction, the head-peak rule that separates people standing closer than ζ_R, and what is
+// measured in the image for each candidate. Plain value.
 #include "core/color/color_model.h"
 #include "core/common/result.h"
 #include "core/maps/likelihood_options.h"
@@ -10,8 +10,8 @@ namespace heed::core {
 
 struct CandidateOptions {
   LikelihoodOptions likelihood;
-  double theta_min = 0.4;      // θ_min: stop when the best remaining L is below
-  int max_candidates = 32;     // hard cap per frame (≤ 250)
+  double theta_min = 0.4;   // θ_min: stop when the best remaining L is below
+  int max_candidates = 32;  // hard cap per frame (≤ 250)
   // Head peaks: how people closer than ζ_R are told apart (rule in head_peaks.cpp).
   bool separate_heads = true;
   double head_peak_radius = 0.15;     // m
@@ -29,22 +29,22 @@ struct CandidateOptions {
   // ρ ≈ 0.15 m gives 0.12 m. The candidate is moved that far away from the camera along
   // the floor ray, so that its position is the person's centre (what tracking and ground
   // truth use). 0 reports the centroid itself.
-  double surface_offset = 0.12;       // m
+  double surface_offset = 0.12;  // m
   // Head ROI (core/README.md §5): a box head_box_width × head_box_height whose top is at HR.
   double head_box_width = 0.25;   // m
   double head_box_height = 0.30;  // m
   double head_roi_scale = 1.3;
-  double head_band = 0.20;        // m, top slice of the candidate's points measured as head
+  double head_band = 0.20;  // m, top slice of the candidate's points measured as head
   // The head is measured where it is: only points of the top slice within head_reach (on
   // the floor) of the cell of the candidate's height maximum, and only the dense run of
   // image columns they fill — columns holding at least head_column_fraction of the fullest
   // column's points. Stray stereo points elsewhere in the region (a textureless wall
   // matched too near, flying pixels at depth edges) would otherwise widen a 0.15 m head to
   // 0.4–0.8 m and fail the head-size check below.
-  double head_reach = 0.20;            // m
+  double head_reach = 0.20;  // m
   double head_column_fraction = 0.25;
-  double head_width_min = 0.10;   // m
-  double head_width_max = 0.35;   // m
+  double head_width_min = 0.10;  // m
+  double head_width_max = 0.35;  // m
   ColorModelOptions color;
   Status validate() const;
 };

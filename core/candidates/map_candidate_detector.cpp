@@ -129,7 +129,8 @@ MapCandidateDetector::Region MapCandidateDetector::grow(cv::Point c, int anchor,
     g.row = sr / so;
     g.col = sc / so;
     g.sum_o = so;
-    const cv::Point next(static_cast<int>(std::lround(g.col)), static_cast<int>(std::lround(g.row)));
+    const cv::Point next(static_cast<int>(std::lround(g.col)),
+                         static_cast<int>(std::lround(g.row)));
     if (next == g.centre) break;
     g.centre = next;
   }
@@ -222,7 +223,8 @@ void MapCandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& cam
     if (!accepted) continue;  // its own cells are not a person
     label(g.centre, anchor, r, n);
     // Candidates dropped on an earlier frame come back with their colour bins' buffers.
-    if (static_cast<int>(out.size()) <= n) resizeReusing(out, static_cast<size_t>(n) + 1, ws_.spare);
+    if (static_cast<int>(out.size()) <= n)
+      resizeReusing(out, static_cast<size_t>(n) + 1, ws_.spare);
     if (static_cast<int>(top_cell.size()) <= n) top_cell.emplace_back();
     // The head is measured around its head peak (a solid maximum), else around HR's cell.
     top_cell[static_cast<size_t>(n)] = anchor != kNone ? heads[anchor] : g.top;

@@ -51,11 +51,11 @@ class MapCandidateDetector {
     cv::Point top;            // the cell of HR
   };
   struct Workspace {
-    cv::Mat l;         // L, suppressed cells marked
-    cv::Mat owner;     // CV_16SC1: the head each cell belongs to, −1 none
-    cv::Mat owner_d2;  // squared distance (cells²) to that head
-    std::vector<int> order;       // cells with L ≥ θ_min, highest L first
-    std::vector<int> head_owner;  // per head: the candidate that claimed it, or a mark
+    cv::Mat l;                           // L, suppressed cells marked
+    cv::Mat owner;                       // CV_16SC1: the head each cell belongs to, −1 none
+    cv::Mat owner_d2;                    // squared distance (cells²) to that head
+    std::vector<int> order;              // cells with L ≥ θ_min, highest L first
+    std::vector<int> head_owner;         // per head: the candidate that claimed it, or a mark
     std::vector<PersonCandidate> spare;  // candidates no longer in `out`, buffers kept
   };
   void paintOwners(double own);

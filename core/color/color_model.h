@@ -1,6 +1,6 @@
 #pragma once
-// HSV colour model of a person's clothes (core/README.md §6): n_h × n_s chromatic bins plus n_v grey
-// bins for pixels too dark or unsaturated to carry hue; normalised to sum 1.
+// HSV colour model of a person's clothes (core/README.md §6): n_h × n_s chromatic bins plus n_v
+// grey bins for pixels too dark or unsaturated to carry hue; normalised to sum 1.
 #include <vector>
 
 #include <opencv2/core.hpp>

@@ -14,9 +14,9 @@
 namespace heed::core {
 
 struct FaceVerifier::Scratch {
-  cv::Mat grey, scaled;               // views of the stores below (or of the caller's image)
-  cv::Mat grey_store, scaled_store;   // grown to the largest ROI seen, never shrunk
-  RoiResampler resampler;             // cv::resize without its per-call allocations
+  cv::Mat grey, scaled;              // views of the stores below (or of the caller's image)
+  cv::Mat grey_store, scaled_store;  // grown to the largest ROI seen, never shrunk
+  RoiResampler resampler;            // cv::resize without its per-call allocations
   std::vector<cv::Rect> faces;
 };
 
@@ -78,8 +78,8 @@ Result<FaceVerifier> FaceVerifier::create(const FaceVerifierOptions& o) {
                      hint);
   }
   if (!loaded || cascade->empty())
-    return makeError("face cascade file " + o.cascade_path +
-                     " is not a valid OpenCV cascade" + hint);
+    return makeError("face cascade file " + o.cascade_path + " is not a valid OpenCV cascade" +
+                     hint);
   return FaceVerifier(o, std::move(cascade));
 }
 
@@ -101,7 +101,8 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
     s.grey = image(roi);
   } else {
     s.grey = viewOf(s.grey_store, roi.size());
-    cv::cvtColor(image(roi), s.grey, image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+    cv::cvtColor(image(roi), s.grey,
+                 image.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   }
 
   const auto [lo_px, hi_px] = expectedFacePx(distance_m, fx);
@@ -133,7 +134,8 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
   const cv::Size window = cascade_->getOriginalWindowSize();
   const int wmin = std::max(window.width, 1);
   int min_side = std::max(wmin, bounded ? int(std::floor(lo_px * scale * (1.0 - tol))) : wmin);
-  int max_side = bounded ? int(std::ceil(hi_px * scale * (1.0 + tol))) : std::max(src->cols, src->rows);
+  int max_side =
+      bounded ? int(std::ceil(hi_px * scale * (1.0 + tol))) : std::max(src->cols, src->rows);
   max_side = std::min(max_side, std::min(src->cols, src->rows));
   if (max_side < wmin) return std::nullopt;  // the expected face cannot fit the cascade window
   min_side = std::min(min_side, max_side);
@@ -148,10 +150,9 @@ std::optional<cv::Rect> FaceVerifier::verify(const cv::Mat& image, const cv::Rec
                                cv::Size(max_side, max_side));
   }
   if (s.faces.empty()) return std::nullopt;
-  const cv::Rect best = *std::max_element(s.faces.begin(), s.faces.end(),
-                                          [](const cv::Rect& a, const cv::Rect& b) {
-                                            return a.area() < b.area();
-                                          });
+  const cv::Rect best =
+      *std::max_element(s.faces.begin(), s.faces.end(),
+                        [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
   const double inv = 1.0 / scale;
   cv::Rect out(roi.x + int(std::lround(best.x * inv)), roi.y + int(std::lround(best.y * inv)),
                std::max(1, int(std::lround(best.width * inv))),

@@ -1,6 +1,6 @@
 #pragma once
-// Face verification in a candidate's head ROI (core/README.md §5): a Viola–Jones cascade from Debian's
-// opencv-data run on the grey ROI only, with the face size bounded by the distance (a real
+// Face verification in a candidate's head ROI (core/README.md §5): a Viola–Jones cascade from
+// Debian's opencv-data run on the grey ROI only, with the face size bounded by the distance (a real
 // face is 0.12–0.22 m wide → fx·w/Z px) and small ROIs upscaled so the expected face is at
 // least min_face_px wide (the paper's detector misses faces under 15 px, i.e. beyond 2 m at
 // 320×240; upscaling ×2–4 lets alt2 find a 10–12 px face). Large near faces are scanned on a
@@ -31,8 +31,8 @@ struct FaceVerifierOptions {
   double face_width_min = 0.12;  // m, smallest real face (detector box) width
   double face_width_max = 0.22;  // m, largest
   // Upscale target: the smallest expected face (face_width_min at the distance) is brought to
-  // at least this many px. core/README.md §5 asks for ≥ 24; 32 is what was measured to work best with
-  // alt2: with it a 10–12 px face (0.16 m at 3–4 m, fx = 240) verifies at every ±2 px ROI
+  // at least this many px. core/README.md §5 asks for ≥ 24; 32 is what was measured to work best
+  // with alt2: with it a 10–12 px face (0.16 m at 3–4 m, fx = 240) verifies at every ±2 px ROI
   // offset on both test photos, while at 24 the 12-px faces are found in only 0–25 % of them.
   int min_face_px = 32;
   double max_upscale = 4.0;      // never upscale more than this
@@ -40,9 +40,9 @@ struct FaceVerifierOptions {
   // Fine pyramid + strict grouping: a real face gathers many neighbours over the fine scales,
   // a texture rarely does (measured false-positive rate on head-ROI-sized tiles of skimage's
   // textures and cat: ~0.06 % at the 12-px face scale, 0 at 24 px and above).
-  double scale_factor = 1.05;    // cascade pyramid step
-  int min_neighbors = 8;         // cascade grouping threshold
-  bool equalize = false;         // histogram-equalise the (scaled) ROI first (more false hits)
+  double scale_factor = 1.05;  // cascade pyramid step
+  int min_neighbors = 8;       // cascade grouping threshold
+  bool equalize = false;       // histogram-equalise the (scaled) ROI first (more false hits)
   Status validate() const;
 };
 
@@ -56,8 +56,8 @@ class FaceVerifier {
   // in full-image coordinates, or nothing. `grey` is CV_8UC1 (CV_8UC3 BGR is converted).
   // distance_m / fx bound the face size; if either is not positive and finite the size is
   // unbounded (only min_face_px applies).
-  std::optional<cv::Rect> verify(const cv::Mat& grey, const cv::Rect& head_roi,
-                                 double distance_m, double fx) const;
+  std::optional<cv::Rect> verify(const cv::Mat& grey, const cv::Rect& head_roi, double distance_m,
+                                 double fx) const;
 
   // Expected face width range (px) at a distance, before upscaling.
   std::pair<double, double> expectedFacePx(double distance_m, double fx) const;

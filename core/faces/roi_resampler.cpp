@@ -12,7 +12,8 @@ void clearKeeping(std::vector<int>& a, std::vector<int>& b, std::vector<float>& 
   b.clear();
   c.clear();
   const std::size_t taps = static_cast<std::size_t>(n) * 6 + 8;
-  if (a.capacity() < static_cast<std::size_t>(n) + 1) a.reserve(static_cast<std::size_t>(n) * 5 / 4 + 2);
+  if (a.capacity() < static_cast<std::size_t>(n) + 1)
+    a.reserve(static_cast<std::size_t>(n) * 5 / 4 + 2);
   if (b.capacity() < taps) b.reserve(taps * 5 / 4);
   if (c.capacity() < taps) c.reserve(taps * 5 / 4);
 }

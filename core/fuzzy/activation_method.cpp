@@ -13,8 +13,8 @@ using Comparison = ActivationMethod::Comparison;
 
 constexpr Kind kKinds[] = {Kind::General, Kind::Proportional, Kind::Threshold, Kind::First,
                            Kind::Last,    Kind::Highest,      Kind::Lowest};
-constexpr Comparison kComparisons[] = {Comparison::Less,     Comparison::LessOrEqual,
-                                       Comparison::Equal,    Comparison::NotEqual,
+constexpr Comparison kComparisons[] = {Comparison::Less,           Comparison::LessOrEqual,
+                                       Comparison::Equal,          Comparison::NotEqual,
                                        Comparison::GreaterOrEqual, Comparison::Greater};
 
 bool number(const std::string& t, double& v) {
@@ -33,25 +33,38 @@ std::string text(double v) {
 
 const char* toString(Kind k) {
   switch (k) {
-    case Kind::General: return "General";
-    case Kind::Proportional: return "Proportional";
-    case Kind::Threshold: return "Threshold";
-    case Kind::First: return "First";
-    case Kind::Last: return "Last";
-    case Kind::Highest: return "Highest";
-    case Kind::Lowest: return "Lowest";
+    case Kind::General:
+      return "General";
+    case Kind::Proportional:
+      return "Proportional";
+    case Kind::Threshold:
+      return "Threshold";
+    case Kind::First:
+      return "First";
+    case Kind::Last:
+      return "Last";
+    case Kind::Highest:
+      return "Highest";
+    case Kind::Lowest:
+      return "Lowest";
   }
   return "?";
 }
 
 const char* toString(Comparison c) {
   switch (c) {
-    case Comparison::Less: return "<";
-    case Comparison::LessOrEqual: return "<=";
-    case Comparison::Equal: return "==";
-    case Comparison::NotEqual: return "!=";
-    case Comparison::GreaterOrEqual: return ">=";
-    case Comparison::Greater: return ">";
+    case Comparison::Less:
+      return "<";
+    case Comparison::LessOrEqual:
+      return "<=";
+    case Comparison::Equal:
+      return "==";
+    case Comparison::NotEqual:
+      return "!=";
+    case Comparison::GreaterOrEqual:
+      return ">=";
+    case Comparison::Greater:
+      return ">";
   }
   return "?";
 }
@@ -59,12 +72,16 @@ const char* toString(Comparison c) {
 std::string toFll(const ActivationMethod& a) {
   std::string s = toString(a.kind);
   switch (a.kind) {
-    case Kind::Threshold: return s + " " + toString(a.comparison) + " " + text(a.threshold);
+    case Kind::Threshold:
+      return s + " " + toString(a.comparison) + " " + text(a.threshold);
     case Kind::First:
-    case Kind::Last: return s + " " + std::to_string(a.rules) + " " + text(a.threshold);
+    case Kind::Last:
+      return s + " " + std::to_string(a.rules) + " " + text(a.threshold);
     case Kind::Highest:
-    case Kind::Lowest: return s + " " + std::to_string(a.rules);
-    default: return s;
+    case Kind::Lowest:
+      return s + " " + std::to_string(a.rules);
+    default:
+      return s;
   }
 }
 
@@ -95,7 +112,8 @@ Result<ActivationMethod> parseActivation(const std::string& value) {
     return {};
   };
   auto thresholdAt = [&](size_t i) -> Status {
-    if (!number(w[i], a.threshold)) return makeError(who + ": the threshold '" + w[i] + "' is not a number");
+    if (!number(w[i], a.threshold))
+      return makeError(who + ": the threshold '" + w[i] + "' is not a number");
     return {};
   };
   switch (a.kind) {

@@ -23,12 +23,18 @@ bool fires(double d) { return d > kFiringThreshold; }
 bool compare(ActivationMethod::Comparison c, double a, double t) {
   using C = ActivationMethod::Comparison;
   switch (c) {
-    case C::Less: return tol::lt(a, t);
-    case C::LessOrEqual: return tol::le(a, t);
-    case C::Equal: return tol::eq(a, t);
-    case C::NotEqual: return !tol::eq(a, t);
-    case C::GreaterOrEqual: return tol::ge(a, t);
-    case C::Greater: return tol::gt(a, t);
+    case C::Less:
+      return tol::lt(a, t);
+    case C::LessOrEqual:
+      return tol::le(a, t);
+    case C::Equal:
+      return tol::eq(a, t);
+    case C::NotEqual:
+      return !tol::eq(a, t);
+    case C::GreaterOrEqual:
+      return tol::ge(a, t);
+    case C::Greater:
+      return tol::gt(a, t);
   }
   return false;
 }
@@ -65,7 +71,8 @@ double Engine::antecedent(const Rule& r, int node, const RuleBlockSpec& b,
       return apply(*b.conjunction, antecedent(r, n.left, b, ws), antecedent(r, n.right, b, ws));
     case RuleNode::Kind::Or:
       return apply(*b.disjunction, antecedent(r, n.left, b, ws), antecedent(r, n.right, b, ws));
-    case RuleNode::Kind::Proposition: break;
+    case RuleNode::Kind::Proposition:
+      break;
   }
   const Proposition& p = n.proposition;
   if (p.disabled) return 0.0;  // as fuzzylite: before any hedge
@@ -83,8 +90,8 @@ void Engine::trigger(const Rule& r, double firing, const RuleBlockSpec& b, Works
     for (auto h = c.hedges.rbegin(); h != c.hedges.rend(); ++h) d = apply(*h, d);
     const size_t k = static_cast<size_t>(c.slot);
     if (chained_) {  // what a later antecedent on this output reads
-      ws.term_degree_[k] = out.aggregation ? apply(*out.aggregation, ws.term_degree_[k], d)
-                                           : ws.term_degree_[k] + d;
+      ws.term_degree_[k] =
+          out.aggregation ? apply(*out.aggregation, ws.term_degree_[k], d) : ws.term_degree_[k] + d;
     }
     const TNorm impl = b.implication.value_or(TNorm::AlgebraicProduct);
     if (out.defuzzifier.integral() && out.aggregation == SNorm::Maximum &&
@@ -114,7 +121,8 @@ void Engine::fireBlock(size_t bi, size_t first, Workspace& ws, FuzzyTrace* trace
   }
   if (b.enabled) {
     switch (a.kind) {
-      case Kind::General: break;
+      case Kind::General:
+        break;
       case Kind::Proportional: {
         double sum = 0;
         for (size_t k = 0; k < n; ++k) sum += firing[k];
@@ -205,8 +213,10 @@ double Engine::defuzzify(size_t o, Workspace& ws, bool trace) const {
   auto& acts = ws.per_output_[o];
   for (size_t t = 0; t < out.terms.size(); ++t) {
     const size_t k = output_offset_[o] + t;
-    if (ws.term_max_min_[k] > 0) acts.push_back({&out.terms[t], ws.term_max_min_[k], TNorm::Minimum});
-    if (ws.term_max_prod_[k] > 0) acts.push_back({&out.terms[t], ws.term_max_prod_[k], TNorm::AlgebraicProduct});
+    if (ws.term_max_min_[k] > 0)
+      acts.push_back({&out.terms[t], ws.term_max_min_[k], TNorm::Minimum});
+    if (ws.term_max_prod_[k] > 0)
+      acts.push_back({&out.terms[t], ws.term_max_prod_[k], TNorm::AlgebraicProduct});
   }
   if (!out.enabled) return kNaN;
   if (std::isfinite(ws.output_value_[o])) ws.previous_value_[o] = ws.output_value_[o];
@@ -274,8 +284,7 @@ void Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
   assert(inputs.size() == spec_.inputs.size() && outputs.size() == spec_.outputs.size());
   bool fits = ws.input_degree_.size() == input_terms_ && ws.term_max_min_.size() == output_terms_ &&
               ws.rule_firing_.size() == rules_ && ws.per_output_.size() == spec_.outputs.size() &&
-              ws.input_value_.size() == spec_.inputs.size() &&
-              ws.order_.capacity() >= most_rules_;
+              ws.input_value_.size() == spec_.inputs.size() && ws.order_.capacity() >= most_rules_;
   for (size_t o = 0; fits && o < ws.per_output_.size(); ++o) {
     fits = ws.per_output_[o].capacity() >= consequents_ + 2 * spec_.outputs[o].terms.size();
   }

@@ -1,6 +1,6 @@
 #pragma once
-// A compiled, validated fuzzy engine (core/README.md §9) — Mamdani, Takagi-Sugeno, Tsukamoto or a mix,
-// as fuzzylite 6 evaluates them: evaluates crisp inputs to crisp outputs and, on request, a
+// A compiled, validated fuzzy engine (core/README.md §9) — Mamdani, Takagi-Sugeno, Tsukamoto or a
+// mix, as fuzzylite 6 evaluates them: evaluates crisp inputs to crisp outputs and, on request, a
 // FuzzyTrace. Immutable once built: edits build a new Engine (FuzzySystem publishes them).
 // Evaluation is const and thread-safe; its scratch memory and its state (the output values
 // of the previous call, which lock-previous and Function terms read) live in a per-caller
@@ -39,12 +39,12 @@ class Workspace {
 
  private:
   friend class Engine;
-  std::vector<double> input_value_;    // per input: the value the terms see
-  std::vector<double> output_value_;   // per output: the last value (persists across calls)
+  std::vector<double> input_value_;     // per input: the value the terms see
+  std::vector<double> output_value_;    // per output: the last value (persists across calls)
   std::vector<double> previous_value_;  // per output: the last finite value (lock-previous)
-  std::vector<double> term_degree_;    // per output term: degree concluded so far (chaining)
+  std::vector<double> term_degree_;     // per output term: degree concluded so far (chaining)
   std::vector<std::pair<double, int>> order_;  // Highest / Lowest selection
-  std::vector<double> input_degree_;   // per input term (flattened)
+  std::vector<double> input_degree_;           // per input term (flattened)
   std::vector<double> term_max_min_;   // per output term: max degree with Minimum implication
   std::vector<double> term_max_prod_;  // … with AlgebraicProduct implication
   std::vector<double> rule_firing_;    // per rule (flattened over blocks)

@@ -44,7 +44,8 @@ void checkVariable(const EngineSpec& spec, const Var& v, const char* kind, const
   std::set<std::string> names;
   for (const Term& t : v.terms) {
     if (!validName(t.name)) {
-      out.push_back({t.line, 0, who + ": term name '" + t.name + "' must use letters, digits, '_' or '.'"});
+      out.push_back(
+          {t.line, 0, who + ": term name '" + t.name + "' must use letters, digits, '_' or '.'"});
     }
     if (!names.insert(t.name).second) {
       out.push_back({t.line, 0, who + ": term '" + t.name + "' is defined twice"});
@@ -77,26 +78,26 @@ void checkBlocks(const EngineSpec& spec, std::vector<Diagnostic>& out, size_t& r
         continue;
       }
       if (r->uses_and && !b.conjunction) {
-        out.push_back({rs.line, 0, "rule '" + rs.text + "' uses 'and' but the " + who +
-                                       " has no conjunction"});
+        out.push_back({rs.line, 0,
+                       "rule '" + rs.text + "' uses 'and' but the " + who + " has no conjunction"});
       }
       if (r->uses_or && !b.disjunction) {
-        out.push_back({rs.line, 0, "rule '" + rs.text + "' uses 'or' but the " + who +
-                                       " has no disjunction"});
+        out.push_back({rs.line, 0,
+                       "rule '" + rs.text + "' uses 'or' but the " + who + " has no disjunction"});
       }
       for (const auto& c : r->consequents) {
         const OutputVariable& ov = spec.outputs[c.output];
         if (!ov.defuzzifier.integral()) continue;  // weighted: no implication, no aggregation
         if (!ov.aggregation) {
-          out.push_back({rs.line, 0, "output variable '" + ov.name + "' uses " +
-                                         toString(ov.defuzzifier.type) +
-                                         ", which needs an aggregation (" + sNormNames() + ")"});
+          out.push_back({rs.line, 0,
+                         "output variable '" + ov.name + "' uses " + toString(ov.defuzzifier.type) +
+                             ", which needs an aggregation (" + sNormNames() + ")"});
         }
         if (!b.implication) {
-          out.push_back({rs.line, 0, who + " has no implication, but its rule '" + rs.text +
-                                         "' concludes '" + ov.name + "', which uses " +
-                                         toString(ov.defuzzifier.type) + " (implication: " +
-                                         tNormNames() + ")"});
+          out.push_back({rs.line, 0,
+                         who + " has no implication, but its rule '" + rs.text + "' concludes '" +
+                             ov.name + "', which uses " + toString(ov.defuzzifier.type) +
+                             " (implication: " + tNormNames() + ")"});
         }
       }
     }
@@ -110,13 +111,17 @@ std::vector<Diagnostic> Engine::check(const EngineSpec& spec, const BuildOptions
   std::set<std::string> names;
   for (const auto& v : spec.inputs) {
     checkVariable(spec, v, "input", o, out);
-    if (!names.insert(v.name).second) out.push_back({v.line, 0, "variable '" + v.name + "' is defined twice"});
+    if (!names.insert(v.name).second)
+      out.push_back({v.line, 0, "variable '" + v.name + "' is defined twice"});
   }
   for (const auto& v : spec.outputs) {
     checkVariable(spec, v, "output", o, out);
-    if (!names.insert(v.name).second) out.push_back({v.line, 0, "variable '" + v.name + "' is defined twice"});
+    if (!names.insert(v.name).second)
+      out.push_back({v.line, 0, "variable '" + v.name + "' is defined twice"});
     if (v.defuzzifier.integral() && v.defuzzifier.resolution <= 0) {
-      out.push_back({v.line, 0, "output variable '" + v.name + "': the defuzzifier's resolution must be positive"});
+      out.push_back(
+          {v.line, 0,
+           "output variable '" + v.name + "': the defuzzifier's resolution must be positive"});
     }
   }
   if (spec.outputs.empty()) out.push_back({0, 0, "the engine has no output variable"});
@@ -171,7 +176,8 @@ Result<Engine> Engine::build(EngineSpec spec, const BuildOptions& o) {
         if (n.kind != RuleNode::Kind::Proposition) continue;
         Proposition& p = n.proposition;
         e.chained_ = e.chained_ || p.output;
-        p.disabled = p.output ? !spec.outputs[p.variable].enabled : !spec.inputs[p.variable].enabled;
+        p.disabled =
+            p.output ? !spec.outputs[p.variable].enabled : !spec.inputs[p.variable].enabled;
         const size_t base = p.output ? e.output_offset_[p.variable] : e.input_offset_[p.variable];
         p.slot = p.term >= 0 ? static_cast<int>(base) + p.term : -1;
       }

@@ -27,8 +27,8 @@ struct ActivationMethod {
   enum class Kind { General, Proportional, Threshold, First, Last, Highest, Lowest };
   enum class Comparison { Less, LessOrEqual, Equal, NotEqual, GreaterOrEqual, Greater };
   Kind kind = Kind::General;
-  int rules = 1;           // First, Last, Highest, Lowest
-  double threshold = 0.0;  // Threshold, First, Last
+  int rules = 1;                                       // First, Last, Highest, Lowest
+  double threshold = 0.0;                              // Threshold, First, Last
   Comparison comparison = Comparison::GreaterOrEqual;  // Threshold
 };
 const char* toString(ActivationMethod::Kind k);
@@ -41,9 +41,9 @@ Result<ActivationMethod> parseActivation(const std::string& text);
 struct RuleBlockSpec {
   std::string name, description;
   bool enabled = true;
-  std::optional<TNorm> conjunction;    // none: the rules may not use 'and'
-  std::optional<SNorm> disjunction;    // none: the rules may not use 'or'
-  std::optional<TNorm> implication;    // none: the block may have no rules
+  std::optional<TNorm> conjunction;  // none: the rules may not use 'and'
+  std::optional<SNorm> disjunction;  // none: the rules may not use 'or'
+  std::optional<TNorm> implication;  // none: the block may have no rules
   ActivationMethod activation;
   std::vector<RuleSpec> rules;
   int line = 0;

@@ -23,7 +23,8 @@ BuildOptions editOptions(const Engine& current) {
 }
 }  // namespace
 
-FuzzySystem::FuzzySystem(Engine engine, Requirement requirement) : state_(std::make_unique<State>()) {
+FuzzySystem::FuzzySystem(Engine engine, Requirement requirement)
+    : state_(std::make_unique<State>()) {
   state_->engine = std::make_shared<const Engine>(std::move(engine));
   state_->requirement = std::move(requirement);
 }

@@ -1,6 +1,6 @@
 #pragma once
-// A live, editable fuzzy engine (core/README.md §9): holds the current Engine as an immutable snapshot
-// and replaces it whole on every accepted edit.
+// A live, editable fuzzy engine (core/README.md §9): holds the current Engine as an immutable
+// snapshot and replaces it whole on every accepted edit.
 //
 // Threading: every member is safe to call from any thread. snapshot() returns a
 // std::shared_ptr<const Engine> that stays valid and unchanged however the system is edited
@@ -37,7 +37,8 @@ class FuzzySystem {
   std::shared_ptr<const Engine> snapshot(std::uint64_t& version) const;
 
   // Replaces a term's parameters (same type) or its type and parameters.
-  Status setTerm(const std::string& variable, const std::string& term, std::span<const double> params);
+  Status setTerm(const std::string& variable, const std::string& term,
+                 std::span<const double> params);
   Status setTerm(const std::string& variable, const std::string& term, const std::string& type,
                  std::span<const double> params);
   // Makes the term Function <formula> (fuzzylite's syntax; names the engine's variables and x).

@@ -24,16 +24,16 @@ struct InputTrace {
 };
 
 struct RuleTrace {
-  std::string text;      // the rule as written in FLL
-  double firing = 0;     // activation degree after weight
+  std::string text;   // the rule as written in FLL
+  double firing = 0;  // activation degree after weight
 };
 
 struct OutputTrace {
   std::string variable;
-  double minimum = 0, maximum = 1;   // output range
-  double crisp = 0;                   // defuzzified value (NaN → the variable's default)
-  std::vector<TermDegree> clipped;    // per term: the highest degree it was activated to
-  std::vector<float> aggregated;      // aggregated set sampled uniformly over [minimum, maximum]
+  double minimum = 0, maximum = 1;  // output range
+  double crisp = 0;                 // defuzzified value (NaN → the variable's default)
+  std::vector<TermDegree> clipped;  // per term: the highest degree it was activated to
+  std::vector<float> aggregated;    // aggregated set sampled uniformly over [minimum, maximum]
 };
 
 struct FuzzyTrace {

@@ -40,7 +40,8 @@ Status StereoCalibration::validate() const {
 Status RgbdCalibration::validate() const {
   if (auto s = intrinsics.validate(); !s) return makeError("RGB-D calibration: " + s.message());
   if (!finitePositive(depth_scale))
-    return makeError("RGB-D calibration: depth_scale must be finite and > 0 (metres per depth unit)");
+    return makeError(
+        "RGB-D calibration: depth_scale must be finite and > 0 (metres per depth unit)");
   return {};
 }
 
@@ -79,8 +80,8 @@ Result<MiddleburyCalib> parseMiddleburyCalib(const std::string& text, const std:
     std::istringstream ss(s);
     for (int i = 0; i < 9; ++i)
       if (!(ss >> m[i]) || !std::isfinite(m[i]))
-        return makeError("'" + path + "': key '" + key + "' is not a 3x3 matrix: '" +
-                         it->second + "'");
+        return makeError("'" + path + "': key '" + key + "' is not a 3x3 matrix: '" + it->second +
+                         "'");
     return {};
   };
   double cam0[9];
@@ -99,8 +100,8 @@ Result<MiddleburyCalib> parseMiddleburyCalib(const std::string& text, const std:
   out.calib.left.cy = cam0[5];
   for (const auto& [key, v] : {std::pair{"width", width}, {"height", height}, {"ndisp", ndisp}})
     if (v < 0 || v > kMaxImageSide)
-      return makeError("'" + path + "': " + key + " " + std::to_string(v) + " is out of range (0.." +
-                       std::to_string(kMaxImageSide) + ")");
+      return makeError("'" + path + "': " + key + " " + std::to_string(v) +
+                       " is out of range (0.." + std::to_string(kMaxImageSide) + ")");
   out.calib.left.width = static_cast<int>(width);
   out.calib.left.height = static_cast<int>(height);
   out.calib.baseline = baseline_mm * 1e-3;

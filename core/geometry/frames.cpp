@@ -24,11 +24,11 @@ Status PtuLimits::check(const PtuAngles& a) const {
   if (!std::isfinite(a.pan) || !std::isfinite(a.tilt))
     return makeError("PTU angles must be finite");
   if (a.pan < pan_min || a.pan > pan_max)
-    return makeError("PTU pan " + deg(a.pan) + " is outside its limits [" + deg(pan_min) +
-                     ", " + deg(pan_max) + "]");
+    return makeError("PTU pan " + deg(a.pan) + " is outside its limits [" + deg(pan_min) + ", " +
+                     deg(pan_max) + "]");
   if (a.tilt < tilt_min || a.tilt > tilt_max)
-    return makeError("PTU tilt " + deg(a.tilt) + " is outside its limits [" + deg(tilt_min) +
-                     ", " + deg(tilt_max) + "]");
+    return makeError("PTU tilt " + deg(a.tilt) + " is outside its limits [" + deg(tilt_min) + ", " +
+                     deg(tilt_max) + "]");
   return {};
 }
 
@@ -83,7 +83,8 @@ Eigen::Isometry3d cameraToBaseFromGroundPlane(const Eigen::Vector4d& plane) {
   const Eigen::Vector3d up = d < 0 ? Eigen::Vector3d(-n) : n;
   const double height = std::abs(d);
   Eigen::Vector3d fwd = Eigen::Vector3d::UnitZ() - up * up.z();
-  if (fwd.norm() < 1e-9) fwd = -Eigen::Vector3d::UnitY() - up * (-up.y());  // straight down: image top
+  if (fwd.norm() < 1e-9)
+    fwd = -Eigen::Vector3d::UnitY() - up * (-up.y());  // straight down: image top
   fwd.normalize();
   const Eigen::Vector3d left = up.cross(fwd);
   Eigen::Matrix3d r;  // rows: base axes in camera coordinates

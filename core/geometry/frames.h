@@ -30,11 +30,11 @@ struct PtuLimits {
 // Where the PTU sits on the robot: its rotation centre in base_link, and the camera's
 // optical centre relative to that centre (in the PTU frame, x forward, z up).
 struct CameraMount {
-  double height = 1.0;           // m, PTU rotation centre above the floor
-  double forward_offset = 0.0;   // m, PTU centre ahead of the robot centre
-  double lateral_offset = 0.0;   // m, to the left
-  double camera_forward = 0.0;   // m, optical centre ahead of the PTU axes
-  double camera_up = 0.0;        // m, optical centre above the tilt axis
+  double height = 1.0;          // m, PTU rotation centre above the floor
+  double forward_offset = 0.0;  // m, PTU centre ahead of the robot centre
+  double lateral_offset = 0.0;  // m, to the left
+  double camera_forward = 0.0;  // m, optical centre ahead of the PTU axes
+  double camera_up = 0.0;       // m, optical centre above the tilt axis
   Status validate() const;
 };
 

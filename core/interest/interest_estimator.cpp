@@ -15,9 +15,11 @@ constexpr const char* kOutput = "Interest";
 
 Status InterestEstimator::requirement(const fuzzy::Engine& e) {
   for (const char* n : kInputs) {
-    if (e.inputIndex(n) < 0) return makeError(std::string("the interest rule base needs an input variable '") + n + "'");
+    if (e.inputIndex(n) < 0)
+      return makeError(std::string("the interest rule base needs an input variable '") + n + "'");
   }
-  if (e.outputIndex(kOutput) < 0) return makeError("the interest rule base needs an output variable 'Interest'");
+  if (e.outputIndex(kOutput) < 0)
+    return makeError("the interest rule base needs an output variable 'Interest'");
   return {};
 }
 
@@ -87,7 +89,8 @@ void InterestEstimator::evaluateOne(double x, double y, double attention,
   out.system_version = version;
 }
 
-void InterestEstimator::evaluate(std::vector<Track>& tracks, std::vector<InterestReport>& out) const {
+void InterestEstimator::evaluate(std::vector<Track>& tracks,
+                                 std::vector<InterestReport>& out) const {
   thread_local Scratch scratch;
   std::uint64_t version = 0;
   const auto engine = system_.snapshot(version);  // one engine for the whole frame
@@ -110,8 +113,10 @@ void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<In
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
     if (n == out.size()) {
-      if (spare) resizeReusing(out, n + 1, *spare);  // a report kept from an earlier frame
-      else out.emplace_back();
+      if (spare)
+        resizeReusing(out, n + 1, *spare);  // a report kept from an earlier frame
+      else
+        out.emplace_back();
     }
     InterestReport& r = out[n++];
     evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
@@ -119,8 +124,10 @@ void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<In
     r.system_version = version;
     t.interest = r.interest;
   }
-  if (spare) resizeReusing(out, n, *spare);  // fewer confirmed tracks: keep their buffers
-  else out.resize(n);
+  if (spare)
+    resizeReusing(out, n, *spare);  // fewer confirmed tracks: keep their buffers
+  else
+    out.resize(n);
 }
 
 }  // namespace heed::core

@@ -1,6 +1,6 @@
 #pragma once
-// InterestEstimator (core/README.md §9, fuzzy paper §V-B): for every Confirmed track, Distance = |base|,
-// Angle = atan2(y, x) in degrees (+ = left) and the track's FaceAttention go through the
+// InterestEstimator (core/README.md §9, fuzzy paper §V-B): for every Confirmed track, Distance =
+// |base|, Angle = atan2(y, x) in degrees (+ = left) and the track's FaceAttention go through the
 // interest rule base (the tools use resources/fuzzy/interest.fll); the crisp Interest is stored
 // in Track::interest and an InterestReport with the full trace is appended.
 //

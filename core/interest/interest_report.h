@@ -9,11 +9,11 @@ namespace heed::core {
 
 struct InterestReport {
   int track_id = 0;
-  double distance = 0;     // m, base_link
-  double angle_deg = 0;    // deg, + = left
-  double attention = 0;    // input used (see InterestEstimator for the no-evidence rule)
+  double distance = 0;   // m, base_link
+  double angle_deg = 0;  // deg, + = left
+  double attention = 0;  // input used (see InterestEstimator for the no-evidence rule)
   bool attention_known = false;
-  double interest = 0;     // crisp ∈ [0, 1]
+  double interest = 0;               // crisp ∈ [0, 1]
   std::uint64_t system_version = 0;  // FuzzySystem::version() of the rule base used
   fuzzy::FuzzyTrace trace;
 };

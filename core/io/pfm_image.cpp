@@ -1,9 +1,9 @@
 #include "core/io/pfm_image.h"
 
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cctype>
 #include <cstdlib>
 #include <cstring>
 

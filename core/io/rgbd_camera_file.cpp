@@ -34,7 +34,8 @@ std::string trimmed(const std::string& s) {
 // The text before a comment ('#' first on the line or after a blank).
 std::string withoutComment(const std::string& line) {
   for (size_t i = 0; i < line.size(); ++i) {
-    if (line[i] == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) return line.substr(0, i);
+    if (line[i] == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t'))
+      return line.substr(0, i);
   }
   return line;
 }
@@ -72,8 +73,8 @@ Result<CameraYaml> readSections(const std::string& text, const std::string& path
     if (child_indent == 0) child_indent = indent;
     if (indent != child_indent) continue;  // deeper: not a field of ours
     if (colon == std::string::npos || colon == 0) {
-      return makeError("'" + path + "' line " + std::to_string(line) + ": expected 'key: value' in " +
-                       section + ", found '" + t + "'");
+      return makeError("'" + path + "' line " + std::to_string(line) +
+                       ": expected 'key: value' in " + section + ", found '" + t + "'");
     }
     auto& fields = section == "intrinsics" ? y.intrinsics : y.ground_plane;
     fields[trimmed(t.substr(0, colon))] = {trimmed(t.substr(colon + 1)), line};
@@ -97,8 +98,8 @@ Result<RgbdCameraFile> parseRgbdCameraFile(const std::string& text, const std::s
     const auto it = y->intrinsics.find(key);
     if (it == y->intrinsics.end()) return {};
     if (!number(it->second.first, v)) {
-      return makeError("'" + path + "' line " + std::to_string(it->second.second) + ": intrinsics." +
-                       key + " '" + it->second.first + "' is not a number");
+      return makeError("'" + path + "' line " + std::to_string(it->second.second) +
+                       ": intrinsics." + key + " '" + it->second.first + "' is not a number");
     }
     return {};
   };

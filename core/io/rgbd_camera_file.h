@@ -14,8 +14,8 @@
 namespace heed::core {
 
 struct RgbdCameraFile {
-  PinholeIntrinsics intrinsics;       // width / height 0 when the file does not give them
-  std::optional<double> depth_scale;  // m per depth unit, when given
+  PinholeIntrinsics intrinsics;                 // width / height 0 when the file does not give them
+  std::optional<double> depth_scale;            // m per depth unit, when given
   std::optional<Eigen::Vector4d> ground_plane;  // a x + b y + c z + d = 0, camera frame
 };
 

@@ -26,12 +26,12 @@ std::array<Constraint, 6> constraints(const PlanViewOptions& o, const PinholeInt
   const double z_min = std::max(o.z_min, 1e-3);
   // w·p + w0 ≥ 0 for each constraint, p = (px, py, pz).
   const std::array<std::array<double, 4>, 6> w = {{
-      {0, 0, 1, -z_min},                        // pz ≥ z_min
-      {0, 0, -1, o.z_max},                      // pz ≤ z_max
-      {0, k.fy, k.cy, 0},                       // v ≥ 0
-      {0, -k.fy, (k.height - 1) - k.cy, 0},     // v ≤ height − 1
-      {k.fx, 0, k.cx, 0},                       // u ≥ 0
-      {-k.fx, 0, (k.width - 1) - k.cx, 0},      // u ≤ width − 1
+      {0, 0, 1, -z_min},                     // pz ≥ z_min
+      {0, 0, -1, o.z_max},                   // pz ≤ z_max
+      {0, k.fy, k.cy, 0},                    // v ≥ 0
+      {0, -k.fy, (k.height - 1) - k.cy, 0},  // v ≤ height − 1
+      {k.fx, 0, k.cx, 0},                    // u ≥ 0
+      {-k.fx, 0, (k.width - 1) - k.cx, 0},   // u ≤ width − 1
   }};
   std::array<Constraint, 6> c{};
   for (size_t i = 0; i < w.size(); ++i) {
@@ -60,8 +60,8 @@ bool range(const std::array<Constraint, 6>& cs, double x, double y, double& lo, 
 }  // namespace
 
 bool ColumnVisibility::visibleRange(const PlanViewOptions& o, const PinholeIntrinsics& k,
-                                    const Eigen::Isometry3d& cam, double x, double y,
-                                    double& low, double& high) {
+                                    const Eigen::Isometry3d& cam, double x, double y, double& low,
+                                    double& high) {
   low = o.h_min, high = o.h_max;
   return range(constraints(o, k, cam), x, y, low, high);
 }

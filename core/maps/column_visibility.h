@@ -22,14 +22,13 @@ class ColumnVisibility {
   // column in [h_min, h_max], h_max where none of it is visible. Returns false (and leaves
   // `low` empty) when the intrinsics have no image size.
   bool update(const PlanViewOptions& options, const PlanViewGeometry& grid,
-              const PinholeIntrinsics& k, const Eigen::Isometry3d& camera_to_map,
-              cv::Mat& low);
+              const PinholeIntrinsics& k, const Eigen::Isometry3d& camera_to_map, cv::Mat& low);
 
   // The visible height range [low, high] ⊆ [h_min, h_max] of one column at map-frame (x, y);
   // false if none of it is visible.
   static bool visibleRange(const PlanViewOptions& options, const PinholeIntrinsics& k,
-                           const Eigen::Isometry3d& camera_to_map, double x, double y,
-                           double& low, double& high);
+                           const Eigen::Isometry3d& camera_to_map, double x, double y, double& low,
+                           double& high);
 
  private:
   cv::Mat low_;

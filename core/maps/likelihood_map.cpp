@@ -21,8 +21,7 @@ Status LikelihoodOptions::validate() const {
   if (!std::isfinite(sigma_h) || sigma_h <= 0)
     return makeError("likelihood: sigma_h must be finite and > 0 m (got " +
                      std::to_string(sigma_h) + ")");
-  if (!std::isfinite(min_visible_fraction) || min_visible_fraction <= 0 ||
-      min_visible_fraction > 1)
+  if (!std::isfinite(min_visible_fraction) || min_visible_fraction <= 0 || min_visible_fraction > 1)
     return makeError("likelihood: min_visible_fraction must be in (0, 1] (got " +
                      std::to_string(min_visible_fraction) + ")");
   return {};

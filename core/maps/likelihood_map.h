@@ -1,9 +1,9 @@
 #pragma once
-// LikelihoodMap (core/README.md §4): OR = region sum of O, HR = region max of H over ζ_M × ζ_M cells,
-// L = exp(−((OR−μo)²/(2σo²) + (HR−μh)²/(2σh²))) ∈ [0, 1]. O(cells) whatever ζ_R.
-// With LikelihoodOptions::visibility_correction, O is first divided per cell by the visible
-// fraction of its column (see likelihood_options.h); occupancy() is the O actually summed.
-// Keeps its OR/HR buffers for the candidate stage. Not thread-safe: one per pipeline.
+// LikelihoodMap (core/README.md §4): OR = region sum of O, HR = region max of H over ζ_M × ζ_M
+// cells, L = exp(−((OR−μo)²/(2σo²) + (HR−μh)²/(2σh²))) ∈ [0, 1]. O(cells) whatever ζ_R. With
+// LikelihoodOptions::visibility_correction, O is first divided per cell by the visible fraction of
+// its column (see likelihood_options.h); occupancy() is the O actually summed. Keeps its OR/HR
+// buffers for the candidate stage. Not thread-safe: one per pipeline.
 #include <opencv2/core.hpp>
 
 #include "core/common/result.h"
@@ -24,7 +24,7 @@ class LikelihoodMap {
   const cv::Mat& regionOccupancy() const { return or_; }  // OR (m²)
   // The per-cell O of the last compute(): maps.occupancy, or its visibility-corrected copy.
   const cv::Mat& occupancy() const { return occ_; }
-  const cv::Mat& regionHeight() const { return hr_; }     // HR (m)
+  const cv::Mat& regionHeight() const { return hr_; }  // HR (m)
   int windowCells(double cell) const { return RegionOps::windowCells(options_.zeta_r, cell); }
   const LikelihoodOptions& options() const { return options_; }
 

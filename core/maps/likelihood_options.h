@@ -16,9 +16,10 @@ struct LikelihoodOptions {
   // (L ≥ 0.55) and the best non-person region 0.1 m² (L ≈ 0.26, below θ_min = 0.4).
   // Calibrate both from labelled runs: `heed-eval calibrate candidates-at-distance crowd`
   // fits μo = 0.38, σo = 0.26 on 6,000 simulated frames, on the visibility-corrected OR the
-  // likelihood uses (crowds hide each other; best F1 0.946 against 0.932 for 0.5 / 0.25). Those values are not the default because on the real
-  // five-people frame they also lift a 0.1 m² fragment 4.8 m away over θ_min (L 0.48): the
-  // simulator's people are cleaner than the real world. Pass them with --mu-o/--sigma-o.
+  // likelihood uses (crowds hide each other; best F1 0.946 against 0.932 for 0.5 / 0.25). Those
+  // values are not the default because on the real five-people frame they also lift a 0.1 m²
+  // fragment 4.8 m away over θ_min (L 0.48): the simulator's people are cleaner than the real
+  // world. Pass them with --mu-o/--sigma-o.
   double mu_o = 0.5;
   double sigma_o = 0.25;
   // Visibility: a camera tilted up at a near person (the PTU keeps the head in view at
@@ -31,8 +32,8 @@ struct LikelihoodOptions {
   // cell beyond ~2 m with the default mount) are unchanged.
   bool visibility_correction = true;
   double min_visible_fraction = 0.3;
-  double mu_h = 1.5;    // m
-  double sigma_h = 0.5; // m
+  double mu_h = 1.5;     // m
+  double sigma_h = 0.5;  // m
   Status validate() const;
 };
 

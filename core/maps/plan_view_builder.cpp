@@ -72,14 +72,16 @@ void PlanViewBuilder::reset(PlanViewMaps& maps, double yaw) const {
   fillMat(maps.height, static_cast<float>(options_.h_min));
 }
 
-Status PlanViewBuilder::build(const cv::Mat& depth, double depth_scale,
-                              const PinholeIntrinsics& k, const Eigen::Isometry3d& camera_to_base,
-                              double yaw, PlanViewMaps& maps) {
+Status PlanViewBuilder::build(const cv::Mat& depth, double depth_scale, const PinholeIntrinsics& k,
+                              const Eigen::Isometry3d& camera_to_base, double yaw,
+                              PlanViewMaps& maps) {
   if (auto s = k.validate(); !s) return s;
   if (depth.empty()) return makeError("plan view: the depth image is empty");
   if (depth.type() != CV_32FC1 && depth.type() != CV_16UC1)
-    return makeError("plan view: the depth image must be CV_32FC1 (m) or CV_16UC1 (depth units), "
-                     "got type " + std::to_string(depth.type()));
+    return makeError(
+        "plan view: the depth image must be CV_32FC1 (m) or CV_16UC1 (depth units), "
+        "got type " +
+        std::to_string(depth.type()));
   if (depth.cols != k.width || depth.rows != k.height)
     return makeError("plan view: the depth image is " + sizeText(depth.cols, depth.rows) +
                      " but the camera intrinsics are for " + sizeText(k.width, k.height));
@@ -118,9 +120,10 @@ Status PlanViewBuilder::build(const cv::Mat& depth, double depth_scale,
   valid_depth_ = valid;
   projected_ = projected;
   if (valid == 0)
-    return makeError("plan view: the depth image has no valid depth (every pixel is 0, NaN, "
-                     "inf or outside [" + std::to_string(z_min) + ", " + std::to_string(z_max) +
-                     "] m)");
+    return makeError(
+        "plan view: the depth image has no valid depth (every pixel is 0, NaN, "
+        "inf or outside [" +
+        std::to_string(z_min) + ", " + std::to_string(z_max) + "] m)");
   return {};
 }
 

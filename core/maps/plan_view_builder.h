@@ -31,8 +31,7 @@ class PlanViewBuilder {
   // The same from 3-D points in the camera optical frame (m); each weighs Z²/(fx·fy).
   Status buildFromPoints(const std::vector<Eigen::Vector3f>& camera_points,
                          const PinholeIntrinsics& intrinsics,
-                         const Eigen::Isometry3d& camera_to_base, double yaw,
-                         PlanViewMaps& maps);
+                         const Eigen::Isometry3d& camera_to_base, double yaw, PlanViewMaps& maps);
 
   // Per pixel of the last build(): linear cell index row·cols + col, or −1 (CV_32SC1).
   const cv::Mat& pixelCells() const { return pixel_cells_; }

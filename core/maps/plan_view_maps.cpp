@@ -42,8 +42,9 @@ Status PlanViewOptions::validate() const {
   if (g.x_max <= g.x_min || g.y_max <= g.y_min)
     return makeError("plan view: the map extent is empty (need x_min < x_max, y_min < y_max)");
   if (static_cast<double>(g.rows()) * g.cols() > 16.0e6)
-    return makeError("plan view: the map has more than 16 million cells; enlarge the cell or "
-                     "shrink the extent");
+    return makeError(
+        "plan view: the map has more than 16 million cells; enlarge the cell or "
+        "shrink the extent");
   if (g.rows() < 1 || g.cols() < 1)
     return makeError("plan view: the map extent is smaller than one cell");
   if (!std::isfinite(h_min) || !std::isfinite(h_max) || h_min >= h_max)

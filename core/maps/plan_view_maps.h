@@ -1,6 +1,6 @@
 #pragma once
-// Plan-view occupancy and height maps (core/README.md §3) and the likelihood map (§4) on a floor grid.
-// The grid lives in a "map frame": base_link rotated about z by the PTU pan, so the camera's
+// Plan-view occupancy and height maps (core/README.md §3) and the likelihood map (§4) on a floor
+// grid. The grid lives in a "map frame": base_link rotated about z by the PTU pan, so the camera's
 // field of view always falls inside it when the PTU pans. Cell (row, col) has its centre at
 // map-frame x = x_min + (row + 0.5)·δ, y = y_max − (col + 0.5)·δ (row = forward, col = right).
 #include <Eigen/Core>
@@ -11,10 +11,10 @@
 namespace heed::core {
 
 struct PlanViewGeometry {
-  double cell = 0.03;                 // δ (m)
-  double x_min = 0.0, x_max = 6.0;    // forward extent (m, map frame)
-  double y_min = -3.0, y_max = 3.0;   // lateral extent (m, map frame)
-  double yaw = 0.0;                   // map frame yaw in base_link (rad) = PTU pan
+  double cell = 0.03;                // δ (m)
+  double x_min = 0.0, x_max = 6.0;   // forward extent (m, map frame)
+  double y_min = -3.0, y_max = 3.0;  // lateral extent (m, map frame)
+  double yaw = 0.0;                  // map frame yaw in base_link (rad) = PTU pan
   int rows() const;
   int cols() const;
   Eigen::Vector2d cellCentre(double row, double col) const;  // base_link (m)
@@ -23,8 +23,8 @@ struct PlanViewGeometry {
 
 struct PlanViewOptions {
   PlanViewGeometry grid;
-  double h_min = 0.5, h_max = 2.3;   // heights kept (m)
-  double z_min = 0.3, z_max = 8.0;   // valid camera depth (m)
+  double h_min = 0.5, h_max = 2.3;  // heights kept (m)
+  double z_min = 0.3, z_max = 8.0;  // valid camera depth (m)
   Status validate() const;
 };
 

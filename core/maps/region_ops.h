@@ -1,6 +1,6 @@
 #pragma once
-// Region operations of core/README.md §4 over a k × k window centred on each cell (k odd), clipped at
-// the map border: OR = windowed sum via an integral image, HR = windowed maximum via the
+// Region operations of core/README.md §4 over a k × k window centred on each cell (k odd), clipped
+// at the map border: OR = windowed sum via an integral image, HR = windowed maximum via the
 // separable van Herk / Gil-Werman running max. Both cost O(cells) whatever k is. The
 // RegionOps object only holds scratch buffers: one per pipeline, not thread-safe.
 #include <vector>

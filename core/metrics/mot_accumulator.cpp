@@ -31,11 +31,22 @@ std::vector<int> hungarian(const std::vector<double>& a, int rows, int cols) {
       for (int j = 1; j <= cols; ++j) {
         if (used[j]) continue;
         const double cur = a[(i0 - 1) * cols + (j - 1)] - u[i0] - v[j];
-        if (cur < minv[j]) { minv[j] = cur; way[j] = j0; }
-        if (minv[j] < delta) { delta = minv[j]; j1 = j; }
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
       }
       for (int j = 0; j <= cols; ++j) {
-        if (used[j]) { u[p[j]] += delta; v[j] -= delta; } else { minv[j] -= delta; }
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
       }
       j0 = j1;
     } while (p[j0] != 0);
@@ -79,13 +90,20 @@ std::vector<int> assignWithForbidden(std::vector<double> cost, int rows, int col
 
 const char* motEventTypeName(MotEventType type) {
   switch (type) {
-    case MotEventType::Match: return "MATCH";
-    case MotEventType::Switch: return "SWITCH";
-    case MotEventType::Miss: return "MISS";
-    case MotEventType::FalsePositive: return "FP";
-    case MotEventType::Transfer: return "TRANSFER";
-    case MotEventType::Ascend: return "ASCEND";
-    case MotEventType::Migrate: return "MIGRATE";
+    case MotEventType::Match:
+      return "MATCH";
+    case MotEventType::Switch:
+      return "SWITCH";
+    case MotEventType::Miss:
+      return "MISS";
+    case MotEventType::FalsePositive:
+      return "FP";
+    case MotEventType::Transfer:
+      return "TRANSFER";
+    case MotEventType::Ascend:
+      return "ASCEND";
+    case MotEventType::Migrate:
+      return "MIGRATE";
   }
   return "?";
 }
@@ -116,8 +134,11 @@ void MotAccumulator::record(long frame, MotEventType type, long oid, long hid, d
       s.last_missed = true;
       break;
     }
-    case MotEventType::FalsePositive: ++hyp_frequency_[hid]; break;
-    default: break;
+    case MotEventType::FalsePositive:
+      ++hyp_frequency_[hid];
+      break;
+    default:
+      break;
   }
 }
 
@@ -144,8 +165,8 @@ Status MotAccumulator::checkFrame(long frame, const std::vector<long>& gt_ids,
                      std::to_string(last_frame_) + ": frames must be given in increasing order");
   if (distances != no * nh)
     return makeError("MOT frame " + std::to_string(frame) + ": the distance matrix has " +
-                     std::to_string(distances) + " entries, expected " +
-                     std::to_string(no) + " objects x " + std::to_string(nh) +
+                     std::to_string(distances) + " entries, expected " + std::to_string(no) +
+                     " objects x " + std::to_string(nh) +
                      " hypotheses = " + std::to_string(no * nh));
   if (Status s = checkFrameIds(frame, gt_ids, "object"); !s) return s;
   return checkFrameIds(frame, hyp_ids, "hypothesis");
@@ -275,9 +296,12 @@ MotMetrics MotAccumulator::computeMetrics() const {
     m.num_objects += s.frequency;
     m.num_fragmentations += s.fragments;
     const double ratio = s.frequency > 0 ? static_cast<double>(s.tracked) / s.frequency : 0.0;
-    if (ratio > 0.8) ++m.mostly_tracked;
-    else if (ratio >= 0.2) ++m.partially_tracked;
-    else ++m.mostly_lost;
+    if (ratio > 0.8)
+      ++m.mostly_tracked;
+    else if (ratio >= 0.2)
+      ++m.partially_tracked;
+    else
+      ++m.mostly_lost;
   }
   for (const auto& [id, f] : hyp_frequency_) m.num_predictions += f;
 
@@ -289,8 +313,14 @@ MotMetrics MotAccumulator::computeMetrics() const {
   if (n > 0) {
     std::map<long, int> oindex, hindex;
     std::vector<double> oc, hc;
-    for (const auto& [id, s] : objects_) { oindex[id] = static_cast<int>(oc.size()); oc.push_back(static_cast<double>(s.frequency)); }
-    for (const auto& [id, f] : hyp_frequency_) { hindex[id] = static_cast<int>(hc.size()); hc.push_back(static_cast<double>(f)); }
+    for (const auto& [id, s] : objects_) {
+      oindex[id] = static_cast<int>(oc.size());
+      oc.push_back(static_cast<double>(s.frequency));
+    }
+    for (const auto& [id, f] : hyp_frequency_) {
+      hindex[id] = static_cast<int>(hc.size());
+      hc.push_back(static_cast<double>(f));
+    }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<double> fp(static_cast<std::size_t>(n) * n, 0.0), fn(fp.size(), 0.0);
     auto at = [n](int r, int c) { return static_cast<std::size_t>(r) * n + c; };

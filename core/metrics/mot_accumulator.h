@@ -36,8 +36,8 @@ const char* motEventTypeName(MotEventType type);
 struct MotEvent {
   long frame = 0;
   MotEventType type = MotEventType::Match;
-  long object_id = -1;      // −1 for a false positive
-  long hypothesis_id = -1;  // −1 for a miss
+  long object_id = -1;                                         // −1 for a false positive
+  long hypothesis_id = -1;                                     // −1 for a miss
   double distance = std::numeric_limits<double>::quiet_NaN();  // NaN for miss / FP
 };
 
@@ -71,8 +71,8 @@ class MotAccumulator {
 
  private:
   struct ObjectStats {
-    long frequency = 0;   // frames present (match, switch or miss)
-    long tracked = 0;     // frames matched
+    long frequency = 0;  // frames present (match, switch or miss)
+    long tracked = 0;    // frames matched
     long fragments = 0;
     bool ever_tracked = false;
     bool last_missed = false;

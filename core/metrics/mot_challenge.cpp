@@ -40,8 +40,10 @@ Result<std::vector<MotChallengeRow>> parseMotChallenge(const std::string& text,
     if (fields.empty()) continue;
     auto where = [&] { return source_name + ":" + std::to_string(line_no) + ": "; };
     if (fields.size() < 6)
-      return makeError(where() + "expected at least 6 fields (frame,id,bb_left,bb_top,"
-                       "bb_width,bb_height), found " + std::to_string(fields.size()));
+      return makeError(where() +
+                       "expected at least 6 fields (frame,id,bb_left,bb_top,"
+                       "bb_width,bb_height), found " +
+                       std::to_string(fields.size()));
     double v[7] = {0, 0, 0, 0, 0, 0, 1};
     const std::size_t n = std::min<std::size_t>(fields.size(), 7);
     for (std::size_t k = 0; k < n; ++k) {
@@ -54,8 +56,7 @@ Result<std::vector<MotChallengeRow>> parseMotChallenge(const std::string& text,
     if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || std::abs(v[0]) > kMaxInteger ||
         std::abs(v[1]) > kMaxInteger)
       return makeError(where() + "frame and id must be integers (|n| ≤ 2^53)");
-    if (v[4] < 0 || v[5] < 0)
-      return makeError(where() + "negative box width or height");
+    if (v[4] < 0 || v[5] < 0) return makeError(where() + "negative box width or height");
     if (v[6] < min_confidence) continue;
     MotChallengeRow r;
     r.frame = static_cast<long>(v[0]);
@@ -83,17 +84,32 @@ Result<MotAccumulator> evaluateMotChallenge(const std::vector<MotChallengeRow>& 
                      std::to_string(max_iou_distance));
   std::map<long, std::vector<const MotChallengeRow*>> gt, hyp;
   std::set<long> frames;
-  for (const auto& r : ground_truth) { gt[r.frame].push_back(&r); frames.insert(r.frame); }
-  for (const auto& r : hypotheses) { hyp[r.frame].push_back(&r); frames.insert(r.frame); }
+  for (const auto& r : ground_truth) {
+    gt[r.frame].push_back(&r);
+    frames.insert(r.frame);
+  }
+  for (const auto& r : hypotheses) {
+    hyp[r.frame].push_back(&r);
+    frames.insert(r.frame);
+  }
   MotAccumulator acc;
   std::vector<long> oids, hids;
   std::vector<MotBox> oboxes, hboxes;
   for (long frame : frames) {
-    oids.clear(); hids.clear(); oboxes.clear(); hboxes.clear();
+    oids.clear();
+    hids.clear();
+    oboxes.clear();
+    hboxes.clear();
     if (auto it = gt.find(frame); it != gt.end())
-      for (const auto* r : it->second) { oids.push_back(r->id); oboxes.push_back(r->box); }
+      for (const auto* r : it->second) {
+        oids.push_back(r->id);
+        oboxes.push_back(r->box);
+      }
     if (auto it = hyp.find(frame); it != hyp.end())
-      for (const auto* r : it->second) { hids.push_back(r->id); hboxes.push_back(r->box); }
+      for (const auto* r : it->second) {
+        hids.push_back(r->id);
+        hboxes.push_back(r->box);
+      }
     Status s = acc.update(frame, oids, hids, iouDistanceMatrix(oboxes, hboxes, max_iou_distance));
     if (!s) return s.error();
   }

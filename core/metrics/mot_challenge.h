@@ -16,7 +16,7 @@ namespace heed::core {
 struct MotChallengeRow {
   long frame = 0;
   long id = 0;
-  MotBox box;            // bb_left − 1, bb_top − 1 (MATLAB → 0-based, as py-motmetrics)
+  MotBox box;  // bb_left − 1, bb_top − 1 (MATLAB → 0-based, as py-motmetrics)
   double confidence = 0;
 };
 

@@ -18,8 +18,7 @@ double iouDistance(const MotBox& a, const MotBox& b) {
 }
 
 std::vector<double> iouDistanceMatrix(const std::vector<MotBox>& objects,
-                                      const std::vector<MotBox>& hypotheses,
-                                      double max_distance) {
+                                      const std::vector<MotBox>& hypotheses, double max_distance) {
   std::vector<double> d(objects.size() * hypotheses.size());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < objects.size(); ++i)

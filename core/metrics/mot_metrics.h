@@ -9,23 +9,23 @@ namespace heed::core {
 
 struct MotMetrics {
   long num_frames = 0;
-  long num_objects = 0;        // ground-truth object appearances (sum over frames)
-  long num_predictions = 0;    // hypothesis appearances
+  long num_objects = 0;      // ground-truth object appearances (sum over frames)
+  long num_predictions = 0;  // hypothesis appearances
   long num_unique_objects = 0;
   long num_unique_predictions = 0;
-  long num_matches = 0;        // pairs that kept (or first got) their identity
-  long num_switches = 0;       // IDSW: object matched to another hypothesis than last time
-  long num_detections = 0;     // num_matches + num_switches
+  long num_matches = 0;     // pairs that kept (or first got) their identity
+  long num_switches = 0;    // IDSW: object matched to another hypothesis than last time
+  long num_detections = 0;  // num_matches + num_switches
   long num_false_positives = 0;
-  long num_misses = 0;         // false negatives
-  long num_fragmentations = 0; // tracked → missed transitions inside each object's span
-  long num_transfer = 0;       // hypothesis matched to another object than last time
-  long num_ascend = 0;         // switch to a hypothesis never matched before
-  long num_migrate = 0;        // transfer of an object never matched before
-  long mostly_tracked = 0;     // objects tracked in > 80% of their frames
-  long partially_tracked = 0;  // 20% … 80%
-  long mostly_lost = 0;        // < 20%
-  double distance_sum = 0;     // sum of the distances of all detections (for pooling MOTP)
+  long num_misses = 0;          // false negatives
+  long num_fragmentations = 0;  // tracked → missed transitions inside each object's span
+  long num_transfer = 0;        // hypothesis matched to another object than last time
+  long num_ascend = 0;          // switch to a hypothesis never matched before
+  long num_migrate = 0;         // transfer of an object never matched before
+  long mostly_tracked = 0;      // objects tracked in > 80% of their frames
+  long partially_tracked = 0;   // 20% … 80%
+  long mostly_lost = 0;         // < 20%
+  double distance_sum = 0;      // sum of the distances of all detections (for pooling MOTP)
 
   double mota = 0;       // 1 − (misses + switches + false positives) / objects
   double motp = 0;       // mean distance of the detections (1 − IoU for boxes): lower is better

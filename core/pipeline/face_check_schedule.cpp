@@ -13,11 +13,13 @@ bool seconds(double v) { return std::isfinite(v) && v >= 0; }
 
 Status FaceCheckScheduleOptions::validate() const {
   if (!seconds(recheck_interval))
-    return makeError("face_schedule.recheck_interval: must be a finite number of seconds >= 0 (0 = off)");
+    return makeError(
+        "face_schedule.recheck_interval: must be a finite number of seconds >= 0 (0 = off)");
   if (!seconds(tentative_interval))
     return makeError("face_schedule.tentative_interval: must be a finite number of seconds >= 0");
   if (!seconds(tentative_max_interval))
-    return makeError("face_schedule.tentative_max_interval: must be a finite number of seconds >= 0");
+    return makeError(
+        "face_schedule.tentative_max_interval: must be a finite number of seconds >= 0");
   if (!(std::isfinite(max_per_second) && max_per_second >= 0))
     return makeError("face_schedule.max_per_second: must be a finite rate >= 0 (0 = no limit)");
   if (max_per_frame < 0)
@@ -109,13 +111,15 @@ FaceCheckSchedule::Decision FaceCheckSchedule::next(std::size_t i) {
 void FaceCheckSchedule::record(double stamp, const std::vector<Track>& tracks) {
   // Forget tracks that are gone (keeps the list as long as the track list).
   std::erase_if(history_, [&](const History& h) {
-    return std::none_of(tracks.begin(), tracks.end(), [&](const Track& t) { return t.id == h.track_id; });
+    return std::none_of(tracks.begin(), tracks.end(),
+                        [&](const Track& t) { return t.id == h.track_id; });
   });
   for (const Track& t : tracks) {
-    if (!t.matched || t.candidate_index < 0 || t.candidate_index >= static_cast<int>(checked_.size()) ||
-        !checked_[t.candidate_index])
+    if (!t.matched || t.candidate_index < 0 ||
+        t.candidate_index >= static_cast<int>(checked_.size()) || !checked_[t.candidate_index])
       continue;
-    auto it = std::find_if(history_.begin(), history_.end(), [&](const History& h) { return h.track_id == t.id; });
+    auto it = std::find_if(history_.begin(), history_.end(),
+                           [&](const History& h) { return h.track_id == t.id; });
     if (it == history_.end()) it = history_.insert(history_.end(), {t.id, stamp, 0});
     it->stamp = stamp;
     it->misses = t.face_this_frame ? 0 : it->misses + 1;

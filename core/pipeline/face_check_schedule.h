@@ -1,7 +1,7 @@
 #pragma once
 // FaceCheckSchedule: which person candidates the face cascade runs on in a frame — a rate
-// policy, not a perception stage. A confirmed person needs no face to stay tracked (core/README.md §5),
-// so their face is looked for again only every recheck_interval; a tentative track (no face
+// policy, not a perception stage. A confirmed person needs no face to stay tracked (core/README.md
+// §5), so their face is looked for again only every recheck_interval; a tentative track (no face
 // yet) at most every tentative_interval, doubling after each check that finds none, up to
 // tentative_max_interval; at most max_per_frame runs per frame (longest wait first) and
 // max_per_second on average (a token bucket holding one run). recheck_interval = 0 turns all
@@ -12,8 +12,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/common/result.h"
 #include "core/candidates/person_candidate.h"
+#include "core/common/result.h"
 #include "core/tracking/track.h"
 
 namespace heed::core {
@@ -40,7 +40,8 @@ class FaceCheckSchedule {
   // Before verification: which candidates are due (a candidate belongs to a track when it
   // lies within recheck_radius of the track's predicted position), longest wait first;
   // refills the token bucket up to `stamp`.
-  void plan(double stamp, const std::vector<PersonCandidate>& candidates, const std::vector<Track>& tracks);
+  void plan(double stamp, const std::vector<PersonCandidate>& candidates,
+            const std::vector<Track>& tracks);
   // Candidate indices, longest wait since their person's last check first.
   const std::vector<std::size_t>& order() const { return order_; }
   enum class Decision { Check, Skip, Stop };
@@ -63,7 +64,7 @@ class FaceCheckSchedule {
   std::vector<unsigned char> skip_, checked_;  // per candidate, this frame
   std::vector<double> wait_;                   // per candidate: s since its person's last check
   std::vector<std::size_t> order_;
-  int checks_ = 0;                             // this frame
+  int checks_ = 0;  // this frame
   double tokens_ = 1.0, token_stamp_ = 0;
   bool tokens_started_ = false;
 };

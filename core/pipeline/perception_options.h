@@ -4,14 +4,14 @@
 #include <string>
 
 #include "core/attention/face_attention.h"
+#include "core/candidates/background_options.h"
+#include "core/candidates/candidate_options.h"
 #include "core/common/result.h"
 #include "core/faces/face_verifier.h"
 #include "core/geometry/frames.h"
 #include "core/interest/interest_estimator.h"
-#include "core/pipeline/face_check_schedule.h"
-#include "core/candidates/background_options.h"
-#include "core/candidates/candidate_options.h"
 #include "core/maps/plan_view_maps.h"
+#include "core/pipeline/face_check_schedule.h"
 #include "core/stereo/stereo_options.h"
 #include "core/tracking/multi_person_tracker.h"
 
@@ -31,14 +31,15 @@ struct PerceptionOptions {
   CandidateSource detector = CandidateSource::Likelihood;
   BackgroundOptions background;  // used when detector is Background
   FaceVerifierOptions faces;
-  bool verify_faces = true;      // false: no cascade is loaded, no candidate gets a face
-  bool copy_face_crops = true;   // PerceptionResult::faces carries copies of the face pixels
+  bool verify_faces = true;     // false: no cascade is loaded, no candidate gets a face
+  bool copy_face_crops = true;  // PerceptionResult::faces carries copies of the face pixels
   // When the cascade runs on which candidate (FaceCheckSchedule: re-check intervals of
   // confirmed and tentative tracks, per-frame and per-second budgets; recheck_interval 0 =
   // every head-sized candidate every frame). The pipeline's schedule starts with these.
   FaceCheckScheduleOptions face_schedule;
   TrackerOptions tracker;
-  bool estimate_attention = true;  // FaceAttention (core/README.md §8) of every track with a face seen
+  bool estimate_attention =
+      true;  // FaceAttention (core/README.md §8) of every track with a face seen
   FaceAttentionOptions attention;
   bool estimate_interest = true;  // fuzzy interest (core/README.md §9) of every confirmed track
   // FLL rule base of the interest; required when estimate_interest (the tools pass their

@@ -173,8 +173,10 @@ Status PerceptionPipeline::checkFrame(const SensorFrame& f) const {
                        " stereo image is empty");
     for (const cv::Mat* m : {&f.left, &f.right})
       if (m->type() != CV_8UC1 && m->type() != CV_8UC3)
-        return makeError("frame: stereo images must be 8-bit grey or BGR (CV_8UC1/CV_8UC3), got "
-                         "type " + std::to_string(m->type()));
+        return makeError(
+            "frame: stereo images must be 8-bit grey or BGR (CV_8UC1/CV_8UC3), got "
+            "type " +
+            std::to_string(m->type()));
     if (f.left.size() != f.right.size())
       return makeError("frame: the left (" + sizeText(f.left) + ") and right (" +
                        sizeText(f.right) + ") stereo images differ in size");
@@ -194,16 +196,17 @@ Status PerceptionPipeline::checkFrame(const SensorFrame& f) const {
     return makeError("frame: the colour image must be 8-bit BGR (CV_8UC3) or grey, got type " +
                      std::to_string(f.color.type()));
   if (f.depth.type() != CV_16UC1 && f.depth.type() != CV_32FC1)
-    return makeError("frame: the depth image must be CV_16UC1 (× depth_scale m) or CV_32FC1 (m), "
-                     "got type " + std::to_string(f.depth.type()));
+    return makeError(
+        "frame: the depth image must be CV_16UC1 (× depth_scale m) or CV_32FC1 (m), "
+        "got type " +
+        std::to_string(f.depth.type()));
   if (f.color.size() != f.depth.size())
     return makeError("frame: the colour (" + sizeText(f.color) + ") and depth (" +
                      sizeText(f.depth) + ") images differ in size");
   const auto& k = f.rgbd.intrinsics;
   if (f.depth.cols != k.width || f.depth.rows != k.height)
-    return makeError("frame: the images are " + sizeText(f.depth) +
-                     " but the intrinsics are for " + std::to_string(k.width) + "x" +
-                     std::to_string(k.height));
+    return makeError("frame: the images are " + sizeText(f.depth) + " but the intrinsics are for " +
+                     std::to_string(k.width) + "x" + std::to_string(k.height));
   return {};
 }
 
@@ -282,8 +285,10 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
   stage.lap(tm.attention, cpu.attention);
 
   // Interest of the confirmed tracks (written onto the tracks), the reports refilled in place.
-  if (interest_) interest_->evaluateFrame(tracker_.mutableTracks(), out.interest, &spare_reports_);
-  else out.interest.clear();
+  if (interest_)
+    interest_->evaluateFrame(tracker_.mutableTracks(), out.interest, &spare_reports_);
+  else
+    out.interest.clear();
   stage.lap(tm.interest, cpu.interest);
 
   assignReusing(tracker_.tracks(), out.tracks, spare_tracks_);
@@ -307,8 +312,12 @@ void PerceptionPipeline::findCandidates(const SensorFrame& f, const cv::Mat& dep
   const PinholeIntrinsics& k = f.intrinsics();
   if (background_) {
     const auto& pv = options_.plan_view;
-    const BackgroundFrame bf{DepthImage{depth, depth_scale, pv.z_min, pv.z_max}, k, cam,
-                             f.odom_pose, builder_.pixelCells(), builder_.pixelHeights()};
+    const BackgroundFrame bf{DepthImage{depth, depth_scale, pv.z_min, pv.z_max},
+                             k,
+                             cam,
+                             f.odom_pose,
+                             builder_.pixelCells(),
+                             builder_.pixelHeights()};
     out.background_registering = background_->registering();
     background_->detect(bf, out.maps, camera_xy, out.candidates);
     out.background_frames = background_->registeredFrames();
@@ -319,16 +328,17 @@ void PerceptionPipeline::findCandidates(const SensorFrame& f, const cv::Mat& dep
     out.background_frames = -1;
     out.background_registering = false;
     detector_.detect(out.maps, camera_xy, out.candidates);
-    detector_.describe(bgr, depth, depth_scale, builder_.pixelCells(), builder_.pixelHeights(),
-                       k, cam, out.candidates);
+    detector_.describe(bgr, depth, depth_scale, builder_.pixelCells(), builder_.pixelHeights(), k,
+                       cam, out.candidates);
   }
   for (auto& c : out.candidates) c.odom = baseToOdom2D(f.odom_pose, c.base);
 }
 
 Status PerceptionPipeline::reregisterBackground() {
   if (!background_)
-    return makeError("the background cannot be registered: this pipeline finds candidates by "
-                     "likelihood (set the detector to background)");
+    return makeError(
+        "the background cannot be registered: this pipeline finds candidates by "
+        "likelihood (set the detector to background)");
   background_->reregister();
   return {};
 }
@@ -338,9 +348,12 @@ const char* candidateSourceName(CandidateSource s) {
 }
 
 bool parseCandidateSource(const std::string& text, CandidateSource& out) {
-  if (text == "likelihood") out = CandidateSource::Likelihood;
-  else if (text == "background") out = CandidateSource::Background;
-  else return false;
+  if (text == "likelihood")
+    out = CandidateSource::Likelihood;
+  else if (text == "background")
+    out = CandidateSource::Background;
+  else
+    return false;
   return true;
 }
 

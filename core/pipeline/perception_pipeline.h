@@ -12,12 +12,12 @@
 #include <opencv2/core.hpp>
 
 #include "core/attention/face_attention.h"
+#include "core/candidates/background_candidate_detector.h"
+#include "core/candidates/candidate_detector.h"
 #include "core/common/result.h"
 #include "core/common/sensor_frame.h"
 #include "core/faces/face_verifier.h"
 #include "core/interest/interest_estimator.h"
-#include "core/candidates/background_candidate_detector.h"
-#include "core/candidates/candidate_detector.h"
 #include "core/maps/plan_view_builder.h"
 #include "core/pipeline/perception_options.h"
 #include "core/pipeline/perception_result.h"
@@ -39,11 +39,11 @@ class PerceptionPipeline {
   // One frame. Returns a fresh result (its maps are not shared with the pipeline).
   Result<PerceptionResult> process(const SensorFrame& frame);
   // One frame into `out`, reusing its buffers: after warm-up heed's code allocates nothing
-  // per frame (core/README.md §12; the remaining allocations are inside OpenCV's StereoSGBM::compute
-  // and CascadeClassifier::detectMultiScale, marked with ExternalCallScope), except when more
-  // candidates, faces or confirmed people appear than were seen before. out.maps are
-  // rewritten in place at the next call: clone them to keep them. Timings: wall and thread
-  // CPU time per stage.
+  // per frame (core/README.md §12; the remaining allocations are inside OpenCV's
+  // StereoSGBM::compute and CascadeClassifier::detectMultiScale, marked with ExternalCallScope),
+  // except when more candidates, faces or confirmed people appear than were seen before. out.maps
+  // are rewritten in place at the next call: clone them to keep them. Timings: wall and thread CPU
+  // time per stage.
   Status process(const SensorFrame& frame, PerceptionResult& out);
 
   // Checks a frame without processing it (what process() would refuse, and why).
@@ -95,9 +95,9 @@ class PerceptionPipeline {
                      PerceptionResult& out);
   long frame_count_ = 0;
   cv::Mat stereo_depth_, last_depth_, grey_;
-  std::vector<cv::Mat> crop_store_;                  // memory of the face crops, per slot
-  std::vector<InterestReport> spare_reports_;        // reports kept while fewer people are confirmed
-  std::vector<Track> spare_tracks_;                  // result tracks kept while fewer are tracked
+  std::vector<cv::Mat> crop_store_;            // memory of the face crops, per slot
+  std::vector<InterestReport> spare_reports_;  // reports kept while fewer people are confirmed
+  std::vector<Track> spare_tracks_;            // result tracks kept while fewer are tracked
 };
 
 }  // namespace heed::core

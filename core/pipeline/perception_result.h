@@ -4,17 +4,17 @@
 #include <string>
 #include <vector>
 
-#include "core/interest/interest_report.h"
 #include "core/candidates/person_candidate.h"
+#include "core/interest/interest_report.h"
 #include "core/maps/plan_view_maps.h"
 #include "core/tracking/track.h"
 
 namespace heed::core {
 
 struct FaceCrop {
-  int track_id = -1;      // -1 if the face belongs to a candidate not yet tracked
+  int track_id = -1;  // -1 if the face belongs to a candidate not yet tracked
   int candidate_index = -1;
-  cv::Rect rect;          // in the image (px)
+  cv::Rect rect;  // in the image (px)
   // The crop: a copy of the pixels (not shared with the input image). The pipeline writes the
   // next frame's crop into the same memory only if no copy of this cv::Mat is held anywhere
   // else (it checks the reference count), so keeping or handing on a crop is safe. It may be
@@ -29,10 +29,10 @@ struct StageCpuTimings {
          interest = 0, total = 0;
 };
 
-struct StageTimings {     // ms, wall time (steady clock)
+struct StageTimings {  // ms, wall time (steady clock)
   double stereo = 0, projection = 0, candidates = 0, faces = 0, tracking = 0, attention = 0,
          total = 0;
-  double interest = 0;  // fuzzy interest of the confirmed tracks
+  double interest = 0;    // fuzzy interest of the confirmed tracks
   StageCpuTimings cpu{};  // the same stages in thread CPU time
 };
 

@@ -14,10 +14,14 @@ namespace heed::core {
 namespace {
 int cvMode(SgbmMode m) {
   switch (m) {
-    case SgbmMode::Hh: return cv::StereoSGBM::MODE_HH;
-    case SgbmMode::Sgbm3Way: return cv::StereoSGBM::MODE_SGBM_3WAY;
-    case SgbmMode::Hh4: return cv::StereoSGBM::MODE_HH4;
-    case SgbmMode::Sgbm: break;
+    case SgbmMode::Hh:
+      return cv::StereoSGBM::MODE_HH;
+    case SgbmMode::Sgbm3Way:
+      return cv::StereoSGBM::MODE_SGBM_3WAY;
+    case SgbmMode::Hh4:
+      return cv::StereoSGBM::MODE_HH4;
+    case SgbmMode::Sgbm:
+      break;
   }
   return cv::StereoSGBM::MODE_SGBM;
 }
@@ -55,9 +59,9 @@ Status StereoMatcher::computeDisparity(const cv::Mat& left, const cv::Mat& right
   if (auto s = checkImage(left, "left"); !s) return s;
   if (auto s = checkImage(right, "right"); !s) return s;
   if (left.size() != right.size())
-    return makeError("stereo: left and right images differ in size (" +
-                     std::to_string(left.cols) + "x" + std::to_string(left.rows) + " vs " +
-                     std::to_string(right.cols) + "x" + std::to_string(right.rows) + ")");
+    return makeError("stereo: left and right images differ in size (" + std::to_string(left.cols) +
+                     "x" + std::to_string(left.rows) + " vs " + std::to_string(right.cols) + "x" +
+                     std::to_string(right.rows) + ")");
   if (left.type() != right.type())
     return makeError("stereo: left and right images differ in type (one grey, one colour)");
   if (left.cols <= options_.num_disparities + options_.min_disparity)

@@ -1,7 +1,7 @@
 #pragma once
-// StereoMatcher (core/README.md §2): disparity by cv::StereoSGBM on a rectified pair, and conversion of
-// the disparity to camera depth Z = fx·B/(d + doffs). Buffers are reused between frames, so
-// after the first frame of a given size it does not allocate. Not thread-safe: one per
+// StereoMatcher (core/README.md §2): disparity by cv::StereoSGBM on a rectified pair, and
+// conversion of the disparity to camera depth Z = fx·B/(d + doffs). Buffers are reused between
+// frames, so after the first frame of a given size it does not allocate. Not thread-safe: one per
 // pipeline.
 #include <vector>
 

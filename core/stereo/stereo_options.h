@@ -8,21 +8,21 @@ enum class SgbmMode { Sgbm, Hh, Sgbm3Way, Hh4 };
 
 struct StereoOptions {
   int min_disparity = 0;
-  int num_disparities = 64;    // > 0, multiple of 16
-  int block_size = 5;          // odd, 1..31
-  int p1 = 0;                  // 0 = 8·channels·block_size²
-  int p2 = 0;                  // 0 = 32·channels·block_size²
-  int disp12_max_diff = 1;     // < 0 disables the left-right check
+  int num_disparities = 64;  // > 0, multiple of 16
+  int block_size = 5;        // odd, 1..31
+  int p1 = 0;                // 0 = 8·channels·block_size²
+  int p2 = 0;                // 0 = 32·channels·block_size²
+  int disp12_max_diff = 1;   // < 0 disables the left-right check
   int pre_filter_cap = 63;
-  int uniqueness_ratio = 10;   // percent
+  int uniqueness_ratio = 10;  // percent
   int speckle_window_size = 100;
-  int speckle_range = 2;       // in disparity units (×16 internally by OpenCV)
+  int speckle_range = 2;  // in disparity units (×16 internally by OpenCV)
   // 5-path SGBM. Sgbm3Way is ~15 % faster on one core at 640×480 with the same Middlebury
   // bad-2px (tests/core/tst_stereo.cpp), but its horizontal streaks at depth edges widen
   // heads by up to 0.15 m, so a third of the head-size checks at 1.5 m fail with it
   // (robot.tst_pipeline_face_schedule: face in 29 of 45 frames against 45 of 45).
   SgbmMode mode = SgbmMode::Sgbm;
-  bool grey = true;            // match on grey images (faster); false = on colour
+  bool grey = true;  // match on grey images (faster); false = on colour
   Status validate() const;
 };
 

@@ -76,7 +76,8 @@ void HungarianSolver::augment(int i, int n) {
   } while (j0 != 0);
 }
 
-double HungarianSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col) {
+double HungarianSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& cost,
+                              std::vector<int>& row_to_col) {
   const int rows = int(cost.rows()), cols = int(cost.cols());
   row_to_col.assign(size_t(std::max(0, rows)), -1);
   if (rows == 0 || cols == 0) return 0;
@@ -103,7 +104,8 @@ double HungarianSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& cost, std
   return total;
 }
 
-double solveAssignment(const Eigen::Ref<const Eigen::MatrixXd>& cost, std::vector<int>& row_to_col) {
+double solveAssignment(const Eigen::Ref<const Eigen::MatrixXd>& cost,
+                       std::vector<int>& row_to_col) {
   HungarianSolver s;
   return s.solve(cost, row_to_col);
 }

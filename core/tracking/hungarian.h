@@ -1,10 +1,10 @@
 #pragma once
 // Optimal assignment (Hungarian / Kuhn–Munkres with potentials, O(n²·m) ≤ O(N³)) for the
-// joint track–candidate association of core/README.md §7. Rectangular matrices are fine; a cost that
-// is +inf or NaN marks a forbidden pair (outside the gate), never returned.
-// Semantics: among the assignments that use only allowed pairs, pick one with the largest
-// number of pairs and, among those, the smallest total cost.
-// A HungarianSolver keeps its workspace (no allocation once sized); one per thread.
+// joint track–candidate association of core/README.md §7. Rectangular matrices are fine; a cost
+// that is +inf or NaN marks a forbidden pair (outside the gate), never returned. Semantics: among
+// the assignments that use only allowed pairs, pick one with the largest number of pairs and, among
+// those, the smallest total cost. A HungarianSolver keeps its workspace (no allocation once sized);
+// one per thread.
 #include <vector>
 
 #include <Eigen/Core>

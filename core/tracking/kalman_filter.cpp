@@ -23,8 +23,7 @@ Eigen::Matrix2d KalmanFilter::innovation(const Eigen::Matrix4d& P) const {
   return S;
 }
 
-void KalmanFilter::update(Eigen::Vector4d& x, Eigen::Matrix4d& P,
-                          const Eigen::Vector2d& z) const {
+void KalmanFilter::update(Eigen::Vector4d& x, Eigen::Matrix4d& P, const Eigen::Vector2d& z) const {
   const Eigen::Matrix2d S = innovation(P);
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
   const Eigen::Vector2d y = z - x.head<2>();

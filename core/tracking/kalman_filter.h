@@ -20,8 +20,7 @@ struct KalmanFilter {
   Eigen::Matrix2d innovation(const Eigen::Matrix4d& P) const;
   // Initial state and covariance of a new track: position from z with variance r², velocity
   // 0 with standard deviation sigma_v (m/s).
-  void init(Eigen::Vector4d& x, Eigen::Matrix4d& P, const Eigen::Vector2d& z,
-            double sigma_v) const;
+  void init(Eigen::Vector4d& x, Eigen::Matrix4d& P, const Eigen::Vector2d& z, double sigma_v) const;
 };
 
 }  // namespace heed::core

@@ -18,35 +18,49 @@ bool finiteVec(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::i
 Status TrackerOptions::validate() const {
   auto bad = [](const std::string& what) { return Status(makeError("TrackerOptions: " + what)); };
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!positive(q2)) return bad("q2 (process noise variance per second) must be > 0, got " + std::to_string(q2));
-  if (!positive(r2)) return bad("r2 (measurement variance, m^2) must be > 0, got " + std::to_string(r2));
-  if (!positive(sigma_c)) return bad("sigma_c (colour term sigma) must be > 0, got " + std::to_string(sigma_c));
-  if (!positive(gate)) return bad("gate (theta_v, on the likelihood density S) must be > 0, got " + std::to_string(gate));
-  if (!positive(drop_after)) return bad("drop_after (s) must be > 0, got " + std::to_string(drop_after));
-  if (!positive(max_sigma)) return bad("max_sigma (m) must be > 0, got " + std::to_string(max_sigma));
+  if (!positive(q2))
+    return bad("q2 (process noise variance per second) must be > 0, got " + std::to_string(q2));
+  if (!positive(r2))
+    return bad("r2 (measurement variance, m^2) must be > 0, got " + std::to_string(r2));
+  if (!positive(sigma_c))
+    return bad("sigma_c (colour term sigma) must be > 0, got " + std::to_string(sigma_c));
+  if (!positive(gate))
+    return bad("gate (theta_v, on the likelihood density S) must be > 0, got " +
+               std::to_string(gate));
+  if (!positive(drop_after))
+    return bad("drop_after (s) must be > 0, got " + std::to_string(drop_after));
+  if (!positive(max_sigma))
+    return bad("max_sigma (m) must be > 0, got " + std::to_string(max_sigma));
   if (!std::isfinite(color_update) || color_update < 0 || color_update > 1)
     return bad("color_update (lambda_c) must be in [0, 1], got " + std::to_string(color_update));
   if (!positive(initial_velocity_sigma))
-    return bad("initial_velocity_sigma (m/s) must be > 0, got " + std::to_string(initial_velocity_sigma));
+    return bad("initial_velocity_sigma (m/s) must be > 0, got " +
+               std::to_string(initial_velocity_sigma));
   auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0; };
   if (!nonNegative(reassociate_noise))
-    return bad("reassociate_noise (m, 0 = no second association pass) must be >= 0, got " + std::to_string(reassociate_noise));
-  if (!nonNegative(max_speed)) return bad("max_speed (m/s) must be >= 0, got " + std::to_string(max_speed));
-  if (!std::isfinite(reassociate_max_color) || reassociate_max_color < 0 || reassociate_max_color > 1)
+    return bad("reassociate_noise (m, 0 = no second association pass) must be >= 0, got " +
+               std::to_string(reassociate_noise));
+  if (!nonNegative(max_speed))
+    return bad("max_speed (m/s) must be >= 0, got " + std::to_string(max_speed));
+  if (!std::isfinite(reassociate_max_color) || reassociate_max_color < 0 ||
+      reassociate_max_color > 1)
     return bad("reassociate_max_color (Bhattacharyya distance) must be in [0, 1], got " +
                std::to_string(reassociate_max_color));
   if (!nonNegative(birth_exclusion))
     return bad("birth_exclusion (m, 0 = off) must be >= 0, got " + std::to_string(birth_exclusion));
   if (!nonNegative(reid_window))
-    return bad("reid_window (s, 0 = no re-identification) must be >= 0, got " + std::to_string(reid_window));
+    return bad("reid_window (s, 0 = no re-identification) must be >= 0, got " +
+               std::to_string(reid_window));
   if (!std::isfinite(reid_max_color) || reid_max_color < 0 || reid_max_color > 1)
-    return bad("reid_max_color (Bhattacharyya distance) must be in [0, 1], got " + std::to_string(reid_max_color));
+    return bad("reid_max_color (Bhattacharyya distance) must be in [0, 1], got " +
+               std::to_string(reid_max_color));
   // The gate must be reachable: no track does better than a perfect match with p = r
   // (P → 0), whose S is the normaliser, so θv has to stay below it.
   const double best = 1.0 / (kTwoPi32 * r2 * sigma_c);
   if (gate >= best)
-    return bad("gate " + std::to_string(gate) + " can never be passed: the largest likelihood with r2 = " +
-               std::to_string(r2) + " and sigma_c = " + std::to_string(sigma_c) + " is " + std::to_string(best));
+    return bad("gate " + std::to_string(gate) +
+               " can never be passed: the largest likelihood with r2 = " + std::to_string(r2) +
+               " and sigma_c = " + std::to_string(sigma_c) + " is " + std::to_string(best));
   return {};
 }
 
@@ -117,7 +131,8 @@ bool MultiPersonTracker::reassociable(const Track& track, const PersonCandidate&
   if (!finiteVec(c.odom) || !track.x.allFinite()) return false;
   // Near the prediction, or near where it was last seen: a lost track's constant-velocity
   // prediction runs on while the person may have stopped or turned.
-  const double d = std::min((c.odom - track.x.head<2>()).norm(), (c.odom - track.last_position).norm());
+  const double d =
+      std::min((c.odom - track.x.head<2>()).norm(), (c.odom - track.last_position).norm());
   if (d > reach(now - track.last_seen)) return false;
   const double b = colorDistance(c.color, track.color);
   if (b > options_.reassociate_max_color) return false;
@@ -201,7 +216,8 @@ void MultiPersonTracker::reidentify(const std::vector<PersonCandidate>& candidat
   if (!any) return;
   solver_.solve(cost2, row_to_col2_);
   for (size_t i = 0; i < memory_.size(); ++i)
-    if (row_to_col2_[i] >= 0) birth_id_[cols_[size_t(row_to_col2_[i])]] = int(i) + 1;  // 1-based slot
+    if (row_to_col2_[i] >= 0)
+      birth_id_[cols_[size_t(row_to_col2_[i])]] = int(i) + 1;  // 1-based slot
 }
 
 void MultiPersonTracker::update(double stamp, const std::vector<PersonCandidate>& candidates,
@@ -357,7 +373,8 @@ void MultiPersonTracker::startTracks(const std::vector<PersonCandidate>& candida
   const size_t nc = candidates.size();
   birth_id_.assign(nc, -1);
   for (size_t c = 0; c < nc; ++c)
-    if (!cand_used_[c] && finiteVec(candidates[c].odom) && !isDuplicate(candidates[c])) birth_id_[c] = 0;
+    if (!cand_used_[c] && finiteVec(candidates[c].odom) && !isDuplicate(candidates[c]))
+      birth_id_[c] = 0;
   if (options_.reid_window > 0) reidentify(candidates, now);
   forget_.assign(memory_.size(), 0);
   for (size_t c = 0; c < nc; ++c) {
@@ -365,8 +382,8 @@ void MultiPersonTracker::startTracks(const std::vector<PersonCandidate>& candida
     const PersonCandidate& cand = candidates[c];
     Track tr = birth(cand, c, now);
     if (isPerson(tr))
-      events.push_back({TrackEventType::PersonDetected, tr.id, now, cand.odom, cand.odom,
-                        tr.sigma(), true});
+      events.push_back(
+          {TrackEventType::PersonDetected, tr.id, now, cand.odom, cand.odom, tr.sigma(), true});
     tracks_.push_back(std::move(tr));
     predicted_.push_back(cand.odom);
   }

@@ -26,8 +26,8 @@
 
 #include <Eigen/Core>
 
-#include "core/common/result.h"
 #include "core/candidates/person_candidate.h"
+#include "core/common/result.h"
 #include "core/tracking/hungarian.h"
 #include "core/tracking/kalman_filter.h"
 #include "core/tracking/track.h"
@@ -35,13 +35,13 @@
 namespace heed::core {
 
 struct TrackerOptions {
-  double q2 = 0.01;         // process noise variance per second (Q = q²·dt·I)
-  double r2 = 0.01;         // measurement variance (R = r²·I), m²
-  double sigma_c = 0.3;     // σc of the colour term
-  double gate = 0.5;        // θv: a pair is valid only if S > θv
-  double drop_after = 2.0;  // s unseen before a track is dropped
-  double max_sigma = 1.0;   // m; a track whose position σ exceeds it is dropped
-  bool require_face = true; // false: every track is confirmed at once (no face check)
+  double q2 = 0.01;          // process noise variance per second (Q = q²·dt·I)
+  double r2 = 0.01;          // measurement variance (R = r²·I), m²
+  double sigma_c = 0.3;      // σc of the colour term
+  double gate = 0.5;         // θv: a pair is valid only if S > θv
+  double drop_after = 2.0;   // s unseen before a track is dropped
+  double max_sigma = 1.0;    // m; a track whose position σ exceeds it is dropped
+  bool require_face = true;  // false: every track is confirmed at once (no face check)
   // λc. core/README.md §7 / the paper say 0.1; with 0.05 one frame whose blob holds a neighbour's
   // pixels moves the model half as much (the crowd figures that chose it: README, Identity
   // keeping).
@@ -78,8 +78,8 @@ struct TrackerOptions {
   //    decides; 0.4 as in the second pass (the colour of a candidate 4–5 m away is noisy; a
   //    tighter threshold loses people it should find again). Two people in the same clothes
   //    can swap ids this way; nothing but colour tells them apart after a long absence.
-  double reid_window = 30.0;     // s
-  double reid_max_color = 0.4;   // Bhattacharyya distance ∈ [0, 1]
+  double reid_window = 30.0;    // s
+  double reid_max_color = 0.4;  // Bhattacharyya distance ∈ [0, 1]
   Status validate() const;
 };
 
@@ -148,7 +148,7 @@ class MultiPersonTracker {
   double last_stamp_ = 0;
   bool has_stamp_ = false;
   // Per-frame workspace (reused).
-  std::vector<double> cost_;   // storage of the frame's cost matrix (reusedMatrix)
+  std::vector<double> cost_;  // storage of the frame's cost matrix (reusedMatrix)
   std::vector<int> row_to_col_;
   std::vector<char> cand_used_;
   std::vector<Eigen::Vector2d> predicted_;

@@ -7,18 +7,24 @@ namespace heed::core {
 
 const char* toString(TrackState s) {
   switch (s) {
-    case TrackState::Tentative: return "tentative";
-    case TrackState::Confirmed: return "confirmed";
-    case TrackState::Lost: return "lost";
+    case TrackState::Tentative:
+      return "tentative";
+    case TrackState::Confirmed:
+      return "confirmed";
+    case TrackState::Lost:
+      return "lost";
   }
   return "unknown";
 }
 
 const char* toString(TrackEventType t) {
   switch (t) {
-    case TrackEventType::PersonDetected: return "PersonDetected";
-    case TrackEventType::PersonTracked: return "PersonTracked";
-    case TrackEventType::PersonLost: return "PersonLost";
+    case TrackEventType::PersonDetected:
+      return "PersonDetected";
+    case TrackEventType::PersonTracked:
+      return "PersonTracked";
+    case TrackEventType::PersonLost:
+      return "PersonLost";
   }
   return "unknown";
 }

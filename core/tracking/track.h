@@ -21,22 +21,22 @@ const char* toString(TrackState s);
 struct Track {
   int id = 0;
   TrackState state = TrackState::Tentative;
-  Eigen::Vector4d x{0, 0, 0, 0};                 // (x, y, vx, vy) in odom, m and m/s
+  Eigen::Vector4d x{0, 0, 0, 0};                    // (x, y, vx, vy) in odom, m and m/s
   Eigen::Matrix4d P = Eigen::Matrix4d::Identity();  // covariance
-  Eigen::Vector2d base{0, 0};                    // position in base_link this frame
+  Eigen::Vector2d base{0, 0};                       // position in base_link this frame
   ColorModel color;
-  bool matched = false;         // matched a candidate this frame (else predicted)
-  bool face_seen = false;       // ever verified a face
+  bool matched = false;    // matched a candidate this frame (else predicted)
+  bool face_seen = false;  // ever verified a face
   bool face_this_frame = false;
   double first_seen = 0, last_seen = 0;  // s
   Eigen::Vector2d last_position{0, 0};   // odom, last matched candidate (m)
-  int candidate_index = -1;     // index into the frame's candidates if matched
-  double height = 0;            // m, last matched HR
-  cv::Rect bbox;                // last image box (px)
-  cv::Rect head_roi;            // last head ROI (px)
-  double attention = -1;        // FaceAttention ∈ [0,1]; < 0 = no evidence yet
-  double interest = -1;         // crisp interest ∈ [0,1]; < 0 = not evaluated
-  double sigma() const;         // largest position standard deviation (m)
+  int candidate_index = -1;              // index into the frame's candidates if matched
+  double height = 0;                     // m, last matched HR
+  cv::Rect bbox;                         // last image box (px)
+  cv::Rect head_roi;                     // last head ROI (px)
+  double attention = -1;                 // FaceAttention ∈ [0,1]; < 0 = no evidence yet
+  double interest = -1;                  // crisp interest ∈ [0,1]; < 0 = not evaluated
+  double sigma() const;                  // largest position standard deviation (m)
 };
 
 enum class TrackEventType { PersonDetected, PersonTracked, PersonLost };

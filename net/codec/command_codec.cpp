@@ -64,17 +64,28 @@ std::string describe(const CommandBody& body) {
 
 const char* toString(ErrorCode code) {
   switch (code) {
-    case ErrorCode::Ok: return "ok";
-    case ErrorCode::Unknown: return "unknown error";
-    case ErrorCode::InvalidArgument: return "invalid argument";
-    case ErrorCode::NotFound: return "not found";
-    case ErrorCode::Busy: return "busy";
-    case ErrorCode::Malformed: return "malformed";
-    case ErrorCode::TooLarge: return "too large";
-    case ErrorCode::VersionMismatch: return "protocol version mismatch";
-    case ErrorCode::Unsupported: return "unsupported";
-    case ErrorCode::Internal: return "internal error";
-    case ErrorCode::Timeout: return "timeout";
+    case ErrorCode::Ok:
+      return "ok";
+    case ErrorCode::Unknown:
+      return "unknown error";
+    case ErrorCode::InvalidArgument:
+      return "invalid argument";
+    case ErrorCode::NotFound:
+      return "not found";
+    case ErrorCode::Busy:
+      return "busy";
+    case ErrorCode::Malformed:
+      return "malformed";
+    case ErrorCode::TooLarge:
+      return "too large";
+    case ErrorCode::VersionMismatch:
+      return "protocol version mismatch";
+    case ErrorCode::Unsupported:
+      return "unsupported";
+    case ErrorCode::Internal:
+      return "internal error";
+    case ErrorCode::Timeout:
+      return "timeout";
   }
   return "?";
 }
@@ -136,27 +147,42 @@ core::Result<Command> decodeCommand(std::string_view bytes) {
       c.body = std::move(s);
       break;
     }
-    case B::kStopSkill: c.body = StopSkill{m.stop_skill().name()}; break;
-    case B::kEmergencyStop: c.body = EmergencyStop{m.emergency_stop().engage()}; break;
+    case B::kStopSkill:
+      c.body = StopSkill{m.stop_skill().name()};
+      break;
+    case B::kEmergencyStop:
+      c.body = EmergencyStop{m.emergency_stop().engage()};
+      break;
     case B::kSetFuzzySystem:
       c.body = SetFuzzySystem{m.set_fuzzy_system().system(), m.set_fuzzy_system().fll()};
       break;
     case B::kSetTerm: {
       const auto& p = m.set_term();
-      c.body = SetTerm{p.system(), p.variable(), p.term(),
-                       std::vector<double>(p.parameters().begin(), p.parameters().end()),
-                       p.formula()};
+      c.body =
+          SetTerm{p.system(), p.variable(), p.term(),
+                  std::vector<double>(p.parameters().begin(), p.parameters().end()), p.formula()};
       break;
     }
     case B::kSetParameter:
       c.body = SetParameter{m.set_parameter().key(), m.set_parameter().value()};
       break;
-    case B::kGetConfig: c.body = GetConfig{}; break;
-    case B::kStartRecording: c.body = StartRecording{m.start_recording().path()}; break;
-    case B::kStopRecording: c.body = StopRecording{}; break;
-    case B::kPing: c.body = Ping{m.ping().send_time()}; break;
-    case B::kHeartbeat: c.body = fromPb(m.heartbeat()); break;
-    default: return core::makeError("Command " + std::to_string(m.id()) + " has no body");
+    case B::kGetConfig:
+      c.body = GetConfig{};
+      break;
+    case B::kStartRecording:
+      c.body = StartRecording{m.start_recording().path()};
+      break;
+    case B::kStopRecording:
+      c.body = StopRecording{};
+      break;
+    case B::kPing:
+      c.body = Ping{m.ping().send_time()};
+      break;
+    case B::kHeartbeat:
+      c.body = fromPb(m.heartbeat());
+      break;
+    default:
+      return core::makeError("Command " + std::to_string(m.id()) + " has no body");
   }
   return c;
 }

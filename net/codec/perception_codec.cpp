@@ -33,18 +33,24 @@ core::ColorModel fromPbColor(const heed::v1::ColorHistogram& h) {
 
 heed::v1::Track::State toPb(core::TrackState s) {
   switch (s) {
-    case core::TrackState::Tentative: return heed::v1::Track::TENTATIVE;
-    case core::TrackState::Confirmed: return heed::v1::Track::CONFIRMED;
-    case core::TrackState::Lost: return heed::v1::Track::LOST;
+    case core::TrackState::Tentative:
+      return heed::v1::Track::TENTATIVE;
+    case core::TrackState::Confirmed:
+      return heed::v1::Track::CONFIRMED;
+    case core::TrackState::Lost:
+      return heed::v1::Track::LOST;
   }
   return heed::v1::Track::STATE_UNSPECIFIED;
 }
 
 heed::v1::TrackEvent::Type toPb(core::TrackEventType t) {
   switch (t) {
-    case core::TrackEventType::PersonDetected: return heed::v1::TrackEvent::PERSON_DETECTED;
-    case core::TrackEventType::PersonTracked: return heed::v1::TrackEvent::PERSON_TRACKED;
-    case core::TrackEventType::PersonLost: return heed::v1::TrackEvent::PERSON_LOST;
+    case core::TrackEventType::PersonDetected:
+      return heed::v1::TrackEvent::PERSON_DETECTED;
+    case core::TrackEventType::PersonTracked:
+      return heed::v1::TrackEvent::PERSON_TRACKED;
+    case core::TrackEventType::PersonLost:
+      return heed::v1::TrackEvent::PERSON_LOST;
   }
   return heed::v1::TrackEvent::TYPE_UNSPECIFIED;
 }
@@ -117,12 +123,18 @@ void encodeGrid(const cv::Mat& m, const MapCodecOptions& o, heed::v1::QuantizedG
   out->set_bits(static_cast<unsigned>(o.bits));
   if (m.empty()) return;
   cv::Mat f;
-  if (m.type() == CV_32FC1) f = m; else m.convertTo(f, CV_32F);
+  if (m.type() == CV_32FC1)
+    f = m;
+  else
+    m.convertTo(f, CV_32F);
   float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
   for (int r = 0; r < f.rows; ++r) {
     const float* p = f.ptr<float>(r);
     for (int c = 0; c < f.cols; ++c)
-      if (std::isfinite(p[c])) { lo = std::min(lo, p[c]); hi = std::max(hi, p[c]); }
+      if (std::isfinite(p[c])) {
+        lo = std::min(lo, p[c]);
+        hi = std::max(hi, p[c]);
+      }
   }
   if (lo > hi) lo = hi = 0;
   const unsigned nan_code = (1u << o.bits) - 1;
@@ -296,9 +308,15 @@ core::Result<core::Track> trackFromPb(const heed::v1::Track& p) {
   core::Track t;
   t.id = p.id();
   switch (p.state()) {
-    case heed::v1::Track::TENTATIVE: t.state = core::TrackState::Tentative; break;
-    case heed::v1::Track::CONFIRMED: t.state = core::TrackState::Confirmed; break;
-    case heed::v1::Track::LOST: t.state = core::TrackState::Lost; break;
+    case heed::v1::Track::TENTATIVE:
+      t.state = core::TrackState::Tentative;
+      break;
+    case heed::v1::Track::CONFIRMED:
+      t.state = core::TrackState::Confirmed;
+      break;
+    case heed::v1::Track::LOST:
+      t.state = core::TrackState::Lost;
+      break;
     default:
       return core::makeError("Perception: track " + std::to_string(p.id()) +
                              " has an unknown state");
@@ -326,10 +344,17 @@ core::Result<core::Track> trackFromPb(const heed::v1::Track& p) {
 core::Result<core::TrackEvent> eventFromPb(const heed::v1::TrackEvent& p) {
   core::TrackEvent e;
   switch (p.type()) {
-    case heed::v1::TrackEvent::PERSON_DETECTED: e.type = core::TrackEventType::PersonDetected; break;
-    case heed::v1::TrackEvent::PERSON_TRACKED: e.type = core::TrackEventType::PersonTracked; break;
-    case heed::v1::TrackEvent::PERSON_LOST: e.type = core::TrackEventType::PersonLost; break;
-    default: return core::makeError("Perception: track event of unknown type");
+    case heed::v1::TrackEvent::PERSON_DETECTED:
+      e.type = core::TrackEventType::PersonDetected;
+      break;
+    case heed::v1::TrackEvent::PERSON_TRACKED:
+      e.type = core::TrackEventType::PersonTracked;
+      break;
+    case heed::v1::TrackEvent::PERSON_LOST:
+      e.type = core::TrackEventType::PersonLost;
+      break;
+    default:
+      return core::makeError("Perception: track event of unknown type");
   }
   e.track_id = p.track_id();
   e.stamp = p.stamp();
@@ -378,8 +403,8 @@ core::Result<core::PerceptionResult> decodePerception(std::string_view bytes) {
   }
   for (const auto& p : m.interest()) r.interest.push_back(interestFromPb(p));
   const auto& t = m.timings();
-  r.timings = {t.stereo(), t.projection(), t.candidates(), t.faces(), t.tracking(), t.attention(),
-               t.total()};
+  r.timings = {t.stereo(),   t.projection(), t.candidates(), t.faces(),
+               t.tracking(), t.attention(),  t.total()};
   if (m.has_background()) {
     if (m.background().registered_frames() < 0)
       return core::makeError("perception: background.registered_frames is negative (" +
@@ -458,7 +483,8 @@ std::string encodeFaceCrops(const std::vector<core::FaceCrop>& faces, double sta
     toPb(f.rect, p->mutable_rect());
     if (!f.bgr.empty()) {
       std::vector<uchar> buf;
-      if (cv::imencode(".jpg", f.bgr, buf, {cv::IMWRITE_JPEG_QUALITY, std::clamp(jpeg_quality, 1, 100)}))
+      if (cv::imencode(".jpg", f.bgr, buf,
+                       {cv::IMWRITE_JPEG_QUALITY, std::clamp(jpeg_quality, 1, 100)}))
         p->set_jpeg(reinterpret_cast<const char*>(buf.data()), buf.size());
     }
   }

@@ -18,8 +18,8 @@ std::string encodePerception(const core::PerceptionResult& result);
 core::Result<core::PerceptionResult> decodePerception(std::string_view bytes);
 
 struct MapCodecOptions {
-  int bits = 8;          // 8 or 16 bits per cell; error ≤ (max − min) / (2^bits − 1) / 2
-  int zstd_level = 1;    // 0 = no compression, 1..19
+  int bits = 8;        // 8 or 16 bits per cell; error ≤ (max − min) / (2^bits − 1) / 2
+  int zstd_level = 1;  // 0 = no compression, 1..19
   core::Status validate() const;
 };
 

@@ -121,7 +121,8 @@ core::Result<CameraImage> decodeCameraImage(std::string_view bytes) {
   out.frame = static_cast<long>(m.header().frame());
   if (m.jpeg().empty()) return core::makeError("CameraImage: no JPEG data");
   out.bgr = detail::safeImdecode(m.jpeg(), cv::IMREAD_UNCHANGED, m.width(), m.height());
-  if (out.bgr.empty()) return core::makeError("CameraImage: the JPEG does not decode to the declared size");
+  if (out.bgr.empty())
+    return core::makeError("CameraImage: the JPEG does not decode to the declared size");
   if (out.bgr.cols != m.width() || out.bgr.rows != m.height())
     return core::makeError("CameraImage: JPEG size differs from the declared size");
   out.jpeg = m.jpeg();

@@ -31,10 +31,10 @@ core::Result<std::string> encodeSensorFrame(const core::SensorFrame& frame,
 core::Result<core::SensorFrame> decodeSensorFrame(std::string_view bytes);
 
 struct CameraImage {
-  double stamp = 0;   // s
+  double stamp = 0;  // s
   long frame = -1;
-  cv::Mat bgr;        // decoded pixels (CV_8UC3 or CV_8UC1)
-  std::string jpeg;   // the JPEG as sent
+  cv::Mat bgr;       // decoded pixels (CV_8UC3 or CV_8UC1)
+  std::string jpeg;  // the JPEG as sent
 };
 
 // `image`: CV_8UC3 BGR or CV_8UC1. quality 1..100.

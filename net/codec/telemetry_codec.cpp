@@ -210,8 +210,8 @@ std::string encodeCommandNotice(const CommandNotice& n) {
 core::Result<CommandNotice> decodeCommandNotice(std::string_view bytes) {
   heed::v1::CommandNotice m;
   if (auto st = detail::parse(m, bytes, "CommandNotice"); !st) return st.error();
-  return CommandNotice{m.header().stamp(), m.client(), m.command_id(), m.command(), m.code(),
-                       m.message()};
+  return CommandNotice{m.header().stamp(), m.client(), m.command_id(),
+                       m.command(),        m.code(),   m.message()};
 }
 
 }  // namespace heed::net

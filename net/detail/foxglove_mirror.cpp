@@ -83,9 +83,17 @@ std::string foxgloveScene(const core::PerceptionResult& r) {
     c->set_top_scale(1);
     auto* col = c->mutable_color();
     col->set_a(0.6);
-    if (t.state == core::TrackState::Confirmed) { col->set_g(0.8); col->set_b(0.2); }
-    else if (t.state == core::TrackState::Lost) { col->set_r(0.6); col->set_g(0.6); col->set_b(0.6); }
-    else { col->set_r(1.0); col->set_g(0.7); }
+    if (t.state == core::TrackState::Confirmed) {
+      col->set_g(0.8);
+      col->set_b(0.2);
+    } else if (t.state == core::TrackState::Lost) {
+      col->set_r(0.6);
+      col->set_g(0.6);
+      col->set_b(0.6);
+    } else {
+      col->set_r(1.0);
+      col->set_g(0.7);
+    }
     auto* txt = e->add_texts();
     txt->mutable_pose()->mutable_position()->set_x(t.x[0]);
     txt->mutable_pose()->mutable_position()->set_y(t.x[1]);

@@ -31,16 +31,25 @@ enum class OpCode : std::uint8_t {
 };
 
 inline void put8(std::string& s, std::uint8_t v) { s.push_back(static_cast<char>(v)); }
-inline void put16(std::string& s, std::uint16_t v) { s.append(reinterpret_cast<const char*>(&v), 2); }
-inline void put32(std::string& s, std::uint32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
-inline void put64(std::string& s, std::uint64_t v) { s.append(reinterpret_cast<const char*>(&v), 8); }
+inline void put16(std::string& s, std::uint16_t v) {
+  s.append(reinterpret_cast<const char*>(&v), 2);
+}
+inline void put32(std::string& s, std::uint32_t v) {
+  s.append(reinterpret_cast<const char*>(&v), 4);
+}
+inline void put64(std::string& s, std::uint64_t v) {
+  s.append(reinterpret_cast<const char*>(&v), 8);
+}
 inline void putStr(std::string& s, std::string_view v) {
   put32(s, static_cast<std::uint32_t>(v.size()));
   s.append(v);
 }
 inline void putMap(std::string& s, const std::map<std::string, std::string>& m) {
   std::string body;
-  for (const auto& [k, v] : m) { putStr(body, k); putStr(body, v); }
+  for (const auto& [k, v] : m) {
+    putStr(body, k);
+    putStr(body, v);
+  }
   putStr(s, body);
 }
 // Starts a record: opcode + placeholder length; returns the position to patch.
@@ -61,13 +70,19 @@ struct Cursor {
   std::size_t pos = 0;
   bool ok = true;
   bool need(std::size_t n) {
-    if (!ok || pos > d.size() || d.size() - pos < n) { ok = false; return false; }
+    if (!ok || pos > d.size() || d.size() - pos < n) {
+      ok = false;
+      return false;
+    }
     return true;
   }
   template <typename T>
   T get() {
     T v{};
-    if (need(sizeof(T))) { std::memcpy(&v, d.data() + pos, sizeof(T)); pos += sizeof(T); }
+    if (need(sizeof(T))) {
+      std::memcpy(&v, d.data() + pos, sizeof(T));
+      pos += sizeof(T);
+    }
     return v;
   }
   std::uint8_t u8() { return get<std::uint8_t>(); }
@@ -82,7 +97,11 @@ struct Cursor {
     return v;
   }
   std::string_view str() { return bytes(u32()); }
-  std::string_view rest() { auto v = d.substr(std::min(pos, d.size())); pos = d.size(); return v; }
+  std::string_view rest() {
+    auto v = d.substr(std::min(pos, d.size()));
+    pos = d.size();
+    return v;
+  }
   std::size_t left() const { return d.size() - pos; }
 };
 

@@ -96,8 +96,7 @@ core::Status encodeImage(const cv::Mat& m, ImageCodecKind codec, int quality, in
     cv::Mat c = m.isContinuous() ? m : m.clone();
     out->set_encoding(heed::v1::Image::RAW_ZSTD);
     out->set_data(zstdCompress(
-        std::string_view(reinterpret_cast<const char*>(c.data), c.total() * c.elemSize()),
-        level));
+        std::string_view(reinterpret_cast<const char*>(c.data), c.total() * c.elemSize()), level));
     return {};
   }
   const bool jpeg = codec == ImageCodecKind::Jpeg;
@@ -113,7 +112,8 @@ core::Status encodeImage(const cv::Mat& m, ImageCodecKind codec, int quality, in
 bool compressedImageSize(std::string_view d, int& w, int& h) {
   const auto* p = reinterpret_cast<const unsigned char*>(d.data());
   const std::size_t n = d.size();
-  if (n >= 24 && std::memcmp(p, "\x89PNG\r\n\x1a\n", 8) == 0 && std::memcmp(p + 12, "IHDR", 4) == 0) {
+  if (n >= 24 && std::memcmp(p, "\x89PNG\r\n\x1a\n", 8) == 0 &&
+      std::memcmp(p + 12, "IHDR", 4) == 0) {
     w = static_cast<int>((p[16] << 24) | (p[17] << 16) | (p[18] << 8) | p[19]);
     h = static_cast<int>((p[20] << 24) | (p[21] << 16) | (p[22] << 8) | p[23]);
     return true;
@@ -123,9 +123,13 @@ bool compressedImageSize(std::string_view d, int& w, int& h) {
   while (i + 9 < n) {
     if (p[i] != 0xFF) return false;
     const unsigned marker = p[i + 1];
-    if (marker == 0xFF) { ++i; continue; }
+    if (marker == 0xFF) {
+      ++i;
+      continue;
+    }
     const std::size_t len = (p[i + 2] << 8) | p[i + 3];
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {
       h = (p[i + 5] << 8) | p[i + 6];
       w = (p[i + 7] << 8) | p[i + 8];
@@ -137,7 +141,8 @@ bool compressedImageSize(std::string_view d, int& w, int& h) {
   return false;
 }
 
-cv::Mat safeImdecode(std::string_view data, int flags, int expected_w, int expected_h, int max_side) {
+cv::Mat safeImdecode(std::string_view data, int flags, int expected_w, int expected_h,
+                     int max_side) {
   int w = 0, h = 0;
   if (!compressedImageSize(data, w, h)) return {};
   if (w <= 0 || h <= 0 || w > max_side || h > max_side) return {};
@@ -162,15 +167,22 @@ core::Result<cv::Mat> decodeImage(const heed::v1::Image& img, const char* what) 
     return core::makeError(w + ": " + std::to_string(img.channels()) + " channels (1 or 3)");
   int depth = 0;
   switch (img.element_type()) {
-    case heed::v1::Image::U8: depth = CV_8U; break;
-    case heed::v1::Image::U16: depth = CV_16U; break;
-    case heed::v1::Image::F32: depth = CV_32F; break;
-    default: return core::makeError(w + ": unknown pixel type");
+    case heed::v1::Image::U8:
+      depth = CV_8U;
+      break;
+    case heed::v1::Image::U16:
+      depth = CV_16U;
+      break;
+    case heed::v1::Image::F32:
+      depth = CV_32F;
+      break;
+    default:
+      return core::makeError(w + ": unknown pixel type");
   }
   const int type = CV_MAKETYPE(depth, img.channels());
   if (img.encoding() == heed::v1::Image::RAW_ZSTD) {
-    const std::size_t bytes = static_cast<std::size_t>(img.width()) * img.height() *
-                              CV_ELEM_SIZE(type);
+    const std::size_t bytes =
+        static_cast<std::size_t>(img.width()) * img.height() * CV_ELEM_SIZE(type);
     if (bytes > (512u << 20)) return core::makeError(w + ": raw image larger than 512 MB");
     std::string raw;
     auto st = zstdDecompressExact(img.data(), bytes, raw);

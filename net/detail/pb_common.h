@@ -38,13 +38,16 @@ core::Status parse(Message& m, std::string_view bytes, const char* what) {
   if (auto st = parseBytes(m, bytes, what); !st) return st;
   if (m.has_header() && m.header().protocol_version() != 0 &&
       m.header().protocol_version() != kProtocolVersion)
-    return core::makeError(std::string(what) + ": protocol version " +
-                           std::to_string(m.header().protocol_version()) +
-                           " is not supported (this build speaks " + std::to_string(kProtocolVersion) + ")");
+    return core::makeError(
+        std::string(what) + ": protocol version " + std::to_string(m.header().protocol_version()) +
+        " is not supported (this build speaks " + std::to_string(kProtocolVersion) + ")");
   return {};
 }
 
-inline void set(heed::v1::Vec2* v, double x, double y) { v->set_x(x); v->set_y(y); }
+inline void set(heed::v1::Vec2* v, double x, double y) {
+  v->set_x(x);
+  v->set_y(y);
+}
 void toPb(const cv::Rect& r, heed::v1::Rect* out);
 cv::Rect fromPb(const heed::v1::Rect& r);
 void toPb(const core::PinholeIntrinsics& k, heed::v1::PinholeIntrinsics* out);

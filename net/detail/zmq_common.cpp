@@ -90,7 +90,8 @@ void applyClientSecurity(zmq::socket_t& s, const ClientSecurity& sec) {
 void ProblemLog::report(const std::string& kind, const std::string& message) {
   std::lock_guard lk(mu_);
   if (counts_[kind]++ == 0)
-    std::cerr << who_ << ": " << message << " (further '" << kind << "' problems are counted, not logged)\n";
+    std::cerr << who_ << ": " << message << " (further '" << kind
+              << "' problems are counted, not logged)\n";
 }
 
 std::uint64_t ProblemLog::count(const std::string& kind) const {

@@ -23,10 +23,10 @@ core::Result<std::string> zstdDecompress(std::string_view data, std::size_t max_
   const unsigned long long declared = ZSTD_getFrameContentSize(data.data(), data.size());
   if (declared == ZSTD_CONTENTSIZE_ERROR) return core::makeError("not a zstd frame");
   if (declared == ZSTD_CONTENTSIZE_UNKNOWN || declared > max_size)
-    return core::makeError("zstd frame declares " +
-                           (declared == ZSTD_CONTENTSIZE_UNKNOWN ? std::string("no")
-                                                                 : std::to_string(declared)) +
-                           " bytes; the limit is " + std::to_string(max_size));
+    return core::makeError(
+        "zstd frame declares " +
+        (declared == ZSTD_CONTENTSIZE_UNKNOWN ? std::string("no") : std::to_string(declared)) +
+        " bytes; the limit is " + std::to_string(max_size));
   std::string out;
   auto st = zstdDecompressExact(data, static_cast<std::size_t>(declared), out);
   if (!st) return st.error();
@@ -57,8 +57,8 @@ core::Status zstdDecompressExact(std::string_view data, std::size_t size, std::s
         if (ZSTD_isError(pending))
           return core::makeError(std::string("zstd: ") + ZSTD_getErrorName(pending));
         if (ob.pos > 0)
-          return core::makeError("zstd data hold more than the expected " +
-                                 std::to_string(size) + " bytes");
+          return core::makeError("zstd data hold more than the expected " + std::to_string(size) +
+                                 " bytes");
         if (in.pos == before && pending != 0)
           return core::makeError("zstd: the data end inside a frame");
         continue;
@@ -68,7 +68,8 @@ core::Status zstdDecompressExact(std::string_view data, std::size_t size, std::s
     ZSTD_outBuffer ob{out.data(), out.size(), produced};
     const std::size_t before = in.pos;
     pending = ZSTD_decompressStream(ctx.get(), &ob, &in);
-    if (ZSTD_isError(pending)) return core::makeError(std::string("zstd: ") + ZSTD_getErrorName(pending));
+    if (ZSTD_isError(pending))
+      return core::makeError(std::string("zstd: ") + ZSTD_getErrorName(pending));
     const bool progress = ob.pos != produced || in.pos != before;
     produced = ob.pos;
     if (!progress && produced < out.size())

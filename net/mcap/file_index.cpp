@@ -35,8 +35,7 @@ std::string decompress(const Chunk& ck, std::string& out) {
   } else {
     return "uses unsupported compression '" + ck.compression + "'";
   }
-  if (ck.uncompressed_crc != 0 &&
-      detail::crc32(0, out.data(), out.size()) != ck.uncompressed_crc)
+  if (ck.uncompressed_crc != 0 && detail::crc32(0, out.data(), out.size()) != ck.uncompressed_crc)
     return "CRC mismatch";
   return {};
 }
@@ -301,8 +300,8 @@ void FileIndex::scan() {
     pos += kRecordHead + len;
   }
   warn("no summary (the file was not closed, e.g. cut off while recording): scanned " +
-       std::to_string(chunks.size()) + " chunks, " + std::to_string(good) +
-       " readable, up to " + at(pos));
+       std::to_string(chunks.size()) + " chunks, " + std::to_string(good) + " readable, up to " +
+       at(pos));
   std::stable_sort(scanned.begin(), scanned.end(),
                    [](const Loc& a, const Loc& b) { return a.time < b.time; });
   count = scanned.size();

@@ -62,8 +62,7 @@ struct McapReader::Impl {
       const auto index = mcap::parse<mcap::MessageIndex>(rec->content);
       if (!index) continue;
       for (const auto& [t, off] : index->records) {
-        Loc l{t, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(off),
-              index->channel_id};
+        Loc l{t, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(off), index->channel_id};
         if (off < FileIndex::kMaxChunk && sel.keeps(l)) locs.push_back(l);
       }
     }
@@ -106,7 +105,7 @@ struct McapReader::Impl {
         if (auto parsed = mcap::parse<mcap::Message>(rec->content)) m = *parsed;
       if (!m || m->channel_id != l.channel) {
         file.warn("chunk at " + at(file.chunks[l.chunk].offset) + ": no valid message at " +
-             std::to_string(l.offset) + " of its data (bad message index); skipped");
+                  std::to_string(l.offset) + " of its data (bad message index); skipped");
         continue;
       }
       return McapMessage{m->channel_id, m->sequence, m->log_time, m->publish_time, m->data};

@@ -38,9 +38,9 @@ struct McapMessage {
 };
 
 struct McapReadOptions {
-  std::uint64_t start_time = 0;               // ns, inclusive
-  std::uint64_t end_time = ~0ull;             // ns, inclusive
-  std::vector<std::string> topics;            // empty = all
+  std::uint64_t start_time = 0;     // ns, inclusive
+  std::uint64_t end_time = ~0ull;   // ns, inclusive
+  std::vector<std::string> topics;  // empty = all
 };
 
 class McapReader {
@@ -56,11 +56,11 @@ class McapReader {
   const std::vector<McapChannelInfo>& channels() const;
   const McapChannelInfo* channel(std::uint16_t id) const;
   const McapChannelInfo* channelByTopic(const std::string& topic) const;
-  std::uint64_t startTime() const;    // ns, earliest log_time, 0 if no messages
-  std::uint64_t endTime() const;      // ns, latest log_time
+  std::uint64_t startTime() const;  // ns, earliest log_time, 0 if no messages
+  std::uint64_t endTime() const;    // ns, latest log_time
   std::uint64_t messageCount() const;
-  bool hasSummary() const;            // false: the file was scanned (e.g. cut off)
-  std::string library() const;        // Header.library of the writer
+  bool hasSummary() const;      // false: the file was scanned (e.g. cut off)
+  std::string library() const;  // Header.library of the writer
   // Metadata records by name (e.g. the settings of the run that was recorded).
   const std::map<std::string, std::map<std::string, std::string>>& metadata() const;
   // Problems met so far, each with its byte offset ("chunk at offset 1234: CRC mismatch ...").

@@ -8,11 +8,11 @@ namespace heed::net::mcap {
 namespace d = detail::mcap;
 
 std::string recordName(std::uint8_t opcode) {
-  static const char* const kNames[] = {"",           "header",          "footer",
-                                       "schema",     "channel",         "message",
-                                       "chunk",      "message index",   "chunk index",
+  static const char* const kNames[] = {"",           "header",           "footer",
+                                       "schema",     "channel",          "message",
+                                       "chunk",      "message index",    "chunk index",
                                        "attachment", "attachment index", "statistics",
-                                       "metadata",   "metadata index",  "summary offset",
+                                       "metadata",   "metadata index",   "summary offset",
                                        "data end"};
   if (opcode > 0 && opcode < std::size(kNames)) return std::string(kNames[opcode]) + " record";
   return "record (opcode " + std::to_string(opcode) + ")";
@@ -30,7 +30,7 @@ class Fields {
   std::uint32_t u32(const char* field) { return note(c_.u32(), field); }
   std::uint64_t u64(const char* field) { return note(c_.u64(), field); }
   std::string_view str(const char* field) { return note(c_.str(), field); }  // uint32 length
-  std::string_view bytes64(const char* field) {                            // uint64 length
+  std::string_view bytes64(const char* field) {                              // uint64 length
     const auto n = c_.u64();
     return note(c_.bytes(n), field);
   }

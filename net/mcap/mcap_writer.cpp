@@ -23,8 +23,7 @@ core::Status McapWriterOptions::validate() const {
   if (chunk_size < 1024 || chunk_size > (1u << 30))
     return core::makeError("chunk_size must be between 1 KiB and 1 GiB, got " +
                            std::to_string(chunk_size));
-  if (!(chunk_max_duration > 0))
-    return core::makeError("chunk_max_duration must be positive (s)");
+  if (!(chunk_max_duration > 0)) return core::makeError("chunk_max_duration must be positive (s)");
   if (zstd_level < 0 || zstd_level > 19)
     return core::makeError("zstd_level must be 0 (none) or 1..19, got " +
                            std::to_string(zstd_level));
@@ -41,10 +40,10 @@ struct McapWriter::Impl {
   McapWriterOptions o;
   std::FILE* f = nullptr;
   bool closed = false;
-  std::uint64_t pos = 0;        // bytes written
-  std::uint64_t committed = 0;  // end of the last record handed to the OS whole
-  std::string failure;          // set by the first failed write: the file ends at `committed`
-  std::uint32_t data_crc = 0;   // running CRC of the data section
+  std::uint64_t pos = 0;              // bytes written
+  std::uint64_t committed = 0;        // end of the last record handed to the OS whole
+  std::string failure;                // set by the first failed write: the file ends at `committed`
+  std::uint32_t data_crc = 0;         // running CRC of the data section
   std::vector<mcap::Schema> schemas;  // id = index + 1
   std::vector<Channel> channels;
   // open chunk
@@ -254,7 +253,9 @@ core::Status McapWriter::write(std::uint16_t channel_id, std::uint64_t log_time,
   mcap::write(I.chunk, mcap::Message{channel_id, sequence, log_time,
                                      publish_time ? publish_time : log_time, data});
   I.index[channel_id].push_back({log_time, offset});
-  if (!I.chunk_has_messages) { I.chunk_start = I.chunk_end = log_time; }
+  if (!I.chunk_has_messages) {
+    I.chunk_start = I.chunk_end = log_time;
+  }
   I.chunk_start = std::min(I.chunk_start, log_time);
   I.chunk_end = std::max(I.chunk_end, log_time);
   I.chunk_has_messages = true;

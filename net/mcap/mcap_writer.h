@@ -15,20 +15,20 @@
 namespace heed::net {
 
 struct McapWriterOptions {
-  std::string profile;                     // "" (no well-known profile fits protobuf)
+  std::string profile;  // "" (no well-known profile fits protobuf)
   std::string library = "heed";
-  std::size_t chunk_size = 4u << 20;       // bytes of uncompressed records per chunk
-  double chunk_max_duration = 1.0;         // s of wall time before a chunk is closed
-  int zstd_level = 1;                      // 0 = uncompressed chunks, 1..19
-  bool chunk_crc = true;                   // CRC32 of each chunk's records
+  std::size_t chunk_size = 4u << 20;  // bytes of uncompressed records per chunk
+  double chunk_max_duration = 1.0;    // s of wall time before a chunk is closed
+  int zstd_level = 1;                 // 0 = uncompressed chunks, 1..19
+  bool chunk_crc = true;              // CRC32 of each chunk's records
   core::Status validate() const;
 };
 
 struct McapWriterStats {
   std::uint64_t messages = 0;
-  std::uint64_t message_bytes = 0;      // bytes of message data written
+  std::uint64_t message_bytes = 0;  // bytes of message data written
   std::uint64_t chunks = 0;
-  std::uint64_t file_bytes = 0;         // bytes written to the file so far
+  std::uint64_t file_bytes = 0;  // bytes written to the file so far
 };
 
 class McapWriter {

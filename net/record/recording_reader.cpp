@@ -56,17 +56,19 @@ core::Result<std::vector<core::PerceptionResult>> RecordingReader::readPerceptio
     while (auto m = mcap_->next()) {
       auto info = peekHeader(m->data);
       auto d = decodePlanViewMaps(m->data);
-      if (info && d) maps[info->frame] = std::move(*d);
-      else decode_warnings_.push_back("maps at t=" + std::to_string(sec(m->log_time)) + " s: " +
-                                      (d ? info.message() : d.message()));
+      if (info && d)
+        maps[info->frame] = std::move(*d);
+      else
+        decode_warnings_.push_back("maps at t=" + std::to_string(sec(m->log_time)) +
+                                   " s: " + (d ? info.message() : d.message()));
     }
   }
   mcap_->select({0, ~0ull, {topics::kPerception}});
   while (auto m = mcap_->next()) {
     auto r = decodePerception(m->data);
     if (!r) {
-      decode_warnings_.push_back("perception at t=" + std::to_string(sec(m->log_time)) + " s: " +
-                                 r.message());
+      decode_warnings_.push_back("perception at t=" + std::to_string(sec(m->log_time)) +
+                                 " s: " + r.message());
       continue;
     }
     if (with_maps)
@@ -95,8 +97,8 @@ std::optional<core::SensorFrame> RecordingReader::nextSensorFrame() {
   while (auto m = mcap_->next()) {
     auto f = decodeSensorFrame(m->data);
     if (f) return std::move(*f);
-    decode_warnings_.push_back("sensor frame at t=" + std::to_string(sec(m->log_time)) + " s: " +
-                               f.message());
+    decode_warnings_.push_back("sensor frame at t=" + std::to_string(sec(m->log_time)) +
+                               " s: " + f.message());
   }
   return std::nullopt;
 }
@@ -142,7 +144,8 @@ core::Result<std::unique_ptr<SensorFrameReplay>> SensorFrameReplay::open(
   std::unique_ptr<SensorFrameReplay> p(new SensorFrameReplay());
   p->impl_->o = options;
   p->impl_->reader = std::move(*r);
-  p->impl_->reader->rewindSensorFrames(options.start > 0 ? (*p->impl_->reader).startTime() + options.start : 0);
+  p->impl_->reader->rewindSensorFrames(
+      options.start > 0 ? (*p->impl_->reader).startTime() + options.start : 0);
   return p;
 }
 
@@ -151,7 +154,8 @@ std::optional<core::SensorFrame> SensorFrameReplay::next() {
   if (I.stopped) return std::nullopt;
   auto f = I.reader->nextSensorFrame();
   if (!f && I.o.loop && I.in_pass > 0) {
-    const double period = I.in_pass > 1 ? (I.last - I.first) / static_cast<double>(I.in_pass - 1) : 0.0;
+    const double period =
+        I.in_pass > 1 ? (I.last - I.first) / static_cast<double>(I.in_pass - 1) : 0.0;
     I.offset += (I.last - I.first) + period;
     I.in_pass = 0;
     I.reader->rewindSensorFrames(0);
@@ -168,8 +172,9 @@ std::optional<core::SensorFrame> SensorFrameReplay::next() {
       I.wall0 = std::chrono::steady_clock::now();
       I.stamp0 = f->stamp;
     }
-    const auto due = I.wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>((f->stamp - I.stamp0) / I.o.speed));
+    const auto due =
+        I.wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>((f->stamp - I.stamp0) / I.o.speed));
     std::unique_lock lk(I.mu);
     I.cv.wait_until(lk, due, [&] { return I.stopped.load(); });
     if (I.stopped) return std::nullopt;

@@ -20,7 +20,7 @@ namespace heed::net {
 
 struct RecordingChannel {
   std::string topic;
-  std::string schema;          // e.g. "heed.v1.SensorFrame"
+  std::string schema;  // e.g. "heed.v1.SensorFrame"
   std::uint64_t messages = 0;
 };
 
@@ -60,10 +60,10 @@ class RecordingReader {
 // waiting); looped replays add the recording's duration to the stamps of each new pass so
 // time never goes back. Threading: next() from one thread; stop() from any thread.
 struct SensorFrameReplayOptions {
-  double speed = 1.0;     // 1 = recorded speed, 2 = twice as fast, 0 = no waiting
-  bool stepped = false;   // no waiting at all; the caller paces
+  double speed = 1.0;    // 1 = recorded speed, 2 = twice as fast, 0 = no waiting
+  bool stepped = false;  // no waiting at all; the caller paces
   bool loop = false;
-  double start = 0;       // s, recording time to start from (0 = beginning)
+  double start = 0;  // s, recording time to start from (0 = beginning)
   core::Status validate() const;
 };
 
@@ -75,8 +75,8 @@ class SensorFrameReplay {
   // Blocks until the next frame is due (unless stepped / speed 0); nullopt at the end of a
   // non-looped replay or after stop().
   std::optional<core::SensorFrame> next();
-  void seek(double t);           // s, recording time
-  void stop();                   // unblocks next()
+  void seek(double t);  // s, recording time
+  void stop();          // unblocks next()
   std::size_t frameCount() const;
   std::size_t delivered() const;  // frames returned so far
   std::vector<std::string> warnings() const;

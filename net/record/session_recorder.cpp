@@ -22,7 +22,9 @@
 namespace heed::net {
 
 namespace {
-std::uint64_t toNs(double s) { return s > 0 && std::isfinite(s) ? static_cast<std::uint64_t>(std::llround(s * 1e9)) : 0; }
+std::uint64_t toNs(double s) {
+  return s > 0 && std::isfinite(s) ? static_cast<std::uint64_t>(std::llround(s * 1e9)) : 0;
+}
 
 std::size_t pixelBytes(const cv::Mat& m) { return m.empty() ? 0 : m.total() * m.elemSize(); }
 
@@ -144,8 +146,8 @@ struct SessionRecorder::Impl {
     if (!o.foxglove_mirrors) return {};
     if (maps) {
       if (auto st = put("/tf", foxglove::FrameTransform::descriptor(), r.stamp,
-                        detail::foxgloveTransform(r.stamp, "base_link", detail::kMapFrame, 0, 0,
-                                                  0, r.maps.grid.yaw));
+                        detail::foxgloveTransform(r.stamp, "base_link", detail::kMapFrame, 0, 0, 0,
+                                                  r.maps.grid.yaw));
           !st)
         return st;
       if (auto st = put("/foxglove/maps", foxglove::Grid::descriptor(), r.stamp,
@@ -194,7 +196,12 @@ struct SessionRecorder::Impl {
         }
         {
           std::lock_guard lk(mu);
-          if (st) ++stats.written; else { ++stats.failed; stats.last_error = st.message(); }
+          if (st)
+            ++stats.written;
+          else {
+            ++stats.failed;
+            stats.last_error = st.message();
+          }
         }
         // Checked after every value, not once a batch: a long backlog must not keep a chunk
         // open (and at risk on kill -9) for more than chunk_max_duration.
@@ -209,7 +216,10 @@ struct SessionRecorder::Impl {
     const core::Status flushed = writer->flushIfDue();
     std::lock_guard lk(mu);
     stats.file_bytes = writer->stats().file_bytes;
-    if (!flushed) { ++stats.failed; stats.last_error = flushed.message(); }
+    if (!flushed) {
+      ++stats.failed;
+      stats.last_error = flushed.message();
+    }
   }
 
   bool push(Item item, std::size_t bytes) {
@@ -255,8 +265,8 @@ bool SessionRecorder::isOpen() const {
 }
 
 bool SessionRecorder::writeSensorFrame(const core::SensorFrame& f) {
-  const std::size_t b = pixelBytes(f.left) + pixelBytes(f.right) + pixelBytes(f.color) +
-                        pixelBytes(f.depth);
+  const std::size_t b =
+      pixelBytes(f.left) + pixelBytes(f.right) + pixelBytes(f.color) + pixelBytes(f.depth);
   return impl_->push(f, b);
 }
 bool SessionRecorder::writePerception(const core::PerceptionResult& r) {

@@ -23,23 +23,23 @@
 namespace heed::net {
 
 struct SessionRecorderOptions {
-  std::size_t queue_capacity = 256;           // values waiting for the recorder thread
-  std::size_t queue_max_bytes = 512u << 20;   // pixel bytes waiting (frames share pixels)
+  std::size_t queue_capacity = 256;          // values waiting for the recorder thread
+  std::size_t queue_max_bytes = 512u << 20;  // pixel bytes waiting (frames share pixels)
   McapWriterOptions mcap;
-  SensorFrameCodecOptions sensor;             // lossless PNG by default
-  MapCodecOptions maps{16, 1};                // 16-bit maps in recordings
+  SensorFrameCodecOptions sensor;  // lossless PNG by default
+  MapCodecOptions maps{16, 1};     // 16-bit maps in recordings
   bool record_sensor_frames = true;
-  bool camera_image = true;                   // heed/image + foxglove image (JPEG)
+  bool camera_image = true;  // heed/image + foxglove image (JPEG)
   int camera_jpeg_quality = 80;
   bool foxglove_mirrors = true;
   core::Status validate() const;
 };
 
 struct SessionRecorderStats {
-  std::uint64_t queued = 0;    // accepted by write*()
-  std::uint64_t written = 0;   // values written to the file
-  std::uint64_t dropped = 0;   // refused because the queue was full
-  std::uint64_t failed = 0;    // could not be encoded or written (see last_error)
+  std::uint64_t queued = 0;   // accepted by write*()
+  std::uint64_t written = 0;  // values written to the file
+  std::uint64_t dropped = 0;  // refused because the queue was full
+  std::uint64_t failed = 0;   // could not be encoded or written (see last_error)
   std::uint64_t file_bytes = 0;
   std::string last_error;
 };

@@ -15,7 +15,8 @@ core::Status CommandClientOptions::validate() const {
   if (endpoint.empty()) return core::makeError("the command endpoint to connect to is empty");
   if (timeout.count() <= 0) return core::makeError("timeout must be positive");
   if (retries < 1) return core::makeError("retries must be at least 1");
-  if (heartbeat_interval.count() <= 0) return core::makeError("heartbeat_interval must be positive");
+  if (heartbeat_interval.count() <= 0)
+    return core::makeError("heartbeat_interval must be positive");
   if (heartbeat_liveness < 1) return core::makeError("heartbeat_liveness must be at least 1");
   if (max_message_size < 1024) return core::makeError("max_message_size must be at least 1 KiB");
   return security.validate(endpoint);
@@ -44,8 +45,9 @@ struct CommandClient::Impl {
     auto s = std::make_unique<zmq::socket_t>(ctx, zmq::socket_type::dealer);
     s->set(zmq::sockopt::linger, 0);
     s->set(zmq::sockopt::maxmsgsize, o.max_message_size);
-    s->set(zmq::sockopt::routing_id, o.name + "-" + std::to_string(reinterpret_cast<std::uintptr_t>(this) & 0xffff) +
-                                         "-" + std::to_string(link.reconnects));
+    s->set(zmq::sockopt::routing_id,
+           o.name + "-" + std::to_string(reinterpret_cast<std::uintptr_t>(this) & 0xffff) + "-" +
+               std::to_string(link.reconnects));
     detail::applyClientSecurity(*s, o.security);
     s->connect(o.endpoint);
     return s;
@@ -99,9 +101,10 @@ struct CommandClient::Impl {
         if (inflight && now >= deadline) {
           if (tries == o.retries) {
             std::lock_guard lk(mu);
-            result = core::Result<Reply>(core::makeError(
-                "no reply from " + o.endpoint + " after " + std::to_string(o.retries) + " tries of " +
-                std::to_string(o.timeout.count()) + " ms (robot down or link broken?)"));
+            result = core::Result<Reply>(core::makeError("no reply from " + o.endpoint + " after " +
+                                                         std::to_string(o.retries) + " tries of " +
+                                                         std::to_string(o.timeout.count()) +
+                                                         " ms (robot down or link broken?)"));
             inflight.reset();
             cv.notify_all();
           } else {

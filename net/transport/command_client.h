@@ -19,13 +19,13 @@
 namespace heed::net {
 
 struct CommandClientOptions {
-  std::string endpoint;                                  // the server's endpoint()
-  std::string name = "console";                          // shown to other consoles
-  std::chrono::milliseconds timeout{1000};               // per try
-  int retries = 3;                                       // tries before giving up
+  std::string endpoint;                     // the server's endpoint()
+  std::string name = "console";             // shown to other consoles
+  std::chrono::milliseconds timeout{1000};  // per try
+  int retries = 3;                          // tries before giving up
   std::chrono::milliseconds heartbeat_interval{500};
-  int heartbeat_liveness = 3;                            // missed heartbeats → link down
-  std::int64_t max_message_size = 16ll << 20;            // bytes, both ways
+  int heartbeat_liveness = 3;                  // missed heartbeats → link down
+  std::int64_t max_message_size = 16ll << 20;  // bytes, both ways
   ClientSecurity security;
   core::Status validate() const;
 };

@@ -32,8 +32,8 @@ struct CommandServer::Impl {
   detail::ProblemLog problems{"command server"};
   mutable std::mutex mu;
   CommandServerStats stats;
-  std::map<std::string, double> last_heard;  // client name → wall time
-  std::map<std::string, std::string> routes; // client name → its latest routing id (thread only)
+  std::map<std::string, double> last_heard;   // client name → wall time
+  std::map<std::string, std::string> routes;  // client name → its latest routing id (thread only)
   // Replies kept for retries: (client, id) → encoded reply, oldest evicted.
   std::map<std::pair<std::string, std::uint64_t>, std::string> cache;
   std::deque<std::pair<std::string, std::uint64_t>> cache_order;
@@ -109,7 +109,8 @@ struct CommandServer::Impl {
     {
       std::lock_guard lk(mu);
       for (const auto& [name, route] : routes)
-        if (auto it = last_heard.find(name); it != last_heard.end() && now - it->second <= o.client_timeout)
+        if (auto it = last_heard.find(name);
+            it != last_heard.end() && now - it->second <= o.client_timeout)
           live.emplace_back(name, route);
     }
     Reply r = Reply::success(0);
@@ -145,23 +146,30 @@ struct CommandServer::Impl {
         // DEALER sends [identity][payload]; REQ-style peers add an empty delimiter.
         const bool delimiter = frames.size() == 3 && frames[1].size() == 0;
         if (frames.size() > 3 || (frames.size() == 3 && !delimiter)) {
-          problems.report("frames", "a command with " + std::to_string(frames.size()) +
-                                        " frames was refused");
-          { std::lock_guard lk(mu); ++stats.malformed; }
+          problems.report(
+              "frames", "a command with " + std::to_string(frames.size()) + " frames was refused");
+          {
+            std::lock_guard lk(mu);
+            ++stats.malformed;
+          }
           send(s, frames[0], false,
                encodeReply(Reply::failure(0, ErrorCode::Malformed,
                                           "a command is one frame: a heed.v1.Command")));
           continue;
         }
         const auto& payload = frames.back();
-        auto c = decodeCommand(std::string_view(static_cast<const char*>(payload.data()), payload.size()));
+        auto c = decodeCommand(
+            std::string_view(static_cast<const char*>(payload.data()), payload.size()));
         if (!c) {
           problems.report("malformed", "malformed command refused: " + c.message());
-          { std::lock_guard lk(mu); ++stats.malformed; }
+          {
+            std::lock_guard lk(mu);
+            ++stats.malformed;
+          }
           const bool version = c.message().find("protocol version") != std::string::npos;
           send(s, frames[0], delimiter,
-               encodeReply(Reply::failure(0, version ? ErrorCode::VersionMismatch : ErrorCode::Malformed,
-                                          c.message())));
+               encodeReply(Reply::failure(
+                   0, version ? ErrorCode::VersionMismatch : ErrorCode::Malformed, c.message())));
           continue;
         }
         routes[c->client] = frames[0].to_string();

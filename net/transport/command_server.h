@@ -2,10 +2,10 @@
 // The robot's command endpoint: a ROUTER socket (ROUTER_MANDATORY) on its own thread that
 // accepts commands from several consoles, runs them one at a time through the handler,
 // answers every command (malformed ones with a Malformed error), answers heartbeats and
-// pings itself, sends its own heartbeat to every live console, and tells every console who issued what (CommandNotice on telemetry).
-// A retried command (same client and id) is answered from a cache, not run twice.
-// Threading: the handler runs on the server's thread, so commands are serialised; stats()
-// and clients() from any thread. Destruction: stop → context shutdown → join.
+// pings itself, sends its own heartbeat to every live console, and tells every console who issued
+// what (CommandNotice on telemetry). A retried command (same client and id) is answered from a
+// cache, not run twice. Threading: the handler runs on the server's thread, so commands are
+// serialised; stats() and clients() from any thread. Destruction: stop → context shutdown → join.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -32,12 +32,12 @@ struct CommandServerOptions {
 };
 
 struct CommandServerStats {
-  std::uint64_t commands = 0;        // handled by the handler
-  std::uint64_t heartbeats = 0;      // received from consoles
-  std::uint64_t heartbeats_sent = 0; // the server's own, to every live console
-  std::uint64_t duplicates = 0;      // retries answered from the cache
-  std::uint64_t malformed = 0;       // undecodable messages (answered with an error)
-  std::uint64_t unroutable = 0;      // replies to clients that had gone
+  std::uint64_t commands = 0;          // handled by the handler
+  std::uint64_t heartbeats = 0;        // received from consoles
+  std::uint64_t heartbeats_sent = 0;   // the server's own, to every live console
+  std::uint64_t duplicates = 0;        // retries answered from the cache
+  std::uint64_t malformed = 0;         // undecodable messages (answered with an error)
+  std::uint64_t unroutable = 0;        // replies to clients that had gone
   std::uint64_t rejected_clients = 0;  // refused by the ZAP handler
 };
 

@@ -24,8 +24,9 @@ std::string trim(const std::string& s) {
 }
 core::Status plaintextRule(bool allow, const std::string& endpoint) {
   if (!allow)
-    return core::makeError("CURVE is off but plaintext was not asked for "
-                           "(allow_plaintext_on_loopback); refusing an unencrypted link");
+    return core::makeError(
+        "CURVE is off but plaintext was not asked for "
+        "(allow_plaintext_on_loopback); refusing an unencrypted link");
   if (!isLoopbackEndpoint(endpoint))
     return core::makeError("plaintext is only allowed on loopback, not on " + endpoint);
   return {};
@@ -38,7 +39,8 @@ core::Result<CurveKeyPair> generateCurveKeyPair() {
   if (!zmq_has("curve")) return core::makeError("this libzmq was built without CURVE support");
   char pub[41], sec[41];
   if (zmq_curve_keypair(pub, sec) != 0)
-    return core::makeError(std::string("CURVE key generation failed: ") + zmq_strerror(zmq_errno()));
+    return core::makeError(std::string("CURVE key generation failed: ") +
+                           zmq_strerror(zmq_errno()));
   return CurveKeyPair{pub, sec};
 }
 
@@ -72,12 +74,18 @@ core::Result<CurveKeyPair> loadKeyPair(const std::string& path) {
     std::istringstream s(line);
     std::string what, key;
     s >> what >> key;
-    if (what == "public") k.public_key = key;
-    else if (what == "secret") k.secret_key = key;
-    else return core::makeError(path + ":" + std::to_string(n) + ": expected 'public KEY' or 'secret KEY'");
+    if (what == "public")
+      k.public_key = key;
+    else if (what == "secret")
+      k.secret_key = key;
+    else
+      return core::makeError(path + ":" + std::to_string(n) +
+                             ": expected 'public KEY' or 'secret KEY'");
   }
-  if (!isZ85Key(k.public_key)) return core::makeError(path + ": no valid public key (40 Z85 characters)");
-  if (!isZ85Key(k.secret_key)) return core::makeError(path + ": no valid secret key (40 Z85 characters)");
+  if (!isZ85Key(k.public_key))
+    return core::makeError(path + ": no valid public key (40 Z85 characters)");
+  if (!isZ85Key(k.secret_key))
+    return core::makeError(path + ": no valid secret key (40 Z85 characters)");
   return k;
 }
 
@@ -116,7 +124,8 @@ core::Status ServerSecurity::validate(const std::string& endpoint) const {
   if (!zmq_has("curve")) return core::makeError("this libzmq was built without CURVE support");
   if (!server.valid()) return core::makeError("the server needs a valid CURVE key pair");
   for (const auto& k : authorized_keys)
-    if (!isZ85Key(k)) return core::makeError("authorized key '" + k + "' is not a CURVE public key");
+    if (!isZ85Key(k))
+      return core::makeError("authorized key '" + k + "' is not a CURVE public key");
   if (authorized_keys.empty() && authorized_keys_file.empty())
     return core::makeError("no authorized client keys: every client would be refused");
   return {};

@@ -16,8 +16,9 @@ struct CurveKeyPair {
 };
 
 core::Result<CurveKeyPair> generateCurveKeyPair();
-// Key files: "public <Z85>" and "secret <Z85>" lines (lines starting with '#' are comments). The secret file
-// is written with mode 0600. A public-only file is written next to it as `path + ".pub"`.
+// Key files: "public <Z85>" and "secret <Z85>" lines (lines starting with '#' are comments). The
+// secret file is written with mode 0600. A public-only file is written next to it as `path +
+// ".pub"`.
 core::Status saveKeyPair(const std::string& path, const CurveKeyPair& pair);
 core::Result<CurveKeyPair> loadKeyPair(const std::string& path);
 // One Z85 public key per line (optionally "public <key>", or followed by a name); lines
@@ -38,7 +39,7 @@ struct ServerSecurity {
 
 struct ClientSecurity {
   bool curve = true;
-  std::string server_public_key;             // Z85
+  std::string server_public_key;  // Z85
   CurveKeyPair client;
   bool allow_plaintext_on_loopback = false;
   core::Status validate(const std::string& endpoint) const;

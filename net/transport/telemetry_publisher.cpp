@@ -41,7 +41,10 @@ void appendHeaderPatch(std::string& out, std::uint64_t seq, double publish_time)
   std::size_t n = 0;
   body[n++] = 0x10;  // field 2, varint
   for (std::uint64_t v = seq;; v >>= 7) {
-    if (v < 0x80) { body[n++] = static_cast<char>(v); break; }
+    if (v < 0x80) {
+      body[n++] = static_cast<char>(v);
+      break;
+    }
     body[n++] = static_cast<char>((v & 0x7f) | 0x80);
   }
   body[n++] = 0x21;  // field 4, fixed64

@@ -38,16 +38,18 @@ struct TelemetrySubscriber::Impl {
   // message, which would stall telemetry for good: watch for disconnects and reconnect.
   void run(zmq::socket_t sub) {
     try {
-      const std::string monitor = "inproc://heed-sub-monitor-" +
-                                  std::to_string(reinterpret_cast<std::uintptr_t>(this));
+      const std::string monitor =
+          "inproc://heed-sub-monitor-" + std::to_string(reinterpret_cast<std::uintptr_t>(this));
       zmq_socket_monitor(sub.handle(), monitor.c_str(), ZMQ_EVENT_DISCONNECTED);
       zmq::socket_t mon(ctx, zmq::socket_type::pair);
       mon.set(zmq::sockopt::linger, 0);
       mon.connect(monitor);
       std::optional<std::chrono::steady_clock::time_point> reconnect_at;
       while (true) {
-        zmq::pollitem_t items[] = {{sub.handle(), 0, ZMQ_POLLIN, 0}, {mon.handle(), 0, ZMQ_POLLIN, 0}};
-        zmq::poll(items, 2, reconnect_at ? std::chrono::milliseconds(20) : std::chrono::milliseconds(-1));
+        zmq::pollitem_t items[] = {{sub.handle(), 0, ZMQ_POLLIN, 0},
+                                   {mon.handle(), 0, ZMQ_POLLIN, 0}};
+        zmq::poll(items, 2,
+                  reconnect_at ? std::chrono::milliseconds(20) : std::chrono::milliseconds(-1));
         const auto now = std::chrono::steady_clock::now();
         if (items[1].revents & ZMQ_POLLIN) {
           zmq::message_t event, address;
@@ -171,7 +173,8 @@ core::Result<std::unique_ptr<TelemetrySubscriber>> TelemetrySubscriber::create(
 
 std::optional<TelemetryMessage> TelemetrySubscriber::receive(std::chrono::milliseconds timeout) {
   std::unique_lock lk(impl_->mu);
-  if (!impl_->cv.wait_for(lk, timeout, [&] { return !impl_->mailbox.empty(); })) return std::nullopt;
+  if (!impl_->cv.wait_for(lk, timeout, [&] { return !impl_->mailbox.empty(); }))
+    return std::nullopt;
   TelemetryMessage m = std::move(impl_->mailbox.front());
   impl_->mailbox.pop_front();
   return m;

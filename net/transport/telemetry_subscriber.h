@@ -23,17 +23,17 @@ namespace heed::net {
 
 struct TelemetryMessage {
   std::string topic;
-  std::string payload;       // the heed.v1 message (decode with net/codec)
-  MessageInfo info;          // its Header
-  double receive_time = 0;   // s, this machine's wall clock
+  std::string payload;      // the heed.v1 message (decode with net/codec)
+  MessageInfo info;         // its Header
+  double receive_time = 0;  // s, this machine's wall clock
 };
 
 struct TelemetrySubscriberOptions {
-  std::string endpoint;                 // the publisher's endpoint()
-  std::vector<std::string> topics;      // prefixes; empty = everything
+  std::string endpoint;             // the publisher's endpoint()
+  std::vector<std::string> topics;  // prefixes; empty = everything
   int receive_hwm = 1000;
-  std::int64_t max_message_size = 64ll << 20;  // bytes; larger messages close the link
-  std::size_t mailbox_capacity = 256;   // used when no callback is set
+  std::int64_t max_message_size = 64ll << 20;               // bytes; larger messages close the link
+  std::size_t mailbox_capacity = 256;                       // used when no callback is set
   std::function<void(const TelemetryMessage&)> on_message;  // optional
   ClientSecurity security;
   core::Status validate() const;
@@ -41,16 +41,16 @@ struct TelemetrySubscriberOptions {
 
 struct SubscriberTopicStats {
   std::uint64_t received = 0;
-  std::uint64_t gaps = 0;            // messages missing by sequence number
+  std::uint64_t gaps = 0;  // messages missing by sequence number
   std::uint64_t bytes = 0;
-  double last_latency_ms = 0;        // receive_time − publish_time of the last message
+  double last_latency_ms = 0;  // receive_time − publish_time of the last message
 };
 
 struct SubscriberStats {
   std::map<std::string, SubscriberTopicStats> topics;
   std::uint64_t malformed = 0;
   std::uint64_t mailbox_dropped = 0;
-  std::uint64_t links_dropped = 0;   // disconnects (oversized data, publisher gone): reconnected
+  std::uint64_t links_dropped = 0;  // disconnects (oversized data, publisher gone): reconnected
   // Messages whose Header carries another protocol version than this client's
   // (kProtocolVersion): still delivered, so that a client can show what it got, but their
   // bodies may not mean what this client reads. publisher_protocol is the last version seen

@@ -10,13 +10,14 @@ namespace heed::robot {
 
 Agent::Agent(std::string name, std::vector<std::string> services, double rate_hz,
              std::size_t inbox_capacity)
-    : name_(std::move(name)), services_(std::move(services)), rate_(rate_hz),
+    : name_(std::move(name)),
+      services_(std::move(services)),
+      rate_(rate_hz),
       capacity_(inbox_capacity == 0 ? 1 : inbox_capacity) {}
 
 core::Status Agent::setRate(double hz) {
   if (!std::isfinite(hz) || hz <= 0 || hz > 1000)
-    return core::makeError(name_ + ": rate " + std::to_string(hz) +
-                           " Hz is outside (0, 1000] Hz");
+    return core::makeError(name_ + ": rate " + std::to_string(hz) + " Hz is outside (0, 1000] Hz");
   rate_ = hz;
   return {};
 }

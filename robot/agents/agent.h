@@ -24,7 +24,7 @@ struct AgentCounters {
   std::uint64_t received = 0;  // messages accepted into the inbox
   std::uint64_t dropped = 0;   // refused because the inbox was full
   std::uint64_t ticks = 0;
-  std::uint64_t errors = 0;    // exceptions caught around handle() / tick()
+  std::uint64_t errors = 0;  // exceptions caught around handle() / tick()
   std::string last_error;
 };
 

@@ -18,8 +18,8 @@ std::string AgentMessage::text(const std::string& key, const std::string& fallba
 namespace {
 
 constexpr std::uint32_t kMagic = 0x4d414548;  // "HEAM"
-constexpr std::uint32_t kMaxCount = 4096;      // fields per map
-constexpr std::uint32_t kMaxText = 1u << 20;   // bytes per string
+constexpr std::uint32_t kMaxCount = 4096;     // fields per map
+constexpr std::uint32_t kMaxText = 1u << 20;  // bytes per string
 
 void putU32(std::string& out, std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
 void putF64(std::string& out, double v) { out.append(reinterpret_cast<const char*>(&v), 8); }

@@ -15,13 +15,13 @@ namespace heed::robot {
 
 // Message types and the fields each one carries.
 namespace msg {
-inline constexpr const char* kPerception = "Perception";      // perception (shared pointer)
-inline constexpr const char* kActivate = "Activate";          // numbers: the behaviour's parameters
-inline constexpr const char* kDeactivate = "Deactivate";      // –
-inline constexpr const char* kFixate = "Fixate";              // x, y, z: point in odom (m)
-inline constexpr const char* kApproach = "Approach";          // x, y: target in odom (m); keep (m)
-inline constexpr const char* kHeading = "Heading";            // pan: direction to face (rad, base_link)
-inline constexpr const char* kEvent = "Event";                // texts: type, text; numbers: track_id
+inline constexpr const char* kPerception = "Perception";  // perception (shared pointer)
+inline constexpr const char* kActivate = "Activate";      // numbers: the behaviour's parameters
+inline constexpr const char* kDeactivate = "Deactivate";  // –
+inline constexpr const char* kFixate = "Fixate";          // x, y, z: point in odom (m)
+inline constexpr const char* kApproach = "Approach";      // x, y: target in odom (m); keep (m)
+inline constexpr const char* kHeading = "Heading";        // pan: direction to face (rad, base_link)
+inline constexpr const char* kEvent = "Event";            // texts: type, text; numbers: track_id
 }  // namespace msg
 
 struct AgentMessage {

@@ -7,8 +7,8 @@
 namespace heed::robot {
 
 namespace {
-constexpr std::size_t kQueue = 256;           // messages waiting per direction
-constexpr const char* kToName = "name:";      // frame 1 of a message to an agent by name
+constexpr std::size_t kQueue = 256;             // messages waiting per direction
+constexpr const char* kToName = "name:";        // frame 1 of a message to an agent by name
 constexpr const char* kToService = "service:";  // … to every agent offering a service
 
 bool startsWith(const std::string& s, const char* prefix, std::string& rest) {
@@ -83,12 +83,17 @@ class RemoteLink {
     auto m = decodeAgentMessage(bytes);
     std::string to;
     bool ok = m.ok();
-    if (ok && startsWith(address, kToName, to)) ok = here_.sendTo(to, *m);
-    else if (ok && startsWith(address, kToService, to)) ok = here_.sendToService(to, *m) > 0;
-    else ok = false;
+    if (ok && startsWith(address, kToName, to))
+      ok = here_.sendTo(to, *m);
+    else if (ok && startsWith(address, kToService, to))
+      ok = here_.sendToService(to, *m) > 0;
+    else
+      ok = false;
     std::lock_guard lk(mu_);
-    if (ok) ++counters_.received;
-    else ++counters_.malformed;
+    if (ok)
+      ++counters_.received;
+    else
+      ++counters_.malformed;
   }
   void sendAll() {
     std::deque<std::pair<std::string, std::string>> batch;
@@ -99,8 +104,9 @@ class RemoteLink {
     std::uint64_t sent = 0, dropped = 0;
     for (auto& [address, bytes] : batch) {
       // No peer yet (or its queue is full): drop and count, never wait.
-      const bool ok = sock_.send(zmq::buffer(address), zmq::send_flags::sndmore | zmq::send_flags::dontwait) &&
-                      sock_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+      const bool ok =
+          sock_.send(zmq::buffer(address), zmq::send_flags::sndmore | zmq::send_flags::dontwait) &&
+          sock_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
       ok ? ++sent : ++dropped;
     }
     std::lock_guard lk(mu_);
@@ -152,7 +158,9 @@ class Uplink final : public Agent {
       : Agent("uplink." + service, {service}, 100.0, 256), service_(service), link_(link) {}
 
  private:
-  void handle(const AgentMessage& m) override { (void)link_.send(kToService + service_, encode(m)); }
+  void handle(const AgentMessage& m) override {
+    (void)link_.send(kToService + service_, encode(m));
+  }
   void tick(double) override {}
   std::string service_;
   RemoteLink& link_;

@@ -42,9 +42,10 @@ class RemoteAgentProxy final : public Agent {
  public:
   // Connects to the host's endpoint ("tcp://127.0.0.1:5555"); messages from it are delivered
   // through `here`.
-  static core::Result<std::unique_ptr<RemoteAgentProxy>> connect(
-      std::string name, std::vector<std::string> services, const std::string& endpoint,
-      Facilitator& here);
+  static core::Result<std::unique_ptr<RemoteAgentProxy>> connect(std::string name,
+                                                                 std::vector<std::string> services,
+                                                                 const std::string& endpoint,
+                                                                 Facilitator& here);
   ~RemoteAgentProxy() override;
   RemoteLinkCounters linkCounters() const;
 

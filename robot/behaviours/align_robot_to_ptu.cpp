@@ -12,8 +12,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 core::Status checkController(const core::fuzzy::Engine& e, const PlatformLimits& lim) {
   if (e.inputIndex("PanError") != 0 || e.outputIndex("TurnRate") != 0 || e.inputCount() != 1 ||
       e.outputCount() != 1)
-    return core::makeError("the align controller needs one input PanError and one output "
-                           "TurnRate");
+    return core::makeError(
+        "the align controller needs one input PanError and one output "
+        "TurnRate");
   // Largest rate it can command: the output at the ends of the input range.
   core::fuzzy::Workspace ws(e);
   double out = 0;
@@ -40,8 +41,10 @@ core::Result<std::unique_ptr<AlignRobotToPtu>> AlignRobotToPtu::create(
 
 AlignRobotToPtu::AlignRobotToPtu(RobotPlatform& platform, const Ptu& ptu,
                                  core::fuzzy::FuzzySystem& system, double rate_hz)
-    : Behaviour("AlignRobotToPtu", {"behaviour.align_robot_to_ptu"}, rate_hz), platform_(platform),
-      ptu_(ptu), system_(system) {}
+    : Behaviour("AlignRobotToPtu", {"behaviour.align_robot_to_ptu"}, rate_hz),
+      platform_(platform),
+      ptu_(ptu),
+      system_(system) {}
 
 double AlignRobotToPtu::turnRate(double pan_error) const {
   auto engine = system_.snapshot();

@@ -16,12 +16,13 @@ VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d
   // steps closer or walks round the robot stays in front of it.
   if (gap <= 0 && dist > 1e-6) {
     VelocityCommand c;
-    c.omega = std::clamp(p.k_turn * std::atan2(target.y(), target.x()), -lim.max_omega, lim.max_omega);
+    c.omega =
+        std::clamp(p.k_turn * std::atan2(target.y(), target.x()), -lim.max_omega, lim.max_omega);
     return c;
   }
-  Eigen::Vector2d force = dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract *
-                                                        std::clamp(gap, -1.0, 1.0))
-                                      : Eigen::Vector2d::Zero();
+  Eigen::Vector2d force =
+      dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract * std::clamp(gap, -1.0, 1.0))
+                  : Eigen::Vector2d::Zero();
   double front_clearance = scan.max_range;  // nearest return within ±45° of the heading
   const std::size_t n = std::min(scan.ranges.size(), poses.size());
   for (std::size_t i = 0; i < n; ++i) {

@@ -13,14 +13,14 @@
 namespace heed::robot {
 
 struct ApproachParams {
-  double keep = 0.8;        // m, distance to stop short of the target
-  double max_v = 0.5;       // m/s
-  double max_accel = 0.5;   // m/s²
-  double safety = 0.5;      // m, closest approach to an obstacle (sonar range)
-  double influence = 1.2;   // m, sonar returns nearer than this repel
+  double keep = 0.8;       // m, distance to stop short of the target
+  double max_v = 0.5;      // m/s
+  double max_accel = 0.5;  // m/s²
+  double safety = 0.5;     // m, closest approach to an obstacle (sonar range)
+  double influence = 1.2;  // m, sonar returns nearer than this repel
   double k_attract = 1.0;
   double k_repel = 0.35;
-  double k_turn = 1.8;      // rad/s per rad of heading error
+  double k_turn = 1.8;          // rad/s per rad of heading error
   double target_radius = 0.45;  // m, returns this near the target belong to it
 };
 

@@ -23,8 +23,10 @@ core::PtuAngles fixateAngles(const FixateGeometry& g, const Eigen::Vector3d& p, 
 
 FixatePoint::FixatePoint(Ptu& ptu, const RobotPlatform& platform, FixateGeometry geometry,
                          double rate_hz)
-    : Behaviour("FixatePoint", {"behaviour.fixate_point"}, rate_hz), ptu_(ptu),
-      platform_(platform), g_(geometry) {}
+    : Behaviour("FixatePoint", {"behaviour.fixate_point"}, rate_hz),
+      ptu_(ptu),
+      platform_(platform),
+      g_(geometry) {}
 
 void FixatePoint::take(const AgentMessage& m) {
   target_ = {m.number("x", target_.x()), m.number("y", target_.y()), m.number("z", target_.z())};

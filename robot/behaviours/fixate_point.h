@@ -13,8 +13,8 @@ namespace heed::robot {
 
 struct FixateGeometry {
   core::CameraMount mount;
-  double half_vfov = 0.35;   // rad, half the camera's vertical field of view
-  double head_margin = 0.15; // m kept above the point
+  double half_vfov = 0.35;    // rad, half the camera's vertical field of view
+  double head_margin = 0.15;  // m kept above the point
 };
 
 // The PTU angles that look at `p` (base_link) as described above, clamped to `limits`.

@@ -37,8 +37,10 @@ void InspectAround::onTick(double) {
   if (!s) return fail(s.message());
   const double hi = std::min(p_.centre + p_.amplitude, lim.pan_max);
   const double lo = std::max(p_.centre - p_.amplitude, lim.pan_min);
-  if (dir_ > 0 && s->angles.pan >= hi - kTurnMargin) dir_ = -1;
-  else if (dir_ < 0 && s->angles.pan <= lo + kTurnMargin) dir_ = 1;
+  if (dir_ > 0 && s->angles.pan >= hi - kTurnMargin)
+    dir_ = -1;
+  else if (dir_ < 0 && s->angles.pan <= lo + kTurnMargin)
+    dir_ = 1;
   core::PtuAngles target{dir_ > 0 ? hi : lo, std::clamp(p_.tilt, lim.tilt_min, lim.tilt_max)};
   (void)ptu_.setTarget(target);  // refused only while the E-stop holds the PTU
 }

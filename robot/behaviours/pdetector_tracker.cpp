@@ -4,8 +4,10 @@ namespace heed::robot {
 
 PDetectorTracker::PDetectorTracker(FrameSource source, core::PerceptionPipeline pipeline,
                                    double rate_hz)
-    : Agent("PDetectorTracker", {"perception.source"}, rate_hz), source_(std::move(source)),
-      pipeline_(std::move(pipeline)), schedule_(pipeline_.faceSchedule().options()) {}
+    : Agent("PDetectorTracker", {"perception.source"}, rate_hz),
+      source_(std::move(source)),
+      pipeline_(std::move(pipeline)),
+      schedule_(pipeline_.faceSchedule().options()) {}
 
 core::Status PDetectorTracker::setFaceSchedule(const core::FaceCheckScheduleOptions& o) {
   if (auto s = o.validate(); !s) return s;
@@ -22,8 +24,9 @@ core::FaceCheckScheduleOptions PDetectorTracker::faceSchedule() const {
 
 core::Status PDetectorTracker::reregisterBackground() {
   if (pipeline_.options().detector != core::CandidateSource::Background)
-    return core::makeError("the background cannot be registered: perception finds candidates by "
-                           "likelihood (start heed-robot with --detector background)");
+    return core::makeError(
+        "the background cannot be registered: perception finds candidates by "
+        "likelihood (start heed-robot with --detector background)");
   std::lock_guard lk(mu_);
   reregister_ = true;
   return {};
@@ -66,7 +69,8 @@ void PDetectorTracker::tick(double now) {
   if (!frame) return fail(frame.message());
   {
     std::lock_guard lk(mu_);
-    if (schedule_changed_) (void)pipeline_.faceSchedule().setOptions(schedule_);  // validated on set
+    if (schedule_changed_)
+      (void)pipeline_.faceSchedule().setOptions(schedule_);  // validated on set
     schedule_changed_ = false;
     if (reregister_) (void)pipeline_.reregisterBackground();  // the source was checked on set
     reregister_ = false;

@@ -24,8 +24,8 @@ class PDetectorTracker final : public Agent {
   // from the next frame on (every frame reads one snapshot).
   core::InterestEstimator* interest() { return pipeline_.interestEstimator(); }
   const core::PerceptionOptions& options() const { return pipeline_.options(); }
-  // The face-check schedule the detector owns (when the cascade runs, core/README.md §5): a change is
-  // validated here (refused: nothing changes) and applied before the next frame.
+  // The face-check schedule the detector owns (when the cascade runs, core/README.md §5): a change
+  // is validated here (refused: nothing changes) and applied before the next frame.
   core::Status setFaceSchedule(const core::FaceCheckScheduleOptions& o);
   core::FaceCheckScheduleOptions faceSchedule() const;
   // Background source (PerceptionOptions::detector): registers the background anew from the
@@ -53,8 +53,8 @@ class PDetectorTracker final : public Agent {
   std::uint64_t frames_ = 0, failures_ = 0;
   core::FaceCheckScheduleOptions schedule_;  // what the pipeline uses from the next frame
   bool schedule_changed_ = false;
-  bool reregister_ = false;      // applied before the next frame
-  bool registering_ = false;     // the last frame's background_registering
+  bool reregister_ = false;   // applied before the next frame
+  bool registering_ = false;  // the last frame's background_registering
 };
 
 }  // namespace heed::robot

@@ -11,7 +11,8 @@ namespace heed::robot {
 namespace {
 
 core::Error noDriver(const std::string& what) {
-  return core::makeError(what + ": no driver — heed runs this robot's camera only (the base and the PTU "
+  return core::makeError(what +
+                         ": no driver — heed runs this robot's camera only (the base and the PTU "
                          "are not connected)");
 }
 
@@ -22,7 +23,9 @@ class StandingPlatform final : public RobotPlatform {
     return noDriver("platform");
   }
   core::Result<Odometry> odometry() const override { return Odometry{}; }
-  core::Result<SonarScan> sonars() const override { return core::makeError("platform: no sonars connected"); }
+  core::Result<SonarScan> sonars() const override {
+    return core::makeError("platform: no sonars connected");
+  }
   const std::vector<SonarPose>& sonarPoses() const override { return none_; }
   PlatformLimits limits() const override { return {}; }
   std::string name() const override { return "standing-platform"; }
@@ -47,7 +50,8 @@ class FixedPtu final : public Ptu {
 
 // The devices around one camera; `grab` gives its frames, stamped.
 template <class Camera>
-RobotDevices around(std::shared_ptr<Camera> cam, const CameraDeviceOptions& o, core::PinholeIntrinsics k) {
+RobotDevices around(std::shared_ptr<Camera> cam, const CameraDeviceOptions& o,
+                    core::PinholeIntrinsics k) {
   RobotDevices d;
   d.platform = std::make_shared<StandingPlatform>();
   d.ptu = std::make_shared<FixedPtu>(o.ptu);
@@ -71,7 +75,8 @@ RobotDevices around(std::shared_ptr<Camera> cam, const CameraDeviceOptions& o, c
 
 }  // namespace
 
-core::Result<RobotDevices> uvcStereoDevices(const std::string& device, const std::string& calibration_file,
+core::Result<RobotDevices> uvcStereoDevices(const std::string& device,
+                                            const std::string& calibration_file,
                                             const CameraDeviceOptions& o) {
   auto cam = UvcStereoCamera::open(device, calibration_file, o.mount);
   if (!cam) return cam.error();

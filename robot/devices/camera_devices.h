@@ -13,13 +13,14 @@
 namespace heed::robot {
 
 struct CameraDeviceOptions {
-  core::CameraMount mount;   // the camera's mount on the PTU
-  core::PtuAngles ptu;       // where the (fixed) PTU points, rad
-  double rate = 15;          // Hz, how often a frame is taken
-  bool loop = false;         // RGB-D folder: start over after the last frame
+  core::CameraMount mount;  // the camera's mount on the PTU
+  core::PtuAngles ptu;      // where the (fixed) PTU points, rad
+  double rate = 15;         // Hz, how often a frame is taken
+  bool loop = false;        // RGB-D folder: start over after the last frame
 };
 
-core::Result<RobotDevices> uvcStereoDevices(const std::string& device, const std::string& calibration_file,
+core::Result<RobotDevices> uvcStereoDevices(const std::string& device,
+                                            const std::string& calibration_file,
                                             const CameraDeviceOptions& options);
 core::Result<RobotDevices> rgbdFolderDevices(const std::string& dir, const std::string& camera_file,
                                              const CameraDeviceOptions& options);

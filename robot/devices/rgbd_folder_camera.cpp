@@ -24,7 +24,8 @@ std::vector<std::pair<std::string, std::string>> findPairs(const fs::path& dir) 
   if (pairs.empty() && fs::is_directory(dir / "color") && fs::is_directory(dir / "depth")) {
     for (const auto& e : fs::directory_iterator(dir / "color", ec)) {
       const fs::path depth = dir / "depth" / e.path().filename();
-      if (e.path().extension() == ".png" && fs::exists(depth)) pairs.emplace_back(e.path().string(), depth.string());
+      if (e.path().extension() == ".png" && fs::exists(depth))
+        pairs.emplace_back(e.path().string(), depth.string());
     }
   }
   std::sort(pairs.begin(), pairs.end());
@@ -33,18 +34,19 @@ std::vector<std::pair<std::string, std::string>> findPairs(const fs::path& dir) 
 
 }  // namespace
 
-core::Result<std::unique_ptr<RgbdFolderCamera>> RgbdFolderCamera::open(const std::string& dir,
-                                                                       const std::string& camera_file,
-                                                                       const core::CameraMount& mount,
-                                                                       double rate, bool loop) {
+core::Result<std::unique_ptr<RgbdFolderCamera>> RgbdFolderCamera::open(
+    const std::string& dir, const std::string& camera_file, const core::CameraMount& mount,
+    double rate, bool loop) {
   if (!fs::is_directory(dir)) return core::makeError("RGB-D folder " + dir + ": no such folder");
-  if (!(rate > 0 && rate <= 1000)) return core::makeError("RGB-D folder " + dir + ": rate must be in (0, 1000] Hz");
+  if (!(rate > 0 && rate <= 1000))
+    return core::makeError("RGB-D folder " + dir + ": rate must be in (0, 1000] Hz");
   std::unique_ptr<RgbdFolderCamera> c(new RgbdFolderCamera());
   c->dir_ = dir;
   c->mount_ = mount;
   c->rate_ = rate;
   c->loop_ = loop;
-  const std::string cam = camera_file.empty() ? (fs::path(dir) / "meta.yaml").string() : camera_file;
+  const std::string cam =
+      camera_file.empty() ? (fs::path(dir) / "meta.yaml").string() : camera_file;
   auto file = core::readRgbdCameraFile(cam);
   if (!file)
     return core::makeError("RGB-D folder " + dir + ": camera file " + cam + ": " + file.message() +
@@ -52,7 +54,8 @@ core::Result<std::unique_ptr<RgbdFolderCamera>> RgbdFolderCamera::open(const std
   c->camera_ = *file;
   c->pairs_ = findPairs(dir);
   if (c->pairs_.empty())
-    return core::makeError("RGB-D folder " + dir + ": no colour/depth pairs (expected <name>color.png with "
+    return core::makeError("RGB-D folder " + dir +
+                           ": no colour/depth pairs (expected <name>color.png with "
                            "<name>depth.png, or color/<name>.png with depth/<name>.png)");
   return c;
 }
@@ -66,7 +69,9 @@ core::RgbdCalibration RgbdFolderCamera::calibration() const {
 
 core::Result<core::SensorFrame> RgbdFolderCamera::grab() {
   if (next_ >= pairs_.size()) {
-    if (!loop_) return core::makeError(name() + ": all " + std::to_string(pairs_.size()) + " frames were given");
+    if (!loop_)
+      return core::makeError(name() + ": all " + std::to_string(pairs_.size()) +
+                             " frames were given");
     next_ = 0;
   }
   const auto& [color, depth] = pairs_[next_++];

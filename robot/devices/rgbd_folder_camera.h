@@ -19,9 +19,10 @@ namespace heed::robot {
 
 class RgbdFolderCamera final : public RgbdCamera {
  public:
-  static core::Result<std::unique_ptr<RgbdFolderCamera>> open(const std::string& dir, const std::string& camera_file,
-                                                              const core::CameraMount& mount, double rate,
-                                                              bool loop);
+  static core::Result<std::unique_ptr<RgbdFolderCamera>> open(const std::string& dir,
+                                                              const std::string& camera_file,
+                                                              const core::CameraMount& mount,
+                                                              double rate, bool loop);
   core::Result<core::SensorFrame> grab() override;
   core::RgbdCalibration calibration() const override;
   core::CameraMount mount() const override { return mount_; }

@@ -17,7 +17,8 @@ double now() {
 }
 
 bool isNumber(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 core::Result<StereoRectification> readOpenCvCalibration(const std::string& path) {
@@ -37,8 +38,10 @@ core::Result<StereoRectification> readOpenCvCalibration(const std::string& path)
   fs["T"] >> t;
   fs["image_width"] >> w;
   fs["image_height"] >> h;
-  if (k1.size() != cv::Size(3, 3) || k2.size() != cv::Size(3, 3) || r.size() != cv::Size(3, 3) || t.total() != 3)
-    return core::makeError(path + ": needs K1, K2 (3x3), D1, D2, R (3x3) and T (3 values, m), as "
+  if (k1.size() != cv::Size(3, 3) || k2.size() != cv::Size(3, 3) || r.size() != cv::Size(3, 3) ||
+      t.total() != 3)
+    return core::makeError(path +
+                           ": needs K1, K2 (3x3), D1, D2, R (3x3) and T (3 values, m), as "
                            "cv::stereoCalibrate gives them");
   if (w <= 0 || h <= 0 || w > 8192 || h > 8192)
     return core::makeError(path + ": needs image_width and image_height (of one image, 1..8192)");
@@ -64,9 +67,11 @@ core::Result<StereoRectification> readOpenCvCalibration(const std::string& path)
 }  // namespace
 
 core::Result<StereoRectification> readStereoCalibrationFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) return core::makeError("calibration file " + path + " does not exist");
+  if (!std::filesystem::exists(path))
+    return core::makeError("calibration file " + path + " does not exist");
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".yml" || ext == ".yaml" || ext == ".xml" || ext == ".json") return readOpenCvCalibration(path);
+  if (ext == ".yml" || ext == ".yaml" || ext == ".xml" || ext == ".json")
+    return readOpenCvCalibration(path);
   auto mb = core::loadMiddleburyCalib(path);
   if (!mb) return core::makeError(path + ": " + mb.message());
   StereoRectification s;
@@ -77,30 +82,35 @@ core::Result<StereoRectification> readStereoCalibrationFile(const std::string& p
   return s;
 }
 
-core::Result<std::unique_ptr<UvcStereoCamera>> UvcStereoCamera::open(const std::string& device,
-                                                                     const std::string& calibration_file,
-                                                                     const core::CameraMount& mount) {
+core::Result<std::unique_ptr<UvcStereoCamera>> UvcStereoCamera::open(
+    const std::string& device, const std::string& calibration_file,
+    const core::CameraMount& mount) {
   const bool is_device = isNumber(device) || device.rfind("/dev/", 0) == 0;
   if (is_device && !isNumber(device) && !std::filesystem::exists(device))
-    return core::makeError("stereo camera " + device + ": no such device (is the camera plugged in? "
+    return core::makeError("stereo camera " + device +
+                           ": no such device (is the camera plugged in? "
                            "`ls /dev/video*` lists the video devices)");
   if (!is_device && !std::filesystem::exists(device))
     return core::makeError("stereo camera " + device + ": no such device or video file");
   auto rect = readStereoCalibrationFile(calibration_file);
   if (!rect) return core::makeError("stereo camera " + device + ": " + rect.message());
-  if (auto m = mount.validate(); !m) return core::makeError("stereo camera " + device + ": mount: " + m.message());
+  if (auto m = mount.validate(); !m)
+    return core::makeError("stereo camera " + device + ": mount: " + m.message());
   std::unique_ptr<UvcStereoCamera> c(new UvcStereoCamera());
   c->device_ = device;
   c->rect_ = std::move(*rect);
   c->mount_ = mount;
   try {
-    if (isNumber(device)) c->cap_.open(std::stoi(device), cv::CAP_V4L2);
-    else c->cap_.open(device, is_device ? cv::CAP_V4L2 : cv::CAP_ANY);
+    if (isNumber(device))
+      c->cap_.open(std::stoi(device), cv::CAP_V4L2);
+    else
+      c->cap_.open(device, is_device ? cv::CAP_V4L2 : cv::CAP_ANY);
   } catch (const cv::Exception& e) {
     return core::makeError("stereo camera " + device + ": " + e.msg);
   }
   if (!c->cap_.isOpened())
-    return core::makeError("stereo camera " + device + ": cannot be opened (in use by another program, or "
+    return core::makeError("stereo camera " + device +
+                           ": cannot be opened (in use by another program, or "
                            "not a video device? `v4l2-ctl --list-devices` shows what is there)");
   if (is_device) {
     c->cap_.set(cv::CAP_PROP_FRAME_WIDTH, 2 * c->rect_.width);
@@ -113,9 +123,10 @@ core::Result<core::SensorFrame> UvcStereoCamera::grab() {
   if (!cap_.read(raw_) || raw_.empty())
     return core::makeError(name() + ": no frame (unplugged, or the video has ended)");
   if (raw_.cols != 2 * rect_.width || raw_.rows != rect_.height)
-    return core::makeError(name() + ": frames are " + std::to_string(raw_.cols) + "x" + std::to_string(raw_.rows) +
-                           ", the calibration expects two " + std::to_string(rect_.width) + "x" +
-                           std::to_string(rect_.height) + " images side by side");
+    return core::makeError(name() + ": frames are " + std::to_string(raw_.cols) + "x" +
+                           std::to_string(raw_.rows) + ", the calibration expects two " +
+                           std::to_string(rect_.width) + "x" + std::to_string(rect_.height) +
+                           " images side by side");
   core::SensorFrame f;
   f.kind = core::FrameKind::Stereo;
   const cv::Mat left = raw_(cv::Rect(0, 0, rect_.width, rect_.height));

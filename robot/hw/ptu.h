@@ -1,6 +1,6 @@
 #pragma once
-// Ptu (core/README.md §10): the pan-tilt unit carrying the camera. Absolute position commands, speed
-// limited motion, limits from core::PtuLimits (pan ±139°, tilt −47°…+31°). Implementations
+// Ptu (core/README.md §10): the pan-tilt unit carrying the camera. Absolute position commands,
+// speed limited motion, limits from core::PtuLimits (pan ±139°, tilt −47°…+31°). Implementations
 // are thread-safe.
 #include <string>
 
@@ -15,9 +15,9 @@ struct PtuSpeed {
 };
 
 struct PtuState {
-  double stamp = 0;       // s
-  core::PtuAngles angles; // where the unit is now
-  core::PtuAngles target; // where it is going
+  double stamp = 0;        // s
+  core::PtuAngles angles;  // where the unit is now
+  core::PtuAngles target;  // where it is going
   bool moving = false;
 };
 

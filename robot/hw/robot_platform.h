@@ -1,6 +1,6 @@
 #pragma once
-// RobotPlatform (core/README.md §10): the mobile base as the rest of heed sees it — velocity commands,
-// odometry and the 16-sonar ring. Implemented by the simulator (SimRobotPlatform) and by
+// RobotPlatform (core/README.md §10): the mobile base as the rest of heed sees it — velocity
+// commands, odometry and the 16-sonar ring. Implemented by the simulator (SimRobotPlatform) and by
 // replay / real drivers. Implementations are thread-safe: agents on different threads may
 // command and read the same platform.
 #include <string>
@@ -13,17 +13,17 @@ namespace heed::robot {
 
 // Odometry estimate in the odom frame (drifts on a real robot and in the simulator).
 struct Odometry {
-  double stamp = 0;       // s
-  core::Pose2D pose;      // odom pose of base_link
-  double v = 0;           // m/s, measured forward speed
-  double omega = 0;       // rad/s, measured turn rate (positive = left)
+  double stamp = 0;   // s
+  core::Pose2D pose;  // odom pose of base_link
+  double v = 0;       // m/s, measured forward speed
+  double omega = 0;   // rad/s, measured turn rate (positive = left)
 };
 
 // Where one sonar sits on the robot (base_link) and where it points.
 struct SonarPose {
-  double x = 0, y = 0;    // m
-  double z = 0.3;         // m above the floor
-  double angle = 0;       // rad, beam axis, 0 = forward, positive = left
+  double x = 0, y = 0;  // m
+  double z = 0.3;       // m above the floor
+  double angle = 0;     // rad, beam axis, 0 = forward, positive = left
 };
 
 // One reading of the whole ring. ranges[i] belongs to poses()[i]; a beam that sees nothing
@@ -37,13 +37,13 @@ struct SonarScan {
 
 // Speed and acceleration limits of the base; commands beyond them are clamped.
 struct PlatformLimits {
-  double max_v = 0.7;         // m/s
-  double max_omega = 1.5;     // rad/s
-  double max_accel = 0.8;     // m/s²
-  double max_alpha = 2.5;     // rad/s²
-  double radius = 0.25;       // m, footprint (circle) for collision checks
-  double emergency_decel = 2.0;   // m/s², braking after an emergency stop
-  double emergency_alpha = 5.0;   // rad/s², the same for turning
+  double max_v = 0.7;            // m/s
+  double max_omega = 1.5;        // rad/s
+  double max_accel = 0.8;        // m/s²
+  double max_alpha = 2.5;        // rad/s²
+  double radius = 0.25;          // m, footprint (circle) for collision checks
+  double emergency_decel = 2.0;  // m/s², braking after an emergency stop
+  double emergency_alpha = 5.0;  // rad/s², the same for turning
   core::Status validate() const;
 };
 

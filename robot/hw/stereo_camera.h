@@ -1,7 +1,7 @@
 #pragma once
-// StereoCamera (core/README.md §2, §10): grabs rectified left/right colour pairs as core::SensorFrame
-// with stamp, PTU angles and odometry pose at the stamp filled in. grab() is called from one
-// thread at a time (the perception thread); calibration()/mount() are thread-safe.
+// StereoCamera (core/README.md §2, §10): grabs rectified left/right colour pairs as
+// core::SensorFrame with stamp, PTU angles and odometry pose at the stamp filled in. grab() is
+// called from one thread at a time (the perception thread); calibration()/mount() are thread-safe.
 #include <string>
 
 #include "core/common/result.h"

@@ -45,7 +45,8 @@ net::Reply RobotServer::Impl::handle(const net::Command& c) {
           },
           [&](const net::StopRecording&) {
             const std::string path = streams->recordingPath();
-            if (path.empty()) return net::Reply::failure(id, net::ErrorCode::NotFound, "not recording");
+            if (path.empty())
+              return net::Reply::failure(id, net::ErrorCode::NotFound, "not recording");
             if (auto st = streams->stopRecording(); !st)
               return net::Reply::failure(id, net::ErrorCode::Internal, st.message());
             return ok(id, "recording closed: " + path);
@@ -75,9 +76,9 @@ void RobotServer::Impl::haltActive(const std::string& reason, double now) {
 
 net::Reply RobotServer::Impl::startSkill(std::uint64_t id, const net::StartSkill& s) {
   if (gate->engaged())
-    return net::Reply::failure(id, net::ErrorCode::Busy,
-                               "emergency stop engaged (" + gate->reason() +
-                                   "): release it before starting a skill");
+    return net::Reply::failure(
+        id, net::ErrorCode::Busy,
+        "emergency stop engaged (" + gate->reason() + "): release it before starting a skill");
   Skill* k = findSkill(s.name);
   if (!k) {
     std::string names;
@@ -99,7 +100,8 @@ net::Reply RobotServer::Impl::startSkill(std::uint64_t id, const net::StartSkill
   start.stamp = now;
   start.texts = s.parameters;
   if (!k->post(start))
-    return net::Reply::failure(id, net::ErrorCode::Busy, k->name() + " is not taking messages (inbox full)");
+    return net::Reply::failure(id, net::ErrorCode::Busy,
+                               k->name() + " is not taking messages (inbox full)");
   {
     std::lock_guard lk(mu);
     active_skill = k->name();
@@ -118,11 +120,12 @@ net::Reply RobotServer::Impl::stopSkill(std::uint64_t id, const net::StopSkill& 
     Skill* k = findSkill(s.name);
     if (!k) return net::Reply::failure(id, net::ErrorCode::NotFound, "no skill '" + s.name + "'");
     if (k->name() != active)
-      return net::Reply::failure(id, net::ErrorCode::NotFound,
-                                 k->name() + " is not running" +
-                                     (active.empty() ? "" : " (" + active + " is)"));
+      return net::Reply::failure(
+          id, net::ErrorCode::NotFound,
+          k->name() + " is not running" + (active.empty() ? "" : " (" + active + " is)"));
   }
-  if (active.empty()) return net::Reply::failure(id, net::ErrorCode::NotFound, "no skill is running");
+  if (active.empty())
+    return net::Reply::failure(id, net::ErrorCode::NotFound, "no skill is running");
   double now;
   {
     std::lock_guard lk(mu);
@@ -148,7 +151,8 @@ net::Reply RobotServer::Impl::emergencyStop(std::uint64_t id, const net::Emergen
     ev.text = "emergency stop engaged" + (st.ok() ? std::string() : ": " + st.message());
     emit(ev);
     if (!st) return net::Reply::failure(id, net::ErrorCode::Internal, st.message());
-    return ok(id, "emergency stop engaged: platform braking, PTU held, skills refused until released");
+    return ok(id,
+              "emergency stop engaged: platform braking, PTU held, skills refused until released");
   }
   if (!gate->engaged()) return ok(id, "emergency stop was not engaged");
   gate->release();
@@ -167,9 +171,9 @@ core::fuzzy::FuzzySystem* RobotServer::Impl::system(const std::string& name) {
   return nullptr;
 }
 
-net::Reply RobotServer::Impl::editSystem(std::uint64_t id, const std::string& name,
-                                         const std::function<core::Status(core::fuzzy::FuzzySystem&)>& edit,
-                                         const std::string& done) {
+net::Reply RobotServer::Impl::editSystem(
+    std::uint64_t id, const std::string& name,
+    const std::function<core::Status(core::fuzzy::FuzzySystem&)>& edit, const std::string& done) {
   core::fuzzy::FuzzySystem* sys = system(name);
   if (!sys)
     return net::Reply::failure(id, net::ErrorCode::NotFound,
@@ -212,11 +216,13 @@ net::Reply RobotServer::Impl::getConfig(std::uint64_t id) const {
   c.parameters = params.values();
   c.parameter_info = params.describe();
   c.camera = devices.intrinsics;
-  for (const auto& p : devices.platform->sonarPoses()) c.sonar_poses.push_back({p.x, p.y, p.z, p.angle});
+  for (const auto& p : devices.platform->sonarPoses())
+    c.sonar_poses.push_back({p.x, p.y, p.z, p.angle});
   for (const Skill* k : skills) {
     net::SkillInfo info{k->name(), {}};
     for (const auto& p : k->parameters())
-      info.parameters.push_back({p.name, "double", p.min, p.max, p.unit, p.help, std::to_string(p.value)});
+      info.parameters.push_back(
+          {p.name, "double", p.min, p.max, p.unit, p.help, std::to_string(p.value)});
     c.skills.push_back(std::move(info));
   }
   c.robot = devices.description;

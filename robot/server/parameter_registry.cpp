@@ -8,9 +8,12 @@ namespace heed::robot {
 
 const char* toString(ParameterRegistry::Type t) {
   switch (t) {
-    case ParameterRegistry::Type::Double: return "double";
-    case ParameterRegistry::Type::Int: return "int";
-    case ParameterRegistry::Type::Bool: return "bool";
+    case ParameterRegistry::Type::Double:
+      return "double";
+    case ParameterRegistry::Type::Int:
+      return "int";
+    case ParameterRegistry::Type::Bool:
+      return "bool";
   }
   return "?";
 }
@@ -61,8 +64,9 @@ core::Status ParameterRegistry::set(const std::string& key, const std::string& t
       const std::string prefix = key.substr(0, key.find('.') + 1);
       for (const auto& [k, _] : entries_)
         if (!prefix.empty() && k.rfind(prefix, 0) == 0) near += (near.empty() ? "" : ", ") + k;
-      return core::makeError("no parameter '" + key + "'" +
-                             (near.empty() ? " (GetConfig lists them)" : "; did you mean: " + near));
+      return core::makeError(
+          "no parameter '" + key + "'" +
+          (near.empty() ? " (GetConfig lists them)" : "; did you mean: " + near));
     }
     e = it->second;
   }

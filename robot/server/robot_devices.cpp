@@ -9,7 +9,8 @@ namespace heed::robot {
 
 namespace fs = std::filesystem;
 
-core::Result<std::string> resolveScenario(const std::string& arg, const std::string& resources_dir) {
+core::Result<std::string> resolveScenario(const std::string& arg,
+                                          const std::string& resources_dir) {
   std::error_code ec;
   if (fs::is_regular_file(arg, ec)) return arg;
   const fs::path dir = fs::path(resources_dir) / "scenarios";
@@ -23,8 +24,8 @@ core::Result<std::string> resolveScenario(const std::string& arg, const std::str
       if (e.path().extension() == ".scn")
         known += (known.empty() ? "" : ", ") + e.path().stem().string();
   return core::makeError("scenario '" + arg + "' is neither a file nor one of the shipped " +
-                         "scenarios (" +
-                         (known.empty() ? "none found in " + dir.string() : known) + ")");
+                         "scenarios (" + (known.empty() ? "none found in " + dir.string() : known) +
+                         ")");
 }
 
 core::Result<RobotDevices> simDevices(const std::string& scenario_path,

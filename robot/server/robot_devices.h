@@ -24,15 +24,15 @@ class SimWorld;
 struct RobotDevices {
   std::shared_ptr<RobotPlatform> platform;
   std::shared_ptr<Ptu> ptu;
-  FrameSource camera;           // the next frame, stamped, with PTU angles and pose filled in
+  FrameSource camera;  // the next frame, stamped, with PTU angles and pose filled in
   core::CameraMount mount;
-  core::PinholeIntrinsics intrinsics;  // of the reference (left / colour) image
-  double camera_rate = 15;      // Hz
-  bool read_only = false;       // a replay: the platform and PTU refuse motion
-  std::string description;      // "simulator: interest.scn", "replay: run.mcap"
-  std::shared_ptr<sim::SimWorld> world;  // simulator only
-  std::shared_ptr<void> keep_alive;      // whatever the camera source needs to live
-  std::function<bool()> ended;           // the input has run out (a replay without loop)
+  core::PinholeIntrinsics intrinsics;               // of the reference (left / colour) image
+  double camera_rate = 15;                          // Hz
+  bool read_only = false;                           // a replay: the platform and PTU refuse motion
+  std::string description;                          // "simulator: interest.scn", "replay: run.mcap"
+  std::shared_ptr<sim::SimWorld> world;             // simulator only
+  std::shared_ptr<void> keep_alive;                 // whatever the camera source needs to live
+  std::function<bool()> ended;                      // the input has run out (a replay without loop)
   std::map<std::string, std::string> run_metadata;  // written to recordings as "heed.run"
 };
 

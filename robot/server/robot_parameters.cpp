@@ -31,16 +31,19 @@ void RobotServer::Impl::addFaceScheduleParameters() {
     const char* help;
   };
   const Field fields[] = {
-      {"perception.face_schedule.recheck_interval", T::Double, 0, 10, "s", &O::recheck_interval, nullptr,
-       "a confirmed person's face is looked for again this often (0: every candidate, every frame)"},
-      {"perception.face_schedule.tentative_interval", T::Double, 0, 10, "s", &O::tentative_interval, nullptr,
-       "a tentative track's face is looked for this often at first"},
-      {"perception.face_schedule.tentative_max_interval", T::Double, 0, 30, "s", &O::tentative_max_interval,
-       nullptr, "the tentative interval doubles after each miss, up to this"},
+      {"perception.face_schedule.recheck_interval", T::Double, 0, 10, "s", &O::recheck_interval,
+       nullptr,
+       "a confirmed person's face is looked for again this often (0: every candidate, every "
+       "frame)"},
+      {"perception.face_schedule.tentative_interval", T::Double, 0, 10, "s", &O::tentative_interval,
+       nullptr, "a tentative track's face is looked for this often at first"},
+      {"perception.face_schedule.tentative_max_interval", T::Double, 0, 30, "s",
+       &O::tentative_max_interval, nullptr,
+       "the tentative interval doubles after each miss, up to this"},
       {"perception.face_schedule.max_per_frame", T::Int, 0, 50, "", nullptr, &O::max_per_frame,
        "cascade runs per frame at most (0: no limit)"},
-      {"perception.face_schedule.max_per_second", T::Double, 0, 200, "Hz", &O::max_per_second, nullptr,
-       "cascade runs per second on average at most (0: no limit)"}};
+      {"perception.face_schedule.max_per_second", T::Double, 0, 200, "Hz", &O::max_per_second,
+       nullptr, "cascade runs per second on average at most (0: no limit)"}};
   PDetectorTracker* det = pdetector.get();
   for (const auto& f : fields) {
     const Field field = f;
@@ -51,8 +54,10 @@ void RobotServer::Impl::addFaceScheduleParameters() {
                 },
                 [det, field](double v) {
                   O o = det->faceSchedule();
-                  if (field.number) o.*field.number = v;
-                  else o.*field.integer = static_cast<int>(v);
+                  if (field.number)
+                    o.*field.number = v;
+                  else
+                    o.*field.integer = static_cast<int>(v);
                   return det->setFaceSchedule(o);
                 }});
   }
@@ -66,7 +71,8 @@ void RobotServer::Impl::buildParameters() {
     const char* help;
   };
   const Stream streams_list[] = {
-      {"stream.perception_hz", &StreamRates::perception, "tracks, candidates, interest with traces"},
+      {"stream.perception_hz", &StreamRates::perception,
+       "tracks, candidates, interest with traces"},
       {"stream.maps_hz", &StreamRates::maps, "plan-view maps (the largest stream)"},
       {"stream.image_hz", &StreamRates::image, "camera image (JPEG)"},
       {"stream.faces_hz", &StreamRates::faces, "face crops"},
@@ -98,8 +104,9 @@ void RobotServer::Impl::buildParameters() {
                 [det] { return det->backgroundRegistering() ? 1.0 : 0.0; },
                 [det](double v) -> core::Status {
                   if (v < 0.5)
-                    return core::makeError("a registration cannot be cut short: it ends by itself "
-                                           "after perception.background registration_frames");
+                    return core::makeError(
+                        "a registration cannot be cut short: it ends by itself "
+                        "after perception.background registration_frames");
                   return det->reregisterBackground();
                 }});
   }

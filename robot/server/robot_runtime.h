@@ -11,8 +11,8 @@
 namespace heed::robot {
 
 struct RunLoopOptions {
-  bool fast = false;       // simulator: no real-time pacing
-  double duration = 0;     // s of device time; 0 = until stopped
+  bool fast = false;    // simulator: no real-time pacing
+  double duration = 0;  // s of device time; 0 = until stopped
   const std::atomic<bool>* stop = nullptr;
 };
 

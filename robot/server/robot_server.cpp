@@ -13,8 +13,10 @@ core::Status RobotServerOptions::validate() const {
     return core::makeError("control_rate must be in (0, 200] Hz");
   if (!(watchdog_timeout >= 0.05 && watchdog_timeout <= 10))
     return core::makeError("watchdog_timeout must be in [0.05, 10] s");
-  if (align_fll.empty()) return core::makeError("align_fll: the Align Robot To PTU rule base is not set");
-  for (double r : {rates.perception, rates.maps, rates.image, rates.faces, rates.state, rates.stats})
+  if (align_fll.empty())
+    return core::makeError("align_fll: the Align Robot To PTU rule base is not set");
+  for (double r :
+       {rates.perception, rates.maps, rates.image, rates.faces, rates.state, rates.stats})
     if (!(r >= 0 && r <= 100)) return core::makeError("stream rates must be in [0, 100] Hz");
   return perception.validate();
 }
@@ -47,11 +49,10 @@ core::Status RobotServer::Impl::build() {
   align_system.emplace(std::move(*align_sys));
   auto pipeline = core::PerceptionPipeline::create(options.perception);
   if (!pipeline) return core::makeError("perception: " + pipeline.message());
-  pdetector = std::make_unique<PDetectorTracker>(devices.camera, std::move(*pipeline),
-                                                 devices.camera_rate);
-  pdetector->setObserver([this](const core::SensorFrame& f, const core::PerceptionResult& r) {
-    onFrame(f, r);
-  });
+  pdetector =
+      std::make_unique<PDetectorTracker>(devices.camera, std::move(*pipeline), devices.camera_rate);
+  pdetector->setObserver(
+      [this](const core::SensorFrame& f, const core::PerceptionResult& r) { onFrame(f, r); });
   const double rate = options.control_rate;
   FixateGeometry geo;
   geo.mount = devices.mount;
@@ -70,7 +71,7 @@ core::Status RobotServer::Impl::build() {
   monitor = std::make_unique<EventMonitor>([this](const AgentMessage& m) { onAgentEvent(m); });
   // Stepping order: perception first, then whoever reads it, then what drives the hardware,
   // so that a frame's decisions reach the PTU and the wheels within the same step.
-  agents = {pdetector.get(), monitor.get(), look.get(),     face.get(),  follow.get(),
+  agents = {pdetector.get(), monitor.get(), look.get(),   face.get(),  follow.get(),
             interact.get(),  inspect.get(), fixate.get(), align.get(), approach.get()};
   skills = {look.get(), face.get(), follow.get(), interact.get()};
   behaviours = {inspect.get(), fixate.get(), align.get(), approach.get()};
@@ -93,8 +94,8 @@ core::Status RobotServer::Impl::build() {
     net::CommandServerOptions co;
     co.endpoint = options.command_endpoint;
     co.security = options.security;
-    auto c = net::CommandServer::create(co, [this](const net::Command& cmd) { return handle(cmd); },
-                                        streams->publisher());
+    auto c = net::CommandServer::create(
+        co, [this](const net::Command& cmd) { return handle(cmd); }, streams->publisher());
     if (!c) return core::makeError("commands: " + c.message());
     commands = std::move(*c);
   }
@@ -281,7 +282,8 @@ TelemetryStreams& RobotServer::streams() { return *impl_->streams; }
 
 std::vector<std::string> RobotServer::degraded() const {
   std::vector<std::string> out;
-  if (const std::string e = impl_->pdetector->lastError(); !e.empty()) out.push_back("perception: " + e);
+  if (const std::string e = impl_->pdetector->lastError(); !e.empty())
+    out.push_back("perception: " + e);
   if (const std::string r = impl_->gate->reason(); !r.empty()) out.push_back(r);
   for (const Agent* a : impl_->agents)
     if (const auto c = a->counters(); c.errors > 0)

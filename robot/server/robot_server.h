@@ -31,13 +31,13 @@ struct RobotServerOptions {
   bool network = true;  // false: no sockets at all (in-process use)
   std::string telemetry_endpoint = "tcp://127.0.0.1:0";
   std::string command_endpoint = "tcp://127.0.0.1:0";
-  net::ServerSecurity security;   // CURVE keys; plaintext only on loopback
+  net::ServerSecurity security;        // CURVE keys; plaintext only on loopback
   core::PerceptionOptions perception;  // the mount comes from the devices
-  std::string align_fll;          // Align Robot To PTU rule base (file)
-  double control_rate = 15;       // Hz, behaviours and skills
-  double watchdog_timeout = 0.5;  // s
+  std::string align_fll;               // Align Robot To PTU rule base (file)
+  double control_rate = 15;            // Hz, behaviours and skills
+  double watchdog_timeout = 0.5;       // s
   StreamRates rates;
-  std::string record_path;        // record from the start (empty = not)
+  std::string record_path;  // record from the start (empty = not)
   core::Status validate() const;
 };
 

@@ -30,7 +30,8 @@ namespace heed::robot {
 class EventMonitor final : public Agent {
  public:
   using Sink = std::function<void(const AgentMessage&)>;
-  explicit EventMonitor(Sink sink) : Agent("EventMonitor", {"events"}, 15, 256), sink_(std::move(sink)) {}
+  explicit EventMonitor(Sink sink)
+      : Agent("EventMonitor", {"events"}, 15, 256), sink_(std::move(sink)) {}
 
  private:
   void handle(const AgentMessage& m) override {
@@ -56,7 +57,7 @@ struct RobotServer::Impl {
   std::unique_ptr<FollowPerson> follow;
   std::unique_ptr<Interact> interact;
   std::unique_ptr<EventMonitor> monitor;
-  std::vector<Agent*> agents;     // registration (and stepping) order
+  std::vector<Agent*> agents;  // registration (and stepping) order
   std::vector<Skill*> skills;
   std::vector<Behaviour*> behaviours;
   SteppedRunner stepped;
@@ -71,8 +72,8 @@ struct RobotServer::Impl {
   std::string active_skill;
   std::function<void(const core::SensorFrame&, const core::PerceptionResult&)> perception_observer;
   std::function<void(const net::EventMessage&)> event_observer;
-  std::deque<double> frame_ms;     // recent perception wall times
-  std::deque<double> frame_stamps; // their stamps (rate)
+  std::deque<double> frame_ms;      // recent perception wall times
+  std::deque<double> frame_stamps;  // their stamps (rate)
   double last_now = 0;
   std::function<double()> clock;  // the watchdog's time: last step's, or the threaded clock
 

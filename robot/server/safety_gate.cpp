@@ -50,7 +50,9 @@ class SafetyGate::GuardedPtu final : public Ptu {
 };
 
 SafetyGate::SafetyGate(RobotPlatform& platform, Ptu& ptu, double watchdog_timeout)
-    : platform_(platform), ptu_(ptu), timeout_(watchdog_timeout),
+    : platform_(platform),
+      ptu_(ptu),
+      timeout_(watchdog_timeout),
       guarded_platform_(std::make_unique<GuardedPlatform>(*this)),
       guarded_ptu_(std::make_unique<GuardedPtu>(*this)) {}
 
@@ -68,8 +70,9 @@ core::Status SafetyGate::engage(const std::string& why) {
   core::Status brake = platform_.emergencyStop();
   // Hold the PTU: its target becomes where it is now.
   if (auto s = ptu_.state(); s.ok()) (void)ptu_.setTarget(s->angles);
-  if (!brake) return core::makeError("emergency stop: the platform did not take the stop: " +
-                                     brake.message());
+  if (!brake)
+    return core::makeError("emergency stop: the platform did not take the stop: " +
+                           brake.message());
   return {};
 }
 

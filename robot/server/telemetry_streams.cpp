@@ -129,7 +129,7 @@ void TelemetryStreams::stats(double stamp, double rate, double p50, double p95) 
 }
 
 core::Status TelemetryStreams::startRecording(const std::string& path,
-                                             const std::map<std::string, std::string>& metadata) {
+                                              const std::map<std::string, std::string>& metadata) {
   if (path.empty()) return core::makeError("StartRecording needs a file path (.mcap)");
   // The current recording is closed before the new one starts: its recorder thread has ended
   // when the next one begins, so the allocator hands the next one the same arena (a robot
@@ -139,8 +139,9 @@ core::Status TelemetryStreams::startRecording(const std::string& path,
   const core::Status closed = stopRecording();
   auto rec = std::make_shared<net::SessionRecorder>();
   if (auto st = rec->open(path); !st)
-    return core::makeError("cannot record to " + path + ": " + st.message() +
-                           (previous.empty() ? "" : " (the recording " + previous + " was closed)"));
+    return core::makeError(
+        "cannot record to " + path + ": " + st.message() +
+        (previous.empty() ? "" : " (the recording " + previous + " was closed)"));
   if (!metadata.empty()) (void)rec->writeMetadata("heed.run", metadata);
   {
     std::lock_guard lk(mu_);
@@ -149,8 +150,9 @@ core::Status TelemetryStreams::startRecording(const std::string& path,
     recording_failure_told_ = false;
   }
   if (!closed)  // the new recording runs: say so on the log, not as a failed StartRecording
-    log(0, net::LogLevel::Warning, "the previous recording " + previous + " ended badly: " +
-                                       closed.message() + "; now recording to " + path);
+    log(0, net::LogLevel::Warning,
+        "the previous recording " + previous + " ended badly: " + closed.message() +
+            "; now recording to " + path);
   return {};
 }
 

@@ -55,10 +55,15 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector3d& camera) {
       s_.pos = w.pos;
       left -= need;
       last_ = &w;
-      if (w.pause > 0) { pausing_ = true; pause_left_ = w.pause; }
+      if (w.pause > 0) {
+        pausing_ = true;
+        pause_left_ = w.pause;
+      }
       if (++next_ >= path.size()) {
-        if (spec_->loop && path.size() > 1) next_ = 0;
-        else finished_ = true;
+        if (spec_->loop && path.size() > 1)
+          next_ = 0;
+        else
+          finished_ = true;
       }
     } else {
       s_.pos += to / dist * (w.speed * left);
@@ -78,10 +83,14 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector3d& camera) {
   const double cam_yaw = std::atan2(to_cam.y(), to_cam.x());
   double want = s_.body_yaw;
   const Facing f = a ? a->facing : Facing::Path;
-  if (f == Facing::Path) { if (s_.walking) want = motion_yaw; }
-  else if (f == Facing::Robot) want = cam_yaw;
-  else if (f == Facing::Away) want = cam_yaw + kPi;
-  else want = a->facing_angle;
+  if (f == Facing::Path) {
+    if (s_.walking) want = motion_yaw;
+  } else if (f == Facing::Robot)
+    want = cam_yaw;
+  else if (f == Facing::Away)
+    want = cam_yaw + kPi;
+  else
+    want = a->facing_angle;
   s_.body_yaw = turnTowards(s_.body_yaw, want, 4.0 * dt);
   double head_want = s_.body_yaw;
   if (s_.look) head_want = s_.body_yaw + std::clamp(wrap(cam_yaw - s_.body_yaw), -1.4, 1.4);
@@ -89,7 +98,8 @@ void PersonScript::advance(double t, double dt, const Eigen::Vector3d& camera) {
   // Someone looking at the camera also tilts the head towards it (eyes ≈ 0.1 m below the top).
   double pitch_want = 0;
   if (s_.look)
-    pitch_want = std::clamp(std::atan2(camera.z() - (spec_->height - 0.1), std::max(0.3, to_cam.norm())), -0.6, 0.4);
+    pitch_want = std::clamp(
+        std::atan2(camera.z() - (spec_->height - 0.1), std::max(0.3, to_cam.norm())), -0.6, 0.4);
   s_.head_pitch += std::clamp(pitch_want - s_.head_pitch, -2.0 * dt, 2.0 * dt);
   if (!s_.walking) s_.phase = std::round(s_.phase / kPi) * kPi;  // feet together when standing
 }

@@ -10,8 +10,8 @@ namespace heed::robot::sim {
 struct PersonState {
   Eigen::Vector2d pos{0, 0}, vel{0, 0};
   double body_yaw = 0, head_yaw = 0;
-  double head_pitch = 0;   // rad, + = looking up (towards a camera above the eyes)
-  double phase = 0;        // gait phase (rad), advances with the distance walked
+  double head_pitch = 0;  // rad, + = looking up (towards a camera above the eyes)
+  double phase = 0;       // gait phase (rad), advances with the distance walked
   bool present = false, walking = false, look = false, interact = false;
 };
 
@@ -27,7 +27,7 @@ class PersonScript {
   const Waypoint* active() const;
   const PersonSpec* spec_;
   PersonState s_;
-  size_t next_ = 0;         // waypoint being walked to
+  size_t next_ = 0;  // waypoint being walked to
   double pause_left_ = 0;
   bool pausing_ = false;
   bool finished_ = false;

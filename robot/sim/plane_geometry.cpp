@@ -19,9 +19,12 @@ bool segmentHitsRect(Eigen::Vector2d p, Eigen::Vector2d q, Eigen::Vector2d c, Ei
     return Eigen::Vector2d(cs * d.x() + sn * d.y(), -sn * d.x() + cs * d.y());
   };
   Eigen::Vector2d a = toLocal(p), b = toLocal(q);
-  auto inside = [&](Eigen::Vector2d v) { return std::abs(v.x()) < h.x() && std::abs(v.y()) < h.y(); };
+  auto inside = [&](Eigen::Vector2d v) {
+    return std::abs(v.x()) < h.x() && std::abs(v.y()) < h.y();
+  };
   if (inside(a) || inside(b)) return true;
-  const Eigen::Vector2d corners[4] = {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
+  const Eigen::Vector2d corners[4] = {
+      {-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
   for (int i = 0; i < 4; ++i)
     if (segmentsIntersect(a, b, corners[i], corners[(i + 1) % 4])) return true;
   return false;

@@ -15,8 +15,8 @@ enum class Part : uint8_t { Static, Leg, Torso, Shoulders, Arm, Neck, Head };
 struct Primitive {
   Shape shape = Shape::Box;
   Part part = Part::Static;
-  int16_t person = -1;      // index of the person it belongs to, -1 = scenery
-  int16_t material = 0;     // index into the renderer's materials
+  int16_t person = -1;           // index of the person it belongs to, -1 = scenery
+  int16_t material = 0;          // index into the renderer's materials
   float cx = 0, cy = 0, cz = 0;  // centre (plane: cz = height)
   float cs = 1, sn = 0;          // cos / sin of the yaw about z
   float hx = 0, hy = 0, hz = 0;  // half sizes / radii (cylinder: rx, ry, half height)
@@ -32,8 +32,13 @@ struct Primitive {
     ihz = hz > 0 ? 1.f / hz : 0.f;
     aligned = std::abs(sn) < 1e-6f || std::abs(cs) < 1e-6f;
     swap_xy = std::abs(cs) < 1e-6f;
-    if (!swap_xy) { sx = cs > 0 ? 1.f : -1.f; sy = sx; }
-    else { sx = sn > 0 ? 1.f : -1.f; sy = -sx; }  // local x = sn·y, local y = −sn·x
+    if (!swap_xy) {
+      sx = cs > 0 ? 1.f : -1.f;
+      sy = sx;
+    } else {
+      sx = sn > 0 ? 1.f : -1.f;
+      sy = -sx;
+    }  // local x = sn·y, local y = −sn·x
   }
 };
 
@@ -58,7 +63,9 @@ inline bool intersectPlane(const Primitive& p, const float o[3], const float d[3
   h.lx = o[0] + t * d[0];
   h.ly = o[1] + t * d[1];
   h.lz = p.cz;
-  h.nx = 0; h.ny = 0; h.nz = p.up;
+  h.nx = 0;
+  h.ny = 0;
+  h.nz = p.up;
   h.face = 2;
   return true;
 }
@@ -86,13 +93,18 @@ inline bool intersectBox(const Primitive& p, const LocalRay& r, const float inv_
     const float inv = invs[a];
     float ta = (-hs[a] - os[a]) * inv, tb = (hs[a] - os[a]) * inv;
     if (ta > tb) std::swap(ta, tb);
-    if (ta > t0) { t0 = ta; axis = a; }
+    if (ta > t0) {
+      t0 = ta;
+      axis = a;
+    }
     if (tb < t1) t1 = tb;
     if (t0 > t1) return false;
   }
   if (axis < 0) return false;  // origin inside the box
   h.t = t0;
-  h.lx = r.ox + t0 * r.dx; h.ly = r.oy + t0 * r.dy; h.lz = r.oz + t0 * r.dz;
+  h.lx = r.ox + t0 * r.dx;
+  h.ly = r.oy + t0 * r.dy;
+  h.lz = r.oz + t0 * r.dz;
   h.nx = h.ny = h.nz = 0;
   const float sgn = ds[axis] > 0 ? -1.f : 1.f;
   (axis == 0 ? h.nx : axis == 1 ? h.ny : h.nz) = sgn;
@@ -115,10 +127,13 @@ inline bool intersectCylinder(const Primitive& p, const LocalRay& r, const float
       if (t > t_min && t < best) {
         const float z = r.oz + t * r.dz;
         if (z >= -p.hz && z <= p.hz) {
-          best = t; hit = true;
+          best = t;
+          hit = true;
           h.face = 0;
           const float hx = ax + t * bx, hy = ay + t * by;
-          h.nx = hx * p.ihx; h.ny = hy * p.ihy; h.nz = 0;
+          h.nx = hx * p.ihx;
+          h.ny = hy * p.ihy;
+          h.nz = 0;
         }
       }
     }
@@ -129,15 +144,20 @@ inline bool intersectCylinder(const Primitive& p, const LocalRay& r, const float
     if (t > t_min && t < best) {
       const float x = ax + t * bx, y = ay + t * by;
       if (x * x + y * y <= 1) {
-        best = t; hit = true;
+        best = t;
+        hit = true;
         h.face = 2;
-        h.nx = 0; h.ny = 0; h.nz = r.dz > 0 ? -1.f : 1.f;
+        h.nx = 0;
+        h.ny = 0;
+        h.nz = r.dz > 0 ? -1.f : 1.f;
       }
     }
   }
   if (!hit) return false;
   h.t = best;
-  h.lx = r.ox + best * r.dx; h.ly = r.oy + best * r.dy; h.lz = r.oz + best * r.dz;
+  h.lx = r.ox + best * r.dx;
+  h.ly = r.oy + best * r.dy;
+  h.lz = r.oz + best * r.dz;
   return true;
 }
 
@@ -152,8 +172,12 @@ inline bool intersectEllipsoid(const Primitive& p, const LocalRay& r, float t_mi
   const float t = (-B - std::sqrt(disc)) / A;
   if (t <= t_min || t >= t_max) return false;
   h.t = t;
-  h.lx = r.ox + t * r.dx; h.ly = r.oy + t * r.dy; h.lz = r.oz + t * r.dz;
-  h.nx = h.lx * p.ihx * p.ihx; h.ny = h.ly * p.ihy * p.ihy; h.nz = h.lz * p.ihz * p.ihz;
+  h.lx = r.ox + t * r.dx;
+  h.ly = r.oy + t * r.dy;
+  h.lz = r.oz + t * r.dz;
+  h.nx = h.lx * p.ihx * p.ihx;
+  h.ny = h.ly * p.ihy * p.ihy;
+  h.nz = h.lz * p.ihz * p.ihz;
   h.face = 0;
   return true;
 }
@@ -165,7 +189,7 @@ inline bool intersect(const Primitive& p, const float o[3], const float d[3], co
   if (p.shape == Shape::Plane) return intersectPlane(p, o, d, inv_d, t_min, t_max, h);
   // To the local frame (yaw only).
   const float ox = o[0] - p.cx, oy = o[1] - p.cy, oz = o[2] - p.cz;
-  const LocalRay r{p.cs * ox + p.sn * oy, -p.sn * ox + p.cs * oy, oz,
+  const LocalRay r{p.cs * ox + p.sn * oy,     -p.sn * ox + p.cs * oy,     oz,
                    p.cs * d[0] + p.sn * d[1], -p.sn * d[0] + p.cs * d[1], d[2]};
   if (p.shape == Shape::Box) return intersectBox(p, r, inv_d, t_min, t_max, h);
   if (p.shape == Shape::Cylinder) return intersectCylinder(p, r, inv_d, t_min, t_max, h);

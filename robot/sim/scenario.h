@@ -43,7 +43,7 @@ struct WallSpec {
 // about z.
 struct BoxSpec {
   std::string name;
-  std::string kind;                   // "box", "door", "coatstand"
+  std::string kind;  // "box", "door", "coatstand"
   Eigen::Vector2d center{0, 0};
   Eigen::Vector3d size{0.5, 0.5, 0.75};  // m (x, y, z in the box frame)
   double z0 = 0, yaw = 0;
@@ -56,33 +56,33 @@ enum class Facing { Path, Robot, Away, Angle };
 // Everything a waypoint says (speed, facing, look, interact) holds on the way TO it and while
 // pausing there.
 struct Waypoint {
-  Eigen::Vector2d pos{0, 0};  // m in odom
-  double speed = 1.0;         // m/s on the way to this waypoint
-  double pause = 0;           // s standing here after arriving
-  Facing facing = Facing::Path;   // body orientation (Path: along the motion)
-  double facing_angle = 0;        // rad in odom, for Facing::Angle
-  bool look_at_robot = false;     // head turns to the robot camera (inherited from the last waypoint)
-  int interact = -1;              // wants-to-interact: -1 = as before, 0, 1
+  Eigen::Vector2d pos{0, 0};     // m in odom
+  double speed = 1.0;            // m/s on the way to this waypoint
+  double pause = 0;              // s standing here after arriving
+  Facing facing = Facing::Path;  // body orientation (Path: along the motion)
+  double facing_angle = 0;       // rad in odom, for Facing::Angle
+  bool look_at_robot = false;  // head turns to the robot camera (inherited from the last waypoint)
+  int interact = -1;           // wants-to-interact: -1 = as before, 0, 1
   int line = 0;
 };
 
 struct PersonSpec {
   std::string name;
-  double height = 1.75;          // m, 1.5 … 1.95
-  double width = 1.0;            // build factor (0.85 … 1.15)
-  std::string face;              // resolved path of the face photo crop
+  double height = 1.75;  // m, 1.5 … 1.95
+  double width = 1.0;    // build factor (0.85 … 1.15)
+  std::string face;      // resolved path of the face photo crop
   bool face_flip = false;
   Eigen::Vector3f face_tint{1, 1, 1};
   Eigen::Vector3f hair{0.15f, 0.1f, 0.07f};
   Material shirt, pants;
   Eigen::Vector3f shoes{0.1f, 0.1f, 0.1f};
   Eigen::Vector2d start{0, 0};
-  double start_time = 0;         // s, appears (and starts walking) then
-  double end_time = 1e30;        // s, leaves the scene then (as through the door)
-  double start_facing = 0;       // rad in odom (used until the first waypoint decides)
-  bool loop = false;             // walk the path again and again
-  bool interact = false;         // initial wants-to-interact label
-  bool look_at_robot = false;    // initial head mode
+  double start_time = 0;       // s, appears (and starts walking) then
+  double end_time = 1e30;      // s, leaves the scene then (as through the door)
+  double start_facing = 0;     // rad in odom (used until the first waypoint decides)
+  bool loop = false;           // walk the path again and again
+  bool interact = false;       // initial wants-to-interact label
+  bool look_at_robot = false;  // initial head mode
   std::vector<Waypoint> path;
   int line = 0;
 };
@@ -103,25 +103,25 @@ struct CameraSpec {
   bool rgbd = false;
   int width = 320, height = 240;
   double hfov = 60.0 * std::numbers::pi / 180.0;  // rad
-  double baseline = 0.12;       // m
-  double noise = 2.0;           // grey levels, sigma of Gaussian pixel noise
-  double depth_noise = 0.0015;  // RGB-D: sigma = depth_noise · Z² (m)
-  double depth_max = 8.0;       // m, RGB-D range (0 beyond)
-  bool depth_float = false;     // RGB-D: CV_32FC1 metres instead of CV_16UC1 mm
-  double rate = 15.0;           // Hz, nominal frame rate
-  core::CameraMount mount;      // left (reference) camera on the PTU; default PTU axes 1.0 m high
+  double baseline = 0.12;                         // m
+  double noise = 2.0;                             // grey levels, sigma of Gaussian pixel noise
+  double depth_noise = 0.0015;                    // RGB-D: sigma = depth_noise · Z² (m)
+  double depth_max = 8.0;                         // m, RGB-D range (0 beyond)
+  bool depth_float = false;                       // RGB-D: CV_32FC1 metres instead of CV_16UC1 mm
+  double rate = 15.0;                             // Hz, nominal frame rate
+  core::CameraMount mount;  // left (reference) camera on the PTU; default PTU axes 1.0 m high
   core::Status validate() const;
 };
 
 struct RobotSpec {
-  core::Pose2D pose;                    // start pose in odom
+  core::Pose2D pose;  // start pose in odom
   PlatformLimits limits;
-  double odom_scale_error = 0.01;       // relative, fixed per run (drawn from the seed)
-  double odom_noise = 0.01;             // relative random walk per metre / radian
-  core::PtuAngles ptu;                  // start angles
+  double odom_scale_error = 0.01;  // relative, fixed per run (drawn from the seed)
+  double odom_noise = 0.01;        // relative random walk per metre / radian
+  core::PtuAngles ptu;             // start angles
   PtuSpeed ptu_speed;
-  double sonar_noise = 0.01;            // m, sigma
-  double sonar_max = 5.0;               // m
+  double sonar_noise = 0.01;  // m, sigma
+  double sonar_max = 5.0;     // m
 };
 
 struct Sweep {
@@ -130,14 +130,14 @@ struct Sweep {
 };
 
 struct Scenario {
-  std::string name;          // "candidates-at-distance"
-  std::string experiment;    // "table1", "table2", "table3", "table4", "table5", "interest", "mot", …
+  std::string name;        // "candidates-at-distance"
+  std::string experiment;  // "table1", "table2", "table3", "table4", "table5", "interest", "mot", …
   std::string description;
-  std::string file;          // the .scn path it was read from
+  std::string file;  // the .scn path it was read from
   uint64_t seed = 1;
-  double duration = 30;      // s
-  ScenarioParams params;     // after overrides
-  std::vector<Sweep> sweeps; // what the evaluator should run (Cartesian product)
+  double duration = 30;       // s
+  ScenarioParams params;      // after overrides
+  std::vector<Sweep> sweeps;  // what the evaluator should run (Cartesian product)
   CameraSpec camera;
   RobotSpec robot;
   LightSpec light;

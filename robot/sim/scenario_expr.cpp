@@ -37,7 +37,8 @@ class Parser {
     if (!error_.empty()) return;
     // A long value is quoted by its start: the message names it, it does not repeat it.
     const std::string shown =
-        s_.size() <= 80 ? s_ : s_.substr(0, 60) + "... (" + std::to_string(s_.size()) + " characters)";
+        s_.size() <= 80 ? s_
+                        : s_.substr(0, 60) + "... (" + std::to_string(s_.size()) + " characters)";
     error_ = "bad number '" + shown + "': " + m;
   }
   void skipSpace() {
@@ -45,27 +46,38 @@ class Parser {
   }
   bool eat(char c) {
     skipSpace();
-    if (pos_ < s_.size() && s_[pos_] == c) { ++pos_; return true; }
+    if (pos_ < s_.size() && s_[pos_] == c) {
+      ++pos_;
+      return true;
+    }
     return false;
   }
   double expr() {
     double v = term();
     while (error_.empty()) {
-      if (eat('+')) v += term();
-      else if (eat('-')) v -= term();
-      else break;
+      if (eat('+'))
+        v += term();
+      else if (eat('-'))
+        v -= term();
+      else
+        break;
     }
     return v;
   }
   double term() {
     double v = power();
     while (error_.empty()) {
-      if (eat('*')) v *= power();
+      if (eat('*'))
+        v *= power();
       else if (eat('/')) {
         double d = power();
-        if (d == 0) { fail("division by zero"); return 0; }
+        if (d == 0) {
+          fail("division by zero");
+          return 0;
+        }
         v /= d;
-      } else break;
+      } else
+        break;
     }
     return v;
   }
@@ -83,15 +95,20 @@ class Parser {
   double unary() {  // a run of signs, read in a loop (no recursion per sign)
     bool negative = false;
     for (;;) {
-      if (eat('-')) negative = !negative;
-      else if (!eat('+')) break;
+      if (eat('-'))
+        negative = !negative;
+      else if (!eat('+'))
+        break;
     }
     const double v = primary();
     return negative ? -v : v;
   }
   double primary() {
     skipSpace();
-    if (pos_ >= s_.size()) { fail("ends too early"); return 0; }
+    if (pos_ >= s_.size()) {
+      fail("ends too early");
+      return 0;
+    }
     if (eat('(')) {
       double v = expr();
       if (!eat(')')) fail("missing ')'");
@@ -102,28 +119,44 @@ class Parser {
       double v = 0;
       const char* end = s_.data() + s_.size();
       const auto [ptr, ec] = std::from_chars(s_.data() + pos_, end, v);
-      if (ec == std::errc::result_out_of_range) { fail("number out of range"); return 0; }
-      if (ec != std::errc()) { fail("not a number"); return 0; }
+      if (ec == std::errc::result_out_of_range) {
+        fail("number out of range");
+        return 0;
+      }
+      if (ec != std::errc()) {
+        fail("not a number");
+        return 0;
+      }
       pos_ = static_cast<size_t>(ptr - s_.data());
       return v;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t start = pos_;
-      while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+      while (pos_ < s_.size() &&
+             (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
         ++pos_;
       const std::string id = s_.substr(start, pos_ - start);
       if (eat('(')) return call(id);
       if (id == "pi") return std::numbers::pi;
       auto it = params_.find(id);
-      if (it == params_.end()) { fail("unknown name '" + id + "' (not a declared param)"); return 0; }
-      if (depth_ > 8) { fail("params refer to each other too deeply"); return 0; }
+      if (it == params_.end()) {
+        fail("unknown name '" + id + "' (not a declared param)");
+        return 0;
+      }
+      if (depth_ > 8) {
+        fail("params refer to each other too deeply");
+        return 0;
+      }
       if (++expansions_ > kMaxExpansions) {
         fail("params expand to more than " + std::to_string(kMaxExpansions) + " references");
         return 0;
       }
       Parser inner(it->second, params_, rng_, depth_ + 1, expansions_);
       auto r = inner.parse();
-      if (!r) { fail("param '" + id + "': " + r.message()); return 0; }
+      if (!r) {
+        fail("param '" + id + "': " + r.message());
+        return 0;
+      }
       return *r;
     }
     fail(std::string("unexpected '") + c + "'");
@@ -132,11 +165,19 @@ class Parser {
   double call(const std::string& f) {
     std::vector<double> a;
     if (!eat(')')) {
-      do { a.push_back(expr()); } while (error_.empty() && eat(','));
-      if (!eat(')')) { fail("missing ')' after arguments of " + f); return 0; }
+      do {
+        a.push_back(expr());
+      } while (error_.empty() && eat(','));
+      if (!eat(')')) {
+        fail("missing ')' after arguments of " + f);
+        return 0;
+      }
     }
     auto need = [&](size_t n) {
-      if (a.size() != n) { fail(f + " takes " + std::to_string(n) + " argument(s)"); return false; }
+      if (a.size() != n) {
+        fail(f + " takes " + std::to_string(n) + " argument(s)");
+        return false;
+      }
       return true;
     };
     if (f == "sind") return need(1) ? std::sin(a[0] * kDeg) : 0;
@@ -148,7 +189,10 @@ class Parser {
     if (f == "floor") return need(1) ? std::floor(a[0]) : 0;
     if (f == "mod") {
       if (!need(2)) return 0;
-      if (a[1] == 0) { fail("mod by zero"); return 0; }
+      if (a[1] == 0) {
+        fail("mod by zero");
+        return 0;
+      }
       return a[0] - a[1] * std::floor(a[0] / a[1]);
     }
     if (f == "min") return need(2) ? std::min(a[0], a[1]) : 0;

@@ -14,11 +14,14 @@ using detail::kDeg;
 
 core::Status CameraSpec::validate() const {
   if (width < 16 || height < 16 || width > 4096 || height > 4096)
-    return makeError("image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range");
-  if (!(hfov > 10 * kDeg && hfov < 170 * kDeg)) return makeError("hfov must be between 10 and 170 degrees");
+    return makeError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is out of range");
+  if (!(hfov > 10 * kDeg && hfov < 170 * kDeg))
+    return makeError("hfov must be between 10 and 170 degrees");
   if (!(baseline > 0 && baseline < 2)) return makeError("baseline must be in (0, 2) m");
   if (!(noise >= 0 && noise < 64)) return makeError("noise must be in [0, 64) grey levels");
-  if (!(depth_noise >= 0) || !(depth_max > 0.5)) return makeError("depth_noise ≥ 0 and depth_max > 0.5 m needed");
+  if (!(depth_noise >= 0) || !(depth_max > 0.5))
+    return makeError("depth_noise ≥ 0 and depth_max > 0.5 m needed");
   if (!(rate > 0 && rate <= 200)) return makeError("rate must be in (0, 200] Hz");
   return mount.validate();
 }

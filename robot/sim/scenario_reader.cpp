@@ -77,7 +77,8 @@ core::Status ScenarioReader::readText(const std::string& text, const std::string
     auto line = splitLine(raw, file, ++number);
     if (!line) return line.error();
     if (line->keyword.empty()) continue;
-    if (auto st = line->keyword == "include" ? include(*line, depth) : handle(*line); !st) return st;
+    if (auto st = line->keyword == "include" ? include(*line, depth) : handle(*line); !st)
+      return st;
   }
   return {};
 }
@@ -106,8 +107,10 @@ core::Result<Line> ScenarioReader::splitLine(const std::string& raw_line, const 
       continue;
     }
     const auto eq = w.find('=');
-    if (eq == std::string::npos) line.positional.push_back(w);
-    else line.kv.emplace_back(w.substr(0, eq), w.substr(eq + 1));
+    if (eq == std::string::npos)
+      line.positional.push_back(w);
+    else
+      line.kv.emplace_back(w.substr(0, eq), w.substr(eq + 1));
   }
   return line;
 }
@@ -132,8 +135,8 @@ core::Result<Scenario> ScenarioReader::finish(const std::string& file) {
   }
   for (const auto& [k, v] : overrides_)
     if (k != "seed" && !params_.count(k))
-      return makeError(file + ": parameter '" + k + "' is not declared by the scenario (it declares: " +
-                       declaredParams() + ")");
+      return makeError(file + ": parameter '" + k +
+                       "' is not declared by the scenario (it declares: " + declaredParams() + ")");
   if (sc_.name.empty()) return makeError(file + ": missing 'scenario NAME' line");
   for (const auto& p : sc_.people) {
     if (p.path.empty())
@@ -142,7 +145,8 @@ core::Result<Scenario> ScenarioReader::finish(const std::string& file) {
     if (auto st = checkPath(p, file); !st) return st.error();
   }
   if (auto st = sc_.camera.validate(); !st) return makeError(file + ": camera: " + st.message());
-  if (auto st = sc_.robot.limits.validate(); !st) return makeError(file + ": robot: " + st.message());
+  if (auto st = sc_.robot.limits.validate(); !st)
+    return makeError(file + ": robot: " + st.message());
   if (auto st = checkSweepRuns(file); !st) return st.error();
   return sc_;
 }
@@ -179,7 +183,8 @@ std::string ScenarioReader::declaredParams() const {
   return s.empty() ? "none" : s;
 }
 
-core::Result<std::string> ScenarioReader::substitute(const std::string& s, const std::string& file, int number) {
+core::Result<std::string> ScenarioReader::substitute(const std::string& s, const std::string& file,
+                                                     int number) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
@@ -200,7 +205,8 @@ core::Result<std::string> ScenarioReader::substitute(const std::string& s, const
   return out;
 }
 
-std::string ScenarioReader::resolve(const std::string& name, const std::vector<std::string>& subdirs) const {
+std::string ScenarioReader::resolve(const std::string& name,
+                                    const std::vector<std::string>& subdirs) const {
   fs::path p(name);
   if (p.is_absolute()) return fs::exists(p) ? p.string() : std::string();
   for (const auto& sub : subdirs) {
@@ -211,11 +217,12 @@ std::string ScenarioReader::resolve(const std::string& name, const std::vector<s
 }
 
 // --- key access --------------------------------------------------------------------
-core::Status ScenarioReader::checkKeys(const Line& l, const std::vector<std::string>& known, size_t max_positional) {
+core::Status ScenarioReader::checkKeys(const Line& l, const std::vector<std::string>& known,
+                                       size_t max_positional) {
   for (const auto& [k, v] : l.kv)
     if (std::find(known.begin(), known.end(), k) == known.end())
-      return makeError(l.where() + "unknown key '" + k + "' for '" + l.keyword + "' (known: " +
-                       joinKeys(known) + ")");
+      return makeError(l.where() + "unknown key '" + k + "' for '" + l.keyword +
+                       "' (known: " + joinKeys(known) + ")");
   if (l.positional.size() > max_positional)
     return makeError(l.where() + "unexpected word '" + l.positional[max_positional] + "' for '" +
                      l.keyword + "' (values are written key=value)");
@@ -229,7 +236,7 @@ const std::string* ScenarioReader::find(const Line& l, const std::string& key) {
 }
 
 core::Status ScenarioReader::num(const Line& l, const std::string& key, double& out, bool required,
-                 double scale ) {
+                                 double scale) {
   const std::string* v = find(l, key);
   if (!v) {
     if (required) return makeError(l.where() + "'" + l.keyword + "' needs " + key + "=");
@@ -244,9 +251,12 @@ core::Status ScenarioReader::num(const Line& l, const std::string& key, double& 
 core::Status ScenarioReader::flag(const Line& l, const std::string& key, bool& out) {
   const std::string* v = find(l, key);
   if (!v) return {};
-  if (*v == "yes" || *v == "true" || *v == "1" || *v == "on") out = true;
-  else if (*v == "no" || *v == "false" || *v == "0" || *v == "off") out = false;
-  else return makeError(l.where() + key + ": '" + *v + "' is not yes/no");
+  if (*v == "yes" || *v == "true" || *v == "1" || *v == "on")
+    out = true;
+  else if (*v == "no" || *v == "false" || *v == "0" || *v == "off")
+    out = false;
+  else
+    return makeError(l.where() + key + ": '" + *v + "' is not yes/no");
   return {};
 }
 
@@ -254,36 +264,42 @@ core::Status ScenarioReader::colour(const Line& l, const std::string& key, Eigen
   const std::string* v = find(l, key);
   if (!v) return {};
   static const std::map<std::string, uint32_t> kNames = {
-      {"white", 0xf0f0f0}, {"black", 0x181818}, {"grey", 0x808080}, {"gray", 0x808080},
-      {"red", 0xb02020},   {"green", 0x2a8a3a}, {"blue", 0x2040a8},  {"yellow", 0xd8c030},
-      {"orange", 0xe07020}, {"brown", 0x6a4525}, {"beige", 0xd0c0a0}, {"navy", 0x1a2550},
-      {"purple", 0x6a2a8a}, {"pink", 0xe090b0},  {"cyan", 0x30a0b0},  {"darkgreen", 0x1f4a2a},
+      {"white", 0xf0f0f0},  {"black", 0x181818},    {"grey", 0x808080},  {"gray", 0x808080},
+      {"red", 0xb02020},    {"green", 0x2a8a3a},    {"blue", 0x2040a8},  {"yellow", 0xd8c030},
+      {"orange", 0xe07020}, {"brown", 0x6a4525},    {"beige", 0xd0c0a0}, {"navy", 0x1a2550},
+      {"purple", 0x6a2a8a}, {"pink", 0xe090b0},     {"cyan", 0x30a0b0},  {"darkgreen", 0x1f4a2a},
       {"blond", 0xb89a60},  {"darkbrown", 0x3a2515}};
   uint32_t rgb = 0;
   if (v->size() == 7 && (*v)[0] == '#') {
     const char* end = v->data() + v->size();
     const auto [ptr, ec] = std::from_chars(v->data() + 1, end, rgb, 16);
-    if (ec != std::errc() || ptr != end) return makeError(l.where() + key + ": bad colour '" + *v + "'");
+    if (ec != std::errc() || ptr != end)
+      return makeError(l.where() + key + ": bad colour '" + *v + "'");
   } else if (auto it = kNames.find(*v); it != kNames.end()) {
     rgb = it->second;
   } else {
     return makeError(l.where() + key + ": unknown colour '" + *v + "' (use #rrggbb or a name)");
   }
-  out = Eigen::Vector3f(((rgb >> 16) & 255) / 255.f, ((rgb >> 8) & 255) / 255.f, (rgb & 255) / 255.f);
+  out =
+      Eigen::Vector3f(((rgb >> 16) & 255) / 255.f, ((rgb >> 8) & 255) / 255.f, (rgb & 255) / 255.f);
   return {};
 }
 
 core::Status ScenarioReader::texture(const Line& l, const std::string& key, std::string& out,
-                     const std::vector<std::string>& dirs) {
+                                     const std::vector<std::string>& dirs) {
   const std::string* v = find(l, key);
   if (!v) return {};
-  if (*v == "none") { out.clear(); return {}; }
+  if (*v == "none") {
+    out.clear();
+    return {};
+  }
   out = resolve(*v, dirs);
   if (out.empty()) {
     std::string looked;
-    for (const auto& d : dirs) looked += (looked.empty() ? "" : ", ") + (d.empty() ? std::string(".") : d);
-    return makeError(l.where() + key + ": file '" + *v + "' not found (looked next to the scenario in: " +
-                     looked + ")");
+    for (const auto& d : dirs)
+      looked += (looked.empty() ? "" : ", ") + (d.empty() ? std::string(".") : d);
+    return makeError(l.where() + key + ": file '" + *v +
+                     "' not found (looked next to the scenario in: " + looked + ")");
   }
   return {};
 }
@@ -292,16 +308,22 @@ core::Status ScenarioReader::material(const Line& l, const std::string& prefix, 
   if (auto st = colour(l, prefix.empty() ? "color" : prefix, m.color); !st) return st;
   if (auto st = colour(l, prefix + (prefix.empty() ? "color2" : "2"), m.color2); !st) return st;
   if (auto st = texture(l, prefix + (prefix.empty() ? "texture" : "_texture"), m.texture,
-                        {"", "../textures", "textures"}); !st)
+                        {"", "../textures", "textures"});
+      !st)
     return st;
   if (!m.texture.empty()) m.pattern = Pattern::Texture;
-  if (auto st = num(l, prefix.empty() ? "scale" : prefix + "_scale", m.texture_scale); !st) return st;
+  if (auto st = num(l, prefix.empty() ? "scale" : prefix + "_scale", m.texture_scale); !st)
+    return st;
   if (m.texture_scale <= 0) return makeError(l.where() + "texture scale must be > 0");
   if (const std::string* p = find(l, prefix.empty() ? "pattern" : prefix + "_pattern")) {
-    if (*p == "plain") m.pattern = Pattern::Plain;
-    else if (*p == "stripes") m.pattern = Pattern::Stripes;
-    else if (*p == "checks") m.pattern = Pattern::Checks;
-    else return makeError(l.where() + "pattern '" + *p + "' is not plain, stripes or checks");
+    if (*p == "plain")
+      m.pattern = Pattern::Plain;
+    else if (*p == "stripes")
+      m.pattern = Pattern::Stripes;
+    else if (*p == "checks")
+      m.pattern = Pattern::Checks;
+    else
+      return makeError(l.where() + "pattern '" + *p + "' is not plain, stripes or checks");
   }
   return {};
 }
@@ -311,7 +333,8 @@ std::vector<std::string> ScenarioReader::materialKeys(const std::string& prefix)
   return {prefix, prefix + "2", prefix + "_texture", prefix + "_scale", prefix + "_pattern"};
 }
 
-std::vector<std::string> ScenarioReader::plus(std::vector<std::string> a, const std::vector<std::string>& b) {
+std::vector<std::string> ScenarioReader::plus(std::vector<std::string> a,
+                                              const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }

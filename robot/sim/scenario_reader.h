@@ -20,7 +20,7 @@ namespace heed::robot::sim::detail {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::uint64_t kMaxScenarioBytes = 4u << 20;  // scenarios are kilobytes
-constexpr long kMaxSweepRuns = 100000;  // far above the runs of any evaluation
+constexpr long kMaxSweepRuns = 100000;                 // far above the runs of any evaluation
 
 struct Line {
   std::string file;
@@ -58,7 +58,8 @@ class ScenarioReader {
   core::Result<std::string> substitute(const std::string& s, const std::string& file, int number);
   std::string resolve(const std::string& name, const std::vector<std::string>& subdirs) const;
   // --- key access --------------------------------------------------------------------
-  core::Status checkKeys(const Line& l, const std::vector<std::string>& known, size_t max_positional);
+  core::Status checkKeys(const Line& l, const std::vector<std::string>& known,
+                         size_t max_positional);
   static const std::string* find(const Line& l, const std::string& key);
   core::Status num(const Line& l, const std::string& key, double& out, bool required = false,
                    double scale = 1.0);
@@ -68,7 +69,8 @@ class ScenarioReader {
                        const std::vector<std::string>& dirs);
   core::Status material(const Line& l, const std::string& prefix, Material& m);
   static std::vector<std::string> materialKeys(const std::string& prefix);
-  static std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b);
+  static std::vector<std::string> plus(std::vector<std::string> a,
+                                       const std::vector<std::string>& b);
   core::Result<std::string> name(const Line& l);
 
   // Keyword handlers (scenario_keywords.cpp, scenario_people.cpp).

@@ -10,13 +10,18 @@ namespace {
 
 Eigen::Vector3f bgr(const Eigen::Vector3f& rgb) { return {rgb.z(), rgb.y(), rgb.x()}; }
 
-Primitive makePrim(Shape shape, float cx, float cy, float cz, float yaw, float hx, float hy, float hz,
-                   int16_t material, int16_t person = -1, Part part = Part::Static) {
+Primitive makePrim(Shape shape, float cx, float cy, float cz, float yaw, float hx, float hy,
+                   float hz, int16_t material, int16_t person = -1, Part part = Part::Static) {
   Primitive p;
   p.shape = shape;
-  p.cx = cx; p.cy = cy; p.cz = cz;
-  p.cs = std::cos(yaw); p.sn = std::sin(yaw);
-  p.hx = hx; p.hy = hy; p.hz = hz;
+  p.cx = cx;
+  p.cy = cy;
+  p.cz = cz;
+  p.cs = std::cos(yaw);
+  p.sn = std::sin(yaw);
+  p.hx = hx;
+  p.hy = hy;
+  p.hz = hz;
   p.material = material;
   p.person = person;
   p.part = part;
@@ -118,7 +123,8 @@ core::Status SceneBuilder::addRoom(const Scenario& sc, Materials& mk) {
   scenery_names_.push_back("floor");
   auto ceil = mk.material(sc.ceiling, 0.3f);
   if (!ceil) return ceil.error();
-  Primitive cp = makePrim(Shape::Plane, 0, 0, static_cast<float>(sc.ceiling_height), 0, 0, 0, 0, *ceil);
+  Primitive cp =
+      makePrim(Shape::Plane, 0, 0, static_cast<float>(sc.ceiling_height), 0, 0, 0, 0, *ceil);
   cp.up = -1;
   scenery_.push_back(cp);
   scenery_names_.push_back("ceiling");
@@ -170,7 +176,8 @@ core::Result<SceneBuilder::PersonMaterials> SceneBuilder::personMaterials(const 
   if (!face) return face.error();
   // Skin from the middle of the face photo (cheeks and nose), tinted like the face.
   const cv::Mat& f0 = r.texture(*face).level(0);
-  const cv::Scalar sk = cv::mean(f0(cv::Rect(f0.cols * 3 / 10, f0.rows * 4 / 10, f0.cols * 4 / 10, f0.rows * 2 / 10)));
+  const cv::Scalar sk = cv::mean(
+      f0(cv::Rect(f0.cols * 3 / 10, f0.rows * 4 / 10, f0.cols * 4 / 10, f0.rows * 2 / 10)));
   const Eigen::Vector3f tint = bgr(p.face_tint);
   const Eigen::Vector3f skin(sk[0] * tint.x(), sk[1] * tint.y(), sk[2] * tint.z());
   RenderMaterial legs = r.material(*pants);
@@ -240,8 +247,8 @@ void SceneBuilder::addPerson(int id, const PersonSpec& spec, const PersonState& 
   for (int side = -1; side <= 1; side += 2) {
     float lx, ly;
     at(0.13f * s * swing * side, side * 0.09f * s * w, lx, ly);
-    out.push_back(makePrim(Shape::Cylinder, lx, ly, leg_top / 2, yaw, 0.075f * s, 0.07f * s * w, leg_top / 2,
-                           m.legs, pid, Part::Leg));
+    out.push_back(makePrim(Shape::Cylinder, lx, ly, leg_top / 2, yaw, 0.075f * s, 0.07f * s * w,
+                           leg_top / 2, m.legs, pid, Part::Leg));
   }
   const float t0 = 0.46f * h, t1 = 0.795f * h;
   out.push_back(makePrim(Shape::Cylinder, x, y, (t0 + t1) / 2, yaw, 0.115f * s * w, 0.16f * s * w,
@@ -252,16 +259,17 @@ void SceneBuilder::addPerson(int id, const PersonSpec& spec, const PersonState& 
   for (int side = -1; side <= 1; side += 2) {
     float ax, ay;
     at(-0.09f * s * swing * side, side * (0.16f * s * w + 0.047f * s), ax, ay);
-    out.push_back(makePrim(Shape::Cylinder, ax, ay, (a0 + a1) / 2, yaw, 0.048f * s, 0.042f * s, (a1 - a0) / 2,
-                           m.arms, pid, Part::Arm));
+    out.push_back(makePrim(Shape::Cylinder, ax, ay, (a0 + a1) / 2, yaw, 0.048f * s, 0.042f * s,
+                           (a1 - a0) / 2, m.arms, pid, Part::Arm));
   }
   // The neck ends inside the head, narrower than the jaw so that it never covers the chin.
   const float n1 = static_cast<float>(b.head_cz - 0.75 * b.head_rz);
-  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.042f * s, 0.048f * s, (n1 - t1) / 2,
-                         m.neck, pid, Part::Neck));
-  out.push_back(makePrim(Shape::Ellipsoid, x, y, static_cast<float>(b.head_cz), static_cast<float>(st.head_yaw),
-                         static_cast<float>(b.head_rx), static_cast<float>(b.head_ry),
-                         static_cast<float>(b.head_rz), m.head, pid, Part::Head));
+  out.push_back(makePrim(Shape::Cylinder, x, y, (t1 + n1) / 2, yaw, 0.042f * s, 0.048f * s,
+                         (n1 - t1) / 2, m.neck, pid, Part::Neck));
+  out.push_back(makePrim(Shape::Ellipsoid, x, y, static_cast<float>(b.head_cz),
+                         static_cast<float>(st.head_yaw), static_cast<float>(b.head_rx),
+                         static_cast<float>(b.head_ry), static_cast<float>(b.head_rz), m.head, pid,
+                         Part::Head));
   out.back().pitch = static_cast<float>(st.head_pitch);
 }
 

@@ -26,11 +26,16 @@ class SceneBuilder {
   // Loads textures and faces into the renderer; errors name the file.
   core::Status build(const Scenario& sc, SceneRenderer& renderer);
   const std::vector<Primitive>& scenery() const { return scenery_; }
-  const std::string& sceneryName(size_t i) const { return scenery_names_[i]; }  // "wall 'room-east'" 
-  void addPerson(int id, const PersonSpec& spec, const PersonState& st, std::vector<Primitive>& out) const;
+  const std::string& sceneryName(size_t i) const {
+    return scenery_names_[i];
+  }  // "wall 'room-east'"
+  void addPerson(int id, const PersonSpec& spec, const PersonState& st,
+                 std::vector<Primitive>& out) const;
 
  private:
-  struct PersonMaterials { int16_t legs, torso, shoulders, arms, neck, head; };
+  struct PersonMaterials {
+    int16_t legs, torso, shoulders, arms, neck, head;
+  };
   class Materials;  // the textures and materials of one build()
   core::Status addRoom(const Scenario& sc, Materials& m);
   core::Status addBox(const BoxSpec& b, Materials& m);

@@ -58,8 +58,10 @@ void SceneRenderer::cull(const std::vector<Primitive>& prims, const RenderView& 
       int used = 0;
       auto add = [&](const Eigen::Vector3f& a) {
         const float u = view.fx * a.x() / a.z() + view.cx, v = view.fy * a.y() / a.z() + view.cy;
-        umin = std::min(umin, u); umax = std::max(umax, u);
-        vmin = std::min(vmin, v); vmax = std::max(vmax, v);
+        umin = std::min(umin, u);
+        umax = std::max(umax, u);
+        vmin = std::min(vmin, v);
+        vmax = std::max(vmax, v);
         ++used;
       };
       for (int c = 0; c < 8; ++c) {
@@ -75,11 +77,14 @@ void SceneRenderer::cull(const std::vector<Primitive>& prims, const RenderView& 
       if (umax < -1 || vmax < -1 || umin > view.width || vmin > view.height) continue;
       u0 = std::max(0, static_cast<int>(std::floor(std::max(umin, -2.f))) - 1);
       v0 = std::max(0, static_cast<int>(std::floor(std::max(vmin, -2.f))) - 1);
-      u1 = std::min(view.width - 1, static_cast<int>(std::ceil(std::min(umax, view.width + 2.f))) + 1);
-      v1 = std::min(view.height - 1, static_cast<int>(std::ceil(std::min(vmax, view.height + 2.f))) + 1);
+      u1 = std::min(view.width - 1,
+                    static_cast<int>(std::ceil(std::min(umax, view.width + 2.f))) + 1);
+      v1 = std::min(view.height - 1,
+                    static_cast<int>(std::ceil(std::min(vmax, view.height + 2.f))) + 1);
     }
     for (int ty = v0 / kTile; ty <= v1 / kTile; ++ty)
-      for (int tx = u0 / kTile; tx <= u1 / kTile; ++tx) tiles_[ty * tiles_x_ + tx].push_back(static_cast<int>(i));
+      for (int tx = u0 / kTile; tx <= u1 / kTile; ++tx)
+        tiles_[ty * tiles_x_ + tx].push_back(static_cast<int>(i));
   }
 }
 
@@ -101,50 +106,79 @@ void SceneRenderer::headBase(const RenderMaterial& m, const Primitive& p, const 
       const float tpm = tex.width() / (2 * p.hy);
       tex.sampleBox(u * tex.width(), v * tex.height(), footprint * tpm, base, false);
       photo = true;
-      base[0] *= m.tint.x(); base[1] *= m.tint.y(); base[2] *= m.tint.z();
+      base[0] *= m.tint.x();
+      base[1] *= m.tint.y();
+      base[2] *= m.tint.z();
     } else {
-      base[0] = m.skin_bgr.x(); base[1] = m.skin_bgr.y(); base[2] = m.skin_bgr.z();
+      base[0] = m.skin_bgr.x();
+      base[1] = m.skin_bgr.y();
+      base[2] = m.skin_bgr.z();
     }
   } else if (!hair) {
-    base[0] = m.skin_bgr.x(); base[1] = m.skin_bgr.y(); base[2] = m.skin_bgr.z();
+    base[0] = m.skin_bgr.x();
+    base[1] = m.skin_bgr.y();
+    base[2] = m.skin_bgr.z();
   }
   if (!hair) return;
-  base[0] = m.hair_bgr.x(); base[1] = m.hair_bgr.y(); base[2] = m.hair_bgr.z();
+  base[0] = m.hair_bgr.x();
+  base[1] = m.hair_bgr.y();
+  base[2] = m.hair_bgr.z();
   if (m.texture < 0) return;
   const Texture& tex = textures_[m.texture];
   float g[3];
   const float tpm = m.texels_per_m;
   tex.sample(std::atan2(h.ly, h.lx) * 0.1f * tpm, -h.lz * tpm, footprint * tpm, g);
   const float k = 1.f + m.contrast * (g[1] / tex.meanGrey() - 1.f);
-  base[0] *= k; base[1] *= k; base[2] *= k;
+  base[0] *= k;
+  base[1] *= k;
+  base[2] *= k;
 }
 
 // Any other surface's colour before lighting: band, stripes or checks, and its texture at
 // the surface coordinates (m) of the hit.
-void SceneRenderer::surfaceBase(const RenderMaterial& m, const Primitive& p, const Hit& h,
-                                float wz, float footprint, float base[3]) const {
+void SceneRenderer::surfaceBase(const RenderMaterial& m, const Primitive& p, const Hit& h, float wz,
+                                float footprint, float base[3]) const {
   float su = 0, sv = 0;
   switch (p.shape) {
-    case Shape::Plane: su = h.lx; sv = h.ly; break;
+    case Shape::Plane:
+      su = h.lx;
+      sv = h.ly;
+      break;
     case Shape::Box:
-      if (h.face == 0) { su = h.ly + p.cx + p.cy; sv = h.lz + p.cz; }
-      else if (h.face == 1) { su = h.lx + p.cx - p.cy; sv = h.lz + p.cz; }
-      else { su = h.lx + p.cx; sv = h.ly + p.cy; }
+      if (h.face == 0) {
+        su = h.ly + p.cx + p.cy;
+        sv = h.lz + p.cz;
+      } else if (h.face == 1) {
+        su = h.lx + p.cx - p.cy;
+        sv = h.lz + p.cz;
+      } else {
+        su = h.lx + p.cx;
+        sv = h.ly + p.cy;
+      }
       break;
     default:
       su = std::atan2(h.ly / p.hy, h.lx / p.hx) * 0.5f * (p.hx + p.hy);
       sv = h.lz + p.cz;
-      if (h.face == 2) { su = h.lx; sv = h.ly; }
+      if (h.face == 2) {
+        su = h.lx;
+        sv = h.ly;
+      }
       break;
   }
   if (m.band_height > 0 && h.lz < -p.hz + m.band_height) {
-    base[0] = m.band_bgr.x(); base[1] = m.band_bgr.y(); base[2] = m.band_bgr.z();
+    base[0] = m.band_bgr.x();
+    base[1] = m.band_bgr.y();
+    base[2] = m.band_bgr.z();
   } else if (m.pattern == Pattern::Stripes || m.pattern == Pattern::Checks) {
     const float a = std::floor(wz / m.pattern_scale);
     float parity = std::fmod(std::abs(a), 2.f);
     if (m.pattern == Pattern::Checks)
       parity = std::fmod(std::abs(a + std::floor(su / m.pattern_scale)), 2.f);
-    if (parity > 0.5f) { base[0] = m.bgr2.x(); base[1] = m.bgr2.y(); base[2] = m.bgr2.z(); }
+    if (parity > 0.5f) {
+      base[0] = m.bgr2.x();
+      base[1] = m.bgr2.y();
+      base[2] = m.bgr2.z();
+    }
   }
   if (m.texture >= 0) {
     const Texture& tex = textures_[m.texture];
@@ -162,11 +196,17 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
   float ln[3] = {h.nx, h.ny, h.nz};
   if (p.shape == Shape::Ellipsoid || p.shape == Shape::Cylinder) {  // gradients: normalise
     const float s = 1.0f / std::sqrt(ln[0] * ln[0] + ln[1] * ln[1] + ln[2] * ln[2] + 1e-20f);
-    ln[0] *= s; ln[1] *= s; ln[2] *= s;
+    ln[0] *= s;
+    ln[1] *= s;
+    ln[2] *= s;
   }
   float n[3];
-  if (p.shape == Shape::Plane) { n[0] = 0; n[1] = 0; n[2] = p.up; }
-  else localToWorldDir(p, ln[0], ln[1], ln[2], n);
+  if (p.shape == Shape::Plane) {
+    n[0] = 0;
+    n[1] = 0;
+    n[2] = p.up;
+  } else
+    localToWorldDir(p, ln[0], ln[1], ln[2], n);
   const float dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   const float cosv = std::abs(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / dl;
   const float footprint = t * dl / fx / std::max(0.3f, cosv);  // m of surface per pixel
@@ -174,8 +214,10 @@ void SceneRenderer::shade(const Primitive& p, const Hit& h, const float d[3], fl
 
   float base[3] = {m.bgr.x(), m.bgr.y(), m.bgr.z()};
   bool photo = false;
-  if (m.head) headBase(m, p, h, footprint, base, photo);
-  else surfaceBase(m, p, h, wz, footprint, base);
+  if (m.head)
+    headBase(m, p, h, footprint, base, photo);
+  else
+    surfaceBase(m, p, h, wz, footprint, base);
   const float ndl = photo ? 0.5f
                           : std::max(0.f, n[0] * light.direction.x() + n[1] * light.direction.y() +
                                               n[2] * light.direction.z());
@@ -218,14 +260,19 @@ void SceneRenderer::subsampled(const std::vector<Primitive>& prims, const std::v
   c[0] = c[1] = c[2] = 0;
   for (float su : {-0.25f, 0.25f})
     for (float sv : {-0.25f, 0.25f}) {
-      const Eigen::Vector3f ds = dv + view.rotation.col(0) * (su / view.fx) + view.rotation.col(1) * (sv / view.fy);
+      const Eigen::Vector3f ds =
+          dv + view.rotation.col(0) * (su / view.fx) + view.rotation.col(1) * (sv / view.fy);
       const float sd[3] = {ds.x(), ds.y(), ds.z()};
       const float sinv[3] = {1.f / sd[0], 1.f / sd[1], 1.f / sd[2]};
       float sbest = kFar;
       int sbi = -1;
       Hit sh, th;
       for (int idx : list)
-        if (intersect(prims[idx], o, sd, sinv, kNear, sbest, th)) { sbest = th.t; sbi = idx; sh = th; }
+        if (intersect(prims[idx], o, sd, sinv, kNear, sbest, th)) {
+          sbest = th.t;
+          sbi = idx;
+          sh = th;
+        }
       float sc[3] = {0.02f, 0.02f, 0.02f};
       if (sbi >= 0) shade(prims[sbi], sh, sd, sbest, 2 * view.fx, light, sc);
       for (int ch = 0; ch < 3; ++ch) c[ch] += 0.25f * sc[ch];
@@ -282,7 +329,11 @@ void SceneRenderer::render(const std::vector<Primitive>& prims, const RenderView
               seen |= 1ULL << p.person;
               if (p.part == Part::Head && onFace(p, h)) face_seen |= 1ULL << p.person;
             }
-            if (h.t < best) { best = h.t; bi = idx; bh = h; }
+            if (h.t < best) {
+              best = h.t;
+              bi = idx;
+              bh = h;
+            }
           }
           float c[3] = {0.02f, 0.02f, 0.02f};
           if (bi >= 0 && prims[bi].part == Part::Head && 2 * prims[bi].hy * view.fx < 30.f * best)

@@ -20,12 +20,12 @@ struct RenderMaterial {
   Eigen::Vector3f bgr{0.7f, 0.7f, 0.7f}, bgr2{0.2f, 0.2f, 0.2f};
   Pattern pattern = Pattern::Plain;
   float pattern_scale = 0.08f;
-  int texture = -1;             // index into the renderer's textures
-  float texels_per_m = 256.f;   // texture density
-  float contrast = 1.f;         // 1 = texture as is, smaller = subtle (cloth weave)
+  int texture = -1;            // index into the renderer's textures
+  float texels_per_m = 256.f;  // texture density
+  float contrast = 1.f;        // 1 = texture as is, smaller = subtle (cloth weave)
   // A band of another colour at the bottom of the part (shoes, hands, trousers under a shirt).
   Eigen::Vector3f band_bgr{0, 0, 0};
-  float band_height = 0;        // m from the bottom of the primitive
+  float band_height = 0;  // m from the bottom of the primitive
   // Heads: face photo on the front, hair on the back and top, skin elsewhere.
   bool head = false;
   int face_texture = -1;
@@ -34,8 +34,8 @@ struct RenderMaterial {
 };
 
 struct RenderView {
-  Eigen::Matrix3f rotation;     // camera optical frame → world
-  Eigen::Vector3f origin;       // optical centre in world
+  Eigen::Matrix3f rotation;  // camera optical frame → world
+  Eigen::Vector3f origin;    // optical centre in world
   float fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
 };

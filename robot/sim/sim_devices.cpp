@@ -46,7 +46,9 @@ core::Result<PtuState> SimPtu::state() const {
   if (!world_) return absent(name());
   return world_->ptuState();
 }
-PtuSpeed SimPtu::maxSpeed() const { return world_ ? world_->scenario().robot.ptu_speed : PtuSpeed{}; }
+PtuSpeed SimPtu::maxSpeed() const {
+  return world_ ? world_->scenario().robot.ptu_speed : PtuSpeed{};
+}
 
 SimStereoCamera::SimStereoCamera(std::shared_ptr<SimWorld> world)
     : world_(std::move(world)), spec_(world_ ? world_->scenario().camera : CameraSpec{}) {
@@ -63,7 +65,9 @@ core::Result<core::SensorFrame> SimStereoCamera::grab() {
   last_ = std::move(r->truth);
   return std::move(r->frame);
 }
-core::StereoCalibration SimStereoCamera::calibration() const { return SimWorld::stereoCalibration(spec_); }
+core::StereoCalibration SimStereoCamera::calibration() const {
+  return SimWorld::stereoCalibration(spec_);
+}
 
 SimRgbdCamera::SimRgbdCamera(std::shared_ptr<SimWorld> world)
     : world_(std::move(world)), spec_(world_ ? world_->scenario().camera : CameraSpec{}) {
@@ -80,6 +84,8 @@ core::Result<core::SensorFrame> SimRgbdCamera::grab() {
   last_ = std::move(r->truth);
   return std::move(r->frame);
 }
-core::RgbdCalibration SimRgbdCamera::calibration() const { return SimWorld::rgbdCalibration(spec_); }
+core::RgbdCalibration SimRgbdCamera::calibration() const {
+  return SimWorld::rgbdCalibration(spec_);
+}
 
 }  // namespace heed::robot::sim

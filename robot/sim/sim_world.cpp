@@ -14,12 +14,14 @@ namespace heed::robot::sim {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kMaxStep = 0.01;   // s, internal integration step
+constexpr double kMaxStep = 0.01;  // s, internal integration step
 constexpr double kPersonRadius = 0.2;
 
 uint64_t mix(uint64_t a, uint64_t b) {
   uint64_t x = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2));
-  x ^= x >> 31; x *= 0xBF58476D1CE4E5B9ULL; x ^= x >> 27;
+  x ^= x >> 31;
+  x *= 0xBF58476D1CE4E5B9ULL;
+  x ^= x >> 27;
   return x;
 }
 
@@ -31,14 +33,17 @@ double distanceToRect(const Primitive& p, double x, double y) {
 }
 }  // namespace
 
-
 SimWorld::SimWorld(Scenario scenario, uint64_t seed)
-    : scenario_(std::move(scenario)), seed_(seed), sonar_poses_(defaultSonarRing()),
-      state_(std::make_unique<WorldState>()), renderer_(std::make_unique<SceneRenderer>()) {}
+    : scenario_(std::move(scenario)),
+      seed_(seed),
+      sonar_poses_(defaultSonarRing()),
+      state_(std::make_unique<WorldState>()),
+      renderer_(std::make_unique<SceneRenderer>()) {}
 
 SimWorld::~SimWorld() = default;
 
-core::Result<std::shared_ptr<SimWorld>> SimWorld::load(const std::string& path, const ScenarioParams& params,
+core::Result<std::shared_ptr<SimWorld>> SimWorld::load(const std::string& path,
+                                                       const ScenarioParams& params,
                                                        uint64_t seed) {
   ScenarioParams p = params;
   if (seed != 0) p["seed"] = std::to_string(seed);
@@ -108,8 +113,10 @@ void SimWorld::stepOnce(double dt) {
   s.odom_w = s.w * s.scale_w + (s.w != 0 ? nw : 0);
   integrate(s.odom, s.odom_v, s.odom_w);
   // PTU: speed-limited motion towards the target.
-  s.ptu.pan += std::clamp(s.ptu_target.pan - s.ptu.pan, -s.ptu_speed.pan * dt, s.ptu_speed.pan * dt);
-  s.ptu.tilt += std::clamp(s.ptu_target.tilt - s.ptu.tilt, -s.ptu_speed.tilt * dt, s.ptu_speed.tilt * dt);
+  s.ptu.pan +=
+      std::clamp(s.ptu_target.pan - s.ptu.pan, -s.ptu_speed.pan * dt, s.ptu_speed.pan * dt);
+  s.ptu.tilt +=
+      std::clamp(s.ptu_target.tilt - s.ptu.tilt, -s.ptu_speed.tilt * dt, s.ptu_speed.tilt * dt);
   s.time += dt;
   const Eigen::Vector3d cam =
       core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu).translation();
@@ -122,13 +129,18 @@ void SimWorld::stepOnce(double dt) {
   for (size_t i = 0; i < scenery.size() && !hit; ++i) {
     const Primitive& p = scenery[i];
     if (p.shape == Shape::Plane || p.cz - p.hz > 0.5) continue;
-    const double d = p.shape == Shape::Box ? distanceToRect(p, s.pose.x, s.pose.y)
-                                           : std::hypot(s.pose.x - p.cx, s.pose.y - p.cy) - std::max(p.hx, p.hy);
-    if (d < r) { hit = true; what = s.builder.sceneryName(i); }
+    const double d = p.shape == Shape::Box
+                         ? distanceToRect(p, s.pose.x, s.pose.y)
+                         : std::hypot(s.pose.x - p.cx, s.pose.y - p.cy) - std::max(p.hx, p.hy);
+    if (d < r) {
+      hit = true;
+      what = s.builder.sceneryName(i);
+    }
   }
   for (size_t i = 0; i < s.scripts.size() && !hit; ++i)
     if (s.scripts[i].state().present &&
-        (s.scripts[i].state().pos - Eigen::Vector2d(s.pose.x, s.pose.y)).norm() < r + kPersonRadius) {
+        (s.scripts[i].state().pos - Eigen::Vector2d(s.pose.x, s.pose.y)).norm() <
+            r + kPersonRadius) {
       hit = true;
       what = "person '" + scenario_.people[i].name + "'";
     }
@@ -156,7 +168,8 @@ WorldTruth SimWorld::truthLocked() const {
   t.colliding = s.colliding;
   t.collisions_total = s.collisions;
   t.collisions = s.collision_log;
-  const Eigen::Isometry3d cam = core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu);
+  const Eigen::Isometry3d cam =
+      core::baseToOdom(s.pose) * core::cameraToBase(scenario_.camera.mount, s.ptu);
   const Eigen::Vector2d rv(s.v * std::cos(s.pose.theta), s.v * std::sin(s.pose.theta));
   for (size_t i = 0; i < s.scripts.size(); ++i) {
     const PersonState& ps = s.scripts[i].state();
@@ -178,7 +191,8 @@ WorldTruth SimWorld::truthLocked() const {
     p.head_yaw = ps.head_yaw;
     const Eigen::Vector2d to_cam = cam.translation().head<2>() - ps.pos;
     p.looking_at_robot =
-        ps.present && std::abs(std::remainder(std::atan2(to_cam.y(), to_cam.x()) - ps.head_yaw, 2 * kPi)) < 15 * kPi / 180;
+        ps.present && std::abs(std::remainder(std::atan2(to_cam.y(), to_cam.x()) - ps.head_yaw,
+                                              2 * kPi)) < 15 * kPi / 180;
     p.wants_to_interact = ps.interact;
     p.walking = ps.walking;
     p.present = ps.present;
@@ -188,7 +202,8 @@ WorldTruth SimWorld::truthLocked() const {
 }
 
 core::Status SimWorld::commandVelocity(double v, double omega) {
-  if (!std::isfinite(v) || !std::isfinite(omega)) return core::makeError("velocity command must be finite");
+  if (!std::isfinite(v) || !std::isfinite(omega))
+    return core::makeError("velocity command must be finite");
   const auto& L = scenario_.robot.limits;
   std::lock_guard lock(mutex_);
   state_->cmd_v = std::clamp(v, -L.max_v, L.max_v);
@@ -218,7 +233,8 @@ SonarScan SimWorld::sonars() const {
     for (const auto& p : state_->builder.scenery())
       if (p.shape != Shape::Plane) prims.push_back(p);
     for (size_t i = 0; i < state_->scripts.size(); ++i)
-      state_->builder.addPerson(static_cast<int>(i), scenario_.people[i], state_->scripts[i].state(), prims);
+      state_->builder.addPerson(static_cast<int>(i), scenario_.people[i],
+                                state_->scripts[i].state(), prims);
     pose = state_->pose;
     t = state_->time;
   }
@@ -233,7 +249,8 @@ SonarScan SimWorld::sonars() const {
     double best = scan.max_range;
     for (int k = 0; k < kRays; ++k) {
       const double a = pose.theta + sp.angle + scan.beam_width * (k / (kRays - 1.0) - 0.5);
-      const float of[3] = {static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(sp.z)};
+      const float of[3] = {static_cast<float>(o.x()), static_cast<float>(o.y()),
+                           static_cast<float>(sp.z)};
       const float d[3] = {static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.f};
       const float inv_d[3] = {1.f / d[0], 1.f / d[1], 1.f / d[2]};
       Hit h;
@@ -264,7 +281,8 @@ core::Status SimWorld::setPtuSpeed(const PtuSpeed& speed) {
 PtuState SimWorld::ptuState() const {
   std::lock_guard lock(mutex_);
   const auto& s = *state_;
-  const bool moving = std::abs(s.ptu.pan - s.ptu_target.pan) > 1e-6 || std::abs(s.ptu.tilt - s.ptu_target.tilt) > 1e-6;
+  const bool moving = std::abs(s.ptu.pan - s.ptu_target.pan) > 1e-6 ||
+                      std::abs(s.ptu.tilt - s.ptu_target.tilt) > 1e-6;
   return {s.time, s.ptu, s.ptu_target, moving};
 }
 

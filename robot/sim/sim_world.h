@@ -40,7 +40,8 @@ class SimWorld {
                                                       const ScenarioParams& params = {},
                                                       uint64_t seed = 0);
   // Builds the world from an already parsed scenario (textures and faces are read here).
-  static core::Result<std::shared_ptr<SimWorld>> create(const Scenario& scenario, uint64_t seed = 0);
+  static core::Result<std::shared_ptr<SimWorld>> create(const Scenario& scenario,
+                                                        uint64_t seed = 0);
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;

@@ -30,15 +30,19 @@ core::PinholeIntrinsics intrinsicsOf(const CameraSpec& c) {
 double brightnessAt(const LightSpec& l, double t) {
   double f = 1;
   for (const auto& c : l.changes) {
-    if (t >= c.time + c.ramp) f *= c.factor;
-    else if (t > c.time) f *= 1 + (c.factor - 1) * (t - c.time) / c.ramp;
+    if (t >= c.time + c.ramp)
+      f *= c.factor;
+    else if (t > c.time)
+      f *= 1 + (c.factor - 1) * (t - c.time) / c.ramp;
   }
   return f;
 }
 
 uint64_t mix(uint64_t a, uint64_t b) {
   uint64_t x = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2));
-  x ^= x >> 31; x *= 0xBF58476D1CE4E5B9ULL; x ^= x >> 27;
+  x ^= x >> 31;
+  x *= 0xBF58476D1CE4E5B9ULL;
+  x ^= x >> 27;
   return x;
 }
 }  // namespace
@@ -86,7 +90,8 @@ RenderLight lightAt(const LightSpec& l, double stamp) {
   light.ambient = static_cast<float>(l.ambient);
   light.directional = static_cast<float>(l.directional);
   const double az = l.azimuth, el = l.elevation;
-  light.direction = Eigen::Vector3f(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  light.direction =
+      Eigen::Vector3f(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
   light.brightness = static_cast<float>(brightnessAt(l, stamp));
   return light;
 }
@@ -103,10 +108,15 @@ cv::Mat depthImage(const cv::Mat& optical, const CameraSpec& camera, uint64_t se
     const float* n = noise.ptr<float>(v);
     for (int u = 0; u < optical.cols; ++u) {
       float d = z[u];
-      if (d <= 0.f || d > camera.depth_max) d = 0.f;
-      else d = std::max(0.f, d + static_cast<float>(camera.depth_noise) * d * d * n[u]);
-      if (camera.depth_float) depth.ptr<float>(v)[u] = d;
-      else depth.ptr<uint16_t>(v)[u] = static_cast<uint16_t>(std::clamp(std::lround(d * 1000.f), 0L, 65535L));
+      if (d <= 0.f || d > camera.depth_max)
+        d = 0.f;
+      else
+        d = std::max(0.f, d + static_cast<float>(camera.depth_noise) * d * d * n[u]);
+      if (camera.depth_float)
+        depth.ptr<float>(v)[u] = d;
+      else
+        depth.ptr<uint16_t>(v)[u] =
+            static_cast<uint16_t>(std::clamp(std::lround(d * 1000.f), 0L, 65535L));
     }
   }
   return depth;
@@ -120,8 +130,10 @@ std::vector<cv::Rect> personBoxes(const cv::Mat& ids, int people) {
     for (int u = 0; u < ids.cols; ++u) {
       if (!id[u]) continue;
       const int p = id[u] - 1;
-      x0[p] = std::min(x0[p], u); x1[p] = std::max(x1[p], u);
-      y0[p] = std::min(y0[p], v); y1[p] = std::max(y1[p], v);
+      x0[p] = std::min(x0[p], u);
+      x1[p] = std::max(x1[p], u);
+      y0[p] = std::min(y0[p], v);
+      y1[p] = std::max(y1[p], v);
     }
   }
   std::vector<cv::Rect> boxes(static_cast<size_t>(people));
@@ -145,28 +157,34 @@ bool faceBox(const PersonState& ps, const BodyDims& b, const Eigen::Isometry3d& 
       Eigen::Vector3d w = front + left_dir * sy * b.head_ry;
       w.z() = z;
       const Eigen::Vector3d q = to_cam * w;
-      if (q.z() < 0.05) { ok = false; continue; }
+      if (q.z() < 0.05) {
+        ok = false;
+        continue;
+      }
       const double u = k.fx * q.x() / q.z() + k.cx, vv = k.fy * q.y() / q.z() + k.cy;
-      umin = std::min(umin, u); umax = std::max(umax, u);
-      vmin = std::min(vmin, vv); vmax = std::max(vmax, vv);
+      umin = std::min(umin, u);
+      umax = std::max(umax, u);
+      vmin = std::min(vmin, vv);
+      vmax = std::max(vmax, vv);
     }
   if (ok)
-    box = cv::Rect(cv::Point(static_cast<int>(std::floor(umin)), static_cast<int>(std::floor(vmin))),
-                   cv::Point(static_cast<int>(std::ceil(umax)), static_cast<int>(std::ceil(vmax))));
+    box =
+        cv::Rect(cv::Point(static_cast<int>(std::floor(umin)), static_cast<int>(std::floor(vmin))),
+                 cv::Point(static_cast<int>(std::ceil(umax)), static_cast<int>(std::ceil(vmax))));
   return ok;
 }
 
 // What the camera shows of person i: pixels, box, distance, face size, box and visibility.
 // `to_cam` is cam.inverse(), computed once per frame.
-PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox,
-                      const PersonState& ps, const PersonSpec& spec,
-                      const core::PinholeIntrinsics& k, const Eigen::Isometry3d& cam,
-                      const Eigen::Isometry3d& to_cam) {
+PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox, const PersonState& ps,
+                      const PersonSpec& spec, const core::PinholeIntrinsics& k,
+                      const Eigen::Isometry3d& cam, const Eigen::Isometry3d& to_cam) {
   PersonView pv;
   pv.id = i;
   pv.visible_pixels = left.visible[i];
   pv.unoccluded_pixels = left.unoccluded[i];
-  pv.visible_fraction = pv.unoccluded_pixels > 0 ? double(pv.visible_pixels) / pv.unoccluded_pixels : 0.0;
+  pv.visible_fraction =
+      pv.unoccluded_pixels > 0 ? double(pv.visible_pixels) / pv.unoccluded_pixels : 0.0;
   pv.in_view = pv.visible_pixels > 0;
   pv.bbox = bbox;
   if (!ps.present) return pv;
@@ -178,7 +196,8 @@ PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox,
   pv.face_size_px = 0.15 * k.fx / hc.z();
   faceBox(ps, b, to_cam, k, pv.face_box);
   const Eigen::Vector3d to_c = cam.translation() - head;
-  const double off = std::abs(std::remainder(std::atan2(to_c.y(), to_c.x()) - ps.head_yaw, 2 * kPi));
+  const double off =
+      std::abs(std::remainder(std::atan2(to_c.y(), to_c.x()) - ps.head_yaw, 2 * kPi));
   pv.face_visible = off < kPi / 4 && left.face_unoccluded[i] > 0 &&
                     left.face_visible[i] * 2 >= left.face_unoccluded[i];
   return pv;
@@ -188,13 +207,15 @@ PersonView personView(int i, const RenderOutput& left, const cv::Rect& bbox,
 
 core::Result<RenderedFrame> SimWorld::render(const CameraSpec& camera) {
   if (auto st = camera.validate(); !st) return core::makeError("sim camera: " + st.message());
-  if (scenario_.people.size() > 64) return core::makeError("sim camera: at most 64 people can be rendered");
+  if (scenario_.people.size() > 64)
+    return core::makeError("sim camera: at most 64 people can be rendered");
   FrameSnapshot snap;
   {
     std::lock_guard lock(mutex_);
     snap.prims = state_->builder.scenery();
     for (size_t i = 0; i < state_->scripts.size(); ++i) {
-      state_->builder.addPerson(static_cast<int>(i), scenario_.people[i], state_->scripts[i].state(), snap.prims);
+      state_->builder.addPerson(static_cast<int>(i), scenario_.people[i],
+                                state_->scripts[i].state(), snap.prims);
       snap.people.push_back(state_->scripts[i].state());
     }
     snap.truth = truthLocked();
@@ -202,7 +223,8 @@ core::Result<RenderedFrame> SimWorld::render(const CameraSpec& camera) {
   }
   const WorldTruth& wt = snap.truth;
   const core::PinholeIntrinsics k = intrinsicsOf(camera);
-  const Eigen::Isometry3d cam = core::baseToOdom(wt.robot_pose) * core::cameraToBase(camera.mount, wt.ptu);
+  const Eigen::Isometry3d cam =
+      core::baseToOdom(wt.robot_pose) * core::cameraToBase(camera.mount, wt.ptu);
   const RenderView view = renderViewOf(k, cam);
   const RenderLight light = lightAt(scenario_.light, wt.stamp);
   const int people = static_cast<int>(scenario_.people.size());
@@ -217,7 +239,8 @@ core::Result<RenderedFrame> SimWorld::render(const CameraSpec& camera) {
   std::lock_guard lock(render_mutex_);
   RenderOutput left;
   const uint64_t nseed = mix(seed_, snap.frame * 4 + 1);
-  renderer_->render(snap.prims, view, light, people, true, static_cast<float>(camera.noise), nseed, left);
+  renderer_->render(snap.prims, view, light, people, true, static_cast<float>(camera.noise), nseed,
+                    left);
   if (!camera.rgbd) {
     RenderOutput right;
     RenderView rv = view;

@@ -10,7 +10,8 @@ namespace heed::robot::sim {
 
 core::Result<Texture> Texture::load(const std::string& path) {
   cv::Mat im = cv::imread(path, cv::IMREAD_COLOR);
-  if (im.empty()) return core::makeError("cannot read image '" + path + "' (missing or not an image)");
+  if (im.empty())
+    return core::makeError("cannot read image '" + path + "' (missing or not an image)");
   return fromImage(im);
 }
 
@@ -21,9 +22,10 @@ Texture Texture::fromImage(const cv::Mat& bgr) {
   t.levels_.push_back(f);
   while (t.levels_.back().cols > 2 && t.levels_.back().rows > 2) {
     cv::Mat d;
-    cv::resize(t.levels_.back(), d, cv::Size(std::max(1, t.levels_.back().cols / 2),
-                                               std::max(1, t.levels_.back().rows / 2)),
-               0, 0, cv::INTER_AREA);
+    cv::resize(
+        t.levels_.back(), d,
+        cv::Size(std::max(1, t.levels_.back().cols / 2), std::max(1, t.levels_.back().rows / 2)), 0,
+        0, cv::INTER_AREA);
     t.levels_.push_back(d);
   }
   const bool p2w = (f.cols & (f.cols - 1)) == 0, p2h = (f.rows & (f.rows - 1)) == 0;
@@ -36,7 +38,8 @@ Texture Texture::fromImage(const cv::Mat& bgr) {
 void Texture::sample(float u, float v, float texels_per_pixel, float out[3], bool wrap) const {
   // floor(log2): the sharper of the two nearest levels (cheap; used for walls, floors, cloth).
   int li = 0;
-  if (texels_per_pixel >= 2.f) li = std::min(std::ilogb(texels_per_pixel), static_cast<int>(levels_.size()) - 1);
+  if (texels_per_pixel >= 2.f)
+    li = std::min(std::ilogb(texels_per_pixel), static_cast<int>(levels_.size()) - 1);
   sampleLevel(li, u, v, out, wrap);
 }
 
@@ -55,7 +58,8 @@ void Texture::sampleBox(float u, float v, float texels_per_pixel, float out[3], 
 }
 
 void Texture::sampleLevel(int li, float u, float v, float out[3], bool wrap) const {
-  const cv::Mat& m = levels_[li];  const float s = 1.0f / static_cast<float>(1 << li);
+  const cv::Mat& m = levels_[li];
+  const float s = 1.0f / static_cast<float>(1 << li);
   const float x = u * s - 0.5f, y = v * s - 0.5f;
   const int w = m.cols, h = m.rows;
   const float fxf = std::floor(x), fyf = std::floor(y);
@@ -64,7 +68,8 @@ void Texture::sampleLevel(int li, float u, float v, float out[3], bool wrap) con
   int x1, y1;
   if (wrap) {
     if (pow2_) {
-      x0 &= w - 1; y0 &= h - 1;
+      x0 &= w - 1;
+      y0 &= h - 1;
     } else {
       x0 = ((x0 % w) + w) % w;
       y0 = ((y0 % h) + h) % h;
@@ -72,8 +77,10 @@ void Texture::sampleLevel(int li, float u, float v, float out[3], bool wrap) con
     x1 = x0 + 1 == w ? 0 : x0 + 1;
     y1 = y0 + 1 == h ? 0 : y0 + 1;
   } else {
-    x1 = std::clamp(x0 + 1, 0, w - 1); y1 = std::clamp(y0 + 1, 0, h - 1);
-    x0 = std::clamp(x0, 0, w - 1); y0 = std::clamp(y0, 0, h - 1);
+    x1 = std::clamp(x0 + 1, 0, w - 1);
+    y1 = std::clamp(y0 + 1, 0, h - 1);
+    x0 = std::clamp(x0, 0, w - 1);
+    y0 = std::clamp(y0, 0, h - 1);
   }
   const float* r0 = m.ptr<float>(y0);
   const float* r1 = m.ptr<float>(y1);

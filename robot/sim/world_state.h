@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/geometry/frames.h"
-#include "robot/sim/ground_truth.h"
 #include "robot/hw/ptu.h"
+#include "robot/sim/ground_truth.h"
 #include "robot/sim/person_script.h"
 #include "robot/sim/scene_builder.h"
 

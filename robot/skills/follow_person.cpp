@@ -5,11 +5,11 @@
 namespace heed::robot {
 
 FollowPerson::FollowPerson(double rate_hz)
-    : PersonSkill("FollowPerson", "skill.follow_person", rate_hz,
-                  personParameters({{"distance", 0.8, 0.5, 5.0, "m", "distance kept (d_fp)"},
-                                    {"max_v", 0.5, 0.05, 1.5, "m/s", "highest forward speed"},
-                                    {"safety", 0.5, 0.2, 2.0, "m",
-                                     "closest approach to an obstacle"}})) {}
+    : PersonSkill(
+          "FollowPerson", "skill.follow_person", rate_hz,
+          personParameters({{"distance", 0.8, 0.5, 5.0, "m", "distance kept (d_fp)"},
+                            {"max_v", 0.5, 0.05, 1.5, "m/s", "highest forward speed"},
+                            {"safety", 0.5, 0.2, 2.0, "m", "closest approach to an obstacle"}})) {}
 
 AgentMessage FollowPerson::approach(const core::Track& t, double now, bool with_limits) const {
   AgentMessage m = message(msg::kApproach, now);
@@ -45,8 +45,10 @@ void FollowPerson::onPerception(const core::PerceptionResult& r) {
     return;
   }
   update("behaviour.fixate_point", fixateMessage(*t, r.stamp));
-  if (driving_) update("behaviour.approach_target", approach(*t, r.stamp, false));
-  else activate("behaviour.approach_target", approach(*t, r.stamp, true));
+  if (driving_)
+    update("behaviour.approach_target", approach(*t, r.stamp, false));
+  else
+    activate("behaviour.approach_target", approach(*t, r.stamp, true));
   driving_ = true;
 }
 

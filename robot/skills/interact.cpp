@@ -9,10 +9,14 @@ namespace heed::robot {
 namespace {
 const char* serviceOf(Interact::Phase p) {
   switch (p) {
-    case Interact::Phase::Look: return "skill.look_for_person";
-    case Interact::Phase::Face: return "skill.face_person";
-    case Interact::Phase::Follow: return "skill.follow_person";
-    case Interact::Phase::None: break;
+    case Interact::Phase::Look:
+      return "skill.look_for_person";
+    case Interact::Phase::Face:
+      return "skill.face_person";
+    case Interact::Phase::Follow:
+      return "skill.follow_person";
+    case Interact::Phase::None:
+      break;
   }
   return "";
 }
@@ -26,10 +30,14 @@ constexpr double kArrived = 0.05;  // m: Follow Person has brought the robot nea
 
 const char* Interact::toString(Phase p) {
   switch (p) {
-    case Phase::None: return "None";
-    case Phase::Look: return "Look";
-    case Phase::Face: return "Face";
-    case Phase::Follow: return "Follow";
+    case Phase::None:
+      return "None";
+    case Phase::Look:
+      return "Look";
+    case Phase::Face:
+      return "Face";
+    case Phase::Follow:
+      return "Follow";
   }
   return "?";
 }
@@ -101,7 +109,8 @@ void Interact::onPerception(const core::PerceptionResult& r) {
   last_seen_ = r.stamp;
   const double d = t->base.norm();
   if (phase_ == Phase::Face && d > number("far"))
-    enter(Phase::Follow, r.stamp, "person at " + fmt(d) + " m, beyond " + fmt(number("far")) + " m");
+    enter(Phase::Follow, r.stamp,
+          "person at " + fmt(d) + " m, beyond " + fmt(number("far")) + " m");
   else if (phase_ == Phase::Follow && d <= number("near") + kArrived)
     enter(Phase::Face, r.stamp,
           "person at " + fmt(d) + " m, within " + fmt(number("near") + kArrived) + " m");

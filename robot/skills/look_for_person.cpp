@@ -50,17 +50,19 @@ void LookForPerson::look(const core::Track& t, double now) {
   if (sweeping_) deactivate("behaviour.inspect_around", now);
   sweeping_ = false;
   AgentMessage m = fixateMessage(t, now, number("tilt_deg") * kDeg);
-  if (!fixating_) activate("behaviour.fixate_point", std::move(m));
-  else update("behaviour.fixate_point", std::move(m));
+  if (!fixating_)
+    activate("behaviour.fixate_point", std::move(m));
+  else
+    update("behaviour.fixate_point", std::move(m));
   fixating_ = true;
 }
 
 void LookForPerson::onPerception(const core::PerceptionResult& r) {
   if (const core::Track* t = mostInterested(r, number("near"))) {
     found_ = t->id;
-    event("PersonFound", "person " + std::to_string(t->id) + " at " +
-                             std::to_string(t->base.norm()).substr(0, 4) + " m, interest " +
-                             std::to_string(t->interest).substr(0, 4),
+    event("PersonFound",
+          "person " + std::to_string(t->id) + " at " + std::to_string(t->base.norm()).substr(0, 4) +
+              " m, interest " + std::to_string(t->interest).substr(0, 4),
           r.stamp, t->id);
     succeed("found person " + std::to_string(t->id), r.stamp);
     return;
@@ -93,8 +95,10 @@ void LookForPerson::attend(const core::PerceptionResult& r) {
       attend_since_ = r.stamp;
     }
   }
-  if (cur) look(*cur, r.stamp);
-  else sweep(r.stamp);
+  if (cur)
+    look(*cur, r.stamp);
+  else
+    sweep(r.stamp);
 }
 
 }  // namespace heed::robot

@@ -36,8 +36,9 @@ const core::Track* PersonSkill::seen(const core::PerceptionResult& r) {
     return t;
   }
   if (r.stamp - last_seen_ > number("lost_timeout")) {
-    event("PersonLost", "person " + std::to_string(person_) + " unseen for " +
-                            std::to_string(r.stamp - last_seen_).substr(0, 4) + " s",
+    event("PersonLost",
+          "person " + std::to_string(person_) + " unseen for " +
+              std::to_string(r.stamp - last_seen_).substr(0, 4) + " s",
           r.stamp, person_);
     failWith("lost person " + std::to_string(person_), r.stamp);
   }

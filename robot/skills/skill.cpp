@@ -7,11 +7,16 @@ namespace heed::robot {
 
 const char* toString(SkillStatus s) {
   switch (s) {
-    case SkillStatus::Idle: return "idle";
-    case SkillStatus::Running: return "running";
-    case SkillStatus::Succeeded: return "succeeded";
-    case SkillStatus::Failed: return "failed";
-    case SkillStatus::Halted: return "halted";
+    case SkillStatus::Idle:
+      return "idle";
+    case SkillStatus::Running:
+      return "running";
+    case SkillStatus::Succeeded:
+      return "succeeded";
+    case SkillStatus::Failed:
+      return "failed";
+    case SkillStatus::Halted:
+      return "halted";
   }
   return "?";
 }
@@ -39,7 +44,8 @@ std::string Skill::statusText() const {
   return text_;
 }
 
-core::Result<SkillArguments> Skill::validate(const std::map<std::string, std::string>& given) const {
+core::Result<SkillArguments> Skill::validate(
+    const std::map<std::string, std::string>& given) const {
   SkillArguments out;
   for (const auto& p : params_) out[p.name] = p.value;
   for (const auto& [key, text] : given) {
@@ -49,8 +55,8 @@ core::Result<SkillArguments> Skill::validate(const std::map<std::string, std::st
     if (!p) {
       std::string names;
       for (const auto& q : params_) names += (names.empty() ? "" : ", ") + q.name;
-      return core::makeError(name() + " has no parameter '" + key + "' (it has: " +
-                             (names.empty() ? "none" : names) + ")");
+      return core::makeError(name() + " has no parameter '" + key +
+                             "' (it has: " + (names.empty() ? "none" : names) + ")");
     }
     double v = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -58,7 +64,8 @@ core::Result<SkillArguments> Skill::validate(const std::map<std::string, std::st
       return core::makeError(name() + ": " + key + " = '" + text + "' is not a number");
     if (v < p->min || v > p->max)
       return core::makeError(name() + ": " + key + " = " + text + " is outside [" +
-                             std::to_string(p->min) + ", " + std::to_string(p->max) + "] " + p->unit);
+                             std::to_string(p->min) + ", " + std::to_string(p->max) + "] " +
+                             p->unit);
     out[key] = v;
   }
   return out;
@@ -84,7 +91,9 @@ void Skill::activate(const char* service, AgentMessage m) {
   sendTo(service, std::move(m));
 }
 
-void Skill::deactivate(const char* service, double now) { sendTo(service, message(msg::kDeactivate, now)); }
+void Skill::deactivate(const char* service, double now) {
+  sendTo(service, message(msg::kDeactivate, now));
+}
 
 void Skill::update(const char* service, AgentMessage m) {
   m.sender = name();

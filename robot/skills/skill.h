@@ -4,9 +4,9 @@
 // parameter list) → onStart; every period while running → onRunning; Stop or pre-emption →
 // onHalted, which switches its behaviours off. A Stop counts only from whoever started the
 // skill, or with texts force = 1 (the server), so that a composite skill stopping its
-// sub-skill cannot stop the skill the operator has just started in its place. Every transition is an Event sent to the
-// "events" service. Skills read the perception results they receive (service "perception").
-// Threading: as Agent; status(), parameters() and validate() from any thread.
+// sub-skill cannot stop the skill the operator has just started in its place. Every transition is
+// an Event sent to the "events" service. Skills read the perception results they receive (service
+// "perception"). Threading: as Agent; status(), parameters() and validate() from any thread.
 #include <map>
 #include <memory>
 #include <mutex>

@@ -27,9 +27,9 @@ bool isStats(const QJsonValue& v, int count) {
 bool isRun(const QJsonValue& v, int frames) {
   const QJsonObject o = v.toObject();
   const QJsonObject st = o.value("stages_ms").toObject();
-  for (const char* k : {"stereo", "projection", "candidates", "faces", "tracking",
-                        "attention_interest", "total", "total_thread_cpu", "non_stereo",
-                        "non_stereo_without_faces"})
+  for (const char* k :
+       {"stereo", "projection", "candidates", "faces", "tracking", "attention_interest", "total",
+        "total_thread_cpu", "non_stereo", "non_stereo_without_faces"})
     if (!isStats(st.value(k), frames)) return false;
   return o.value("frames").toInt() == frames &&
          o.value("allocations_per_frame").toObject().value("mean").isDouble() &&
@@ -44,14 +44,16 @@ class TestHeedBench : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY2(QFileInfo::exists(heed::test::toolPath("heed-bench")),
-             qPrintable("heed-bench not built at " + heed::test::toolPath("heed-bench") + " (build the heed-bench target)"));
+             qPrintable("heed-bench not built at " + heed::test::toolPath("heed-bench") +
+                        " (build the heed-bench target)"));
   }
 
   void perceptionJson_tinyRun_reportHasEveryStageSweepAndGoal() {
     QStringList args = {"perception", "--frames", "3", "--json"};
     const bool with_data = QDir(QString(HEED_SHARED_DATA) + "/rgbd/five_people").exists() &&
                            QDir(QString(HEED_SHARED_DATA) + "/stereo/motorcycle").exists();
-    if (with_data) args << "--data" << QString(HEED_SHARED_DATA);
+    if (with_data)
+      args << "--data" << QString(HEED_SHARED_DATA);
     else if (heed::test::dataRequired())
       QFAIL("HEED_REQUIRE_DATA: HEED_SHARED_DATA/rgbd/five_people or stereo/motorcycle is missing");
     const Run r = runBench(args);
@@ -118,10 +120,9 @@ class TestHeedBench : public QObject {
       QVERIFY(go.value("met").isBool());
       if (go.contains("measured_cpu")) QVERIFY(go.value("met_cpu").isBool());
       const bool lower = !go.value("higher_is_better").toBool();
-      QCOMPARE(go.value("met").toBool(), lower ? go.value("measured").toDouble() <=
-                                                     go.value("limit").toDouble()
-                                               : go.value("measured").toDouble() >=
-                                                     go.value("limit").toDouble());
+      QCOMPARE(go.value("met").toBool(),
+               lower ? go.value("measured").toDouble() <= go.value("limit").toDouble()
+                     : go.value("measured").toDouble() >= go.value("limit").toDouble());
     }
     QVERIFY(o.value("peak_rss_mb").toDouble() > 0);
 
@@ -151,10 +152,10 @@ class TestHeedBench : public QObject {
     const Run r = runBench({"perception", "--frames", "2", "--scenario", "none"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QString out = QString::fromUtf8(r.out);
-    for (const char* s : {"cv::setNumThreads(1)", "Per stage", "stereo (SGBM + depth)",
-                          "face verification", "paper 320x240", "Cost against people in view",
-                          "Cost against cell size", "Cost against region size",
-                          "Goals", "peak RSS"})
+    for (const char* s :
+         {"cv::setNumThreads(1)", "Per stage", "stereo (SGBM + depth)", "face verification",
+          "paper 320x240", "Cost against people in view", "Cost against cell size",
+          "Cost against region size", "Goals", "peak RSS"})
       QVERIFY2(out.contains(s), s);
     QVERIFY(out.contains("met"));
   }

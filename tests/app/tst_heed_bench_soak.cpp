@@ -31,7 +31,8 @@ class TestHeedBenchSoak : public QObject {
       const QJsonObject w = v.toObject();
       QVERIFY(w.value("cycles").toInt() > 0);
       QVERIFY(w.value("rss_mib").toDouble() > 10);
-      if (first_rss < 0 && w.value("end_s").toDouble() > warmup) first_rss = w.value("rss_mib").toDouble();
+      if (first_rss < 0 && w.value("end_s").toDouble() > warmup)
+        first_rss = w.value("rss_mib").toDouble();
       last_rss = w.value("rss_mib").toDouble();
     }
     const QJsonObject last = windows.last().toObject();
@@ -44,9 +45,10 @@ class TestHeedBenchSoak : public QObject {
       if (first_heap < 0 && v.toObject().value("at_s").toDouble() >= warmup)
         first_heap = v.toObject().value("heap_mib").toDouble();
     const double last_heap = heap.last().toObject().value("heap_mib").toDouble();
-    qInfo("heap after rotation %.2f → %.2f MiB, RSS %.2f → %.2f MiB after a %.0f s warm-up; "
-          "%d console messages", first_heap, last_heap, first_rss, last_rss, warmup,
-          last.value("received").toInt());
+    qInfo(
+        "heap after rotation %.2f → %.2f MiB, RSS %.2f → %.2f MiB after a %.0f s warm-up; "
+        "%d console messages",
+        first_heap, last_heap, first_rss, last_rss, warmup, last.value("received").toInt());
     QVERIFY(first_heap > 0);
     QVERIFY2(last_heap - first_heap <= 1.0, "the heap grew by more than 1 MiB after the warm-up");
     QVERIFY(last.value("received").toInt() > 0);  // how many depends on the machine's load

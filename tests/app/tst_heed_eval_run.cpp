@@ -1,8 +1,8 @@
 // `heed-eval run` and `heed-eval calibrate` on the shipped scenarios, through the real binary in
 // --quick mode: the structure of the JSON report, detection rates that are rates and sane on
-// the simulator, identical tables with one or two threads, the skill experiments (Tables IV, V, Fig. 7)
-// through the real skills, and the
-// refusal of bad input with a message. Timings are not asserted.
+// the simulator, identical tables with one or two threads, the skill experiments (Tables IV, V,
+// Fig. 7) through the real skills, and the refusal of bad input with a message. Timings are not
+// asserted.
 #include <QtTest/QtTest>
 
 #include <QDir>
@@ -44,9 +44,11 @@ class TestHeedEvalRun : public QObject {
 
  private slots:
   void initTestCase() {
-    QVERIFY2(QFile::exists(heed::test::toolPath("heed-eval")), "heed-eval is not built (build the heed-eval target first)");
-    QVERIFY2(QFile::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/candidates-at-distance.scn"),
-             "the shipped scenarios are missing from resources/scenarios");
+    QVERIFY2(QFile::exists(heed::test::toolPath("heed-eval")),
+             "heed-eval is not built (build the heed-eval target first)");
+    QVERIFY2(
+        QFile::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/candidates-at-distance.scn"),
+        "the shipped scenarios are missing from resources/scenarios");
   }
 
   void candidates_quickRunAtTwoMetres_tableWithSaneRate() {
@@ -98,8 +100,10 @@ class TestHeedEvalRun : public QObject {
     const Run one = runEval(args + QStringList{"--jobs", "1"});
     const Run two = runEval(args + QStringList{"--jobs", "2"});
     QVERIFY2(one.exit_code == 0 && two.exit_code == 0, (one.err + two.err).constData());
-    const QJsonObject a = onlyExperiment(one).value("tables").toObject().value("by_distance").toObject();
-    const QJsonObject b = onlyExperiment(two).value("tables").toObject().value("by_distance").toObject();
+    const QJsonObject a =
+        onlyExperiment(one).value("tables").toObject().value("by_distance").toObject();
+    const QJsonObject b =
+        onlyExperiment(two).value("tables").toObject().value("by_distance").toObject();
     const QJsonArray ra = a.value("rows").toArray(), rb = b.value("rows").toArray();
     QCOMPARE(ra.size(), 2);  // --quick: first and last distance
     QCOMPARE(rb.size(), ra.size());
@@ -114,7 +118,8 @@ class TestHeedEvalRun : public QObject {
 
   // Fig. 7 through the real Interact skill: every phase, in order, read from the events.
   void interact_oneRun_everyTransitionInOrder() {
-    const Run r = runEval({"run", "interact", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
+    const Run r =
+        runEval({"run", "interact", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QJsonObject ex = onlyExperiment(r);
     QCOMPARE(ex.value("status").toString(), QString("ok"));
@@ -122,7 +127,8 @@ class TestHeedEvalRun : public QObject {
     const QJsonArray rows = t.value("rows").toArray();
     QCOMPARE(rows.size(), 1);
     const QString phases = rows.at(0).toArray().at(column(t, "phases")).toString();
-    QVERIFY2(rows.at(0).toArray().at(column(t, "in order")).toString() == "yes", qPrintable(phases));
+    QVERIFY2(rows.at(0).toArray().at(column(t, "in order")).toString() == "yes",
+             qPrintable(phases));
     QVERIFY2(phases.startsWith("Look") && phases.contains("Face") && phases.contains("Follow") &&
                  phases.endsWith("(gone)"),
              qPrintable(phases));
@@ -134,7 +140,7 @@ class TestHeedEvalRun : public QObject {
   // (a skill, the tracker, the detector) turns this red.
   void facePerson_oneRun_p0FoundAndTracked() {
     const Run r = runEval({"run", "face-person", "--quick", "--set", "subject=0", "--set", "run=0",
-                            "--set", "p1dress=own", "--json"});
+                           "--set", "p1dress=own", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QJsonObject ex = onlyExperiment(r);
     QCOMPARE(ex.value("status").toString(), QString("ok"));
@@ -148,7 +154,8 @@ class TestHeedEvalRun : public QObject {
   }
 
   void followPerson_oneRun_p0FollowedWithoutCollision() {
-    const Run r = runEval({"run", "follow-person", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
+    const Run r = runEval(
+        {"run", "follow-person", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QJsonObject ex = onlyExperiment(r);
     QCOMPARE(ex.value("status").toString(), QString("ok"));
@@ -174,7 +181,8 @@ class TestHeedEvalRun : public QObject {
     const QJsonObject t = ex.value("tables").toObject().value("mot").toObject();
     const QJsonArray row = t.value("rows").toArray().at(0).toArray();
     QCOMPARE(row.at(column(t, "tracks")).toString(), QString("tentative+confirmed"));
-    const double mota = row.at(column(t, "MOTA %")).toDouble(), idf1 = row.at(column(t, "IDF1 %")).toDouble();
+    const double mota = row.at(column(t, "MOTA %")).toDouble(),
+                 idf1 = row.at(column(t, "IDF1 %")).toDouble();
     const int idsw = row.at(column(t, "IDSW")).toInt();
     qInfo("crowd, 30 s: MOTA %.1f %%, IDF1 %.1f %%, IDSW %d", mota, idf1, idsw);
     QVERIFY2(mota >= 61.6, qPrintable(QString("MOTA %1 %").arg(mota)));
@@ -186,7 +194,8 @@ class TestHeedEvalRun : public QObject {
   // person ranked first in 77.0 % of the frames where someone else is confirmed too, AUROC
   // 0.782; three points less turns this red. --dump writes the run's interest-over-time PNG.
   void interestClasses_runZero_rankingAndAurocHold() {
-    const QString dir = QDir::temp().filePath("heed_interest_plot_%1").arg(QCoreApplication::applicationPid());
+    const QString dir =
+        QDir::temp().filePath("heed_interest_plot_%1").arg(QCoreApplication::applicationPid());
     QDir(dir).removeRecursively();
     const Run r = runEval({"run", "interest-classes", "--set", "run=0", "--json", "--dump", dir});
     QVERIFY2(r.exit_code == 0 || r.exit_code == 1, r.err.constData());  // 1: goals not met
@@ -197,7 +206,8 @@ class TestHeedEvalRun : public QObject {
     for (const auto& v : t.value("rows").toArray()) {
       const QJsonArray row = v.toArray();
       if (row.at(0).toString() == "ranked first, % of those frames") first = row.at(1).toDouble();
-      if (row.at(0).toString() == "AUROC interest vs wants-to-interact") area = row.at(1).toDouble();
+      if (row.at(0).toString() == "AUROC interest vs wants-to-interact")
+        area = row.at(1).toDouble();
     }
     qInfo("interest-classes run 0: ranked first %.1f %%, AUROC %.3f", first, area);
     QVERIFY2(first >= 74.0, qPrintable(QString("ranked first %1 %").arg(first)));
@@ -240,8 +250,10 @@ class TestHeedEvalRun : public QObject {
     QTest::addColumn<QString>("message");
     QTest::newRow("jobs 0") << QStringList{"run", "crowd", "--jobs", "0"} << "--jobs";
     QTest::newRow("set without =") << QStringList{"run", "crowd", "--set", "d"} << "NAME=VALUE";
-    QTest::newRow("undeclared param") << QStringList{"run", "crowd", "--set", "d=2"} << "not declared";
-    QTest::newRow("unknown option") << QStringList{"run", "crowd", "--fast"} << "unknown option '--fast'";
+    QTest::newRow("undeclared param")
+        << QStringList{"run", "crowd", "--set", "d=2"} << "not declared";
+    QTest::newRow("unknown option")
+        << QStringList{"run", "crowd", "--fast"} << "unknown option '--fast'";
     QTest::newRow("no scenario") << QStringList{"run"} << "no scenario";
     QTest::newRow("ptu policy") << QStringList{"run", "crowd", "--ptu", "up"} << "--ptu";
   }
@@ -254,14 +266,15 @@ class TestHeedEvalRun : public QObject {
   }
 
   void calibrate_quick_fitsAndNamesTheOptionFields() {
-    const Run r = runEval({"calibrate", "candidates-at-distance", "--quick", "--set", "d=2", "--max-frames", "10"});
+    const Run r = runEval(
+        {"calibrate", "candidates-at-distance", "--quick", "--set", "d=2", "--max-frames", "10"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QString out = QString::fromUtf8(r.out);
     QVERIFY(out.contains("candidates.likelihood"));
     QVERIFY(out.contains("mu_o = "));
     QVERIFY(out.contains("sigma_o = "));
-    const Run j = runEval({"calibrate", "candidates-at-distance", "--quick", "--set", "d=2", "--max-frames", "10",
-                           "--json"});
+    const Run j = runEval({"calibrate", "candidates-at-distance", "--quick", "--set", "d=2",
+                           "--max-frames", "10", "--json"});
     QVERIFY2(j.exit_code == 0, j.err.constData());
     const QJsonObject o = QJsonDocument::fromJson(j.out).object();
     const double mu = o.value("f1_fit").toObject().value("mu_o").toDouble();

@@ -18,7 +18,8 @@ Run heedFuzzy(const QStringList& args, const QByteArray& stdin_data = {}) {
   p.write(stdin_data);
   p.closeWriteChannel();
   p.waitForFinished(60000);
-  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
 }
 
 QString fll(const char* name) { return QString(HEED_SOURCE_DIR) + "/resources/fuzzy/" + name; }
@@ -59,8 +60,11 @@ void TstHeedFuzzy::check_badFile_everyProblemWithLine() {
   out.close();
   const Run r = heedFuzzy({"check", path});
   QCOMPARE(r.code, 1);
-  QVERIFY2(r.out.contains(path + ":21: input variable 'Distance': term 'Medium' (Triangle): c = 3.5 is less than b = 4"),
-           qPrintable(r.out));
+  QVERIFY2(
+      r.out.contains(
+          path +
+          ":21: input variable 'Distance': term 'Medium' (Triangle): c = 3.5 is less than b = 4"),
+      qPrintable(r.out));
   QVERIFY2(r.out.contains(path + ":56:63: unknown term 'Lft' of 'Angle'"), qPrintable(r.out));
 }
 
@@ -78,15 +82,19 @@ void TstHeedFuzzy::eval_csvWithHeader_oneRowPerInput() {
   QVERIFY(far < 0.3);
   const Run bad = heedFuzzy({"eval", fll("interest.fll")}, "1.0,x,0.5\n");
   QCOMPARE(bad.code, 1);
-  QVERIFY2(bad.err.contains("line 1: column 2 ('Angle') is missing or not a number"), qPrintable(bad.err));
+  QVERIFY2(bad.err.contains("line 1: column 2 ('Angle') is missing or not a number"),
+           qPrintable(bad.err));
 }
 
 void TstHeedFuzzy::trace_namedInputs_readable() {
-  const Run r = heedFuzzy({"trace", fll("interest.fll"), "Distance=1.2", "Angle=10", "Attention=0.9"});
+  const Run r =
+      heedFuzzy({"trace", fll("interest.fll"), "Distance=1.2", "Angle=10", "Attention=0.9"});
   QCOMPARE(r.code, 0);
   QVERIFY(r.out.contains("Distance = 1.2"));
   QVERIFY(r.out.contains("Low          ################.... 0.8000"));
-  QVERIFY(r.out.contains("* 0.7500  if Attention is High and Distance is Low and Angle is Center then Interest is VeryHigh"));
+  QVERIFY(
+      r.out.contains("* 0.7500  if Attention is High and Distance is Low and Angle is Center then "
+                     "Interest is VeryHigh"));
   QVERIFY(r.out.contains("aggregated set (101 samples)"));
   QVERIFY(r.out.contains("crisp Interest = 0.75"));
   const Run nan = heedFuzzy({"trace", fll("interest.fll"), "Distance=1.2", "Angle=10"});

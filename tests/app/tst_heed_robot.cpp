@@ -72,8 +72,8 @@ class TestHeedRobot : public QObject {
     QVERIFY(dir_.isValid());
     record_ = dir_.filePath("session.mcap");
     const auto seen = test::startRobot(
-        robot_, {"--sim", "interest", "--fast", "--duration", "600", "--telemetry", "tcp://127.0.0.1:0",
-                 "--commands", "tcp://127.0.0.1:0", "--record", record_});
+        robot_, {"--sim", "interest", "--fast", "--duration", "600", "--telemetry",
+                 "tcp://127.0.0.1:0", "--commands", "tcp://127.0.0.1:0", "--record", record_});
     QVERIFY2(!seen.commands.isEmpty(), seen.output.constData());
     telemetry_ = seen.telemetry.toStdString();
     commands_ = seen.commands.toStdString();
@@ -99,7 +99,8 @@ class TestHeedRobot : public QObject {
   void lookForPerson_overTheWire_personFoundAndTracksArrive() {
     const net::Reply r = send(net::StartSkill{"LookForPerson", {}});
     QVERIFY2(r.ok(), r.message.c_str());
-    QVERIFY2(test::waitFor([&] { return heard_.event("PersonFound"); }, 120000ms), "no PersonFound");
+    QVERIFY2(test::waitFor([&] { return heard_.event("PersonFound"); }, 120000ms),
+             "no PersonFound");
     std::lock_guard lk(heard_.mu);
     bool tracks = false;
     for (const auto& p : heard_.perception) tracks |= !p.tracks.empty() && !p.interest.empty();
@@ -120,13 +121,15 @@ class TestHeedRobot : public QObject {
     const net::Reply r = send(net::SetTerm{"interest", "Distance", "Low", {0, 0, 1.2, 2.2}});
     QVERIFY2(r.ok(), r.message.c_str());
     QCOMPARE(r.system_version, before + 1);
-    QVERIFY2(test::waitFor([&] {
-               std::lock_guard lk(heard_.mu);
-               for (const auto& p : heard_.perception)
-                 for (const auto& i : p.interest)
-                   if (i.system_version == r.system_version) return true;
-               return false;
-             }, 60000ms),
+    QVERIFY2(test::waitFor(
+                 [&] {
+                   std::lock_guard lk(heard_.mu);
+                   for (const auto& p : heard_.perception)
+                     for (const auto& i : p.interest)
+                       if (i.system_version == r.system_version) return true;
+                   return false;
+                 },
+                 60000ms),
              "no interest report with the new version");
   }
 
@@ -163,21 +166,26 @@ class TestHeedRobot : public QObject {
     QVERIFY(send(net::StartSkill{"Interact", {}}).ok());
     const net::Reply e = send(net::EmergencyStop{true});
     QVERIFY2(e.ok(), e.message.c_str());
-    QVERIFY2(test::waitFor([&] {
-               std::lock_guard lk(heard_.mu);
-               return !heard_.states.empty() && heard_.states.back().emergency_stop &&
-                      heard_.states.back().linear_velocity == 0 && heard_.states.back().active_skill.empty();
-             }, 30000ms),
+    QVERIFY2(test::waitFor(
+                 [&] {
+                   std::lock_guard lk(heard_.mu);
+                   return !heard_.states.empty() && heard_.states.back().emergency_stop &&
+                          heard_.states.back().linear_velocity == 0 &&
+                          heard_.states.back().active_skill.empty();
+                 },
+                 30000ms),
              "the robot state never showed the latched stop");
     const net::Reply refused = send(net::StartSkill{"LookForPerson", {}});
     QCOMPARE(refused.code, net::ErrorCode::Busy);
     QVERIFY(QString::fromStdString(refused.message).contains("emergency stop"));
     QVERIFY(heard_.event("EmergencyStopEngaged"));
     QVERIFY(send(net::EmergencyStop{false}).ok());
-    QVERIFY(test::waitFor([&] {
-      std::lock_guard lk(heard_.mu);
-      return !heard_.states.back().emergency_stop;
-    }, 30000ms));
+    QVERIFY(test::waitFor(
+        [&] {
+          std::lock_guard lk(heard_.mu);
+          return !heard_.states.back().emergency_stop;
+        },
+        30000ms));
     QVERIFY(send(net::StartSkill{"LookForPerson", {}}).ok());
     QVERIFY(send(net::StopSkill{}).ok());
   }
@@ -200,21 +208,34 @@ class TestHeedRobot : public QObject {
   void startUp_badInput_clearErrorNonZeroExit_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("says");
-    QTest::newRow("missing scenario") << QStringList{"--sim", "no-such-room"} << "shipped scenarios";
+    QTest::newRow("missing scenario")
+        << QStringList{"--sim", "no-such-room"} << "shipped scenarios";
     QTest::newRow("nothing to run on") << QStringList{} << "--sim SCENARIO, --replay";
     QTest::newRow("absent stereo camera")
-        << QStringList{"--stereo-camera", "/dev/video-none", "--calib", QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
+        << QStringList{"--stereo-camera", "/dev/video-none", "--calib",
+                       QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
         << "stereo camera /dev/video-none: no such device";
-    QTest::newRow("stereo camera without calibration") << QStringList{"--stereo-camera", "0"} << "--calib";
+    QTest::newRow("stereo camera without calibration")
+        << QStringList{"--stereo-camera", "0"} << "--calib";
     QTest::newRow("RGB-D folder without frames")
-        << QStringList{"--rgbd-folder", QString(HEED_SOURCE_DIR) + "/resources", "--camera", QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
+        << QStringList{"--rgbd-folder", QString(HEED_SOURCE_DIR) + "/resources", "--camera",
+                       QString(HEED_SOURCE_DIR) + "/CMakeLists.txt"}
         << "camera file";
-    QTest::newRow("two inputs") << QStringList{"--sim", "interest", "--rgbd-folder", QString(HEED_SOURCE_DIR)} << "excludes";
-    QTest::newRow("config file missing") << QStringList{"--config", "no-such.toml"} << "no-such.toml";
-    QTest::newRow("plaintext off loopback") << QStringList{"--sim", "interest", "--telemetry", "tcp://0.0.0.0:0"} << "heed-robot keygen";
+    QTest::newRow("two inputs") << QStringList{"--sim", "interest", "--rgbd-folder",
+                                               QString(HEED_SOURCE_DIR)}
+                                << "excludes";
+    QTest::newRow("config file missing")
+        << QStringList{"--config", "no-such.toml"} << "no-such.toml";
+    QTest::newRow("plaintext off loopback")
+        << QStringList{"--sim", "interest", "--telemetry", "tcp://0.0.0.0:0"}
+        << "heed-robot keygen";
     QTest::newRow("unknown flag") << QStringList{"--sim", "interest", "--colour"} << "--colour";
-    QTest::newRow("bad number") << QStringList{"--sim", "interest", "--control-rate", "fast"} << "--control-rate";
-    QTest::newRow("unknown skill at launch") << QStringList{"--sim", "interest", "--skill", "Dance", "--telemetry", "tcp://127.0.0.1:0", "--commands", "tcp://127.0.0.1:0"} << "no skill 'Dance'";
+    QTest::newRow("bad number") << QStringList{"--sim", "interest", "--control-rate", "fast"}
+                                << "--control-rate";
+    QTest::newRow("unknown skill at launch")
+        << QStringList{"--sim",       "interest",          "--skill",    "Dance",
+                       "--telemetry", "tcp://127.0.0.1:0", "--commands", "tcp://127.0.0.1:0"}
+        << "no skill 'Dance'";
   }
 
   void startUp_badInput_clearErrorNonZeroExit() {
@@ -225,17 +246,21 @@ class TestHeedRobot : public QObject {
     QVERIFY2(QString::fromUtf8(r.err + r.out).contains(says), (r.err + r.out).constData());
   }
 
-  // Every option may come from a --config file (TOML), so a deployment keeps its settings in one place.
+  // Every option may come from a --config file (TOML), so a deployment keeps its settings in one
+  // place.
   void configFile_givesTheOptions() {
     const QString cfg = dir_.filePath("robot.toml");
     QFile f(cfg);
     QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write("sim = \"interest\"\nfast = true\nduration = 1\ntelemetry = \"tcp://127.0.0.1:0\"\n"
-            "commands = \"tcp://127.0.0.1:0\"\nmaps-rate = 2\n");
+    f.write(
+        "sim = \"interest\"\nfast = true\nduration = 1\ntelemetry = \"tcp://127.0.0.1:0\"\n"
+        "commands = \"tcp://127.0.0.1:0\"\nmaps-rate = 2\n");
     f.close();
     const auto r = test::runTool("heed-robot", {"--config", cfg}, 60000);
     QVERIFY2(r.exit_code == 0, (r.err + r.out).constData());
-    QVERIFY2(r.out.contains("simulator") && r.out.contains("interest") && r.out.contains("maps 2 Hz"), r.out.constData());
+    QVERIFY2(
+        r.out.contains("simulator") && r.out.contains("interest") && r.out.contains("maps 2 Hz"),
+        r.out.constData());
   }
 
   void replay_corruptFile_clearErrorNonZeroExit() {

@@ -17,10 +17,10 @@
 #include "app/robot_process.h"
 #include "net/codec/command_codec.h"
 #include "net/command.h"
+#include "net/net_wait.h"
 #include "net/transport/command_client.h"
 #include "net/transport/security.h"
 #include "net/transport/telemetry_subscriber.h"
-#include "net/net_wait.h"
 #include "support/curve_dealer.h"
 
 using namespace heed;
@@ -41,7 +41,8 @@ class TestHeedRobotHostile : public QObject {
     return s;
   }
 
-  std::unique_ptr<net::CommandClient> clientAs(const net::CurveKeyPair& me, std::chrono::milliseconds timeout) {
+  std::unique_ptr<net::CommandClient> clientAs(const net::CurveKeyPair& me,
+                                               std::chrono::milliseconds timeout) {
     net::CommandClientOptions o;
     o.endpoint = commands_;
     o.security = securityOf(me);
@@ -51,7 +52,8 @@ class TestHeedRobotHostile : public QObject {
     return c ? std::move(*c) : nullptr;
   }
 
-  std::unique_ptr<net::TelemetrySubscriber> subscriberAs(const net::CurveKeyPair& me, std::atomic<int>& heard) {
+  std::unique_ptr<net::TelemetrySubscriber> subscriberAs(const net::CurveKeyPair& me,
+                                                         std::atomic<int>& heard) {
     net::TelemetrySubscriberOptions o;
     o.endpoint = telemetry_;
     o.security = securityOf(me);
@@ -94,11 +96,13 @@ class TestHeedRobotHostile : public QObject {
     const std::string keys = dir_.filePath("robot.key").toStdString();
     QVERIFY(net::saveKeyPair(keys, robot_keys_).ok());
     const std::string authorized = dir_.filePath("authorized_keys").toStdString();
-    std::ofstream(authorized) << "# the operator console\n" << console_keys_.public_key << " console\n";
-    const auto seen = test::startRobot(
-        robot_, {"--sim", "interest", "--fast", "--duration", "600", "--keys", QString::fromStdString(keys),
-                 "--authorized-keys", QString::fromStdString(authorized), "--telemetry",
-                 "tcp://127.0.0.1:0", "--commands", "tcp://127.0.0.1:0"});
+    std::ofstream(authorized) << "# the operator console\n"
+                              << console_keys_.public_key << " console\n";
+    const auto seen =
+        test::startRobot(robot_, {"--sim", "interest", "--fast", "--duration", "600", "--keys",
+                                  QString::fromStdString(keys), "--authorized-keys",
+                                  QString::fromStdString(authorized), "--telemetry",
+                                  "tcp://127.0.0.1:0", "--commands", "tcp://127.0.0.1:0"});
     QVERIFY2(!seen.commands.isEmpty(), seen.output.constData());
     telemetry_ = seen.telemetry.toStdString();
     commands_ = seen.commands.toStdString();

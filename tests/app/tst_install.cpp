@@ -52,7 +52,8 @@ class TestInstall : public QObject {
     shipped.removeIf([](const QString& f) { return f.startsWith("screenshots/"); });  // docs
     QVERIFY(!shipped.isEmpty());
     const QStringList installed = filesBelow(prefix_.filePath("share/heed"));
-    for (const QString& f : shipped) QVERIFY2(installed.contains(f), qPrintable("not installed: " + f));
+    for (const QString& f : shipped)
+      QVERIFY2(installed.contains(f), qPrintable("not installed: " + f));
     for (const char* tool : {"heed-eval", "heed-bench", "heed-fuzzy", "heed-robot"})
       QVERIFY2(QFileInfo(prefix_.filePath(QString("bin/") + tool)).isExecutable(), tool);
   }
@@ -75,7 +76,8 @@ class TestInstall : public QObject {
     const QString dir = QString(HEED_SHARED_DATA) + "/rgbd/five_people/";
     if (!QFileInfo::exists(dir + "color.png"))
       HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
-    const ToolRun installed = runIn(work_.path(), prefix_.filePath("bin/heed-eval"), frameArgs(dir));
+    const ToolRun installed =
+        runIn(work_.path(), prefix_.filePath("bin/heed-eval"), frameArgs(dir));
     QVERIFY2(installed.exit_code == 0, qPrintable(report(installed)));
     const ToolRun built = heed::test::runTool("heed-eval", frameArgs(dir));
     QVERIFY2(built.exit_code == 0, qPrintable(report(built)));
@@ -101,8 +103,8 @@ class TestInstall : public QObject {
 
  private:
   static QStringList frameArgs(const QString& dir) {
-    return {"frame", "--rgbd", dir + "color.png", dir + "depth.png", "--camera", dir + "meta.yaml",
-            "--json"};
+    return {"frame",    "--rgbd",          dir + "color.png", dir + "depth.png",
+            "--camera", dir + "meta.yaml", "--json"};
   }
 
   QTemporaryDir prefix_, work_;

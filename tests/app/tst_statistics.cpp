@@ -47,7 +47,9 @@ class TestStatistics : public QObject {
     QVERIFY(std::isnan(stddev({3.0})));
   }
 
-  void median_evenCount_meanOfTheMiddleTwo() { QCOMPARE(median({0.1, 0.7, 0.2, 0.4}), 0.5 * (0.2 + 0.4)); }
+  void median_evenCount_meanOfTheMiddleTwo() {
+    QCOMPARE(median({0.1, 0.7, 0.2, 0.4}), 0.5 * (0.2 + 0.4));
+  }
 
   void auroc_separatedAndTiedScores_expectedArea() {
     QCOMPARE(auroc({0.1, 0.2, 0.8, 0.9}, {false, false, true, true}), 1.0);
@@ -56,7 +58,9 @@ class TestStatistics : public QObject {
   }
 
   void roundedNumbers_report_wholeAsIntegerNanAsNull() {
-    const Json j = roundedNumbers(Json{{"a", 2.0}, {"b", 97.77777777}, {"c", std::nan("")}, {"d", Json::array({1.23456789})}}, 6);
+    const Json j = roundedNumbers(
+        Json{{"a", 2.0}, {"b", 97.77777777}, {"c", std::nan("")}, {"d", Json::array({1.23456789})}},
+        6);
     QVERIFY(j.at("a").is_number_integer());
     QCOMPARE(j.at("b").get<double>(), 97.7778);
     QVERIFY(j.at("c").is_null());

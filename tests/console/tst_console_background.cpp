@@ -28,8 +28,8 @@ class TestConsoleBackground : public QObject {
   };
 
   static bool open(Session& s, const QStringList& extra) {
-    QStringList args{"--sim", "interest", "--telemetry", "tcp://127.0.0.1:0", "--commands",
-                     "tcp://127.0.0.1:0"};
+    QStringList args{"--sim",      "interest",         "--telemetry", "tcp://127.0.0.1:0",
+                     "--commands", "tcp://127.0.0.1:0"};
     args += extra;
     const auto seen = test::startRobot(s.robot, args);
     if (seen.commands.isEmpty()) return false;
@@ -47,7 +47,8 @@ class TestConsoleBackground : public QObject {
     QVERIFY(open(s, {"--detector", "background"}));
     QTRY_VERIFY_WITH_TIMEOUT(s.window->linkText().contains("connected to"), 10000);
     QTRY_VERIFY_WITH_TIMEOUT(s.window->backgroundText().contains("frames registered"), 15000);
-    QVERIFY2(s.window->backgroundText().contains("20 frames"), qPrintable(s.window->backgroundText()));
+    QVERIFY2(s.window->backgroundText().contains("20 frames"),
+             qPrintable(s.window->backgroundText()));
     QToolButton* button = s.window->backgroundButton();
     QVERIFY(button->isVisible() && button->isEnabled());
     button->click();

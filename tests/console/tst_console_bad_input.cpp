@@ -27,7 +27,7 @@ class TestConsoleBadInput : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.linkText().contains("no robot answers"), 10000);
     QVERIFY(w.linkText().contains("tcp://127.0.0.1:2"));
     QVERIFY(!w.skills()->skillButton("LookForPerson")->isEnabled());  // nothing to command
-    w.applyLayout("Tuning");  // the window still works
+    w.applyLayout("Tuning");                                          // the window still works
     QVERIFY(w.isVisible());
   }
 

@@ -19,7 +19,6 @@
 
 using namespace heed;
 
-
 class TestConsoleEndToEnd : public QObject {
   Q_OBJECT
 
@@ -67,12 +66,14 @@ class TestConsoleEndToEnd : public QObject {
     QVERIFY(button && button->isEnabled());
     button->click();
     QTRY_VERIFY_WITH_TIMEOUT(window_->eventsText().contains("SkillStarted"), 10000);
-    QTRY_VERIFY_WITH_TIMEOUT(window_->skills()->commandText("LookForPerson").contains("started"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->skills()->commandText("LookForPerson").contains("started"),
+                             10000);
   }
 
   void membershipEdit_applied_changesTheRobotsInterest() {
     auto* editor = window_->editor();
-    QTRY_VERIFY_WITH_TIMEOUT(editor->robotVersion() >= 0 && !editor->robotSpec().inputs.empty(), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(editor->robotVersion() >= 0 && !editor->robotSpec().inputs.empty(),
+                             10000);
     const int before = editor->robotVersion();
     QVERIFY(editor->selectTerm("Distance", "Low"));
     auto boxes = editor->parameterBoxes();
@@ -80,7 +81,8 @@ class TestConsoleEndToEnd : public QObject {
     boxes[2]->setValue(1.4);  // the top of "Low" reaches 1.4 m instead of 1 m
     QVERIFY(editor->modified());
     editor->applyButton()->click();
-    QTRY_COMPARE_WITH_TIMEOUT(editor->applyState(), widgets::MembershipEditor::ApplyState::Applied, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(editor->applyState(), widgets::MembershipEditor::ApplyState::Applied,
+                              10000);
     QCOMPARE(editor->robotVersion(), before + 1);
     QTRY_VERIFY_WITH_TIMEOUT(
         [&] {
@@ -97,7 +99,8 @@ class TestConsoleEndToEnd : public QObject {
     auto* editor = window_->editor();
     // A SetTerm the robot refuses: a term the console does not know on its side.
     emit editor->applyRequested(net::SetTerm{"interest", "Distance", "NoSuchTerm", {0, 1, 2}});
-    QTRY_COMPARE_WITH_TIMEOUT(editor->applyState(), widgets::MembershipEditor::ApplyState::Refused, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(editor->applyState(), widgets::MembershipEditor::ApplyState::Refused,
+                              10000);
     QVERIFY2(editor->statusText().contains("NoSuchTerm"), qPrintable(editor->statusText()));
   }
 

@@ -16,9 +16,13 @@ class TestConsoleLayouts : public QObject {
   void layout_fitsFullHd_data() {
     QTest::addColumn<QString>("name");
     QTest::addColumn<QStringList>("shown");
-    QTest::newRow("Operator") << "Operator" << QStringList{"Robot", "Skills", "Plan-view maps", "People", "Link", "Events"};
-    QTest::newRow("Tuning") << "Tuning" << QStringList{"Skills", "Fuzzy inspector", "Membership editor", "People", "Events"};
-    QTest::newRow("Demo") << "Demo" << QStringList{"Skills", "Plan-view maps", "People", "Fuzzy inspector"};
+    QTest::newRow("Operator") << "Operator" << QStringList{"Robot",  "Skills", "Plan-view maps",
+                                                           "People", "Link",   "Events"};
+    QTest::newRow("Tuning") << "Tuning"
+                            << QStringList{"Skills", "Fuzzy inspector", "Membership editor",
+                                           "People", "Events"};
+    QTest::newRow("Demo") << "Demo"
+                          << QStringList{"Skills", "Plan-view maps", "People", "Fuzzy inspector"};
   }
 
   void layout_fitsFullHd() {
@@ -35,7 +39,8 @@ class TestConsoleLayouts : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const QSize min = w.minimumSizeHint();
     QVERIFY2(min.width() <= 1920 && min.height() <= 1080,
-             qPrintable(QString("%1 needs at least %2x%3").arg(name).arg(min.width()).arg(min.height())));
+             qPrintable(
+                 QString("%1 needs at least %2x%3").arg(name).arg(min.width()).arg(min.height())));
     QVERIFY2(w.width() <= 1920 && w.height() <= 1080,
              qPrintable(QString("%1 came out %2x%3").arg(name).arg(w.width()).arg(w.height())));
     for (QDockWidget* d : w.findChildren<QDockWidget*>())

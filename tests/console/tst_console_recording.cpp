@@ -61,9 +61,9 @@ class TestConsoleRecording : public QObject {
 
  private slots:
   void initTestCase() {
-    const auto seen = test::startRobot(
-        robot_, {"--sim", "interest", "--telemetry", "tcp://127.0.0.1:0", "--commands",
-                 "tcp://127.0.0.1:0"});
+    const auto seen =
+        test::startRobot(robot_, {"--sim", "interest", "--telemetry", "tcp://127.0.0.1:0",
+                                  "--commands", "tcp://127.0.0.1:0"});
     QVERIFY2(!seen.commands.isEmpty(), seen.output.constData());
     bridge_ = std::make_unique<app::console::ConsoleBridge>(
         app::console::RobotEndpoints{seen.telemetry, seen.commands});

@@ -52,10 +52,10 @@ inline Shape sphere(double x, double y, double z, double r, cv::Vec3b bgr = {128
 // A person-like figure: body cylinder to shoulder height, head sphere on top.
 inline std::vector<Shape> person(double x, double y, double height, cv::Vec3b shirt) {
   const double head_r = 0.11;
-  return {cylinder(x, y, 0.2, 0.0, height - 2 * head_r - 0.05, shirt),
-          cylinder(x, y, 0.06, height - 2 * head_r - 0.05, height - 2 * head_r + 0.02,
-                   {120, 150, 200}),
-          sphere(x, y, height - head_r, head_r, {120, 150, 200})};
+  return {
+      cylinder(x, y, 0.2, 0.0, height - 2 * head_r - 0.05, shirt),
+      cylinder(x, y, 0.06, height - 2 * head_r - 0.05, height - 2 * head_r + 0.02, {120, 150, 200}),
+      sphere(x, y, height - head_r, head_r, {120, 150, 200})};
 }
 
 // Distance along the ray o + t·d (t > 0) to the shape, or +inf.
@@ -108,9 +108,8 @@ inline double hit(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3
 // viewpoint, so that a stereo matcher finds correspondences on the rendered surfaces.
 inline double texture(const Eigen::Vector3d& p) {
   const auto q = [](double v) { return static_cast<long long>(std::floor(v * 40.0)); };
-  unsigned long long h = static_cast<unsigned long long>(q(p.x()) * 73856093LL ^
-                                                         q(p.y()) * 19349663LL ^
-                                                         q(p.z()) * 83492791LL);
+  unsigned long long h = static_cast<unsigned long long>(
+      q(p.x()) * 73856093LL ^ q(p.y()) * 19349663LL ^ q(p.z()) * 83492791LL);
   h ^= h >> 13;
   h *= 0x5bd1e995ULL;
   h ^= h >> 15;

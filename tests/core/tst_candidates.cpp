@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/geometry/frames.h"
 #include "core/candidates/candidate_detector.h"
+#include "core/geometry/frames.h"
 #include "core/maps/plan_view_builder.h"
 #include "perception_scene.h"
 
@@ -113,7 +113,8 @@ class TestCandidates : public QObject {
     // Near the axis of the 0.2 m-radius body (its visible-surface centroid lies π/4·0.2 m in
     // front of the axis, surface_offset moves it back by 0.12 m).
     const Eigen::Vector2d axis(x, y);
-    QVERIFY2((c.base - axis).norm() < 0.1, qPrintable(QString("at %1 %2").arg(c.base.x()).arg(c.base.y())));
+    QVERIFY2((c.base - axis).norm() < 0.1,
+             qPrintable(QString("at %1 %2").arg(c.base.x()).arg(c.base.y())));
     QVERIFY(std::abs(c.height_region - height) < 0.03);
     QVERIFY2(c.head_sized, qPrintable(QString("head width %1").arg(c.head_width)));
     // The head ROI holds the projected head.
@@ -127,13 +128,16 @@ class TestCandidates : public QObject {
     CandidateOptions plain;
     plain.separate_heads = false;
     const Run merged = detect(scene, plain);
-    qInfo("two people 0.38 m apart: %zu candidates with head peaks, %zu with the 0.6 m region "
-          "alone", r.candidates.size(), merged.candidates.size());
+    qInfo(
+        "two people 0.38 m apart: %zu candidates with head peaks, %zu with the 0.6 m region "
+        "alone",
+        r.candidates.size(), merged.candidates.size());
     QCOMPARE(r.candidates.size(), size_t(2));
     QVERIFY(merged.candidates.size() < 2);
     for (double y : {0.19, -0.19}) {
       double best = 1e9;
-      for (const auto& c : r.candidates) best = std::min(best, (c.base - Eigen::Vector2d(2.4, y)).norm());
+      for (const auto& c : r.candidates)
+        best = std::min(best, (c.base - Eigen::Vector2d(2.4, y)).norm());
       QVERIFY2(best < 0.15, qPrintable(QString("nearest candidate %1 m away").arg(best)));
     }
   }
@@ -149,9 +153,10 @@ class TestCandidates : public QObject {
     const Run seen = detect(scene, plain, 1.0, tilt, 320);
     const Run corrected = detect(scene, {}, 1.0, tilt, 320);
     const double or_seen = seen.candidates.empty() ? 0 : seen.candidates[0].occupancy_region;
-    qInfo("person at 1 m, camera tilted up: %zu candidate(s) without the visibility correction "
-          "(OR %.3f m²), %zu with it", seen.candidates.size(), or_seen,
-          corrected.candidates.size());
+    qInfo(
+        "person at 1 m, camera tilted up: %zu candidate(s) without the visibility correction "
+        "(OR %.3f m²), %zu with it",
+        seen.candidates.size(), or_seen, corrected.candidates.size());
     QVERIFY(seen.candidates.empty() || seen.candidates[0].likelihood < 0.5);
     QCOMPARE(corrected.candidates.size(), size_t(1));
     const auto& c = corrected.candidates[0];
@@ -200,10 +205,11 @@ class TestCandidates : public QObject {
     QCOMPARE(r.candidates.size(), size_t(1));
     const auto& c = r.candidates[0];
     const cv::Point centre = project(r, {x, y, height - 0.05});
-    qInfo("head width with stray points beside the head: %.3f m, columns %d-%d rows %d-%d "
-          "(head centre at %d, %d)", c.head_width, c.head_rect.x,
-          c.head_rect.x + c.head_rect.width - 1, c.head_rect.y,
-          c.head_rect.y + c.head_rect.height - 1, centre.x, centre.y);
+    qInfo(
+        "head width with stray points beside the head: %.3f m, columns %d-%d rows %d-%d "
+        "(head centre at %d, %d)",
+        c.head_width, c.head_rect.x, c.head_rect.x + c.head_rect.width - 1, c.head_rect.y,
+        c.head_rect.y + c.head_rect.height - 1, centre.x, centre.y);
     QVERIFY2(c.head_width > 0.15 && c.head_width < 0.3,
              qPrintable(QString("head width %1").arg(c.head_width)));
     QVERIFY(c.head_sized);

@@ -1,5 +1,5 @@
-// HSV colour model (core/README.md §6): known colours land in the right bins, grey and dark pixels in
-// the grey bins, the histogram sums to 1, Bhattacharyya behaves as a distance in [0, 1].
+// HSV colour model (core/README.md §6): known colours land in the right bins, grey and dark pixels
+// in the grey bins, the histogram sums to 1, Bhattacharyya behaves as a distance in [0, 1].
 #include <QtTest>
 
 #include <cmath>
@@ -74,11 +74,11 @@ class TestColorModel : public QObject {
   }
 
   void mask_onlyMaskedPixelsCount() {
-    cv::Mat img(10, 20, CV_8UC3, cv::Scalar(0, 0, 255));              // red
-    img(cv::Rect(10, 0, 10, 10)).setTo(cv::Scalar(255, 0, 0));      // right half blue
+    cv::Mat img(10, 20, CV_8UC3, cv::Scalar(0, 0, 255));        // red
+    img(cv::Rect(10, 0, 10, 10)).setTo(cv::Scalar(255, 0, 0));  // right half blue
     cv::Mat mask(10, 20, CV_8UC1, cv::Scalar(0));
     mask(cv::Rect(10, 0, 10, 10)).setTo(255);
-    mask.at<std::uint8_t>(0, 0) = 255;                                // and one red pixel
+    mask.at<std::uint8_t>(0, 0) = 255;  // and one red pixel
     ColorModel m;
     computeColorModel(img, mask, {}, m);
     QCOMPARE(argmax(m), 5 * 8 + 7);

@@ -34,9 +34,9 @@ void coverWithHair(cv::Mat& img, const cv::Rect& r, const cv::Mat& gravel) {
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) {
       const float t = 0.6f + 0.8f * g.at<std::uint8_t>(y, x) / 255.0f;
-      img.at<cv::Vec3b>(r.y + y, r.x + x) =
-          cv::Vec3b(cv::saturate_cast<std::uint8_t>(35 * t), cv::saturate_cast<std::uint8_t>(50 * t),
-                    cv::saturate_cast<std::uint8_t>(75 * t));
+      img.at<cv::Vec3b>(r.y + y, r.x + x) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(35 * t),
+                                                      cv::saturate_cast<std::uint8_t>(50 * t),
+                                                      cv::saturate_cast<std::uint8_t>(75 * t));
     }
 }
 
@@ -69,7 +69,8 @@ class TestFaceAttention : public QObject {
     cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
     cv::Mat gravel = cv::imread(std::string(kSkimage) + "gravel.png", cv::IMREAD_COLOR);
     if (img.empty() || gravel.empty())
-      HEED_MISSING_DATA("public-domain photos missing: install python-matplotlib-data and python3-skimage");
+      HEED_MISSING_DATA(
+          "public-domain photos missing: install python-matplotlib-data and python3-skimage");
     const cv::Rect f(face.x(), face.y(), face.width(), face.height());
     const double z = kFx * kFaceWidth / f.width;  // distance consistent with the face size
     const cv::Rect roi = headRoiAround(f, img.size());
@@ -92,7 +93,8 @@ class TestFaceAttention : public QObject {
     fa.update(img, tracks, cands, intrinsics(img), 0.0);
     QVERIFY2(fa.hasSkinModel(7), fa.lastRefusal(7).c_str());
     const double frontal = tracks[0].attention;
-    qInfo("%s: frontal attention %.3f (Z = %.2f m)", qPrintable(QTest::currentDataTag()), frontal, z);
+    qInfo("%s: frontal attention %.3f (Z = %.2f m)", qPrintable(QTest::currentDataTag()), frontal,
+          z);
     QVERIFY(frontal >= 0.7);
 
     // Frame 2: the face is covered by a hair-coloured texture (as if turned away).
@@ -112,12 +114,14 @@ class TestFaceAttention : public QObject {
     QFETCH(QString, path);
     QFETCH(QRect, face);
     cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
-    if (img.empty()) HEED_MISSING_DATA("public-domain photo missing: install python-matplotlib-data / python3-skimage");
+    if (img.empty())
+      HEED_MISSING_DATA(
+          "public-domain photo missing: install python-matplotlib-data / python3-skimage");
     auto verifier = FaceVerifier::create();
     if (!verifier.ok()) HEED_MISSING_DATA("face cascade missing (Debian package opencv-data)");
     const double z = kFx * kFaceWidth / face.width();
-    const cv::Rect roi = headRoiAround(cv::Rect(face.x(), face.y(), face.width(), face.height()),
-                                       img.size());
+    const cv::Rect roi =
+        headRoiAround(cv::Rect(face.x(), face.y(), face.width(), face.height()), img.size());
     auto found = verifier->verify(img, roi, z, kFx);
     QVERIFY(found.has_value());
     FaceAttentionOptions o;
@@ -139,7 +143,8 @@ class TestFaceAttention : public QObject {
 
   void smoothing_emaOverTime() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty())
+      HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     const cv::Rect f(149, 102, 229, 229);
     FaceAttentionOptions o;
     o.smoothing = 0.5;
@@ -174,7 +179,8 @@ class TestFaceAttention : public QObject {
 
   void faceTooFar_noModel_attentionUnknown() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty())
+      HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     FaceAttention fa;
     PersonCandidate c;
     c.distance = 3.0;  // beyond build_max_distance 2.5 m
@@ -190,7 +196,8 @@ class TestFaceAttention : public QObject {
 
   void darkFace_refusedWithReason() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty())
+      HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     cv::Mat dark = img(cv::Rect(149, 102, 229, 229)) * 0.15;  // a face in a dark corridor
     auto m = SkinModel::fromFace(dark);
     QVERIFY(!m.ok());
@@ -200,7 +207,8 @@ class TestFaceAttention : public QObject {
 
   void saturatedFace_refusedWithReason() {
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty())
+      HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     cv::Mat blown = img(cv::Rect(149, 102, 229, 229)) * 4.0;  // over-exposed: channels clip
     auto m = SkinModel::fromFace(blown);
     QVERIFY(!m.ok());

@@ -1,6 +1,6 @@
-// Face verification (core/README.md §5) on Debian's public-domain photos: a head ROI around a real face
-// verifies at native size and when the face is only ~12 px wide (3 m at 320×240), textures
-// and a cat do not, and a missing cascade is a clear error.
+// Face verification (core/README.md §5) on Debian's public-domain photos: a head ROI around a real
+// face verifies at native size and when the face is only ~12 px wide (3 m at 320×240), textures and
+// a cat do not, and a missing cascade is a clear error.
 #include <QtTest>
 
 #include <cmath>
@@ -56,8 +56,8 @@ class TestFaceVerifier : public QObject {
     QTest::addColumn<QRect>("face");
     QTest::newRow("grace_hopper") << QString(kGrace) << "python-matplotlib-data"
                                   << QRect(149, 102, 229, 229);
-    QTest::newRow("astronaut") << QString(kSkimage) + "astronaut.png" << "python3-skimage"
-                               << QRect(178, 69, 92, 92);
+    QTest::newRow("astronaut") << QString(kSkimage) + "astronaut.png"
+                               << "python3-skimage" << QRect(178, 69, 92, 92);
   }
 
   void photo_headRoiAroundFace_verifiesAtNativeSize_data() { photo_data(); }
@@ -67,7 +67,8 @@ class TestFaceVerifier : public QObject {
     QFETCH(QRect, face);
     bool ok = false;
     cv::Mat img = loadOrSkip(path.toStdString(), package.toUtf8().constData(), ok);
-    if (!ok) HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
+    if (!ok)
+      HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
     auto v = FaceVerifier::create();
     QVERIFY2(v.ok(), v.ok() ? "" : v.message().c_str());
     const cv::Rect f(face.x(), face.y(), face.width(), face.height());
@@ -91,7 +92,8 @@ class TestFaceVerifier : public QObject {
     QFETCH(QRect, face);
     bool ok = false;
     cv::Mat img = loadOrSkip(path.toStdString(), package.toUtf8().constData(), ok);
-    if (!ok) HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
+    if (!ok)
+      HEED_MISSING_DATA("public-domain photo missing: install the Debian package named above");
     auto v = FaceVerifier::create();
     QVERIFY(v.ok());
     const double k = 12.0 / face.width();
@@ -145,8 +147,11 @@ class TestFaceVerifier : public QObject {
             ++hits;
             if (face_px > 12)
               QFAIL(qPrintable(QString("false face [%1 %2 %3 %4] at face size %5 px")
-                                   .arg(found->x).arg(found->y).arg(found->width)
-                                   .arg(found->height).arg(face_px)));
+                                   .arg(found->x)
+                                   .arg(found->y)
+                                   .arg(found->width)
+                                   .arg(found->height)
+                                   .arg(face_px)));
           }
         }
       qInfo("%s, face size %3.0f px: %d false faces in %d head ROIs", qPrintable(name), face_px,
@@ -186,7 +191,8 @@ class TestFaceVerifier : public QObject {
     auto v = FaceVerifier::create(o);
     if (!v.ok()) HEED_MISSING_DATA("LBP cascade missing (Debian package opencv-data)");
     cv::Mat img = cv::imread(kGrace);
-    if (img.empty()) HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
+    if (img.empty())
+      HEED_MISSING_DATA("grace_hopper.jpg missing (Debian package python-matplotlib-data)");
     const cv::Rect f(149, 102, 229, 229);
     const double fx = 525.0, z = fx * kFaceWidth / f.width;
     auto found = v->verify(img, headRoiAround(f, img.size()), z, fx);  // BGR accepted

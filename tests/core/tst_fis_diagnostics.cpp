@@ -132,9 +132,9 @@ void TstFisDiagnostics::ruleWithNoPremise_skippedWithAWarning() {
   // Broken text with a skipped rule: the failure lists the warning too.
   auto e = importFis(replaced(fis, "Range=[0 30]", "Range=[0 thirty]"));
   QVERIFY(!e.ok());
-  QVERIFY2(e.message().find("line 37, column 1: warning: the rule has no premise") !=
-               std::string::npos,
-           e.message().c_str());
+  QVERIFY2(
+      e.message().find("line 37, column 1: warning: the rule has no premise") != std::string::npos,
+      e.message().c_str());
 }
 
 void TstFisDiagnostics::unknownMfType_reportedAtItsColumn() {
@@ -223,7 +223,8 @@ void TstFisDiagnostics::ruleSyntax_problemsReported() {
   QVERIFY(mentions(rule("3 2 2 (0.5) : 1"), 37, "a rule is 'input codes, output codes"));
   QVERIFY(mentions(rule("3, 2 (0.5) : 1"), 37, "the rule has 1 input codes before ','"));
   QVERIFY(mentions(rule("3 2, 2 2 (0.5) : 1"), 37, "the rule has 2 output codes after ','"));
-  QVERIFY(mentions(rule("3 2, 2 (1.5) : 1"), 37, "the rule weight '1.5' must be a number in [0, 1"));
+  QVERIFY(
+      mentions(rule("3 2, 2 (1.5) : 1"), 37, "the rule weight '1.5' must be a number in [0, 1"));
   QVERIFY(mentions(rule("3 2, 2 (half) : 1"), 37, "the rule weight 'half'"));
   QVERIFY(mentions(rule("3.7 2, 2 (0.5) : 1"), 37, "has no hedge for its fraction"));
   QVERIFY(mentions(rule("0.2 2, 2 (0.5) : 1"), 37, "names no MF"));

@@ -177,8 +177,7 @@ class TstFisImport : public QObject {
   void cleanupTestCase();
 
  private:
-  int attempted_ = 0, loaded_ = 0, agreed_ = 0, quirks_ = 0, twins_compared_ = 0,
-      twins_agreed_ = 0;
+  int attempted_ = 0, loaded_ = 0, agreed_ = 0, quirks_ = 0, twins_compared_ = 0, twins_agreed_ = 0;
   double worst_ = 0;
   QStringList failures_, twins_skipped_;
 };
@@ -281,7 +280,8 @@ void TstFisImport::example_agreesWithItsFllTwin_whereFuzzyliteDoes() {
     if (r > 0) fll_parse.spec.outputs[o].defuzzifier.resolution = r;
   }
   auto ours_fis = heedEngine(*fis, *theirs_fis);
-  auto ours_fll = Engine::build(std::move(fll_parse.spec), BuildOptions{.exact_integration = false});
+  auto ours_fll =
+      Engine::build(std::move(fll_parse.spec), BuildOptions{.exact_integration = false});
   QVERIFY2(ours_fis.ok(), ours_fis.ok() ? "" : ours_fis.message().c_str());
   QVERIFY2(ours_fll.ok(), ours_fll.ok() ? "" : ours_fll.message().c_str());
   const auto rows = randomInputs(ours_fis->spec(), kRows, static_cast<unsigned>(qHash(name)) + 1u);
@@ -412,11 +412,12 @@ MF2='l':'linear',[0.1 0.3]
 
 void TstFisImport::cleanupTestCase() {
   if (attempted_ == 0) return;
-  qInfo("FIS examples: %d loaded in heed, %d agree with fuzzylite within %.0e (max difference "
-        "%.3g; %d with fuzzylite 6.0's inherited consequent hedges); FLL twins: %d compared, %d "
-        "agree; not compared (fuzzylite's own FIS and FLL differ): %s",
-        loaded_, agreed_, kTolerance, worst_, quirks_, twins_compared_, twins_agreed_,
-        qPrintable(twins_skipped_.join("; ")));
+  qInfo(
+      "FIS examples: %d loaded in heed, %d agree with fuzzylite within %.0e (max difference "
+      "%.3g; %d with fuzzylite 6.0's inherited consequent hedges); FLL twins: %d compared, %d "
+      "agree; not compared (fuzzylite's own FIS and FLL differ): %s",
+      loaded_, agreed_, kTolerance, worst_, quirks_, twins_compared_, twins_agreed_,
+      qPrintable(twins_skipped_.join("; ")));
   for (const auto& f : failures_) qInfo("failed: %s", qPrintable(f));
 }
 

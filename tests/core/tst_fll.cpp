@@ -43,7 +43,9 @@ RuleBlock:
   rule: if ambient is MEDIUM then power is MEDIUM
   rule: if ambient is BRIGHT then power is LOW)";
 
-std::string interestPath() { return std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll"; }
+std::string interestPath() {
+  return std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/interest.fll";
+}
 
 QString firstProblem(const std::string& text) {
   auto p = checkFll(text);
@@ -129,8 +131,10 @@ void TstFll::export_thenImport_roundTripsExactly() {
   QVERIFY(e.ok());
   EngineSpec spec = e->spec();
   // Numbers that 3 decimals cannot hold must still come back bit for bit.
-  spec.inputs[0].terms[1] = *makeTerm("Medium", "Triangle", std::vector<double>{1.0 / 3.0, 2.0, 3.5});
-  spec.outputs[0].terms[0] = *makeTerm("VeryLow", "Trapezoid", std::vector<double>{0, 0, 0.1 + 0.2, 0.35, 0.7});
+  spec.inputs[0].terms[1] =
+      *makeTerm("Medium", "Triangle", std::vector<double>{1.0 / 3.0, 2.0, 3.5});
+  spec.outputs[0].terms[0] =
+      *makeTerm("VeryLow", "Trapezoid", std::vector<double>{0, 0, 0.1 + 0.2, 0.35, 0.7});
   spec.outputs[0].default_value = std::nan("");
   const std::string text = exportFll(spec);
   auto back = importFll(text);
@@ -144,9 +148,11 @@ void TstFll::export_thenImport_roundTripsExactly() {
 
 void TstFll::export_keepsFuzzyliteLayout() {
   const std::string text = exportFll(importFllFile(interestPath())->spec());
-  QVERIFY(text.find("InputVariable: Distance\n  enabled: true\n  range: 0.000 6.000\n  lock-range: true\n"
-                    "  term: Low Trapezoid 0.000 0.000 1.000 2.000\n") != std::string::npos);
-  QVERIFY(text.find("  defuzzifier: Centroid 100\n  default: 0.000\n  lock-previous: false\n") != std::string::npos);
+  QVERIFY(text.find(
+              "InputVariable: Distance\n  enabled: true\n  range: 0.000 6.000\n  lock-range: true\n"
+              "  term: Low Trapezoid 0.000 0.000 1.000 2.000\n") != std::string::npos);
+  QVERIFY(text.find("  defuzzifier: Centroid 100\n  default: 0.000\n  lock-previous: false\n") !=
+          std::string::npos);
 }
 
 void TstFll::parseErrors_nameLineAndColumn_data() {
@@ -156,9 +162,10 @@ void TstFll::parseErrors_nameLineAndColumn_data() {
   QTest::newRow("not a number") << "term: Medium Triangle 1.000 2.000 3.500"
                                 << "term: Medium Triangle 1.000 two 3.500"
                                 << "line 21, column 31: term 'Medium': 'two' is not a number";
-  QTest::newRow("unknown term type") << "term: Medium Triangle 1.000 2.000 3.500"
-                                     << "term: Medium Triangel 1.000 2.000 3.500"
-                                     << "line 21, column 16: term 'Medium': unsupported term type 'Triangel'";
+  QTest::newRow("unknown term type")
+      << "term: Medium Triangle 1.000 2.000 3.500"
+      << "term: Medium Triangel 1.000 2.000 3.500"
+      << "line 21, column 16: term 'Medium': unsupported term type 'Triangel'";
   QTest::newRow("unknown variable in rule")
       << "rule: if Attention is High and Distance is Low and Angle is Left then Interest is High"
       << "rule: if Attention is High and Speed is Low and Angle is Left then Interest is High"
@@ -167,11 +174,14 @@ void TstFll::parseErrors_nameLineAndColumn_data() {
       << "rule: if Attention is High and Distance is Low and Angle is Left then Interest is High"
       << "rule: if Attention is High and Distance is Near and Angle is Left then Interest is High"
       << "line 56, column 46: unknown term 'Near' of 'Distance' (terms: Low, Medium, High)";
-  QTest::newRow("missing colon") << "  lock-range: false" << "  lock-range false"
-                                 << "line 40, column 3: expected 'key: value', found 'lock-range false'";
-  QTest::newRow("unordered") << "term: Medium Triangle 1.000 2.000 3.500"
-                             << "term: Medium Triangle 1.000 4.000 3.500"
-                             << "line 21: input variable 'Distance': term 'Medium' (Triangle): c = 3.5 is less than b = 4";
+  QTest::newRow("missing colon")
+      << "  lock-range: false"
+      << "  lock-range false"
+      << "line 40, column 3: expected 'key: value', found 'lock-range false'";
+  QTest::newRow("unordered")
+      << "term: Medium Triangle 1.000 2.000 3.500"
+      << "term: Medium Triangle 1.000 4.000 3.500"
+      << "line 21: input variable 'Distance': term 'Medium' (Triangle): c = 3.5 is less than b = 4";
 }
 
 void TstFll::parseErrors_nameLineAndColumn() {
@@ -207,16 +217,19 @@ void TstFll::truncatedFll_refusedWithReason() {
   const std::string mid = text.substr(0, text.find("then Interest is VeryHigh") + 5);
   auto a = importFll(mid);
   QVERIFY(!a);
-  QVERIFY2(QString::fromStdString(a.message()).contains("the rule ends where a conclusion ('Output is Term') is expected"),
+  QVERIFY2(QString::fromStdString(a.message())
+               .contains("the rule ends where a conclusion ('Output is Term') is expected"),
            a.message().c_str());
   // Cut before the rule block: a clean line boundary still leaves an engine with no rules.
   auto b = importFll(text.substr(0, text.find("RuleBlock:")));
   QVERIFY(!b);
-  QVERIFY2(QString::fromStdString(b.message()).contains("the engine has no rules"), b.message().c_str());
+  QVERIFY2(QString::fromStdString(b.message()).contains("the engine has no rules"),
+           b.message().c_str());
   // Cut inside a term line.
   auto c = importFll(text.substr(0, text.find("term: Medium Triangle 1.000") + 27));
   QVERIFY(!c);
-  QVERIFY2(QString::fromStdString(c.message()).contains("Triangle takes 3 parameters (or 4 with a height), got 1"),
+  QVERIFY2(QString::fromStdString(c.message())
+               .contains("Triangle takes 3 parameters (or 4 with a height), got 1"),
            c.message().c_str());
   auto d = importFll("");
   QVERIFY(!d);
@@ -231,19 +244,22 @@ void TstFll::unsupportedFeatures_refusedWithReason() {
   w.replace(w.find("Centroid 200"), 12, "WeightedMedian");
   auto a = importFll(w);
   QVERIFY(!a);
-  QVERIFY2(QString::fromStdString(a.message()).contains("unsupported defuzzifier 'WeightedMedian' (Centroid, Bisector"),
+  QVERIFY2(QString::fromStdString(a.message())
+               .contains("unsupported defuzzifier 'WeightedMedian' (Centroid, Bisector"),
            a.message().c_str());
   std::string h = text;
   h.replace(h.find("activation: General"), 19, "activation: Highest 0");
   auto b = importFll(h);
   QVERIFY(!b);
-  QVERIFY2(QString::fromStdString(b.message()).contains("activation Highest: the number of rules '0' must be a positive integer"),
+  QVERIFY2(QString::fromStdString(b.message())
+               .contains("activation Highest: the number of rules '0' must be a positive integer"),
            b.message().c_str());
   std::string n = text;
   n.replace(n.find("implication: Minimum"), 20, "implication: none");
   auto c = importFll(n);
   QVERIFY(!c);
-  QVERIFY2(QString::fromStdString(c.message()).contains("has no implication, but its rule"), c.message().c_str());
+  QVERIFY2(QString::fromStdString(c.message()).contains("has no implication, but its rule"),
+           c.message().c_str());
 }
 
 void TstFll::deeplyNestedRule_refusedNotOverflowing() {
@@ -255,11 +271,14 @@ void TstFll::deeplyNestedRule_refusedNotOverflowing() {
   const auto& out = engine->spec().outputs;
   const std::string prop = in[0].name + " is " + in[0].terms[0].name;
   const std::string then = " then " + out[0].name + " is " + out[0].terms[0].name;
-  auto nested = [&](int n) { return "if " + std::string(n, '(') + prop + std::string(n, ')') + then; };
+  auto nested = [&](int n) {
+    return "if " + std::string(n, '(') + prop + std::string(n, ')') + then;
+  };
   QVERIFY(parseRule(nested(64), in, out).ok());
   auto deep = parseRule(nested(65), in, out);
   QVERIFY(!deep.ok());
-  QVERIFY2(QString::fromStdString(deep.message()).contains("nested deeper than 64 levels"), deep.message().c_str());
+  QVERIFY2(QString::fromStdString(deep.message()).contains("nested deeper than 64 levels"),
+           deep.message().c_str());
   QVERIFY(!parseRule(nested(20000), in, out).ok());
 }
 

@@ -75,7 +75,8 @@ void TstFuzzyEdits::setTerm_valid_publishesNewEngine() {
   QVERIFY(interest(s, 1.5, 0, 0.9) > before);
   const std::vector<double> tri{0.0, 0.5, 1.5};
   QVERIFY(s.setTerm("Distance", "Low", "Triangle", tri).ok());  // type change
-  QCOMPARE(std::string(s.snapshot()->spec().inputs[0].terms[0].typeName()), std::string("Triangle"));
+  QCOMPARE(std::string(s.snapshot()->spec().inputs[0].terms[0].typeName()),
+           std::string("Triangle"));
 }
 
 void TstFuzzyEdits::setFunction_formula_evaluatedOrRefusedWithWhere() {
@@ -108,7 +109,8 @@ void TstFuzzyEdits::setTerm_unknownTermOrVariable_refused() {
   FuzzySystem s = makeSystem();
   const auto before = probe(s);
   const std::vector<double> p{0, 1, 2};
-  expectRefused(s, s.setTerm("Distance", "VeryFar", p), "variable 'Distance' has no term 'VeryFar'");
+  expectRefused(s, s.setTerm("Distance", "VeryFar", p),
+                "variable 'Distance' has no term 'VeryFar'");
   expectRefused(s, s.setTerm("Speed", "Low", p), "unknown variable 'Speed'");
   expectRefused(s, s.setTerm("Distance", "Medium", "Cauchy", p), "unsupported term type 'Cauchy'");
   expectRefused(s, s.setTerm("Distance", "Medium", std::vector<double>{1, 2}),
@@ -135,16 +137,22 @@ void TstFuzzyEdits::setRule_unknownVariable_refusedEngineUnchanged() {
                 "column 4: unknown input variable 'Speed'");
   expectRefused(s, s.setRule(0, "if Distance is Near then Interest is High"),
                 "unknown term 'Near' of 'Distance'");
-  expectRefused(s, s.setRule(0, "if Distance is Low then Mood is High"), "unknown output variable 'Mood'");
-  expectRefused(s, s.setRule(99, "if Distance is Low then Interest is High"), "no rule 99 (the block has 27 rules)");
+  expectRefused(s, s.setRule(0, "if Distance is Low then Mood is High"),
+                "unknown output variable 'Mood'");
+  expectRefused(s, s.setRule(99, "if Distance is Low then Interest is High"),
+                "no rule 99 (the block has 27 rules)");
   QCOMPARE(probe(s), before);
   QCOMPARE(s.snapshot()->spec().blocks[0].rules[0].text,
-           std::string("if Attention is High and Distance is Low and Angle is Left then Interest is High"));
+           std::string(
+               "if Attention is High and Distance is Low and Angle is Left then Interest is High"));
 }
 
 void TstFuzzyEdits::addRemoveRule_valid_applied() {
   FuzzySystem s = makeSystem();
-  QVERIFY(s.setRule(0, "if Attention is very High and Distance is Low and Angle is Left then Interest is VeryHigh").ok());
+  QVERIFY(s.setRule(0,
+                    "if Attention is very High and Distance is Low and Angle is Left then Interest "
+                    "is VeryHigh")
+              .ok());
   QVERIFY(s.addRule("if Distance is Low and Angle is any then Interest is Medium with 0.2").ok());
   QCOMPARE(s.snapshot()->ruleCount(), size_t(28));
   QVERIFY(s.removeRule(27).ok());
@@ -157,7 +165,8 @@ void TstFuzzyEdits::loadFll_truncated_refusedEngineUnchanged() {
   FuzzySystem s = makeSystem();
   const auto before = probe(s);
   const std::string text = interestText();
-  const std::string cut = text.substr(0, text.find("and Angle is Center then Interest is VeryHigh") + 10);
+  const std::string cut =
+      text.substr(0, text.find("and Angle is Center then Interest is VeryHigh") + 10);
   const Status st = s.loadFll(cut);
   QVERIFY(!st.ok());
   QVERIFY2(QString::fromStdString(st.message()).contains("column 59: expected 'is' after 'Angle'"),
@@ -170,14 +179,17 @@ void TstFuzzyEdits::loadFll_truncated_refusedEngineUnchanged() {
 void TstFuzzyEdits::loadFll_valid_replacesWhole() {
   FuzzySystem s = makeSystem();
   std::string text = interestText();
-  text.replace(text.find("term: Medium Triangle 1.000 2.000 3.500"), 39, "term: Medium Triangle 1.000 2.500 3.500");
+  text.replace(text.find("term: Medium Triangle 1.000 2.000 3.500"), 39,
+               "term: Medium Triangle 1.000 2.500 3.500");
   QVERIFY(s.loadFll(text).ok());
   QCOMPARE(s.snapshot()->spec().inputs[0].terms[1].parameters()[1], 2.5);
   // A live load must keep every vertex inside its range.
   std::string outside = text;
   outside.replace(outside.find("term: Low Trapezoid 0.000 0.000 1.000 2.000"), 43,
                   "term: Low Trapezoid -1.000 0.000 1.000 2.000");
-  expectRefused(s, s.loadFll(outside), "line 20: input variable 'Distance': term 'Low' (Trapezoid): a = -1 lies outside the range [0, 6]");
+  expectRefused(s, s.loadFll(outside),
+                "line 20: input variable 'Distance': term 'Low' (Trapezoid): a = -1 lies outside "
+                "the range [0, 6]");
 }
 
 void TstFuzzyEdits::snapshot_heldAcrossEdit_staysTheOldEngine() {

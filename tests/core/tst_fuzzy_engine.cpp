@@ -5,13 +5,12 @@
 #include <QtTest>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 
 #include "app/common/allocation_counter.h"
 #include "core/fuzzy/engine.h"
 #include "core/fuzzy/fll/fll_importer.h"
-
 
 using namespace heed::core::fuzzy;
 
@@ -29,7 +28,8 @@ std::string engineText(const std::string& out_terms, const std::string& rules,
   }
   s += "OutputVariable: o\n  range: 0 1\n  aggregation: " + agg + "\n  defuzzifier: " + defuzz +
        "\n  default: nan\n" + out_terms + "RuleBlock: r\n  conjunction: " + conj +
-       "\n  disjunction: " + disj + "\n  implication: " + impl + "\n  activation: General\n" + rules;
+       "\n  disjunction: " + disj + "\n  implication: " + impl + "\n  activation: General\n" +
+       rules;
   return s;
 }
 
@@ -52,7 +52,8 @@ double firing(const std::string& antecedent, double a, double b, double c,
   if (const size_t w = antecedent.find(" with "); w != std::string::npos) {  // weight goes last
     rule = "if " + antecedent.substr(0, w) + " then o is T" + antecedent.substr(w);
   }
-  const Engine e = build(engineText("  term: T Triangle 0 0.5 1\n", "  rule: " + rule + "\n", conj, disj));
+  const Engine e =
+      build(engineText("  term: T Triangle 0 0.5 1\n", "  rule: " + rule + "\n", conj, disj));
   FuzzyTrace t;
   eval(e, a, b, c, &t);
   return t.rules.at(0).firing;
@@ -90,20 +91,48 @@ void TstFuzzyEngine::rules_normsHedgesWeights_fireAsComputed_data() {
   QTest::addColumn<QString>("disj");
   QTest::addColumn<double>("expected");
   // a = 0.3, b = 0.6, c = 0.8
-  QTest::newRow("and min") << "a is X and b is X" << "Minimum" << "Maximum" << 0.3;
-  QTest::newRow("and product") << "a is X and b is X" << "AlgebraicProduct" << "Maximum" << 0.18;
-  QTest::newRow("or max") << "a is X or b is X" << "Minimum" << "Maximum" << 0.6;
-  QTest::newRow("or sum") << "a is X or b is X" << "Minimum" << "AlgebraicSum" << 0.72;
-  QTest::newRow("not") << "a is not X" << "Minimum" << "Maximum" << 0.7;
-  QTest::newRow("very") << "b is very X" << "Minimum" << "Maximum" << 0.36;
-  QTest::newRow("somewhat") << "a is somewhat X" << "Minimum" << "Maximum" << std::sqrt(0.3);
-  QTest::newRow("extremely") << "c is extremely X" << "Minimum" << "Maximum" << 1 - 2 * 0.2 * 0.2;
-  QTest::newRow("seldom") << "a is seldom X" << "Minimum" << "Maximum" << std::sqrt(0.15);
-  QTest::newRow("not very (very first)") << "b is not very X" << "Minimum" << "Maximum" << 0.64;
-  QTest::newRow("any") << "a is any" << "Minimum" << "Maximum" << 1.0;
-  QTest::newRow("and before or") << "a is X or b is X and c is X" << "Minimum" << "Maximum" << 0.6;
-  QTest::newRow("parentheses") << "(a is X or b is X) and c is not X" << "Minimum" << "Maximum" << 0.2;
-  QTest::newRow("weight") << "b is X with 0.5" << "Minimum" << "Maximum" << 0.3;
+  QTest::newRow("and min") << "a is X and b is X"
+                           << "Minimum"
+                           << "Maximum" << 0.3;
+  QTest::newRow("and product") << "a is X and b is X"
+                               << "AlgebraicProduct"
+                               << "Maximum" << 0.18;
+  QTest::newRow("or max") << "a is X or b is X"
+                          << "Minimum"
+                          << "Maximum" << 0.6;
+  QTest::newRow("or sum") << "a is X or b is X"
+                          << "Minimum"
+                          << "AlgebraicSum" << 0.72;
+  QTest::newRow("not") << "a is not X"
+                       << "Minimum"
+                       << "Maximum" << 0.7;
+  QTest::newRow("very") << "b is very X"
+                        << "Minimum"
+                        << "Maximum" << 0.36;
+  QTest::newRow("somewhat") << "a is somewhat X"
+                            << "Minimum"
+                            << "Maximum" << std::sqrt(0.3);
+  QTest::newRow("extremely") << "c is extremely X"
+                             << "Minimum"
+                             << "Maximum" << 1 - 2 * 0.2 * 0.2;
+  QTest::newRow("seldom") << "a is seldom X"
+                          << "Minimum"
+                          << "Maximum" << std::sqrt(0.15);
+  QTest::newRow("not very (very first)") << "b is not very X"
+                                         << "Minimum"
+                                         << "Maximum" << 0.64;
+  QTest::newRow("any") << "a is any"
+                       << "Minimum"
+                       << "Maximum" << 1.0;
+  QTest::newRow("and before or") << "a is X or b is X and c is X"
+                                 << "Minimum"
+                                 << "Maximum" << 0.6;
+  QTest::newRow("parentheses") << "(a is X or b is X) and c is not X"
+                               << "Minimum"
+                               << "Maximum" << 0.2;
+  QTest::newRow("weight") << "b is X with 0.5"
+                          << "Minimum"
+                          << "Maximum" << 0.3;
 }
 
 void TstFuzzyEngine::rules_normsHedgesWeights_fireAsComputed() {
@@ -113,7 +142,8 @@ void TstFuzzyEngine::rules_normsHedgesWeights_fireAsComputed() {
   QFETCH(double, expected);
   std::string a = antecedent.toStdString();
   const double got = firing(a, 0.3, 0.6, 0.8, conj.toStdString(), disj.toStdString());
-  QVERIFY2(std::abs(got - expected) < 1e-12, qPrintable(QString("got %1, expected %2").arg(got).arg(expected)));
+  QVERIFY2(std::abs(got - expected) < 1e-12,
+           qPrintable(QString("got %1, expected %2").arg(got).arg(expected)));
 }
 
 void TstFuzzyEngine::centroid_clippedRamp_isElevenEighteenths() {
@@ -140,7 +170,8 @@ void TstFuzzyEngine::aggregation_maximumAndAlgebraicSum_handIntegrated() {
   QVERIFY(std::abs(eval(build(engineText(terms, rules)), 0.6, 0.4) - 0.45) < 1e-13);
   // AlgebraicSum: 0.6, 0.76, 0.4 on the three pieces → area 0.54, moment 0.24 → 4/9
   // (midpoint rule; exact here because the jumps fall between samples).
-  const double sum = eval(build(engineText(terms, rules, "Minimum", "Maximum", "Minimum", "AlgebraicSum")), 0.6, 0.4);
+  const double sum = eval(
+      build(engineText(terms, rules, "Minimum", "Maximum", "Minimum", "AlgebraicSum")), 0.6, 0.4);
   QVERIFY2(std::abs(sum - 4.0 / 9.0) < 1e-12, qPrintable(QString::number(sum, 'g', 17)));
 }
 
@@ -241,7 +272,8 @@ void TstFuzzyEngine::outOfRange_lockRange_clampedAndFlagged() {
 void TstFuzzyEngine::outOfRange_noLockRange_rawValueAsFuzzylite() {
   // lock-range: false (the FLL default): terms see the raw value, so past a shoulder's end
   // the degree is 0, exactly as fuzzylite.
-  const Engine e = build(engineText("  term: T Triangle 0 0.5 1\n", "  rule: if a is X then o is T\n"));
+  const Engine e =
+      build(engineText("  term: T Triangle 0 0.5 1\n", "  rule: if a is X then o is T\n"));
   FuzzyTrace t;
   eval(e, 2.0, 0, 0, &t);
   QCOMPARE(t.inputs[0].in_range, false);
@@ -258,8 +290,8 @@ void TstFuzzyEngine::trace_interestEngine_describesEverything() {
   e->evaluate(in, out, ws, &t);
   QCOMPARE(t.inputs.size(), size_t(3));
   QCOMPARE(t.inputs[0].variable, std::string("Distance"));
-  QCOMPARE(t.inputs[0].terms[0].degree, 0.5);  // Low: Trapezoid 0 0 1 2 at 1.5
-  QCOMPARE(t.inputs[0].terms[1].degree, 0.5);  // Medium: Triangle 1 2 3.5
+  QCOMPARE(t.inputs[0].terms[0].degree, 0.5);   // Low: Trapezoid 0 0 1 2 at 1.5
+  QCOMPARE(t.inputs[0].terms[1].degree, 0.5);   // Medium: Triangle 1 2 3.5
   QCOMPARE(t.inputs[1].terms[1].degree, 0.75);  // Center: Trapezoid -25 -5 5 25 at 10
   QCOMPARE(t.inputs[1].terms[2].degree, 0.2);   // Left: Trapezoid 5 30 90 90 at 10
   QCOMPARE(t.rules.size(), size_t(27));
@@ -355,8 +387,8 @@ void TstFuzzyEngine::trace_aggregatedSet_samePointsAsEvaluatedOneByOne() {
       points->evaluate(in, o2, w2, &t2);
       QCOMPARE(t1.outputs[0].aggregated.size(), t2.outputs[0].aggregated.size());
       for (size_t k = 0; k < t1.outputs[0].aggregated.size(); ++k) {
-        worst = std::max(worst, double(std::abs(t1.outputs[0].aggregated[k] -
-                                                t2.outputs[0].aggregated[k])));
+        worst = std::max(
+            worst, double(std::abs(t1.outputs[0].aggregated[k] - t2.outputs[0].aggregated[k])));
       }
     }
     QVERIFY2(worst <= 1e-6, qPrintable(QString("%1: %2").arg(toString(type)).arg(worst)));

@@ -67,9 +67,14 @@ void TstFuzzyTerms::membership_handComputed_matches() {
   QFETCH(QVector<double>, params);
   QFETCH(double, x);
   QFETCH(double, expected);
-  const Term t = make(type.toStdString().c_str(), std::vector<double>(params.begin(), params.end()));
+  const Term t =
+      make(type.toStdString().c_str(), std::vector<double>(params.begin(), params.end()));
   QVERIFY2(std::abs(t.membership(x) - expected) < 1e-12,
-           qPrintable(QString("%1 at %2: %3, expected %4").arg(type).arg(x).arg(t.membership(x)).arg(expected)));
+           qPrintable(QString("%1 at %2: %3, expected %4")
+                          .arg(type)
+                          .arg(x)
+                          .arg(t.membership(x))
+                          .arg(expected)));
 }
 
 void TstFuzzyTerms::height_optionalLastParameter_scalesAndExports() {
@@ -90,7 +95,8 @@ void TstFuzzyTerms::makeTerm_badInput_refusedWithReason() {
            QString("term 'Low': Triangle takes 3 parameters (or 4 with a height), got 2"));
   auto u = makeTerm("Low", "Cauchy", two);  // not a fuzzylite term type
   QVERIFY(!u);
-  QVERIFY(QString::fromStdString(u.message()).startsWith("term 'Low': unsupported term type 'Cauchy'"));
+  QVERIFY(
+      QString::fromStdString(u.message()).startsWith("term 'Low': unsupported term type 'Cauchy'"));
   std::vector<double> nan{0, std::nan(""), 1};
   auto n = makeTerm("Low", "Triangle", nan);
   QVERIFY(!n);
@@ -105,7 +111,7 @@ void TstFuzzyTerms::validateTerm_unorderedOrOutside_refusedWithReason() {
            QString("term 'T' (Triangle): c = 1 is less than b = 2 (need a ≤ … ≤ c)"));
   const Term outside = make("Trapezoid", {-1, 0, 1, 2});
   QVERIFY(validateTerm(outside, 0, 6, false).ok());  // files may reach past the range
-  auto o = validateTerm(outside, 0, 6, true);          // live edits may not
+  auto o = validateTerm(outside, 0, 6, true);        // live edits may not
   QVERIFY(!o);
   QCOMPARE(QString::fromStdString(o.message()),
            QString("term 'T' (Trapezoid): a = -1 lies outside the range [0, 6]"));

@@ -48,7 +48,8 @@ std::vector<std::vector<double>> spreadInputs(const Engine& e, int n, unsigned s
   return rows;
 }
 
-double maxDifference(const Engine& ours, fl::Engine& theirs, const std::vector<std::vector<double>>& rows,
+double maxDifference(const Engine& ours, fl::Engine& theirs,
+                     const std::vector<std::vector<double>>& rows,
                      std::vector<double>* worst_input = nullptr) {
   Workspace ws(ours);
   std::vector<double> out(ours.outputCount());
@@ -213,7 +214,8 @@ RuleBlock: minimum
     }
   }
   for (size_t o = 0; o < out.size(); ++o) {
-    qInfo("output %s: max |heed − fuzzylite| = %.3g", ours->spec().outputs[o].name.c_str(), worst[o]);
+    qInfo("output %s: max |heed − fuzzylite| = %.3g", ours->spec().outputs[o].name.c_str(),
+          worst[o]);
     QVERIFY2(worst[o] <= 1e-6, ours->spec().outputs[o].name.c_str());
   }
 }
@@ -230,11 +232,13 @@ void TstFuzzyliteAgreement::outOfRange_lockRange_clampedLikeFuzzylite() {
     for (size_t k = 0; k < row.size(); ++k) {
       const auto& v = ours->spec().inputs[k];
       const double span = v.maximum - v.minimum;
-      row[k] = v.minimum - span + 3 * span * (row[k] - v.minimum) / span;  // [min − span, max + span]
+      row[k] =
+          v.minimum - span + 3 * span * (row[k] - v.minimum) / span;  // [min − span, max + span]
     }
   }
   const double worst = maxDifference(*ours, *theirs, rows);
-  qInfo("%s: 600 inputs up to one range beyond each end, max |diff| = %.3g", qPrintable(file), worst);
+  qInfo("%s: 600 inputs up to one range beyond each end, max |diff| = %.3g", qPrintable(file),
+        worst);
   QVERIFY(worst <= 1e-3);
 }
 
@@ -267,7 +271,8 @@ void TstFuzzyliteAgreement::fuzzylite_readsHeedExport_sameResults() {
     }
     original->process();
     exported->process();
-    QCOMPARE(exported->getOutputVariable(0)->getValue(), original->getOutputVariable(0)->getValue());
+    QCOMPARE(exported->getOutputVariable(0)->getValue(),
+             original->getOutputVariable(0)->getValue());
   }
 }
 

@@ -73,7 +73,8 @@ struct Comparison {
   size_t output = 0;
 };
 
-Comparison compare(const Engine& ours, fl::Engine& theirs, const std::vector<std::vector<double>>& rows) {
+Comparison compare(const Engine& ours, fl::Engine& theirs,
+                   const std::vector<std::vector<double>>& rows) {
   Workspace ws(ours);
   std::vector<double> out(ours.outputCount());
   Comparison c;
@@ -102,7 +103,8 @@ double compare(fl::Engine& a, fl::Engine& b, const std::vector<std::vector<doubl
     a.process();
     b.process();
     for (size_t o = 0; o < a.numberOfOutputVariables(); ++o) {
-      worst = std::max(worst, difference(a.getOutputVariable(o)->getValue(), b.getOutputVariable(o)->getValue()));
+      worst = std::max(worst, difference(a.getOutputVariable(o)->getValue(),
+                                         b.getOutputVariable(o)->getValue()));
     }
   }
   return worst;
@@ -168,10 +170,11 @@ void TstFuzzyliteExamples::example_loads_agreesWithFuzzylite_within1e6() {
     auto theirs_again = fuzzylite(*text, kResolution);
     QVERIFY(compare(*heed, *theirs_again, rows).worst > 1e-2);
   }
-  QVERIFY2(c.worst <= 1e-6, qPrintable(QString("output %1 differs by %2 at (%3)")
-                                           .arg(QString::fromStdString(ours->spec().outputs[c.output].name))
-                                           .arg(c.worst)
-                                           .arg(describe(c.at))));
+  QVERIFY2(c.worst <= 1e-6,
+           qPrintable(QString("output %1 differs by %2 at (%3)")
+                          .arg(QString::fromStdString(ours->spec().outputs[c.output].name))
+                          .arg(c.worst)
+                          .arg(describe(c.at))));
 }
 
 void TstFuzzyliteExamples::example_heedExport_fuzzyliteReadsTheSameEngine() {
@@ -186,11 +189,13 @@ void TstFuzzyliteExamples::example_heedExport_fuzzyliteReadsTheSameEngine() {
     original = fuzzylite(*text, 0);
     reread = fuzzylite(exported, 0);
   } catch (const std::exception& e) {
-    QFAIL(qPrintable(QString("fuzzylite refused heed's export: %1\n%2").arg(e.what(), QString::fromStdString(exported))));
+    QFAIL(qPrintable(QString("fuzzylite refused heed's export: %1\n%2")
+                         .arg(e.what(), QString::fromStdString(exported))));
   }
   const auto rows = randomInputs(ours->spec(), 300, 99);
   const double worst = compare(*original, *reread, rows);
-  QVERIFY2(worst <= 1e-12, qPrintable(QString("fuzzylite on heed's export differs by %1").arg(worst)));
+  QVERIFY2(worst <= 1e-12,
+           qPrintable(QString("fuzzylite on heed's export differs by %1").arg(worst)));
   // heed reads its own export back to the same engine too.
   auto again = importFll(exported);
   QVERIFY2(again.ok(), again.ok() ? "" : again.message().c_str());

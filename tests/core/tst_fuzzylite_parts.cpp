@@ -30,18 +30,30 @@ struct TermCase {
 
 // Every numeric term type, some with a height, some with parameters in unusual order.
 const std::vector<TermCase> kTerms = {
-    {"Triangle", {0.1, 0.4, 0.8}},           {"Triangle", {0.1, 0.4, 0.8, 0.7}},
-    {"Trapezoid", {0.0, 0.2, 0.5, 0.9}},     {"Rectangle", {0.3, 0.6}},
-    {"Ramp", {0.2, 0.7}},                    {"Ramp", {0.8, 0.1, 0.6}},
-    {"Gaussian", {0.5, 0.2}},                {"Bell", {0.5, 0.2, 2.5}},
-    {"Sigmoid", {0.5, 12.0}},                {"Sigmoid", {0.4, -20.0, 0.9}},
-    {"ZShape", {0.2, 0.7}},                  {"SShape", {0.1, 0.6, 0.8}},
-    {"PiShape", {0.1, 0.3, 0.6, 0.9}},       {"Concave", {0.4, 0.6}},
-    {"Concave", {0.8, 0.3, 0.9}},            {"Cosine", {0.5, 0.6}},
-    {"Spike", {0.4, 0.5}},                   {"Binary", {0.4, 1.0}},
-    {"Binary", {0.6, -1.0, 0.5}},            {"GaussianProduct", {0.3, 0.1, 0.6, 0.2}},
-    {"SigmoidDifference", {0.3, 20.0, 15.0, 0.7}}, {"SigmoidProduct", {0.3, 15.0, -20.0, 0.8}},
-    {"Discrete", {0.0, 0.2, 0.3, 1.0, 0.5, 0.4, 0.9, 0.0}}, {"Constant", {0.42}},
+    {"Triangle", {0.1, 0.4, 0.8}},
+    {"Triangle", {0.1, 0.4, 0.8, 0.7}},
+    {"Trapezoid", {0.0, 0.2, 0.5, 0.9}},
+    {"Rectangle", {0.3, 0.6}},
+    {"Ramp", {0.2, 0.7}},
+    {"Ramp", {0.8, 0.1, 0.6}},
+    {"Gaussian", {0.5, 0.2}},
+    {"Bell", {0.5, 0.2, 2.5}},
+    {"Sigmoid", {0.5, 12.0}},
+    {"Sigmoid", {0.4, -20.0, 0.9}},
+    {"ZShape", {0.2, 0.7}},
+    {"SShape", {0.1, 0.6, 0.8}},
+    {"PiShape", {0.1, 0.3, 0.6, 0.9}},
+    {"Concave", {0.4, 0.6}},
+    {"Concave", {0.8, 0.3, 0.9}},
+    {"Cosine", {0.5, 0.6}},
+    {"Spike", {0.4, 0.5}},
+    {"Binary", {0.4, 1.0}},
+    {"Binary", {0.6, -1.0, 0.5}},
+    {"GaussianProduct", {0.3, 0.1, 0.6, 0.2}},
+    {"SigmoidDifference", {0.3, 20.0, 15.0, 0.7}},
+    {"SigmoidProduct", {0.3, 15.0, -20.0, 0.8}},
+    {"Discrete", {0.0, 0.2, 0.3, 1.0, 0.5, 0.4, 0.9, 0.0}},
+    {"Constant", {0.42}},
 };
 
 std::string joined(const std::vector<double>& p) {
@@ -132,9 +144,11 @@ void TstFuzzyliteParts::everyTerm_membershipAndTsukamoto_asFuzzylite() {
     double worst_z = 0;
     for (int i = 1; i < 100; ++i) {
       const double w = i / 100.0;
-      worst_z = std::max(worst_z, difference(ours->tsukamoto(w, 0, 1, nullptr), theirs->tsukamoto(w, 0, 1)));
+      worst_z = std::max(worst_z,
+                         difference(ours->tsukamoto(w, 0, 1, nullptr), theirs->tsukamoto(w, 0, 1)));
     }
-    QVERIFY2(worst_z <= 1e-12, qPrintable(QString("%1: tsukamoto differs by %2").arg(c.type).arg(worst_z)));
+    QVERIFY2(worst_z <= 1e-12,
+             qPrintable(QString("%1: tsukamoto differs by %2").arg(c.type).arg(worst_z)));
   }
 }
 
@@ -163,7 +177,8 @@ void TstFuzzyliteParts::everyNorm_andHedge_asFuzzylite() {
       }
     }
   }
-  for (Hedge h : {Hedge::Not, Hedge::Very, Hedge::Somewhat, Hedge::Extremely, Hedge::Seldom, Hedge::Any}) {
+  for (Hedge h :
+       {Hedge::Not, Hedge::Very, Hedge::Somewhat, Hedge::Extremely, Hedge::Seldom, Hedge::Any}) {
     std::unique_ptr<fl::Hedge> theirs(f->hedge()->constructObject(toString(h)));
     QVERIFY2(theirs, toString(h));
     for (double x : grid) {
@@ -175,9 +190,17 @@ void TstFuzzyliteParts::everyNorm_andHedge_asFuzzylite() {
 
 void TstFuzzyliteParts::formulas_evaluateAsFuzzylite() {
   const char* formulas[] = {
-      "sin(x)/x",          "fabs(x - 0.5) * 2",     "x^2 + 3*x - 1",       "2^x^0.5",
-      "exp(~x) + log(x + 1)", "(x + 1) * (x - 1) / 4", "cos(x) - tan(x / 3)", "sqrt(x) % 0.3",
-      "pow(x, 3) - atan2(x, 2)", "~x + 1",  // fuzzylite negates with ~ only           "max(x, 0.3) - min(x, 0.6)", "floor(x * 10) / 10",
+      "sin(x)/x",
+      "fabs(x - 0.5) * 2",
+      "x^2 + 3*x - 1",
+      "2^x^0.5",
+      "exp(~x) + log(x + 1)",
+      "(x + 1) * (x - 1) / 4",
+      "cos(x) - tan(x / 3)",
+      "sqrt(x) % 0.3",
+      "pow(x, 3) - atan2(x, 2)",
+      "~x + 1",  // fuzzylite negates with ~ only           "max(x, 0.3) - min(x, 0.6)", "floor(x *
+                 // 10) / 10",
   };
   for (const char* text : formulas) {
     auto ours = makeFunctionTerm("f", text);
@@ -200,15 +223,16 @@ void TstFuzzyliteParts::formulas_evaluateAsFuzzylite() {
   QVERIFY2(QString::fromStdString(bad.message()).contains("missing ')'"), bad.message().c_str());
   auto unknown = makeFunctionTerm("f", "sine(x)");
   QVERIFY(!unknown);
-  QVERIFY2(QString::fromStdString(unknown.message()).contains("unknown function 'sine'"), unknown.message().c_str());
+  QVERIFY2(QString::fromStdString(unknown.message()).contains("unknown function 'sine'"),
+           unknown.message().c_str());
 }
 
 void TstFuzzyliteParts::everyActivationMethod_andLockPrevious_asFuzzylite_data() {
   QTest::addColumn<QString>("method");
-  for (const char* m : {"General", "Proportional", "Threshold >= 0.3", "Threshold < 0.5",
-                        "Threshold == 0.0", "Threshold != 0.4", "Threshold > 0.2", "Threshold <= 0.6",
-                        "First 1 0.0", "First 2 0.3", "Last 1 0.0", "Last 2 0.2", "Highest 1",
-                        "Highest 2", "Lowest 1", "Lowest 3"}) {
+  for (const char* m :
+       {"General", "Proportional", "Threshold >= 0.3", "Threshold < 0.5", "Threshold == 0.0",
+        "Threshold != 0.4", "Threshold > 0.2", "Threshold <= 0.6", "First 1 0.0", "First 2 0.3",
+        "Last 1 0.0", "Last 2 0.2", "Highest 1", "Highest 2", "Lowest 1", "Lowest 3"}) {
     QTest::newRow(m) << QString(m);
   }
 }
@@ -238,7 +262,8 @@ void TstFuzzyliteParts::everyActivationMethod_andLockPrevious_asFuzzylite() {
     worst = std::max(worst, difference(out[1], theirs->getOutputValue("held")));
     if (theirs->getOutputVariable("held")->fuzzyOutput()->isEmpty()) ++held;
   }
-  qInfo("%s: max |heed - fuzzylite| = %.3g; %d of 2000 steps held the previous value", qPrintable(method), worst, held);
+  qInfo("%s: max |heed - fuzzylite| = %.3g; %d of 2000 steps held the previous value",
+        qPrintable(method), worst, held);
   QVERIFY(held > 100);  // lock-previous is exercised
   QVERIFY2(worst <= 1e-9, qPrintable(QString("differs by %1").arg(worst)));
 }

@@ -51,18 +51,23 @@ class TestHostileSizes : public QObject {
     QTest::newRow("PFM file of 1 TiB")
         << "pfm-file" << QByteArray("Pf\n16384 16384\n-1\n") << tib << "limit";
     QTest::newRow("calib.txt claiming width 1e12")
-        << "calib" << QByteArray("cam0=[1 0 1; 0 1 1; 0 0 1]\ndoffs=0\nbaseline=100\n"
-                                 "width=1e12\nheight=1e12\nndisp=64\n")
+        << "calib"
+        << QByteArray(
+               "cam0=[1 0 1; 0 1 1; 0 0 1]\ndoffs=0\nbaseline=100\n"
+               "width=1e12\nheight=1e12\nndisp=64\n")
         << qint64(0) << "out of range";
     QTest::newRow("calib.txt of 1 TiB") << "calib-file" << QByteArray("cam0=") << tib << "limit";
     QTest::newRow("camera file claiming width 1e12")
-        << "yaml" << QByteArray("%YAML:1.0\nintrinsics:\n  fx: 500\n  fy: 500\n  cx: 320\n"
-                                "  cy: 240\n  width: 1e12\n  height: 1e12\n")
+        << "yaml"
+        << QByteArray(
+               "%YAML:1.0\nintrinsics:\n  fx: 500\n  fy: 500\n  cx: 320\n"
+               "  cy: 240\n  width: 1e12\n  height: 1e12\n")
         << qint64(0) << "out of range";
-    QTest::newRow("camera file of 1 TiB") << "yaml-file" << QByteArray("%YAML:1.0\n") << tib << "limit";
+    QTest::newRow("camera file of 1 TiB")
+        << "yaml-file" << QByteArray("%YAML:1.0\n") << tib << "limit";
     QTest::newRow("FLL file of 1 TiB") << "fll-file" << QByteArray("Engine: x\n") << tib << "limit";
-    QTest::newRow("MOTChallenge file of 1 TiB") << "mot-file" << QByteArray("1,1,1,1,1,1\n") << tib
-                                                << "limit";
+    QTest::newRow("MOTChallenge file of 1 TiB")
+        << "mot-file" << QByteArray("1,1,1,1,1,1\n") << tib << "limit";
   }
   void readers_hugeClaims_refusedBeforeAllocating() {
     QFETCH(QString, kind);
@@ -74,15 +79,26 @@ class TestHostileSizes : public QObject {
     const std::string t = text.toStdString();
     const test::PeakRss rss;
     Outcome o;
-    auto note = [&](const auto& r) { o.ok = r.ok(); if (!o.ok) o.message = r.message(); };
-    if (kind == "pfm") note(core::decodePfm(t, "hostile.pfm"));
-    else if (kind == "pfm-file") note(core::readPfm(file));
-    else if (kind == "calib") note(core::parseMiddleburyCalib(t, "calib.txt"));
-    else if (kind == "calib-file") note(core::loadMiddleburyCalib(file));
-    else if (kind == "yaml") note(core::parseRgbdCameraFile(t, "meta.yaml"));
-    else if (kind == "yaml-file") note(core::readRgbdCameraFile(file));
-    else if (kind == "fll-file") note(core::fuzzy::importFllFile(file));
-    else if (kind == "mot-file") note(core::readMotChallenge(file));
+    auto note = [&](const auto& r) {
+      o.ok = r.ok();
+      if (!o.ok) o.message = r.message();
+    };
+    if (kind == "pfm")
+      note(core::decodePfm(t, "hostile.pfm"));
+    else if (kind == "pfm-file")
+      note(core::readPfm(file));
+    else if (kind == "calib")
+      note(core::parseMiddleburyCalib(t, "calib.txt"));
+    else if (kind == "calib-file")
+      note(core::loadMiddleburyCalib(file));
+    else if (kind == "yaml")
+      note(core::parseRgbdCameraFile(t, "meta.yaml"));
+    else if (kind == "yaml-file")
+      note(core::readRgbdCameraFile(file));
+    else if (kind == "fll-file")
+      note(core::fuzzy::importFllFile(file));
+    else if (kind == "mot-file")
+      note(core::readMotChallenge(file));
     const double grew = rss.growthMb();
     QVERIFY(!o.ok);
     QVERIFY2(QString::fromStdString(o.message).contains(reported), o.message.c_str());

@@ -49,9 +49,7 @@ class TestHungarian : public QObject {
  private slots:
   void square_knownOptimum() {
     Eigen::MatrixXd c(3, 3);
-    c << 4, 1, 3,
-         2, 0, 5,
-         3, 2, 2;
+    c << 4, 1, 3, 2, 0, 5, 3, 2, 2;
     std::vector<int> a;
     QCOMPARE(solveAssignment(c, a), 5.0);
     QCOMPARE(a, (std::vector<int>{1, 0, 2}));
@@ -59,8 +57,7 @@ class TestHungarian : public QObject {
 
   void rectangular_moreColumns_and_moreRows() {
     Eigen::MatrixXd c(2, 4);
-    c << 9, 2, 7, 8,
-         6, 4, 3, 7;
+    c << 9, 2, 7, 8, 6, 4, 3, 7;
     std::vector<int> a;
     QCOMPARE(solveAssignment(c, a), 5.0);
     QCOMPARE(a, (std::vector<int>{1, 2}));
@@ -73,8 +70,7 @@ class TestHungarian : public QObject {
     // Row 0 could take column 0 cheaply, but then row 1 (which only allows column 0) would be
     // left out: the solver keeps both pairs.
     Eigen::MatrixXd c(2, 2);
-    c << 0.1, 5.0,
-         1.0, kInf;
+    c << 0.1, 5.0, 1.0, kInf;
     std::vector<int> a;
     QCOMPARE(solveAssignment(c, a), 6.0);
     QCOMPARE(a, (std::vector<int>{1, 0}));

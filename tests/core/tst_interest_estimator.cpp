@@ -3,14 +3,13 @@
 #include <QtTest>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <numbers>
 
 #include "app/common/allocation_counter.h"
 #include "core/interest/interest_estimator.h"
 #include "support/resources.h"
-
 
 using namespace heed::core;
 
@@ -61,7 +60,8 @@ void TstInterestEstimator::approach_lookingPerson_interestRises() {
   const double far = prev;
   for (double d = 3.9; d >= 0.8 - 1e-9; d -= 0.1) {
     const double i = interest(est, d, 0, 0.9);
-    QVERIFY2(i >= prev - 1e-12, qPrintable(QString("interest fell from %1 to %2 at %3 m").arg(prev).arg(i).arg(d)));
+    QVERIFY2(i >= prev - 1e-12,
+             qPrintable(QString("interest fell from %1 to %2 at %3 m").arg(prev).arg(i).arg(d)));
     prev = i;
   }
   qInfo("looking person in front: interest %.3f at 4 m → %.3f at 0.8 m", far, prev);
@@ -96,7 +96,12 @@ void TstInterestEstimator::equalDistance_centredOutranksSide() {
       const double c = interest(est, d, 0, att);
       for (double side : {-60.0, -40.0, 40.0, 60.0}) {
         const double s = interest(est, d, side, att);
-        QVERIFY2(c > s, qPrintable(QString("d=%1 att=%2 side=%3: centre %4 ≤ side %5").arg(d).arg(att).arg(side).arg(c).arg(s)));
+        QVERIFY2(c > s, qPrintable(QString("d=%1 att=%2 side=%3: centre %4 ≤ side %5")
+                                       .arg(d)
+                                       .arg(att)
+                                       .arg(side)
+                                       .arg(c)
+                                       .arg(s)));
       }
     }
   }
@@ -219,7 +224,8 @@ RuleBlock:
 )";
   auto e = InterestEstimator::fromText(fll);
   QVERIFY(!e);
-  QCOMPARE(QString::fromStdString(e.message()), QString("the interest rule base needs an input variable 'Angle'"));
+  QCOMPARE(QString::fromStdString(e.message()),
+           QString("the interest rule base needs an input variable 'Angle'"));
   auto f = InterestEstimator::fromFile("no/such/interest.fll");
   QVERIFY(!f);
   QCOMPARE(QString::fromStdString(f.message()),
@@ -233,7 +239,8 @@ void TstInterestEstimator::systemEdit_removingRequiredVariable_refused() {
   for (size_t p; (p = text.find("Attention")) != std::string::npos;) text.replace(p, 9, "Gaze");
   const Status s = est.system().loadFll(text);
   QVERIFY(!s.ok());
-  QCOMPARE(QString::fromStdString(s.message()), QString("the interest rule base needs an input variable 'Attention'"));
+  QCOMPARE(QString::fromStdString(s.message()),
+           QString("the interest rule base needs an input variable 'Attention'"));
   QCOMPARE(interest(est, 1.0, 0, 0.9), before);
 }
 

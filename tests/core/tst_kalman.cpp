@@ -38,8 +38,8 @@ class TestKalman : public QObject {
     QVERIFY(std::abs(x(1) - (1.9 + kp * (2.0 - 1.9))) < 1e-12);
     QVERIFY(std::abs(x(2) - (0.4 + kv * (1.0 - 1.2))) < 1e-12);
     QVERIFY(std::abs(x(3) - (-0.2 + kv * (2.0 - 1.9))) < 1e-12);
-    QVERIFY(std::abs(x(0) - 1.001581027667984) < 1e-12);   // typed out
-    QVERIFY(std::abs(P(0, 0) - 1.255 * 0.01 / s) < 1e-12); // = r²·P/(P + r²)
+    QVERIFY(std::abs(x(0) - 1.001581027667984) < 1e-12);    // typed out
+    QVERIFY(std::abs(P(0, 0) - 1.255 * 0.01 / s) < 1e-12);  // = r²·P/(P + r²)
     QVERIFY(std::abs(P(2, 2) - (1.005 - 0.25 / s)) < 1e-12);
     QVERIFY(std::abs(P(0, 2) - 0.5 * 0.01 / s) < 1e-12);
     QVERIFY((P - P.transpose()).norm() < 1e-15);

@@ -52,7 +52,8 @@ class TestMotMetrics : public QObject {
   void tudSequences_pyMotMetricsReference_reproducedTo1e6() {
     const std::string expected_path = motDir() + "/expected.yaml";
     if (!std::filesystem::exists(expected_path))
-      HEED_MISSING_DATA("shared data folder with mot/expected.yaml not found (set HEED_SHARED_DATA)");
+      HEED_MISSING_DATA(
+          "shared data folder with mot/expected.yaml not found (set HEED_SHARED_DATA)");
     cv::FileStorage fs(expected_path, cv::FileStorage::READ);
     QVERIFY2(fs.isOpened(), "cv::FileStorage cannot read expected.yaml");
 
@@ -66,8 +67,10 @@ class TestMotMetrics : public QObject {
     for (const char* section : {"sequences", "extra_counts"}) {
       for (const auto& [name, m] : ours) {
         cv::FileNode node = fs[section][name];
-        QVERIFY2(node.isMap(), qPrintable(QString("expected.yaml has no %1/%2")
-                                              .arg(section, QString::fromStdString(name))));
+        QVERIFY2(
+            node.isMap(),
+            qPrintable(
+                QString("expected.yaml has no %1/%2").arg(section, QString::fromStdString(name))));
         for (const cv::FileNode& value : node) {
           const std::string key = value.name();
           const double want = static_cast<double>(value);
@@ -75,11 +78,11 @@ class TestMotMetrics : public QObject {
           const double diff = std::fabs(got - want);
           max_diff = std::max(max_diff, diff);
           ++compared;
-          QVERIFY2(diff <= 1e-6, qPrintable(QString("%1 %2: ours %3, py-motmetrics %4")
-                                                .arg(QString::fromStdString(name),
-                                                     QString::fromStdString(key))
-                                                .arg(got, 0, 'g', 10)
-                                                .arg(want, 0, 'g', 10)));
+          QVERIFY2(diff <= 1e-6,
+                   qPrintable(QString("%1 %2: ours %3, py-motmetrics %4")
+                                  .arg(QString::fromStdString(name), QString::fromStdString(key))
+                                  .arg(got, 0, 'g', 10)
+                                  .arg(want, 0, 'g', 10)));
         }
       }
     }
@@ -97,12 +100,12 @@ class TestMotMetrics : public QObject {
 
   void update_previousMatchStillAllowed_keptOverCheaperPair() {
     MotAccumulator acc;
-    QVERIFY(acc.update(0, {}, {1, 2}, {}).ok());                       // two false positives
-    QVERIFY(acc.update(1, {1, 2}, {}, {}).ok());                       // two misses
-    QVERIFY(acc.update(2, {1, 2}, {1, 2}, {1, 0.5, 0.3, 1}).ok());     // 1↔2, 2↔1
+    QVERIFY(acc.update(0, {}, {1, 2}, {}).ok());                          // two false positives
+    QVERIFY(acc.update(1, {1, 2}, {}, {}).ok());                          // two misses
+    QVERIFY(acc.update(2, {1, 2}, {1, 2}, {1, 0.5, 0.3, 1}).ok());        // 1↔2, 2↔1
     QVERIFY(acc.update(3, {1, 2}, {1, 2}, {0.2, kNaN, kNaN, 0.1}).ok());  // both switch
-    QVERIFY(acc.update(4, {1, 2}, {1, 2}, {5, 1, 1, 5}).ok());         // history wins
-    QVERIFY(acc.update(5, {}, {}, {}).ok());                           // no events
+    QVERIFY(acc.update(4, {1, 2}, {1, 2}, {5, 1, 1, 5}).ok());            // history wins
+    QVERIFY(acc.update(5, {}, {}, {}).ok());                              // no events
 
     const auto& ev = acc.events();
     auto find = [&](long frame, long oid) {
@@ -151,8 +154,7 @@ class TestMotMetrics : public QObject {
         {{1.1, 0}}, {{1.2, 0.1}}, {}, {{1.6, 0.2}}, {{1.9, 0}}};
     const std::vector<std::vector<long>> hyp_ids = {{7}, {7}, {}, {9}, {9}};
     for (int f = 0; f < 5; ++f) {
-      QVERIFY(acc.update(f, {3}, hyp_ids[f],
-                         euclideanDistanceMatrix({gt[f]}, hyp[f], 0.5)).ok());
+      QVERIFY(acc.update(f, {3}, hyp_ids[f], euclideanDistanceMatrix({gt[f]}, hyp[f], 0.5)).ok());
     }
     const MotMetrics m = acc.computeMetrics();
     QCOMPARE(m.num_objects, 5L);
@@ -184,8 +186,7 @@ class TestMotMetrics : public QObject {
   void iouDistance_knownBoxes_matchDefinition() {
     QCOMPARE(iouDistance({0, 0, 10, 10}, {0, 0, 10, 10}), 0.0);
     QCOMPARE(iouDistance({0, 0, 10, 10}, {20, 20, 5, 5}), 1.0);
-    QVERIFY(std::fabs(iouDistance({0, 0, 10, 10}, {5, 0, 10, 10}) - (1.0 - 50.0 / 150.0)) <
-            1e-12);
+    QVERIFY(std::fabs(iouDistance({0, 0, 10, 10}, {5, 0, 10, 10}) - (1.0 - 50.0 / 150.0)) < 1e-12);
     const auto d = iouDistanceMatrix({{0, 0, 10, 10}}, {{5, 0, 10, 10}, {1, 0, 10, 10}}, 0.5);
     QVERIFY(std::isnan(d[0]));  // IoU 1/3 < 0.5: not allowed
     QVERIFY(std::fabs(d[1] - (1.0 - 90.0 / 110.0)) < 1e-12);
@@ -223,9 +224,9 @@ class TestMotMetrics : public QObject {
                      "bb_height), found 3"));
     auto not_number = parseMotChallenge("1,1,ten,20,30,40\n", "gt.txt");
     QVERIFY(!not_number);
-    QVERIFY2(not_number.message().find("gt.txt:1: field 3 'ten' is not a number") !=
-                 std::string::npos,
-             not_number.message().c_str());
+    QVERIFY2(
+        not_number.message().find("gt.txt:1: field 3 'ten' is not a number") != std::string::npos,
+        not_number.message().c_str());
     auto missing = readMotChallenge("no/such/file.txt");
     QVERIFY(!missing);
     QVERIFY(missing.message().find("cannot open MOTChallenge file 'no/such/file.txt'") !=

@@ -9,8 +9,8 @@
 
 #include "core/geometry/frames.h"
 #include "core/pipeline/perception_pipeline.h"
-#include "support/resources.h"
 #include "perception_scene.h"
+#include "support/resources.h"
 
 using namespace heed::core;
 
@@ -20,8 +20,8 @@ constexpr double kPi = std::numbers::pi;
 PerceptionOptions quickOptions() {
   PerceptionOptions o;
   o.interest_file = heed::test::interestFll();
-  o.verify_faces = false;           // rendered heads carry no face
-  o.tracker.require_face = false;   // so a track is confirmed at once
+  o.verify_faces = false;          // rendered heads carry no face
+  o.tracker.require_face = false;  // so a track is confirmed at once
   return o;
 }
 
@@ -132,16 +132,16 @@ class TestPipeline : public QObject {
     QVERIFY(p.ok());
     const double a = 60 * kPi / 180;
     const Eigen::Vector2d at(3 * std::cos(a), 3 * std::sin(a));
-    auto r = p->process(rgbdFrame(heed::test::person(at.x(), at.y(), 1.75, {40, 40, 200}), 0,
-                                  {a, 0}));
+    auto r =
+        p->process(rgbdFrame(heed::test::person(at.x(), at.y(), 1.75, {40, 40, 200}), 0, {a, 0}));
     QVERIFY(r.ok());
     QCOMPARE(r->candidates.size(), size_t(1));
     QVERIFY((r->candidates[0].base - at).norm() < 0.2);
     QVERIFY(std::abs(r->maps.grid.yaw - a) < 1e-9);
     // Pan to the right, negative: same.
     const Eigen::Vector2d right(3 * std::cos(-a), 3 * std::sin(-a));
-    auto r2 = p->process(rgbdFrame(heed::test::person(right.x(), right.y(), 1.75, {40, 40, 200}),
-                                   0.1, {-a, 0}));
+    auto r2 = p->process(
+        rgbdFrame(heed::test::person(right.x(), right.y(), 1.75, {40, 40, 200}), 0.1, {-a, 0}));
     QVERIFY(r2.ok() && r2->candidates.size() == 1);
     QVERIFY((r2->candidates[0].base - right).norm() < 0.2);
   }

@@ -8,8 +8,8 @@
 
 #include "core/geometry/frames.h"
 #include "core/pipeline/perception_pipeline.h"
-#include "support/resources.h"
 #include "perception_scene.h"
+#include "support/resources.h"
 
 using namespace heed::core;
 using Mutator = std::function<void(SensorFrame&)>;
@@ -66,9 +66,9 @@ class TestPipelineBadInput : public QObject {
                                   << "colour image is empty";
     QTest::newRow("empty depth") << false << Mutator([](SensorFrame& f) { f.depth = cv::Mat(); })
                                  << "depth image is empty";
-    QTest::newRow("mismatched sizes")
-        << false << Mutator([](SensorFrame& f) { f.depth = cv::Mat(120, 160, CV_32FC1, cv::Scalar(2)); })
-        << "differ in size";
+    QTest::newRow("mismatched sizes") << false << Mutator([](SensorFrame& f) {
+      f.depth = cv::Mat(120, 160, CV_32FC1, cv::Scalar(2));
+    }) << "differ in size";
     QTest::newRow("wrong depth type")
         << false << Mutator([](SensorFrame& f) { f.depth.convertTo(f.depth, CV_8UC1); })
         << "must be CV_16UC1";
@@ -80,33 +80,32 @@ class TestPipelineBadInput : public QObject {
         << "intrinsics are for 640x240";
     QTest::newRow("all depth invalid")
         << false << Mutator([](SensorFrame& f) { f.depth.setTo(0); }) << "no valid depth";
-    QTest::newRow("all depth NaN/inf")
-        << false << Mutator([nan, inf](SensorFrame& f) {
-             f.depth.setTo(nan);
-             f.depth.rowRange(0, 100).setTo(inf);
-           })
-        << "no valid depth";
+    QTest::newRow("all depth NaN/inf") << false << Mutator([nan, inf](SensorFrame& f) {
+      f.depth.setTo(nan);
+      f.depth.rowRange(0, 100).setTo(inf);
+    }) << "no valid depth";
     QTest::newRow("PTU pan beyond its limit")
         << false << Mutator([](SensorFrame& f) { f.ptu.pan = 3.0; }) << "PTU pan 171";
     QTest::newRow("PTU tilt beyond its limit")
         << false << Mutator([](SensorFrame& f) { f.ptu.tilt = -1.0; }) << "PTU tilt -57";
     QTest::newRow("NaN timestamp")
         << false << Mutator([nan](SensorFrame& f) { f.stamp = nan; }) << "timestamp";
-    QTest::newRow("NaN pose")
-        << false << Mutator([nan](SensorFrame& f) { f.odom_pose.x = nan; }) << "robot pose";
+    QTest::newRow("NaN pose") << false << Mutator([nan](SensorFrame& f) { f.odom_pose.x = nan; })
+                              << "robot pose";
     QTest::newRow("bad depth scale")
         << false << Mutator([](SensorFrame& f) { f.rgbd.depth_scale = 0; }) << "depth_scale";
     QTest::newRow("stereo empty left")
-        << true << Mutator([](SensorFrame& f) { f.left = cv::Mat(); }) << "left stereo image is empty";
-    QTest::newRow("stereo mismatched")
-        << true << Mutator([](SensorFrame& f) { f.right = cv::Mat(200, 320, CV_8UC3, cv::Scalar(1)); })
-        << "differ in size";
+        << true << Mutator([](SensorFrame& f) { f.left = cv::Mat(); })
+        << "left stereo image is empty";
+    QTest::newRow("stereo mismatched") << true << Mutator([](SensorFrame& f) {
+      f.right = cv::Mat(200, 320, CV_8UC3, cv::Scalar(1));
+    }) << "differ in size";
     QTest::newRow("stereo wrong type")
         << true << Mutator([](SensorFrame& f) { f.left.convertTo(f.left, CV_16UC3); })
         << "8-bit grey or BGR";
-    QTest::newRow("stereo grey and colour")
-        << true << Mutator([](SensorFrame& f) { f.right = cv::Mat(240, 320, CV_8UC1, cv::Scalar(1)); })
-        << "differ in type";
+    QTest::newRow("stereo grey and colour") << true << Mutator([](SensorFrame& f) {
+      f.right = cv::Mat(240, 320, CV_8UC1, cv::Scalar(1));
+    }) << "differ in type";
     QTest::newRow("stereo no baseline")
         << true << Mutator([](SensorFrame& f) { f.stereo.baseline = 0; }) << "baseline";
   }
@@ -160,20 +159,40 @@ class TestPipelineBadInput : public QObject {
     QFETCH(QString, message);
     PerceptionOptions o = quickOptions();
     switch (which) {
-      case 0: o.stereo.num_disparities = 40; break;
-      case 1: o.plan_view.grid.cell = -1; break;
-      case 2: o.candidates.likelihood.sigma_o = 0; break;
-      case 3: o.candidates.theta_min = std::nan(""); break;
-      case 4: o.mount.height = 0; break;
-      case 5: o.ptu_limits.pan_min = 5; break;
-      case 6: o.tracker.gate = -1; break;
-      case 7: o.interest_file = "no/such/interest.fll"; break;
+      case 0:
+        o.stereo.num_disparities = 40;
+        break;
+      case 1:
+        o.plan_view.grid.cell = -1;
+        break;
+      case 2:
+        o.candidates.likelihood.sigma_o = 0;
+        break;
+      case 3:
+        o.candidates.theta_min = std::nan("");
+        break;
+      case 4:
+        o.mount.height = 0;
+        break;
+      case 5:
+        o.ptu_limits.pan_min = 5;
+        break;
+      case 6:
+        o.tracker.gate = -1;
+        break;
+      case 7:
+        o.interest_file = "no/such/interest.fll";
+        break;
       case 8:
         o.verify_faces = true;
         o.faces.cascade_path = "no/such/cascade.xml";
         break;
-      case 9: o.candidates.color.hue_bins = 0; break;
-      case 10: o.attention.tau = -1; break;
+      case 9:
+        o.candidates.color.hue_bins = 0;
+        break;
+      case 10:
+        o.attention.tau = -1;
+        break;
     }
     auto p = PerceptionPipeline::create(o);
     QVERIFY(!p.ok());

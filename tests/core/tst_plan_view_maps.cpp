@@ -57,8 +57,8 @@ class TestPlanViewMaps : public QObject {
     PlanViewMaps maps;
     const auto cam = levelCamera(1.0);
     QVERIFY(b->build(depth, 1.0, k, cam, 0, maps).ok());
-    const Eigen::Vector3d p = cam * Eigen::Vector3d((200 - k.cx) * 3.1 / k.fx,
-                                                    (100 - k.cy) * 3.1 / k.fy, 3.1);
+    const Eigen::Vector3d p =
+        cam * Eigen::Vector3d((200 - k.cx) * 3.1 / k.fx, (100 - k.cy) * 3.1 / k.fy, 3.1);
     int row, col;
     QVERIFY(maps.grid.toCell(p.head<2>(), row, col));
     QCOMPARE(maps.occupancy.at<float>(row, col), static_cast<float>(3.1 * 3.1 / (k.fx * k.fy)));
@@ -167,8 +167,9 @@ class TestPlanViewMaps : public QObject {
     QVERIFY(b->build(cv::Mat(), 1, k, cam, 0, maps).message().find("empty") != std::string::npos);
     QVERIFY(b->build(cv::Mat(240, 320, CV_8UC1), 1, k, cam, 0, maps).message().find("CV_32FC1") !=
             std::string::npos);
-    QVERIFY(b->build(cv::Mat(100, 320, CV_32FC1), 1, k, cam, 0, maps).message().find("intrinsics") !=
-            std::string::npos);
+    QVERIFY(
+        b->build(cv::Mat(100, 320, CV_32FC1), 1, k, cam, 0, maps).message().find("intrinsics") !=
+        std::string::npos);
     PlanViewOptions o;
     o.h_min = 2.5;
     QVERIFY(PlanViewBuilder::create(o).message().find("h_min < h_max") != std::string::npos);
@@ -219,8 +220,8 @@ class TestPlanViewMaps : public QObject {
     auto l = LikelihoodMap::create(o);
     QVERIFY(l.ok());
     QCOMPARE(l->likelihood(o.mu_o, o.mu_h), 1.0);
-    const double expect = std::exp(-(0.25 * 0.25 / (2 * o.sigma_o * o.sigma_o) +
-                                     0.3 * 0.3 / (2 * o.sigma_h * o.sigma_h)));
+    const double expect = std::exp(
+        -(0.25 * 0.25 / (2 * o.sigma_o * o.sigma_o) + 0.3 * 0.3 / (2 * o.sigma_h * o.sigma_h)));
     QVERIFY(std::abs(l->likelihood(o.mu_o + 0.25, o.mu_h - 0.3) - expect) < 1e-12);
     // Map: one cell of O = μo at height μh → L = 1 at every cell whose region holds it.
     PlanViewMaps maps;
@@ -267,12 +268,12 @@ class TestPlanViewMaps : public QObject {
         // At lo the column point is on the image's border (the last row, or a side column
         // where the tilted camera's verticals converge); 1 cm below it falls outside.
         const cv::Point2d at = pixel(c.x(), c.y(), lo), below = pixel(c.x(), c.y(), lo - 0.01);
-        const double border = std::min({std::abs(at.y - (k.height - 1)), std::abs(at.x),
-                                        std::abs(at.x - (k.width - 1))});
+        const double border = std::min(
+            {std::abs(at.y - (k.height - 1)), std::abs(at.x), std::abs(at.x - (k.width - 1))});
         QVERIFY2(border < 0.01 && at.x > -0.01 && at.x < k.width - 1 + 0.01 &&
                      at.y < k.height - 1 + 0.01,
-                 qPrintable(QString("row %1 col %2: pixel %3 %4").arg(row).arg(col).arg(at.x)
-                                .arg(at.y)));
+                 qPrintable(
+                     QString("row %1 col %2: pixel %3 %4").arg(row).arg(col).arg(at.x).arg(at.y)));
         QVERIFY(below.y > k.height - 1 || below.x < 0 || below.x > k.width - 1);
       }
     QVERIFY(checked >= 6);

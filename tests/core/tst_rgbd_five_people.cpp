@@ -81,9 +81,11 @@ class TestRgbdFivePeople : public QObject {
     auto r = p->process(data_.frame);
     QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
     for (const auto& c : r->candidates)
-      qInfo("candidate (%.2f, %.2f) m  OR %.3f m²  HR %.2f m  L %.3f  bbox [%d %d %d %d]  head %.2f m",
-            c.base.x(), c.base.y(), c.occupancy_region, c.height_region, c.likelihood, c.bbox.x,
-            c.bbox.y, c.bbox.width, c.bbox.height, c.head_width);
+      qInfo(
+          "candidate (%.2f, %.2f) m  OR %.3f m²  HR %.2f m  L %.3f  bbox [%d %d %d %d]  head %.2f "
+          "m",
+          c.base.x(), c.base.y(), c.occupancy_region, c.height_region, c.likelihood, c.bbox.x,
+          c.bbox.y, c.bbox.width, c.bbox.height, c.head_width);
     QCOMPARE(r->candidates.size(), size_t(5));
     std::vector<bool> used(5, false);
     for (const auto& ref : data_.people) {

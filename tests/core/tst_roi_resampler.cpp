@@ -3,8 +3,8 @@
 // and no allocation once its tables are sized.
 #include <QtTest>
 
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,7 +12,6 @@
 #include "app/common/allocation_counter.h"
 #include "core/faces/roi_resampler.h"
 #include "support/test_data.h"
-
 
 using heed::core::RoiResampler;
 
@@ -35,8 +34,9 @@ class TstRoiResampler : public QObject {
     const cv::Mat img = photo();
     if (img.empty()) HEED_MISSING_DATA("astronaut.png not found (install python3-skimage)");
     RoiResampler r;
-    for (const cv::Rect roi : {cv::Rect(180, 40, 60, 70), cv::Rect(0, 0, 33, 41),
-                               cv::Rect(10, 100, 128, 96), cv::Rect(img.cols - 23, img.rows - 17, 23, 17)}) {
+    for (const cv::Rect roi :
+         {cv::Rect(180, 40, 60, 70), cv::Rect(0, 0, 33, 41), cv::Rect(10, 100, 128, 96),
+          cv::Rect(img.cols - 23, img.rows - 17, 23, 17)}) {
       const cv::Mat src = img(roi);
       cv::Mat expected;
       cv::resize(src, expected, cv::Size(), factor, factor,
@@ -46,7 +46,9 @@ class TstRoiResampler : public QObject {
       r.resize(src, got, factor);
       const double diff = cv::norm(got, expected, cv::NORM_INF);
       QVERIFY2(diff <= 1.0, qPrintable(QString("max difference %1 grey levels for ROI %2x%3")
-                                           .arg(diff).arg(roi.width).arg(roi.height)));
+                                           .arg(diff)
+                                           .arg(roi.width)
+                                           .arg(roi.height)));
     }
   }
 

@@ -117,9 +117,10 @@ class TestStereo : public QObject {
     const double b_ours = bad2(ours, pair_.gt, &valid);
     const double b_colour = bad2(plain_colour, pair_.gt);
     const double b_grey = bad2(plain_grey, pair_.gt);
-    qInfo("motorcycle 741x500, ndisp %d, block %d: bad-2px ours %.2f%% (%.1f%% of GT pixels "
-          "matched), plain SGBM colour %.2f%%, plain SGBM grey %.2f%%",
-          o.num_disparities, o.block_size, b_ours, 100 * valid, b_colour, b_grey);
+    qInfo(
+        "motorcycle 741x500, ndisp %d, block %d: bad-2px ours %.2f%% (%.1f%% of GT pixels "
+        "matched), plain SGBM colour %.2f%%, plain SGBM grey %.2f%%",
+        o.num_disparities, o.block_size, b_ours, 100 * valid, b_colour, b_grey);
     QVERIFY2(std::abs(b_ours - b_colour) <= 1.0, "more than 1 point from plain SGBM");
     QCOMPARE(b_ours, b_grey);  // the stage is SGBM on grey, nothing hidden
     QVERIFY(b_ours < 30.0);
@@ -199,11 +200,12 @@ class TestStereo : public QObject {
       for (int u = 0; u < w; ++u) {
         const float g = s.gt.at<float>(v, u), z = depth.at<float>(v, u);
         if (std::isfinite(g) && std::isfinite(z))
-          rel.push_back(std::abs(z - s.calib.depthFromDisparity(g)) / s.calib.depthFromDisparity(g));
+          rel.push_back(std::abs(z - s.calib.depthFromDisparity(g)) /
+                        s.calib.depthFromDisparity(g));
       }
     std::nth_element(rel.begin(), rel.begin() + rel.size() / 2, rel.end());
-    qInfo("%dx%d: bad-2px ours %.2f%%, plain SGBM %.2f%%, median depth error %.2f%% over %zu px",
-          w, h, b_ours, b_plain, 100 * rel[rel.size() / 2], rel.size());
+    qInfo("%dx%d: bad-2px ours %.2f%%, plain SGBM %.2f%%, median depth error %.2f%% over %zu px", w,
+          h, b_ours, b_plain, 100 * rel[rel.size() / 2], rel.size());
     QVERIFY(std::abs(b_ours - b_plain) <= 1.0);
     // The stage's looked-up depth is the formula's, bit for bit (NaN where invalid).
     cv::Mat formula;

@@ -1,7 +1,7 @@
-// Multi-person tracker (core/README.md §7) on synthetic candidates at 10 Hz: crossings keep identities
-// (by colour and motion, even with identical position noise), a person hidden 1 s is kept and
-// re-associated, one hidden 2.5 s is dropped with PersonLost (and re-identified by colour when
-// back), a face-less column never becomes a person, ten people are tracked at once; the
+// Multi-person tracker (core/README.md §7) on synthetic candidates at 10 Hz: crossings keep
+// identities (by colour and motion, even with identical position noise), a person hidden 1 s is
+// kept and re-associated, one hidden 2.5 s is dropped with PersonLost (and re-identified by colour
+// when back), a face-less column never becomes a person, ten people are tracked at once; the
 // crowd's identity failures: a far person missed 3 frames with a depth jump, two people side by
 // side, a person split in two blobs, a person out of view 4 s.
 #include <QtTest>
@@ -49,7 +49,8 @@ int trackNearest(const MultiPersonTracker& t, const Eigen::Vector2d& p) {
 }
 
 int count(const std::vector<TrackEvent>& ev, TrackEventType type) {
-  return int(std::count_if(ev.begin(), ev.end(), [&](const TrackEvent& e) { return e.type == type; }));
+  return int(
+      std::count_if(ev.begin(), ev.end(), [&](const TrackEvent& e) { return e.type == type; }));
 }
 
 const Track* byId(const MultiPersonTracker& t, int id) {
@@ -87,8 +88,10 @@ class TestTracker : public QObject {
     for (int k = 0; k <= 40; ++k) {  // 4 s, paths cross at (2, 0) at t = 2 s
       const double s = k / 40.0;
       const Eigen::Vector2d a(1 + 2 * s, -1.5 + 3 * s), b(1 + 2 * s, 1.5 - 3 * s);
-      t.update(k * kDt, {candidate(a + Eigen::Vector2d(n(rng), n(rng)), red),
-                         candidate(b + Eigen::Vector2d(n(rng), n(rng)), blue)}, ev);
+      t.update(k * kDt,
+               {candidate(a + Eigen::Vector2d(n(rng), n(rng)), red),
+                candidate(b + Eigen::Vector2d(n(rng), n(rng)), blue)},
+               ev);
       if (k == 0) {
         QCOMPARE(count(ev, TrackEventType::PersonDetected), 2);
         id_a = t.tracks()[0].id;
@@ -132,7 +135,8 @@ class TestTracker : public QObject {
       QCOMPARE(byId(t, id_a)->candidate_index, ia);
       QCOMPARE(byId(t, id_b)->candidate_index, 1 - ia);
     }
-    QVERIFY(bhattacharyya(byId(t, id_a)->color, green) < bhattacharyya(byId(t, id_a)->color, yellow));
+    QVERIFY(bhattacharyya(byId(t, id_a)->color, green) <
+            bhattacharyya(byId(t, id_a)->color, yellow));
   }
 
   // They walk towards each other, stand side by side 4 cm apart for 1 s (same noise draw
@@ -149,9 +153,12 @@ class TestTracker : public QObject {
       std::normal_distribution<double> n(0.0, 0.03);
       auto path = [](double t, double side) {  // side −1: from the right, +1: from the left
         double y;
-        if (t < 1.5) y = side * (-1.5 + 0.98 * t);   // 0.98 m/s towards the middle
-        else if (t < 2.5) y = side * -0.02;          // stand 1 s, 4 cm apart
-        else y = side * (-0.02 + 0.98 * (t - 2.5));  // and walk on
+        if (t < 1.5)
+          y = side * (-1.5 + 0.98 * t);  // 0.98 m/s towards the middle
+        else if (t < 2.5)
+          y = side * -0.02;  // stand 1 s, 4 cm apart
+        else
+          y = side * (-0.02 + 0.98 * (t - 2.5));  // and walk on
         return Eigen::Vector2d(2.0, y);
       };
       int id_a = -1, id_b = -1;
@@ -187,7 +194,7 @@ class TestTracker : public QObject {
       const Eigen::Vector2d p(1.5 + 0.05 * k, 0.5 - 0.02 * k);  // 0.54 m/s
       const bool hidden = k > 20 && k <= 30;                    // 1 s behind someone
       std::vector<PersonCandidate> cands;
-      if (!hidden) cands.push_back(candidate(p, c, k == 0));    // face only at first sight
+      if (!hidden) cands.push_back(candidate(p, c, k == 0));  // face only at first sight
       t.update(k * kDt, cands, ev);
       QCOMPARE(int(t.tracks().size()), 1);
       if (k == 0) id = t.tracks()[0].id;
@@ -305,7 +312,7 @@ class TestTracker : public QObject {
       for (int k = 0; k <= 40; ++k) {
         Eigen::Vector2d p(4.5, -0.6 + 0.05 * k);  // 0.75 m/s across the view
         const bool missed = k >= 20 && k < 23;
-        if (k >= 23) p.x() += 0.4;                // measured 0.4 m deeper once back
+        if (k >= 23) p.x() += 0.4;  // measured 0.4 m deeper once back
         std::vector<PersonCandidate> cands;
         if (!missed) cands.push_back(candidate(p, c, false));
         t.update(k * dt, cands, ev);
@@ -400,8 +407,8 @@ class TestTracker : public QObject {
     QVERIFY(!t.tracks()[0].face_this_frame);
   }
 
-  // The gate on the density S: a fresh track (P = r², so p² = P + r² = 0.02 m²) accepts a candidate 0.2 m away in
-  // the next frame, rejects one 0.6 m away (a new track starts) and rejects a colour
+  // The gate on the density S: a fresh track (P = r², so p² = P + r² = 0.02 m²) accepts a candidate
+  // 0.2 m away in the next frame, rejects one 0.6 m away (a new track starts) and rejects a colour
   // mismatch at the same place.
   void gate_freshTrack_acceptsNearRejectsFarAndWrongColour() {
     const ColorModel red = clothes(30, 30, 200), blue = clothes(200, 60, 20);
@@ -451,8 +458,9 @@ class TestTracker : public QObject {
     for (int k = 0; k < 50; ++k) {
       std::vector<PersonCandidate> c;
       for (int i = 0; i < 10; ++i)
-        c.push_back(candidate(pos[size_t(i)] + k * kDt * vel[size_t(i)] +
-                                  Eigen::Vector2d(n(rng), n(rng)), col[size_t(i)], true));
+        c.push_back(
+            candidate(pos[size_t(i)] + k * kDt * vel[size_t(i)] + Eigen::Vector2d(n(rng), n(rng)),
+                      col[size_t(i)], true));
       t.update(k * kDt, c, ev);
       QCOMPARE(int(t.tracks().size()), 10);
       QCOMPARE(count(ev, TrackEventType::PersonTracked), 10);

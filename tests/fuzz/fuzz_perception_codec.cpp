@@ -6,8 +6,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::size_t which = heed::fuzz::pick(data, size, 3);
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  if (which == 0) (void)heed::net::decodePerception(bytes);
-  else if (which == 1) (void)heed::net::decodePlanViewMaps(bytes);
-  else if (which == 2) (void)heed::net::decodeFaceCrops(bytes);
+  if (which == 0)
+    (void)heed::net::decodePerception(bytes);
+  else if (which == 1)
+    (void)heed::net::decodePlanViewMaps(bytes);
+  else if (which == 2)
+    (void)heed::net::decodeFaceCrops(bytes);
   return 0;
 }

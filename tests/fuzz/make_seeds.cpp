@@ -57,7 +57,8 @@ void codecs(const fs::path& out) {
   put(out / "telemetry_codec", "header", 0, net::encodeLog({}));
   put(out / "telemetry_codec", "state", 1, net::encodeRobotState({}));
   put(out / "telemetry_codec", "event", 2, net::encodeEvent({1, "a", "b", "c", 1, {{"k", "v"}}}));
-  put(out / "telemetry_codec", "log", 3, net::encodeLog({1, net::LogLevel::Info, "m", "n", "f", 1}));
+  put(out / "telemetry_codec", "log", 3,
+      net::encodeLog({1, net::LogLevel::Info, "m", "n", "f", 1}));
   put(out / "telemetry_codec", "heartbeat", 4, net::encodeHeartbeat({"r", 1, 2, 3}, 1));
   put(out / "telemetry_codec", "stats", 5,
       net::encodeStats({1, {{"t", 1, 2, 3, 4, 5, 6, 7}}, 1, 2, 3, 4, 5}));
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
   // A recording cut off while it was written: no summary, read by scanning.
   std::ifstream in(out / "mcap" / "zstd.mcap", std::ios::binary);
   const std::string whole{std::istreambuf_iterator<char>(in), {}};
-  std::ofstream(out / "mcap" / "cut.mcap", std::ios::binary) << whole.substr(0, whole.size() * 2 / 3);
+  std::ofstream(out / "mcap" / "cut.mcap", std::ios::binary)
+      << whole.substr(0, whole.size() * 2 / 3);
   return 0;
 }

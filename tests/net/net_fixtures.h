@@ -71,8 +71,9 @@ inline core::PerceptionResult perceptionResult(long frame, double stamp, int tra
   for (int i = 0; i < tracks; ++i) {
     core::Track t;
     t.id = 10 + i;
-    t.state = i == 0 ? core::TrackState::Confirmed : i == 1 ? core::TrackState::Tentative
-                                                            : core::TrackState::Lost;
+    t.state = i == 0   ? core::TrackState::Confirmed
+              : i == 1 ? core::TrackState::Tentative
+                       : core::TrackState::Lost;
     t.x = {1.0 + i + 0.01 * frame, 2.0 - i, 0.3, -0.1};
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) t.P(a, b) = 0.01 * (a + 1) + (a == b ? 0.1 : 0.001 * b);

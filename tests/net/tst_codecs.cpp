@@ -76,7 +76,8 @@ class TestCodecs : public QObject {
     QCOMPARE(d->frame, 17L);
     QCOMPARE(d->stamp, 4.0);
     QCOMPARE(d->bgr.size(), f.left.size());
-    QVERIFY2(cv::PSNR(d->bgr, f.left) > 25, std::to_string(cv::PSNR(d->bgr, f.left)).c_str());  // JPEG q90
+    QVERIFY2(cv::PSNR(d->bgr, f.left) > 25,
+             std::to_string(cv::PSNR(d->bgr, f.left)).c_str());  // JPEG q90
   }
 
   void perception_roundTrip_keepsEveryField() {
@@ -211,7 +212,8 @@ class TestCodecs : public QObject {
     QCOMPARE(sd->streams[0].latency_p95, 7.5);
     QCOMPARE(sd->recorder_dropped, std::uint64_t(4));
 
-    auto nd = net::decodeCommandNotice(net::encodeCommandNotice({1, "console-a", 9, "Ping", 0, ""}));
+    auto nd =
+        net::decodeCommandNotice(net::encodeCommandNotice({1, "console-a", 9, "Ping", 0, ""}));
     QVERIFY(nd.ok());
     QCOMPARE(nd->client, std::string("console-a"));
 
@@ -244,7 +246,8 @@ class TestCodecs : public QObject {
       QCOMPARE(d->body.index(), b.index());
       QCOMPARE(net::describe(d->body), net::describe(b));
     }
-    auto term = net::decodeCommand(net::encodeCommand({1, "c", net::SetTerm{"s", "v", "t", {1, 2}}}));
+    auto term =
+        net::decodeCommand(net::encodeCommand({1, "c", net::SetTerm{"s", "v", "t", {1, 2}}}));
     QCOMPARE(std::get<net::SetTerm>(term->body).parameters, (std::vector<double>{1, 2}));
     auto function = net::decodeCommand(
         net::encodeCommand({2, "c", net::SetTerm{"s", "v", "t", {}, "exp(-x * y)"}}));
@@ -259,7 +262,8 @@ class TestCodecs : public QObject {
     QCOMPARE(d->code, net::ErrorCode::NotFound);
     QCOMPARE(d->message, r.message);
     net::Reply c = net::Reply::success(8);
-    c.config = net::Config{{{"interest", "Engine: interest"}}, {{"k", "v"}}, {100, 100, 50, 40, 320, 240}};
+    c.config =
+        net::Config{{{"interest", "Engine: interest"}}, {{"k", "v"}}, {100, 100, 50, 40, 320, 240}};
     auto cd = net::decodeReply(net::encodeReply(c));
     QVERIFY(cd.ok() && cd->config);
     QCOMPARE(cd->config->systems[0].fll, std::string("Engine: interest"));

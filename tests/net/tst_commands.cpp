@@ -30,7 +30,8 @@ net::Reply echoHandler(const net::Command& c) {
   net::Reply r = net::Reply::success(c.id);
   r.message = net::describe(c.body);
   if (std::holds_alternative<net::GetConfig>(c.body))
-    r.config = net::Config{{{"interest", "Engine: interest\n"}}, {{"tracker.gate", "0.5"}},
+    r.config = net::Config{{{"interest", "Engine: interest\n"}},
+                           {{"tracker.gate", "0.5"}},
                            {300, 300, 160, 120, 320, 240}};
   return r;
 }
@@ -94,14 +95,19 @@ class TestCommands : public QObject {
       (void)(*a)->send(net::SetParameter{"probe", "1"});
       return (*notices)->receive(20ms).has_value();
     }));
-    while ((*notices)->receive(50ms)) {}
+    while ((*notices)->receive(50ms)) {
+    }
 
     const std::vector<net::CommandBody> bodies = {
-        net::StartSkill{"LookForPerson", {{"d_l", "2.0"}}}, net::StopSkill{},
-        net::EmergencyStop{true}, net::SetFuzzySystem{"interest", "Engine: interest\n"},
+        net::StartSkill{"LookForPerson", {{"d_l", "2.0"}}},
+        net::StopSkill{},
+        net::EmergencyStop{true},
+        net::SetFuzzySystem{"interest", "Engine: interest\n"},
         net::SetTerm{"interest", "distance", "near", {0, 0.5, 1}},
-        net::SetParameter{"tracker.gate", "0.4"}, net::GetConfig{},
-        net::StartRecording{"run.mcap"}, net::StopRecording{}};
+        net::SetParameter{"tracker.gate", "0.4"},
+        net::GetConfig{},
+        net::StartRecording{"run.mcap"},
+        net::StopRecording{}};
     for (const auto& body : bodies) {
       auto r = (*a)->send(body);
       QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
@@ -121,7 +127,8 @@ class TestCommands : public QObject {
 
     std::vector<net::CommandNotice> seen;
     QVERIFY(test::waitFor([&] {
-      while (auto m = (*notices)->receive(5ms)) seen.push_back(*net::decodeCommandNotice(m->payload));
+      while (auto m = (*notices)->receive(5ms))
+        seen.push_back(*net::decodeCommandNotice(m->payload));
       return seen.size() == bodies.size() + 2;
     }));
     QCOMPARE(seen.front().client, std::string("console-a"));
@@ -136,7 +143,8 @@ class TestCommands : public QObject {
     QVERIFY(server.ok());
     auto c = net::CommandClient::create(clientOptions((*server)->endpoint(), "console-a", a_));
     QVERIFY(c.ok());
-    QVERIFY(test::waitFor([&] { return (*c)->link().up && (*c)->link().heartbeats_answered >= 3; }));
+    QVERIFY(
+        test::waitFor([&] { return (*c)->link().up && (*c)->link().heartbeats_answered >= 3; }));
     const auto l = (*c)->link();
     QVERIFY(l.rtt_ms >= 0);
     QVERIFY2(std::abs(l.clock_offset_s) < 0.05, qPrintable(QString::number(l.clock_offset_s)));
@@ -163,7 +171,10 @@ class TestCommands : public QObject {
     auto o2 = serverOptions();
     o2.endpoint = ep;
     std::atomic<int> runs{0};
-    auto server = net::CommandServer::create(o2, [&](const net::Command& cmd) { ++runs; return echoHandler(cmd); });
+    auto server = net::CommandServer::create(o2, [&](const net::Command& cmd) {
+      ++runs;
+      return echoHandler(cmd);
+    });
     QVERIFY2(server.ok(), server.ok() ? "" : server.message().c_str());
     auto r = pending.get();
     QVERIFY2(r.ok(), r.ok() ? "" : r.message().c_str());
@@ -178,7 +189,8 @@ class TestCommands : public QObject {
     auto lonely = net::CommandClient::create(o3);
     auto fail = (*lonely)->send(net::Ping{});
     QVERIFY(!fail.ok());
-    QVERIFY2(QString::fromStdString(fail.message()).contains("after 2 tries"), fail.message().c_str());
+    QVERIFY2(QString::fromStdString(fail.message()).contains("after 2 tries"),
+             fail.message().c_str());
   }
 
   void retriedCommand_runsOnce() {
@@ -253,14 +265,16 @@ class TestCommands : public QObject {
     zmq::socket_t d = rawDealer(ctx, (*server)->endpoint());
     // Command{protocol_version = kProtocolVersion + 1, id = 1, client = "old", get_config = {}}.
     const char version = static_cast<char>(net::kProtocolVersion + 1);
-    const std::string cmd{'\x08', version, '\x10', '\x01', '\x1a', '\x03', 'o', 'l', 'd', '\x82', '\x01', '\x00'};
+    const std::string cmd{'\x08', version, '\x10', '\x01', '\x1a', '\x03',
+                          'o',    'l',     'd',    '\x82', '\x01', '\x00'};
     d.send(zmq::buffer(cmd));
     zmq::message_t m;
     QVERIFY(d.recv(m));
     auto r = net::decodeReply(m.to_string());
     QVERIFY(r.ok());
     QCOMPARE(r->code, net::ErrorCode::VersionMismatch);
-    QVERIFY2(r->message.find(std::to_string(net::kProtocolVersion + 1)) != std::string::npos, r->message.c_str());
+    QVERIFY2(r->message.find(std::to_string(net::kProtocolVersion + 1)) != std::string::npos,
+             r->message.c_str());
     auto c = net::CommandClient::create(clientOptions((*server)->endpoint(), "console-a", a_));
     QVERIFY(c.ok());
     auto ok = (*c)->send(net::Ping{2.0});
@@ -316,9 +330,9 @@ class TestCommands : public QObject {
   }
 
   void handlerThatThrows_isAnInternalError_andDestroyAfterwardsIsClean() {
-    auto server = net::CommandServer::create(serverOptions(), [](const net::Command&) -> net::Reply {
-      throw std::runtime_error("motor driver gone");
-    });
+    auto server = net::CommandServer::create(
+        serverOptions(),
+        [](const net::Command&) -> net::Reply { throw std::runtime_error("motor driver gone"); });
     QVERIFY(server.ok());
     auto c = net::CommandClient::create(clientOptions((*server)->endpoint(), "console-a", a_));
     auto r = (*c)->send(net::StartSkill{"FacePerson", {}});
@@ -350,7 +364,8 @@ class TestCommands : public QObject {
     QVERIFY2(QString::fromStdString(r.message()).contains("shut down"), r.message().c_str());
     auto after = client.send(net::Ping{});
     QVERIFY(!after.ok());
-    QVERIFY2(QString::fromStdString(after.message()).contains("shut down"), after.message().c_str());
+    QVERIFY2(QString::fromStdString(after.message()).contains("shut down"),
+             after.message().c_str());
     client.shutdown();  // idempotent
     c->reset();         // no call is inside the client any more
   }

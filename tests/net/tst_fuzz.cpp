@@ -31,12 +31,25 @@ std::string mutate(std::string s, std::mt19937& rng) {
   for (int e = 0; e < edits && !s.empty(); ++e) {
     const std::size_t at = rng() % s.size();
     switch (kind(rng)) {
-      case 0: s[at] = static_cast<char>(byte(rng)); break;                 // replace
-      case 1: s[at] ^= static_cast<char>(1 << (rng() % 8)); break;         // bit flip
-      case 2: s.erase(at, 1 + rng() % 16); break;                          // delete
-      case 3: s.insert(at, std::string(1 + rng() % 16, char(byte(rng)))); break;  // insert
-      case 4: s.resize(at); break;                                          // truncate
-      case 5: s[at] = static_cast<char>(0xff); if (at + 1 < s.size()) s[at + 1] = '\x7f'; break;
+      case 0:
+        s[at] = static_cast<char>(byte(rng));
+        break;  // replace
+      case 1:
+        s[at] ^= static_cast<char>(1 << (rng() % 8));
+        break;  // bit flip
+      case 2:
+        s.erase(at, 1 + rng() % 16);
+        break;  // delete
+      case 3:
+        s.insert(at, std::string(1 + rng() % 16, char(byte(rng))));
+        break;  // insert
+      case 4:
+        s.resize(at);
+        break;  // truncate
+      case 5:
+        s[at] = static_cast<char>(0xff);
+        if (at + 1 < s.size()) s[at + 1] = '\x7f';
+        break;
     }
   }
   return s;
@@ -71,23 +84,43 @@ class TestFuzz : public QObject {
     net::SensorFrameCodecOptions jpeg;
     jpeg.images = net::ImageCodec::Jpeg;
     std::vector<Corpus> corpora = {
-        {"SensorFrame png", *net::encodeSensorFrame(frame), [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
-        {"SensorFrame jpeg", *net::encodeSensorFrame(frame, jpeg), [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
-        {"SensorFrame rgbd raw", *net::encodeSensorFrame(rgbd), [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
-        {"CameraImage", *net::encodeCameraImage(frame.left, 1, 1), [](const std::string& b) { return net::decodeCameraImage(b).ok(); }},
-        {"Perception", net::encodePerception(result), [](const std::string& b) { return net::decodePerception(b).ok(); }},
-        {"PlanViewMaps", net::encodePlanViewMaps(result.maps, 1, 1), [](const std::string& b) { return net::decodePlanViewMaps(b).ok(); }},
-        {"FaceCrops", net::encodeFaceCrops(result.faces, 1, 1), [](const std::string& b) { return net::decodeFaceCrops(b).ok(); }},
-        {"RobotState", net::encodeRobotState({}), [](const std::string& b) { return net::decodeRobotState(b).ok(); }},
-        {"Event", net::encodeEvent({1, "a", "b", "c", 1, {{"k", "v"}}}), [](const std::string& b) { return net::decodeEvent(b).ok(); }},
-        {"Log", net::encodeLog({1, net::LogLevel::Info, "m", "n", "f", 1}), [](const std::string& b) { return net::decodeLog(b).ok(); }},
-        {"Heartbeat", net::encodeHeartbeat({"r", 1, 2, 3}, 1), [](const std::string& b) { return net::decodeHeartbeat(b).ok(); }},
-        {"Stats", net::encodeStats({1, {{"t", 1, 2, 3, 4, 5, 6, 7}}, 1, 2, 3, 4, 5}), [](const std::string& b) { return net::decodeStats(b).ok(); }},
-        {"CommandNotice", net::encodeCommandNotice({1, "c", 2, "Ping", 0, ""}), [](const std::string& b) { return net::decodeCommandNotice(b).ok(); }},
-        {"Command", net::encodeCommand({3, "c", net::SetTerm{"s", "v", "t", {1, 2, 3}}}), [](const std::string& b) { return net::decodeCommand(b).ok(); }},
-        {"Reply", [] { net::Reply r = net::Reply::success(1); r.config = net::Config{{{"a", "b"}}, {{"k", "v"}}, {}}; return net::encodeReply(r); }(),
+        {"SensorFrame png", *net::encodeSensorFrame(frame),
+         [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
+        {"SensorFrame jpeg", *net::encodeSensorFrame(frame, jpeg),
+         [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
+        {"SensorFrame rgbd raw", *net::encodeSensorFrame(rgbd),
+         [](const std::string& b) { return net::decodeSensorFrame(b).ok(); }},
+        {"CameraImage", *net::encodeCameraImage(frame.left, 1, 1),
+         [](const std::string& b) { return net::decodeCameraImage(b).ok(); }},
+        {"Perception", net::encodePerception(result),
+         [](const std::string& b) { return net::decodePerception(b).ok(); }},
+        {"PlanViewMaps", net::encodePlanViewMaps(result.maps, 1, 1),
+         [](const std::string& b) { return net::decodePlanViewMaps(b).ok(); }},
+        {"FaceCrops", net::encodeFaceCrops(result.faces, 1, 1),
+         [](const std::string& b) { return net::decodeFaceCrops(b).ok(); }},
+        {"RobotState", net::encodeRobotState({}),
+         [](const std::string& b) { return net::decodeRobotState(b).ok(); }},
+        {"Event", net::encodeEvent({1, "a", "b", "c", 1, {{"k", "v"}}}),
+         [](const std::string& b) { return net::decodeEvent(b).ok(); }},
+        {"Log", net::encodeLog({1, net::LogLevel::Info, "m", "n", "f", 1}),
+         [](const std::string& b) { return net::decodeLog(b).ok(); }},
+        {"Heartbeat", net::encodeHeartbeat({"r", 1, 2, 3}, 1),
+         [](const std::string& b) { return net::decodeHeartbeat(b).ok(); }},
+        {"Stats", net::encodeStats({1, {{"t", 1, 2, 3, 4, 5, 6, 7}}, 1, 2, 3, 4, 5}),
+         [](const std::string& b) { return net::decodeStats(b).ok(); }},
+        {"CommandNotice", net::encodeCommandNotice({1, "c", 2, "Ping", 0, ""}),
+         [](const std::string& b) { return net::decodeCommandNotice(b).ok(); }},
+        {"Command", net::encodeCommand({3, "c", net::SetTerm{"s", "v", "t", {1, 2, 3}}}),
+         [](const std::string& b) { return net::decodeCommand(b).ok(); }},
+        {"Reply",
+         [] {
+           net::Reply r = net::Reply::success(1);
+           r.config = net::Config{{{"a", "b"}}, {{"k", "v"}}, {}};
+           return net::encodeReply(r);
+         }(),
          [](const std::string& b) { return net::decodeReply(b).ok(); }},
-        {"Header", net::encodeLog({}), [](const std::string& b) { return net::peekHeader(b).ok(); }},
+        {"Header", net::encodeLog({}),
+         [](const std::string& b) { return net::peekHeader(b).ok(); }},
     };
     std::mt19937 rng(20261213);
     for (const auto& c : corpora) {
@@ -97,7 +130,9 @@ class TestFuzz : public QObject {
       for (; rounds < kRounds; ++rounds) {
         const std::string input = rounds % 4 == 0 ? randomBytes(rng) : mutate(c.seed, rng);
         decoded += c.decode(input) ? 1 : 0;
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > kMaxSeconds) break;
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+            kMaxSeconds)
+          break;
       }
       qInfo("%-20s %5d rounds, %5d still decoded", c.name, rounds, decoded);
     }
@@ -126,7 +161,8 @@ class TestFuzz : public QObject {
     for (; rounds < 400; ++rounds) {
       std::string d = mutate(seed, rng);
       if (rounds % 5 == 0) d = seed.substr(0, rng() % seed.size());
-      std::ofstream(path, std::ios::binary | std::ios::trunc).write(d.data(), static_cast<std::streamsize>(d.size()));
+      std::ofstream(path, std::ios::binary | std::ios::trunc)
+          .write(d.data(), static_cast<std::streamsize>(d.size()));
       auto r = net::RecordingReader::open(path);
       if (!r) continue;
       ++opened;

@@ -60,10 +60,16 @@ std::string lyingZstdFrame(std::uint64_t content) {
 
 // Protocol buffer wire format, enough to write an Image / QuantizedGrid by hand.
 void varint(std::string& s, std::uint64_t v) {
-  while (v >= 0x80) { s += static_cast<char>(v | 0x80); v >>= 7; }
+  while (v >= 0x80) {
+    s += static_cast<char>(v | 0x80);
+    v >>= 7;
+  }
   s += static_cast<char>(v);
 }
-void field(std::string& s, int number, std::uint64_t v) { varint(s, number << 3); varint(s, v); }
+void field(std::string& s, int number, std::uint64_t v) {
+  varint(s, number << 3);
+  varint(s, v);
+}
 void field(std::string& s, int number, const std::string& bytes) {
   varint(s, (number << 3) | 2);
   varint(s, bytes.size());
@@ -79,7 +85,10 @@ struct Read {
 Read readAll(const std::string& bytes) {
   Read r;
   auto reader = net::McapReader::openBytes(bytes, "hostile.mcap");
-  if (!reader) { r.error = reader.message(); return r; }
+  if (!reader) {
+    r.error = reader.message();
+    return r;
+  }
   r.opened = true;
   while ((*reader)->next()) ++r.messages;
   r.warnings = (*reader)->warnings();
@@ -113,7 +122,8 @@ class TestHostileSizes : public QObject {
         << QByteArray::fromStdString(start + chunk(kTiB, "zstd", lyingZstdFrame(kTiB)))
         << QString::number(kTiB);
     QTest::newRow("zstd frame claims 1.5 GB")
-        << QByteArray::fromStdString(start + chunk(1536ull << 20, "zstd", lyingZstdFrame(1536ull << 20)))
+        << QByteArray::fromStdString(start +
+                                     chunk(1536ull << 20, "zstd", lyingZstdFrame(1536ull << 20)))
         << QString("decompress");
     QTest::newRow("uncompressed chunk claims 1.5 GB")
         << QByteArray::fromStdString(start + chunk(1536ull << 20, "", "0123456789"))
@@ -151,7 +161,8 @@ class TestHostileSizes : public QObject {
     const double grew = rss.growthMb();
     QVERIFY(!f.ok());
     QVERIFY2(QString::fromStdString(f.message()).contains("depth image"), f.message().c_str());
-    qInfo("11000x11000 float depth, 4 bytes held: peak RSS +%.1f MB; %s", grew, f.message().c_str());
+    qInfo("11000x11000 float depth, 4 bytes held: peak RSS +%.1f MB; %s", grew,
+          f.message().c_str());
     if (!rss.valid()) QSKIP("the kernel did not reset the peak RSS (clear_refs)");
     QVERIFY2(grew < kMaxGrowthMb, qPrintable(QString::number(grew) + " MB"));
   }

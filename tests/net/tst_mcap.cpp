@@ -18,7 +18,9 @@ std::string slurp(const std::string& p) {
 void spit(const std::string& p, const std::string& d) {
   std::ofstream(p, std::ios::binary).write(d.data(), static_cast<std::streamsize>(d.size()));
 }
-std::string payload(int i) { return "message-" + std::to_string(i) + std::string(200, char('a' + i % 26)); }
+std::string payload(int i) {
+  return "message-" + std::to_string(i) + std::string(200, char('a' + i % 26));
+}
 
 // 3 channels, 60 messages, 10 ms apart; a chunk closed every 10 messages. Returns the file
 // size after each chunk.

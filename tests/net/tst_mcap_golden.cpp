@@ -69,7 +69,6 @@ class TestMcapGolden : public QObject {
     }
     QCOMPARE(n, std::size_t(43));
   }
-
 };
 
 QTEST_APPLESS_MAIN(TestMcapGolden)

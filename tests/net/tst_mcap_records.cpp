@@ -60,8 +60,7 @@ class TestMcapRecords : public QObject {
   static void addSamples() {
     QTest::addColumn<int>("index");
     const auto all = samples();
-    for (std::size_t i = 0; i < all.size(); ++i)
-      QTest::newRow(all[i].first) << static_cast<int>(i);
+    for (std::size_t i = 0; i < all.size(); ++i) QTest::newRow(all[i].first) << static_cast<int>(i);
   }
 
  private slots:

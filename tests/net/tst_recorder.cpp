@@ -3,10 +3,10 @@
 // the session used by the official TypeScript reader check (net.mcap_js).
 #include <QtTest>
 
-#include <csignal>
-#include <fstream>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <fstream>
 
 #include <chrono>
 #include <thread>
@@ -23,7 +23,8 @@ using namespace heed;
 namespace {
 constexpr int kFrames = 30, kLogs = 5;
 
-void writeExpected(const std::string& path, const std::map<std::string, std::pair<std::string, int>>& c) {
+void writeExpected(const std::string& path,
+                   const std::map<std::string, std::pair<std::string, int>>& c) {
   std::ofstream f(path);
   f << "{\"channels\": {";
   bool first = true;
@@ -185,7 +186,8 @@ class TestRecorder : public QObject {
     for (int i = 0; i < 2 * kFrames + 5; ++i) {
       auto f = (*rp)->next();
       QVERIFY(f);
-      QVERIFY2(f->stamp > last, qPrintable(QString("frame %1: %2 after %3").arg(i).arg(f->stamp).arg(last)));
+      QVERIFY2(f->stamp > last,
+               qPrintable(QString("frame %1: %2 after %3").arg(i).arg(f->stamp).arg(last)));
       last = f->stamp;
     }
   }
@@ -219,9 +221,9 @@ class TestRecorder : public QObject {
   void killedRecorder_leavesAFileReadableToTheLastSecond() {
     const std::string path = (dir_.path() + "/killed.mcap").toStdString();
     struct Report {
-      double stamp;           // the frame just handed to the recorder
-      double written_stamp;   // the last frame the recorder thread had written (-1: none)
-      std::uint64_t queued;   // values still waiting for the recorder thread
+      double stamp;          // the frame just handed to the recorder
+      double written_stamp;  // the last frame the recorder thread had written (-1: none)
+      std::uint64_t queued;  // values still waiting for the recorder thread
     };
     int fds[2];
     QVERIFY(::pipe(fds) == 0);
@@ -238,7 +240,8 @@ class TestRecorder : public QObject {
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<double> stamps;
       for (;;) {
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rec.writeSensorFrame(test::stereoFrame(t, 0));
         stamps.push_back(t);
         const auto st = rec.stats();  // written counts the metadata, the first value
@@ -269,13 +272,17 @@ class TestRecorder : public QObject {
     }
     QVERIFY(n > 0);
     QVERIFY(last.written_stamp > 0);
-    qInfo("sent up to %.2f s; the recorder had written up to %.2f s, %llu values still queued; "
-          "recovered up to %.2f s: %.2f s of what was written lost", last.stamp, last.written_stamp,
-          static_cast<unsigned long long>(last.queued), last_read, last.written_stamp - last_read);
+    qInfo(
+        "sent up to %.2f s; the recorder had written up to %.2f s, %llu values still queued; "
+        "recovered up to %.2f s: %.2f s of what was written lost",
+        last.stamp, last.written_stamp, static_cast<unsigned long long>(last.queued), last_read,
+        last.written_stamp - last_read);
     // One second of chunk, plus the frame being written when the chunk came due (up to ~0.2 s
     // under a sanitizer on a loaded machine).
     QVERIFY2(last.written_stamp - last_read <= 1.0 + 0.25,
-             qPrintable(QString("written up to %1 s, recovered up to %2 s").arg(last.written_stamp).arg(last_read)));
+             qPrintable(QString("written up to %1 s, recovered up to %2 s")
+                            .arg(last.written_stamp)
+                            .arg(last_read)));
   }
 };
 

@@ -32,7 +32,7 @@ class TestRecorderFaults : public QObject {
     o.mcap.chunk_size = 4 * 1024;  // chunks reach the disk one by one, by size, not by time
     o.camera_image = false;
     o.record_sensor_frames = false;
-    constexpr int kFrames = 400;  // far more than the limit holds
+    constexpr int kFrames = 400;     // far more than the limit holds
     o.queue_capacity = 2 * kFrames;  // every value is queued: the disk, not the queue, refuses
     net::SessionRecorderStats stats;
     core::Status closed;
@@ -53,8 +53,7 @@ class TestRecorderFaults : public QObject {
                  why.contains("bytes written before"),
              qPrintable(why));
     QVERIFY(stats.failed > 0);
-    QVERIFY2(QString::fromStdString(stats.last_error).contains("offset"),
-             stats.last_error.c_str());
+    QVERIFY2(QString::fromStdString(stats.last_error).contains("offset"), stats.last_error.c_str());
     QVERIFY(stats.written > 0);
     QVERIFY(stats.written + stats.failed == kFrames);
     QFileInfo file(QString::fromStdString(path));
@@ -69,8 +68,9 @@ class TestRecorderFaults : public QObject {
     QVERIFY(!results->empty());
     // The value being written when the disk filled may have its perception message on disk
     // and its maps not: it counts as failed but reads back.
-    QVERIFY2(results->size() <= stats.written + 1,
-             qPrintable(QString("%1 read back, %2 written").arg(results->size()).arg(stats.written)));
+    QVERIFY2(
+        results->size() <= stats.written + 1,
+        qPrintable(QString("%1 read back, %2 written").arg(results->size()).arg(stats.written)));
     for (std::size_t i = 0; i < results->size(); ++i) QCOMPARE((*results)[i].frame, long(i));
     qInfo("limit %lu bytes: %zu of %d frames read back, %lu refused; %s", (unsigned long)kLimit,
           results->size(), kFrames, (unsigned long)stats.failed, qPrintable(why));

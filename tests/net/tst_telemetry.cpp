@@ -50,7 +50,8 @@ class TestTelemetry : public QObject {
     o.security.authorized_keys = {client_.public_key};
     return o;
   }
-  net::TelemetrySubscriberOptions subOptions(const std::string& endpoint, const net::CurveKeyPair& me) {
+  net::TelemetrySubscriberOptions subOptions(const std::string& endpoint,
+                                             const net::CurveKeyPair& me) {
     net::TelemetrySubscriberOptions o;
     o.endpoint = endpoint;
     o.security.server_public_key = server_.public_key;
@@ -63,13 +64,15 @@ class TestTelemetry : public QObject {
       p.publish(net::topics::kHeartbeat, net::encodeHeartbeat({"robot", 1, 0, 0}, 1));
       return s.receive(5ms).has_value();
     });
-    while (s.receive(50ms)) {}
+    while (s.receive(50ms)) {
+    }
     return ok;
   }
 
  private slots:
   void initTestCase() {
-    auto a = net::generateCurveKeyPair(), b = net::generateCurveKeyPair(), c = net::generateCurveKeyPair();
+    auto a = net::generateCurveKeyPair(), b = net::generateCurveKeyPair(),
+         c = net::generateCurveKeyPair();
     QVERIFY2(a.ok() && b.ok() && c.ok(), "CURVE not available");
     server_ = *a;
     client_ = *b;
@@ -99,8 +102,10 @@ class TestTelemetry : public QObject {
         {net::topics::kEvent, net::encodeEvent({5, "tracker", "PersonLost", "lost 11", 11, {}})},
         {net::topics::kLog, net::encodeLog({5, net::LogLevel::Error, "boom", "x", "", 0})},
         {net::topics::kHeartbeat, net::encodeHeartbeat({"robot", 5, 0, 0}, 5)},
-        {net::topics::kStats, net::encodeStats({5, {{"heed/maps", 15, 1, 2, 3, 4, 5, 6}}, 30, 1, 2, 0, 0})},
-        {net::topics::kCommandNotice, net::encodeCommandNotice({5, "console-b", 4, "StopSkill", 0, ""})}};
+        {net::topics::kStats,
+         net::encodeStats({5, {{"heed/maps", 15, 1, 2, 3, 4, 5, 6}}, 30, 1, 2, 0, 0})},
+        {net::topics::kCommandNotice,
+         net::encodeCommandNotice({5, "console-b", 4, "StopSkill", 0, ""})}};
     for (const auto& [topic, bytes] : sent) QVERIFY((*pub)->publish(topic, bytes));
     std::map<std::string, net::TelemetryMessage> got;
     QVERIFY(test::waitFor([&] {
@@ -127,8 +132,10 @@ class TestTelemetry : public QObject {
              std::string("FacePerson"));
     QCOMPARE(net::decodeEvent(got[net::topics::kEvent].payload)->track_id, 11);
     QCOMPARE(net::decodeLog(got[net::topics::kLog].payload)->message, std::string("boom"));
-    QCOMPARE(net::decodeHeartbeat(got[net::topics::kHeartbeat].payload)->sender, std::string("robot"));
-    QCOMPARE(net::decodeStats(got[net::topics::kStats].payload)->streams[0].sequence_gaps, std::uint64_t(4));
+    QCOMPARE(net::decodeHeartbeat(got[net::topics::kHeartbeat].payload)->sender,
+             std::string("robot"));
+    QCOMPARE(net::decodeStats(got[net::topics::kStats].payload)->streams[0].sequence_gaps,
+             std::uint64_t(4));
     QCOMPARE(net::decodeCommandNotice(got[net::topics::kCommandNotice].payload)->client,
              std::string("console-b"));
     const auto st = (*pub)->stats();
@@ -145,7 +152,12 @@ class TestTelemetry : public QObject {
     struct Releaser {  // the subscriber's thread must never stay blocked, even on failure
       std::promise<void>& p;
       bool done = false;
-      void operator()() { if (!done) { done = true; p.set_value(); } }
+      void operator()() {
+        if (!done) {
+          done = true;
+          p.set_value();
+        }
+      }
       ~Releaser() { (*this)(); }
     } releaser{release};
     std::atomic<bool> blocked{false};
@@ -160,11 +172,16 @@ class TestTelemetry : public QObject {
     };
     auto sub = net::TelemetrySubscriber::create(so);
     QVERIFY(sub.ok());
-    const std::string big = net::encodeLog({1, net::LogLevel::Info, std::string(20000, 'x'), "", "", 0});
-    QVERIFY(test::waitFor([&] { (*pub)->publish(net::topics::kLog, big); return blocked.load(); }));
+    const std::string big =
+        net::encodeLog({1, net::LogLevel::Info, std::string(20000, 'x'), "", "", 0});
+    QVERIFY(test::waitFor([&] {
+      (*pub)->publish(net::topics::kLog, big);
+      return blocked.load();
+    }));
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < 2000; ++i) (*pub)->publish(net::topics::kLog, big);  // never blocks
-    const double publish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double publish_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     releaser();
     const std::uint64_t sent = (*pub)->stats().topics.at(net::topics::kLog).sent;
     const auto t1 = std::chrono::steady_clock::now();
@@ -175,9 +192,12 @@ class TestTelemetry : public QObject {
     const auto s = (*sub)->stats().topics.at(net::topics::kLog);
     QVERIFY2(s.gaps > 0, "a stalled subscriber with HWM 1 should have lost messages");
     QCOMPARE(s.received + s.gaps + first_seq - 1, std::uint64_t(last_seq.load()));
-    const double recover_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    qInfo("2000 publishes to a stalled console took %.1f ms; a fresh message arrived %.2f s "
-          "after the release", publish_s * 1e3, recover_s);
+    const double recover_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    qInfo(
+        "2000 publishes to a stalled console took %.1f ms; a fresh message arrived %.2f s "
+        "after the release",
+        publish_s * 1e3, recover_s);
   }
 
   void unknownClientKey_isRefused() {
@@ -189,8 +209,10 @@ class TestTelemetry : public QObject {
     QVERIFY(join(**pub, **good));
     QVERIFY(test::waitFor([&] { return (*pub)->stats().rejected_clients > 0; }));
     for (int i = 0; i < 20; ++i) (*pub)->publish(net::topics::kLog, net::encodeLog({}));
-    QVERIFY(test::waitFor([&] { return (*good)->stats().topics.count(net::topics::kLog) &&
-                                       (*good)->stats().topics.at(net::topics::kLog).received == 20; }));
+    QVERIFY(test::waitFor([&] {
+      return (*good)->stats().topics.count(net::topics::kLog) &&
+             (*good)->stats().topics.at(net::topics::kLog).received == 20;
+    }));
     QVERIFY(!(*bad)->receive(0ms).has_value());
     QVERIFY((*bad)->stats().topics.empty());
   }
@@ -308,15 +330,21 @@ class TestTelemetry : public QObject {
     auto so = subOptions((*pub)->endpoint(), client_);
     so.on_message = [&](const net::TelemetryMessage&) {  // a console that takes ~2 ms a message
       const auto until = std::chrono::steady_clock::now() + 2ms;
-      while (std::chrono::steady_clock::now() < until) {}
+      while (std::chrono::steady_clock::now() < until) {
+      }
       ++calls;
     };
     auto sub = net::TelemetrySubscriber::create(so);
     QVERIFY(sub.ok());
     const std::string log = net::encodeLog({1, net::LogLevel::Info, "tick", "", "", 0});
-    QVERIFY(test::waitFor([&] { (*pub)->publish(net::topics::kLog, log); return calls > 10; }));
+    QVERIFY(test::waitFor([&] {
+      (*pub)->publish(net::topics::kLog, log);
+      return calls > 10;
+    }));
     std::atomic<bool> stop{false};
-    std::thread streamer([&] { while (!stop) (*pub)->publish(net::topics::kLog, log); });
+    std::thread streamer([&] {
+      while (!stop) (*pub)->publish(net::topics::kLog, log);
+    });
     const int before = calls;
     QVERIFY(test::waitFor([&] { return calls > before + 10; }));  // mid-stream
     auto destroyed = std::async(std::launch::async, [&] { sub->reset(); });

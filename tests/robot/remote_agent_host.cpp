@@ -25,7 +25,8 @@ class Reporter final : public Agent {
   void tick(double now) override {
     AgentMessage m = message(msg::kEvent, now);
     m.texts["type"] = "PtuState";
-    if (auto s = ptu_.state(); s.ok()) m.numbers = {{"pan", s->angles.pan}, {"tilt", s->angles.tilt}};
+    if (auto s = ptu_.state(); s.ok())
+      m.numbers = {{"pan", s->angles.pan}, {"tilt", s->angles.tilt}};
     if (auto o = platform_.odometry(); o.ok()) {
       m.numbers["x"] = o->pose.x;
       m.numbers["y"] = o->pose.y;

@@ -20,7 +20,7 @@ struct SimServer {
   std::vector<net::EventMessage> events;
   core::PerceptionResult last;
   std::vector<robot::sim::WorldTruth> truths;  // at each processed frame
-  long face_checks = 0;                          // cascade runs, summed over the frames
+  long face_checks = 0;                        // cascade runs, summed over the frames
 
   // Steps the world and the server by one camera period until `until` returns true or
   // `seconds` of simulated time have passed; returns whether `until` became true.
@@ -35,7 +35,9 @@ struct SimServer {
     }
     return until();
   }
-  void run(double seconds) { runUntil(seconds, [] { return false; }); }
+  void run(double seconds) {
+    runUntil(seconds, [] { return false; });
+  }
   net::Reply command(net::CommandBody body) { return server->handle({1, "test", std::move(body)}); }
   bool sawEvent(const std::string& type) const {
     for (const auto& e : events)
@@ -52,12 +54,11 @@ inline robot::RobotServerOptions simServerOptions() {
   return o;
 }
 
-inline std::unique_ptr<SimServer> simServer(const std::string& scenario,
-                                            const std::map<std::string, std::string>& params = {},
-                                            uint64_t seed = 0,
-                                            robot::RobotServerOptions options = simServerOptions()) {
-  auto dev = robot::simDevices(std::string(HEED_SOURCE_DIR) + "/resources/scenarios/" + scenario + ".scn",
-                               params, seed);
+inline std::unique_ptr<SimServer> simServer(
+    const std::string& scenario, const std::map<std::string, std::string>& params = {},
+    uint64_t seed = 0, robot::RobotServerOptions options = simServerOptions()) {
+  auto dev = robot::simDevices(
+      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/" + scenario + ".scn", params, seed);
   if (!dev) qFatal("%s", dev.message().c_str());
   auto s = std::make_unique<SimServer>();
   s->world = dev->world;

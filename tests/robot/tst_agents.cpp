@@ -126,7 +126,7 @@ class TestAgents : public QObject {
   void agent_rate_ticksOncePerPeriod() {
     Recorder a("A", {}, 10);
     for (int i = 0; i <= 100; ++i) a.runOnce(i * 0.01);  // 1 s in 10 ms steps
-    QCOMPARE(a.ticks.load(), 10 + 1);  // t = 0, 0.1, …, 1.0
+    QCOMPARE(a.ticks.load(), 10 + 1);                    // t = 0, 0.1, …, 1.0
     QVERIFY(!a.setRate(0).ok());
     QVERIFY(!a.setRate(1e6).ok());
   }

@@ -20,9 +20,9 @@ constexpr double kGate = 0.5;  // m, as Tables I/II
 
 // faces-at-distance at distance d with the person walking in `enter` seconds after start.
 std::shared_ptr<robot::sim::SimWorld> delayedWorld(double d, double enter) {
-  auto sc = robot::sim::loadScenario(std::string(HEED_SOURCE_DIR) +
-                                         "/resources/scenarios/faces-at-distance.scn",
-                                     {{"d", std::to_string(d)}, {"subject", "1"}});
+  auto sc = robot::sim::loadScenario(
+      std::string(HEED_SOURCE_DIR) + "/resources/scenarios/faces-at-distance.scn",
+      {{"d", std::to_string(d)}, {"subject", "1"}});
   if (!sc) qFatal("%s", sc.message().c_str());
   for (auto& p : sc->people) p.start_time += enter;
   sc->duration += enter;
@@ -120,7 +120,8 @@ class TestBackgroundDetector : public QObject {
     // Drive 0.6 m towards the far wall (what is in view now was in view before).
     QVERIFY(world->commandVelocity(0.4, 0.0));
     int candidates = 0;
-    while (world->time() < 2.3) candidates += static_cast<int>(step(*world, pipe).candidates.size());
+    while (world->time() < 2.3)
+      candidates += static_cast<int>(step(*world, pipe).candidates.size());
     QVERIFY(world->commandVelocity(0.0, 0.0));
     const auto pose = world->odometry();
     qInfo("drove to x = %.2f m, %d candidates on the way", pose.pose.x, candidates);
@@ -169,8 +170,8 @@ class TestBackgroundDetector : public QObject {
       both += found == 2;
       stray += std::max(0, static_cast<int>(r.candidates.size()) - 2);
     }
-    qInfo("two people 0.28 m apart at 2.5 m: both found in %d/%d frames, %d extra candidates",
-          both, frames, stray);
+    qInfo("two people 0.28 m apart at 2.5 m: both found in %d/%d frames, %d extra candidates", both,
+          frames, stray);
     QVERIFY(frames >= 60);
     QVERIFY2(both >= frames * 9 / 10, "each of the two is one candidate within 0.3 m");
     QVERIFY(stray <= frames / 50);
@@ -201,7 +202,8 @@ class TestBackgroundDetector : public QObject {
     o.perception.detector = core::CandidateSource::Background;
     o.perception.background.registration_frames = 5;
     auto s = test::simServer("faces-at-distance", {{"d", "2"}}, 3, o);
-    s->runUntil(2.0, [&] { return s->last.background_frames >= 5 && !s->last.background_registering; });
+    s->runUntil(2.0,
+                [&] { return s->last.background_frames >= 5 && !s->last.background_registering; });
     QCOMPARE(s->last.background_frames, 5);
     QVERIFY(!s->last.background_registering);
     const std::string key = "perception.background.register";

@@ -58,7 +58,9 @@ class StillPtu final : public robot::Ptu {
   std::string name() const override { return "still"; }
 };
 
-std::string alignFile() { return std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/align_robot_to_ptu.fll"; }
+std::string alignFile() {
+  return std::string(HEED_SOURCE_DIR) + "/resources/fuzzy/align_robot_to_ptu.fll";
+}
 
 }  // namespace
 
@@ -76,7 +78,8 @@ class TestBehaviours : public QObject {
 
   void forceField_targetReached_stops() {
     robot::ApproachParams p;
-    const auto c = robot::forceFieldCommand(p, {p.keep - 0.05, 0}, clearScan(), robot::defaultSonarRing(), {});
+    const auto c =
+        robot::forceFieldCommand(p, {p.keep - 0.05, 0}, clearScan(), robot::defaultSonarRing(), {});
     QCOMPARE(c.v, 0.0);
   }
 
@@ -132,10 +135,12 @@ class TestBehaviours : public QObject {
     robot::ApproachParams p;
     p.max_v = 5;
     robot::PlatformLimits lim;
-    const auto c = robot::forceFieldCommand(p, {-3, 0.1}, clearScan(), robot::defaultSonarRing(), lim);
+    const auto c =
+        robot::forceFieldCommand(p, {-3, 0.1}, clearScan(), robot::defaultSonarRing(), lim);
     QVERIFY(std::abs(c.omega) <= lim.max_omega + 1e-12);
     QCOMPARE(c.v, 0.0);  // a target behind: turn first, never reverse into the unseen
-    const auto d = robot::forceFieldCommand(p, {30, 0}, clearScan(), robot::defaultSonarRing(), lim);
+    const auto d =
+        robot::forceFieldCommand(p, {30, 0}, clearScan(), robot::defaultSonarRing(), lim);
     QVERIFY(d.v <= lim.max_v + 1e-12);
   }
 
@@ -164,7 +169,8 @@ class TestBehaviours : public QObject {
     StillPtu ptu;
     auto align = robot::AlignRobotToPtu::create(platform, ptu, *sys);
     QVERIFY(!align.ok());
-    QVERIFY2(QString::fromStdString(align.message()).contains("turn-rate limit"), align.message().c_str());
+    QVERIFY2(QString::fromStdString(align.message()).contains("turn-rate limit"),
+             align.message().c_str());
   }
 
   void fixate_pointAhead_leftAndAbove_aimsThere() {

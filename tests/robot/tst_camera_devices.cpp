@@ -33,7 +33,8 @@ bool have(const std::string& f) { return fs::exists(f); }
 void writeCalibration(const std::string& path, int w, int h, double f, double baseline) {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   const cv::Mat k = (cv::Mat_<double>(3, 3) << f, 0, w / 2.0, 0, f, h / 2.0, 0, 0, 1);
-  fs << "K1" << k << "D1" << cv::Mat::zeros(1, 5, CV_64F) << "K2" << k << "D2" << cv::Mat::zeros(1, 5, CV_64F);
+  fs << "K1" << k << "D1" << cv::Mat::zeros(1, 5, CV_64F) << "K2" << k << "D2"
+     << cv::Mat::zeros(1, 5, CV_64F);
   fs << "R" << cv::Mat::eye(3, 3, CV_64F) << "T" << (cv::Mat_<double>(3, 1) << -baseline, 0, 0);
   fs << "image_width" << w << "image_height" << h;
 }
@@ -46,7 +47,8 @@ class TestCameraDevices : public QObject {
 
  private slots:
   void uvcStereo_sideBySideVideo_givesRectifiedPairsOfTheCalibratedSize() {
-    if (!have(kPair + "left.png")) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is missing");
+    if (!have(kPair + "left.png"))
+      HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is missing");
     cv::Mat l = cv::imread(kPair + "left.png"), r = cv::imread(kPair + "right.png");
     QVERIFY(!l.empty() && !r.empty());
     const int w = 320, h = 240;
@@ -103,7 +105,8 @@ class TestCameraDevices : public QObject {
     QVERIFY(cam.ok());
     auto f = (*cam)->grab();
     QVERIFY(!f.ok());
-    QVERIFY2(f.message().find("400x100") != std::string::npos && f.message().find("640x480") != std::string::npos,
+    QVERIFY2(f.message().find("400x100") != std::string::npos &&
+                 f.message().find("640x480") != std::string::npos,
              f.message().c_str());
   }
 
@@ -124,7 +127,8 @@ class TestCameraDevices : public QObject {
   }
 
   void rgbdFolder_fivePeople_pipelineFindsThePeople() {
-    if (!have(kFive + "color.png")) HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
+    if (!have(kFive + "color.png"))
+      HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
     const QString folder = dir_.filePath("frames");
     QVERIFY(QDir().mkpath(folder));
     for (const char* n : {"0001_", "0002_"}) {
@@ -160,12 +164,16 @@ class TestCameraDevices : public QObject {
     QVERIFY(QDir().mkpath(empty));
     auto no_camera = robot::RgbdFolderCamera::open(empty.toStdString(), "", {}, 15, false);
     QVERIFY(!no_camera.ok());
-    QVERIFY2(no_camera.message().find("--camera") != std::string::npos, no_camera.message().c_str());
-    if (!have(kFive + "meta.yaml")) HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
-    auto no_pairs = robot::RgbdFolderCamera::open(empty.toStdString(), kFive + "meta.yaml", {}, 15, false);
+    QVERIFY2(no_camera.message().find("--camera") != std::string::npos,
+             no_camera.message().c_str());
+    if (!have(kFive + "meta.yaml"))
+      HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
+    auto no_pairs =
+        robot::RgbdFolderCamera::open(empty.toStdString(), kFive + "meta.yaml", {}, 15, false);
     QVERIFY(!no_pairs.ok());
     QVERIFY2(no_pairs.message().find("color.png") != std::string::npos, no_pairs.message().c_str());
-    auto missing = robot::RgbdFolderCamera::open(dir_.filePath("nope").toStdString(), "", {}, 15, false);
+    auto missing =
+        robot::RgbdFolderCamera::open(dir_.filePath("nope").toStdString(), "", {}, 15, false);
     QVERIFY(!missing.ok() && missing.message().find("no such folder") != std::string::npos);
   }
 };

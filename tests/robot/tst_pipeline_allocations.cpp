@@ -1,9 +1,9 @@
-// core/README.md §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in heed's
-// own code. Counted with the allocation counter heed-bench uses (every new, malloc / calloc /
-// realloc / aligned allocation, so std containers and cv::Mat buffers alike), on the
-// simulator's one-person scene (stereo, face found and tracked, interest evaluated). The
-// allocations inside OpenCV's StereoSGBM::compute and detectMultiScale (marked with
-// core::ExternalCallScope) are counted apart and only reported.
+// core/README.md §12: once warmed up, PerceptionPipeline::process allocates nothing per frame in
+// heed's own code. Counted with the allocation counter heed-bench uses (every new, malloc / calloc
+// / realloc / aligned allocation, so std containers and cv::Mat buffers alike), on the simulator's
+// one-person scene (stereo, face found and tracked, interest evaluated). The allocations inside
+// OpenCV's StereoSGBM::compute and detectMultiScale (marked with core::ExternalCallScope) are
+// counted apart and only reported.
 #include <QtTest>
 
 #include <cstdint>
@@ -84,8 +84,8 @@ class TestPipelineAllocations : public QObject {
   // The default face schedule: the cascade runs on the confirmed person about twice a second.
   void steadyScene_faceSchedule_heedAllocatesNothing() {
     const Counts c = run(0.5, 15, 30);
-    qInfo("heed's code: %ld allocations in %zu frames (%s); inside OpenCV: %ld",
-          sum(c.own), c.own.size(), qPrintable(perFrame(c.own)), sum(c.inside_opencv));
+    qInfo("heed's code: %ld allocations in %zu frames (%s); inside OpenCV: %ld", sum(c.own),
+          c.own.size(), qPrintable(perFrame(c.own)), sum(c.inside_opencv));
     QVERIFY2(c.confirmed_frames >= 27, "the person is not tracked as confirmed");
     QVERIFY2(c.interest_frames >= 27, "no interest was evaluated");
     QVERIFY(sum(c.inside_opencv) > 0);  // SGBM and the cascade do allocate, inside OpenCV
@@ -95,8 +95,8 @@ class TestPipelineAllocations : public QObject {
   // The cascade and the face crop on every frame: the crops reuse their memory too.
   void steadyScene_faceEveryFrame_heedAllocatesNothing() {
     const Counts c = run(0.0, 15, 30);
-    qInfo("heed's code: %ld allocations in %zu frames (%s); faces %d",
-          sum(c.own), c.own.size(), qPrintable(perFrame(c.own)), c.faces);
+    qInfo("heed's code: %ld allocations in %zu frames (%s); faces %d", sum(c.own), c.own.size(),
+          qPrintable(perFrame(c.own)), c.faces);
     QVERIFY2(c.faces >= 3, "the face is never found");
     QVERIFY2(sum(c.own) == 0, qPrintable("heed's code allocated per frame: " + perFrame(c.own)));
   }

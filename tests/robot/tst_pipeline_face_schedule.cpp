@@ -15,8 +15,8 @@ using namespace heed;
 namespace {
 struct Run {
   int frames = 0;
-  int faces_found = 0;         // frames in which the person's face was verified
-  int frames_confirmed = 0;    // frames after the first face with a confirmed, matched track
+  int faces_found = 0;       // frames in which the person's face was verified
+  int frames_confirmed = 0;  // frames after the first face with a confirmed, matched track
   int frames_after_first = 0;
   std::set<int> confirmed_ids;
 };
@@ -102,10 +102,12 @@ class TestPipelineFaceSchedule : public QObject {
     };
     const auto [with, with_max] = count(true);
     const auto [without, without_max] = count(false);
-    qInfo("60 frames (4 s): cascade runs %d (max %d per frame) with the budget, %d (max %d) "
-          "without", with, with_max, without, without_max);
-    QVERIFY(with >= 4);                 // faces are still looked for
-    QVERIFY(with <= 4 * 4 + 1);         // 4 per second, one held in the bucket at the start
+    qInfo(
+        "60 frames (4 s): cascade runs %d (max %d per frame) with the budget, %d (max %d) "
+        "without",
+        with, with_max, without, without_max);
+    QVERIFY(with >= 4);          // faces are still looked for
+    QVERIFY(with <= 4 * 4 + 1);  // 4 per second, one held in the bucket at the start
     QCOMPARE(with_max, 1);
     QVERIFY(without > with);
   }

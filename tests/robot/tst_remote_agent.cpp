@@ -83,7 +83,9 @@ class TestRemoteAgent : public QObject {
       runner.add(*a);
     }
     const auto t0 = std::chrono::steady_clock::now();
-    auto now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto now = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     AgentMessage seen;
     seen.type = msg::kPerception;
     seen.perception = personAt(now());
@@ -109,8 +111,7 @@ class TestRemoteAgent : public QObject {
         if (m.text("type") != "PtuState") continue;
         const core::Pose2D pose{m.number("x", 0), m.number("y", 0), m.number("theta", 0)};
         const Eigen::Vector2d b = core::odomToBase2D(pose, {2.0, 1.0});
-        want = fixateAngles(FixateGeometry{}, {b.x(), b.y(), 1.7}, 0.5,
-                            core::PtuLimits{});
+        want = fixateAngles(FixateGeometry{}, {b.x(), b.y(), 1.7}, 0.5, core::PtuLimits{});
         got = {m.number("pan", 0), m.number("tilt", 0)};
         error = std::abs(got.pan - want.pan);
       }
@@ -119,7 +120,8 @@ class TestRemoteAgent : public QObject {
     qInfo("remote PTU pan %.4f rad, Fixate Point's own geometry %.4f rad", got.pan, want.pan);
     QCOMPARE(face.status(), SkillStatus::Running);
     QVERIFY2(error <= 0.01, qPrintable(QString("the remote PTU pans %1 rad, Fixate Point wants %2")
-                                           .arg(got.pan).arg(want.pan)));
+                                           .arg(got.pan)
+                                           .arg(want.pan)));
     QVERIFY(std::abs(want.pan) > 0.3);  // it really turned (the person is 27° to the left)
     const auto link = (*proxy)->linkCounters();
     QVERIFY(link.sent >= 2);  // Activate and Fixate messages went over the link
@@ -145,7 +147,8 @@ class TestRemoteAgent : public QObject {
     QCOMPARE((*proxy)->linkCounters().sent, std::uint64_t(0));
     auto bad = RemoteAgentProxy::connect("X", {}, "not-an-endpoint", here);
     QVERIFY(!bad.ok());
-    QVERIFY2(QString::fromStdString(bad.message()).contains("not-an-endpoint"), bad.message().c_str());
+    QVERIFY2(QString::fromStdString(bad.message()).contains("not-an-endpoint"),
+             bad.message().c_str());
   }
 };
 

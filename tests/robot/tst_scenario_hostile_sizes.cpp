@@ -19,7 +19,8 @@ std::string scenario(const std::string& extra) {
   return "scenario hostile\n"
          "room x0=-2 y0=-3 x1=6 y1=3\n"
          "person P0 x=2 y=0 face=astronaut_face.png\n"
-         "waypoint x=2 y=1 speed=0.5\n" + extra;
+         "waypoint x=2 y=1 speed=0.5\n" +
+         extra;
 }
 // Eight sweeps of ten values: 10^8 runs.
 std::string hugeSweeps() {
@@ -58,11 +59,10 @@ class TestScenarioHostileSizes : public QObject {
     QTest::addColumn<QString>("text");
     QTest::addColumn<qint64>("file_bytes");  // > 0: written to a sparse file of that size
     QTest::addColumn<QString>("reported");
-    QTest::newRow("sweeps of 1e8 runs") << QString::fromStdString(scenario(hugeSweeps()))
-                                        << qint64(0) << "ask for 1e+08 runs";
-    QTest::newRow("parentheses 100000 deep")
-        << QString::fromStdString(scenario(deepParentheses())) << qint64(0)
-        << "nests deeper than 64 levels";
+    QTest::newRow("sweeps of 1e8 runs")
+        << QString::fromStdString(scenario(hugeSweeps())) << qint64(0) << "ask for 1e+08 runs";
+    QTest::newRow("parentheses 100000 deep") << QString::fromStdString(scenario(deepParentheses()))
+                                             << qint64(0) << "nests deeper than 64 levels";
     QTest::newRow("params expanding 1e8 times")
         << QString::fromStdString(scenario(explodingParams())) << qint64(0)
         << "expand to more than 10000 references";
@@ -90,8 +90,7 @@ class TestScenarioHostileSizes : public QObject {
     const heed::test::PeakRss rss;
     auto sc = file_bytes > 0 ? loadScenario(path)
                              : parseScenario(text.toStdString(), "hostile.scn",
-                                                           std::string(HEED_SOURCE_DIR) +
-                                                               "/resources/scenarios");
+                                             std::string(HEED_SOURCE_DIR) + "/resources/scenarios");
     const double grew = rss.growthMb();
     QVERIFY(!sc.ok());
     QVERIFY2(QString::fromStdString(sc.message()).contains(reported), sc.message().c_str());

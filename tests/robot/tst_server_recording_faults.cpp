@@ -47,12 +47,14 @@ class TestServerRecordingFaults : public QObject {
       if (e.type == "RecordingFailed") failed = &e;
     const QString text = QString::fromStdString(failed->text);
     qInfo("%s", qPrintable(text));
-    QVERIFY2(text.contains(QString::fromStdString(full)) && text.contains("File too large"), qPrintable(text));
+    QVERIFY2(text.contains(QString::fromStdString(full)) && text.contains("File too large"),
+             qPrintable(text));
     QCOMPARE(QString::fromStdString(failed->source), QString("server"));
     QVERIFY(degradedMentions(*s->server, "is failing"));
     QVERIFY(s->command(net::Ping{}).ok());
     // A new recording on a disk with room clears it.
-    const net::Reply again = s->command(net::StartRecording{(dir_.path() + "/after.mcap").toStdString()});
+    const net::Reply again =
+        s->command(net::StartRecording{(dir_.path() + "/after.mcap").toStdString()});
     QVERIFY2(again.ok(), again.message.c_str());
     s->run(2);
     QVERIFY(!degradedMentions(*s->server, "is failing"));

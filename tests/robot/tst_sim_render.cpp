@@ -56,12 +56,16 @@ class TestSimRender : public QObject {
   void cascade_findsRenderedFace_atOneMetre() {
     QFETCH(int, subject);
     QFETCH(QString, size);
-    if (!QFile::exists(kCascade)) HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
+    if (!QFile::exists(kCascade))
+      HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
     cv::CascadeClassifier cascade(kCascade);
     QVERIFY(!cascade.empty());
     auto w = load("faces-at-distance.scn", {{"d", "1"}, {"subject", std::to_string(subject)}});
     CameraSpec cam = w->scenario().camera;
-    if (size == "640x480") { cam.width = 640; cam.height = 480; }
+    if (size == "640x480") {
+      cam.width = 640;
+      cam.height = 480;
+    }
     int found = 0, frames = 0;
     for (double t = 1.0; t < 13.0; t += 1.5) {
       w->step(t - w->time());
@@ -75,10 +79,14 @@ class TestSimRender : public QObject {
       std::vector<cv::Rect> faces;
       cascade.detectMultiScale(grey, faces, 1.1, 3, 0, cv::Size(20, 20));
       for (const auto& r : faces)
-        if (overlap(r, v.face_box) > 0.3) { ++found; break; }
+        if (overlap(r, v.face_box) > 0.3) {
+          ++found;
+          break;
+        }
     }
     QVERIFY(frames >= 6);
-    qInfo("subject %d %s: face found in %d of %d frames at 1 m", subject, qPrintable(size), found, frames);
+    qInfo("subject %d %s: face found in %d of %d frames at 1 m", subject, qPrintable(size), found,
+          frames);
     QVERIFY2(found >= frames - 1, qPrintable(QString("%1 of %2").arg(found).arg(frames)));
   }
 
@@ -95,11 +103,13 @@ class TestSimRender : public QObject {
   void cascade_findsFarFaces_onUpscaledHeadRegion() {
     QFETCH(double, d);
     QFETCH(double, min_rate);
-    if (!QFile::exists(kCascade)) HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
+    if (!QFile::exists(kCascade))
+      HEED_MISSING_DATA("opencv-data's haarcascade_frontalface_alt2.xml is not installed");
     cv::CascadeClassifier cascade(kCascade);
     int found = 0, frames = 0;
     for (int subject = 0; subject < 4; ++subject) {
-      auto w = load("faces-at-distance.scn", {{"d", std::to_string(d)}, {"subject", std::to_string(subject)}});
+      auto w = load("faces-at-distance.scn",
+                    {{"d", std::to_string(d)}, {"subject", std::to_string(subject)}});
       for (double t = 0.5; t < 14.0; t += 1.0) {
         w->step(t - w->time());
         auto f = w->render();
@@ -122,8 +132,8 @@ class TestSimRender : public QObject {
       }
     }
     const double rate = frames ? double(found) / frames : 0;
-    qInfo("faces at %.1f m (face %.0f px): found in %d of %d frames (%.0f %%)", d, 0.15 * 277.1 / d, found,
-          frames, 100 * rate);
+    qInfo("faces at %.1f m (face %.0f px): found in %d of %d frames (%.0f %%)", d, 0.15 * 277.1 / d,
+          found, frames, 100 * rate);
     QVERIFY(frames >= 30);
     QVERIFY2(rate >= min_rate, qPrintable(QString::number(rate)));
   }
@@ -137,8 +147,8 @@ class TestSimRender : public QObject {
     const auto& truth = *cam.lastTruth();
     const auto calib = cam.calibration();
     QCOMPARE(calib.baseline, 0.12);
-    cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, 64, 5, 8 * 3 * 25, 32 * 3 * 25, 1, 0, 10, 100, 2,
-                                                          cv::StereoSGBM::MODE_SGBM);
+    cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, 64, 5, 8 * 3 * 25, 32 * 3 * 25, 1, 0,
+                                                          10, 100, 2, cv::StereoSGBM::MODE_SGBM);
     cv::Mat disp16;
     sgbm->compute(f->left, f->right, disp16);
     std::vector<double> person_err, all_err;
@@ -153,8 +163,10 @@ class TestSimRender : public QObject {
         if (truth.ids.at<uint8_t>(v, u) == 1) person_err.push_back(e);
       }
     const double mp = median(person_err), ma = median(all_err);
-    qInfo("SGBM at 2 m: median depth error %.2f %% on the person (%zu px), %.2f %% on the image (%zu px)",
-          100 * mp, person_err.size(), 100 * ma, all_err.size());
+    qInfo(
+        "SGBM at 2 m: median depth error %.2f %% on the person (%zu px), %.2f %% on the image (%zu "
+        "px)",
+        100 * mp, person_err.size(), 100 * ma, all_err.size());
     QVERIFY(person_err.size() > 1500);
     QVERIFY(mp < 0.03);
     QVERIFY(ma < 0.05);  // the image includes far walls and the floor at grazing angles
@@ -175,7 +187,8 @@ class TestSimRender : public QObject {
     for (int v = 0; v < f->depth.rows; ++v)
       for (int u = 0; u < f->depth.cols; ++u)
         if (truth.ids.at<uint8_t>(v, u) == 1)
-          err.push_back(std::abs(f->depth.at<uint16_t>(v, u) * 0.001 - truth.depth.at<float>(v, u)));
+          err.push_back(
+              std::abs(f->depth.at<uint16_t>(v, u) * 0.001 - truth.depth.at<float>(v, u)));
     QVERIFY(err.size() > 1000);
     const double me = median(err);
     qInfo("RGB-D at 2 m: median |depth − truth| %.1f mm", me * 1000);
@@ -192,11 +205,13 @@ class TestSimRender : public QObject {
     QVERIFY(f.ok());
     const auto& t = f->truth.world;
     const auto mount = w->scenario().camera.mount;
-    const Eigen::Isometry3d cam = heed::core::baseToOdom(t.robot_pose) * heed::core::cameraToBase(mount, f->frame.ptu);
+    const Eigen::Isometry3d cam =
+        heed::core::baseToOdom(t.robot_pose) * heed::core::cameraToBase(mount, f->frame.ptu);
     const auto& K = f->frame.stereo.left;
     int checked = 0;
     for (const auto& p : t.people) {
-      const Eigen::Vector3d c = cam.inverse() * Eigen::Vector3d(p.pos_odom.x(), p.pos_odom.y(), p.height - 0.25);
+      const Eigen::Vector3d c =
+          cam.inverse() * Eigen::Vector3d(p.pos_odom.x(), p.pos_odom.y(), p.height - 0.25);
       if (c.z() <= 0) continue;
       const int u = static_cast<int>(std::lround(K.fx * c.x() / c.z() + K.cx));
       const int v = static_cast<int>(std::lround(K.fy * c.y() / c.z() + K.cy));
@@ -217,7 +232,9 @@ class TestSimRender : public QObject {
     const auto& v0 = f->truth.views[0];
     QVERIFY(v0.in_view && v0.face_visible);
     QVERIFY(std::abs(v0.face_size_px - 0.15 * f->frame.stereo.left.fx / v0.camera_distance) < 1e-6);
-    QVERIFY(v0.face_box.area() > 0 && v0.bbox.contains(v0.face_box.tl() + cv::Point(v0.face_box.width / 2, v0.face_box.height / 2)));
+    QVERIFY(v0.face_box.area() > 0 &&
+            v0.bbox.contains(v0.face_box.tl() +
+                             cv::Point(v0.face_box.width / 2, v0.face_box.height / 2)));
     double min_fraction = 1;
     for (double t = 3; t < 20; t += 0.25) {
       w->step(0.25);
@@ -231,10 +248,11 @@ class TestSimRender : public QObject {
   }
 
   void brightnessChanges_darkenTheImage() {
-    auto sc = parseScenario("scenario b\nroom x0=-2 y0=-3 x1=6 y1=3 texture=brick.png\n"
-                            "brightness time=1 factor=0.5\nbrightness time=3 factor=1.6 ramp=2\n"
-                            "person P0 x=2 y=0 face=astronaut_face.png\nwaypoint x=2 y=0 pause=10\n",
-                            "b.scn", kDir);
+    auto sc = parseScenario(
+        "scenario b\nroom x0=-2 y0=-3 x1=6 y1=3 texture=brick.png\n"
+        "brightness time=1 factor=0.5\nbrightness time=3 factor=1.6 ramp=2\n"
+        "person P0 x=2 y=0 face=astronaut_face.png\nwaypoint x=2 y=0 pause=10\n",
+        "b.scn", kDir);
     QVERIFY2(sc.ok(), sc.ok() ? "" : sc.message().c_str());
     auto w = SimWorld::create(*sc);
     QVERIFY(w.ok());
@@ -265,8 +283,10 @@ class TestSimRender : public QObject {
         ms.push_back(t.nsecsElapsed() / 1e6);
         QVERIFY(f.ok());
       }
-      qInfo("stereo pair %dx%d with ground truth: median %.1f ms CPU, %.1f ms wall (benchmark: heed-bench sim)",
-            size.first, size.second, median(cpu), median(ms));
+      qInfo(
+          "stereo pair %dx%d with ground truth: median %.1f ms CPU, %.1f ms wall (benchmark: "
+          "heed-bench sim)",
+          size.first, size.second, median(cpu), median(ms));
     }
   }
 };

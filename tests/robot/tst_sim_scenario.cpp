@@ -14,11 +14,11 @@ const std::string kDir = std::string(HEED_SOURCE_DIR) + "/resources/scenarios";
 
 // A valid scenario; tests break one line of it.
 std::string base(const std::string& extra) {
-  return "scenario test\n"                                                    // 1
-         "room x0=-2 y0=-3 x1=6 y1=3 texture=brick.png\n"                     // 2
-         "box table x=3 y=2 sx=1 sy=0.6 sz=0.75\n"                            // 3
-         "person P0 x=2 y=0 face=astronaut_face.png\n"                        // 4
-         "waypoint x=2 y=1 speed=0.5\n" +                                     // 5
+  return "scenario test\n"                                 // 1
+         "room x0=-2 y0=-3 x1=6 y1=3 texture=brick.png\n"  // 2
+         "box table x=3 y=2 sx=1 sy=0.6 sz=0.75\n"         // 3
+         "person P0 x=2 y=0 face=astronaut_face.png\n"     // 4
+         "waypoint x=2 y=1 speed=0.5\n" +                  // 5
          extra;
 }
 }  // namespace
@@ -63,7 +63,8 @@ class TestSimScenario : public QObject {
     for (int run = 0; run < 10; ++run) {
       auto r = loadScenario(kDir + "/look-for-person.scn", {{"run", std::to_string(run)}});
       QVERIFY(r.ok());
-      const double angle = std::atan2(r->people[0].start.y(), r->people[0].start.x()) * 180 / std::numbers::pi;
+      const double angle =
+          std::atan2(r->people[0].start.y(), r->people[0].start.x()) * 180 / std::numbers::pi;
       QVERIFY(std::abs(angle) <= 60.0 + 1e-9);
     }
   }
@@ -80,28 +81,28 @@ class TestSimScenario : public QObject {
     QTest::addColumn<QString>("expected");
     QTest::newRow("unknown key") << QString::fromStdString(base("waypoint x=2 y=2 sped=1\n"))
                                  << "t.scn:6: unknown key 'sped' for 'waypoint'";
-    QTest::newRow("unknown keyword") << QString::fromStdString(base("persn P1 x=1 y=1\n"))
-                                     << "t.scn:6: unknown keyword 'persn'";
-    QTest::newRow("path through wall")
-        << QString::fromStdString(base("waypoint x=8 y=1\n"))
-        << "t.scn:6: path of person 'P0' from (2.00, 1.00) to (8.00, 1.00) goes through wall 'room-east' (line 2)";
-    QTest::newRow("path through furniture")
-        << QString::fromStdString(base("waypoint x=3 y=2.5\n"))
-        << "goes through box 'table' (line 3)";
-    QTest::newRow("no waypoints")
-        << QString::fromStdString(base("person P1 x=1 y=1 face=astronaut_face.png\n"))
-        << "t.scn:6: person 'P1' has no waypoints";
+    QTest::newRow("unknown keyword")
+        << QString::fromStdString(base("persn P1 x=1 y=1\n")) << "t.scn:6: unknown keyword 'persn'";
+    QTest::newRow("path through wall") << QString::fromStdString(base("waypoint x=8 y=1\n"))
+                                       << "t.scn:6: path of person 'P0' from (2.00, 1.00) to "
+                                          "(8.00, 1.00) goes through wall 'room-east' (line 2)";
+    QTest::newRow("path through furniture") << QString::fromStdString(base("waypoint x=3 y=2.5\n"))
+                                            << "goes through box 'table' (line 3)";
+    QTest::newRow("no waypoints") << QString::fromStdString(
+                                         base("person P1 x=1 y=1 face=astronaut_face.png\n"))
+                                  << "t.scn:6: person 'P1' has no waypoints";
     QTest::newRow("missing texture")
         << QString::fromStdString(base("box shelf x=-1 y=2 texture=no_such_texture.png\n"))
         << "t.scn:6: texture: file 'no_such_texture.png' not found";
-    QTest::newRow("missing face")
-        << QString::fromStdString(base("person P1 x=1 y=1 face=nobody.png\n"))
-        << "t.scn:6: face: file 'nobody.png' not found";
+    QTest::newRow("missing face") << QString::fromStdString(
+                                         base("person P1 x=1 y=1 face=nobody.png\n"))
+                                  << "t.scn:6: face: file 'nobody.png' not found";
     QTest::newRow("bad number") << QString::fromStdString(base("waypoint x=2+ y=2\n"))
                                 << "t.scn:6: x: bad number '2+'";
-    QTest::newRow("unknown param") << QString::fromStdString(base("waypoint x=dist y=2\n"))
-                                   << "unknown name 'dist'";
-    QTest::newRow("too tall") << QString::fromStdString(base("person P1 x=1 y=1 height=2.5 face=astronaut_face.png\n"))
+    QTest::newRow("unknown param")
+        << QString::fromStdString(base("waypoint x=dist y=2\n")) << "unknown name 'dist'";
+    QTest::newRow("too tall") << QString::fromStdString(
+                                     base("person P1 x=1 y=1 height=2.5 face=astronaut_face.png\n"))
                               << "t.scn:6: person 'P1' height";
     QTest::newRow("ptu limit") << QString::fromStdString(base("robot tilt=45\n"))
                                << "t.scn:6: PTU tilt";
@@ -119,7 +120,8 @@ class TestSimScenario : public QObject {
   void undeclaredOverride_isRefused() {
     auto sc = loadScenario(kDir + "/interest.scn", {{"distance", "2"}});
     QVERIFY(!sc.ok());
-    QVERIFY2(QString::fromStdString(sc.message()).contains("parameter 'distance' is not declared"), sc.message().c_str());
+    QVERIFY2(QString::fromStdString(sc.message()).contains("parameter 'distance' is not declared"),
+             sc.message().c_str());
   }
 
   void missingFile_isRefused_andNoWorldIsBuilt() {

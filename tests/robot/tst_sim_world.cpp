@@ -26,7 +26,8 @@ std::shared_ptr<SimWorld> makeWorld(const std::string& text, uint64_t seed = 1) 
 // but one person far in a corner.
 std::string emptyRoom(const std::string& robot) {
   return "scenario room\n"
-         "room x0=-3 y0=-2 x1=3 y1=2 thickness=0.12 texture=brick.png\n" + robot +
+         "room x0=-3 y0=-2 x1=3 y1=2 thickness=0.12 texture=brick.png\n" +
+         robot +
          "\nperson P0 x=-2.5 y=1.5 face=astronaut_face.png\nwaypoint x=-2.5 y=1.5 pause=100\n";
 }
 }  // namespace
@@ -35,13 +36,15 @@ class TestSimWorld : public QObject {
   Q_OBJECT
  private slots:
   void diffDrive_integratesCommands_withinLimits() {
-    auto w = makeWorld(emptyRoom("robot x=-2 y=0 theta=0 odom_scale_error=0 odom_noise=0 max_accel=0.8"));
+    auto w = makeWorld(
+        emptyRoom("robot x=-2 y=0 theta=0 odom_scale_error=0 odom_noise=0 max_accel=0.8"));
     SimRobotPlatform base(w);
     QVERIFY(base.setVelocity(0.5, 0).ok());
     for (int i = 0; i < 40; ++i) w->step(0.1);  // 4 s
     // 0.625 s ramp at 0.8 m/s² loses 0.5·0.625/2 m against the 2 m of 4 s at 0.5 m/s.
     const auto t = w->truth();
-    QVERIFY2(std::abs(t.robot_pose.x - (-2 + 2.0 - 0.5 * 0.625 / 2)) < 0.01, qPrintable(QString::number(t.robot_pose.x)));
+    QVERIFY2(std::abs(t.robot_pose.x - (-2 + 2.0 - 0.5 * 0.625 / 2)) < 0.01,
+             qPrintable(QString::number(t.robot_pose.x)));
     QVERIFY(std::abs(t.robot_pose.y) < 1e-9);
     auto odo = base.odometry();
     QVERIFY(odo.ok());
@@ -64,7 +67,8 @@ class TestSimWorld : public QObject {
   }
 
   void odometry_drifts_withSeededNoise() {
-    auto w = makeWorld(emptyRoom("robot x=-2 y=0 theta=0 odom_scale_error=0.02 odom_noise=0.02"), 5);
+    auto w =
+        makeWorld(emptyRoom("robot x=-2 y=0 theta=0 odom_scale_error=0.02 odom_noise=0.02"), 5);
     QVERIFY(w->commandVelocity(0.4, 0.3).ok());
     for (int i = 0; i < 100; ++i) w->step(0.1);
     const auto t = w->truth();
@@ -87,7 +91,8 @@ class TestSimWorld : public QObject {
     QVERIFY(std::abs(s->angles.pan - 1.0) < 1e-9 && !s->moving);
     auto bad = ptu.setTarget({150 * std::numbers::pi / 180, 0});
     QVERIFY(!bad.ok());
-    QVERIFY2(QString::fromStdString(bad.message()).contains("outside its limits"), bad.message().c_str());
+    QVERIFY2(QString::fromStdString(bad.message()).contains("outside its limits"),
+             bad.message().c_str());
     QCOMPARE(ptu.state()->target.pan, 1.0);  // old target kept
     QVERIFY(!ptu.setTarget({0, -50 * std::numbers::pi / 180}).ok());
   }
@@ -108,18 +113,21 @@ class TestSimWorld : public QObject {
     // Front sonars at ±10°: the nearest echo in the 25° cone comes from 2.5° off the normal.
     for (int i : {3, 4}) {
       const double expect = (2.94 - poses[i].x) / std::cos(2.5 * std::numbers::pi / 180);
-      QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03, qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
+      QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03,
+               qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
     }
     // Rear ones see the west wall at x = −2.94.
     for (int i : {11, 12}) {
       const double expect = (2.94 + poses[i].x) / std::cos(2.5 * std::numbers::pi / 180);
-      QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03, qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
+      QVERIFY2(std::abs(scan->ranges[i] - expect) < 0.03,
+               qPrintable(QString("sonar %1: %2 vs %3").arg(i).arg(scan->ranges[i]).arg(expect)));
     }
   }
 
   void sonars_seePeople() {
-    auto w = makeWorld("scenario p\nroom x0=-3 y0=-2 x1=6 y1=2\n"
-                       "person P0 x=1.5 y=0 face=astronaut_face.png\nwaypoint x=1.5 y=0 pause=10\n");
+    auto w = makeWorld(
+        "scenario p\nroom x0=-3 y0=-2 x1=6 y1=2\n"
+        "person P0 x=1.5 y=0 face=astronaut_face.png\nwaypoint x=1.5 y=0 pause=10\n");
     auto scan = w->sonars();
     // The front sonars hit the legs (≈ 0.07 m radius, 0.09 m off centre) about 1.2 m away.
     const double r = std::min(scan.ranges[3], scan.ranges[4]);
@@ -127,11 +135,12 @@ class TestSimWorld : public QObject {
   }
 
   void people_followTheirScript_andLabels() {
-    auto w = makeWorld("scenario p\nroom x0=-3 y0=-3 x1=6 y1=3\n"
-                       "person P0 x=4 y=0 face=astronaut_face.png look=no interact=no\n"
-                       "waypoint x=2 y=0 speed=1 face=path\n"
-                       "waypoint x=2 y=0 pause=2 face=robot look=yes interact=yes\n"
-                       "waypoint x=2 y=2 speed=0.5 look=no\n");
+    auto w = makeWorld(
+        "scenario p\nroom x0=-3 y0=-3 x1=6 y1=3\n"
+        "person P0 x=4 y=0 face=astronaut_face.png look=no interact=no\n"
+        "waypoint x=2 y=0 speed=1 face=path\n"
+        "waypoint x=2 y=0 pause=2 face=robot look=yes interact=yes\n"
+        "waypoint x=2 y=2 speed=0.5 look=no\n");
     w->step(1.0);
     auto t = w->truth();
     QVERIFY(std::abs(t.people[0].pos_odom.x() - 3.0) < 1e-6);
@@ -152,8 +161,9 @@ class TestSimWorld : public QObject {
   }
 
   void collisions_areCounted() {
-    auto w = makeWorld("scenario c\nroom x0=-3 y0=-3 x1=6 y1=3\nbox crate x=1.5 y=0 sx=0.4 sy=0.4 sz=0.5\n"
-                       "person P0 x=4 y=2 face=astronaut_face.png\nwaypoint x=4 y=2 pause=30\n");
+    auto w = makeWorld(
+        "scenario c\nroom x0=-3 y0=-3 x1=6 y1=3\nbox crate x=1.5 y=0 sx=0.4 sy=0.4 sz=0.5\n"
+        "person P0 x=4 y=2 face=astronaut_face.png\nwaypoint x=4 y=2 pause=30\n");
     QVERIFY(w->commandVelocity(0.5, 0).ok());
     for (int i = 0; i < 60 && !w->truth().colliding; ++i) w->step(0.1);
     const auto t = w->truth();
@@ -166,7 +176,8 @@ class TestSimWorld : public QObject {
 
   void sameSeed_givesSameRun_otherSeedDiffers() {
     const std::string path = kDir + "/crowd.scn";
-    auto a = SimWorld::load(path, {}, 3), b = SimWorld::load(path, {}, 3), c = SimWorld::load(path, {}, 4);
+    auto a = SimWorld::load(path, {}, 3), b = SimWorld::load(path, {}, 3),
+         c = SimWorld::load(path, {}, 4);
     QVERIFY(a.ok() && b.ok() && c.ok());
     for (auto* w : {&*a, &*b, &*c}) {
       QVERIFY((*w)->commandVelocity(0.1, 0.2).ok());

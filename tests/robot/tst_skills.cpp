@@ -15,7 +15,8 @@ using namespace heed;
 
 namespace {
 
-const robot::sim::PersonTruth* nearestPerson(const robot::sim::WorldTruth& t, const Eigen::Vector2d& base) {
+const robot::sim::PersonTruth* nearestPerson(const robot::sim::WorldTruth& t,
+                                             const Eigen::Vector2d& base) {
   const robot::sim::PersonTruth* best = nullptr;
   for (const auto& p : t.people)
     if (!best || (p.pos_base - base).norm() < (best->pos_base - base).norm()) best = &p;
@@ -66,10 +67,12 @@ class TestSkills : public QObject {
     s->run(4.0);
     qInfo("cascade runs in 4 s: %ld at 4/s, %ld at 0.5/s", at_default, s->face_checks);
     QVERIFY2(at_default >= 6, qPrintable(QString::number(at_default)));
-    QVERIFY2(s->face_checks <= 3, qPrintable(QString::number(s->face_checks)));  // 4 s × 0.5/s + 1 held
+    QVERIFY2(s->face_checks <= 3,
+             qPrintable(QString::number(s->face_checks)));  // 4 s × 0.5/s + 1 held
     const net::Reply bad = s->command(net::SetParameter{key, "-1"});
     QVERIFY(!bad.ok());
-    QVERIFY2(bad.message.find(key) != std::string::npos || bad.message.find("outside") != std::string::npos,
+    QVERIFY2(bad.message.find(key) != std::string::npos ||
+                 bad.message.find("outside") != std::string::npos,
              bad.message.c_str());
     QVERIFY(!s->command(net::SetParameter{"perception.face_schedule.max_per_frame", "1.5"}).ok());
     bool listed = false;
@@ -87,7 +90,8 @@ class TestSkills : public QObject {
     s->run(0.5);
     QVERIFY(s->sawEvent("SkillPreempted"));
     QCOMPARE(s->server->activeSkill(), std::string("Interact"));
-    QCOMPARE(s->server->skill("LookForPerson")->status(), robot::SkillStatus::Running);  // Interact's Look phase
+    QCOMPARE(s->server->skill("LookForPerson")->status(),
+             robot::SkillStatus::Running);  // Interact's Look phase
     QVERIFY(s->command(net::StopSkill{}).ok());
     s->run(0.2);
     QCOMPARE(s->server->skill("Interact")->status(), robot::SkillStatus::Halted);
@@ -100,10 +104,20 @@ class TestSkills : public QObject {
     QTest::addColumn<QString>("value");
     QTest::addColumn<int>("code");
     QTest::addColumn<QString>("says");
-    QTest::newRow("unknown skill") << "Dance" << "" << "" << int(net::ErrorCode::NotFound) << "FollowPerson";
-    QTest::newRow("out of range") << "FollowPerson" << "distance" << "0.1" << int(net::ErrorCode::InvalidArgument) << "outside";
-    QTest::newRow("unknown parameter") << "LookForPerson" << "speed" << "1" << int(net::ErrorCode::InvalidArgument) << "speed_deg_s";
-    QTest::newRow("not a number") << "LookForPerson" << "near" << "far" << int(net::ErrorCode::InvalidArgument) << "not a number";
+    QTest::newRow("unknown skill") << "Dance"
+                                   << ""
+                                   << "" << int(net::ErrorCode::NotFound) << "FollowPerson";
+    QTest::newRow("out of range") << "FollowPerson"
+                                  << "distance"
+                                  << "0.1" << int(net::ErrorCode::InvalidArgument) << "outside";
+    QTest::newRow("unknown parameter")
+        << "LookForPerson"
+        << "speed"
+        << "1" << int(net::ErrorCode::InvalidArgument) << "speed_deg_s";
+    QTest::newRow("not a number") << "LookForPerson"
+                                  << "near"
+                                  << "far" << int(net::ErrorCode::InvalidArgument)
+                                  << "not a number";
   }
 
   void startSkill_badInput_refusedWithReason() {
@@ -142,7 +156,8 @@ class TestSkills : public QObject {
     QVERIFY(s->server->robotState(s->world->time()).emergency_stop);
     const auto start = s->command(net::StartSkill{"LookForPerson", {}});
     QCOMPARE(start.code, net::ErrorCode::Busy);
-    QVERIFY2(QString::fromStdString(start.message).contains("emergency stop"), start.message.c_str());
+    QVERIFY2(QString::fromStdString(start.message).contains("emergency stop"),
+             start.message.c_str());
     QVERIFY(!gate.platform().setVelocity(0.3, 0).ok());
     QVERIFY(!gate.ptu().setTarget({0.5, 0}).ok());
     QVERIFY(s->sawEvent("EmergencyStopEngaged"));
@@ -153,7 +168,8 @@ class TestSkills : public QObject {
 
   void watchdog_perceptionStalls_stopsThePlatformUntilItRecovers() {
     auto opts = test::simServerOptions();
-    auto dev = robot::simDevices(std::string(HEED_SOURCE_DIR) + "/resources/scenarios/interest.scn");
+    auto dev =
+        robot::simDevices(std::string(HEED_SOURCE_DIR) + "/resources/scenarios/interest.scn");
     QVERIFY(dev.ok());
     auto broken = std::make_shared<std::atomic<bool>>(false);
     dev->camera = [inner = dev->camera, broken]() -> core::Result<core::SensorFrame> {
@@ -179,9 +195,11 @@ class TestSkills : public QObject {
     QVERIFY(std::abs(world->truth().robot_v) < 1e-6);
     const auto refused = gate.platform().setVelocity(0.4, 0);
     QVERIFY(!refused.ok());
-    QVERIFY2(QString::fromStdString(refused.message()).contains("watchdog"), refused.message().c_str());
+    QVERIFY2(QString::fromStdString(refused.message()).contains("watchdog"),
+             refused.message().c_str());
     bool named = false;
-    for (const auto& d : (*server)->degraded()) named |= d.find("camera unplugged") != std::string::npos;
+    for (const auto& d : (*server)->degraded())
+      named |= d.find("camera unplugged") != std::string::npos;
     QVERIFY(named);
     *broken = false;
     step(0.5);

@@ -16,9 +16,9 @@ inline bool dataRequired() {
 
 }  // namespace heed::test
 
-#define HEED_MISSING_DATA(message)                                                   \
-  do {                                                                               \
-    if (::heed::test::dataRequired())                                                \
+#define HEED_MISSING_DATA(message)                                                    \
+  do {                                                                                \
+    if (::heed::test::dataRequired())                                                 \
       QFAIL(qPrintable(QString("HEED_REQUIRE_DATA: ") + QString::fromUtf8(message))); \
-    QSKIP(message);                                                                  \
+    QSKIP(message);                                                                   \
   } while (false)

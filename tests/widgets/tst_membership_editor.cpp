@@ -10,8 +10,8 @@
 #include <QSignalSpy>
 
 #include "core/fuzzy/fll/fll_importer.h"
-#include "support/every_term_fll.h"
 #include "core/interest/interest_estimator.h"
+#include "support/every_term_fll.h"
 #include "support/resources.h"
 #include "widgets/membership_editor.h"
 #include "widgets/membership_plot.h"
@@ -189,7 +189,8 @@ class TestMembershipEditor : public QObject {
     int kinds = 0;
     auto checkTerms = [&](const std::string& variable, const std::vector<fz::Term>& terms) {
       for (const fz::Term& t : terms) {
-        QVERIFY2(e.selectTerm(QString::fromStdString(variable), QString::fromStdString(t.name)), t.name.c_str());
+        QVERIFY2(e.selectTerm(QString::fromStdString(variable), QString::fromStdString(t.name)),
+                 t.name.c_str());
         QCoreApplication::processEvents();
         const auto boxes = e.findChildren<QDoubleSpinBox*>();
         const auto p = t.parameters();
@@ -198,12 +199,16 @@ class TestMembershipEditor : public QObject {
         for (size_t i = 0; i < p.size(); ++i) {
           QCOMPARE(boxes[int(i)]->accessibleName(), QString::fromStdString(info[i].name));
           QVERIFY2(p[i] >= boxes[int(i)]->minimum() && p[i] <= boxes[int(i)]->maximum(),
-                   qPrintable(QString("%1 %2 = %3 outside its box").arg(t.typeName()).arg(info[i].name.c_str()).arg(p[i])));
+                   qPrintable(QString("%1 %2 = %3 outside its box")
+                                  .arg(t.typeName())
+                                  .arg(info[i].name.c_str())
+                                  .arg(p[i])));
           QCOMPARE(boxes[int(i)]->value(), p[i]);
         }
         const bool formula = std::holds_alternative<fz::Function>(t.shape);
         bool shown = false;
-        for (auto* l : e.findChildren<QLineEdit*>()) shown = shown || (formula && l->text() == QString::fromStdString(t.parameterText()));
+        for (auto* l : e.findChildren<QLineEdit*>())
+          shown = shown || (formula && l->text() == QString::fromStdString(t.parameterText()));
         QCOMPARE(shown, formula);
         QVERIFY(!e.grab().isNull());  // paints every type without failing
         ++kinds;

@@ -160,8 +160,7 @@ class TestSkillsPanel : public QObject {
     SkillsPanel panel;
     panel.show();
     QVERIFY(QTest::qWaitForWindowActive(&panel));
-    QLineEdit* edit =
-        panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("near"));
+    QLineEdit* edit = panel.parameterEdit(QStringLiteral("LookForPerson"), QStringLiteral("near"));
     edit->setFocus();
     edit->setValidator(nullptr);  // the number validator would refuse the space
     edit->setCursorPosition(edit->text().size());

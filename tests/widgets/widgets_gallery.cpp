@@ -15,11 +15,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/fuzzy/fll/fll_importer.h"
-#include "support/every_term_fll.h"
-#include "support/resources.h"
 #include "core/pipeline/perception_pipeline.h"
 #include "net/protocol.h"
 #include "robot/sim/sim_world.h"
+#include "support/every_term_fll.h"
+#include "support/resources.h"
 #include "widgets/camera_view.h"
 #include "widgets/fuzzy_inspector.h"
 #include "widgets/link_view.h"

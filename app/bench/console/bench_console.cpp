@@ -104,7 +104,8 @@ class RobotStandIn {
       const auto r = syntheticPerception(i, i / 30.0, i, 640, 480);
       maps.push_back(net::encodePlanViewMaps(r.maps, r.stamp, r.frame));
       people.push_back(net::encodePerception(r));
-      images.push_back(net::encodeCameraImage(syntheticCameraImage(i), r.stamp, r.frame, 80).value());
+      images.push_back(
+          net::encodeCameraImage(syntheticCameraImage(i), r.stamp, r.frame, 80).value());
     }
     using Clock = std::chrono::steady_clock;
     auto next = Clock::now(), went_up = next;
@@ -114,8 +115,10 @@ class RobotStandIn {
         ++drops_;
         std::this_thread::sleep_for(std::chrono::duration<double>(o_.down_seconds));
         for (int tries = 0; !pub && tries < 50 && !stop_; ++tries) {
-          if (auto p = make(endpoint_)) pub = std::move(*p);
-          else std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          if (auto p = make(endpoint_))
+            pub = std::move(*p);
+          else
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
         }
         went_up = next = Clock::now();
       }
@@ -178,31 +181,38 @@ int runConsole(ConsoleBenchOptions& o) {
   const std::size_t skip = std::min(warm_frames, qapp.frames_ms.size());
   const std::vector<double> frames(qapp.frames_ms.begin() + skip, qapp.frames_ms.end());
   const std::vector<double> frames_cpu(qapp.frames_cpu_ms.begin() + skip, qapp.frames_cpu_ms.end());
-  const app::SampleStats fs = app::summarize(frames), fc = app::summarize(frames_cpu), ls = app::summarize(latency_ms);
+  const app::SampleStats fs = app::summarize(frames), fc = app::summarize(frames_cpu),
+                         ls = app::summarize(latency_ms);
   app::Goal frame_goal{"frame time p95", fs.p95, 16, "ms"};
   frame_goal.measured_cpu = fc.p95;
   std::vector<app::Goal> goals = {frame_goal, {"event-loop latency p95", ls.p95, 50, "ms"}};
   if (o.json) {
-    app::printJson(std::cout, Json{{"command", "heed-bench console"},
-                                   {"seconds", o.seconds},
-                                   {"robot_frames", robot.frames()},
-                                   {"link_drops", robot.drops()},
-                                   {"frame_ms", {{"count", fs.count}, {"median", fs.median}, {"p95", fs.p95}, {"max", fs.max}}},
-                                   {"frame_cpu_ms", {{"median", fc.median}, {"p95", fc.p95}, {"max", fc.max}}},
-                                   {"latency_ms", {{"count", ls.count}, {"median", ls.median}, {"p95", ls.p95}, {"max", ls.max}}},
-                                   {"goals", app::toJson(goals)}});
+    app::printJson(
+        std::cout,
+        Json{{"command", "heed-bench console"},
+             {"seconds", o.seconds},
+             {"robot_frames", robot.frames()},
+             {"link_drops", robot.drops()},
+             {"frame_ms",
+              {{"count", fs.count}, {"median", fs.median}, {"p95", fs.p95}, {"max", fs.max}}},
+             {"frame_cpu_ms", {{"median", fc.median}, {"p95", fc.p95}, {"max", fc.max}}},
+             {"latency_ms",
+              {{"count", ls.count}, {"median", ls.median}, {"p95", ls.p95}, {"max", ls.max}}},
+             {"goals", app::toJson(goals)}});
     return 0;
   }
   app::ReportTable t({"measure", "samples", "median ms", "p95 ms", "max ms"},
-                     "Operator console (Operator layout 1920x1080), robot publishing 640x480 maps + image at 30 Hz");
-  t.addRow({"frame time (telemetry work + paint)", std::to_string(fs.count), formatNumber(fs.median, 1),
-            formatNumber(fs.p95, 1), formatNumber(fs.max, 1)});
+                     "Operator console (Operator layout 1920x1080), robot publishing 640x480 maps "
+                     "+ image at 30 Hz");
+  t.addRow({"frame time (telemetry work + paint)", std::to_string(fs.count),
+            formatNumber(fs.median, 1), formatNumber(fs.p95, 1), formatNumber(fs.max, 1)});
   t.addRow({"frame time, GUI thread CPU", std::to_string(fc.count), formatNumber(fc.median, 1),
             formatNumber(fc.p95, 1), formatNumber(fc.max, 1)});
-  t.addRow({"event-loop latency (20 ms timer)", std::to_string(ls.count), formatNumber(ls.median, 1),
-            formatNumber(ls.p95, 1), formatNumber(ls.max, 1)});
-  std::cout << formatNumber(o.seconds, 0) << " s; the robot published " << robot.frames() << " frames and dropped the link "
-            << robot.drops() << " times (" << formatNumber(o.up_seconds, 0) << " s up, " << formatNumber(o.down_seconds, 0)
+  t.addRow({"event-loop latency (20 ms timer)", std::to_string(ls.count),
+            formatNumber(ls.median, 1), formatNumber(ls.p95, 1), formatNumber(ls.max, 1)});
+  std::cout << formatNumber(o.seconds, 0) << " s; the robot published " << robot.frames()
+            << " frames and dropped the link " << robot.drops() << " times ("
+            << formatNumber(o.up_seconds, 0) << " s up, " << formatNumber(o.down_seconds, 0)
             << " s gone)\n\n";
   t.print(std::cout);
   std::cout << "\n";
@@ -215,14 +225,16 @@ app::CommandAction defineConsole(CLI::App& cmd) {
   cmd.add_option("--seconds", o->seconds, "how long (default 20)")->check(CLI::Range(3.0, 3600.0));
   cmd.add_flag("--quick", o->quick, "6 s");
   cmd.add_flag("--json", o->json, "print one JSON object instead of the tables");
-  cmd.footer("Shows the operator console (offscreen without a display) on a robot stand-in publishing\n"
-             "640x480 maps and image at 30 Hz over tcp that drops off for 1 s every 4 s; prints the\n"
-             "GUI thread's frame time and event-loop latency.");
+  cmd.footer(
+      "Shows the operator console (offscreen without a display) on a robot stand-in publishing\n"
+      "640x480 maps and image at 30 Hz over tcp that drops off for 1 s every 4 s; prints the\n"
+      "GUI thread's frame time and event-loop latency.");
   return [o] { return runConsole(*o); };
 }
 
 }  // namespace
 }  // namespace heed::app::bench
 
-HEED_COMMAND("console", "operator console frame time and event-loop latency at 30 Hz of 640x480 maps + image",
+HEED_COMMAND("console",
+             "operator console frame time and event-loop latency at 30 Hz of 640x480 maps + image",
              heed::app::bench::defineConsole);

@@ -13,8 +13,8 @@ namespace heed::app::eval {
 
 namespace {
 
-constexpr double kGate = 0.5;          // m
-constexpr double kMinVisible = 0.25;   // a person counts when at least this much is unoccluded
+constexpr double kGate = 0.5;         // m
+constexpr double kMinVisible = 0.25;  // a person counts when at least this much is unoccluded
 
 struct CrowdRun {
   core::MotMetrics all, confirmed;
@@ -45,8 +45,8 @@ void countPeople(const FrameContext& f, FrameTruth& gt) {
     const auto& p = people[k];
     if (!p.present) continue;
     const bool in_view = k < f.truth.views.size() && f.truth.views[k].in_view;
-    const bool counts =
-        in_view && f.truth.views[k].visible_fraction >= kMinVisible && onMap(f.result.maps.grid, p.pos_base);
+    const bool counts = in_view && f.truth.views[k].visible_fraction >= kMinVisible &&
+                        onMap(f.result.maps.grid, p.pos_base);
     if (counts) {
       gt.ids.push_back(p.id);
       gt.pos.emplace_back(p.pos_base.x(), p.pos_base.y());
@@ -73,12 +73,13 @@ void dumpFrame(std::ofstream& dump, const FrameContext& f, const FrameTruth& gt)
   }
   for (size_t k = 0; k < f.result.candidates.size(); ++k) {
     const auto& c = f.result.candidates[k];
-    dump << f.index << ',' << stamp << ",cand," << k << ',' << c.base.x() << ',' << c.base.y() << ",,"
-         << c.likelihood << ',' << c.face << ",,\n";
+    dump << f.index << ',' << stamp << ",cand," << k << ',' << c.base.x() << ',' << c.base.y()
+         << ",," << c.likelihood << ',' << c.face << ",,\n";
   }
   for (const auto& t : f.result.tracks)
-    dump << f.index << ',' << stamp << ",track," << t.id << ',' << t.base.x() << ',' << t.base.y() << ','
-         << core::toString(t.state) << ",," << t.face_this_frame << ',' << t.sigma() << ',' << t.matched << '\n';
+    dump << f.index << ',' << stamp << ",track," << t.id << ',' << t.base.x() << ',' << t.base.y()
+         << ',' << core::toString(t.state) << ",," << t.face_this_frame << ',' << t.sigma() << ','
+         << t.matched << '\n';
   for (const auto& t : f.result.tracks)
     for (size_t k = 0; k < f.result.candidates.size(); ++k)
       dump << f.index << ',' << stamp << ",pair," << t.id << ',' << k << ','
@@ -100,7 +101,8 @@ void collectHypotheses(const FrameContext& f, const FrameTruth& gt, Hypotheses& 
     if (t.state == core::TrackState::Lost) continue;
     // Near a person who does not count (and no counted one): ignore.
     bool near_counted = false, near_ignored = false;
-    for (const auto& g : gt.pos) near_counted |= std::hypot(g.x - t.base.x(), g.y - t.base.y()) <= kGate;
+    for (const auto& g : gt.pos)
+      near_counted |= std::hypot(g.x - t.base.x(), g.y - t.base.y()) <= kGate;
     for (const auto& g : gt.ignored) near_ignored |= (g - t.base).norm() <= kGate;
     if (near_ignored && !near_counted) continue;
     h.all_ids.push_back(t.id);
@@ -113,8 +115,9 @@ void collectHypotheses(const FrameContext& f, const FrameTruth& gt, Hypotheses& 
 }
 
 // One run of the scenario with `params`, scored frame by frame.
-CrowdRun crowdRun(const std::string& path, const robot::sim::Scenario& sc, const robot::sim::ScenarioParams& params,
-                  const RunSettings& settings, size_t index) {
+CrowdRun crowdRun(const std::string& path, const robot::sim::Scenario& sc,
+                  const robot::sim::ScenarioParams& params, const RunSettings& settings,
+                  size_t index) {
   CrowdRun cr;
   core::MotAccumulator acc_all, acc_conf;
   RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
@@ -131,7 +134,8 @@ CrowdRun crowdRun(const std::string& path, const robot::sim::Scenario& sc, const
     if (!gt.ids.empty()) cr.gt_frames++;
     if (dump.is_open()) dumpFrame(dump, f, gt);
     collectHypotheses(f, gt, h);
-    auto st = acc_all.update(f.index, gt.ids, h.all_ids, core::euclideanDistanceMatrix(gt.pos, h.all_pos, kGate));
+    auto st = acc_all.update(f.index, gt.ids, h.all_ids,
+                             core::euclideanDistanceMatrix(gt.pos, h.all_pos, kGate));
     if (st)
       st = acc_conf.update(f.index, gt.ids, h.confirmed_ids,
                            core::euclideanDistanceMatrix(gt.pos, h.confirmed_pos, kGate));
@@ -142,8 +146,10 @@ CrowdRun crowdRun(const std::string& path, const robot::sim::Scenario& sc, const
     return true;
   };
   auto out = simulateRun(path, params, settings, hooks, 1, 4.0);
-  if (!out) cr.error = out.message();
-  else if (!run_error.empty()) cr.error = run_error;
+  if (!out)
+    cr.error = out.message();
+  else if (!run_error.empty())
+    cr.error = run_error;
   if (!cr.error.empty()) return cr;
   cr.frames = out->frames;
   cr.all = acc_all.computeMetrics();
@@ -151,42 +157,57 @@ CrowdRun crowdRun(const std::string& path, const robot::sim::Scenario& sc, const
   return cr;
 }
 
-ReportTable motTable(const core::MotMetrics& a, const core::MotMetrics& c, const std::string& first_error) {
+ReportTable motTable(const core::MotMetrics& a, const core::MotMetrics& c,
+                     const std::string& first_error) {
   ReportTable t;
   t.name = "mot";
   t.title = "CLEAR-MOT / identity metrics (floor, 0.5 m gate)";
-  t.columns = {"tracks", "MOTA %", "MOTP (m)", "IDF1 %", "IDSW", "Frag", "MT", "PT", "ML", "FP", "FN",
-               "Prec %", "Rec %", "GT", "objects"};
+  t.columns = {"tracks", "MOTA %", "MOTP (m)", "IDF1 %", "IDSW",  "Frag", "MT",     "PT",
+               "ML",     "FP",     "FN",       "Prec %", "Rec %", "GT",   "objects"};
   auto row = [](const std::string& name, const core::MotMetrics& m) {
-    return std::vector<Cell>{Cell::str(name), Cell::num(100 * m.mota, 1), Cell::num(m.motp, 3),
-                             Cell::num(100 * m.idf1, 1), Cell::num(m.num_switches, 0),
-                             Cell::num(m.num_fragmentations, 0), Cell::num(m.mostly_tracked, 0),
-                             Cell::num(m.partially_tracked, 0), Cell::num(m.mostly_lost, 0),
-                             Cell::num(m.num_false_positives, 0), Cell::num(m.num_misses, 0),
-                             Cell::num(100 * m.precision, 1), Cell::num(100 * m.recall, 1),
-                             Cell::num(m.num_objects, 0), Cell::num(m.num_unique_objects, 0)};
+    return std::vector<Cell>{Cell::str(name),
+                             Cell::num(100 * m.mota, 1),
+                             Cell::num(m.motp, 3),
+                             Cell::num(100 * m.idf1, 1),
+                             Cell::num(m.num_switches, 0),
+                             Cell::num(m.num_fragmentations, 0),
+                             Cell::num(m.mostly_tracked, 0),
+                             Cell::num(m.partially_tracked, 0),
+                             Cell::num(m.mostly_lost, 0),
+                             Cell::num(m.num_false_positives, 0),
+                             Cell::num(m.num_misses, 0),
+                             Cell::num(100 * m.precision, 1),
+                             Cell::num(100 * m.recall, 1),
+                             Cell::num(m.num_objects, 0),
+                             Cell::num(m.num_unique_objects, 0)};
   };
   t.rows.push_back(row("tentative+confirmed", a));
   t.rows.push_back(row("confirmed only", c));
-  t.notes.push_back("MOTP = mean floor position error of the matches (lower is better); GT = person-frames "
-                    "scored; core/README.md §11 sets no number for these");
+  t.notes.push_back(
+      "MOTP = mean floor position error of the matches (lower is better); GT = person-frames "
+      "scored; core/README.md §11 sets no number for these");
   if (!first_error.empty()) t.notes.push_back("failed runs: " + first_error);
   return t;
 }
 
 }  // namespace
 
-ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc, const RunSettings& settings) {
+ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc,
+                          const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   ExperimentReport rep;
   rep.scenario = sc.name;
   rep.experiment = sc.experiment;
   rep.title = "crowd — CLEAR-MOT and identity metrics";
   rep.protocol =
-      "ground truth = people in the image, >= 25 % unoccluded and on the plan-view map, at their body "
-      "centre; hypotheses = the tracker's Tentative + Confirmed tracks (Lost = predicted ones excluded), "
-      "at Track::base; Euclidean floor distance in base_link, gate 0.5 m, matching as py-motmetrics; "
-      "a hypothesis within 0.5 m of a person who does not count (hidden, off the map) is ignored, not a "
+      "ground truth = people in the image, >= 25 % unoccluded and on the plan-view map, at their "
+      "body "
+      "centre; hypotheses = the tracker's Tentative + Confirmed tracks (Lost = predicted ones "
+      "excluded), "
+      "at Track::base; Euclidean floor distance in base_link, gate 0.5 m, matching as "
+      "py-motmetrics; "
+      "a hypothesis within 0.5 m of a person who does not count (hidden, off the map) is ignored, "
+      "not a "
       "false positive; PTU as the scenario sets it; every camera frame";
   const auto runs = plannedRuns(sc, settings);
   std::vector<CrowdRun> slots(runs.size());
@@ -211,7 +232,8 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
     rep.status = "error";
     rep.message = first_error.empty() ? "no runs" : first_error;
   } else {
-    rep.tables.push_back(motTable(core::combineMotMetrics(all), core::combineMotMetrics(conf), first_error));
+    rep.tables.push_back(
+        motTable(core::combineMotMetrics(all), core::combineMotMetrics(conf), first_error));
   }
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

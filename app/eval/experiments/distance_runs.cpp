@@ -37,8 +37,9 @@ long countFalseCandidates(const core::PerceptionResult& r, const robot::sim::Fra
 namespace {
 // --dump DIR: the left image of a missed frame with the candidates (green), head ROIs and
 // rectangles and the truth (red, face magenta), and a line of numbers per candidate.
-void dumpMissedFrame(const std::string& dir, const std::string& scenario, const robot::sim::ScenarioParams& params,
-                     const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& view) {
+void dumpMissedFrame(const std::string& dir, const std::string& scenario,
+                     const robot::sim::ScenarioParams& params, const FrameContext& f,
+                     const robot::sim::PersonTruth& p, const robot::sim::PersonView& view) {
   std::string tag = scenario;
   for (const auto& [pk, pv] : params) tag += "_" + pk + pv;
   tag += "_f" + std::to_string(f.index);
@@ -52,18 +53,20 @@ void dumpMissedFrame(const std::string& dir, const std::string& scenario, const 
   if (!view.face_box.empty()) cv::rectangle(img, view.face_box, {255, 0, 255});
   cv::imwrite(dir + "/" + tag + ".png", img);
   std::ofstream log(dir + "/" + tag + ".txt");
-  log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance << " visible "
-      << view.visible_fraction << " face_px " << view.face_size_px << " ptu " << f.frame.ptu.pan << " "
-      << f.frame.ptu.tilt << "\n";
+  log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance
+      << " visible " << view.visible_fraction << " face_px " << view.face_size_px << " ptu "
+      << f.frame.ptu.pan << " " << f.frame.ptu.tilt << "\n";
   for (const auto& c : f.result.candidates)
-    log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR " << c.height_region << " L "
-        << c.likelihood << " head_sized " << c.head_sized << " head_w " << c.head_width << " face " << c.face << "\n";
+    log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR "
+        << c.height_region << " L " << c.likelihood << " head_sized " << c.head_sized << " head_w "
+        << c.head_width << " face " << c.face << "\n";
 }
 
 }  // namespace
 
 DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::Scenario& sc,
-                                     const RunSettings& settings, const PersonScorer& scorer, int stride) {
+                                     const RunSettings& settings, const PersonScorer& scorer,
+                                     int stride) {
   const auto runs = plannedRuns(sc, settings);
   struct RunSlot {
     DistanceTally tally;
@@ -117,8 +120,8 @@ DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::
       if (settings.verbose) {
         std::lock_guard lock(log_mutex);
         std::fprintf(stderr, "  %s d=%s subject=%s: %ld frames, %ld/%ld\n", sc.name.c_str(),
-                     paramText(params, "d").c_str(), slot.subject.c_str(), out->frames, slot.tally.success,
-                     slot.tally.frames);
+                     paramText(params, "d").c_str(), slot.subject.c_str(), out->frames,
+                     slot.tally.success, slot.tally.frames);
       }
     });
   }
@@ -152,16 +155,18 @@ void finishDistanceReport(ExperimentReport& rep, const DistanceSweepResult& res,
     for (const auto& [d, unused] : res.by_distance) {
       auto it = by_d.find(d);
       row.push_back(Cell::num(it != by_d.end() && it->second.frames
-                                   ? 100.0 * it->second.success / it->second.frames
-                                   : std::nan(""),
-                               1));
+                                  ? 100.0 * it->second.success / it->second.frames
+                                  : std::nan(""),
+                              1));
     }
     s.rows.push_back(std::move(row));
   }
   rep.tables.push_back(std::move(s));
   if (!res.errors.empty()) {
     rep.status = res.runs ? "ok" : "error";
-    rep.message = res.errors.front() + (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
+    rep.message =
+        res.errors.front() +
+        (res.errors.size() > 1 ? " (+" + std::to_string(res.errors.size() - 1) + " more)" : "");
     rep.tables.front().notes.push_back("failed runs: " + rep.message);
   }
   rep.wall_seconds = wall_seconds;

@@ -13,15 +13,15 @@
 namespace heed::app::eval {
 
 struct PersonFrameScore {
-  bool counted = false;       // the frame counts for this person (protocol)
+  bool counted = false;  // the frame counts for this person (protocol)
   bool success = false;
-  bool candidate = false;     // a candidate within the gate (Table II reports it too)
-  double error = -1;          // m, position error of the matched candidate (< 0: none)
-  double face_px = 0;         // true face width in the image (px)
+  bool candidate = false;  // a candidate within the gate (Table II reports it too)
+  double error = -1;       // m, position error of the matched candidate (< 0: none)
+  double face_px = 0;      // true face width in the image (px)
 };
 
 struct DistanceTally {
-  long frames = 0;            // counted frames
+  long frames = 0;  // counted frames
   long success = 0;
   long candidate = 0;
   long excluded = 0;          // frames with the person present but not counted
@@ -33,8 +33,8 @@ struct DistanceTally {
   void add(const DistanceTally& o);
 };
 
-using PersonScorer = std::function<PersonFrameScore(const FrameContext&, const robot::sim::PersonTruth&,
-                                                    const robot::sim::PersonView&)>;
+using PersonScorer = std::function<PersonFrameScore(
+    const FrameContext&, const robot::sim::PersonTruth&, const robot::sim::PersonView&)>;
 
 struct DistanceSweepResult {
   std::map<double, DistanceTally> by_distance;
@@ -45,7 +45,8 @@ struct DistanceSweepResult {
 
 // `stride`: camera periods between processed frames.
 DistanceSweepResult runDistanceSweep(const std::string& path, const robot::sim::Scenario& sc,
-                                     const RunSettings& settings, const PersonScorer& scorer, int stride);
+                                     const RunSettings& settings, const PersonScorer& scorer,
+                                     int stride);
 
 // The gate of Tables I/II (m, floor distance between a candidate and the person's centre).
 constexpr double kCandidateGate = 0.5;

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -31,7 +31,8 @@ void addSharedRunOptions(CLI::App& cmd, RunSettings& settings, bool& json) {
   cmd.add_flag("--json", json, "print one JSON object with every table instead of text");
   cmd.add_flag("--quick", settings.quick, "smoke test: a few simulated seconds per run, few runs");
   cmd.add_flag("--verbose", settings.verbose, "progress on stderr");
-  cmd.add_option("--jobs", settings.jobs, "independent runs in N threads")->check(CLI::Range(1, 64));
+  cmd.add_option("--jobs", settings.jobs, "independent runs in N threads")
+      ->check(CLI::Range(1, 64));
   cmd.add_option("--seed", settings.seed, "seed of every run (default: each scenario's own)")
       ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()))
       ->default_str("");
@@ -79,8 +80,10 @@ std::vector<ScenarioParams> plannedRuns(const robot::sim::Scenario& scenario,
     if (settings.set.count(sweep.param) || sweep.values.empty()) continue;
     std::vector<std::string> values = sweep.values;
     if (settings.quick) {
-      if (first && values.size() > 1) values = {values.front(), values.back()};
-      else values = {values.front()};
+      if (first && values.size() > 1)
+        values = {values.front(), values.back()};
+      else
+        values = {values.front()};
     }
     first = false;
     std::vector<ScenarioParams> next;
@@ -116,7 +119,6 @@ core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenari
   return o;
 }
 
-
 core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioParams& params,
                                      const RunSettings& settings, const RunHooks& hooks, int stride,
                                      double quick_seconds, net::SessionRecorder* recorder,
@@ -144,7 +146,8 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
   if (settings.seconds > 0) end = std::min(end, settings.seconds + registration);
   if (settings.quick) end = std::min(end, quick_seconds + registration);
 
-  if (!recorder && settings.recorder && settings.record_taken && !settings.record_taken->exchange(true))
+  if (!recorder && settings.recorder && settings.record_taken &&
+      !settings.record_taken->exchange(true))
     recorder = settings.recorder.get();
 
   RunOutcome out;
@@ -153,11 +156,14 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
   while (world.time() < end - 1e-9) {
     if (hooks.before) hooks.before(world, world.truth());
     auto rendered = world.render();
-    if (!rendered) return makeError("render at t = " + formatNumber(world.time(), 2) + " s: " + rendered.message());
+    if (!rendered)
+      return makeError("render at t = " + formatNumber(world.time(), 2) +
+                       " s: " + rendered.message());
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = core::threadCpuMs();
     if (auto st = pipeline.process(rendered->frame, result); !st)
-      return makeError("perception at t = " + formatNumber(world.time(), 2) + " s: " + st.message());
+      return makeError("perception at t = " + formatNumber(world.time(), 2) +
+                       " s: " + st.message());
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double cpu_ms = core::threadCpuMs() - cpu0;
@@ -182,7 +188,8 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
   return out;
 }
 
-core::PtuAngles fixateAngles(const robot::sim::Scenario& scenario, const robot::sim::PersonTruth& p) {
+core::PtuAngles fixateAngles(const robot::sim::Scenario& scenario,
+                             const robot::sim::PersonTruth& p) {
   const auto& m = scenario.camera.mount;
   const Eigen::Vector2d rel = p.pos_base - Eigen::Vector2d(m.forward_offset, m.lateral_offset);
   const double d = std::max(0.3, rel.norm());

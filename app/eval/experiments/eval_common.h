@@ -6,9 +6,9 @@
 // Threading: a RunSettings / ExperimentReport is a plain value. runParallel() calls each task
 // on one of its threads; tasks must not share a SimWorld or a PerceptionPipeline.
 #include <atomic>
-#include <iosfwd>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,10 +35,10 @@ namespace heed::app::eval {
 
 // What the user asked for on the command line (shared by every experiment of one call).
 struct RunSettings {
-  int jobs = 1;                 // parallel runs
-  uint64_t seed = 0;            // 0 = the scenario's own seed (+ run parameters)
-  bool quick = false;           // smoke test: a few seconds per run, few runs
-  double seconds = 0;           // > 0: cap on simulated seconds per run
+  int jobs = 1;                    // parallel runs
+  uint64_t seed = 0;               // 0 = the scenario's own seed (+ run parameters)
+  bool quick = false;              // smoke test: a few seconds per run, few runs
+  double seconds = 0;              // > 0: cap on simulated seconds per run
   robot::sim::ScenarioParams set;  // fixed parameters (removed from the sweeps)
   // Likelihood / candidate overrides (negative = keep the perception default).
   double mu_o = -1, sigma_o = -1, theta_min = -1;
@@ -46,7 +46,7 @@ struct RunSettings {
   // flag is taken; other runs are not recorded).
   std::shared_ptr<net::SessionRecorder> recorder;
   std::shared_ptr<std::atomic<bool>> record_taken;
-  bool verbose = false;         // progress on stderr
+  bool verbose = false;  // progress on stderr
   // PTU policy of Tables I/II: "scenario" (still camera as the scenario sets it, as the
   // paper's) or "fixate" (on the true person). Empty = the experiment's default.
   std::string ptu;
@@ -66,12 +66,12 @@ struct RunSettings {
 
 // One experiment's result: its tables and goals, printed as text or JSON.
 struct ExperimentReport {
-  std::string scenario;    // scenario name
-  std::string experiment;  // table1 … / interest / mot
-  std::string title;       // human heading
+  std::string scenario;       // scenario name
+  std::string experiment;     // table1 … / interest / mot
+  std::string title;          // human heading
   std::string status = "ok";  // "ok", "skipped", "error"
-  std::string message;     // why skipped / what failed
-  std::string protocol;    // how it was measured (PTU policy, gates, counted frames)
+  std::string message;        // why skipped / what failed
+  std::string protocol;       // how it was measured (PTU policy, gates, counted frames)
   std::vector<ReportTable> tables;
   std::vector<Goal> goals;
   long runs = 0, frames = 0;
@@ -79,7 +79,8 @@ struct ExperimentReport {
 };
 
 // A goal of core/README.md §11 as the experiments state it: "≥ 98 %", a whole-number limit.
-Goal specGoal(std::string name, double measured, double limit, std::string unit, bool higher_is_better);
+Goal specGoal(std::string name, double measured, double limit, std::string unit,
+              bool higher_is_better);
 
 // A scenario argument → file: an existing path, or NAME → <resources>/scenarios/NAME.scn.
 core::Result<std::string> resolveScenario(const std::string& arg);
@@ -109,8 +110,8 @@ struct FrameContext {
   const core::SensorFrame& frame;
   const core::PerceptionResult& result;
   robot::sim::SimWorld& world;
-  long index = 0;        // processed frame number in this run
-  double process_ms = 0; // wall time of PerceptionPipeline::process
+  long index = 0;             // processed frame number in this run
+  double process_ms = 0;      // wall time of PerceptionPipeline::process
   double process_cpu_ms = 0;  // CPU time of this thread in it (unaffected by other load)
 };
 
@@ -129,7 +130,8 @@ struct RunOutcome {
 // Loads the scenario with `params`, creates a pipeline, and steps it: render, process, score,
 // advance by `stride` camera periods, until the scenario (or settings.seconds / --quick cap)
 // ends. `recorder` (may be null) receives the sensor frames and results.
-core::Result<RunOutcome> simulateRun(const std::string& path, const robot::sim::ScenarioParams& params,
+core::Result<RunOutcome> simulateRun(const std::string& path,
+                                     const robot::sim::ScenarioParams& params,
                                      const RunSettings& settings, const RunHooks& hooks,
                                      int stride = 1, double quick_seconds = 2.0,
                                      net::SessionRecorder* recorder = nullptr,
@@ -138,7 +140,8 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const robot::sim::
 // PTU policy "fixate": pan at the person's true direction (from the PTU axis), tilt so that
 // the person's [0.5 m, top] span is centred in the image, raised if needed until the top of
 // the head (+0.15 m) is inside it. Clamped to the PTU limits.
-core::PtuAngles fixateAngles(const robot::sim::Scenario& scenario, const robot::sim::PersonTruth& p);
+core::PtuAngles fixateAngles(const robot::sim::Scenario& scenario,
+                             const robot::sim::PersonTruth& p);
 
 // Nearest element to `p` among `pts` within `gate` (m); −1 if none.
 int nearestWithin(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& pts, double gate);
@@ -150,11 +153,13 @@ std::vector<std::string> runParallel(int jobs, const std::vector<std::function<v
 // the results in run order, and per run the text of an exception it threw (empty if none).
 template <class Run, class Fn>
 std::pair<std::vector<Run>, std::vector<std::string>> runPlanned(const robot::sim::Scenario& sc,
-                                                                 const RunSettings& settings, Fn run) {
+                                                                 const RunSettings& settings,
+                                                                 Fn run) {
   const auto runs = plannedRuns(sc, settings);
   std::vector<Run> slots(runs.size());
   std::vector<std::function<void()>> tasks;
-  for (std::size_t i = 0; i < runs.size(); ++i) tasks.push_back([&, i] { slots[i] = run(runs[i], i); });
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    tasks.push_back([&, i] { slots[i] = run(runs[i], i); });
   auto thrown = runParallel(settings.jobs, tasks);
   return {std::move(slots), std::move(thrown)};
 }
@@ -170,6 +175,7 @@ std::string paramText(const robot::sim::ScenarioParams& p, const std::string& ke
 std::string formatReportText(const ExperimentReport& r);
 Json reportsJson(const std::vector<ExperimentReport>& reports, double total_seconds);
 // Prints as JSON with the precision the experiments are stated to.
-void printReportsJson(std::ostream& os, const std::vector<ExperimentReport>& reports, double total_seconds);
+void printReportsJson(std::ostream& os, const std::vector<ExperimentReport>& reports,
+                      double total_seconds);
 
 }  // namespace heed::app::eval

@@ -16,14 +16,16 @@ void printGoalLines(std::ostream& o, const std::vector<Goal>& goals) {
   int met = 0;
   for (const auto& g : goals) {
     met += g.met();
-    o << "    " << pad(g.name, w, false) << "  " << pad(formatNumber(g.measured, 1) + " " + g.unit, 10, true)
-      << "  goal " << pad(g.limitText(), 10, false) << "  " << (g.met() ? "met" : "NOT MET") << "\n";
+    o << "    " << pad(g.name, w, false) << "  "
+      << pad(formatNumber(g.measured, 1) + " " + g.unit, 10, true) << "  goal "
+      << pad(g.limitText(), 10, false) << "  " << (g.met() ? "met" : "NOT MET") << "\n";
   }
   o << "    " << met << "/" << goals.size() << " goals met\n";
 }
 }  // namespace
 
-ExperimentReport newReport(const robot::sim::Scenario& sc, std::string title, std::string protocol) {
+ExperimentReport newReport(const robot::sim::Scenario& sc, std::string title,
+                           std::string protocol) {
   ExperimentReport r;
   r.scenario = sc.name;
   r.experiment = sc.experiment;
@@ -32,7 +34,8 @@ ExperimentReport newReport(const robot::sim::Scenario& sc, std::string title, st
   return r;
 }
 
-Goal specGoal(std::string name, double measured, double limit, std::string unit, bool higher_is_better) {
+Goal specGoal(std::string name, double measured, double limit, std::string unit,
+              bool higher_is_better) {
   Goal g{std::move(name), measured, limit, std::move(unit), higher_is_better};
   g.decimals = 0;
   return g;
@@ -51,7 +54,8 @@ std::string formatReportText(const ExperimentReport& r) {
     t.print(o, 2);
   }
   if (!r.goals.empty()) printGoalLines(o, r.goals);
-  o << "  (" << r.runs << " runs, " << r.frames << " frames, " << formatNumber(r.wall_seconds, 1) << " s)\n\n";
+  o << "  (" << r.runs << " runs, " << r.frames << " frames, " << formatNumber(r.wall_seconds, 1)
+    << " s)\n\n";
   return o.str();
 }
 
@@ -75,7 +79,8 @@ Json reportsJson(const std::vector<ExperimentReport>& reports, double total_seco
   return {{"wall_seconds", total_seconds}, {"experiments", std::move(experiments)}};
 }
 
-void printReportsJson(std::ostream& os, const std::vector<ExperimentReport>& reports, double total_seconds) {
+void printReportsJson(std::ostream& os, const std::vector<ExperimentReport>& reports,
+                      double total_seconds) {
   printJson(os, reportsJson(reports, total_seconds), 6);
 }
 

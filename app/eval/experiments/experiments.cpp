@@ -34,7 +34,8 @@ const std::vector<KnownExperiment>& knownExperiments() {
 
 const KnownExperiment* experimentFor(const robot::sim::Scenario& sc) {
   for (const auto& k : knownExperiments()) {
-    if (std::find(k.names.begin(), k.names.end(), sc.experiment) != k.names.end() || sc.name == k.scenario)
+    if (std::find(k.names.begin(), k.names.end(), sc.experiment) != k.names.end() ||
+        sc.name == k.scenario)
       return &k;
   }
   return nullptr;
@@ -50,12 +51,14 @@ std::string ptuPolicyFor(const robot::sim::Scenario& sc, const RunSettings& sett
 
 std::string ptuPolicyText(const std::string& policy) {
   if (policy == "fixate")
-    return "PTU fixates the true person (pan at their direction, tilt so the head top is in the image)";
+    return "PTU fixates the true person (pan at their direction, tilt so the head top is in the "
+           "image)";
   if (policy == "sweep") return "PTU sweeps back and forth";
   return "camera still, PTU as the scenario sets it (the person stays in its field of view)";
 }
 
-RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, const RunSettings& settings) {
+RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc,
+                  const RunSettings& settings) {
   RunHooks h;
   if (policy == "fixate") {
     h.before = [sc](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
@@ -66,15 +69,18 @@ RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, con
     auto started = std::make_shared<bool>(false);
     const double a = settings.sweep_amplitude_deg * kDeg, tilt = settings.sweep_tilt_deg * kDeg;
     const double speed = settings.sweep_speed_deg_s * kDeg;
-    h.before = [a, tilt, speed, dir, started](robot::sim::SimWorld& w, const robot::sim::WorldTruth& t) {
+    h.before = [a, tilt, speed, dir, started](robot::sim::SimWorld& w,
+                                              const robot::sim::WorldTruth& t) {
       if (!*started) {
         robot::PtuSpeed s;
         s.pan = speed;
         (void)w.setPtuSpeed(s);
         *started = true;
       }
-      if (*dir > 0 && t.ptu.pan >= a - 0.5 * kDeg) *dir = -1;
-      else if (*dir < 0 && t.ptu.pan <= -a + 0.5 * kDeg) *dir = 1;
+      if (*dir > 0 && t.ptu.pan >= a - 0.5 * kDeg)
+        *dir = -1;
+      else if (*dir < 0 && t.ptu.pan <= -a + 0.5 * kDeg)
+        *dir = 1;
       (void)w.setPtuTarget(core::PtuAngles{*dir * a, tilt});
     };
   }

@@ -1,7 +1,7 @@
 #pragma once
-// The experiments `heed-eval run` knows (multi-agent paper §6, core/README.md §11), one function per
-// table, each running all the runs of one scenario and returning its report.
-// Threading: each function may start settings.jobs threads of its own; call one at a time.
+// The experiments `heed-eval run` knows (multi-agent paper §6, core/README.md §11), one function
+// per table, each running all the runs of one scenario and returning its report. Threading: each
+// function may start settings.jobs threads of its own; call one at a time.
 #include <string>
 #include <vector>
 
@@ -68,6 +68,7 @@ std::string ptuPolicyFor(const robot::sim::Scenario& sc, const RunSettings& sett
 // The policy in words, for the protocol line.
 std::string ptuPolicyText(const std::string& policy);
 // Hooks that drive the PTU by that policy (before() only). Make one per run: they keep state.
-RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc, const RunSettings& settings);
+RunHooks ptuHooks(const std::string& policy, const robot::sim::Scenario& sc,
+                  const RunSettings& settings);
 
 }  // namespace heed::app::eval

@@ -61,8 +61,10 @@ InteractRun interactRun(const std::string& path, const robot::sim::ScenarioParam
   };
   script.quick_seconds = 40.0;
   auto out = skillRun(path, params, settings, script);
-  if (!out) r.error = out.message();
-  else r.frames = out->frames;
+  if (!out)
+    r.error = out.message();
+  else
+    r.frames = out->frames;
   return r;
 }
 
@@ -79,14 +81,19 @@ std::string sequenceText(const InteractRun& r) {
 ExperimentReport runInteract(const std::string& path, const robot::sim::Scenario& sc,
                              const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep = newReport(
-      sc, "Fig. 7 — the Interact application",
-      "the robot runs the Interact skill (robot/skills, as heed-robot does) from t = 0; P0 comes up to it, steps "
-      "back to 2 m, waits, then leaves the room; the phases are read from the InteractPhase events alone; a run "
-      "is in order when it enters exactly Look → Face → Follow → Face → Follow (P0 walks off) → Look (P0 gone "
-      "for 2 s); each phase with P0's true distance when it was entered");
-  auto [slots, thrown] = runPlanned<InteractRun>(
-      sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) { return interactRun(path, p, settings); });
+  ExperimentReport rep =
+      newReport(sc, "Fig. 7 — the Interact application",
+                "the robot runs the Interact skill (robot/skills, as heed-robot does) from t = 0; "
+                "P0 comes up to it, steps "
+                "back to 2 m, waits, then leaves the room; the phases are read from the "
+                "InteractPhase events alone; a run "
+                "is in order when it enters exactly Look → Face → Follow → Face → Follow (P0 walks "
+                "off) → Look (P0 gone "
+                "for 2 s); each phase with P0's true distance when it was entered");
+  auto [slots, thrown] =
+      runPlanned<InteractRun>(sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) {
+        return interactRun(path, p, settings);
+      });
   ReportTable t;
   t.name = "runs";
   t.title = "phases entered, with their times";
@@ -109,7 +116,8 @@ ExperimentReport runInteract(const std::string& path, const robot::sim::Scenario
   if (!first_error.empty()) t.notes.push_back("failed run(s): " + first_error);
   rep.tables.push_back(t);
   if (rep.runs > 0) {
-    rep.goals.push_back(specGoal("runs with every transition in order", 100.0 * in_order / rep.runs, 100, "%", true));
+    rep.goals.push_back(specGoal("runs with every transition in order", 100.0 * in_order / rep.runs,
+                                 100, "%", true));
   } else {
     rep.status = "error";
     rep.message = first_error.empty() ? "no runs" : first_error;

@@ -7,9 +7,9 @@
 #include <map>
 #include <optional>
 
+#include "app/common/resource_dir.h"
 #include "app/eval/experiments/experiments.h"
 #include "app/eval/experiments/interest_plot.h"
-#include "app/common/resource_dir.h"
 #include "core/interest/interest_estimator.h"
 
 namespace heed::app::eval {
@@ -91,7 +91,8 @@ std::map<int, double> frameInterest(const FrameContext& f, const core::InterestE
 
 // Whether the interested person(s) of the frame are tracked and ranked first.
 void scoreInterested(const FrameContext& f, const std::vector<const core::Track*>& confirmed,
-                     const std::vector<int>& person_of, std::map<int, double>& interest, InterestRun& ir) {
+                     const std::vector<int>& person_of, std::map<int, double>& interest,
+                     InterestRun& ir) {
   const auto& people = f.truth.world.people;
   for (size_t p = 0; p < people.size(); ++p) {
     if (!people[p].present || !people[p].wants_to_interact) continue;
@@ -120,8 +121,8 @@ void scoreInterested(const FrameContext& f, const std::vector<const core::Track*
   }
 }
 
-void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator, InterestScratch& scratch,
-                InterestRun& ir) {
+void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator,
+                InterestScratch& scratch, InterestRun& ir) {
   const auto& people = f.truth.world.people;
   std::map<int, double> interest = frameInterest(f, estimator, scratch, ir);
   std::vector<const core::Track*> confirmed;
@@ -143,8 +144,9 @@ void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator,
   }
 }
 
-InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc, const robot::sim::ScenarioParams& params,
-                        const RunSettings& settings, const core::InterestEstimator& estimator) {
+InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc,
+                        const robot::sim::ScenarioParams& params, const RunSettings& settings,
+                        const core::InterestEstimator& estimator) {
   InterestRun ir;
   RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
   InterestScratch scratch;
@@ -153,8 +155,10 @@ InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc,
     return true;
   };
   auto out = simulateRun(path, params, settings, hooks, 1, 4.0);
-  if (!out) ir.error = out.message();
-  else ir.frames = out->frames;
+  if (!out)
+    ir.error = out.message();
+  else
+    ir.frames = out->frames;
   if (out && !settings.dump_dir.empty()) {
     std::string tag = sc.name, where;
     for (const auto& [k, v] : params) {
@@ -184,29 +188,37 @@ void addRun(const InterestRun& s, InterestRun& all) {
     Bin& dst = all.bins[k];
     dst.tracked += b.tracked;
     dst.first += b.first;
-    for (const auto& [n, v] : b.interest) dst.interest[n].insert(dst.interest[n].end(), v.begin(), v.end());
+    for (const auto& [n, v] : b.interest)
+      dst.interest[n].insert(dst.interest[n].end(), v.begin(), v.end());
   }
-  for (const auto& [n, v] : s.per_person) all.per_person[n].insert(all.per_person[n].end(), v.begin(), v.end());
+  for (const auto& [n, v] : s.per_person)
+    all.per_person[n].insert(all.per_person[n].end(), v.begin(), v.end());
 }
 
-ReportTable summaryTable(const InterestRun& all, double first_pct, double first_view_pct, double area,
-                         const std::string& first_error) {
+ReportTable summaryTable(const InterestRun& all, double first_pct, double first_view_pct,
+                         double area, const std::string& first_error) {
   ReportTable s;
   s.name = "summary";
   s.title = "interested person ranked first among confirmed tracks";
   s.columns = {"measure", "value"};
-  s.rows.push_back({Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
-  s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"), Cell::num(all.interested_tracked, 0)});
+  s.rows.push_back(
+      {Cell::str("frames interested person in view"), Cell::num(all.interested_in_view, 0)});
+  s.rows.push_back({Cell::str("frames interested person tracked (confirmed)"),
+                    Cell::num(all.interested_tracked, 0)});
   s.rows.push_back({Cell::str("frames with the interested person and >= 1 other person confirmed"),
                     Cell::num(all.contested, 0)});
-  s.rows.push_back({Cell::str("ranked first, % of those frames"),
-                    Cell::num(all.contested ? 100.0 * all.contested_first / all.contested : NAN, 1)});
-  s.rows.push_back({Cell::str("ranked first, % of tracked frames (incl. frames with no one else confirmed)"),
-                    Cell::num(first_pct, 1)});
-  s.rows.push_back({Cell::str("ranked first, % of in-view frames (incl. frames with no one else confirmed)"),
-                    Cell::num(first_view_pct, 1)});
+  s.rows.push_back(
+      {Cell::str("ranked first, % of those frames"),
+       Cell::num(all.contested ? 100.0 * all.contested_first / all.contested : NAN, 1)});
+  s.rows.push_back(
+      {Cell::str("ranked first, % of tracked frames (incl. frames with no one else confirmed)"),
+       Cell::num(first_pct, 1)});
+  s.rows.push_back(
+      {Cell::str("ranked first, % of in-view frames (incl. frames with no one else confirmed)"),
+       Cell::num(first_view_pct, 1)});
   s.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"), Cell::num(area, 3)});
-  s.rows.push_back({Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
+  s.rows.push_back(
+      {Cell::str("samples (frame x track)"), Cell::num(static_cast<double>(all.scores.size()), 0)});
   if (!first_error.empty()) s.notes.push_back("failed runs: " + first_error);
   return s;
 }
@@ -217,22 +229,24 @@ ReportTable perPersonTable(const InterestRun& all) {
   pp.title = "interest per person (frames tracked as confirmed)";
   pp.columns = {"person", "frames", "mean", "median"};
   for (const auto& [n, v] : all.per_person)
-    pp.rows.push_back({Cell::str(n), Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 3),
-                       Cell::num(median(v), 3)});
+    pp.rows.push_back({Cell::str(n), Cell::num(static_cast<double>(v.size()), 0),
+                       Cell::num(mean(v), 3), Cell::num(median(v), 3)});
   return pp;
 }
 
 ReportTable timelineTable(const InterestRun& all, const robot::sim::Scenario& sc) {
   ReportTable tl;
   tl.name = "timeline";
-  tl.title = "over time (" + formatNumber(kBin, 0) + " s bins): % ranked first, mean interest per person";
+  tl.title =
+      "over time (" + formatNumber(kBin, 0) + " s bins): % ranked first, mean interest per person";
   tl.columns = {"t (s)", "first %"};
   std::vector<std::string> names;
   for (const auto& p : sc.people) names.push_back(p.name);
   for (const auto& n : names) tl.columns.push_back(n);
   for (const auto& [k, b] : all.bins) {
-    std::vector<Cell> row{Cell::str(formatNumber(k * kBin, 0) + "–" + formatNumber((k + 1) * kBin, 0)),
-                          Cell::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
+    std::vector<Cell> row{
+        Cell::str(formatNumber(k * kBin, 0) + "–" + formatNumber((k + 1) * kBin, 0)),
+        Cell::num(b.tracked ? 100.0 * b.first / b.tracked : NAN, 0)};
     for (const auto& n : names) {
       auto it = b.interest.find(n);
       row.push_back(Cell::num(it != b.interest.end() ? mean(it->second) : NAN, 2));
@@ -243,11 +257,14 @@ ReportTable timelineTable(const InterestRun& all, const robot::sim::Scenario& sc
 }
 
 std::string interestProtocol(bool pipeline_interest) {
-  return std::string("PTU as the scenario sets it; confirmed tracks matched one-to-one to people within 0.5 m "
-                     "(floor, nearest first); interest from ") +
-         (pipeline_interest ? "the pipeline's InterestReports"
-                            : "the default interest rule base evaluated by heed-eval on the pipeline's "
-                              "tracks (the pipeline reports none yet; attention as the tracks carry it)") +
+  return std::string(
+             "PTU as the scenario sets it; confirmed tracks matched one-to-one to people within "
+             "0.5 m "
+             "(floor, nearest first); interest from ") +
+         (pipeline_interest
+              ? "the pipeline's InterestReports"
+              : "the default interest rule base evaluated by heed-eval on the pipeline's "
+                "tracks (the pipeline reports none yet; attention as the tracks carry it)") +
          "; AUROC over (frame, matched confirmed track) samples against wants-to-interact";
 }
 
@@ -285,15 +302,18 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
     addRun(slots[i], all);
   }
   rep.protocol = interestProtocol(all.pipeline_interest);
-  const double first_pct = all.interested_tracked ? 100.0 * all.ranked_first / all.interested_tracked : NAN;
-  const double first_view_pct = all.interested_in_view ? 100.0 * all.ranked_first_in_view / all.interested_in_view : NAN;
+  const double first_pct =
+      all.interested_tracked ? 100.0 * all.ranked_first / all.interested_tracked : NAN;
+  const double first_view_pct =
+      all.interested_in_view ? 100.0 * all.ranked_first_in_view / all.interested_in_view : NAN;
   const double area = auroc(all.scores, all.labels);
   rep.tables.push_back(summaryTable(all, first_pct, first_view_pct, area, first_error));
   rep.tables.push_back(perPersonTable(all));
   rep.tables.push_back(timelineTable(all, sc));
   // Not in core/README.md §11: our own bar for "the first must get the highest interest".
   const double contested_pct = all.contested ? 100.0 * all.contested_first / all.contested : NAN;
-  rep.goals.push_back(specGoal("ranked first with >= 2 confirmed (own target)", contested_pct, 90, "%", true));
+  rep.goals.push_back(
+      specGoal("ranked first with >= 2 confirmed (own target)", contested_pct, 90, "%", true));
   rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));
   if (rep.runs == 0) {
     rep.status = "error";

@@ -13,7 +13,7 @@ constexpr int kWidth = 960, kHeight = 440;
 constexpr int kLeft = 60, kRight = 20, kTop = 40, kBottom = 50;
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
 // Distinct colours (BGR) for up to eight people, then repeated.
-const cv::Scalar kPalette[] = {{40, 110, 220}, {180, 110, 30}, {60, 160, 60}, {40, 40, 200},
+const cv::Scalar kPalette[] = {{40, 110, 220}, {180, 110, 30}, {60, 160, 60},   {40, 40, 200},
                                {150, 60, 150}, {20, 160, 200}, {120, 120, 120}, {200, 160, 60}};
 
 struct Frame {
@@ -52,8 +52,8 @@ void drawAxes(cv::Mat& img, const Frame& f, const std::string& title) {
 }  // namespace
 
 core::Status writeInterestPlot(const std::string& path, const std::string& title,
-                               const std::map<std::string, InterestSeries>& series,
-                               double duration, double gap) {
+                               const std::map<std::string, InterestSeries>& series, double duration,
+                               double gap) {
   if (!(duration > 0)) return core::makeError("interest plot: the duration must be > 0 s");
   cv::Mat img(kHeight, kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   const Frame f{duration};

@@ -19,7 +19,7 @@ struct InterestSeries {
 // Writes `path` (PNG, 960×440): time 0…duration on x, interest 0…1 on y; a gap longer than
 // `gap` seconds between two points breaks the line (the person was not tracked).
 core::Status writeInterestPlot(const std::string& path, const std::string& title,
-                               const std::map<std::string, InterestSeries>& series,
-                               double duration, double gap = 0.25);
+                               const std::map<std::string, InterestSeries>& series, double duration,
+                               double gap = 0.25);
 
 }  // namespace heed::app::eval

@@ -42,7 +42,8 @@ struct ServeScript {
     }
     if (from == skill && e.type == "SkillFailed" && serving) {
       ++out.restarts;
-      if (settings.verbose) std::fprintf(stderr, "    %.2f s restart: %s\n", e.stamp, e.text.c_str());
+      if (settings.verbose)
+        std::fprintf(stderr, "    %.2f s restart: %s\n", e.stamp, e.text.c_str());
       serving = false;
       return startSkill("LookForPerson", lookArguments(settings, look_near));
     }
@@ -67,7 +68,8 @@ struct ServeScript {
     const auto idx = static_cast<size_t>(p0->id);
     if (idx < f.truth.views.size() && f.truth.views[idx].in_view) ++out.in_view;
     out.distances.push_back(p0->distance);
-    out.min_distance = out.min_distance < 0 ? p0->distance : std::min(out.min_distance, p0->distance);
+    out.min_distance =
+        out.min_distance < 0 ? p0->distance : std::min(out.min_distance, p0->distance);
     return true;
   }
 };
@@ -88,12 +90,17 @@ ServeRun serveRun(const std::string& path, const robot::sim::ScenarioParams& par
   script.on_event = [&](const net::EventMessage& e) { return s.onEvent(e); };
   script.quick_seconds = 12.0;
   auto outcome = skillRun(path, params, settings, script);
-  if (!outcome) r.error = outcome.message();
-  else r.frames = outcome->frames;
+  if (!outcome)
+    r.error = outcome.message();
+  else
+    r.frames = outcome->frames;
   if (settings.verbose)
-    std::fprintf(stderr, "  %s subject=%s run=%s: found at %.2f s, tracked %.1f %% of %ld frames, %d restart(s), "
-                 "%d collision(s)%s\n", skill.c_str(), r.subject.c_str(), r.run.c_str(), r.t_found,
-                 r.trackedPercent(), r.served, r.restarts, r.collisions, r.on_p0_at_end ? "" : ", not on P0 at the end");
+    std::fprintf(
+        stderr,
+        "  %s subject=%s run=%s: found at %.2f s, tracked %.1f %% of %ld frames, %d restart(s), "
+        "%d collision(s)%s\n",
+        skill.c_str(), r.subject.c_str(), r.run.c_str(), r.t_found, r.trackedPercent(), r.served,
+        r.restarts, r.collisions, r.on_p0_at_end ? "" : ", not on P0 at the end");
   return r;
 }
 
@@ -101,17 +108,19 @@ std::vector<ServeRun> serveRuns(const std::string& path, const robot::sim::Scena
                                 const RunSettings& settings, const std::string& skill,
                                 const std::map<std::string, std::string>& skill_arguments,
                                 double look_near, const std::string& variant_param) {
-  auto [slots, thrown] = runPlanned<ServeRun>(sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) {
-    ServeRun r = serveRun(path, p, settings, skill, skill_arguments, look_near);
-    if (!variant_param.empty()) r.variant = paramText(p, variant_param);
-    return r;
-  });
+  auto [slots, thrown] =
+      runPlanned<ServeRun>(sc, settings, [&](const robot::sim::ScenarioParams& p, std::size_t) {
+        ServeRun r = serveRun(path, p, settings, skill, skill_arguments, look_near);
+        if (!variant_param.empty()) r.variant = paramText(p, variant_param);
+        return r;
+      });
   for (size_t i = 0; i < slots.size(); ++i)
     if (!thrown[i].empty()) slots[i].error = thrown[i];
   return slots;
 }
 
-ServeTally tallyRuns(const std::vector<ServeRun>& all, const std::string& variant, bool no_collision) {
+ServeTally tallyRuns(const std::vector<ServeRun>& all, const std::string& variant,
+                     bool no_collision) {
   ServeTally t;
   for (const auto& r : all) {
     if (!variant.empty() && r.variant != variant) continue;

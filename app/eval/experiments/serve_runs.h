@@ -16,21 +16,22 @@ namespace heed::app::eval {
 
 struct ServeRun {
   std::string subject, run, variant;
-  bool found = false;       // Look For Person found someone
-  double t_found = -1;      // s, the first PersonFound
-  long frames = 0;          // processed frames of the whole run
-  long served = 0;          // frames scored (from PersonFound or P0's arrival on)
-  long tracked = 0;         // of those, the served track on P0
-  long in_view = 0;         // of those, P0 visible in the image
-  int restarts = 0;         // the skill failed and was started again
-  int collisions = 0;       // collision onsets of the robot (truth)
+  bool found = false;   // Look For Person found someone
+  double t_found = -1;  // s, the first PersonFound
+  long frames = 0;      // processed frames of the whole run
+  long served = 0;      // frames scored (from PersonFound or P0's arrival on)
+  long tracked = 0;     // of those, the served track on P0
+  long in_view = 0;     // of those, P0 visible in the image
+  int restarts = 0;     // the skill failed and was started again
+  int collisions = 0;   // collision onsets of the robot (truth)
   bool on_p0_at_end = false;
-  double min_distance = -1; // m, the closest the robot came to P0 while serving
+  double min_distance = -1;       // m, the closest the robot came to P0 while serving
   std::vector<double> distances;  // m, robot–P0 floor distance per served frame
   std::string error;
   double trackedPercent() const { return served ? 100.0 * tracked / served : 0; }
   bool succeeded(bool no_collision) const {
-    return error.empty() && found && restarts == 0 && on_p0_at_end && (!no_collision || collisions == 0);
+    return error.empty() && found && restarts == 0 && on_p0_at_end &&
+           (!no_collision || collisions == 0);
   }
 };
 
@@ -52,6 +53,7 @@ struct ServeTally {
   std::vector<double> tracked, in_view;  // % per run
   std::string first_error;
 };
-ServeTally tallyRuns(const std::vector<ServeRun>& all, const std::string& variant, bool no_collision);
+ServeTally tallyRuns(const std::vector<ServeRun>& all, const std::string& variant,
+                     bool no_collision);
 
 }  // namespace heed::app::eval

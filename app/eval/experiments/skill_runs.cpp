@@ -12,7 +12,8 @@ namespace heed::app::eval {
 namespace {
 
 // An offline run may wait for the recorder rather than drop frames.
-void record(net::SessionRecorder* rec, const core::SensorFrame& f, const core::PerceptionResult& r) {
+void record(net::SessionRecorder* rec, const core::SensorFrame& f,
+            const core::PerceptionResult& r) {
   if (!rec) return;
   for (int i = 0; i < 2000 && !rec->writeSensorFrame(f); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

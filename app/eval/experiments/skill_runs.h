@@ -18,14 +18,14 @@
 namespace heed::app::eval {
 
 struct SkillScript {
-  std::string skill;                              // started at t = 0
+  std::string skill;  // started at t = 0
   std::map<std::string, std::string> arguments;
   // Each processed frame with its truth; false ends the run.
   std::function<bool(const FrameContext&)> after;
   // Each event, after the control step that raised it; the commands are sent in order (a
   // refused one ends the run with its reason).
   std::function<std::vector<net::CommandBody>(const net::EventMessage&)> on_event;
-  double quick_seconds = 2.0;                     // run length under --quick
+  double quick_seconds = 2.0;  // run length under --quick
 };
 
 core::Result<RunOutcome> skillRun(const std::string& path, const robot::sim::ScenarioParams& params,

@@ -29,7 +29,9 @@ double lookup(const std::map<double, double>& m, double d) {
 
 // Counted frames: the person is present, some of them is in the image and at least half of
 // them is unoccluded (the paper's camera looked at the walking person).
-bool countedForCandidates(const robot::sim::PersonView& v) { return v.in_view && v.visible_fraction >= 0.5; }
+bool countedForCandidates(const robot::sim::PersonView& v) {
+  return v.in_view && v.visible_fraction >= 0.5;
+}
 
 }  // namespace
 
@@ -40,12 +42,15 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   rep.scenario = sc.name;
   rep.experiment = sc.experiment;
   rep.title = "Table I — person candidates at distance";
-  rep.protocol =
-      "one person walks on an arc at distance d, facing every way; " + ptuPolicyText(ptuPolicyFor(sc, settings)) +
-      "; a frame counts when the person is in the image and >= 50 % unoccluded; success = a candidate "
-      "within 0.5 m (floor, base_link) of the person's body centre; every 2nd camera frame at 15 Hz is "
-      "processed";
-  auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& v) {
+  rep.protocol = "one person walks on an arc at distance d, facing every way; " +
+                 ptuPolicyText(ptuPolicyFor(sc, settings)) +
+                 "; a frame counts when the person is in the image and >= 50 % unoccluded; success "
+                 "= a candidate "
+                 "within 0.5 m (floor, base_link) of the person's body centre; every 2nd camera "
+                 "frame at 15 Hz is "
+                 "processed";
+  auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p,
+                   const robot::sim::PersonView& v) {
     PersonFrameScore s;
     s.counted = countedForCandidates(v);
     double best = kCandidateGate + 1;
@@ -61,27 +66,32 @@ ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::s
   ReportTable t;
   t.name = "by_distance";
   t.title = "candidate within 0.5 m, by distance (all subjects)";
-  t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "false cand./frame",
-               "median err (m)", "excluded", "cpu ms/frame"};
+  t.columns = {
+      "d (m)",          "frames",   "ours %",      "paper %", "goal %", "met", "false cand./frame",
+      "median err (m)", "excluded", "cpu ms/frame"};
   for (const auto& [d, tally] : res.by_distance) {
     const double pct = tally.frames ? 100.0 * tally.success / tally.frames : std::nan("");
     const double goal = goalTable1(d);
     std::string met = "–";
     if (std::isfinite(goal)) {
       met = pct >= goal ? "met" : "NOT MET";
-      rep.goals.push_back(specGoal("candidate @" + formatNumber(d, 1) + " m", pct, goal, "%", true));
+      rep.goals.push_back(
+          specGoal("candidate @" + formatNumber(d, 1) + " m", pct, goal, "%", true));
     }
-    t.rows.push_back({Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
-                      Cell::num(lookup(kPaperTable1, d), 1), Cell::num(goal, 0), Cell::str(met),
-                      Cell::num(tally.processed ? double(tally.false_candidates) / tally.processed : std::nan(""), 2),
-                      Cell::num(median(tally.errors), 3), Cell::num(tally.excluded, 0),
-                      Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
+    t.rows.push_back(
+        {Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
+         Cell::num(lookup(kPaperTable1, d), 1), Cell::num(goal, 0), Cell::str(met),
+         Cell::num(
+             tally.processed ? double(tally.false_candidates) / tally.processed : std::nan(""), 2),
+         Cell::num(median(tally.errors), 3), Cell::num(tally.excluded, 0),
+         Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
   }
   t.notes.push_back("paper: 4 people, 15 fps colour-with-depth, 1021–1121 frames per distance");
   rep.tables.push_back(std::move(t));
 
-  finishDistanceReport(rep, res, "candidate",
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  finishDistanceReport(
+      rep, res, "candidate",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return rep;
 }
 

@@ -11,7 +11,8 @@ namespace heed::app::eval {
 
 namespace {
 
-const std::map<double, double> kPaperTable2 = {{1.0, 95.2}, {1.5, 83.4}, {2.0, 70.8}, {2.5, 14.7}, {3.0, 0.0}};
+const std::map<double, double> kPaperTable2 = {
+    {1.0, 95.2}, {1.5, 83.4}, {2.0, 70.8}, {2.5, 14.7}, {3.0, 0.0}};
 
 // core/README.md §11: ≥ 95 % to 2.5 m, ≥ 80 % @ 3 m, ≥ 50 % @ 3.5 m at 320×240.
 double goalTable2(double d) {
@@ -46,15 +47,19 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
   rep.scenario = sc.name;
   rep.experiment = sc.experiment;
   rep.title = "Table II — faces at distance";
-  rep.protocol =
-      "one person walks on an arc at distance d looking at the camera; " +
-      ptuPolicyText(ptuPolicyFor(sc, settings)) + "; a frame counts when the person is in the image and their face is "
-      "turned to the camera (< 45°) and >= 50 % unoccluded; success = a candidate within 0.5 m of the "
-      "person with a verified face whose centre lies on the true face box; every camera frame at 15 Hz, "
-      "the face check run on every frame (face_schedule.recheck_interval = 0: the default re-checks a "
-      "confirmed person only every 0.5 s, which this table would count as misses)";
+  rep.protocol = "one person walks on an arc at distance d looking at the camera; " +
+                 ptuPolicyText(ptuPolicyFor(sc, settings)) +
+                 "; a frame counts when the person is in the image and their face is "
+                 "turned to the camera (< 45°) and >= 50 % unoccluded; success = a candidate "
+                 "within 0.5 m of the "
+                 "person with a verified face whose centre lies on the true face box; every camera "
+                 "frame at 15 Hz, "
+                 "the face check run on every frame (face_schedule.recheck_interval = 0: the "
+                 "default re-checks a "
+                 "confirmed person only every 0.5 s, which this table would count as misses)";
   const int width = sc.camera.width, height = sc.camera.height;
-  auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p, const robot::sim::PersonView& v) {
+  auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p,
+                   const robot::sim::PersonView& v) {
     PersonFrameScore s;
     s.counted = v.in_view && v.face_visible;
     s.face_px = v.face_size_px;
@@ -75,10 +80,10 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
 
   ReportTable t;
   t.name = "by_distance";
-  t.title = "face verified on the person, by distance (all subjects), " + std::to_string(width) + "x" +
-            std::to_string(height);
-  t.columns = {"d (m)", "frames", "ours %", "paper %", "goal %", "met", "candidate %", "face px",
-               "excluded", "cpu ms/frame"};
+  t.title = "face verified on the person, by distance (all subjects), " + std::to_string(width) +
+            "x" + std::to_string(height);
+  t.columns = {"d (m)", "frames",      "ours %",  "paper %",  "goal %",
+               "met",   "candidate %", "face px", "excluded", "cpu ms/frame"};
   for (const auto& [d, tally] : res.by_distance) {
     const double pct = tally.frames ? 100.0 * tally.success / tally.frames : std::nan("");
     const double cand = tally.frames ? 100.0 * tally.candidate / tally.frames : std::nan("");
@@ -88,18 +93,22 @@ ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::S
       met = pct >= goal ? "met" : "NOT MET";
       rep.goals.push_back(specGoal("face @" + formatNumber(d, 1) + " m", pct, goal, "%", true));
     }
-    t.rows.push_back({Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
-                      Cell::num(lookup(kPaperTable2, d), 1), Cell::num(goal, 0), Cell::str(met),
-                      Cell::num(cand, 1), Cell::num(tally.frames ? tally.face_px_sum / tally.frames : std::nan(""), 1),
-                      Cell::num(tally.excluded, 0),
-                      Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
+    t.rows.push_back(
+        {Cell::num(d, 1), Cell::num(tally.frames, 0), Cell::num(pct, 1),
+         Cell::num(lookup(kPaperTable2, d), 1), Cell::num(goal, 0), Cell::str(met),
+         Cell::num(cand, 1),
+         Cell::num(tally.frames ? tally.face_px_sum / tally.frames : std::nan(""), 1),
+         Cell::num(tally.excluded, 0),
+         Cell::num(tally.processed ? tally.ms_sum / tally.processed : std::nan(""), 1)});
   }
-  t.notes.push_back("paper: 4 people, 320x240, 15 s per distance, 838–944 frames per distance; "
-                    "face px = true face width (0.15 m) in the image");
+  t.notes.push_back(
+      "paper: 4 people, 320x240, 15 s per distance, 838–944 frames per distance; "
+      "face px = true face width (0.15 m) in the image");
   rep.tables.push_back(std::move(t));
 
-  finishDistanceReport(rep, res, "face",
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  finishDistanceReport(
+      rep, res, "face",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return rep;
 }
 

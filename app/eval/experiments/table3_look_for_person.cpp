@@ -1,9 +1,9 @@
 // Table III of the multi-agent paper: Look For Person — how long after a person comes nearer
 // than 2 m they are detected as a person (a confirmed track), with the PTU sweeping.
-#include <chrono>
 #include <algorithm>
-#include <cstdio>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "app/eval/experiments/experiments.h"
@@ -13,8 +13,8 @@ namespace heed::app::eval {
 
 namespace {
 
-constexpr double kNear = 2.0;   // m, the paper's "nearer than 2 m" (= Look For Person's d_l)
-constexpr double kGate = 0.5;   // m, track ↔ person
+constexpr double kNear = 2.0;  // m, the paper's "nearer than 2 m" (= Look For Person's d_l)
+constexpr double kGate = 0.5;  // m, track ↔ person
 
 struct PaperRow {
   double mean, min, max;
@@ -23,24 +23,30 @@ const PaperRow kPaper[4] = {{515, 139, 1623}, {677, 134, 1682}, {429, 112, 1886}
 
 struct LookRun {
   std::string subject, run;
-  double t_near = -1;     // s, the person crossed 2 m (interpolated between frames)
-  double t_detect = -1;   // s, detected (frame stamp + that frame's processing time)
+  double t_near = -1;    // s, the person crossed 2 m (interpolated between frames)
+  double t_detect = -1;  // s, detected (frame stamp + that frame's processing time)
   double latency_ms = -1;
   long frames = 0;
   std::string error;
 };
 
 std::string lookProtocol(const RunSettings& settings) {
-  return "a person approaches from within ±60° of the robot heading; the robot runs its Look For Person "
-         "skill (robot/skills, as heed-robot does): Inspect Around pans between ±" + formatNumber(settings.sweep_amplitude_deg, 0) + "° at " +
-         formatNumber(settings.sweep_speed_deg_s, 0) + "°/s, tilt " + formatNumber(settings.sweep_tilt_deg, 0) + "°" +
+  return "a person approaches from within ±60° of the robot heading; the robot runs its Look For "
+         "Person "
+         "skill (robot/skills, as heed-robot does): Inspect Around pans between ±" +
+         formatNumber(settings.sweep_amplitude_deg, 0) + "° at " +
+         formatNumber(settings.sweep_speed_deg_s, 0) + "°/s, tilt " +
+         formatNumber(settings.sweep_tilt_deg, 0) + "°" +
          (settings.sweep_mode == "attend"
-              ? "; it follows a face-verified track within 3 m, and looks at the head of the nearest tentative "
+              ? "; it follows a face-verified track within 3 m, and looks at the head of the "
+                "nearest tentative "
                 "track within 3 m for up to 1.2 s so its face can be verified"
               : "") +
          "); time = from the person's floor distance to the robot first dropping "
-         "below 2 m (interpolated between frames) to the first frame with a confirmed track within 0.5 m of "
-         "them that is itself nearer than 2 m, plus that frame's processing (thread CPU) time; detected before 2 m "
+         "below 2 m (interpolated between frames) to the first frame with a confirmed track within "
+         "0.5 m of "
+         "them that is itself nearer than 2 m, plus that frame's processing (thread CPU) time; "
+         "detected before 2 m "
          "counts from the first frame nearer than 2 m; 15 Hz camera";
 }
 
@@ -78,8 +84,8 @@ struct LookTimer {
   }
 };
 
-LookRun lookRun(const std::string& path, const robot::sim::Scenario& sc, const robot::sim::ScenarioParams& params,
-                const RunSettings& settings) {
+LookRun lookRun(const std::string& path, const robot::sim::Scenario& sc,
+                const robot::sim::ScenarioParams& params, const RunSettings& settings) {
   LookRun lr;
   lr.subject = paramText(params, "subject");
   lr.run = paramText(params, "run");
@@ -91,11 +97,14 @@ LookRun lookRun(const std::string& path, const robot::sim::Scenario& sc, const r
   script.after = [&](const FrameContext& f) { return timer(f); };
   script.quick_seconds = 6.0;
   auto out = skillRun(path, params, settings, script);
-  if (!out) lr.error = out.message();
-  else lr.frames = out->frames;
+  if (!out)
+    lr.error = out.message();
+  else
+    lr.frames = out->frames;
   if (settings.verbose)
-    std::fprintf(stderr, "  %s subject=%s run=%s: < 2 m at %.2f s, detected at %.2f s: %.0f ms\n", sc.name.c_str(),
-                 lr.subject.c_str(), lr.run.c_str(), lr.t_near, lr.t_detect, lr.latency_ms);
+    std::fprintf(stderr, "  %s subject=%s run=%s: < 2 m at %.2f s, detected at %.2f s: %.0f ms\n",
+                 sc.name.c_str(), lr.subject.c_str(), lr.run.c_str(), lr.t_near, lr.t_detect,
+                 lr.latency_ms);
   return lr;
 }
 
@@ -117,7 +126,8 @@ struct LookTally {
   std::string first_error;
 };
 
-LookTally tally(std::vector<LookRun>& slots, const std::vector<std::string>& thrown, ExperimentReport& rep) {
+LookTally tally(std::vector<LookRun>& slots, const std::vector<std::string>& thrown,
+                ExperimentReport& rep) {
   LookTally t;
   for (size_t i = 0; i < slots.size(); ++i) {
     if (!thrown[i].empty()) slots[i].error = thrown[i];
@@ -129,9 +139,12 @@ LookTally tally(std::vector<LookRun>& slots, const std::vector<std::string>& thr
     rep.runs++;
     rep.frames += slots[i].frames;
     t.by_subject[slots[i].subject].push_back(&slots[i]);
-    if (slots[i].t_near < 0) ++t.never_near;
-    else if (slots[i].latency_ms < 0) ++t.missed;
-    else t.all.push_back(slots[i].latency_ms);
+    if (slots[i].t_near < 0)
+      ++t.never_near;
+    else if (slots[i].latency_ms < 0)
+      ++t.missed;
+    else
+      t.all.push_back(slots[i].latency_ms);
   }
   return t;
 }
@@ -140,8 +153,8 @@ ReportTable byPersonTable(const LookTally& tl) {
   ReportTable t;
   t.name = "by_person";
   t.title = "time from < 2 m to detected (ms), per person";
-  t.columns = {"person", "runs", "detected", "mean", "median", "min", "max", "paper mean", "paper min",
-               "paper max"};
+  t.columns = {"person", "runs", "detected",   "mean",      "median",
+               "min",    "max",  "paper mean", "paper min", "paper max"};
   int row = 0;
   for (const auto& [subject, list] : tl.by_subject) {
     std::vector<double> v;
@@ -152,10 +165,12 @@ ReportTable byPersonTable(const LookTally& tl) {
     }
     const auto [mn, mx] = range(v);
     const PaperRow* p = row < 4 ? &kPaper[row] : nullptr;
-    t.rows.push_back({Cell::str(subject.empty() ? "-" : subject), Cell::num(static_cast<double>(reached), 0),
-                      Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 0), Cell::num(median(v), 0),
-                      Cell::num(mn, 0), Cell::num(mx, 0), Cell::num(p ? p->mean : NAN, 0),
-                      Cell::num(p ? p->min : NAN, 0), Cell::num(p ? p->max : NAN, 0)});
+    t.rows.push_back({Cell::str(subject.empty() ? "-" : subject),
+                      Cell::num(static_cast<double>(reached), 0),
+                      Cell::num(static_cast<double>(v.size()), 0), Cell::num(mean(v), 0),
+                      Cell::num(median(v), 0), Cell::num(mn, 0), Cell::num(mx, 0),
+                      Cell::num(p ? p->mean : NAN, 0), Cell::num(p ? p->min : NAN, 0),
+                      Cell::num(p ? p->max : NAN, 0)});
     ++row;
   }
   const auto [mn_all, mx_all] = range(tl.all);
@@ -165,8 +180,11 @@ ReportTable byPersonTable(const LookTally& tl) {
                     Cell::num(533, 0), Cell::num(112, 0), Cell::num(1886, 0)});
   t.notes.push_back("paper: 10 tries x 4 people; its person rows are matched to ours in order");
   if (tl.missed)
-    t.notes.push_back(std::to_string(tl.missed) + " run(s) reached < 2 m but were never detected before the run ended");
-  if (tl.never_near) t.notes.push_back(std::to_string(tl.never_near) + " run(s) never came nearer than 2 m (not scored)");
+    t.notes.push_back(std::to_string(tl.missed) +
+                      " run(s) reached < 2 m but were never detected before the run ended");
+  if (tl.never_near)
+    t.notes.push_back(std::to_string(tl.never_near) +
+                      " run(s) never came nearer than 2 m (not scored)");
   if (tl.failed) t.notes.push_back(std::to_string(tl.failed) + " run(s) failed: " + tl.first_error);
   return t;
 }
@@ -184,7 +202,8 @@ ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Sce
   const auto runs = plannedRuns(sc, settings);
   std::vector<LookRun> slots(runs.size());
   std::vector<std::function<void()>> tasks;
-  for (size_t i = 0; i < runs.size(); ++i) tasks.push_back([&, i] { slots[i] = lookRun(path, sc, runs[i], settings); });
+  for (size_t i = 0; i < runs.size(); ++i)
+    tasks.push_back([&, i] { slots[i] = lookRun(path, sc, runs[i], settings); });
   const auto thrown = runParallel(settings.jobs, tasks);
   const LookTally tl = tally(slots, thrown, rep);
   rep.tables.push_back(byPersonTable(tl));

@@ -21,22 +21,29 @@ using tol::lt;
 
 const char* toString(DefuzzifierType t) {
   switch (t) {
-    case DefuzzifierType::WeightedAverage: return "WeightedAverage";
-    case DefuzzifierType::WeightedSum: return "WeightedSum";
-    case DefuzzifierType::Centroid: return "Centroid";
-    case DefuzzifierType::Bisector: return "Bisector";
-    case DefuzzifierType::MeanOfMaximum: return "MeanOfMaximum";
-    case DefuzzifierType::SmallestOfMaximum: return "SmallestOfMaximum";
-    case DefuzzifierType::LargestOfMaximum: return "LargestOfMaximum";
+    case DefuzzifierType::WeightedAverage:
+      return "WeightedAverage";
+    case DefuzzifierType::WeightedSum:
+      return "WeightedSum";
+    case DefuzzifierType::Centroid:
+      return "Centroid";
+    case DefuzzifierType::Bisector:
+      return "Bisector";
+    case DefuzzifierType::MeanOfMaximum:
+      return "MeanOfMaximum";
+    case DefuzzifierType::SmallestOfMaximum:
+      return "SmallestOfMaximum";
+    case DefuzzifierType::LargestOfMaximum:
+      return "LargestOfMaximum";
   }
   return "?";
 }
 
 std::optional<DefuzzifierType> parseDefuzzifier(const std::string& n) {
-  for (auto t : {DefuzzifierType::Centroid, DefuzzifierType::Bisector,
-                 DefuzzifierType::MeanOfMaximum, DefuzzifierType::SmallestOfMaximum,
-                 DefuzzifierType::LargestOfMaximum, DefuzzifierType::WeightedAverage,
-                 DefuzzifierType::WeightedSum}) {
+  for (auto t :
+       {DefuzzifierType::Centroid, DefuzzifierType::Bisector, DefuzzifierType::MeanOfMaximum,
+        DefuzzifierType::SmallestOfMaximum, DefuzzifierType::LargestOfMaximum,
+        DefuzzifierType::WeightedAverage, DefuzzifierType::WeightedSum}) {
     if (n == toString(t)) return t;
   }
   return std::nullopt;
@@ -49,9 +56,12 @@ std::string defuzzifierNames() {
 
 const char* toString(WeightedType t) {
   switch (t) {
-    case WeightedType::Automatic: return "Automatic";
-    case WeightedType::TakagiSugeno: return "TakagiSugeno";
-    case WeightedType::Tsukamoto: return "Tsukamoto";
+    case WeightedType::Automatic:
+      return "Automatic";
+    case WeightedType::TakagiSugeno:
+      return "TakagiSugeno";
+    case WeightedType::Tsukamoto:
+      return "Tsukamoto";
   }
   return "?";
 }
@@ -133,7 +143,8 @@ double sampledDefuzzify(const Defuzzifier& d, std::span<const Activation> acts, 
       return total > 0 ? (left_area * x_right + right_area * x_left) / total : kNaN;
     }
     case DefuzzifierType::WeightedAverage:
-    case DefuzzifierType::WeightedSum: return kNaN;  // not integral: weightedDefuzzify
+    case DefuzzifierType::WeightedSum:
+      return kNaN;  // not integral: weightedDefuzzify
     case DefuzzifierType::MeanOfMaximum:
     case DefuzzifierType::SmallestOfMaximum:
     case DefuzzifierType::LargestOfMaximum: {
@@ -181,21 +192,20 @@ bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation) {
 namespace {
 
 void addVertices(const Term& t, std::vector<double>& out) {
-  visitShape(t.shape, 
-      [&](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, Triangle>) {
-          out.insert(out.end(), {s.a, s.b, s.c});
-        } else if constexpr (std::is_same_v<S, Trapezoid>) {
-          out.insert(out.end(), {s.a, s.b, s.c, s.d});
-        } else if constexpr (std::is_same_v<S, Rectangle> || std::is_same_v<S, Ramp>) {
-          out.insert(out.end(), {s.start, s.end});
-        } else if constexpr (std::is_same_v<S, Binary>) {
-          out.push_back(s.start);
-        } else if constexpr (std::is_same_v<S, Discrete>) {
-          out.insert(out.end(), s.xs.begin(), s.xs.end());
-        }
-      });
+  visitShape(t.shape, [&](const auto& s) {
+    using S = std::decay_t<decltype(s)>;
+    if constexpr (std::is_same_v<S, Triangle>) {
+      out.insert(out.end(), {s.a, s.b, s.c});
+    } else if constexpr (std::is_same_v<S, Trapezoid>) {
+      out.insert(out.end(), {s.a, s.b, s.c, s.d});
+    } else if constexpr (std::is_same_v<S, Rectangle> || std::is_same_v<S, Ramp>) {
+      out.insert(out.end(), {s.start, s.end});
+    } else if constexpr (std::is_same_v<S, Binary>) {
+      out.push_back(s.start);
+    } else if constexpr (std::is_same_v<S, Discrete>) {
+      out.insert(out.end(), s.xs.begin(), s.xs.end());
+    }
+  });
 }
 
 // Crossing of two lines given by their values (p0, p1) and (q0, q1) at the ends of [x0, x1].
@@ -325,10 +335,10 @@ double exactCentroid(std::span<const Activation> acts, double minimum, double ma
   double area = 0, moment = 0;
   forEachLinearPiece(acts, minimum, maximum, s, s.record,
                      [&](double xa, double fa, double xb, double fb) {
-    const double h = xb - xa;
-    area += 0.5 * (fa + fb) * h;
-    moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
-  });
+                       const double h = xb - xa;
+                       area += 0.5 * (fa + fb) * h;
+                       moment += h / 6.0 * (xa * (2 * fa + fb) + xb * (fa + 2 * fb));
+                     });
   return area > 0 ? moment / area : kNaN;
 }
 
@@ -336,10 +346,9 @@ double exactBisector(std::span<const Activation> acts, double minimum, double ma
                      CentroidScratch& s) {
   // One integration, its pieces kept: the total area, then the walk to where half of it is.
   double total = 0;
-  forEachLinearPiece(acts, minimum, maximum, s, true,
-                     [&](double xa, double fa, double xb, double fb) {
-    total += 0.5 * (fa + fb) * (xb - xa);
-  });
+  forEachLinearPiece(
+      acts, minimum, maximum, s, true,
+      [&](double xa, double fa, double xb, double fb) { total += 0.5 * (fa + fb) * (xb - xa); });
   if (!(total > 0)) return kNaN;
   // The first x whose left area is half the total: inside the piece where the running area
   // reaches it, A(t) = fa·t + (fb − fa)·t²/(2h) = r solved in the form that stays stable as
@@ -366,8 +375,9 @@ void sampleAggregated(std::span<const Activation> acts, SNorm aggregation, doubl
                       const CentroidScratch* recorded) {
   const size_t n = out.size();
   auto at = [&](size_t i) {
-    return n > 1 ? minimum + (maximum - minimum) * static_cast<double>(i) / static_cast<double>(n - 1)
-                 : minimum;
+    return n > 1
+               ? minimum + (maximum - minimum) * static_cast<double>(i) / static_cast<double>(n - 1)
+               : minimum;
   };
   size_t i = 0;
   if (recorded) {
@@ -381,7 +391,8 @@ void sampleAggregated(std::span<const Activation> acts, SNorm aggregation, doubl
       }
     }
   }
-  for (; i < n; ++i) out[i] = static_cast<float>(aggregatedMembership(acts, aggregation, at(i), ctx));
+  for (; i < n; ++i)
+    out[i] = static_cast<float>(aggregatedMembership(acts, aggregation, at(i), ctx));
 }
 
 }  // namespace heed::core::fuzzy

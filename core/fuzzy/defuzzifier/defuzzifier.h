@@ -10,11 +10,11 @@
 //
 // Integration:
 // - Centroid and Bisector on a piecewise-linear aggregated set (every activated term Triangle,
-//   Trapezoid, Rectangle, Ramp, Binary, Discrete or Constant; implication Minimum or AlgebraicProduct;
-//   aggregation Maximum) are integrated EXACTLY: the range is split at every vertex, clip point
-//   and crossing, and each linear piece is integrated in closed form — the bisector solves the
-//   quadratic of the piece where the running area reaches half (error: floating-point
-//   rounding, ~1e-15 relative). The resolution is then unused (kept for export).
+//   Trapezoid, Rectangle, Ramp, Binary, Discrete or Constant; implication Minimum or
+//   AlgebraicProduct; aggregation Maximum) are integrated EXACTLY: the range is split at every
+//   vertex, clip point and crossing, and each linear piece is integrated in closed form — the
+//   bisector solves the quadratic of the piece where the running area reaches half (error:
+//   floating-point rounding, ~1e-15 relative). The resolution is then unused (kept for export).
 // - Every other case (Gaussian/Bell/Sigmoid terms, AlgebraicSum aggregation, the maxima)
 //   uses fuzzylite 6's own method: the midpoint rule at `resolution` samples
 //   x_i = min + (i + ½)·dx, dx = (max − min)/resolution, i < resolution. For a set with
@@ -34,8 +34,13 @@ namespace heed::core::fuzzy {
 struct Term;
 
 enum class DefuzzifierType {
-  Centroid, Bisector, MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum,  // integral
-  WeightedAverage, WeightedSum,                                             // weighted
+  Centroid,
+  Bisector,
+  MeanOfMaximum,
+  SmallestOfMaximum,
+  LargestOfMaximum,  // integral
+  WeightedAverage,
+  WeightedSum,  // weighted
 };
 enum class WeightedType { Automatic, TakagiSugeno, Tsukamoto };
 const char* toString(DefuzzifierType t);
@@ -47,7 +52,7 @@ std::string defuzzifierNames();
 
 struct Defuzzifier {
   DefuzzifierType type = DefuzzifierType::Centroid;
-  int resolution = 100;                          // integral ones; fuzzylite's default
+  int resolution = 100;                             // integral ones; fuzzylite's default
   WeightedType weighted = WeightedType::Automatic;  // weighted ones
   bool integral() const { return type < DefuzzifierType::WeightedAverage; }
 };
@@ -81,8 +86,8 @@ struct CentroidScratch {
   void reserve(size_t max_activations);
 };
 
-// True when exactCentroid / exactBisector apply (see the header comment): Maximum aggregation, Minimum or
-// AlgebraicProduct implications, piecewise-linear terms.
+// True when exactCentroid / exactBisector apply (see the header comment): Maximum aggregation,
+// Minimum or AlgebraicProduct implications, piecewise-linear terms.
 bool exactCentroidApplies(std::span<const Activation> acts, SNorm aggregation);
 
 // Exact centroid of max_k implication_k(term_k(x), degree_k) over [minimum, maximum] for

@@ -54,19 +54,25 @@ struct Name {
 using TN = TNorm;
 using SN = SNorm;
 using DT = DefuzzifierType;
-constexpr Name<TNorm> kTNorms[] = {
-    {"min", TN::Minimum}, {"prod", TN::AlgebraicProduct},
-    {"bounded_difference", TN::BoundedDifference}, {"drastic_product", TN::DrasticProduct},
-    {"einstein_product", TN::EinsteinProduct}, {"hamacher_product", TN::HamacherProduct},
-    {"nilpotent_minimum", TN::NilpotentMinimum}};
+constexpr Name<TNorm> kTNorms[] = {{"min", TN::Minimum},
+                                   {"prod", TN::AlgebraicProduct},
+                                   {"bounded_difference", TN::BoundedDifference},
+                                   {"drastic_product", TN::DrasticProduct},
+                                   {"einstein_product", TN::EinsteinProduct},
+                                   {"hamacher_product", TN::HamacherProduct},
+                                   {"nilpotent_minimum", TN::NilpotentMinimum}};
 constexpr Name<SNorm> kSNorms[] = {
-    {"max", SN::Maximum}, {"probor", SN::AlgebraicSum}, {"bounded_sum", SN::BoundedSum},
-    {"normalized_sum", SN::NormalizedSum}, {"drastic_sum", SN::DrasticSum},
-    {"einstein_sum", SN::EinsteinSum}, {"hamacher_sum", SN::HamacherSum},
+    {"max", SN::Maximum},
+    {"probor", SN::AlgebraicSum},
+    {"bounded_sum", SN::BoundedSum},
+    {"normalized_sum", SN::NormalizedSum},
+    {"drastic_sum", SN::DrasticSum},
+    {"einstein_sum", SN::EinsteinSum},
+    {"hamacher_sum", SN::HamacherSum},
     {"nilpotent_maximum", SN::NilpotentMaximum},
     {"sum", SN::UnboundedSum}};  // fuzzylite 6; fuzzylite 5 read "sum" as AlgebraicSum
 constexpr Name<DefuzzifierType> kDefuzzifiers[] = {
-    {"centroid", DT::Centroid}, {"bisector", DT::Bisector}, {"lom", DT::LargestOfMaximum},
+    {"centroid", DT::Centroid}, {"bisector", DT::Bisector},     {"lom", DT::LargestOfMaximum},
     {"mom", DT::MeanOfMaximum}, {"som", DT::SmallestOfMaximum}, {"wtaver", DT::WeightedAverage},
     {"wtsum", DT::WeightedSum}};
 
@@ -112,12 +118,12 @@ class Reader {
     std::stable_sort(out_.problems.begin(), out_.problems.end(),
                      [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
     if (suppressed_problems_ > 0) {
-      out_.problems.push_back({0, 0, "... and " + std::to_string(suppressed_problems_) +
-                                         " more problems"});
+      out_.problems.push_back(
+          {0, 0, "... and " + std::to_string(suppressed_problems_) + " more problems"});
     }
     if (suppressed_warnings_ > 0) {
-      out_.warnings.push_back({0, 0, "... and " + std::to_string(suppressed_warnings_) +
-                                         " more warnings"});
+      out_.warnings.push_back(
+          {0, 0, "... and " + std::to_string(suppressed_warnings_) + " more warnings"});
     }
     return std::move(out_);
   }
@@ -132,12 +138,16 @@ class Reader {
         system = &s;
         continue;
       }
-      problem(s.header.number, 1, "a second [System] section (the first is on line " +
-                                      std::to_string(system->header.number) + "); it is ignored");
+      problem(s.header.number, 1,
+              "a second [System] section (the first is on line " +
+                  std::to_string(system->header.number) + "); it is ignored");
     }
-    if (system) readSystem(*system);
-    else problem(first_line_, 1, "missing [System] section: a FIS file starts with [System] (Name, "
-                                 "Type, AndMethod, OrMethod, ImpMethod, AggMethod, DefuzzMethod)");
+    if (system)
+      readSystem(*system);
+    else
+      problem(first_line_, 1,
+              "missing [System] section: a FIS file starts with [System] (Name, "
+              "Type, AndMethod, OrMethod, ImpMethod, AggMethod, DefuzzMethod)");
     return system;
   }
 
@@ -171,17 +181,21 @@ class Reader {
       if (l->text[0] == '[') {
         const Kind k = kindOf(l->text);
         if (k == Kind::Unknown) {
-          problem(*l, l->column(0), "unknown section " + quoted(l->text) + " (sections are "
-                                    "[System], [Input1] …, [Output1] … and [Rules]); its lines are "
-                                    "ignored");
+          problem(*l, l->column(0),
+                  "unknown section " + quoted(l->text) +
+                      " (sections are "
+                      "[System], [Input1] …, [Output1] … and [Rules]); its lines are "
+                      "ignored");
         }
         sections_.push_back({k, std::move(*l), {}});
       } else if (!sections_.empty()) {
         sections_.back().body.push_back(std::move(*l));
       } else if (!reported_outside) {  // once: a text that is not FIS would repeat it per line
         reported_outside = true;
-        problem(*l, l->column(0), quoted(l->text) + " is outside any section; a FIS file starts "
-                                  "with [System] (lines before the first section are ignored)");
+        problem(*l, l->column(0),
+                quoted(l->text) +
+                    " is outside any section; a FIS file starts "
+                    "with [System] (lines before the first section are ignored)");
       }
     }
     if (first_line_ == 0) first_line_ = 1;
@@ -210,8 +224,9 @@ class Reader {
 
   void checkCount(const Count& c, const char* key, size_t actual, const char* what) {
     if (!c.seen || c.value == static_cast<double>(actual)) return;
-    problem(c.line, c.column, std::string(key) + "=" + numberText(c.value) + ", but the file has " +
-                                  std::to_string(actual) + " " + what);
+    problem(c.line, c.column,
+            std::string(key) + "=" + numberText(c.value) + ", but the file has " +
+                std::to_string(actual) + " " + what);
   }
 
   void readSystem(const Section& s) {
@@ -238,9 +253,11 @@ class Reader {
         defuzz_column_ = e->value_column;
         defuzz_reported_ = !method(*e, defuzzifier_, kDefuzzifiers, parseDefuzzifier);
       } else {
-        problem(l, e->key_column, "unknown key '" + k + "' in [System] (Name, Type, Version, "
-                                  "NumInputs, NumOutputs, NumRules, AndMethod, OrMethod, "
-                                  "ImpMethod, AggMethod, DefuzzMethod)");
+        problem(l, e->key_column,
+                "unknown key '" + k +
+                    "' in [System] (Name, Type, Version, "
+                    "NumInputs, NumOutputs, NumRules, AndMethod, OrMethod, "
+                    "ImpMethod, AggMethod, DefuzzMethod)");
       }
     }
   }
@@ -254,8 +271,9 @@ class Reader {
       slot = *v;
       return true;
     }
-    problem(*e.line, e.value_column, "unknown " + e.key + " " + quoted(e.value) + " (" +
-                                         namesOf(names) + ", or '' for none)");
+    problem(
+        *e.line, e.value_column,
+        "unknown " + e.key + " " + quoted(e.value) + " (" + namesOf(names) + ", or '' for none)");
     return false;
   }
 
@@ -293,8 +311,9 @@ class Reader {
       } else if (k == "Enabled") {
         flag(*e, v.enabled);
       } else if (!outputKey(v, *e)) {
-        problem(l, e->key_column, "unknown key '" + k + "' in " + s.header.text + " (Name, " +
-                                      "Range, NumMFs, MF1 …, Enabled" + outputKeys(v) + ")");
+        problem(l, e->key_column,
+                "unknown key '" + k + "' in " + s.header.text + " (Name, " +
+                    "Range, NumMFs, MF1 …, Enabled" + outputKeys(v) + ")");
       }
     }
     info.name = v.name;
@@ -308,9 +327,12 @@ class Reader {
   }
   bool outputKey(InputVariable&, const Entry&) { return false; }
   bool outputKey(OutputVariable& v, const Entry& e) {
-    if (e.key == "LockPrevious") flag(e, v.lock_previous);
-    else if (e.key == "LockRange") flag(e, v.lock_range);
-    else if (e.key != "Default") return false;
+    if (e.key == "LockPrevious")
+      flag(e, v.lock_previous);
+    else if (e.key == "LockRange")
+      flag(e, v.lock_range);
+    else if (e.key != "Default")
+      return false;
     else if (!parseNumber(e.value, v.default_value)) {
       problem(*e.line, e.value_column,
               "Default must be a number (or nan), found " + quoted(e.value));
@@ -341,9 +363,9 @@ class Reader {
     auto [p, ec] = std::from_chars(digits, end, k);
     if (ec != std::errc() || p != end || k != static_cast<int>(info.mfs.size())) {
       // Rules refer to MFs by their place, so a gap or a swap would change what they mean.
-      problem(*e.line, e.key_column, "'" + e.key + "' is MF number " +
-                                         std::to_string(info.mfs.size()) +
-                                         " here: MF keys are numbered MF1, MF2 … in order");
+      problem(*e.line, e.key_column,
+              "'" + e.key + "' is MF number " + std::to_string(info.mfs.size()) +
+                  " here: MF keys are numbered MF1, MF2 … in order");
     }
     std::vector<Diagnostic> found;
     auto made = readMembership(*e.line, e.value_at, e.key + " of " + info.label, found);

@@ -23,9 +23,9 @@ bool parseNumber(std::string t, double& v);
 std::string validName(const std::string& s);
 
 struct Line {
-  int number = 0;           // 1-based line number in the file
-  std::string text;         // comments ('//', '#') cut, single quotes removed, trimmed
-  std::vector<int> columns;  // the file column (1-based) of every character of text
+  int number = 0;              // 1-based line number in the file
+  std::string text;            // comments ('//', '#') cut, single quotes removed, trimmed
+  std::vector<int> columns;    // the file column (1-based) of every character of text
   int column(size_t i) const;  // of text[i]; past the end, one after the last
 };
 

@@ -15,19 +15,27 @@ struct MfType {
   std::array<int, 4> order{};
 };
 
-const MfType kMfTypes[] = {
-    {"trimf", Triangle::kName}, {"trapmf", Trapezoid::kName},
-    {"gaussmf", Gaussian::kName, 2, {1, 0}},   // [sigma mean] → mean sigma
-    {"gbellmf", Bell::kName, 3, {2, 0, 1}},    // [a b c] → center width slope
-    {"gauss2mf", GaussianProduct::kName, 4, {1, 0, 3, 2}},
-    {"sigmf", Sigmoid::kName, 2, {1, 0}},      // [a c] → inflection slope
-    {"dsigmf", SigmoidDifference::kName, 4, {1, 0, 2, 3}},
-    {"psigmf", SigmoidProduct::kName, 4, {1, 0, 2, 3}},
-    {"pimf", PiShape::kName}, {"smf", SShape::kName}, {"zmf", ZShape::kName},
-    {"constant", Constant::kName}, {"linear", Linear::kName}, {"binarymf", Binary::kName},
-    {"concavemf", Concave::kName}, {"cosinemf", Cosine::kName}, {"discretemf", Discrete::kName},
-    {"rampmf", Ramp::kName}, {"rectmf", Rectangle::kName}, {"spikemf", Spike::kName},
-    {"function", Function::kName}};
+const MfType kMfTypes[] = {{"trimf", Triangle::kName},
+                           {"trapmf", Trapezoid::kName},
+                           {"gaussmf", Gaussian::kName, 2, {1, 0}},  // [sigma mean] → mean sigma
+                           {"gbellmf", Bell::kName, 3, {2, 0, 1}},  // [a b c] → center width slope
+                           {"gauss2mf", GaussianProduct::kName, 4, {1, 0, 3, 2}},
+                           {"sigmf", Sigmoid::kName, 2, {1, 0}},  // [a c] → inflection slope
+                           {"dsigmf", SigmoidDifference::kName, 4, {1, 0, 2, 3}},
+                           {"psigmf", SigmoidProduct::kName, 4, {1, 0, 2, 3}},
+                           {"pimf", PiShape::kName},
+                           {"smf", SShape::kName},
+                           {"zmf", ZShape::kName},
+                           {"constant", Constant::kName},
+                           {"linear", Linear::kName},
+                           {"binarymf", Binary::kName},
+                           {"concavemf", Concave::kName},
+                           {"cosinemf", Cosine::kName},
+                           {"discretemf", Discrete::kName},
+                           {"rampmf", Ramp::kName},
+                           {"rectmf", Rectangle::kName},
+                           {"spikemf", Spike::kName},
+                           {"function", Function::kName}};
 
 class MembershipReader {
  public:
@@ -41,8 +49,8 @@ class MembershipReader {
     const auto type =
         comma == std::string::npos ? std::vector<Word>{} : words(l_, colon + 1, comma);
     if (type.size() != 1 || trim(t.substr(value_at, colon - value_at)).empty()) {
-      return problem(l_.column(value_at), ": expected 'name':'type',[parameters], found " +
-                                              quoted(t.substr(value_at)));
+      return problem(l_.column(value_at),
+                     ": expected 'name':'type',[parameters], found " + quoted(t.substr(value_at)));
     }
     if (const size_t extra = t.find_first_of(":,", comma + 1); extra != std::string::npos) {
       return problem(l_.column(extra), ": unexpected '" + std::string(1, t[extra]) +
@@ -69,8 +77,8 @@ class MembershipReader {
     if (!mf && std::find(known.begin(), known.end(), type.text) == known.end()) {
       std::string names;
       for (const auto& m : kMfTypes) names += std::string(names.empty() ? "" : ", ") + m.fis;
-      return problem(type.column, ": unknown membership function type " + quoted(type.text) +
-                                      " (" + names + ")");
+      return problem(type.column, ": unknown membership function type " + quoted(type.text) + " (" +
+                                      names + ")");
     }
     if (fll == Function::kName) return function(name, type, params);
     std::vector<double> values(params.size());

@@ -12,7 +12,7 @@ struct HedgeCode {
   double fraction;
   const char* words;
 };
-constexpr HedgeCode kHedges[] = {{0.01, "seldom"}, {0.05, "somewhat"}, {0.2, "very"},
+constexpr HedgeCode kHedges[] = {{0.01, "seldom"},   {0.05, "somewhat"}, {0.2, "very"},
                                  {0.3, "extremely"}, {0.4, "very very"}, {0.99, "any"}};
 constexpr const char* kHedgeList =
     ".01 seldom, .05 somewhat, .2 very, .3 extremely, .4 very very, .99 any";
@@ -56,8 +56,8 @@ class RuleTranslator {
     p.comma = t.find(',');
     p.colon = p.comma == std::string::npos ? p.comma : t.find(':', p.comma + 1);
     if (p.colon == std::string::npos) {
-      problem(l_.column(0), "a rule is 'input codes, output codes (weight) : connector', found " +
-                                quoted(t));
+      problem(l_.column(0),
+              "a rule is 'input codes, output codes (weight) : connector', found " + quoted(t));
       return std::nullopt;
     }
     size_t extra = t.find_first_of(",:", p.comma + 1);
@@ -96,8 +96,10 @@ class RuleTranslator {
   // " and ", " or ", or "" after a problem.
   std::string connector(const Parts& p) {
     const auto& c = p.connector;
-    const std::string op = c.size() != 1 ? "" : c[0].text == "1" ? " and "
-                           : c[0].text == "2" ? " or " : "";
+    const std::string op = c.size() != 1      ? ""
+                           : c[0].text == "1" ? " and "
+                           : c[0].text == "2" ? " or "
+                                              : "";
     if (op.empty()) {
       problem(c.empty() ? l_.column(p.colon + 1) : c[0].column,
               "the connector after ':' is 1 (and) or 2 (or), found " +
@@ -164,8 +166,8 @@ class RuleTranslator {
     const size_t mfs = v.mfs.size();
     if (magnitude >= static_cast<double>(mfs) + 1) {
       problem(w.column, "the code " + w.text + " refers to MF " +
-                            numberText(std::floor(magnitude)) + " of " + v.label +
-                            ", which has " + std::to_string(mfs) + " MFs");
+                            numberText(std::floor(magnitude)) + " of " + v.label + ", which has " +
+                            std::to_string(mfs) + " MFs");
       return std::nullopt;
     }
     const size_t mf = static_cast<size_t>(magnitude);  // 1-based; 0 = no MF
@@ -175,8 +177,8 @@ class RuleTranslator {
     const bool any = hedge && hedge->fraction == 0.99;
     if (any != (mf == 0) || (any && conclusion)) {
       const char* why = any && conclusion ? ": 'any' (.99) cannot be concluded"
-                        : any               ? ": 'any' (.99) takes no MF; write 0.99"
-                                            : " names no MF (the integer part is the MF number)";
+                        : any             ? ": 'any' (.99) takes no MF; write 0.99"
+                                          : " names no MF (the integer part is the MF number)";
       problem(w.column, "the code " + w.text + why);
       return std::nullopt;
     }

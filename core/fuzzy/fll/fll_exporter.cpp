@@ -59,8 +59,10 @@ std::string exportFll(const EngineSpec& spec) {
     writeCommon(o, v);
     o << "  aggregation: " << (v.aggregation ? toString(*v.aggregation) : "none") << "\n";
     o << "  defuzzifier: " << toString(v.defuzzifier.type) << " ";
-    if (v.defuzzifier.integral()) o << v.defuzzifier.resolution << "\n";
-    else o << toString(v.defuzzifier.weighted) << "\n";
+    if (v.defuzzifier.integral())
+      o << v.defuzzifier.resolution << "\n";
+    else
+      o << toString(v.defuzzifier.weighted) << "\n";
     o << "  default: " << formatFllNumber(v.default_value) << "\n";
     o << "  lock-previous: " << boolText(v.lock_previous) << "\n";
     writeTerms(o, v.terms);

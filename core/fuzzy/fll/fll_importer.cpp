@@ -61,7 +61,8 @@ class Reader {
       value_ = vstart == std::string::npos ? std::string() : trim(raw.substr(vstart));
       handle(key, static_cast<int>(first) + 1);
     }
-    if (!seen_engine_ && out_.problems.empty() && out_.spec.inputs.empty() && out_.spec.outputs.empty()) {
+    if (!seen_engine_ && out_.problems.empty() && out_.spec.inputs.empty() &&
+        out_.spec.outputs.empty()) {
       problem(0, "no 'Engine:' found: this is not an FLL text");
     }
     return std::move(out_);
@@ -75,7 +76,9 @@ class Reader {
     return s.substr(b, e - b + 1);
   }
 
-  void problem(int column, std::string msg) { out_.problems.push_back({line_, column, std::move(msg)}); }
+  void problem(int column, std::string msg) {
+    out_.problems.push_back({line_, column, std::move(msg)});
+  }
 
   void handle(const std::string& key, int key_column) {
     EngineSpec& e = out_.spec;
@@ -105,23 +108,29 @@ class Reader {
     }
     switch (section_) {
       case Section::None:
-        return problem(key_column, "'" + key + "' before any 'Engine:', 'InputVariable:', "
-                                   "'OutputVariable:' or 'RuleBlock:'");
+        return problem(key_column, "'" + key +
+                                       "' before any 'Engine:', 'InputVariable:', "
+                                       "'OutputVariable:' or 'RuleBlock:'");
       case Section::Engine:
         if (key == "description") {
           e.description = value_;
           return;
         }
         return unknown(key, key_column, "Engine");
-      case Section::Input: return inputKey(e.inputs.back(), key, key_column);
-      case Section::Output: return outputKey(e.outputs.back(), key, key_column);
-      case Section::Block: return blockKey(e.blocks.back(), key, key_column);
+      case Section::Input:
+        return inputKey(e.inputs.back(), key, key_column);
+      case Section::Output:
+        return outputKey(e.outputs.back(), key, key_column);
+      case Section::Block:
+        return blockKey(e.blocks.back(), key, key_column);
     }
   }
 
   bool boolean(bool& b) {
-    if (value_ == "true") b = true;
-    else if (value_ == "false") b = false;
+    if (value_ == "true")
+      b = true;
+    else if (value_ == "false")
+      b = false;
     else {
       problem(value_column_, "expected true or false, found '" + value_ + "'");
       return false;
@@ -137,7 +146,8 @@ class Reader {
       boolean(v.enabled);
     } else if (key == "range") {
       auto w = words(value_, value_column_);
-      if (w.size() != 2 || !parseNumber(w[0].text, v.minimum) || !parseNumber(w[1].text, v.maximum)) {
+      if (w.size() != 2 || !parseNumber(w[0].text, v.minimum) ||
+          !parseNumber(w[1].text, v.maximum)) {
         problem(value_column_, "a range is two numbers 'minimum maximum', found '" + value_ + "'");
       }
     } else if (key == "lock-range" || key == "lock-valueInRange") {
@@ -159,7 +169,8 @@ class Reader {
     Result<Term> t = makeError("");
     if (w[1].text == Function::kName) {
       // The formula is the rest of the line, spaces and all.
-      const size_t at = w.size() > 2 ? static_cast<size_t>(w[2].column - value_column_) : value_.size();
+      const size_t at =
+          w.size() > 2 ? static_cast<size_t>(w[2].column - value_column_) : value_.size();
       int col = 0;
       t = makeFunctionTerm(w[0].text, value_.substr(at), &col);
       if (!t) {
@@ -202,7 +213,8 @@ class Reader {
       } else if (auto s = parseSNorm(value_)) {
         v.aggregation = *s;
       } else {
-        problem(value_column_, "unsupported aggregation '" + value_ + "' (" + sNormNames() + " or none)");
+        problem(value_column_,
+                "unsupported aggregation '" + value_ + "' (" + sNormNames() + " or none)");
       }
     } else if (key == "defuzzifier") {
       defuzzifier(v.defuzzifier);
@@ -221,7 +233,8 @@ class Reader {
     auto w = words(value_, value_column_);
     auto type = w.empty() ? std::nullopt : parseDefuzzifier(w[0].text);
     if (!type || w.size() > 2) {
-      problem(value_column_, "unsupported defuzzifier '" + value_ + "' (" + defuzzifierNames() + ")");
+      problem(value_column_,
+              "unsupported defuzzifier '" + value_ + "' (" + defuzzifierNames() + ")");
       return;
     }
     d.type = *type;
@@ -246,9 +259,13 @@ class Reader {
 
   void blockKey(RuleBlockSpec& b, const std::string& key, int column) {
     auto tnorm = [&](std::optional<TNorm>& slot) {
-      if (value_ == "none") slot.reset();
-      else if (auto n = parseTNorm(value_)) slot = *n;
-      else problem(value_column_, "unsupported " + key + " '" + value_ + "' (" + tNormNames() + " or none)");
+      if (value_ == "none")
+        slot.reset();
+      else if (auto n = parseTNorm(value_))
+        slot = *n;
+      else
+        problem(value_column_,
+                "unsupported " + key + " '" + value_ + "' (" + tNormNames() + " or none)");
     };
     if (key == "description") {
       b.description = value_;
@@ -259,9 +276,13 @@ class Reader {
     } else if (key == "implication") {
       tnorm(b.implication);
     } else if (key == "disjunction") {
-      if (value_ == "none") b.disjunction.reset();
-      else if (auto n = parseSNorm(value_)) b.disjunction = *n;
-      else problem(value_column_, "unsupported disjunction '" + value_ + "' (" + sNormNames() + " or none)");
+      if (value_ == "none")
+        b.disjunction.reset();
+      else if (auto n = parseSNorm(value_))
+        b.disjunction = *n;
+      else
+        problem(value_column_,
+                "unsupported disjunction '" + value_ + "' (" + sNormNames() + " or none)");
     } else if (key == "activation") {
       if (auto n = parseTNorm(value_)) {
         b.implication = *n;  // fuzzylite 5 called the implication "activation"
@@ -271,8 +292,10 @@ class Reader {
         problem(value_column_, a.message());
       }
     } else if (key == "rule") {
-      if (value_.empty()) problem(value_column_, "empty rule");
-      else b.rules.push_back({value_, line_, value_column_});
+      if (value_.empty())
+        problem(value_column_, "empty rule");
+      else
+        b.rules.push_back({value_, line_, value_column_});
     } else {
       unknown(key, column, "RuleBlock");
     }
@@ -294,9 +317,10 @@ std::vector<Diagnostic> checkFll(const std::string& text, const BuildOptions& op
   FllParse p = parseFll(text);
   auto more = Engine::check(p.spec, options);
   p.problems.insert(p.problems.end(), more.begin(), more.end());
-  std::stable_sort(p.problems.begin(), p.problems.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return (a.line == 0 ? 1 << 30 : a.line) < (b.line == 0 ? 1 << 30 : b.line);
-  });
+  std::stable_sort(p.problems.begin(), p.problems.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) {
+                     return (a.line == 0 ? 1 << 30 : a.line) < (b.line == 0 ? 1 << 30 : b.line);
+                   });
   return p.problems;
 }
 

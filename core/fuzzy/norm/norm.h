@@ -56,13 +56,20 @@ inline double apply(SNorm n, double a, double b) {
 inline double applyRare(TNorm n, double a, double b) {
   using namespace norm_detail;
   switch (n) {
-    case TNorm::Minimum: return mn(a, b);
-    case TNorm::AlgebraicProduct: return a * b;
-    case TNorm::BoundedDifference: return mx(0.0, a + b - 1.0);
-    case TNorm::DrasticProduct: return eq(mx(a, b), 1.0) ? mn(a, b) : 0.0;
-    case TNorm::EinsteinProduct: return (a * b) / (2.0 - (a + b - a * b));
-    case TNorm::HamacherProduct: return eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
-    case TNorm::NilpotentMinimum: return (a + b > 1.0 && !eq(a + b, 1.0)) ? mn(a, b) : 0.0;
+    case TNorm::Minimum:
+      return mn(a, b);
+    case TNorm::AlgebraicProduct:
+      return a * b;
+    case TNorm::BoundedDifference:
+      return mx(0.0, a + b - 1.0);
+    case TNorm::DrasticProduct:
+      return eq(mx(a, b), 1.0) ? mn(a, b) : 0.0;
+    case TNorm::EinsteinProduct:
+      return (a * b) / (2.0 - (a + b - a * b));
+    case TNorm::HamacherProduct:
+      return eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
+    case TNorm::NilpotentMinimum:
+      return (a + b > 1.0 && !eq(a + b, 1.0)) ? mn(a, b) : 0.0;
   }
   return mn(a, b);
 }
@@ -70,15 +77,24 @@ inline double applyRare(TNorm n, double a, double b) {
 inline double applyRare(SNorm n, double a, double b) {
   using namespace norm_detail;
   switch (n) {
-    case SNorm::Maximum: return mx(a, b);
-    case SNorm::AlgebraicSum: return a + b - a * b;
-    case SNorm::BoundedSum: return mn(1.0, a + b);
-    case SNorm::DrasticSum: return eq(mn(a, b), 0.0) ? mx(a, b) : 1.0;
-    case SNorm::EinsteinSum: return (a + b) / (1.0 + a * b);
-    case SNorm::HamacherSum: return eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
-    case SNorm::NilpotentMaximum: return (a + b < 1.0 && !eq(a + b, 1.0)) ? mx(a, b) : 1.0;
-    case SNorm::NormalizedSum: return (a + b) / mx(1.0, a + b);
-    case SNorm::UnboundedSum: return a + b;
+    case SNorm::Maximum:
+      return mx(a, b);
+    case SNorm::AlgebraicSum:
+      return a + b - a * b;
+    case SNorm::BoundedSum:
+      return mn(1.0, a + b);
+    case SNorm::DrasticSum:
+      return eq(mn(a, b), 0.0) ? mx(a, b) : 1.0;
+    case SNorm::EinsteinSum:
+      return (a + b) / (1.0 + a * b);
+    case SNorm::HamacherSum:
+      return eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNorm::NilpotentMaximum:
+      return (a + b < 1.0 && !eq(a + b, 1.0)) ? mx(a, b) : 1.0;
+    case SNorm::NormalizedSum:
+      return (a + b) / mx(1.0, a + b);
+    case SNorm::UnboundedSum:
+      return a + b;
   }
   return mx(a, b);
 }

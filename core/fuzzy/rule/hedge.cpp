@@ -4,12 +4,18 @@ namespace heed::core::fuzzy {
 
 const char* toString(Hedge h) {
   switch (h) {
-    case Hedge::Not: return "not";
-    case Hedge::Very: return "very";
-    case Hedge::Somewhat: return "somewhat";
-    case Hedge::Extremely: return "extremely";
-    case Hedge::Seldom: return "seldom";
-    case Hedge::Any: return "any";
+    case Hedge::Not:
+      return "not";
+    case Hedge::Very:
+      return "very";
+    case Hedge::Somewhat:
+      return "somewhat";
+    case Hedge::Extremely:
+      return "extremely";
+    case Hedge::Seldom:
+      return "seldom";
+    case Hedge::Any:
+      return "any";
   }
   return "?";
 }

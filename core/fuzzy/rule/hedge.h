@@ -12,12 +12,18 @@ enum class Hedge { Not, Very, Somewhat, Extremely, Seldom, Any };
 
 inline double apply(Hedge h, double x) {
   switch (h) {
-    case Hedge::Not: return 1.0 - x;
-    case Hedge::Very: return x * x;
-    case Hedge::Somewhat: return std::sqrt(x);
-    case Hedge::Extremely: return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
-    case Hedge::Seldom: return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
-    case Hedge::Any: return 1.0;
+    case Hedge::Not:
+      return 1.0 - x;
+    case Hedge::Very:
+      return x * x;
+    case Hedge::Somewhat:
+      return std::sqrt(x);
+    case Hedge::Extremely:
+      return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+    case Hedge::Seldom:
+      return x <= 0.5 ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
+    case Hedge::Any:
+      return 1.0;
   }
   return x;
 }

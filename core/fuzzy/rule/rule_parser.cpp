@@ -39,7 +39,10 @@ class Parser {
  public:
   Parser(const std::string& text, std::span<const InputVariable> in,
          std::span<const OutputVariable> out)
-      : tokens_(tokenize(text)), end_column_(static_cast<int>(text.size()) + 1), in_(in), out_(out) {}
+      : tokens_(tokenize(text)),
+        end_column_(static_cast<int>(text.size()) + 1),
+        in_(in),
+        out_(out) {}
 
   Result<Rule> parse() {
     Rule rule;
@@ -110,7 +113,8 @@ class Parser {
       auto inner = antecedent(rule);
       --depth_;
       if (!inner) return inner;
-      if (!accept(")")) return fail(atEnd() ? "missing ')'" : "expected ')', found '" + peek().text + "'");
+      if (!accept(")"))
+        return fail(atEnd() ? "missing ')'" : "expected ')', found '" + peek().text + "'");
       return inner;
     }
     const Token& var = next();
@@ -150,8 +154,9 @@ class Parser {
     if (c.output < 0) {
       for (const auto& v : in_) {
         if (v.name == var.text) {
-          return failAt(var.column,
-                        "'" + var.text + "' is an input variable; a conclusion names output variables");
+          return failAt(
+              var.column,
+              "'" + var.text + "' is an input variable; a conclusion names output variables");
         }
       }
       return failAt(var.column, "unknown output variable '" + var.text + "'");
@@ -175,7 +180,8 @@ class Parser {
       if (!h) {
         std::string known;
         for (const auto& x : terms) known += (known.empty() ? "" : ", ") + x.name;
-        return failAt(t.column, "unknown term '" + t.text + "' of '" + var + "' (terms: " + known + ")");
+        return failAt(t.column,
+                      "unknown term '" + t.text + "' of '" + var + "' (terms: " + known + ")");
       }
       next();
       if (*h == Hedge::Any) {

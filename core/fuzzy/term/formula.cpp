@@ -23,17 +23,28 @@ struct NamedBinary {
 };
 
 const std::array<NamedUnary, 23> kUnary = {{
-    {"abs", [](double a) { return std::fabs(a); }},   {"fabs", [](double a) { return std::fabs(a); }},
-    {"acos", [](double a) { return std::acos(a); }},  {"asin", [](double a) { return std::asin(a); }},
-    {"atan", [](double a) { return std::atan(a); }},  {"ceil", [](double a) { return std::ceil(a); }},
-    {"cos", [](double a) { return std::cos(a); }},    {"cosh", [](double a) { return std::cosh(a); }},
-    {"exp", [](double a) { return std::exp(a); }},    {"floor", [](double a) { return std::floor(a); }},
-    {"log", [](double a) { return std::log(a); }},    {"log10", [](double a) { return std::log10(a); }},
-    {"log1p", [](double a) { return std::log1p(a); }}, {"expm1", [](double a) { return std::expm1(a); }},
-    {"round", [](double a) { return std::round(a); }}, {"sin", [](double a) { return std::sin(a); }},
-    {"sinh", [](double a) { return std::sinh(a); }},  {"sqrt", [](double a) { return std::sqrt(a); }},
-    {"tan", [](double a) { return std::tan(a); }},    {"tanh", [](double a) { return std::tanh(a); }},
-    {"acosh", [](double a) { return std::acosh(a); }}, {"asinh", [](double a) { return std::asinh(a); }},
+    {"abs", [](double a) { return std::fabs(a); }},
+    {"fabs", [](double a) { return std::fabs(a); }},
+    {"acos", [](double a) { return std::acos(a); }},
+    {"asin", [](double a) { return std::asin(a); }},
+    {"atan", [](double a) { return std::atan(a); }},
+    {"ceil", [](double a) { return std::ceil(a); }},
+    {"cos", [](double a) { return std::cos(a); }},
+    {"cosh", [](double a) { return std::cosh(a); }},
+    {"exp", [](double a) { return std::exp(a); }},
+    {"floor", [](double a) { return std::floor(a); }},
+    {"log", [](double a) { return std::log(a); }},
+    {"log10", [](double a) { return std::log10(a); }},
+    {"log1p", [](double a) { return std::log1p(a); }},
+    {"expm1", [](double a) { return std::expm1(a); }},
+    {"round", [](double a) { return std::round(a); }},
+    {"sin", [](double a) { return std::sin(a); }},
+    {"sinh", [](double a) { return std::sinh(a); }},
+    {"sqrt", [](double a) { return std::sqrt(a); }},
+    {"tan", [](double a) { return std::tan(a); }},
+    {"tanh", [](double a) { return std::tanh(a); }},
+    {"acosh", [](double a) { return std::acosh(a); }},
+    {"asinh", [](double a) { return std::asinh(a); }},
     {"atanh", [](double a) { return std::atanh(a); }},
 }};
 const std::array<NamedBinary, 6> kBinary = {{
@@ -100,7 +111,9 @@ class FormulaParser {
     skip();
     const size_t n = std::strlen(w);
     if (s_.compare(i_, n, w) != 0) return false;
-    if (i_ + n < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_ + n])) || s_[i_ + n] == '_')) return false;
+    if (i_ + n < s_.size() &&
+        (std::isalnum(static_cast<unsigned char>(s_[i_ + n])) || s_[i_ + n] == '_'))
+      return false;
     i_ += n;
     return true;
   }
@@ -112,8 +125,10 @@ class FormulaParser {
     return true;
   }
   void push(Formula::Step st) {
-    if (st.kind == Formula::Step::Kind::Number || st.kind == Formula::Step::Kind::Variable) ++depth_;
-    else if (st.kind == Formula::Step::Kind::Binary) --depth_;
+    if (st.kind == Formula::Step::Kind::Number || st.kind == Formula::Step::Kind::Variable)
+      ++depth_;
+    else if (st.kind == Formula::Step::Kind::Binary)
+      --depth_;
     max_depth_ = std::max(max_depth_, depth_);
     f_.program_.push_back(st);
   }
@@ -132,22 +147,35 @@ class FormulaParser {
     bool ok = level == 4 ? unary() : expression(level + 1);
     while (ok) {
       Binary op = nullptr;
-      if (level == 0 && word("or")) op = lor;
-      else if (level == 1 && word("and")) op = land;
+      if (level == 0 && word("or"))
+        op = lor;
+      else if (level == 1 && word("and"))
+        op = land;
       else if (level == 2) {
-        if (symbol("<=")) op = le;
-        else if (symbol(">=")) op = ge;
-        else if (symbol("==")) op = eq;
-        else if (symbol("!=")) op = ne;
-        else if (symbol("<")) op = lt;
-        else if (symbol(">")) op = gt;
+        if (symbol("<="))
+          op = le;
+        else if (symbol(">="))
+          op = ge;
+        else if (symbol("=="))
+          op = eq;
+        else if (symbol("!="))
+          op = ne;
+        else if (symbol("<"))
+          op = lt;
+        else if (symbol(">"))
+          op = gt;
       } else if (level == 3) {
-        if (symbol("+")) op = add;
-        else if (symbol("-")) op = sub;
+        if (symbol("+"))
+          op = add;
+        else if (symbol("-"))
+          op = sub;
       } else if (level == 4) {
-        if (symbol("*")) op = mul;
-        else if (symbol("/")) op = divide;
-        else if (symbol("%")) op = mod;
+        if (symbol("*"))
+          op = mul;
+        else if (symbol("/"))
+          op = divide;
+        else if (symbol("%"))
+          op = mod;
       }
       if (!op) break;
       ok = level == 4 ? unary() : expression(level + 1);
@@ -206,13 +234,16 @@ class FormulaParser {
 
   bool identifier() {
     const size_t start = i_;
-    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_' || s_[i_] == '.')) ++i_;
+    while (i_ < s_.size() &&
+           (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_' || s_[i_] == '.'))
+      ++i_;
     const std::string name = s_.substr(start, i_ - start);
     if (symbol("(")) return call(name, start);
     if (name == "nan" || name == "inf") {
       push({Formula::Step::Kind::Number,
-            name == "nan" ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity(), 0,
-            nullptr, nullptr});
+            name == "nan" ? std::numeric_limits<double>::quiet_NaN()
+                          : std::numeric_limits<double>::infinity(),
+            0, nullptr, nullptr});
       return true;
     }
     int index = -1;
@@ -242,14 +273,16 @@ class FormulaParser {
     }
     for (const auto& u : kUnary) {
       if (name == u.name) {
-        if (args != 1) return errorAt(start, "'" + name + "' takes 1 argument, got " + std::to_string(args));
+        if (args != 1)
+          return errorAt(start, "'" + name + "' takes 1 argument, got " + std::to_string(args));
         unaryStep(u.f);
         return true;
       }
     }
     for (const auto& b : kBinary) {
       if (name == b.name) {
-        if (args != 2) return errorAt(start, "'" + name + "' takes 2 arguments, got " + std::to_string(args));
+        if (args != 2)
+          return errorAt(start, "'" + name + "' takes 2 arguments, got " + std::to_string(args));
         binaryStep(b.f);
         return true;
       }
@@ -280,13 +313,17 @@ double Formula::evaluate(std::span<const double> values) const {
   int top = 0;
   for (const Step& st : program_) {
     switch (st.kind) {
-      case Step::Kind::Number: stack[top++] = st.value; break;
+      case Step::Kind::Number:
+        stack[top++] = st.value;
+        break;
       case Step::Kind::Variable:
         stack[top++] = static_cast<size_t>(st.index) < values.size()
                            ? values[st.index]
                            : std::numeric_limits<double>::quiet_NaN();
         break;
-      case Step::Kind::Unary: stack[top - 1] = st.unary(stack[top - 1]); break;
+      case Step::Kind::Unary:
+        stack[top - 1] = st.unary(stack[top - 1]);
+        break;
       case Step::Kind::Binary:
         stack[top - 2] = st.binary(stack[top - 2], stack[top - 1]);
         --top;

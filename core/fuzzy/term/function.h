@@ -30,8 +30,10 @@ struct Function {
         v[i] = x;
       } else if (s >= 0 && ctx) {
         const size_t k = static_cast<size_t>(s);
-        if (k < ctx->inputs.size()) v[i] = ctx->inputs[k];
-        else if (k - ctx->inputs.size() < ctx->outputs.size()) v[i] = ctx->outputs[k - ctx->inputs.size()];
+        if (k < ctx->inputs.size())
+          v[i] = ctx->inputs[k];
+        else if (k - ctx->inputs.size() < ctx->outputs.size())
+          v[i] = ctx->outputs[k - ctx->inputs.size()];
       }
     }
     return formula.evaluate(std::span<const double>(v.data(), names.size()));

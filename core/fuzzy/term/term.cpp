@@ -41,7 +41,8 @@ Result<Term> buildFixed(const std::string& name, std::span<const double> p) {
 
 Result<Term> buildDiscrete(const std::string& name, std::span<const double> p) {
   if (p.size() < 2) {
-    return makeError(countText(name, Discrete::kName, "pairs 'x y' (and an optional height)", p.size()));
+    return makeError(
+        countText(name, Discrete::kName, "pairs 'x y' (and an optional height)", p.size()));
   }
   Discrete d;
   const size_t pairs = p.size() / 2;
@@ -69,8 +70,10 @@ std::span<const char* const> termTypeNames() { return kTypeNames; }
 
 double Term::otherMembership(double x, const TermContext* ctx) const {
   return visitShape(shape, [x, ctx](const auto& s) {
-    if constexpr (requires { s.membership(x, ctx); }) return s.membership(x, ctx);
-    else return s.membership(x);
+    if constexpr (requires { s.membership(x, ctx); })
+      return s.membership(x, ctx);
+    else
+      return s.membership(x);
   });
 }
 
@@ -81,8 +84,10 @@ const char* Term::typeName() const {
 double Term::height() const {
   return std::visit(
       [](const auto& s) {
-        if constexpr (requires { s.height; }) return s.height;
-        else return 1.0;
+        if constexpr (requires { s.height; })
+          return s.height;
+        else
+          return 1.0;
       },
       shape);
 }
@@ -99,15 +104,22 @@ bool Term::readsEngine() const {
 }
 
 bool Term::monotonic() const {
-  return std::visit([](const auto& s) { return requires { s.tsukamoto(0.0, 0.0, 1.0); }; }, shape);
+  return std::visit(
+      [](const auto& s) {
+        return requires { s.tsukamoto(0.0, 0.0, 1.0); };
+      },
+      shape);
 }
 
 // Per activation of a weighted output: visitShape, not std::visit (see term.h).
 double Term::tsukamoto(double w, double minimum, double maximum, const TermContext* ctx) const {
   return visitShape(shape, [&](const auto& s) {
-    if constexpr (requires { s.tsukamoto(w, minimum, maximum); }) return s.tsukamoto(w, minimum, maximum);
-    else if constexpr (requires { s.membership(w, ctx); }) return s.membership(w, ctx);
-    else return s.membership(w);
+    if constexpr (requires { s.tsukamoto(w, minimum, maximum); })
+      return s.tsukamoto(w, minimum, maximum);
+    else if constexpr (requires { s.membership(w, ctx); })
+      return s.membership(w, ctx);
+    else
+      return s.membership(w);
   });
 }
 
@@ -142,10 +154,14 @@ std::vector<TermParameter> Term::parameterInfo() const {
           for (size_t i = 0; i < L::members.size(); ++i) {
             const std::string n = L::names[i];
             K k = K::Value;
-            if (L::positions & (1u << i)) k = K::Position;
-            else if (n.find("idth") != std::string::npos || n.find("tandard") != std::string::npos) k = K::Width;
-            else if (n == "slope" || n == "rising" || n == "falling") k = K::Slope;
-            else if (n == "direction" || n == "inflection") k = K::Position;
+            if (L::positions & (1u << i))
+              k = K::Position;
+            else if (n.find("idth") != std::string::npos || n.find("tandard") != std::string::npos)
+              k = K::Width;
+            else if (n == "slope" || n == "rising" || n == "falling")
+              k = K::Slope;
+            else if (n == "direction" || n == "inflection")
+              k = K::Position;
             out.push_back({n, k});
           }
         } else if constexpr (std::is_same_v<S, Discrete>) {
@@ -200,13 +216,14 @@ Result<Term> makeTerm(const std::string& name, const std::string& type,
     }
   };
   std::apply([&](auto... shapes) { (tryType(shapes), ...); },
-             []<typename... S>(std::variant<S...>*) { return std::tuple<S*...>{}; }(
-                 static_cast<TermShape*>(nullptr)));
+             []<typename... S>(std::variant<S...>*) {
+               return std::tuple<S*...>{};
+             }(static_cast<TermShape*>(nullptr)));
   if (known) return made;
   std::string names;
   for (const char* t : kTypeNames) names += std::string(names.empty() ? "" : ", ") + t;
-  return makeError("term '" + name + "': unsupported term type '" + type + "' (supported: " +
-                   names + ")");
+  return makeError("term '" + name + "': unsupported term type '" + type +
+                   "' (supported: " + names + ")");
 }
 
 Result<Term> makeFunctionTerm(const std::string& name, const std::string& formula,

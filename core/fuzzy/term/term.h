@@ -56,14 +56,16 @@ template <typename F>
 decltype(auto) visitShape(const TermShape& s, F&& f) {
   static_assert(std::variant_size_v<TermShape> == 21, "one case per term type");
 #define HEED_SHAPE_CASE(I) \
-  case I: return f(*std::get_if<I>(&s));
+  case I:                  \
+    return f(*std::get_if<I>(&s));
   switch (s.index()) {
-    HEED_SHAPE_CASE(0) HEED_SHAPE_CASE(1) HEED_SHAPE_CASE(2) HEED_SHAPE_CASE(3)
-    HEED_SHAPE_CASE(4) HEED_SHAPE_CASE(5) HEED_SHAPE_CASE(6) HEED_SHAPE_CASE(7)
-    HEED_SHAPE_CASE(8) HEED_SHAPE_CASE(9) HEED_SHAPE_CASE(10) HEED_SHAPE_CASE(11)
-    HEED_SHAPE_CASE(12) HEED_SHAPE_CASE(13) HEED_SHAPE_CASE(14) HEED_SHAPE_CASE(15)
-    HEED_SHAPE_CASE(16) HEED_SHAPE_CASE(17) HEED_SHAPE_CASE(18) HEED_SHAPE_CASE(19)
-    default: return f(*std::get_if<20>(&s));
+    HEED_SHAPE_CASE(0)
+    HEED_SHAPE_CASE(1) HEED_SHAPE_CASE(2) HEED_SHAPE_CASE(3) HEED_SHAPE_CASE(4) HEED_SHAPE_CASE(5)
+        HEED_SHAPE_CASE(6) HEED_SHAPE_CASE(7) HEED_SHAPE_CASE(8) HEED_SHAPE_CASE(9)
+            HEED_SHAPE_CASE(10) HEED_SHAPE_CASE(11) HEED_SHAPE_CASE(12) HEED_SHAPE_CASE(13)
+                HEED_SHAPE_CASE(14) HEED_SHAPE_CASE(15) HEED_SHAPE_CASE(16) HEED_SHAPE_CASE(17)
+                    HEED_SHAPE_CASE(18) HEED_SHAPE_CASE(19) default
+        : return f(*std::get_if<20>(&s));
   }
 #undef HEED_SHAPE_CASE
 }
@@ -77,11 +79,16 @@ struct Term {
   // others go through one out-of-line switch.
   double membership(double x, const TermContext* ctx = nullptr) const {
     switch (shape.index()) {
-      case 0: return std::get_if<0>(&shape)->membership(x);
-      case 1: return std::get_if<1>(&shape)->membership(x);
-      case 2: return std::get_if<2>(&shape)->membership(x);
-      case 3: return std::get_if<3>(&shape)->membership(x);
-      default: return otherMembership(x, ctx);
+      case 0:
+        return std::get_if<0>(&shape)->membership(x);
+      case 1:
+        return std::get_if<1>(&shape)->membership(x);
+      case 2:
+        return std::get_if<2>(&shape)->membership(x);
+      case 3:
+        return std::get_if<3>(&shape)->membership(x);
+      default:
+        return otherMembership(x, ctx);
     }
   }
   double otherMembership(double x, const TermContext* ctx) const;

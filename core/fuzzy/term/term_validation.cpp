@@ -79,7 +79,8 @@ std::string nonFinite(const S& s) {
       if (!(L::positions & (1u << i))) values.emplace_back(L::names[i], s.*L::members[i]);
     }
   } else if constexpr (std::is_same_v<S, Discrete>) {
-    for (size_t i = 0; i < s.ys.size(); ++i) values.emplace_back("y" + std::to_string(i + 1), s.ys[i]);
+    for (size_t i = 0; i < s.ys.size(); ++i)
+      values.emplace_back("y" + std::to_string(i + 1), s.ys[i]);
   } else if constexpr (std::is_same_v<S, Linear>) {
     for (size_t i = 0; i < s.coefficients.size(); ++i) {
       values.emplace_back("coefficient " + std::to_string(i + 1), s.coefficients[i]);
@@ -123,8 +124,8 @@ Status validateTerm(const Term& term, double minimum, double maximum, bool insid
   if (inside) {
     for (size_t i = 0; i < a.v.size(); ++i) {
       if (a.v[i] < minimum || a.v[i] > maximum) {
-        return makeError(who + ": " + a.names[i] + " = " + num(a.v[i]) + " lies outside the range [" +
-                         num(minimum) + ", " + num(maximum) + "]");
+        return makeError(who + ": " + a.names[i] + " = " + num(a.v[i]) +
+                         " lies outside the range [" + num(minimum) + ", " + num(maximum) + "]");
       }
     }
   }

@@ -15,7 +15,8 @@ struct ZShape {
   double membership(double x) const {
     const double d = end - start;
     if (tol::le(x, start)) return height;
-    if (tol::le(x, 0.5 * (start + end))) return height * (1.0 - 2.0 * ((x - start) / d) * ((x - start) / d));
+    if (tol::le(x, 0.5 * (start + end)))
+      return height * (1.0 - 2.0 * ((x - start) / d) * ((x - start) / d));
     if (tol::lt(x, end)) return height * (2.0 * ((x - end) / d) * ((x - end) / d));
     return 0.0;
   }
