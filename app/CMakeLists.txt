@@ -6,10 +6,10 @@ add_library(heed_app_common STATIC ${HEED_APP_COMMON_SRCS})
 target_include_directories(heed_app_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heed_app_common PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json heed_core
                       PRIVATE heed_warnings)
-# The source tree's resources, the fallback of resourcesDir() when a tool runs from the build
-# tree; an installed tool uses PREFIX/share/heed instead.
-target_compile_definitions(heed_app_common PRIVATE
-  HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources")
+# The tools look for PREFIX/share/heed beside their PREFIX/bin (resource_dir.cpp): in the build
+# tree that is a link to the source tree's resources, so no path is compiled into a binary.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/resources ${CMAKE_BINARY_DIR}/share/heed SYMBOLIC)
 
 # Replaces the program's allocator entry points to count allocations: an object library, so
 # that only the programs that ask for it (heed-bench, allocation tests) are counted.

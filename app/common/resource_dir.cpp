@@ -1,5 +1,6 @@
 #include "app/common/resource_dir.h"
 
+#include <cstdlib>
 #include <filesystem>
 
 namespace heed::app {
@@ -7,13 +8,12 @@ namespace heed::app {
 namespace {
 std::string findResourcesDir() {
   namespace fs = std::filesystem;
+  if (const char* env = std::getenv("HEED_RESOURCES"); env && *env) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "heed";
-    if (fs::is_directory(installed, ec)) return installed.string();
-  }
-  return HEED_RESOURCES_DIR;  // this build's source tree (app/CMakeLists.txt)
+  // PREFIX/bin/tool → PREFIX/share/heed: an install, or the build tree, whose share/heed is a
+  // link to the source tree's resources (app/CMakeLists.txt). No path is compiled in.
+  return (ec ? fs::path("..") : exe.parent_path().parent_path()) / "share" / "heed";
 }
 }  // namespace
 

@@ -1,7 +1,8 @@
 #pragma once
 // Where the tools find heed's shipped resources (rule bases, scenarios, faces, textures):
-// beside an installed binary (PREFIX/bin/tool → PREFIX/share/heed), else the source tree's
-// resources/ this build was made from. The core never looks for them: the tools pass paths.
+// PREFIX/share/heed beside the binary's PREFIX/bin (an install to any prefix, or the build tree,
+// where share/heed links to the source tree's resources/), or the folder named by the
+// environment variable HEED_RESOURCES. The core never looks for them: the tools pass paths.
 #include <string>
 
 namespace heed::app {

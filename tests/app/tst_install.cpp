@@ -1,7 +1,8 @@
 // An install runs on its own (issue 11): `cmake --install` into a temporary prefix, then the
 // installed heed-eval frame and heed-fuzzy trace run from a working directory outside the
 // source tree and read the resources installed in PREFIX/share/heed. Every file of resources/
-// must be installed, and a tool must refuse to run, naming the file, when one is missing.
+// must be installed, no installed binary may hold a path of the source or build tree, and a tool
+// must refuse to run, naming the file, when one is missing.
 #include <QtTest/QtTest>
 
 #include <QDirIterator>
@@ -56,6 +57,20 @@ class TestInstall : public QObject {
       QVERIFY2(installed.contains(f), qPrintable("not installed: " + f));
     for (const char* tool : {"heed-eval", "heed-bench", "heed-fuzzy", "heed-robot"})
       QVERIFY2(QFileInfo(prefix_.filePath(QString("bin/") + tool)).isExecutable(), tool);
+  }
+
+  // An installed (or packaged) tool must not depend on, or reveal, the folder it was built in:
+  // no path of the source or build tree is compiled into it.
+  void installedTools_noSourceOrBuildPathInside() {
+    const QByteArray source = QByteArray(HEED_SOURCE_DIR) + "/";
+    const QByteArray binary = QByteArray(HEED_BINARY_DIR) + "/";
+    for (const QString& f : filesBelow(prefix_.filePath("bin"))) {
+      QFile file(prefix_.filePath("bin/" + f));
+      QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(f));
+      const QByteArray bytes = file.readAll();
+      QVERIFY2(!bytes.contains(source), qPrintable(f + " holds the path " + source));
+      QVERIFY2(!bytes.contains(binary), qPrintable(f + " holds the path " + binary));
+    }
   }
 
   void fuzzyTrace_installedRuleBase_sameTraceAsTheBuildTree() {
