@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -77,15 +78,11 @@ core::Result<hr::RobotDevices> devices(const RobotCommandLine& cl, const std::st
   if (!cl.sim.empty()) {
     auto file = hr::resolveScenario(cl.sim, res);
     if (!file) return file.error();
-    double delay = cl.people_enter_after;
-    if (delay < 0) {  // auto: the background source's registration sees the empty room
-      delay = 0;
-      if (cl.detector == "background") {
-        auto sc = hr::sim::loadScenario(*file, cl.set);
-        if (!sc) return sc.error();
-        // Twice the registration's frames and a second: perception may run behind the camera.
-        delay = 1.0 + 2.0 * core::BackgroundOptions{}.registration_frames / sc->camera.rate;
-      }
+    hr::sim::PeopleDelay delay{std::max(0.0, cl.people_enter_after), 0.0};
+    if (cl.people_enter_after < 0 && cl.detector == "background") {
+      // auto: the background source's registration sees the empty room. Twice its frames and
+      // a second: perception may run behind the camera.
+      delay = {1.0, 2.0 * core::BackgroundOptions{}.registration_frames};
     }
     return hr::simDevices(*file, cl.set, cl.seed, delay);
   }

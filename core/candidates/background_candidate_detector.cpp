@@ -29,14 +29,12 @@ void BackgroundCandidateDetector::accumulate(const BackgroundFrame& f,
   const double inv_f2 = 1.0 / (f.intrinsics.fx * f.intrinsics.fy);
   float* o = occ_.ptr<float>();
   float* h = hgt_.ptr<float>();
-  const bool metres = f.depth.depth.type() == CV_32FC1;
   for (int v = 0; v < fg_cells_.rows; ++v) {
     const int* c = fg_cells_.ptr<int>(v);
     const float* ph = f.pixel_heights.ptr<float>(v);
     for (int u = 0; u < fg_cells_.cols; ++u) {
       if (c[u] < 0) continue;
-      const double z = metres ? f.depth.depth.ptr<float>(v)[u]
-                              : f.depth.depth.ptr<unsigned short>(v)[u] * f.depth.scale;
+      const double z = f.depth.metresAt(v, u);
       o[c[u]] += static_cast<float>(z * z * inv_f2);
       h[c[u]] = std::max(h[c[u]], ph[u]);
     }

@@ -13,11 +13,6 @@ namespace heed::core {
 namespace {
 constexpr float kUnseenHeight = -std::numeric_limits<float>::infinity();
 
-// Depth of pixel (u, v) in metres.
-inline float backgroundDepthAt(const cv::Mat& depth, int v, int u, double scale) {
-  if (depth.type() == CV_32FC1) return depth.ptr<float>(v)[u];
-  return static_cast<float>(depth.ptr<unsigned short>(v)[u] * scale);
-}
 }  // namespace
 
 Result<BackgroundHeightMap> BackgroundHeightMap::create(const BackgroundOptions& options) {
@@ -65,7 +60,7 @@ void BackgroundHeightMap::forEachPoint(const DepthImage& d, const PinholeIntrins
   for (int v = 0; v < d.depth.rows; ++v) {
     const Eigen::Vector3d row_ray = base + col1 * v;
     for (int u = 0; u < d.depth.cols; ++u) {
-      const double z = backgroundDepthAt(d.depth, v, u, d.scale);
+      const double z = d.metresAt(v, u);
       if (!(z >= d.z_min && z <= d.z_max)) continue;
       const Eigen::Vector3d p = t + z * (row_ray + col0 * u);
       if (p.z() < h_min || p.z() > h_max) continue;

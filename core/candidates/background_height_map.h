@@ -23,6 +23,11 @@ struct DepthImage {
   const cv::Mat& depth;
   double scale = 1.0;
   double z_min = 0.3, z_max = 8.0;
+  // Depth of pixel (u, v) in metres.
+  float metresAt(int v, int u) const {
+    if (depth.type() == CV_32FC1) return depth.ptr<float>(v)[u];
+    return static_cast<float>(depth.ptr<unsigned short>(v)[u] * scale);
+  }
 };
 
 class BackgroundHeightMap {

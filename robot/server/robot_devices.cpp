@@ -30,13 +30,8 @@ core::Result<std::string> resolveScenario(const std::string& arg,
 
 core::Result<RobotDevices> simDevices(const std::string& scenario_path,
                                       const sim::ScenarioParams& params, uint64_t seed,
-                                      double people_delay) {
-  sim::ScenarioParams p = params;
-  if (seed != 0) p["seed"] = std::to_string(seed);
-  auto sc = sim::loadScenario(scenario_path, p);
-  if (!sc) return sc.error();
-  if (people_delay > 0) sim::delayPeople(*sc, people_delay);
-  auto world = sim::SimWorld::create(*sc, seed);
+                                      sim::PeopleDelay people_delay) {
+  auto world = sim::SimWorld::load(scenario_path, params, seed, people_delay);
   if (!world) return world.error();
   std::shared_ptr<sim::SimWorld> w = *world;
   const sim::CameraSpec& spec = w->scenario().camera;
@@ -49,7 +44,8 @@ core::Result<RobotDevices> simDevices(const std::string& scenario_path,
   d.description = "simulator: " + w->scenario().name;
   d.run_metadata = {{"scenario", w->scenario().name}, {"seed", std::to_string(w->seed())}};
   for (const auto& [k, v] : params) d.run_metadata["param." + k] = v;
-  if (people_delay > 0) d.run_metadata["people_delay"] = std::to_string(people_delay);
+  if (const double delay = people_delay.in(w->scenario()); delay > 0)
+    d.run_metadata["people_delay"] = std::to_string(delay);
   if (spec.rgbd) {
     auto cam = std::make_shared<sim::SimRgbdCamera>(w);
     d.intrinsics = cam->calibration().intrinsics;

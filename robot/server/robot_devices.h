@@ -41,9 +41,9 @@ struct RobotDevices {
 core::Result<std::string> resolveScenario(const std::string& arg, const std::string& resources_dir);
 
 // The simulator's devices on a loaded scenario (seed 0 = the scenario's own); the people
-// enter `people_delay` seconds later than the scenario says (sim::delayPeople).
+// enter `people_delay` later than the scenario says (sim::delayPeople).
 core::Result<RobotDevices> simDevices(const std::string& scenario_path,
                                       const sim::ScenarioParams& params = {}, uint64_t seed = 0,
-                                      double people_delay = 0);
+                                      sim::PeopleDelay people_delay = {});
 
 }  // namespace heed::robot

@@ -154,10 +154,21 @@ struct Scenario {
 // meanwhile (e.g. for the background candidate source to register it).
 void delayPeople(Scenario& scenario, double seconds);
 
+// How much later the people enter: `seconds` plus `camera_frames` periods of the scenario's
+// camera (a registration phase is counted in frames, the scenario knows their rate).
+struct PeopleDelay {
+  double seconds = 0;
+  double camera_frames = 0;
+  double in(const Scenario& scenario) const;  // the total in seconds
+};
+
 // Reads a scenario file. Errors name the file, the line and the problem, e.g.
 // "look.scn:12: unknown key 'sped' for 'waypoint' (known: x y speed pause face look interact)".
 // Overrides replace the file's `param` defaults; an override of an undeclared param is an error.
 core::Result<Scenario> loadScenario(const std::string& path, const ScenarioParams& overrides = {});
+// loadScenario with the "seed" override set to `seed` (0 = the scenario's own seed).
+core::Result<Scenario> loadScenario(const std::string& path, const ScenarioParams& overrides,
+                                    uint64_t seed);
 // Same from text; `file` is used in messages and `base_dir` to resolve textures and faces.
 core::Result<Scenario> parseScenario(const std::string& text, const std::string& file,
                                      const std::string& base_dir,

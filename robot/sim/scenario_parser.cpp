@@ -33,6 +33,14 @@ core::Result<Scenario> parseScenario(const std::string& text, const std::string&
   return reader.finish(file);
 }
 
+core::Result<Scenario> loadScenario(const std::string& path, const ScenarioParams& overrides,
+                                    uint64_t seed) {
+  if (seed == 0) return loadScenario(path, overrides);
+  ScenarioParams p = overrides;
+  p["seed"] = std::to_string(seed);
+  return loadScenario(path, p);
+}
+
 core::Result<Scenario> loadScenario(const std::string& path, const ScenarioParams& overrides) {
   auto text = core::readBoundedFile(path, detail::kMaxScenarioBytes, "scenario file");
   if (!text) return text.error();

@@ -157,6 +157,13 @@ core::Status ScenarioReader::checkPath(const PersonSpec& p, const std::string& f
 
 namespace heed::robot::sim {
 
+double PeopleDelay::in(const Scenario& scenario) const {
+  const double frames = camera_frames > 0 && scenario.camera.rate > 0
+                            ? camera_frames / scenario.camera.rate
+                            : 0.0;
+  return std::max(0.0, seconds) + frames;
+}
+
 void delayPeople(Scenario& scenario, double seconds) {
   for (auto& p : scenario.people) {
     p.start_time += seconds;

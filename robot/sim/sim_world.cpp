@@ -44,11 +44,10 @@ SimWorld::~SimWorld() = default;
 
 core::Result<std::shared_ptr<SimWorld>> SimWorld::load(const std::string& path,
                                                        const ScenarioParams& params,
-                                                       uint64_t seed) {
-  ScenarioParams p = params;
-  if (seed != 0) p["seed"] = std::to_string(seed);
-  auto sc = loadScenario(path, p);
+                                                       uint64_t seed, PeopleDelay delay) {
+  auto sc = loadScenario(path, params, seed);
   if (!sc) return sc.error();
+  if (const double d = delay.in(*sc); d > 0) delayPeople(*sc, d);
   return create(*sc, seed);
 }
 

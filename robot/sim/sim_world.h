@@ -35,10 +35,11 @@ struct RenderedFrame {
 
 class SimWorld {
  public:
-  // Loads a scenario file and builds the world. seed = 0 uses the scenario's own seed.
+  // Loads a scenario file and builds the world. seed = 0 uses the scenario's own seed; the
+  // people enter `delay` later than the scenario says (delayPeople).
   static core::Result<std::shared_ptr<SimWorld>> load(const std::string& path,
                                                       const ScenarioParams& params = {},
-                                                      uint64_t seed = 0);
+                                                      uint64_t seed = 0, PeopleDelay delay = {});
   // Builds the world from an already parsed scenario (textures and faces are read here).
   static core::Result<std::shared_ptr<SimWorld>> create(const Scenario& scenario,
                                                         uint64_t seed = 0);

@@ -123,9 +123,7 @@ core::Result<RunOutcome> simulateRun(const std::string& path, const ScenarioPara
                                      const RunSettings& settings, const RunHooks& hooks, int stride,
                                      double quick_seconds, net::SessionRecorder* recorder,
                                      const core::PerceptionOptions* options) {
-  ScenarioParams p = params;
-  if (settings.seed != 0) p["seed"] = std::to_string(settings.seed);
-  auto loaded = robot::sim::loadScenario(path, p);
+  auto loaded = robot::sim::loadScenario(path, params, settings.seed);
   if (!loaded) return loaded.error();
   const core::PerceptionOptions opts = options ? *options : perceptionOptionsFor(*loaded, settings);
   const double dt = std::max(1, stride) / loaded->camera.rate;
