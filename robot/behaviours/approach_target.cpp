@@ -6,20 +6,56 @@
 
 namespace heed::robot {
 
+namespace {
+// The nearest sonar return within ±45° of `direction` (rad, base_link) that is not the target.
+double clearanceTowards(double direction, const ApproachParams& p, const Eigen::Vector2d& target,
+                        const SonarScan& scan, const std::vector<SonarPose>& poses) {
+  double clearance = scan.max_range;
+  const std::size_t n = std::min(scan.ranges.size(), poses.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges[i];
+    if (r <= 0 || r >= scan.max_range) continue;
+    const Eigen::Vector2d dir(std::cos(poses[i].angle), std::sin(poses[i].angle));
+    if ((Eigen::Vector2d(poses[i].x, poses[i].y) + r * dir - target).norm() < p.target_radius)
+      continue;
+    if (std::abs(std::remainder(poses[i].angle - direction, 2 * std::numbers::pi)) <=
+        std::numbers::pi / 4)
+      clearance = std::min(clearance, r);
+  }
+  return clearance;
+}
+}  // namespace
+
+VelocityCommand keepAwayCommand(const ApproachParams& p, const Eigen::Vector2d& target,
+                                const SonarScan& scan, const std::vector<SonarPose>& poses,
+                                const PlatformLimits& lim) {
+  VelocityCommand c;
+  const double bearing = std::atan2(target.y(), target.x());
+  c.omega = std::clamp(p.k_turn * bearing, -lim.max_omega, lim.max_omega);
+  // Back away only from a target in front (the robot keeps facing it) and only as far as the
+  // rear sonars see free room beyond the safety margin, on the same braking profile.
+  const double overshoot = p.keep - target.norm() - p.reverse_deadband;
+  if (overshoot <= 0 || p.max_reverse <= 0) return c;
+  // Full speed straight ahead, none from 45° off: a target to the side is turned to first.
+  const double ahead = std::clamp(
+      (std::cos(bearing) - std::numbers::sqrt2 / 2) / (1 - std::numbers::sqrt2 / 2), 0.0, 1.0);
+  const double room = clearanceTowards(std::numbers::pi, p, target, scan, poses) - p.safety;
+  if (room <= 0) return c;
+  const double v = std::min({p.max_reverse, lim.max_v, std::sqrt(2.0 * p.max_accel * overshoot),
+                             std::sqrt(2.0 * p.max_accel * room)});
+  c.v = -v * ahead;
+  return c;
+}
+
 VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d& target,
                                   const SonarScan& scan, const std::vector<SonarPose>& poses,
                                   const PlatformLimits& lim) {
   const double dist = target.norm();
   const double gap = dist - p.keep;
   // Nearer than `keep`, the attraction would point away from the target and turn the robot's
-  // back on it: the robot stays and turns to face the target instead, so that a person who
-  // steps closer or walks round the robot stays in front of it.
-  if (gap <= 0 && dist > 1e-6) {
-    VelocityCommand c;
-    c.omega =
-        std::clamp(p.k_turn * std::atan2(target.y(), target.x()), -lim.max_omega, lim.max_omega);
-    return c;
-  }
+  // back on it: the robot turns to face the target instead, so that a person who steps closer
+  // or walks round the robot stays in front of it, and backs away from a target ahead.
+  if (gap <= 0 && dist > 1e-6) return keepAwayCommand(p, target, scan, poses, lim);
   Eigen::Vector2d force =
       dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract * std::clamp(gap, -1.0, 1.0))
                   : Eigen::Vector2d::Zero();
@@ -86,7 +122,7 @@ void ApproachTarget::onTick(double now) {
   const double dt = last_ < 0 ? 1.0 / rate() : std::clamp(now - last_, 0.0, 0.5);
   last_ = now;
   v_ = std::clamp(c.v, v_ - p_.max_accel * dt, v_ + p_.max_accel * dt);
-  if (c.v == 0) v_ = std::min(v_, c.v);  // an obstacle inside the margin: stop now
+  if (c.v == 0) v_ = 0;  // an obstacle inside the margin (ahead or behind): stop now
   (void)platform_.setVelocity(v_, c.omega);
 }
 

@@ -2,8 +2,9 @@
 // Approach Target (multi-agent paper §3): drives to a point in odom with a virtual force
 // field — attraction to the target, repulsion from every sonar return nearer than the
 // influence radius — under the behaviour's speed and acceleration limits (and the platform's).
-// It stops `keep` metres short of the target and never drives on when an obstacle is nearer
-// than `safety` in the direction of motion. Sonar returns within target_radius of the target
+// It stops `keep` metres short of the target, backs away (facing it) when the target comes
+// nearer, and never drives on when an obstacle is nearer than `safety` in the direction of
+// motion. Sonar returns within target_radius of the target
 // are the target itself (the person being followed): they neither repel nor stop the robot —
 // `keep` is what keeps it away from them. Activate / Approach numbers: x, y (m, odom), keep
 // (m); Activate also: max_v (m/s), safety (m).
@@ -22,6 +23,10 @@ struct ApproachParams {
   double k_repel = 0.35;
   double k_turn = 1.8;          // rad/s per rad of heading error
   double target_radius = 0.45;  // m, returns this near the target belong to it
+  // Nearer than keep − reverse_deadband, the robot backs away from a target in front at up to
+  // max_reverse while the rear sonars see room beyond `safety` (0 = never reverse).
+  double max_reverse = 0.6;        // m/s
+  double reverse_deadband = 0.08;  // m
 };
 
 struct VelocityCommand {
@@ -33,6 +38,12 @@ struct VelocityCommand {
 VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d& target,
                                   const SonarScan& scan, const std::vector<SonarPose>& poses,
                                   const PlatformLimits& limits);
+
+// Nearer than keep: turn to face the target and back away from it when it is in front and the
+// rear sonars see room (the command before the acceleration limit). Pure.
+VelocityCommand keepAwayCommand(const ApproachParams& p, const Eigen::Vector2d& target,
+                                const SonarScan& scan, const std::vector<SonarPose>& poses,
+                                const PlatformLimits& limits);
 
 class ApproachTarget final : public Behaviour {
  public:

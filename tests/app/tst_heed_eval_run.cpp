@@ -165,8 +165,9 @@ class TestHeedEvalRun : public QObject {
     QCOMPARE(row.at(column(t, "restarts")).toInt(), 0);
     QCOMPARE(row.at(column(t, "collisions")).toInt(), 0);
     const double tracked = row.at(column(t, "tracked mean %")).toDouble();
-    // 77 % in these 12 s: P0 stops 0.5 m from the robot and is lost while passing beside it.
-    QVERIFY2(tracked >= 74.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
+    // 98.7 % in these 12 s: P0 comes to 0.75 m and the robot backs away to keep them in view
+    // (77 % when it only stood and turned: P0 was lost while passing beside it).
+    QVERIFY2(tracked >= 95.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
     // Follow Person keeps its distance: the robot never comes within its 0.5 m safety margin.
     QVERIFY(row.at(column(t, "closest to P0 m")).toDouble() >= 0.45);
   }

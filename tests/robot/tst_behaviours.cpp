@@ -95,6 +95,28 @@ class TestBehaviours : public QObject {
     QVERIFY2(behind.omega < -0.5, qPrintable(QString("omega = %1").arg(behind.omega)));
   }
 
+  void forceField_targetNearerThanKeepInFront_backsAwayWhileTheRearIsFree() {
+    robot::ApproachParams p;
+    const auto ring = robot::defaultSonarRing();
+    // A person walking at the robot, 0.5 m ahead (keep 0.8): back away, still facing them.
+    const auto c = robot::forceFieldCommand(p, {0.5, 0.02}, clearScan(), ring, {});
+    QVERIFY2(c.v < -0.1 && c.v >= -p.max_reverse, qPrintable(QString("v = %1").arg(c.v)));
+    QVERIFY(std::abs(c.omega) < 0.2);
+    // Within the dead band of keep: stand.
+    QCOMPARE(robot::forceFieldCommand(p, {p.keep - 0.02, 0}, clearScan(), ring, {}).v, 0.0);
+    // Something behind inside the safety margin: stand, whatever comes from the front.
+    auto scan = clearScan();
+    scan.ranges[beamAt(ring, std::numbers::pi - 0.17)] = p.safety - 0.05;
+    QCOMPARE(robot::forceFieldCommand(p, {0.5, 0.02}, scan, ring, {}).v, 0.0);
+    // Room behind, but less than a braking distance: slower than with a free rear.
+    scan.ranges[beamAt(ring, std::numbers::pi - 0.17)] = p.safety + 0.02;
+    const auto near_wall = robot::forceFieldCommand(p, {0.5, 0.02}, scan, ring, {});
+    QVERIFY2(near_wall.v < 0 && near_wall.v > c.v, qPrintable(QString("v = %1").arg(near_wall.v)));
+    // Reversing switched off.
+    p.max_reverse = 0;
+    QCOMPARE(robot::forceFieldCommand(p, {0.5, 0.02}, clearScan(), ring, {}).v, 0.0);
+  }
+
   void forceField_obstacleInsideSafety_neverDrivesOn() {
     robot::ApproachParams p;
     const auto ring = robot::defaultSonarRing();
