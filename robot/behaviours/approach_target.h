@@ -27,6 +27,10 @@ struct ApproachParams {
   // max_reverse while the rear sonars see room beyond `safety` (0 = never reverse).
   double max_reverse = 0.6;        // m/s
   double reverse_deadband = 0.08;  // m
+  // A target coming at the robot is judged where it will be this much later (its speed
+  // towards the robot, from the Approach message's vx, vy): the robot starts backing away
+  // before the person is too near, as it cannot stop or reverse at once.
+  double lookahead = 1.0;  // s
 };
 
 struct VelocityCommand {
@@ -34,16 +38,18 @@ struct VelocityCommand {
 };
 
 // One step of the field for a target at `target` (base_link) and a sonar scan: the command
-// before the acceleration limit. Pure; used by the behaviour and its tests.
+// before the acceleration limit. `closing` (m/s, ≥ 0) is how fast the target comes towards the
+// robot: the distance kept is judged closing·lookahead nearer. Pure; used by the behaviour and
+// its tests.
 VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d& target,
                                   const SonarScan& scan, const std::vector<SonarPose>& poses,
-                                  const PlatformLimits& limits);
+                                  const PlatformLimits& limits, double closing = 0);
 
 // Nearer than keep: turn to face the target and back away from it when it is in front and the
 // rear sonars see room (the command before the acceleration limit). Pure.
 VelocityCommand keepAwayCommand(const ApproachParams& p, const Eigen::Vector2d& target,
                                 const SonarScan& scan, const std::vector<SonarPose>& poses,
-                                const PlatformLimits& limits);
+                                const PlatformLimits& limits, double distance);
 
 class ApproachTarget final : public Behaviour {
  public:
@@ -56,7 +62,7 @@ class ApproachTarget final : public Behaviour {
   void onTick(double now) override;
   RobotPlatform& platform_;
   ApproachParams p_;
-  Eigen::Vector2d target_{0, 0};
+  Eigen::Vector2d target_{0, 0}, target_velocity_{0, 0};  // odom
   double v_ = 0, last_ = -1;
 };
 

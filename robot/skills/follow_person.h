@@ -1,8 +1,8 @@
 #pragma once
 // Follow Person (multi-agent paper §3): Fixate Point on the person's head and Approach Target
-// towards them, keeping `distance` (d_fp) from them. The robot stops at once when the person
-// is not seen in a frame and drives on when they are seen again; unseen for lost_timeout:
-// PersonLost.
+// towards them, keeping `distance` (d_fp) from them. When the person is not seen in a frame the
+// robot keeps its distance from the tracker's prediction for up to `coast` seconds, then stops
+// and drives on when they are seen again; unseen for lost_timeout: PersonLost.
 #include "robot/skills/person_skill.h"
 
 namespace heed::robot {

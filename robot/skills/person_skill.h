@@ -17,6 +17,7 @@ class PersonSkill : public Skill {
   // The person's track in `r` when it was matched this frame; nullptr otherwise. Fails the
   // skill with PersonLost when the person has not been seen for lost_timeout.
   const core::Track* seen(const core::PerceptionResult& r);
+  double lastSeen() const { return last_seen_; }  // when the person was last matched
 
  private:
   int person_ = -1;

@@ -117,6 +117,23 @@ class TestBehaviours : public QObject {
     QCOMPARE(robot::forceFieldCommand(p, {0.5, 0.02}, clearScan(), ring, {}).v, 0.0);
   }
 
+  void forceField_targetComingAtTheRobot_backsAwayBeforeItIsNear() {
+    robot::ApproachParams p;
+    const auto ring = robot::defaultSonarRing();
+    // 1.3 m ahead (0.5 m beyond keep): standing still, approach; walking at the robot at
+    // 0.6 m/s, it is judged 0.6 m nearer (lookahead 1 s) and the robot starts backing away.
+    const auto still = robot::forceFieldCommand(p, {1.3, 0}, clearScan(), ring, {}, 0.0);
+    QVERIFY2(still.v > 0, qPrintable(QString("v = %1").arg(still.v)));
+    const auto coming = robot::forceFieldCommand(p, {1.3, 0}, clearScan(), ring, {}, 0.6);
+    QVERIFY2(coming.v < 0, qPrintable(QString("v = %1").arg(coming.v)));
+    // Walking away (negative closing) is not looked ahead for: approach as when still.
+    QCOMPARE(robot::forceFieldCommand(p, {1.3, 0}, clearScan(), ring, {}, -0.6).v, still.v);
+    // Something beside the robot (90° left) inside the safety margin: no reversing.
+    auto scan = clearScan();
+    scan.ranges[beamAt(ring, std::numbers::pi / 2)] = p.safety - 0.1;
+    QCOMPARE(robot::forceFieldCommand(p, {1.3, 0}, scan, ring, {}, 0.6).v, 0.0);
+  }
+
   void forceField_obstacleInsideSafety_neverDrivesOn() {
     robot::ApproachParams p;
     const auto ring = robot::defaultSonarRing();
