@@ -30,7 +30,14 @@ foreach(dir ${HEED_APPS})
       if(EXISTS ${dir}/link.cmake)
         include(${dir}/link.cmake)
       endif()
-      install(TARGETS heed-${tool} RUNTIME DESTINATION bin)  # beside PREFIX/share/heed
+      # A tool that links the console (and so Qt) goes into the heed-console package, so that
+      # the robot-side package (heed) needs no Qt (cmake/install.cmake).
+      get_target_property(links heed-${tool} LINK_LIBRARIES)
+      set(component tools)
+      if(tool STREQUAL "console" OR links MATCHES "heed_console_app|Qt6::")
+        set(component console)
+      endif()
+      install(TARGETS heed-${tool} RUNTIME DESTINATION bin COMPONENT ${component})  # beside PREFIX/share/heed
     endif()
   endif()
 endforeach()

@@ -116,6 +116,44 @@ class TestInstall : public QObject {
     QVERIFY2(r.err.contains("share/heed/fuzzy/interest.fll"), r.err.constData());
   }
 
+  // `cpack -G DEB`: the robot-side package `heed` (robot server, tools, resources) needs no Qt,
+  // so a robot installs it without a desktop; `heed-console` holds the Qt tools and depends
+  // on it. Library dependencies from dpkg-shlibdeps (dpkg-dev, part of build-essential).
+  void debianPackages_robotSideWithoutQt_consoleDependsOnIt() {
+    QTemporaryDir out;
+    QVERIFY(out.isValid());
+    const ToolRun r = runIn(HEED_BINARY_DIR, HEED_CPACK_COMMAND, {"-G", "DEB", "-B", out.path()});
+    QVERIFY2(r.exit_code == 0, qPrintable(report(r)));
+    auto deb = [&](const QString& name) {
+      const QStringList found = QDir(out.path()).entryList({name + "_*.deb"}, QDir::Files);
+      return found.isEmpty() ? QString() : out.filePath(found.first());
+    };
+    auto dpkgDeb = [](const QStringList& args) {
+      const ToolRun d = heed::test::runProgram("dpkg-deb", args);
+      return d.exit_code == 0 ? d.out : QByteArray("dpkg-deb failed: " + d.err);
+    };
+    const QString heed = deb("heed");
+    QVERIFY2(!heed.isEmpty(), qPrintable(report(r)));
+    const QByteArray depends = dpkgDeb({"-f", heed, "Depends"});
+    QVERIFY2(depends.contains("libopencv-core") && depends.contains("libzmq5") &&
+                 depends.contains("opencv-data"),
+             depends.constData());
+    QVERIFY2(!depends.contains("libqt6"), depends.constData());
+    const QByteArray files = dpkgDeb({"-c", heed});
+    for (const char* tool : {"heed-robot", "heed-eval", "heed-fuzzy"})
+      QVERIFY2(files.contains(QByteArray("./usr/bin/") + tool), tool);
+    QVERIFY(files.contains("./usr/share/heed/fuzzy/interest.fll"));
+    QVERIFY(!files.contains("heed-console"));
+#ifdef HEED_WITH_CONSOLE
+    const QString console = deb("heed-console");
+    QVERIFY2(!console.isEmpty(), qPrintable(report(r)));
+    const QByteArray console_depends = dpkgDeb({"-f", console, "Depends"});
+    QVERIFY2(console_depends.contains("heed (= ") && console_depends.contains("libqt6widgets6"),
+             console_depends.constData());
+    QVERIFY(dpkgDeb({"-c", console}).contains("./usr/bin/heed-console"));
+#endif
+  }
+
  private:
   static QStringList frameArgs(const QString& dir) {
     return {"frame",    "--rgbd",          dir + "color.png", dir + "depth.png",
