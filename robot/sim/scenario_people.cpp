@@ -13,6 +13,18 @@ namespace heed::robot::sim::detail {
 
 using core::makeError;
 
+namespace {
+// Sets key = value on the line: replaces the key's value, or appends the pair.
+template <typename KeyValue>
+void setKey(Line& l, const KeyValue& kv) {
+  auto same = std::find_if(l.kv.begin(), l.kv.end(), [&](auto& e) { return e.first == kv.first; });
+  if (same != l.kv.end())
+    same->second = kv.second;
+  else
+    l.kv.push_back(kv);
+}
+}  // namespace
+
 core::Status ScenarioReader::handlePerson(const Line& line) {
   Line l = line;
   // An appearance's keys come first; the person's own keys override them.
@@ -26,24 +38,10 @@ core::Status ScenarioReader::handlePerson(const Line& line) {
       if (it == appearances_.end())
         return makeError(l.where() + "unknown appearance '" + one +
                          "' (define it with 'appearance NAME ...' first)");
-      for (const auto& kv : it->second) {
-        auto same =
-            std::find_if(l.kv.begin(), l.kv.end(), [&](auto& e) { return e.first == kv.first; });
-        if (same != l.kv.end())
-          same->second = kv.second;
-        else
-          l.kv.push_back(kv);
-      }
+      for (const auto& kv : it->second) setKey(l, kv);
     }
-    for (const auto& kv : line.kv) {
-      if (kv.first == "appearance") continue;
-      auto same =
-          std::find_if(l.kv.begin(), l.kv.end(), [&](auto& e) { return e.first == kv.first; });
-      if (same != l.kv.end())
-        same->second = kv.second;
-      else
-        l.kv.push_back(kv);
-    }
+    for (const auto& kv : line.kv)
+      if (kv.first != "appearance") setKey(l, kv);
   }
   std::vector<std::string> keys = {"height",   "width",  "face", "flip",     "tint",
                                    "hair",     "shoes",  "x",    "y",        "start_time",
@@ -158,9 +156,8 @@ core::Status ScenarioReader::checkPath(const PersonSpec& p, const std::string& f
 namespace heed::robot::sim {
 
 double PeopleDelay::in(const Scenario& scenario) const {
-  const double frames = camera_frames > 0 && scenario.camera.rate > 0
-                            ? camera_frames / scenario.camera.rate
-                            : 0.0;
+  const double frames =
+      camera_frames > 0 && scenario.camera.rate > 0 ? camera_frames / scenario.camera.rate : 0.0;
   return std::max(0.0, seconds) + frames;
 }
 
