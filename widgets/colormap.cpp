@@ -29,14 +29,27 @@ QRgb Colormap::at(double t) const {
 }
 
 QImage colorize(const cv::Mat& map, const Colormap& colormap, double lo, double hi) {
-  if (map.empty() || map.type() != CV_32FC1) return {};
-  QImage image(map.cols, map.rows, QImage::Format_RGB32);
+  QImage image;
+  colorizeInto(image, map, colormap, lo, hi);
+  return image;
+}
+
+void colorizeInto(QImage& image, const cv::Mat& map, const Colormap& colormap, double lo, double hi,
+                  bool flip_rows) {
+  if (map.empty() || map.type() != CV_32FC1) {
+    image = QImage();
+    return;
+  }
+  if (image.width() != map.cols || image.height() != map.rows ||
+      image.format() != QImage::Format_RGB32)
+    image = QImage(map.cols, map.rows, QImage::Format_RGB32);
   const double span = hi > lo ? hi - lo : 1.0;
   const double scale = 255.0 / span;
   std::array<QRgb, 256> lut;
   for (int i = 0; i < 256; ++i) lut[static_cast<size_t>(i)] = colormap.entry(i);
   for (int r = 0; r < map.rows; ++r) {
-    const float* in = map.ptr<float>(r);
+    const float* in = map.ptr<float>(flip_rows ? map.rows - 1 - r : r);
+    // scanLine() copies the pixels first only when a painted copy still shares them.
     auto* out = reinterpret_cast<QRgb*>(image.scanLine(r));
     for (int c = 0; c < map.cols; ++c) {
       const double v = (static_cast<double>(in[c]) - lo) * scale;
@@ -44,7 +57,6 @@ QImage colorize(const cv::Mat& map, const Colormap& colormap, double lo, double 
       out[c] = lut[static_cast<size_t>(index)];
     }
   }
-  return image;
 }
 
 ValueRange finiteRange(const cv::Mat& map, double min_span) {

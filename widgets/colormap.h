@@ -41,6 +41,11 @@ class Colormap {
 // A CV_32FC1 map as a colour image, `lo` at the lowest colour and `hi` at the highest (values
 // outside are clamped). Pixel (x, y) of the image is element (row y, col x) of the map.
 QImage colorize(const cv::Mat& map, const Colormap& colormap, double lo, double hi);
+// The same into `image`, reusing its pixels when it already has the map's size (a view that
+// colours a map every frame then allocates nothing); flip_rows: image row y is map row
+// rows − 1 − y. An empty or non-CV_32FC1 map gives an empty image.
+void colorizeInto(QImage& image, const cv::Mat& map, const Colormap& colormap, double lo, double hi,
+                  bool flip_rows = false);
 
 // The finite minimum and maximum of a CV_32FC1 map; {0, 1} when it has no finite value and a
 // range of at least `min_span` around a constant map, so that a colour bar stays readable.

@@ -60,11 +60,10 @@ void PlanViewCanvas::colorizeMap() {
     image_ = {};
     return;
   }
-  // Row r of the map is forward distance: flip so that far is at the top of the image.
-  cv::Mat flipped;
-  cv::flip(m, flipped, 0);
+  // Row r of the map is forward distance: flipped so that far is at the top of the image,
+  // into the same pixels every frame.
   const double k = displayScale(maps_, kind_, style_);
-  image_ = colorize(flipped, Colormap(style_.colormap), range_.lo / k, range_.hi / k);
+  colorizeInto(image_, m, Colormap(style_.colormap), range_.lo / k, range_.hi / k, true);
 }
 
 void PlanViewCanvas::setView(double pixels_per_metre, const Eigen::Vector2d& centre) {

@@ -37,6 +37,29 @@ class TestColormap : public QObject {
     QCOMPARE(img.pixel(3, 0), v.highest());  // above hi: clamped
   }
 
+  void colorizeInto_flipsRowsAndReusesThePixelsOfTheSameSize() {
+    cv::Mat m = (cv::Mat_<float>(2, 2) << 1.0f, 1.0f, 3.0f, 3.0f);
+    const Colormap v;
+    QImage img;
+    colorizeInto(img, m, v, 1.0, 3.0, true);
+    QCOMPARE(img.size(), QSize(2, 2));
+    QCOMPARE(img.pixel(0, 0), v.highest());  // map row 1 at the top
+    QCOMPARE(img.pixel(1, 1), v.lowest());
+    const uchar* pixels = img.constBits();
+    m.setTo(2.0f);
+    colorizeInto(img, m, v, 1.0, 3.0, true);
+    QCOMPARE(img.constBits(), pixels);  // the next frame writes the same pixels
+    QCOMPARE(img.pixel(0, 0), v.entry(128));
+    // A copy still held (a frame being painted) keeps its colours.
+    const QImage held = img;
+    m.setTo(3.0f);
+    colorizeInto(img, m, v, 1.0, 3.0, true);
+    QCOMPARE(held.pixel(0, 0), v.entry(128));
+    QCOMPARE(img.pixel(0, 0), v.highest());
+    colorizeInto(img, cv::Mat(), v, 1.0, 3.0);
+    QVERIFY(img.isNull());
+  }
+
   void finiteRange_skipsNaNAndWidensConstantMaps() {
     cv::Mat m = (cv::Mat_<float>(1, 3) << std::nanf(""), 2.0f, 5.0f);
     const ValueRange r = finiteRange(m);
