@@ -81,15 +81,16 @@ void LookForPerson::attend(const core::PerceptionResult& r) {
   }
   if (!cur) {
     attending_ = -1;
-    // A face-verified person first (nearest), else the nearest candidate not yet looked at.
-    for (int pass = 0; pass < 2 && !cur; ++pass)
-      for (const auto& t : r.tracks) {
-        if (t.base.norm() > range || t.face_seen != (pass == 0)) continue;
-        if (pass == 1 && (t.state != core::TrackState::Tentative ||
-                          std::find(done_.begin(), done_.end(), t.id) != done_.end()))
-          continue;
-        if (!cur || t.base.norm() < cur->base.norm()) cur = &t;
-      }
+    // The nearest of the face-verified people and the candidates not yet looked at: an
+    // unverified person standing nearer than a verified one is looked at first (watching a
+    // verified person farther away would leave the nearer one unseen above the image).
+    for (const auto& t : r.tracks) {
+      if (t.base.norm() > range) continue;
+      const bool unlooked = t.state == core::TrackState::Tentative &&
+                            std::find(done_.begin(), done_.end(), t.id) == done_.end();
+      if (!t.face_seen && !unlooked) continue;
+      if (!cur || t.base.norm() < cur->base.norm()) cur = &t;
+    }
     if (cur) {
       attending_ = cur->id;
       attend_since_ = r.stamp;

@@ -138,9 +138,22 @@ class TestHeedEvalRun : public QObject {
   // Table IV / V through the real skills, first 12 s of one run each: P0 is found and served.
   // The bounds sit a few points under what the runs give, so that a change that loses P0
   // (a skill, the tracker, the detector) turns this red.
+  void facePerson_oneRun_p0FoundAndTracked_data() {
+    QTest::addColumn<QString>("subject");
+    QTest::addColumn<QString>("run");
+    QTest::newRow("subject 0") << "0"
+                               << "0";
+    // 1.88 m tall, standing 1 m away while P2, face-verified, stands at 1.8 m: Look For Person
+    // used to watch P2 and never saw P0's head (no PersonFound at all).
+    QTest::newRow("subject 2, tall, nearer than a verified person") << "2"
+                                                                    << "2";
+  }
+
   void facePerson_oneRun_p0FoundAndTracked() {
-    const Run r = runEval({"run", "face-person", "--quick", "--set", "subject=0", "--set", "run=0",
-                           "--set", "p1dress=own", "--json"});
+    QFETCH(QString, subject);
+    QFETCH(QString, run);
+    const Run r = runEval({"run", "face-person", "--quick", "--set", "subject=" + subject, "--set",
+                           "run=" + run, "--set", "p1dress=own", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
     const QJsonObject ex = onlyExperiment(r);
     QCOMPARE(ex.value("status").toString(), QString("ok"));
