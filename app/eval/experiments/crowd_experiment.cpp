@@ -195,11 +195,8 @@ ReportTable motTable(const core::MotMetrics& a, const core::MotMetrics& c,
 ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& sc,
                           const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "crowd — CLEAR-MOT and identity metrics";
-  rep.protocol =
+  ExperimentReport rep = newReport(
+      sc, "crowd — CLEAR-MOT and identity metrics",
       "ground truth = people in the image, >= 25 % unoccluded and on the plan-view map, at their "
       "body "
       "centre; hypotheses = the tracker's Tentative + Confirmed tracks (Lost = predicted ones "
@@ -208,7 +205,7 @@ ExperimentReport runCrowd(const std::string& path, const robot::sim::Scenario& s
       "py-motmetrics; "
       "a hypothesis within 0.5 m of a person who does not count (hidden, off the map) is ignored, "
       "not a "
-      "false positive; PTU as the scenario sets it; every camera frame";
+      "false positive; PTU as the scenario sets it; every camera frame");
   const auto runs = plannedRuns(sc, settings);
   std::vector<CrowdRun> slots(runs.size());
   std::vector<std::function<void()>> tasks;

@@ -273,10 +273,7 @@ std::string interestProtocol(bool pipeline_interest) {
 ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario& sc,
                              const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "interest — who wants to interact";
+  ExperimentReport rep = newReport(sc, "interest — who wants to interact", "");
   auto estimator = core::InterestEstimator::fromFile(interestFile());
   if (!estimator) {
     rep.status = "error";

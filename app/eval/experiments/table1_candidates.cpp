@@ -38,17 +38,15 @@ bool countedForCandidates(const robot::sim::PersonView& v) {
 ExperimentReport runCandidatesAtDistance(const std::string& path, const robot::sim::Scenario& sc,
                                          const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Table I — person candidates at distance";
-  rep.protocol = "one person walks on an arc at distance d, facing every way; " +
-                 ptuPolicyText(ptuPolicyFor(sc, settings)) +
-                 "; a frame counts when the person is in the image and >= 50 % unoccluded; success "
-                 "= a candidate "
-                 "within 0.5 m (floor, base_link) of the person's body centre; every 2nd camera "
-                 "frame at 15 Hz is "
-                 "processed";
+  ExperimentReport rep = newReport(
+      sc, "Table I — person candidates at distance",
+      "one person walks on an arc at distance d, facing every way; " +
+          ptuPolicyText(ptuPolicyFor(sc, settings)) +
+          "; a frame counts when the person is in the image and >= 50 % unoccluded; success "
+          "= a candidate "
+          "within 0.5 m (floor, base_link) of the person's body centre; every 2nd camera "
+          "frame at 15 Hz is "
+          "processed");
   auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p,
                    const robot::sim::PersonView& v) {
     PersonFrameScore s;

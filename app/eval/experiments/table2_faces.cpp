@@ -43,20 +43,18 @@ bool onTrueFace(const cv::Rect& found, const cv::Rect& truth) {
 ExperimentReport runFacesAtDistance(const std::string& path, const robot::sim::Scenario& sc,
                                     const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Table II — faces at distance";
-  rep.protocol = "one person walks on an arc at distance d looking at the camera; " +
-                 ptuPolicyText(ptuPolicyFor(sc, settings)) +
-                 "; a frame counts when the person is in the image and their face is "
-                 "turned to the camera (< 45°) and >= 50 % unoccluded; success = a candidate "
-                 "within 0.5 m of the "
-                 "person with a verified face whose centre lies on the true face box; every camera "
-                 "frame at 15 Hz, "
-                 "the face check run on every frame (face_schedule.recheck_interval = 0: the "
-                 "default re-checks a "
-                 "confirmed person only every 0.5 s, which this table would count as misses)";
+  ExperimentReport rep = newReport(
+      sc, "Table II — faces at distance",
+      "one person walks on an arc at distance d looking at the camera; " +
+          ptuPolicyText(ptuPolicyFor(sc, settings)) +
+          "; a frame counts when the person is in the image and their face is "
+          "turned to the camera (< 45°) and >= 50 % unoccluded; success = a candidate "
+          "within 0.5 m of the "
+          "person with a verified face whose centre lies on the true face box; every camera "
+          "frame at 15 Hz, "
+          "the face check run on every frame (face_schedule.recheck_interval = 0: the "
+          "default re-checks a "
+          "confirmed person only every 0.5 s, which this table would count as misses)");
   const int width = sc.camera.width, height = sc.camera.height;
   auto scorer = [](const FrameContext& f, const robot::sim::PersonTruth& p,
                    const robot::sim::PersonView& v) {

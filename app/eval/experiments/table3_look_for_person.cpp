@@ -194,11 +194,7 @@ ReportTable byPersonTable(const LookTally& tl) {
 ExperimentReport runLookForPerson(const std::string& path, const robot::sim::Scenario& sc,
                                   const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
-  ExperimentReport rep;
-  rep.scenario = sc.name;
-  rep.experiment = sc.experiment;
-  rep.title = "Table III — Look For Person";
-  rep.protocol = lookProtocol(settings);
+  ExperimentReport rep = newReport(sc, "Table III — Look For Person", lookProtocol(settings));
   const auto runs = plannedRuns(sc, settings);
   std::vector<LookRun> slots(runs.size());
   std::vector<std::function<void()>> tasks;
