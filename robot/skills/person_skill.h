@@ -1,7 +1,8 @@
 #pragma once
 // What Face Person and Follow Person share: the person they serve (given by track id, or the
 // most interested confirmed person when the id is −1), the time it was last seen, and the
-// PersonLost failure after lost_timeout seconds unseen.
+// PersonLost failure after lost_timeout seconds unseen (hidden_timeout when they went out of
+// sight behind a nearer person).
 #include "robot/skills/skill.h"
 
 namespace heed::robot {
@@ -22,6 +23,7 @@ class PersonSkill : public Skill {
  private:
   int person_ = -1;
   double last_seen_ = 0;
+  bool hidden_ = false;  // unseen since passing behind a nearer person
 };
 
 // Parameters every person skill takes.

@@ -166,6 +166,19 @@ class TestHeedEvalRun : public QObject {
     QVERIFY2(tracked >= 97.0, qPrintable(QString("P0 tracked in %1 % of the frames").arg(tracked)));
   }
 
+  // P0 walks behind P2 11–13.3 s into subject 0's run 4 (2.3 s out of sight): hidden behind a
+  // nearer person, they are not lost after lost_timeout (2 s) — this run used to restart.
+  void facePerson_p0HiddenBehindP2_notLost() {
+    const Run r = runEval({"run", "face-person", "--seconds", "16", "--set", "subject=0", "--set",
+                           "run=4", "--set", "p1dress=own", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject ex = onlyExperiment(r);
+    const QJsonObject t = ex.value("tables").toObject().value("by_variant").toObject();
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QCOMPARE(row.at(column(t, "restarts")).toInt(), 0);
+    QCOMPARE(row.at(column(t, "succeeded")).toInt(), 1);
+  }
+
   void followPerson_oneRun_p0FollowedWithoutCollision() {
     const Run r = runEval(
         {"run", "follow-person", "--quick", "--set", "subject=0", "--set", "run=0", "--json"});
