@@ -8,7 +8,7 @@ namespace heed::robot {
 
 namespace {
 // The nearest sonar return within ±half_width of `direction` (rad, base_link) that is not the
-// target.
+// target (returns within target_radius of it are the target itself).
 double clearanceTowards(double direction, double half_width, const ApproachParams& p,
                         const Eigen::Vector2d& target, const SonarScan& scan,
                         const std::vector<SonarPose>& poses) {
@@ -16,7 +16,7 @@ double clearanceTowards(double direction, double half_width, const ApproachParam
   const std::size_t n = std::min(scan.ranges.size(), poses.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
-    if (r <= 0 || r >= scan.max_range) continue;
+    if (r >= scan.max_range) continue;  // nothing seen (a return ≤ 0 counts as blocked)
     const Eigen::Vector2d dir(std::cos(poses[i].angle), std::sin(poses[i].angle));
     if ((Eigen::Vector2d(poses[i].x, poses[i].y) + r * dir - target).norm() < p.target_radius)
       continue;
@@ -25,6 +25,12 @@ double clearanceTowards(double direction, double half_width, const ApproachParam
       clearance = std::min(clearance, r);
   }
   return clearance;
+}
+
+// The target's velocity (odom, m/s) from a message's vx, vy; 0 when absent or not finite.
+Eigen::Vector2d targetVelocity(const AgentMessage& m) {
+  const Eigen::Vector2d v(m.number("vx", 0), m.number("vy", 0));
+  return v.allFinite() ? v : Eigen::Vector2d::Zero();
 }
 }  // namespace
 
@@ -66,16 +72,15 @@ VelocityCommand forceFieldCommand(const ApproachParams& p, const Eigen::Vector2d
   Eigen::Vector2d force =
       dist > 1e-6 ? Eigen::Vector2d(target / dist * p.k_attract * std::clamp(gap, -1.0, 1.0))
                   : Eigen::Vector2d::Zero();
-  double front_clearance = scan.max_range;  // nearest return within ±45° of the heading
+  const double front_clearance =
+      clearanceTowards(0.0, std::numbers::pi / 4, p, target, scan, poses);  // ±45° of heading
   const std::size_t n = std::min(scan.ranges.size(), poses.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges[i];
+    if (r >= p.influence || r <= 0) continue;
     const Eigen::Vector2d dir(std::cos(poses[i].angle), std::sin(poses[i].angle));
     const Eigen::Vector2d hit = Eigen::Vector2d(poses[i].x, poses[i].y) + r * dir;
-    if (r < scan.max_range && (hit - target).norm() < p.target_radius) continue;
-    if (std::abs(std::remainder(poses[i].angle, 2 * std::numbers::pi)) <= std::numbers::pi / 4)
-      front_clearance = std::min(front_clearance, r);
-    if (r >= p.influence || r <= 0) continue;
+    if ((hit - target).norm() < p.target_radius) continue;
     const double push = p.k_repel * (1.0 / r - 1.0 / p.influence);
     force -= dir * push;
   }
@@ -103,8 +108,7 @@ bool ApproachTarget::onActivate(const AgentMessage& m, double) {
   p_.max_v = std::clamp(m.number("max_v", d.max_v), 0.0, platform_.limits().max_v);
   p_.safety = std::max(0.1, m.number("safety", d.safety));
   target_ = {m.number("x", 0), m.number("y", 0)};
-  target_velocity_ = {m.number("vx", 0), m.number("vy", 0)};
-  if (!target_velocity_.allFinite()) target_velocity_.setZero();
+  target_velocity_ = targetVelocity(m);
   v_ = 0;
   last_ = -1;
   return target_.allFinite();
@@ -113,8 +117,7 @@ bool ApproachTarget::onActivate(const AgentMessage& m, double) {
 void ApproachTarget::onMessage(const AgentMessage& m) {
   if (m.type != msg::kApproach) return;
   target_ = {m.number("x", target_.x()), m.number("y", target_.y())};
-  target_velocity_ = {m.number("vx", 0), m.number("vy", 0)};
-  if (!target_velocity_.allFinite()) target_velocity_.setZero();
+  target_velocity_ = targetVelocity(m);
   p_.keep = std::max(0.0, m.number("keep", p_.keep));
 }
 
