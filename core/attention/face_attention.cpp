@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace heed::core {
 
@@ -16,6 +17,8 @@ Status FaceAttentionOptions::validate() const {
     return bad("face_area (A_f, m^2) must be in (0, 1], got " + std::to_string(face_area));
   if (!std::isfinite(smoothing) || smoothing < 0)
     return bad("smoothing (s, EMA time constant) must be >= 0, got " + std::to_string(smoothing));
+  if (!std::isfinite(depth_band) || depth_band < 0)
+    return bad("depth_band (m) must be >= 0 (0 = off), got " + std::to_string(depth_band));
   if (auto st = skinOptions().validate(); !st) return bad(st.message());
   return {};
 }
@@ -62,9 +65,48 @@ bool FaceAttention::hasSkinModel(int track_id) const {
   return p && p->has_model;
 }
 
+double FaceAttention::medianDepth(const cv::Mat& depth, double depth_scale, const cv::Rect& r) {
+  depths_.clear();
+  for (int v = r.y; v < r.y + r.height; ++v)
+    for (int u = r.x; u < r.x + r.width; ++u) {
+      const float z = depth.type() == CV_32FC1
+                          ? depth.ptr<float>(v)[u]
+                          : float(depth.ptr<std::uint16_t>(v)[u] * depth_scale);
+      if (std::isfinite(z) && z > 0) depths_.push_back(z);
+    }
+  if (depths_.empty()) return 0;
+  auto mid = depths_.begin() + std::ptrdiff_t(depths_.size() / 2);
+  std::nth_element(depths_.begin(), mid, depths_.end());
+  return *mid;
+}
+
+// Skin pixels of the head: the ROI, narrowed to the extent of the head's own points
+// (head_rect, grown sideways and upwards by a quarter of its size and down to the chin: not the
+// neck or the shoulders) when the candidate has them. With a depth image, pixels at a known depth
+// away from the head's (the median over head_rect) are background and not counted.
+int FaceAttention::countSkin(const Person& p, const cv::Mat& bgr, const cv::Rect& roi,
+                             const PersonCandidate& c, const cv::Mat& depth, double depth_scale) {
+  const cv::Rect& h = c.head_rect;
+  cv::Rect region = roi;
+  if (h.area() > 0) {
+    // head_rect spans the top head_band (0.2 m) of the points; the chin is 0.22–0.24 m below
+    // the crown, so the region reaches 15 % below it; the neck below is not face.
+    const int mx = h.width / 4, top = h.height / 4, bottom = (h.height * 3 + 19) / 20;
+    const cv::Rect grown(h.x - mx, h.y - top, h.width + 2 * mx, h.height + top + bottom);
+    if ((grown & roi).area() > 0) region = grown & roi;
+  }
+  const bool use_depth = options_.depth_band > 0 && h.area() > 0 && depth.size() == bgr.size() &&
+                         (depth.type() == CV_32FC1 || depth.type() == CV_16UC1);
+  const double z = use_depth ? medianDepth(depth, depth_scale, h & region) : 0.0;
+  if (z <= 0) return p.model.countSkin(bgr(region), options_.tau);
+  return p.model.countSkin(bgr(region), options_.tau, depth(region), depth_scale,
+                           z - options_.depth_band, z + options_.depth_band);
+}
+
 void FaceAttention::update(const cv::Mat& bgr, std::vector<Track>& tracks,
                            const std::vector<PersonCandidate>& candidates,
-                           const PinholeIntrinsics& K, double stamp) {
+                           const PinholeIntrinsics& K, double stamp, const cv::Mat& depth,
+                           double depth_scale) {
   // Tracks that are gone take their models with them.
   people_.erase(std::remove_if(people_.begin(), people_.end(),
                                [&](const Person& p) {
@@ -73,6 +115,8 @@ void FaceAttention::update(const cv::Mat& bgr, std::vector<Track>& tracks,
                                }),
                 people_.end());
   const bool image_ok = !bgr.empty() && bgr.type() == CV_8UC3;
+  // medianDepth's scratch holds at most a frame: reserved once, no allocation per frame after.
+  if (image_ok && depths_.capacity() < bgr.total()) depths_.reserve(bgr.total());
   const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   for (Track& t : tracks) {
     Person* p = find(t.id);
@@ -109,7 +153,7 @@ void FaceAttention::update(const cv::Mat& bgr, std::vector<Track>& tracks,
       continue;
     }
     const cv::Rect roi = (c.head_roi.area() > 0 ? c.head_roi : t.head_roi) & frame;
-    const int n = roi.area() > 0 ? p->model.countSkin(bgr(roi), options_.tau) : 0;
+    const int n = roi.area() > 0 ? countSkin(*p, bgr, roi, c, depth, depth_scale) : 0;
     const double raw = faceAttention(n, z, K.fx, K.fy, options_.face_area);
     if (p->attention < 0 || options_.smoothing <= 0) {
       p->attention = raw;

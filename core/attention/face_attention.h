@@ -32,6 +32,11 @@ struct FaceAttentionOptions {
   double dark_limit = 50;     // V below: too dark (model and count)
   double bright_limit = 250;  // channel at or above: clipped (model and count)
   double smoothing = 0.5;     // s, EMA time constant; 0 = no smoothing
+  // m: with a depth image and the head's points (PersonCandidate::head_rect), only pixels at
+  // a known depth within this of the head's (the median over its points) are counted — a
+  // beige wall or a colleague behind the head is not its face, nor is a pixel stereo could
+  // not place. 0 = no depth test.
+  double depth_band = 0.4;
   Status validate() const;
   SkinModelOptions skinOptions() const;
 };
@@ -43,9 +48,11 @@ class FaceAttention {
 
   // `tracks` are this frame's tracks (Track::candidate_index into `candidates`); sets
   // Track::attention. Distances Z from the candidate (PersonCandidate::distance).
+  // `depth` (optional): the frame's depth on the image grid (CV_32FC1 m, or CV_16UC1 ×
+  // depth_scale m), which keeps the background out of the skin count (depth_band).
   void update(const cv::Mat& bgr, std::vector<Track>& tracks,
               const std::vector<PersonCandidate>& candidates, const PinholeIntrinsics& K,
-              double stamp);
+              double stamp, const cv::Mat& depth = cv::Mat(), double depth_scale = 1.0);
   void forget(int track_id);
   void reset() { people_.clear(); }
 
@@ -64,9 +71,14 @@ class FaceAttention {
   };
   Person* find(int id);
   const Person* find(int id) const;
+  int countSkin(const Person& p, const cv::Mat& bgr, const cv::Rect& roi, const PersonCandidate& c,
+                const cv::Mat& depth, double depth_scale);
+  // Median depth (m) of the valid pixels of `rect`; 0 if it has none.
+  double medianDepth(const cv::Mat& depth, double depth_scale, const cv::Rect& rect);
 
   FaceAttentionOptions options_;
   std::vector<Person> people_;
+  std::vector<float> depths_;  // scratch of medianDepth, reused
 };
 
 }  // namespace heed::core

@@ -35,6 +35,12 @@ class SkinModel {
   // Pixels of `bgr_roi` within H–S distance tau of the model (and bright enough). No
   // allocation.
   int countSkin(const cv::Mat& bgr_roi, double tau) const;
+  // The same, counting only pixels whose depth (`depth_roi`: the same grid, CV_32FC1 in m or
+  // CV_16UC1 × depth_scale m) is known and inside [z_lo, z_hi]: a skin-coloured wall behind the
+  // head is not its face, and neither is a pixel stereo could not place (often a wall in the
+  // head's occlusion shadow).
+  int countSkin(const cv::Mat& bgr_roi, double tau, const cv::Mat& depth_roi, double depth_scale,
+                double z_lo, double z_hi) const;
   // H–S distance of one pixel's hue (deg) and saturation ([0, 1]) to the model.
   double distance(double hue_deg, double saturation) const;
 

@@ -278,7 +278,8 @@ Status PerceptionPipeline::process(const SensorFrame& f, PerceptionResult& out) 
 
   // Face attention of the tracks (skin in the head ROI against the expected face area).
   if (options_.estimate_attention && image.type() == CV_8UC3) {
-    attention_.update(image, tracker_.mutableTracks(), out.candidates, k, f.stamp);
+    attention_.update(image, tracker_.mutableTracks(), out.candidates, k, f.stamp, *depth,
+                      depth_scale);
     for (const auto& e : out.events)
       if (e.type == TrackEventType::PersonLost) attention_.forget(e.track_id);
   }

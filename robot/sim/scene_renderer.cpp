@@ -95,7 +95,9 @@ void SceneRenderer::headBase(const RenderMaterial& m, const Primitive& p, const 
   float xn, yn, zn;
   faceCoords(p, h, xn, yn, zn);
   const float kTop = 0.633f, kChin = -0.88f;
-  bool hair = zn > 0.74f || (xn < -0.1f && zn > -0.45f) || (xn < 0.3f && zn > 0.35f);
+  // Hair on the top, the sides above the ears and the back down to the nape (zn −0.7): seen
+  // from behind, a head is hair with a bare nape and neck below it.
+  bool hair = zn > 0.74f || (xn < -0.1f && zn > -0.7f) || (xn < 0.3f && zn > 0.35f);
   if (!hair && xn > 0.3f && m.face_texture >= 0) {
     const float v = (kTop - zn) / (kTop - kChin);
     if (v < 0) {

@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -139,6 +140,53 @@ class TestFaceAttention : public QObject {
     qInfo("%s: attention %.3f with the detector's face box", qPrintable(QTest::currentDataTag()),
           tracks[0].attention);
     QVERIFY(tracks[0].attention >= 0.7);
+  }
+
+  // A skin-coloured wall 2 m behind the head, around it in the counted region: counted without
+  // a depth image, not with one (depth_band); nor are pixels whose depth stereo could not find.
+  void skinColouredWallBehind_notCountedWithDepth() {
+    cv::Mat img = cv::imread(std::string(kSkimage) + "astronaut.png", cv::IMREAD_COLOR);
+    if (img.empty()) HEED_MISSING_DATA("astronaut.png missing (Debian package python3-skimage)");
+    const cv::Rect f(178, 69, 92, 92);
+    const double z = kFx * kFaceWidth / f.width;
+    const cv::Rect roi = headRoiAround(f, img.size());
+    const cv::Scalar skin = cv::mean(img(cv::Rect(f.x + 30, f.y + 40, 32, 30)));
+    cv::Mat walled = img.clone();
+    cv::Mat depth(img.size(), CV_32FC1, cv::Scalar(float(z + 2.0)));  // the wall
+    depth(f).setTo(float(z));                                         // the head
+    cv::Mat wall_mask(img.size(), CV_8UC1, cv::Scalar(255));
+    wall_mask(f).setTo(0);
+    walled(roi).setTo(skin, wall_mask(roi));
+
+    auto attentionOf = [&](const cv::Mat& bgr, const cv::Mat& d) {
+      FaceAttentionOptions o;
+      o.smoothing = 0;
+      o.face_area = 0.1;  // not capped at 1 by the wall
+      FaceAttention fa(o);
+      PersonCandidate c;
+      c.distance = z;
+      c.head_roi = roi;
+      c.head_rect = f;  // the head's points (the region counted reaches a quarter beyond)
+      c.face = true;
+      c.face_rect = f;
+      std::vector<Track> tracks(1);
+      tracks[0].matched = true;
+      tracks[0].candidate_index = 0;
+      fa.update(bgr, tracks, {c}, intrinsics(bgr), 0.0, d);
+      return tracks[0].attention;
+    };
+    const double clean = attentionOf(img, depth);
+    const double with_depth = attentionOf(walled, depth);
+    const double without = attentionOf(walled, cv::Mat());
+    qInfo("attention: photo %.3f, skin-coloured wall with depth %.3f, without depth %.3f", clean,
+          with_depth, without);
+    QVERIFY(clean > 0.1);
+    QVERIFY2(std::abs(with_depth - clean) < 0.02, "the wall 2 m behind is not counted");
+    QVERIFY2(without > 2 * clean, "without depth the wall counts as skin");
+    cv::Mat unknown = depth.clone();
+    unknown.setTo(std::numeric_limits<float>::quiet_NaN(), wall_mask);
+    QVERIFY2(std::abs(attentionOf(walled, unknown) - clean) < 0.02,
+             "pixels of unknown depth are not counted");
   }
 
   void smoothing_emaOverTime() {
