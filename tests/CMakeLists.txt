@@ -38,9 +38,12 @@ endforeach()
 
 # Tests with worker threads (ZeroMQ workers, the recorder, replay, agents, the robot server,
 # heed-eval --jobs): scripts/test.sh --sanitize runs them under ThreadSanitizer (label
-# "threaded"); heed_threaded_tests builds only what they need.
+# "threaded"); heed_threaded_tests builds only what they need. app.tst_heed_eval_run's
+# accuracy guards run single-threaded runs (over 10 min under TSan); its --jobs case is
+# app.tst_heed_eval_jobs.
 set(HEED_THREADED_TESTS net.tst_telemetry net.tst_commands net.tst_recorder robot.tst_agents
-    robot.tst_skills robot.tst_remote_agent app.tst_heed_eval_run app.tst_heed_robot core.tst_fuzzy_edits)
+    robot.tst_skills robot.tst_remote_agent app.tst_heed_eval_jobs app.tst_heed_robot
+    core.tst_fuzzy_edits)
 add_custom_target(heed_threaded_tests)
 foreach(t ${HEED_THREADED_TESTS})
   if(TEST ${t})

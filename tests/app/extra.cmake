@@ -1,7 +1,9 @@
 # The tool tests (tests/app) run the tools: build them first.
-if(TARGET app_tst_heed_eval_run AND TARGET heed-eval)
-  add_dependencies(app_tst_heed_eval_run heed-eval)
-endif()
+foreach(t app_tst_heed_eval_run app_tst_heed_eval_jobs)
+  if(TARGET ${t} AND TARGET heed-eval)
+    add_dependencies(${t} heed-eval)
+  endif()
+endforeach()
 if(TARGET app_tst_heed_robot AND TARGET heed-robot)
   add_dependencies(app_tst_heed_robot heed-robot)
 endif()

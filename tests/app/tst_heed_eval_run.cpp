@@ -1,8 +1,8 @@
 // `heed-eval run` and `heed-eval calibrate` on the shipped scenarios, through the real binary in
 // --quick mode: the structure of the JSON report, detection rates that are rates and sane on
-// the simulator, identical tables with one or two threads, the skill experiments (Tables IV, V,
-// Fig. 7) through the real skills, and the refusal of bad input with a message. Timings are not
-// asserted.
+// the simulator, the skill experiments (Tables IV, V, Fig. 7) through the real skills, the
+// README's guarded figures, and the refusal of bad input with a message (one or two threads:
+// tst_heed_eval_jobs). Timings are not asserted.
 #include <QtTest/QtTest>
 
 #include <QDir>
@@ -10,34 +10,15 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/tool_run.h"
+#include "app/eval_json.h"
 
-namespace {
-
+using heed::test::column;
+using heed::test::onlyExperiment;
+using heed::test::runEval;
 using Run = heed::test::ToolRun;
-Run runEval(const QStringList& args) { return heed::test::runTool("heed-eval", args); }
-
-// The single experiment of a --json run.
-QJsonObject onlyExperiment(const Run& r) {
-  QJsonParseError e;
-  const QJsonDocument doc = QJsonDocument::fromJson(r.out, &e);
-  if (e.error != QJsonParseError::NoError) return {};
-  const QJsonArray ex = doc.object().value("experiments").toArray();
-  return ex.size() == 1 ? ex.at(0).toObject() : QJsonObject();
-}
-
-int column(const QJsonObject& table, const QString& name) {
-  const QJsonArray cols = table.value("columns").toArray();
-  for (int i = 0; i < cols.size(); ++i)
-    if (cols.at(i).toString() == name) return i;
-  return -1;
-}
-
-}  // namespace
 
 class TestHeedEvalRun : public QObject {
   Q_OBJECT
@@ -93,27 +74,6 @@ class TestHeedEvalRun : public QObject {
     const double face_px = row.at(column(t, "face px")).toDouble();
     QVERIFY2(face_px > 25 && face_px < 60, qPrintable(QString::number(face_px)));
     QCOMPARE(row.at(column(t, "paper %")).toDouble(), 95.2);
-  }
-
-  void candidates_twoJobs_sameTableAsOne() {
-    const QStringList args = {"run", "candidates-at-distance", "--quick", "--json"};
-    const Run one = runEval(args + QStringList{"--jobs", "1"});
-    const Run two = runEval(args + QStringList{"--jobs", "2"});
-    QVERIFY2(one.exit_code == 0 && two.exit_code == 0, (one.err + two.err).constData());
-    const QJsonObject a =
-        onlyExperiment(one).value("tables").toObject().value("by_distance").toObject();
-    const QJsonObject b =
-        onlyExperiment(two).value("tables").toObject().value("by_distance").toObject();
-    const QJsonArray ra = a.value("rows").toArray(), rb = b.value("rows").toArray();
-    QCOMPARE(ra.size(), 2);  // --quick: first and last distance
-    QCOMPARE(rb.size(), ra.size());
-    const int ms = column(a, "cpu ms/frame");
-    for (int i = 0; i < ra.size(); ++i) {
-      QJsonArray x = ra.at(i).toArray(), y = rb.at(i).toArray();
-      x.removeAt(ms);
-      y.removeAt(ms);
-      QCOMPARE(x, y);
-    }
   }
 
   // Fig. 7 through the real Interact skill: every phase, in order, read from the events.
