@@ -11,6 +11,14 @@
 #include <malloc.h>
 #endif
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define HEED_SANITIZER_HEAP 1
+// The sanitizers' allocator replaces malloc (mallinfo2 then reports nothing); this is its own
+// count of the bytes handed out and not freed (sanitizer/allocator_interface.h, which gcc's
+// packaged headers do not ship).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
 namespace heed::app {
 
 double loadAverage() {
@@ -47,7 +55,9 @@ double peakRssMb() { return statusFieldMb("VmHWM"); }
 double currentRssMb() { return statusFieldMb("VmRSS"); }
 
 double heapInUseMb() {
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#if defined(HEED_SANITIZER_HEAP)
+  return static_cast<double>(__sanitizer_get_current_allocated_bytes()) / (1024.0 * 1024.0);
+#elif defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
   const struct mallinfo2 m = mallinfo2();
   return static_cast<double>(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);
 #else

@@ -9,7 +9,8 @@ int onlineCpus();
 double peakRssMb();
 double currentRssMb();
 // Bytes the allocator has handed out and not had back (glibc mallinfo2: arenas + mmapped
-// blocks), MiB: unlike RSS, it falls when memory is freed, so it shows a leak; -1 elsewhere.
+// blocks; under ASan / TSan their allocator's own count), MiB: unlike RSS, it falls when memory
+// is freed, so it shows a leak; -1 elsewhere.
 double heapInUseMb();
 
 }  // namespace heed::app

@@ -62,6 +62,9 @@ class TestInstall : public QObject {
   // An installed (or packaged) tool must not depend on, or reveal, the folder it was built in:
   // no path of the source or build tree is compiled into it.
   void installedTools_noSourceOrBuildPathInside() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    QSKIP("a sanitizer build embeds source locations for its own reports (not a shipped build)");
+#endif
     const QByteArray source = QByteArray(HEED_SOURCE_DIR) + "/";
     const QByteArray binary = QByteArray(HEED_BINARY_DIR) + "/";
     for (const QString& f : filesBelow(prefix_.filePath("bin"))) {
