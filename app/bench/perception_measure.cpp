@@ -9,6 +9,7 @@
 #include "app/bench/perception_report.h"
 #include "app/bench/synthetic_scene.h"
 #include "app/common/host_info.h"
+#include "core/common/path_exists.h"
 #include "core/maps/likelihood_map.h"
 #include "core/pipeline/perception_pipeline.h"
 
@@ -148,7 +149,7 @@ Status measureRealFrames(PerceptionReport& r) {
 Status measureSimulator(PerceptionReport& r) {
   const std::string& path = r.options.scenario_path;
   if (path == "none") return {};
-  if (!fs::exists(path)) {
+  if (!core::pathExists(path)) {
     r.sim_note = "scenario " + path + " not found";
     return {};
   }

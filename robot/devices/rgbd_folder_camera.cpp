@@ -1,4 +1,5 @@
 #include "robot/devices/rgbd_folder_camera.h"
+#include "core/common/path_exists.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -18,13 +19,13 @@ std::vector<std::pair<std::string, std::string>> findPairs(const fs::path& dir) 
     const auto at = name.rfind("color.png");
     if (e.is_regular_file() && at != std::string::npos && at + 9 == name.size()) {
       const fs::path depth = dir / (name.substr(0, at) + "depth.png");
-      if (fs::exists(depth)) pairs.emplace_back(e.path().string(), depth.string());
+      if (core::pathExists(depth)) pairs.emplace_back(e.path().string(), depth.string());
     }
   }
   if (pairs.empty() && fs::is_directory(dir / "color") && fs::is_directory(dir / "depth")) {
     for (const auto& e : fs::directory_iterator(dir / "color", ec)) {
       const fs::path depth = dir / "depth" / e.path().filename();
-      if (e.path().extension() == ".png" && fs::exists(depth))
+      if (e.path().extension() == ".png" && core::pathExists(depth))
         pairs.emplace_back(e.path().string(), depth.string());
     }
   }

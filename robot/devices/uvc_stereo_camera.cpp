@@ -1,4 +1,5 @@
 #include "robot/devices/uvc_stereo_camera.h"
+#include "core/common/path_exists.h"
 
 #include <algorithm>
 #include <cctype>
@@ -67,7 +68,7 @@ core::Result<StereoRectification> readOpenCvCalibration(const std::string& path)
 }  // namespace
 
 core::Result<StereoRectification> readStereoCalibrationFile(const std::string& path) {
-  if (!std::filesystem::exists(path))
+  if (!core::pathExists(path))
     return core::makeError("calibration file " + path + " does not exist");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".yml" || ext == ".yaml" || ext == ".xml" || ext == ".json")
@@ -86,11 +87,11 @@ core::Result<std::unique_ptr<UvcStereoCamera>> UvcStereoCamera::open(
     const std::string& device, const std::string& calibration_file,
     const core::CameraMount& mount) {
   const bool is_device = isNumber(device) || device.rfind("/dev/", 0) == 0;
-  if (is_device && !isNumber(device) && !std::filesystem::exists(device))
+  if (is_device && !isNumber(device) && !core::pathExists(device))
     return core::makeError("stereo camera " + device +
                            ": no such device (is the camera plugged in? "
                            "`ls /dev/video*` lists the video devices)");
-  if (!is_device && !std::filesystem::exists(device))
+  if (!is_device && !core::pathExists(device))
     return core::makeError("stereo camera " + device + ": no such device or video file");
   auto rect = readStereoCalibrationFile(calibration_file);
   if (!rect) return core::makeError("stereo camera " + device + ": " + rect.message());

@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core/common/path_exists.h"
 #include "core/io/bounded_file.h"
 #include "robot/sim/scenario_expr.h"
 
@@ -208,10 +209,10 @@ core::Result<std::string> ScenarioReader::substitute(const std::string& s, const
 std::string ScenarioReader::resolve(const std::string& name,
                                     const std::vector<std::string>& subdirs) const {
   fs::path p(name);
-  if (p.is_absolute()) return fs::exists(p) ? p.string() : std::string();
+  if (p.is_absolute()) return core::pathExists(p) ? p.string() : std::string();
   for (const auto& sub : subdirs) {
     fs::path c = fs::path(base_dir_) / sub / name;
-    if (fs::exists(c)) return c.lexically_normal().string();
+    if (core::pathExists(c)) return c.lexically_normal().string();
   }
   return {};
 }
