@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+
+#include "core/common/depth_image.h"
 
 namespace heed::core {
 
@@ -66,14 +69,11 @@ bool FaceAttention::hasSkinModel(int track_id) const {
 }
 
 double FaceAttention::medianDepth(const cv::Mat& depth, double depth_scale, const cv::Rect& r) {
+  const DepthImage d{depth, depth_scale, 0.0, std::numeric_limits<double>::infinity()};
   depths_.clear();
   for (int v = r.y; v < r.y + r.height; ++v)
-    for (int u = r.x; u < r.x + r.width; ++u) {
-      const float z = depth.type() == CV_32FC1
-                          ? depth.ptr<float>(v)[u]
-                          : float(depth.ptr<std::uint16_t>(v)[u] * depth_scale);
-      if (std::isfinite(z) && z > 0) depths_.push_back(z);
-    }
+    for (int u = r.x; u < r.x + r.width; ++u)
+      if (const float z = d.metresAt(v, u); d.valid(z)) depths_.push_back(z);
   if (depths_.empty()) return 0;
   auto mid = depths_.begin() + std::ptrdiff_t(depths_.size() / 2);
   std::nth_element(depths_.begin(), mid, depths_.end());

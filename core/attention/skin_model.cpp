@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/color/hsv_pixel.h"
+#include "core/common/depth_image.h"
 
 namespace heed::core {
 
@@ -149,21 +150,18 @@ int SkinModel::countSkin(const cv::Mat& roi, double tau) const {
 int SkinModel::countSkin(const cv::Mat& roi, double tau, const cv::Mat& depth, double depth_scale,
                          double z_lo, double z_hi) const {
   if (roi.empty() || roi.type() != CV_8UC3 || !(tau > 0) || pixels_ == 0) return 0;
-  const bool gated = depth.size() == roi.size() &&
-                     (depth.type() == CV_32FC1 || depth.type() == CV_16UC1) && z_hi > z_lo;
-  const bool metres = depth.type() == CV_32FC1;
-  const float lo = float(z_lo), hi = float(z_hi), scale = float(depth_scale);
+  const DepthImage d{depth, depth_scale};
+  const bool gated = depth.size() == roi.size() && d.readable() && z_hi > z_lo;
+  const float lo = float(z_lo), hi = float(z_hi);
   const float v_min = float(std::max(options_.dark_limit, options_.relative_dark * value_));
   const float t2 = float(tau * tau);
   const float hue = float(hue_), sat = float(sat_);
   int n = 0;
   for (int r = 0; r < roi.rows; ++r) {
     const std::uint8_t* p = roi.ptr<std::uint8_t>(r);
-    const float* zf = gated && metres ? depth.ptr<float>(r) : nullptr;
-    const std::uint16_t* zu = gated && !metres ? depth.ptr<std::uint16_t>(r) : nullptr;
     for (int x = 0; x < roi.cols; ++x, p += 3) {
       if (gated) {
-        const float z = metres ? zf[x] : float(zu[x]) * scale;
+        const float z = d.metresAt(r, x);
         if (!(z >= lo && z <= hi)) continue;  // elsewhere, or unknown (NaN, 0)
       }
       if (std::max({p[0], p[1], p[2]}) >= options_.bright_limit) continue;

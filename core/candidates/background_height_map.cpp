@@ -60,8 +60,8 @@ void BackgroundHeightMap::forEachPoint(const DepthImage& d, const PinholeIntrins
   for (int v = 0; v < d.depth.rows; ++v) {
     const Eigen::Vector3d row_ray = base + col1 * v;
     for (int u = 0; u < d.depth.cols; ++u) {
-      const double z = d.metresAt(v, u);
-      if (!(z >= d.z_min && z <= d.z_max)) continue;
+      const float z = d.metresAt(v, u);
+      if (!d.valid(z)) continue;
       const Eigen::Vector3d p = t + z * (row_ray + col0 * u);
       if (p.z() < h_min || p.z() > h_max) continue;
       f(u, v, p);

@@ -11,24 +11,12 @@
 #include <opencv2/core.hpp>
 
 #include "core/candidates/background_options.h"
+#include "core/common/depth_image.h"
 #include "core/common/result.h"
 #include "core/geometry/camera_model.h"
 #include "core/geometry/frames.h"
 
 namespace heed::core {
-
-// One depth image as the plan-view builder reads it: CV_32FC1 in metres or CV_16UC1 ×
-// scale; depths outside [z_min, z_max] (and 0, NaN, inf) are not points.
-struct DepthImage {
-  const cv::Mat& depth;
-  double scale = 1.0;
-  double z_min = 0.3, z_max = 8.0;
-  // Depth of pixel (u, v) in metres.
-  float metresAt(int v, int u) const {
-    if (depth.type() == CV_32FC1) return depth.ptr<float>(v)[u];
-    return static_cast<float>(depth.ptr<unsigned short>(v)[u] * scale);
-  }
-};
 
 class BackgroundHeightMap {
  public:

@@ -1,6 +1,7 @@
 #pragma once
 // heed-eval's --json report as the app tests read it: run the tool, take the one experiment,
 // find a table's column by name.
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -12,6 +13,12 @@
 namespace heed::test {
 
 inline ToolRun runEval(const QStringList& args) { return runTool("heed-eval", args); }
+
+// Whether the heed-eval binary is in the build tree (an initTestCase check: the message says
+// what to build).
+inline bool evalBuilt() { return QFileInfo::exists(toolPath("heed-eval")); }
+inline constexpr const char* kEvalNotBuilt =
+    "heed-eval is not built (build the heed-eval target first)";
 
 // The single experiment of a --json run (empty if the output is not one experiment's report).
 inline QJsonObject onlyExperiment(const ToolRun& r) {

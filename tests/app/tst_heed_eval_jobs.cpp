@@ -4,24 +4,20 @@
 // tst_heed_eval_run.
 #include <QtTest/QtTest>
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 
 #include "app/eval_json.h"
 
-using heed::test::column;
-using heed::test::onlyExperiment;
-using heed::test::runEval;
-using Run = heed::test::ToolRun;
+using namespace heed::test;  // runEval, onlyExperiment, column
+using Run = ToolRun;
 
 class TestHeedEvalJobs : public QObject {
   Q_OBJECT
 
  private slots:
   void initTestCase() {
-    QVERIFY2(QFile::exists(heed::test::toolPath("heed-eval")),
-             "heed-eval is not built (build the heed-eval target first)");
+    QVERIFY2(evalBuilt(), kEvalNotBuilt);
   }
 
   void candidates_twoJobs_sameTableAsOne() {

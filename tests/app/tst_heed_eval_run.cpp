@@ -15,18 +15,15 @@
 
 #include "app/eval_json.h"
 
-using heed::test::column;
-using heed::test::onlyExperiment;
-using heed::test::runEval;
-using Run = heed::test::ToolRun;
+using namespace heed::test;  // runEval, onlyExperiment, column
+using Run = ToolRun;
 
 class TestHeedEvalRun : public QObject {
   Q_OBJECT
 
  private slots:
   void initTestCase() {
-    QVERIFY2(QFile::exists(heed::test::toolPath("heed-eval")),
-             "heed-eval is not built (build the heed-eval target first)");
+    QVERIFY2(evalBuilt(), kEvalNotBuilt);
     QVERIFY2(
         QFile::exists(QString(HEED_SOURCE_DIR) + "/resources/scenarios/candidates-at-distance.scn"),
         "the shipped scenarios are missing from resources/scenarios");
