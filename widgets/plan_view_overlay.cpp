@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
-#include <QPainterPath>
 
+#include "widgets/halo_text.h"
 #include "widgets/track_palette.h"
 
 namespace heed::widgets::overlay {
@@ -17,16 +17,6 @@ QPen cosmetic(const QColor& c, double width, Qt::PenStyle style = Qt::SolidLine)
   QPen pen(c, width, style);
   pen.setCosmetic(true);
   return pen;
-}
-
-// Text with a dark halo so that it reads on any colormap colour.
-void haloText(QPainter& p, const QPointF& at, const QString& text, const QColor& color) {
-  QPainterPath path;
-  path.addText(at, p.font(), text);
-  p.setPen(QPen(QColor(0, 0, 0, 200), 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-  p.setBrush(Qt::NoBrush);
-  p.drawPath(path);
-  p.fillPath(path, color);
 }
 
 Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
@@ -62,8 +52,8 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
     p.drawLine(line);
     const QPointF at = to_screen.map(QPointF(x, 0));
     if (labelled(x) && at.y() - fm.height() > area.top())
-      haloText(p, QPointF(area.left() + 3, at.y() - 3), QStringLiteral("x %1 m").arg(metres(x)),
-               Qt::white);
+      drawHaloText(p, QPointF(area.left() + 3, at.y() - 3), QStringLiteral("x %1 m").arg(metres(x)),
+                   Qt::white);
   }
   for (double y = std::ceil(box.top() / step) * step; y <= box.bottom(); y += step) {
     const QLineF line = to_screen.map(QLineF(box.left(), y, box.right(), y));
@@ -73,7 +63,7 @@ void drawMetricGrid(QPainter& p, const QTransform& to_screen, const QRectF& area
     const QPointF at = to_screen.map(QPointF(0, y));
     const QString text = QStringLiteral("y %1 m").arg(metres(y));
     if (labelled(y) && at.x() + 3 + fm.horizontalAdvance(text) < area.right())
-      haloText(p, QPointF(at.x() + 3, area.bottom() - fm.descent() - 2), text, Qt::white);
+      drawHaloText(p, QPointF(at.x() + 3, area.bottom() - fm.descent() - 2), text, Qt::white);
   }
   p.restore();
 }
@@ -172,7 +162,7 @@ void drawTracks(QPainter& p, const QTransform& to_screen, const PlanViewScene& s
     p.setPen(cosmetic(selected ? Qt::white : Qt::black, selected ? 2.5 : 1.2));
     p.setBrush(lost ? QBrush(Qt::NoBrush) : QBrush(colour));
     p.drawEllipse(at, 6, 6);
-    haloText(p, at + QPointF(9, -7), QString::number(t.id), colour.lighter(130));
+    drawHaloText(p, at + QPointF(9, -7), QString::number(t.id), colour.lighter(130));
   }
   p.restore();
 }
