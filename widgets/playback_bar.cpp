@@ -163,7 +163,6 @@ class PlaybackTrack : public QWidget {
     if (e->type() == QEvent::EnabledChange && !isEnabled()) bar_->setDragging(false);
     QWidget::changeEvent(e);
   }
-  void hideEvent(QHideEvent*) override { bar_->setDragging(false); }
 
  private:
   void seekAt(int x) {
@@ -386,6 +385,11 @@ void PlaybackBar::refreshIcons() {
   setMediaIcon(play_, playing_ ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay,
                playing_ ? QStringLiteral("⏸") : QStringLiteral("▶"));
   play_->setToolTip(playing_ ? tr("Pause (Space)") : tr("Play (Space)"));
+}
+
+void PlaybackBar::hideEvent(QHideEvent* event) {
+  dragging_ = false;
+  QWidget::hideEvent(event);
 }
 
 void PlaybackBar::keyPressEvent(QKeyEvent* event) {

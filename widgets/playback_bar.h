@@ -76,6 +76,9 @@ class PlaybackBar : public QWidget {
  protected:
   void keyPressEvent(QKeyEvent* event) override;
   bool event(QEvent* event) override;
+  // A drag ends when the bar is hidden (no release will come). Here, not in the track: a
+  // track's own hideEvent also runs while the bar is being destroyed, when it is no longer one.
+  void hideEvent(QHideEvent* event) override;
 
  private:
   friend class PlaybackTrack;

@@ -123,6 +123,19 @@ class TestPlaybackBar : public QObject {
     QCOMPARE(bar.position(), 50.0);
   }
 
+  // Hidden mid-drag (a dock closed, the window minimised): no release will come, so the drag
+  // ends and the player moves the playhead again once the bar is back.
+  void hiddenWhileDragging_endsTheDrag() {
+    PlaybackBar bar;
+    showRecording(bar);
+    QTest::mousePress(bar.track(), Qt::LeftButton, {}, at(bar, 30));
+    bar.hide();
+    bar.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&bar));
+    bar.setPosition(50);
+    QCOMPARE(bar.position(), 50.0);
+  }
+
   void buttons_askForFrameSteps_andPlay() {
     PlaybackBar bar;
     showRecording(bar);
