@@ -85,7 +85,15 @@ Status StereoMatcher::computeDisparity(const cv::Mat& left, const cv::Mat& right
     // OpenCV 4.6's SGBM allocates its cost buffers (cv::utils::BufferArea) and medianBlur's
     // in-place copy on every call; it takes no scratch memory from the caller.
     ExternalCallScope opencv;
-    sgbm_->compute(*l, *r, disparity16);
+    const int pad = options_.padColumns();
+    if (pad > 0) {
+      cv::copyMakeBorder(*l, padded_left_, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      cv::copyMakeBorder(*r, padded_right_, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+      sgbm_->compute(padded_left_, padded_right_, padded_disparity_);
+      padded_disparity_(cv::Rect(pad, 0, l->cols, l->rows)).copyTo(disparity16);
+    } else {
+      sgbm_->compute(*l, *r, disparity16);
+    }
   }
   return {};
 }

@@ -52,6 +52,7 @@ class StereoMatcher {
   StereoOptions options_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
   cv::Mat grey_left_, grey_right_, disparity_;
+  cv::Mat padded_left_, padded_right_, padded_disparity_;  // pad_left > 0
   // Depth of every 16× fixed-point disparity SGBM can return, for the calibration it was
   // built for (computeDepth looks depth up instead of dividing per pixel).
   std::vector<float> depth_lut_;

@@ -26,6 +26,9 @@ Status StereoOptions::validate() const {
                      std::to_string(uniqueness_ratio) + ")");
   if (speckle_window_size < 0 || speckle_range < 0)
     return makeError("stereo: speckle_window_size and speckle_range must be >= 0");
+  if (pad_left < -1 || pad_left > 1024)
+    return makeError("stereo: pad_left must be -1 (automatic) or in [0, 1024] columns (got " +
+                     std::to_string(pad_left) + ")");
   return {};
 }
 

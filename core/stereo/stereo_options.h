@@ -23,6 +23,15 @@ struct StereoOptions {
   // (robot.tst_pipeline_face_schedule: face in 29 of 45 frames against 45 of 45).
   SgbmMode mode = SgbmMode::Sgbm;
   bool grey = true;  // match on grey images (faster); false = on colour
+  // Black columns put to the left of both images before matching and cut off after. SGBM
+  // gives no disparity in the leftmost min_disparity + num_disparities columns (their match
+  // could lie left of the right image): people at the image's left edge had no points.
+  // Padding by p columns gives columns [nd − p, nd) disparities up to p, i.e. the far part of
+  // the range, at (width + p) / width of the matching time. −1 = num_disparities / 4 (at
+  // 320×240 and 64 disparities: 16 columns, people beyond 2.1 m; Table I at 2.5 m 94 → 100 %,
+  // +4 % pipeline time, README "Accuracy"); 0 = none (plain SGBM).
+  int pad_left = -1;
+  int padColumns() const { return pad_left < 0 ? num_disparities / 4 : pad_left; }
   Status validate() const;
 };
 

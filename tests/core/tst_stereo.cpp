@@ -103,6 +103,7 @@ class TestStereo : public QObject {
     if (!have_) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
     StereoOptions o;
     o.num_disparities = pair_.ndisp;
+    o.pad_left = 0;  // as plain SGBM (the padding has its own test below)
     auto m = StereoMatcher::create(o);
     QVERIFY(m.ok());
     cv::Mat ours;
@@ -134,6 +135,46 @@ class TestStereo : public QObject {
     const double b_three = bad2(ours3, pair_.gt);
     qInfo("3-path mode: bad-2px %.2f%% (default 5-path %.2f%%)", b_three, b_ours);
     QVERIFY2(std::abs(b_ours - b_three) <= 1.0, "3-path mode more than 1 point from 5-path");
+  }
+
+  // SGBM leaves the leftmost num_disparities columns without disparity; black columns put to
+  // the left of the pair give them disparities, checked against Middlebury's ground truth.
+  void motorcycle_padLeft_givesTheLeftColumnsDisparities() {
+    if (!have_) HEED_MISSING_DATA("HEED_SHARED_DATA/stereo/motorcycle is absent or unreadable");
+    const int nd = pair_.ndisp, w = pair_.left.cols, h = pair_.left.rows;
+    auto disparity = [&](int pad) {
+      StereoOptions o;
+      o.num_disparities = nd;
+      o.pad_left = pad;
+      auto m = StereoMatcher::create(o);
+      cv::Mat d;
+      if (!m.ok() || !m->computeDisparity(pair_.left, pair_.right, d).ok()) return cv::Mat();
+      return d;
+    };
+    const cv::Mat none = disparity(0), full = disparity(nd), automatic = disparity(-1);
+    QVERIFY(!none.empty() && !full.empty() && !automatic.empty());
+    QCOMPARE(full.size(), pair_.left.size());
+    const cv::Rect strip(0, 0, nd, h), rest(nd, 0, w - nd, h);
+    double valid_none = 0, valid_full = 0, valid_auto = 0;
+    const double strip_none = bad2(none(strip), pair_.gt(strip), &valid_none);
+    const double strip_full = bad2(full(strip), pair_.gt(strip), &valid_full);
+    const double strip_auto = bad2(automatic(strip), pair_.gt(strip), &valid_auto);
+    const double rest_none = bad2(none(rest), pair_.gt(rest)),
+                 rest_full = bad2(full(rest), pair_.gt(rest));
+    const double all_none = bad2(none, pair_.gt), all_full = bad2(full, pair_.gt),
+                 all_auto = bad2(automatic, pair_.gt);
+    qInfo(
+        "left %d columns: matched %.1f%% / %.1f%% / %.1f%% of GT pixels, bad-2px %.1f%% / %.1f%% / "
+        "%.1f%% (no pad / pad %d / pad %d); the rest bad-2px %.2f%% / %.2f%%; whole image %.2f%% / "
+        "%.2f%% / %.2f%%",
+        nd, 100 * valid_none, 100 * valid_full, 100 * valid_auto, strip_none, strip_full,
+        strip_auto, nd, nd / 4, rest_none, rest_full, all_none, all_full, all_auto);
+    QVERIFY(valid_none < 0.01);  // SGBM's own blind strip
+    QVERIFY(valid_full > 0.5);
+    QVERIFY(valid_auto > valid_none);
+    QVERIFY(strip_full < strip_none - 30);
+    QVERIFY(std::abs(rest_full - rest_none) <= 1.0);  // the rest of the image is as before
+    QVERIFY(all_full < all_none && all_auto < all_none);
   }
 
   void motorcycle_groundTruthReprojection_matchesFormula() {
@@ -206,7 +247,8 @@ class TestStereo : public QObject {
     std::nth_element(rel.begin(), rel.begin() + rel.size() / 2, rel.end());
     qInfo("%dx%d: bad-2px ours %.2f%%, plain SGBM %.2f%%, median depth error %.2f%% over %zu px", w,
           h, b_ours, b_plain, 100 * rel[rel.size() / 2], rel.size());
-    QVERIFY(std::abs(b_ours - b_plain) <= 1.0);
+    // No worse than plain SGBM (better by the left columns the default padding fills).
+    QVERIFY(b_ours <= b_plain + 1.0);
     // The stage's looked-up depth is the formula's, bit for bit (NaN where invalid).
     cv::Mat formula;
     StereoMatcher::disparityToDepth(m->disparity(), s.calib, formula, o.min_disparity);
