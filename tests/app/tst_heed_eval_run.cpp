@@ -58,6 +58,24 @@ class TestHeedEvalRun : public QObject {
     QVERIFY(goals.at(0).toObject().value("met").isBool());
   }
 
+  // Subject 1 at 2.5 m walks through the image's left edge, where SGBM alone gives no
+  // disparity (88.0 % of frames with a candidate before the stereo pair was padded; 100 % with
+  // it, as on held-out seeds): the Table I figure at 2.5 m rests on that strip.
+  void candidates_leftEdgeAtTwoAndAHalfMetres_found() {
+    const Run r = runEval(
+        {"run", "candidates-at-distance", "--set", "d=2.5", "--set", "subject=1", "--json"});
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject t =
+        onlyExperiment(r).value("tables").toObject().value("by_distance").toObject();
+    const int ours = column(t, "ours %"), frames = column(t, "frames");
+    QVERIFY(ours >= 0 && frames >= 0);
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QVERIFY(row.at(frames).toInt() >= 200);
+    QVERIFY2(row.at(ours).toDouble() >= 98.0,
+             qPrintable(
+                 QString("candidate rate at 2.5 m, subject 1: %1 %").arg(row.at(ours).toDouble())));
+  }
+
   void faces_quickRunAtOneMetre_faceRateAndFaceSize() {
     const Run r = runEval({"run", "faces-at-distance", "--quick", "--set", "d=1", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
