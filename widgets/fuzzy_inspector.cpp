@@ -66,11 +66,16 @@ FuzzyInspector::FuzzyInspector(QWidget* parent)
   table_->setItemDelegateForColumn(RuleTableModel::Firing, new FiringBarDelegate(table_));
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(22);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Number,
-                                                   QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(RuleTableModel::Firing, QHeaderView::Fixed);
-  table_->horizontalHeader()->resizeSection(RuleTableModel::Firing, 120);
+  // Every term readable: the rule columns take their contents' width (a scroll bar when the
+  // pane is narrower), the firing bar a fixed one that holds "0.000"; the last column takes
+  // what is left.
+  QHeaderView* header = table_->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
+  header->setSectionResizeMode(RuleTableModel::Firing, QHeaderView::Fixed);
+  header->resizeSection(RuleTableModel::Firing,
+                        table_->fontMetrics().horizontalAdvance("0.000") + 16);
+  header->setStretchLastSection(true);
+  table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setWordWrap(false);
   table_->setTextElideMode(Qt::ElideMiddle);
@@ -94,8 +99,9 @@ FuzzyInspector::FuzzyInspector(QWidget* parent)
   auto* across = new QSplitter(Qt::Horizontal, this);
   across->addWidget(plots);
   across->addWidget(rules);
-  across->setStretchFactor(0, 1);
-  across->setStretchFactor(1, 1);
+  across->setStretchFactor(0, 2);
+  across->setStretchFactor(1, 3);  // the rule table's columns need more than the plots
+  across->setSizes({360, 640});
   auto* down = new QSplitter(Qt::Vertical, this);
   down->addWidget(across);
   down->addWidget(history_);

@@ -160,7 +160,7 @@ void MainWindow::applyLayout(const QString& name) {
     previous_area = p.area;
   }
   if (name == "Tuning")
-    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {560, 480},
+    resizeDocks({docks_[tr("Fuzzy inspector")], docks_[tr("Membership editor")]}, {720, 440},
                 Qt::Horizontal);
   else
     resizeDocks({docks_[tr("Plan-view maps")]}, {560}, Qt::Horizontal);

@@ -3,6 +3,7 @@
 // its centroid, and the interest history.
 #include <QtTest>
 
+#include <QHeaderView>
 #include <QLineSeries>
 #include <QSortFilterProxyModel>
 #include <QTableView>
@@ -55,6 +56,35 @@ class TestFuzzyInspector : public QObject {
     const QModelIndex top = view.ruleTable()->model()->index(0, RuleTableModel::Firing);
     QCOMPARE(top.data(Qt::UserRole).toDouble(), strongest);
     QCOMPARE(view.outputPlot()->centroid(), near.interest);
+  }
+
+  // At the width the Tuning layout gives the inspector (600 px), every rule cell and header is
+  // shown whole: no term elided to "…".
+  void ruleTable_atTuningWidth_showsEveryTermWhole() {
+    FuzzyInspector view;
+    view.resize(600, 640);
+    view.setSystem(estimator_->system().snapshot()->spec());
+    view.setReports(10.0, {report(3, 1.2, 0.1, 0.9)});
+    view.selectPerson(3);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTableView* t = view.ruleTable();
+    const QAbstractItemModel* m = t->model();
+    QVERIFY(m->columnCount() > RuleTableModel::FirstRuleColumn + 1);  // one column per variable
+    const QFontMetrics fm(t->font());
+    for (int c = RuleTableModel::FirstRuleColumn; c < m->columnCount(); ++c) {
+      int widest = t->horizontalHeader()->fontMetrics().horizontalAdvance(
+          m->headerData(c, Qt::Horizontal).toString());
+      for (int r = 0; r < m->rowCount(); ++r)
+        widest = std::max(widest, fm.horizontalAdvance(m->index(r, c).data().toString()));
+      QVERIFY2(t->columnWidth(c) >= widest + 4,
+               qPrintable(QString("column %1 (%2) is %3 px, its widest text %4 px")
+                              .arg(c)
+                              .arg(m->headerData(c, Qt::Horizontal).toString())
+                              .arg(t->columnWidth(c))
+                              .arg(widest)));
+    }
+    QVERIFY(t->columnWidth(RuleTableModel::Firing) >= fm.horizontalAdvance("0.000") + 8);
   }
 
   void centroidLine_isDrawnAtTheCrispValue() {
