@@ -1,5 +1,6 @@
 #include "core/stereo/stereo_matcher.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -34,6 +35,19 @@ Status checkImage(const cv::Mat& m, const char* which) {
                      std::to_string(m.type()));
   return {};
 }
+
+// A pixel of the left strip whose disparity puts its match left of column 0 was matched to the
+// black padding, which is never right: no disparity there, as SGBM alone would give.
+void invalidateMatchesIntoThePad(cv::Mat& disparity16, int min_disparity, int strip) {
+  const short invalid = static_cast<short>((min_disparity - 1) * 16);
+  const int w = std::min(strip, disparity16.cols);
+  for (int v = 0; v < disparity16.rows; ++v) {
+    short* d = disparity16.ptr<short>(v);
+    for (int u = 0; u < w; ++u)
+      if (d[u] > invalid && d[u] > u * 16) d[u] = invalid;
+  }
+}
+
 }  // namespace
 
 StereoMatcher::StereoMatcher(const StereoOptions& options) : options_(options) {
@@ -91,6 +105,8 @@ Status StereoMatcher::computeDisparity(const cv::Mat& left, const cv::Mat& right
       cv::copyMakeBorder(*r, padded_right_, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
       sgbm_->compute(padded_left_, padded_right_, padded_disparity_);
       padded_disparity_(cv::Rect(pad, 0, l->cols, l->rows)).copyTo(disparity16);
+      invalidateMatchesIntoThePad(disparity16, options_.min_disparity,
+                                  options_.min_disparity + options_.num_disparities);
     } else {
       sgbm_->compute(*l, *r, disparity16);
     }
