@@ -126,7 +126,14 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionOptions& o, StereoMatcher
 
 Result<PerceptionPipeline> PerceptionPipeline::create(const PerceptionOptions& o) {
   if (auto s = o.validate(); !s) return s.error();
-  auto m = StereoMatcher::create(o.stereo);
+  // The padded left strip (StereoOptions::pad_left) gives the likelihood's person model the
+  // people at the image's left edge. The background detector finds them half in the strip
+  // without it, and the strip's extra mismatches on the far wall register as background and
+  // hide a person there (Table I with it: 1 m 91.9 → 89.3 %, 5 m 64.2 → 49.9 %): no pad unless
+  // asked for.
+  StereoOptions stereo = o.stereo;
+  if (o.detector == CandidateSource::Background && stereo.pad_left < 0) stereo.pad_left = 0;
+  auto m = StereoMatcher::create(stereo);
   if (!m) return m.error();
   auto b = PlanViewBuilder::create(o.plan_view);
   if (!b) return b.error();
