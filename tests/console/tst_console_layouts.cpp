@@ -3,6 +3,8 @@
 #include <QtTest>
 
 #include <QDockWidget>
+#include <QSettings>
+#include <QTemporaryDir>
 
 #include "app/console/console_bridge.h"
 #include "app/console/main_window.h"
@@ -45,6 +47,37 @@ class TestConsoleLayouts : public QObject {
              qPrintable(QString("%1 came out %2x%3").arg(name).arg(w.width()).arg(w.height())));
     for (QDockWidget* d : w.findChildren<QDockWidget*>())
       QCOMPARE(d->isVisible(), shown.contains(d->windowTitle()));
+  }
+
+  // The layout an operator leaves is the one the next console opens with (saved on close,
+  // restored at start unless --layout is given).
+  void closedWindow_itsLayoutIsRestoredByTheNext() {
+    QTemporaryDir home;
+    QVERIFY(home.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, home.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, home.path());
+    app::console::RobotEndpoints ep;
+    ep.telemetry = "tcp://127.0.0.1:1";
+    ep.commands = "tcp://127.0.0.1:2";
+    const QStringList tuning{"Skills", "Fuzzy inspector", "Membership editor", "People", "Events"};
+    {
+      app::console::ConsoleBridge bridge(ep);
+      app::console::MainWindow w(bridge);
+      QVERIFY(!w.restoreSavedLayout());  // nothing saved yet
+      w.applyLayout("Tuning");
+      w.resize(1920, 1080);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.close());
+    }
+    app::console::ConsoleBridge bridge(ep);
+    app::console::MainWindow next(bridge);  // opens in Operator
+    QVERIFY(next.restoreSavedLayout());
+    next.resize(1920, 1080);
+    next.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&next));
+    for (QDockWidget* d : next.findChildren<QDockWidget*>())
+      QVERIFY2(d->isVisible() == tuning.contains(d->windowTitle()), qPrintable(d->windowTitle()));
   }
 };
 
