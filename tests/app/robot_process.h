@@ -23,9 +23,11 @@ struct RobotEndpointsSeen {
 };
 
 // Starts `HEED_BINARY_DIR/bin/heed-robot args` and waits (up to 60 s) until it says where it
-// listens. Empty endpoints: it did not start; `output` says why.
+// listens. Empty endpoints: it did not start; `output` says why. Its stderr goes to the
+// test's own, so a robot that dies mid-test (a sanitizer report, an abort) says why in the log.
 inline RobotEndpointsSeen startRobot(QProcess& p, const QStringList& args) {
   RobotEndpointsSeen seen;
+  p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   p.start(QString(HEED_BINARY_DIR) + "/bin/heed-robot", args);
   if (!p.waitForStarted()) return seen;
   QElapsedTimer t;

@@ -124,10 +124,10 @@ void TstFuzzyliteAgreement::agreement_sameMidpointMethod_sameResolution_within1e
   QVERIFY(worst <= 1e-5);  // fuzzylite compares with a 1e-6 tolerance inside its terms
 }
 
-void TstFuzzyliteAgreement::allFeatures_sameMethod_matchFuzzylite() {
-  // Every supported term, norm, hedge and defuzzifier in one engine, against fuzzylite with
-  // the same midpoint resolution.
-  const std::string text = R"(Engine: all
+namespace {
+
+// Every supported term, norm, hedge and defuzzifier in one engine.
+constexpr const char* kAllFeaturesFll = R"(Engine: all
 InputVariable: a
   range: -1.000 1.000
   term: G Gaussian 0.000 0.300
@@ -194,26 +194,41 @@ RuleBlock: minimum
   rule: if a is B and (b is T or b is D) then sum is very L
   rule: if a is S then bis is somewhat H
 )";
+
+// The largest |heed - fuzzylite| of each output over `rows` (both NaN counts as equal).
+std::vector<double> worstPerOutput(const Engine& ours, fl::Engine& theirs,
+                                   const std::vector<std::vector<double>>& rows) {
+  Workspace ws(ours);
+  std::vector<double> out(ours.outputCount());
+  std::vector<double> worst(ours.outputCount());  // zeros
+  for (const auto& row : rows) {
+    ours.evaluate(row, out, ws);
+    for (size_t k = 0; k < row.size(); ++k) theirs.getInputVariable(k)->setValue(row[k]);
+    theirs.process();
+    for (size_t o = 0; o < out.size(); ++o) {
+      const double f = theirs.getOutputVariable(o)->getValue();
+      const double d = (std::isnan(f) && std::isnan(out[o])) ? 0 : std::abs(out[o] - f);
+      worst[o] = std::max(worst[o], std::isnan(d) ? INFINITY : d);
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+void TstFuzzyliteAgreement::allFeatures_sameMethod_matchFuzzylite() {
+  // Every supported term, norm, hedge and defuzzifier in one engine, against fuzzylite with
+  // the same midpoint resolution.
+  const std::string text = kAllFeaturesFll;
   BuildOptions mid;
   mid.exact_integration = false;
   auto ours = importFll(text, mid);
   QVERIFY2(ours.ok(), ours.ok() ? "" : ours.message().c_str());
   auto theirs = fuzzylite(text, 0);
   auto rows = spreadInputs(*ours, 2000, 23);
-  Workspace ws(*ours);
-  std::vector<double> out(ours->outputCount());
-  std::vector<double> worst(ours->outputCount());  // zeros
-  for (const auto& row : rows) {
-    ours->evaluate(row, out, ws);
-    for (size_t k = 0; k < row.size(); ++k) theirs->getInputVariable(k)->setValue(row[k]);
-    theirs->process();
-    for (size_t o = 0; o < out.size(); ++o) {
-      const double f = theirs->getOutputVariable(o)->getValue();
-      const double d = (std::isnan(f) && std::isnan(out[o])) ? 0 : std::abs(out[o] - f);
-      worst[o] = std::max(worst[o], std::isnan(d) ? INFINITY : d);
-    }
-  }
-  for (size_t o = 0; o < out.size(); ++o) {
+  const std::vector<double> worst = worstPerOutput(*ours, *theirs, rows);
+  const std::size_t outputs = worst.size();
+  for (size_t o = 0; o < outputs; ++o) {
     qInfo("output %s: max |heed − fuzzylite| = %.3g", ours->spec().outputs[o].name.c_str(),
           worst[o]);
     QVERIFY2(worst[o] <= 1e-6, ours->spec().outputs[o].name.c_str());
