@@ -149,9 +149,11 @@ void MembershipPlot::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing);
   drawAxes(p);
   drawReference(p);
+  const std::vector<QRectF> labels = termLabelRects();
   for (int i = 0; i < static_cast<int>(terms_.size()); ++i)
-    if (i != selected_) drawTerm(p, i);
-  if (selected_ >= 0 && selected_ < static_cast<int>(terms_.size())) drawTerm(p, selected_);
+    if (i != selected_) drawTerm(p, i, labels[size_t(i)]);
+  if (selected_ >= 0 && selected_ < static_cast<int>(terms_.size()))
+    drawTerm(p, selected_, labels[size_t(selected_)]);
   drawInput(p);
   if (editable_) drawHandles(p);
 }
@@ -187,7 +189,7 @@ void MembershipPlot::drawAxes(QPainter& p) const {
   p.setFont(font());
 }
 
-void MembershipPlot::drawTerm(QPainter& p, int index) const {
+void MembershipPlot::drawTerm(QPainter& p, int index, const QRectF& label) const {
   const auto& term = terms_[size_t(index)];
   const QColor colour = termColor(index);
   QPolygonF line;
@@ -214,20 +216,54 @@ void MembershipPlot::drawTerm(QPainter& p, int index) const {
   p.setPen(QPen(colour, index == selected_ ? 3.0 : 2.0));
   p.setBrush(Qt::NoBrush);
   p.drawPolyline(line);
-  // The name above the middle of the term's top, kept inside the plot.
-  const auto top = std::max_element(
-      line.begin(), line.end(), [](const QPointF& a, const QPointF& b) { return a.y() > b.y(); });
-  double x0 = top->x(), x1 = top->x();
-  for (const QPointF& q : line)
-    if (std::abs(q.y() - top->y()) < 0.5) x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x());
+  p.setPen(colour.darker(130));
+  p.drawText(label, Qt::AlignCenter, termLabel(index));
+}
+
+QString MembershipPlot::termLabel(int index) const {
+  const auto& term = terms_[size_t(index)];
   QString name = QString::fromStdString(term.name);
   if (input_) name += QStringLiteral(" %1").arg(term.membership(*input_), 0, 'f', 2);
+  return name;
+}
+
+std::vector<QRectF> MembershipPlot::termLabelRects() const {
+  // Each name wants to sit above the middle of its term's top, inside the plot. Placed from
+  // left to right, a name that would overlap one already placed moves down a line at a time
+  // (while it stays in the plot), so neighbouring names ("Low 1.00", "Medium 0.00") never
+  // print over each other however narrow the plot.
+  const QRectF r = plotRect();
   const QFontMetrics fm(font());
-  const double w = fm.horizontalAdvance(name);
-  const double cx =
-      std::clamp((x0 + x1) / 2, plotRect().left() + w / 2, plotRect().right() - w / 2);
-  p.setPen(colour.darker(130));
-  p.drawText(QPointF(cx - w / 2, top->y() - 4), name);
+  std::vector<QRectF> rects(terms_.size());
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(terms_.size()); ++i) {
+    const QPolygonF curve = termCurve(terms_[size_t(i)], minimum_, maximum_);
+    if (curve.isEmpty()) continue;  // named in the corner instead (drawTerm)
+    double peak = 0;
+    for (const QPointF& v : curve) peak = std::max(peak, v.y());
+    double x0 = maximum_, x1 = minimum_;
+    for (const QPointF& v : curve)
+      if (std::abs(v.y() - peak) < 1e-6) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x());
+    const double w = fm.horizontalAdvance(termLabel(i)) + 2;
+    const double cx = std::clamp(toWidget((x0 + x1) / 2, peak).x(), r.left() + w / 2,
+                                 std::max(r.left() + w / 2, r.right() - w / 2));
+    const double top = std::max(0.0, toWidget(x0, peak).y() - 4 - fm.height());
+    rects[size_t(i)] = QRectF(cx - w / 2, top, w, fm.height());
+    order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return rects[size_t(a)].left() < rects[size_t(b)].left(); });
+  std::vector<QRectF> placed;
+  for (int i : order) {
+    QRectF& q = rects[size_t(i)];
+    auto overlaps = [&] {
+      return std::any_of(placed.begin(), placed.end(),
+                         [&](const QRectF& o) { return o.intersects(q); });
+    };
+    while (overlaps() && q.bottom() + fm.height() <= r.bottom()) q.translate(0, fm.height());
+    placed.push_back(q);
+  }
+  return rects;
 }
 
 void MembershipPlot::drawInput(QPainter& p) const {

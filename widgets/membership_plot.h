@@ -41,6 +41,10 @@ class MembershipPlot : public QWidget {
   double toValue(double widget_x) const;
   // Where the handles of a term's vertices are drawn (empty if it has none).
   std::vector<QPointF> handlePositions(int term) const;
+  // Where each term's name (and degree at the input) is written, one per term; no two
+  // overlap while the plot is tall enough to stack them. Empty for a term with no curve.
+  std::vector<QRectF> termLabelRects() const;
+  QString termLabel(int index) const;
 
   QSize sizeHint() const override { return {360, 150}; }
   QSize minimumSizeHint() const override { return {200, 110}; }
@@ -58,7 +62,7 @@ class MembershipPlot : public QWidget {
 
  private:
   void drawAxes(QPainter& p) const;
-  void drawTerm(QPainter& p, int index) const;
+  void drawTerm(QPainter& p, int index, const QRectF& label) const;
   void drawReference(QPainter& p) const;
   void drawInput(QPainter& p) const;
   void drawHandles(QPainter& p) const;

@@ -127,6 +127,35 @@ class TestFuzzyInspector : public QObject {
     QVERIFY(red);
   }
 
+  void termNames_narrowPlot_neverPrintOverEachOther() {
+    // A plot as narrow as the inspector gets beside the camera (230 px): each input's term
+    // names with their degrees ("Low 1.00", "Medium 0.00") are placed whole, inside the
+    // widget, and no two overlap.
+    const auto spec = estimator_->system().snapshot()->spec();
+    for (const auto& in : spec.inputs)
+      for (const double at : {in.minimum, (in.minimum + in.maximum) / 2, in.maximum}) {
+        MembershipPlot plot;
+        plot.setVariable(QString::fromStdString(in.name), in.minimum, in.maximum, in.terms);
+        plot.setInput(at);
+        plot.resize(230, 150);
+        const std::vector<QRectF> labels = plot.termLabelRects();
+        QCOMPARE(labels.size(), in.terms.size());
+        const QFontMetrics fm(plot.font());
+        for (size_t i = 0; i < labels.size(); ++i) {
+          const QString where = QStringLiteral("%1 at %2, term %3")
+                                    .arg(QString::fromStdString(in.name))
+                                    .arg(at)
+                                    .arg(plot.termLabel(int(i)));
+          QVERIFY2(labels[i].width() >= fm.horizontalAdvance(plot.termLabel(int(i))),
+                   qPrintable(where));
+          QVERIFY2(QRectF(plot.rect()).contains(labels[i]), qPrintable(where));
+          for (size_t j = 0; j < i; ++j)
+            QVERIFY2(!labels[i].intersects(labels[j]),
+                     qPrintable(where + " overlaps " + plot.termLabel(int(j))));
+        }
+      }
+  }
+
   void conjunctiveRules_getOneColumnPerVariable() {
     ConjunctiveRule r;
     QVERIFY(parseConjunctive(
