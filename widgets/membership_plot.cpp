@@ -8,6 +8,7 @@
 #include <QPainterPath>
 
 #include "widgets/color_bar.h"
+#include "widgets/label_layout.h"
 #include "widgets/term_vertices.h"
 
 namespace heed::widgets {
@@ -228,14 +229,11 @@ QString MembershipPlot::termLabel(int index) const {
 }
 
 std::vector<QRectF> MembershipPlot::termLabelRects() const {
-  // Each name wants to sit above the middle of its term's top, inside the plot. Placed from
-  // left to right, a name that would overlap one already placed moves down a line at a time
-  // (while it stays in the plot), so neighbouring names ("Low 1.00", "Medium 0.00") never
-  // print over each other however narrow the plot.
+  // Each name wants to sit above the middle of its term's top, inside the plot; stacked so
+  // that neighbouring names ("Low 1.00", "Medium 0.00") never print over each other.
   const QRectF r = plotRect();
   const QFontMetrics fm(font());
   std::vector<QRectF> rects(terms_.size());
-  std::vector<int> order;
   for (int i = 0; i < static_cast<int>(terms_.size()); ++i) {
     const QPolygonF curve = termCurve(terms_[size_t(i)], minimum_, maximum_);
     if (curve.isEmpty()) continue;  // named in the corner instead (drawTerm)
@@ -249,20 +247,8 @@ std::vector<QRectF> MembershipPlot::termLabelRects() const {
                                  std::max(r.left() + w / 2, r.right() - w / 2));
     const double top = std::max(0.0, toWidget(x0, peak).y() - 4 - fm.height());
     rects[size_t(i)] = QRectF(cx - w / 2, top, w, fm.height());
-    order.push_back(i);
   }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return rects[size_t(a)].left() < rects[size_t(b)].left(); });
-  std::vector<QRectF> placed;
-  for (int i : order) {
-    QRectF& q = rects[size_t(i)];
-    auto overlaps = [&] {
-      return std::any_of(placed.begin(), placed.end(),
-                         [&](const QRectF& o) { return o.intersects(q); });
-    };
-    while (overlaps() && q.bottom() + fm.height() <= r.bottom()) q.translate(0, fm.height());
-    placed.push_back(q);
-  }
+  stackLabels(rects, {}, fm.height(), r.bottom());
   return rects;
 }
 

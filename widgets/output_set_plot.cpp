@@ -6,6 +6,7 @@
 #include <QPainter>
 
 #include "widgets/color_bar.h"
+#include "widgets/label_layout.h"
 #include "widgets/membership_plot.h"
 
 namespace heed::widgets {
@@ -93,36 +94,79 @@ void OutputSetPlot::drawAxes(QPainter& p) const {
   p.setFont(font());
 }
 
-void OutputSetPlot::drawClipped(QPainter& p) const {
+double OutputSetPlot::clipDegree(int term) const {
+  const auto& name = variable_.terms[size_t(term)].name;
+  const auto it = std::find_if(trace_.clipped.begin(), trace_.clipped.end(),
+                               [&](const auto& d) { return d.term == name; });
+  return it == trace_.clipped.end() ? 0.0 : it->degree;
+}
+
+QString OutputSetPlot::clipLabel(int term) const {
+  const double degree =
+      term >= 0 && term < static_cast<int>(variable_.terms.size()) ? clipDegree(term) : 0.0;
+  if (degree <= 0) return {};
+  return QStringLiteral("%1 %2")
+      .arg(QString::fromStdString(variable_.terms[size_t(term)].name))
+      .arg(degree, 0, 'f', 2);
+}
+
+QRectF OutputSetPlot::centroidLabelRect() const {
+  if (!has_trace_ || !std::isfinite(trace_.crisp)) return {};
+  const QRectF r = plotRect();
+  const QFontMetrics fm(font());
+  const QString s = tr("centroid %1").arg(trace_.crisp, 0, 'f', 3);
+  const double w = fm.horizontalAdvance(s);
+  const double x = std::clamp(toWidget(trace_.crisp, 1.05).x() + 5, r.left(), r.right() - w);
+  return {x, r.top(), w, double(fm.height())};
+}
+
+std::vector<QRectF> OutputSetPlot::clipLabelRects() const {
+  // Each clipped term's name and degree above the middle of its peak at the clip degree,
+  // inside the plot; stacked clear of each other and of the centroid's value.
+  std::vector<QRectF> rects(variable_.terms.size());
+  if (!has_trace_) return rects;
+  const QRectF r = plotRect();
+  const QFontMetrics fm(font());
   for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {
-    const auto& term = variable_.terms[size_t(i)];
-    const auto it = std::find_if(trace_.clipped.begin(), trace_.clipped.end(),
-                                 [&](const auto& d) { return d.term == term.name; });
-    if (it == trace_.clipped.end() || it->degree <= 0) continue;
-    QPolygonF area;
-    const QPolygonF curve = termCurve(term, variable_.minimum, variable_.maximum);
+    const QString text = clipLabel(i);
+    if (text.isEmpty()) continue;
+    const QPolygonF curve =
+        termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum);
     double peak_lo = variable_.maximum, peak_hi = variable_.minimum, peak = -1;
     for (const QPointF& v : curve) {
-      area << toWidget(v.x(), std::min(v.y(), it->degree));
       if (v.y() > peak + 1e-9)
         peak = v.y(), peak_lo = peak_hi = v.x();
       else if (std::abs(v.y() - peak) <= 1e-9)
         peak_hi = v.x();
     }
+    const double w = fm.horizontalAdvance(text) + 2;
+    const QPointF at = toWidget((peak_lo + peak_hi) / 2, clipDegree(i));
+    const double left = std::clamp(at.x() - w / 2, r.left(), std::max(r.left(), r.right() - w));
+    rects[size_t(i)] = QRectF(left, std::max(0.0, at.y() - 4 - fm.height()), w, fm.height());
+  }
+  std::vector<QRectF> fixed;
+  if (const QRectF c = centroidLabelRect(); !c.isNull()) fixed.push_back(c);
+  stackLabels(rects, fixed, fm.height(), r.bottom());
+  return rects;
+}
+
+void OutputSetPlot::drawClipped(QPainter& p) const {
+  const std::vector<QRectF> labels = clipLabelRects();
+  for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {
+    const double degree = clipDegree(i);
+    if (degree <= 0) continue;
+    QPolygonF area;
+    for (const QPointF& v :
+         termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum))
+      area << toWidget(v.x(), std::min(v.y(), degree));
     area << toWidget(variable_.maximum, 0) << toWidget(variable_.minimum, 0);
     QColor c = termColor(i);
     c.setAlpha(90);
     p.setPen(Qt::NoPen);
     p.setBrush(c);
     p.drawPolygon(area);
-    // Name and clip degree above the middle of the term's peak, kept inside the plot.
-    const QString text =
-        QStringLiteral("%1 %2").arg(QString::fromStdString(term.name)).arg(it->degree, 0, 'f', 2);
-    const double w = QFontMetrics(font()).horizontalAdvance(text);
-    const QRectF r = plotRect();
-    const QPointF at = toWidget((peak_lo + peak_hi) / 2, it->degree);
     p.setPen(termColor(i).darker(140));
-    p.drawText(QPointF(std::clamp(at.x() - w / 2, r.left(), r.right() - w), at.y() - 4), text);
+    p.drawText(labels[size_t(i)], Qt::AlignCenter, clipLabel(i));
   }
 }
 
@@ -140,14 +184,10 @@ void OutputSetPlot::drawAggregated(QPainter& p) const {
     p.drawPolyline(line);
   }
   if (!std::isfinite(trace_.crisp)) return;
-  const QRectF r = plotRect();
   const QPointF base = toWidget(trace_.crisp, 0), top = toWidget(trace_.crisp, 1.05);
   p.setPen(QPen(QColor(200, 0, 0), 2.5));
   p.drawLine(base, top);
-  const QString s = tr("centroid %1").arg(trace_.crisp, 0, 'f', 3);
-  const QFontMetrics fm(font());
-  const double x = std::clamp(top.x() + 5, r.left(), r.right() - fm.horizontalAdvance(s));
-  p.drawText(QPointF(x, r.top() + fm.ascent()), s);
+  p.drawText(centroidLabelRect(), Qt::AlignCenter, tr("centroid %1").arg(trace_.crisp, 0, 'f', 3));
 }
 
 }  // namespace heed::widgets

@@ -23,6 +23,11 @@ class OutputSetPlot : public QWidget {
   QRectF plotRect() const;
   QPointF toWidget(double x, double degree) const;
   double centroid() const { return trace_.crisp; }
+  // Where each clipped term's name and degree is written (null for a term not clipped) and
+  // the centroid's value; none overlaps another while the plot is tall enough to stack them.
+  std::vector<QRectF> clipLabelRects() const;
+  QString clipLabel(int term) const;  // empty when the term is not clipped
+  QRectF centroidLabelRect() const;   // null without a crisp value
 
   QSize sizeHint() const override { return {360, 170}; }
   QSize minimumSizeHint() const override { return {200, 120}; }
@@ -34,6 +39,7 @@ class OutputSetPlot : public QWidget {
   void drawAxes(QPainter& p) const;
   void drawClipped(QPainter& p) const;
   void drawAggregated(QPainter& p) const;
+  double clipDegree(int term) const;
 
   core::fuzzy::OutputVariable variable_;
   core::fuzzy::OutputTrace trace_;

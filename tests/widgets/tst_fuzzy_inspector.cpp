@@ -156,6 +156,41 @@ class TestFuzzyInspector : public QObject {
       }
   }
 
+  void outputLabels_narrowPlot_neverPrintOverEachOther() {
+    // The output plot at the same width: the clipped terms' names with their degrees
+    // ("Medium 0.15", "High 0.29") and the centroid's value, for people near and far,
+    // looking and not, are placed whole inside the widget and clear of each other.
+    const auto spec = estimator_->system().snapshot()->spec();
+    int clipped_seen = 0;
+    for (const double x : {0.8, 1.5, 2.5, 4.0})
+      for (const double attention : {0.1, 0.5, 0.9}) {
+        OutputSetPlot plot;
+        plot.setVariable(spec.outputs.front());
+        plot.setTrace(report(1, x, 0.3, attention).trace.outputs.front());
+        plot.resize(230, 150);
+        std::vector<QRectF> labels = plot.clipLabelRects();
+        std::vector<QString> texts;
+        for (size_t i = 0; i < labels.size(); ++i) texts.push_back(plot.clipLabel(int(i)));
+        labels.push_back(plot.centroidLabelRect());
+        texts.push_back(QStringLiteral("centroid"));
+        QVERIFY(!labels.back().isNull());
+        for (size_t i = 0; i < labels.size(); ++i) {
+          if (texts[i].isEmpty()) {
+            QVERIFY(labels[i].isNull());
+            continue;
+          }
+          clipped_seen += i + 1 < labels.size();
+          const QString where =
+              QStringLiteral("x %1, attention %2, %3").arg(x).arg(attention).arg(texts[i]);
+          QVERIFY2(QRectF(plot.rect()).contains(labels[i]), qPrintable(where));
+          for (size_t j = 0; j < i; ++j)
+            QVERIFY2(texts[j].isEmpty() || !labels[i].intersects(labels[j]),
+                     qPrintable(where + " overlaps " + texts[j]));
+        }
+      }
+    QVERIFY(clipped_seen >= 24);  // at least two clipped terms per case on average
+  }
+
   void conjunctiveRules_getOneColumnPerVariable() {
     ConjunctiveRule r;
     QVERIFY(parseConjunctive(

@@ -1,0 +1,27 @@
+#include "widgets/label_layout.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace heed::widgets {
+
+void stackLabels(std::vector<QRectF>& labels, const std::vector<QRectF>& fixed, double line,
+                 double bottom) {
+  std::vector<size_t> order(labels.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return labels[a].left() < labels[b].left(); });
+  std::vector<QRectF> placed = fixed;
+  for (size_t i : order) {
+    QRectF& q = labels[i];
+    if (q.isNull()) continue;
+    auto overlaps = [&] {
+      return std::any_of(placed.begin(), placed.end(),
+                         [&](const QRectF& o) { return o.intersects(q); });
+    };
+    while (overlaps() && q.bottom() + line <= bottom) q.translate(0, line);
+    placed.push_back(q);
+  }
+}
+
+}  // namespace heed::widgets
