@@ -31,10 +31,12 @@ struct FaceVerifierOptions {
   double face_width_min = 0.12;  // m, smallest real face (detector box) width
   double face_width_max = 0.22;  // m, largest
   // Upscale target: the smallest expected face (face_width_min at the distance) is brought to
-  // at least this many px. core/README.md §5 asks for ≥ 24; 32 is what was measured to work best
-  // with alt2: with it a 10–12 px face (0.16 m at 3–4 m, fx = 240) verifies at every ±2 px ROI
-  // offset on both test photos, while at 24 the 12-px faces are found in only 0–25 % of them.
-  int min_face_px = 32;
+  // at least this many px (within max_upscale). core/README.md §5 asks for ≥ 24. At 24 the 12-px
+  // faces of the test photos are found at only 0–25 % of ±2 px ROI offsets, at 32 at all of
+  // them. 40 gives the 16–20 px faces of 2–3 m more cascade scales: Table II at 2.5 m 92.4 →
+  // 96.9 %, 3 m 87.6 → 92.6 % (held-out seeds 1001 / 2002: 2.5 m 92.3 / 92.2 → 96.8 / 97.1 %),
+  // the same false faces on the texture tiles, the face stage +4 % mean CPU (heed-bench).
+  int min_face_px = 40;
   double max_upscale = 4.0;      // never upscale more than this
   double size_tolerance = 0.15;  // relative slack on the distance-derived size bounds
   // Fine pyramid + strict grouping: a real face gathers many neighbours over the fine scales,

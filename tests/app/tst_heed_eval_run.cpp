@@ -21,6 +21,23 @@ using Run = ToolRun;
 class TestHeedEvalRun : public QObject {
   Q_OBJECT
 
+  // `heed-eval run <args> --json` of one Table I/II row: at least 200 frames, and its
+  // "ours %" at least `min`.
+  static void firstRowAtLeast(QStringList args, double min, const char* what) {
+    args.prepend("run");
+    args << "--json";
+    const Run r = runEval(args);
+    QVERIFY2(r.exit_code == 0, r.err.constData());
+    const QJsonObject t =
+        onlyExperiment(r).value("tables").toObject().value("by_distance").toObject();
+    const int ours = column(t, "ours %"), frames = column(t, "frames");
+    QVERIFY(ours >= 0 && frames >= 0);
+    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
+    QVERIFY(row.at(frames).toInt() >= 200);
+    QVERIFY2(row.at(ours).toDouble() >= min,
+             qPrintable(QString("%1: %2 %").arg(what).arg(row.at(ours).toDouble())));
+  }
+
  private slots:
   void initTestCase() {
     QVERIFY2(evalBuilt(), kEvalNotBuilt);
@@ -62,18 +79,16 @@ class TestHeedEvalRun : public QObject {
   // disparity (88.0 % of frames with a candidate before the stereo pair was padded; 100 % with
   // it, as on held-out seeds): the Table I figure at 2.5 m rests on that strip.
   void candidates_leftEdgeAtTwoAndAHalfMetres_found() {
-    const Run r = runEval(
-        {"run", "candidates-at-distance", "--set", "d=2.5", "--set", "subject=1", "--json"});
-    QVERIFY2(r.exit_code == 0, r.err.constData());
-    const QJsonObject t =
-        onlyExperiment(r).value("tables").toObject().value("by_distance").toObject();
-    const int ours = column(t, "ours %"), frames = column(t, "frames");
-    QVERIFY(ours >= 0 && frames >= 0);
-    const QJsonArray row = t.value("rows").toArray().at(0).toArray();
-    QVERIFY(row.at(frames).toInt() >= 200);
-    QVERIFY2(row.at(ours).toDouble() >= 98.0,
-             qPrintable(
-                 QString("candidate rate at 2.5 m, subject 1: %1 %").arg(row.at(ours).toDouble())));
+    firstRowAtLeast({"candidates-at-distance", "--set", "d=2.5", "--set", "subject=1"}, 98.0,
+                    "candidate rate at 2.5 m, subject 1");
+  }
+
+  // Subject 1's 16-px face at 2.5 m is the hardest of Table II's: 72.4 % of frames verified
+  // with the cascade upscale target at 32 px, 90.2 % at 40 (FaceVerifierOptions::min_face_px),
+  // and the table's 2.5 m goal rests on it.
+  void faces_subjectOneAtTwoAndAHalfMetres_verified() {
+    firstRowAtLeast({"faces-at-distance", "--set", "d=2.5", "--set", "subject=1"}, 87.0,
+                    "face rate at 2.5 m, subject 1");
   }
 
   void faces_quickRunAtOneMetre_faceRateAndFaceSize() {
@@ -212,8 +227,8 @@ class TestHeedEvalRun : public QObject {
         area = row.at(1).toDouble();
     }
     qInfo("interest-classes run 0: ranked first %.1f %%, AUROC %.3f", first, area);
-    QVERIFY2(first >= 74.0, qPrintable(QString("ranked first %1 %").arg(first)));
-    QVERIFY2(area >= 0.752, qPrintable(QString("AUROC %1").arg(area)));
+    QVERIFY2(first >= 77.3, qPrintable(QString("ranked first %1 %").arg(first)));
+    QVERIFY2(area >= 0.810, qPrintable(QString("AUROC %1").arg(area)));
     const cv::Mat plot = cv::imread((dir + "/interest-classes_run0_interest.png").toStdString());
     QVERIFY2(!plot.empty(), "the interest plot was not written");
     QCOMPARE(plot.cols, 960);
