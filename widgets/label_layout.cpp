@@ -5,6 +5,12 @@
 
 namespace heed::widgets {
 
+QRectF labelAbove(const QPointF& anchor, double width, double height, const QRectF& plot) {
+  const double left =
+      std::clamp(anchor.x() - width / 2, plot.left(), std::max(plot.left(), plot.right() - width));
+  return {left, std::max(0.0, anchor.y() - 4 - height), width, height};
+}
+
 void stackLabels(std::vector<QRectF>& labels, const std::vector<QRectF>& fixed, double line,
                  double bottom) {
   std::vector<size_t> order(labels.size());

@@ -9,6 +9,10 @@
 
 namespace heed::widgets {
 
+// A label `width` × `height` centred above `anchor` (its bottom 4 px over it), moved
+// sideways to stay inside `plot` and never above the widget's top.
+QRectF labelAbove(const QPointF& anchor, double width, double height, const QRectF& plot);
+
 void stackLabels(std::vector<QRectF>& labels, const std::vector<QRectF>& fixed, double line,
                  double bottom);
 

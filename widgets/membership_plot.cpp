@@ -58,6 +58,18 @@ QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximu
   return curve;
 }
 
+CurveTop curveTop(const QPolygonF& curve) {
+  CurveTop top;
+  top.degree = -1;
+  for (const QPointF& v : curve) {
+    if (v.y() > top.degree + 1e-9)
+      top = {v.y(), v.x(), v.x()};
+    else if (std::abs(v.y() - top.degree) <= 1e-9)
+      top.x0 = std::min(top.x0, v.x()), top.x1 = std::max(top.x1, v.x());
+  }
+  return top;
+}
+
 MembershipPlot::MembershipPlot(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   setMouseTracking(true);
@@ -150,11 +162,12 @@ void MembershipPlot::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing);
   drawAxes(p);
   drawReference(p);
-  const std::vector<QRectF> labels = termLabelRects();
+  const std::vector<QPolygonF> curve = curves();
+  const std::vector<QRectF> labels = termLabelRects(curve);
   for (int i = 0; i < static_cast<int>(terms_.size()); ++i)
-    if (i != selected_) drawTerm(p, i, labels[size_t(i)]);
+    if (i != selected_) drawTerm(p, i, curve[size_t(i)], labels[size_t(i)]);
   if (selected_ >= 0 && selected_ < static_cast<int>(terms_.size()))
-    drawTerm(p, selected_, labels[size_t(selected_)]);
+    drawTerm(p, selected_, curve[size_t(selected_)], labels[size_t(selected_)]);
   drawInput(p);
   if (editable_) drawHandles(p);
 }
@@ -190,11 +203,18 @@ void MembershipPlot::drawAxes(QPainter& p) const {
   p.setFont(font());
 }
 
-void MembershipPlot::drawTerm(QPainter& p, int index, const QRectF& label) const {
+std::vector<QPolygonF> MembershipPlot::curves() const {
+  std::vector<QPolygonF> out;
+  for (const auto& t : terms_) out.push_back(termCurve(t, minimum_, maximum_));
+  return out;
+}
+
+void MembershipPlot::drawTerm(QPainter& p, int index, const QPolygonF& curve,
+                              const QRectF& label) const {
   const auto& term = terms_[size_t(index)];
   const QColor colour = termColor(index);
   QPolygonF line;
-  for (const QPointF& v : termCurve(term, minimum_, maximum_)) line << toWidget(v.x(), v.y());
+  for (const QPointF& v : curve) line << toWidget(v.x(), v.y());
   if (line.isEmpty()) {
     // No curve of its own (Linear, a Function of the inputs, a Constant outside the range):
     // its name and type in the plot's top-left corner, one line per such term.
@@ -228,25 +248,17 @@ QString MembershipPlot::termLabel(int index) const {
   return name;
 }
 
-std::vector<QRectF> MembershipPlot::termLabelRects() const {
+std::vector<QRectF> MembershipPlot::termLabelRects(const std::vector<QPolygonF>& curves) const {
   // Each name wants to sit above the middle of its term's top, inside the plot; stacked so
   // that neighbouring names ("Low 1.00", "Medium 0.00") never print over each other.
   const QRectF r = plotRect();
   const QFontMetrics fm(font());
   std::vector<QRectF> rects(terms_.size());
-  for (int i = 0; i < static_cast<int>(terms_.size()); ++i) {
-    const QPolygonF curve = termCurve(terms_[size_t(i)], minimum_, maximum_);
-    if (curve.isEmpty()) continue;  // named in the corner instead (drawTerm)
-    double peak = 0;
-    for (const QPointF& v : curve) peak = std::max(peak, v.y());
-    double x0 = maximum_, x1 = minimum_;
-    for (const QPointF& v : curve)
-      if (std::abs(v.y() - peak) < 1e-6) x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x());
-    const double w = fm.horizontalAdvance(termLabel(i)) + 2;
-    const double cx = std::clamp(toWidget((x0 + x1) / 2, peak).x(), r.left() + w / 2,
-                                 std::max(r.left() + w / 2, r.right() - w / 2));
-    const double top = std::max(0.0, toWidget(x0, peak).y() - 4 - fm.height());
-    rects[size_t(i)] = QRectF(cx - w / 2, top, w, fm.height());
+  for (size_t i = 0; i < terms_.size(); ++i) {
+    if (curves[i].isEmpty()) continue;  // named in the corner instead (drawTerm)
+    const CurveTop top = curveTop(curves[i]);
+    rects[i] = labelAbove(toWidget((top.x0 + top.x1) / 2, top.degree),
+                          fm.horizontalAdvance(termLabel(int(i))) + 2, fm.height(), r);
   }
   stackLabels(rects, {}, fm.height(), r.bottom());
   return rects;

@@ -43,7 +43,7 @@ class MembershipPlot : public QWidget {
   std::vector<QPointF> handlePositions(int term) const;
   // Where each term's name (and degree at the input) is written, one per term; no two
   // overlap while the plot is tall enough to stack them. Empty for a term with no curve.
-  std::vector<QRectF> termLabelRects() const;
+  std::vector<QRectF> termLabelRects() const { return termLabelRects(curves()); }
   QString termLabel(int index) const;
 
   QSize sizeHint() const override { return {360, 150}; }
@@ -62,7 +62,9 @@ class MembershipPlot : public QWidget {
 
  private:
   void drawAxes(QPainter& p) const;
-  void drawTerm(QPainter& p, int index, const QRectF& label) const;
+  std::vector<QPolygonF> curves() const;  // termCurve of every term, value coordinates
+  std::vector<QRectF> termLabelRects(const std::vector<QPolygonF>& curves) const;
+  void drawTerm(QPainter& p, int index, const QPolygonF& curve, const QRectF& label) const;
   void drawReference(QPainter& p) const;
   void drawInput(QPainter& p) const;
   void drawHandles(QPainter& p) const;
@@ -83,6 +85,12 @@ class MembershipPlot : public QWidget {
 // (exact corners for piecewise-linear shapes).
 QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum,
                     int samples = 240);
+// The top of a curve from termCurve: its highest degree and the value range it is reached
+// over (a plateau's ends; one point for a peak).
+struct CurveTop {
+  double degree = 0, x0 = 0, x1 = 0;
+};
+CurveTop curveTop(const QPolygonF& curve);
 QColor termColor(int index);
 // Units of interest.fll's variables for the axes ("m" for Distance …); FLL carries none.
 const std::map<QString, QString>& interestUnits();

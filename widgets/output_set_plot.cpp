@@ -51,19 +51,25 @@ void OutputSetPlot::paintEvent(QPaintEvent*) {
   p.fillRect(rect(), palette().color(QPalette::Base));
   p.setRenderHint(QPainter::Antialiasing);
   drawAxes(p);
-  for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {  // the terms as outlines
+  const std::vector<QPolygonF> curve = curves();
+  for (size_t i = 0; i < curve.size(); ++i) {  // the terms as outlines
     QPolygonF line;
-    for (const QPointF& v :
-         termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum))
-      line << toWidget(v.x(), v.y());
-    QColor c = termColor(i);
+    for (const QPointF& v : curve[i]) line << toWidget(v.x(), v.y());
+    QColor c = termColor(int(i));
     c.setAlpha(110);
     p.setPen(QPen(c, 1.2, Qt::DashLine));
     p.drawPolyline(line);
   }
   if (!has_trace_) return;
-  drawClipped(p);
+  drawClipped(p, curve);
   drawAggregated(p);
+}
+
+std::vector<QPolygonF> OutputSetPlot::curves() const {
+  std::vector<QPolygonF> out;
+  for (const auto& t : variable_.terms)
+    out.push_back(termCurve(t, variable_.minimum, variable_.maximum));
+  return out;
 }
 
 void OutputSetPlot::drawAxes(QPainter& p) const {
@@ -110,39 +116,32 @@ QString OutputSetPlot::clipLabel(int term) const {
       .arg(degree, 0, 'f', 2);
 }
 
+QString OutputSetPlot::centroidLabel() const {
+  return tr("centroid %1").arg(trace_.crisp, 0, 'f', 3);
+}
+
 QRectF OutputSetPlot::centroidLabelRect() const {
   if (!has_trace_ || !std::isfinite(trace_.crisp)) return {};
   const QRectF r = plotRect();
   const QFontMetrics fm(font());
-  const QString s = tr("centroid %1").arg(trace_.crisp, 0, 'f', 3);
-  const double w = fm.horizontalAdvance(s);
+  const double w = fm.horizontalAdvance(centroidLabel());
   const double x = std::clamp(toWidget(trace_.crisp, 1.05).x() + 5, r.left(), r.right() - w);
   return {x, r.top(), w, double(fm.height())};
 }
 
-std::vector<QRectF> OutputSetPlot::clipLabelRects() const {
+std::vector<QRectF> OutputSetPlot::clipLabelRects(const std::vector<QPolygonF>& curves) const {
   // Each clipped term's name and degree above the middle of its peak at the clip degree,
   // inside the plot; stacked clear of each other and of the centroid's value.
   std::vector<QRectF> rects(variable_.terms.size());
   if (!has_trace_) return rects;
   const QRectF r = plotRect();
   const QFontMetrics fm(font());
-  for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {
-    const QString text = clipLabel(i);
+  for (size_t i = 0; i < rects.size(); ++i) {
+    const QString text = clipLabel(int(i));
     if (text.isEmpty()) continue;
-    const QPolygonF curve =
-        termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum);
-    double peak_lo = variable_.maximum, peak_hi = variable_.minimum, peak = -1;
-    for (const QPointF& v : curve) {
-      if (v.y() > peak + 1e-9)
-        peak = v.y(), peak_lo = peak_hi = v.x();
-      else if (std::abs(v.y() - peak) <= 1e-9)
-        peak_hi = v.x();
-    }
-    const double w = fm.horizontalAdvance(text) + 2;
-    const QPointF at = toWidget((peak_lo + peak_hi) / 2, clipDegree(i));
-    const double left = std::clamp(at.x() - w / 2, r.left(), std::max(r.left(), r.right() - w));
-    rects[size_t(i)] = QRectF(left, std::max(0.0, at.y() - 4 - fm.height()), w, fm.height());
+    const CurveTop top = curveTop(curves[i]);
+    rects[i] = labelAbove(toWidget((top.x0 + top.x1) / 2, clipDegree(int(i))),
+                          fm.horizontalAdvance(text) + 2, fm.height(), r);
   }
   std::vector<QRectF> fixed;
   if (const QRectF c = centroidLabelRect(); !c.isNull()) fixed.push_back(c);
@@ -150,15 +149,13 @@ std::vector<QRectF> OutputSetPlot::clipLabelRects() const {
   return rects;
 }
 
-void OutputSetPlot::drawClipped(QPainter& p) const {
-  const std::vector<QRectF> labels = clipLabelRects();
+void OutputSetPlot::drawClipped(QPainter& p, const std::vector<QPolygonF>& curves) const {
+  const std::vector<QRectF> labels = clipLabelRects(curves);
   for (int i = 0; i < static_cast<int>(variable_.terms.size()); ++i) {
     const double degree = clipDegree(i);
     if (degree <= 0) continue;
     QPolygonF area;
-    for (const QPointF& v :
-         termCurve(variable_.terms[size_t(i)], variable_.minimum, variable_.maximum))
-      area << toWidget(v.x(), std::min(v.y(), degree));
+    for (const QPointF& v : curves[size_t(i)]) area << toWidget(v.x(), std::min(v.y(), degree));
     area << toWidget(variable_.maximum, 0) << toWidget(variable_.minimum, 0);
     QColor c = termColor(i);
     c.setAlpha(90);
@@ -187,7 +184,7 @@ void OutputSetPlot::drawAggregated(QPainter& p) const {
   const QPointF base = toWidget(trace_.crisp, 0), top = toWidget(trace_.crisp, 1.05);
   p.setPen(QPen(QColor(200, 0, 0), 2.5));
   p.drawLine(base, top);
-  p.drawText(centroidLabelRect(), Qt::AlignCenter, tr("centroid %1").arg(trace_.crisp, 0, 'f', 3));
+  p.drawText(centroidLabelRect(), Qt::AlignCenter, centroidLabel());
 }
 
 }  // namespace heed::widgets

@@ -25,9 +25,10 @@ class OutputSetPlot : public QWidget {
   double centroid() const { return trace_.crisp; }
   // Where each clipped term's name and degree is written (null for a term not clipped) and
   // the centroid's value; none overlaps another while the plot is tall enough to stack them.
-  std::vector<QRectF> clipLabelRects() const;
+  std::vector<QRectF> clipLabelRects() const { return clipLabelRects(curves()); }
   QString clipLabel(int term) const;  // empty when the term is not clipped
   QRectF centroidLabelRect() const;   // null without a crisp value
+  QString centroidLabel() const;
 
   QSize sizeHint() const override { return {360, 170}; }
   QSize minimumSizeHint() const override { return {200, 120}; }
@@ -37,7 +38,9 @@ class OutputSetPlot : public QWidget {
 
  private:
   void drawAxes(QPainter& p) const;
-  void drawClipped(QPainter& p) const;
+  std::vector<QPolygonF> curves() const;  // termCurve of every term, value coordinates
+  std::vector<QRectF> clipLabelRects(const std::vector<QPolygonF>& curves) const;
+  void drawClipped(QPainter& p, const std::vector<QPolygonF>& curves) const;
   void drawAggregated(QPainter& p) const;
   double clipDegree(int term) const;
 
