@@ -91,6 +91,14 @@ class TestHeedEvalRun : public QObject {
                     "face rate at 2.5 m, subject 1");
   }
 
+  // The same row with every subject's face and clothes swapped (people.inc swapK): subject 1
+  // wears subject 2's face there. Measured 99.1 %; red 3 points below.
+  void faces_swappedFacesAndClothes_subjectOneAtTwoAndAHalfMetres_verified() {
+    firstRowAtLeast(
+        {"faces-at-distance", "--set", "d=2.5", "--set", "subject=1", "--set", "dress=swap"},
+        96.0, "face rate at 2.5 m, subject 1, faces and clothes swapped");
+  }
+
   void faces_quickRunAtOneMetre_faceRateAndFaceSize() {
     const Run r = runEval({"run", "faces-at-distance", "--quick", "--set", "d=1", "--json"});
     QVERIFY2(r.exit_code == 0, r.err.constData());
