@@ -82,16 +82,16 @@ class RemoteLink {
   void deliver(const std::string& address, std::string_view bytes) {
     auto m = decodeAgentMessage(bytes);
     std::string to;
-    bool ok = m.ok();
-    if (ok && startsWith(address, kToName, to))
-      ok = here_.sendTo(to, *m);
-    else if (ok && startsWith(address, kToService, to))
-      ok = here_.sendToService(to, *m) > 0;
-    else
-      ok = false;
+    enum { kDelivered, kUndelivered, kMalformed } outcome = kMalformed;
+    if (m.ok() && startsWith(address, kToName, to))
+      outcome = here_.sendTo(to, *m) ? kDelivered : kUndelivered;
+    else if (m.ok() && startsWith(address, kToService, to))
+      outcome = here_.sendToService(to, *m) > 0 ? kDelivered : kUndelivered;
     std::lock_guard lk(mu_);
-    if (ok)
+    if (outcome == kDelivered)
       ++counters_.received;
+    else if (outcome == kUndelivered)
+      ++counters_.undelivered;
     else
       ++counters_.malformed;
   }

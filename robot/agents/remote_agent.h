@@ -32,7 +32,12 @@ namespace heed::robot {
 struct RemoteLinkCounters {
   std::uint64_t sent = 0, received = 0;
   std::uint64_t dropped = 0;    // the outgoing queue was full
-  std::uint64_t malformed = 0;  // bytes that did not decode, or an unknown addressee
+  std::uint64_t malformed = 0;  // bytes that did not decode, or an address that is neither
+                                // "name:…" nor "service:…"
+  // Decoded and well addressed, but no agent here took it: no agent of that name or offering
+  // that service (yet: one registered after the link opened misses what came before), or its
+  // inbox was full.
+  std::uint64_t undelivered = 0;
 };
 
 // One end of the link: the socket and its I/O thread (private to this file's classes).

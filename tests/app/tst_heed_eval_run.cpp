@@ -95,8 +95,8 @@ class TestHeedEvalRun : public QObject {
   // wears subject 2's face there. Measured 99.1 %; red 3 points below.
   void faces_swappedFacesAndClothes_subjectOneAtTwoAndAHalfMetres_verified() {
     firstRowAtLeast(
-        {"faces-at-distance", "--set", "d=2.5", "--set", "subject=1", "--set", "dress=swap"},
-        96.0, "face rate at 2.5 m, subject 1, faces and clothes swapped");
+        {"faces-at-distance", "--set", "d=2.5", "--set", "subject=1", "--set", "dress=swap"}, 96.0,
+        "face rate at 2.5 m, subject 1, faces and clothes swapped");
   }
 
   void faces_quickRunAtOneMetre_faceRateAndFaceSize() {

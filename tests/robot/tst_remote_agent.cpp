@@ -3,10 +3,14 @@
 // carries them over ZeroMQ (tcp, 127.0.0.1) to another process, where a Fixate Point
 // behaviour drives that process's own simulated PTU and reports it back to "events". The
 // PTU ends up where Fixate Point's own geometry says it must look at the person; the skill
-// code is unchanged. Also: a host that is not there gives a link that counts, never blocks.
+// code is unchanged. Also: a host that is not there gives a link that counts, never blocks;
+// a peer that sends bad bytes or bad addresses has them counted apart from messages for an
+// agent that is not here.
 #include <QtTest>
 
 #include <QProcess>
+
+#include <zmq.hpp>
 
 #include <chrono>
 #include <thread>
@@ -70,18 +74,22 @@ class TestRemoteAgent : public QObject {
 
     // The agents the link delivers to are made before the proxy, so that they outlive its
     // I/O thread (destroyed first, with the proxy).
+    // They are registered before the link opens too: the host reports to "events" every
+    // 50 ms from the start, and a report that comes before anyone offers the service is
+    // counted undelivered.
     Facilitator here;
     FacePerson face;
     Collector events;
-    auto proxy = RemoteAgentProxy::connect("FixatePoint", {"behaviour.fixate_point"},
-                                           endpoint.toStdString(), here);
-    QVERIFY2(proxy.ok(), proxy.ok() ? "" : proxy.message().c_str());
     SteppedRunner runner;
-    for (Agent* a : {static_cast<Agent*>(&face), static_cast<Agent*>(proxy->get()),
-                     static_cast<Agent*>(&events)}) {
+    for (Agent* a : {static_cast<Agent*>(&face), static_cast<Agent*>(&events)}) {
       QVERIFY(here.registerAgent(*a).ok());
       runner.add(*a);
     }
+    auto proxy = RemoteAgentProxy::connect("FixatePoint", {"behaviour.fixate_point"},
+                                           endpoint.toStdString(), here);
+    QVERIFY2(proxy.ok(), proxy.ok() ? "" : proxy.message().c_str());
+    QVERIFY(here.registerAgent(**proxy).ok());
+    runner.add(**proxy);
     const auto t0 = std::chrono::steady_clock::now();
     auto now = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -127,8 +135,45 @@ class TestRemoteAgent : public QObject {
     QVERIFY(link.sent >= 2);  // Activate and Fixate messages went over the link
     QVERIFY(link.received > 0);
     QCOMPARE(link.malformed, std::uint64_t(0));
+    QCOMPARE(link.undelivered, std::uint64_t(0));
     host.kill();
     host.waitForFinished();
+  }
+
+  // A peer that sends bytes that do not decode, an address of no known form, and a good
+  // message for an agent not here: two malformed and one undelivered, the good one delivered,
+  // the link still up.
+  void badPeer_malformedAndUndeliveredCountedApart() {
+    zmq::context_t ctx(1);
+    zmq::socket_t peer(ctx, zmq::socket_type::pair);
+    peer.set(zmq::sockopt::linger, 0);
+    peer.bind("tcp://127.0.0.1:*");
+    Facilitator here;
+    Collector events;
+    QVERIFY(here.registerAgent(events).ok());
+    auto proxy =
+        RemoteAgentProxy::connect("FixatePoint", {}, peer.get(zmq::sockopt::last_endpoint), here);
+    QVERIFY(proxy.ok());
+    AgentMessage m;
+    m.type = msg::kEvent;
+    m.texts["type"] = "PtuState";
+    const std::string good = encode(m);
+    const std::pair<std::string, std::string> frames[] = {
+        {"service:events", std::string("\xff\x01 not a message")},
+        {"nowhere", good},
+        {"name:NoSuchAgent", good},
+        {"service:events", good}};
+    for (const auto& [address, bytes] : frames) {
+      peer.send(zmq::buffer(address), zmq::send_flags::sndmore);
+      peer.send(zmq::buffer(bytes), zmq::send_flags::none);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT((*proxy)->linkCounters().received == 1, 5000);
+    const auto c = (*proxy)->linkCounters();
+    QCOMPARE(c.malformed, std::uint64_t(2));
+    QCOMPARE(c.undelivered, std::uint64_t(1));
+    events.runOnce(0);
+    QCOMPARE(int(events.got.size()), 1);
+    QCOMPARE(events.got[0].text("type"), std::string("PtuState"));
   }
 
   void noHost_sendsAreQueuedAndCounted_neverBlock() {
