@@ -58,6 +58,14 @@ QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximu
   return curve;
 }
 
+std::vector<QPolygonF> termCurves(const std::vector<core::fuzzy::Term>& terms, double minimum,
+                                  double maximum) {
+  std::vector<QPolygonF> out;
+  out.reserve(terms.size());
+  for (const auto& t : terms) out.push_back(termCurve(t, minimum, maximum));
+  return out;
+}
+
 CurveTop curveTop(const QPolygonF& curve) {
   CurveTop top;
   top.degree = -1;
@@ -204,9 +212,7 @@ void MembershipPlot::drawAxes(QPainter& p) const {
 }
 
 std::vector<QPolygonF> MembershipPlot::curves() const {
-  std::vector<QPolygonF> out;
-  for (const auto& t : terms_) out.push_back(termCurve(t, minimum_, maximum_));
-  return out;
+  return termCurves(terms_, minimum_, maximum_);
 }
 
 void MembershipPlot::drawTerm(QPainter& p, int index, const QPolygonF& curve,

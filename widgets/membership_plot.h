@@ -62,7 +62,7 @@ class MembershipPlot : public QWidget {
 
  private:
   void drawAxes(QPainter& p) const;
-  std::vector<QPolygonF> curves() const;  // termCurve of every term, value coordinates
+  std::vector<QPolygonF> curves() const;  // termCurves of its terms
   std::vector<QRectF> termLabelRects(const std::vector<QPolygonF>& curves) const;
   void drawTerm(QPainter& p, int index, const QPolygonF& curve, const QRectF& label) const;
   void drawReference(QPainter& p) const;
@@ -85,6 +85,9 @@ class MembershipPlot : public QWidget {
 // (exact corners for piecewise-linear shapes).
 QPolygonF termCurve(const core::fuzzy::Term& term, double minimum, double maximum,
                     int samples = 240);
+// termCurve of each of `terms`, in order (what a plot draws and lays its labels out on).
+std::vector<QPolygonF> termCurves(const std::vector<core::fuzzy::Term>& terms, double minimum,
+                                  double maximum);
 // The top of a curve from termCurve: its highest degree and the value range it is reached
 // over (a plateau's ends; one point for a peak).
 struct CurveTop {

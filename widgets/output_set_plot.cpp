@@ -66,10 +66,7 @@ void OutputSetPlot::paintEvent(QPaintEvent*) {
 }
 
 std::vector<QPolygonF> OutputSetPlot::curves() const {
-  std::vector<QPolygonF> out;
-  for (const auto& t : variable_.terms)
-    out.push_back(termCurve(t, variable_.minimum, variable_.maximum));
-  return out;
+  return termCurves(variable_.terms, variable_.minimum, variable_.maximum);
 }
 
 void OutputSetPlot::drawAxes(QPainter& p) const {
@@ -125,7 +122,8 @@ QRectF OutputSetPlot::centroidLabelRect() const {
   const QRectF r = plotRect();
   const QFontMetrics fm(font());
   const double w = fm.horizontalAdvance(centroidLabel());
-  const double x = std::clamp(toWidget(trace_.crisp, 1.05).x() + 5, r.left(), r.right() - w);
+  const double x =
+      std::clamp(toWidget(trace_.crisp, 1.05).x() + 5, r.left(), std::max(r.left(), r.right() - w));
   return {x, r.top(), w, double(fm.height())};
 }
 

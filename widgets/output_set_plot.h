@@ -38,7 +38,7 @@ class OutputSetPlot : public QWidget {
 
  private:
   void drawAxes(QPainter& p) const;
-  std::vector<QPolygonF> curves() const;  // termCurve of every term, value coordinates
+  std::vector<QPolygonF> curves() const;  // termCurves of its terms
   std::vector<QRectF> clipLabelRects(const std::vector<QPolygonF>& curves) const;
   void drawClipped(QPainter& p, const std::vector<QPolygonF>& curves) const;
   void drawAggregated(QPainter& p) const;
