@@ -19,6 +19,9 @@ struct CandidateOptions {
   double max_head_height = 2.25;      // m, keep below PlanViewOptions::h_max (cut-off tops)
   double saddle_drop = 0.15;          // m, a second head stands this much above the saddle
   double min_head_separation = 0.25;  // m, two heads are never closer (head width ~0.2 m)
+  // A lower head whose region failed θ_min beside a higher head whose region failed too is
+  // no head (a near shoulder or arm): dropped, and the pass rerun (map_candidate_detector.cpp).
+  bool rejoin_failed_splits = true;
   // A head is solid (rule in head_peaks.cpp): the cells within head_peak_radius
   // of a maximum that reach within saddle_drop of it hold at least this much O.
   double min_head_occupancy = 0.008;  // m²

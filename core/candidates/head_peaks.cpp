@@ -34,6 +34,18 @@ void HeadPeaks::clear() {
   head_height_.clear();
 }
 
+void HeadPeaks::erase(const std::vector<char>& drop) {
+  size_t kept = 0;
+  for (size_t i = 0; i < heads_.size(); ++i) {
+    if (i < drop.size() && drop[i]) continue;
+    heads_[kept] = heads_[i];
+    head_height_[kept] = head_height_[i];
+    ++kept;
+  }
+  heads_.resize(kept);
+  head_height_.resize(kept);
+}
+
 // Sized once per map size for the most a map can hold (peaks are local maxima, at most a
 // quarter of the cells), so that a frame with more of them than before does not allocate.
 void HeadPeaks::reserveFor(size_t cells) {

@@ -18,6 +18,8 @@ class HeadPeaks {
   void find(const cv::Mat& height, const cv::Mat& occupancy, double cell,
             const CandidateOptions& options);
   void clear();
+  // Removes the heads whose `drop` entry is non-zero (drop.size() == heads().size()).
+  void erase(const std::vector<char>& drop);
   // The heads found (cells, x = column, y = row), highest first, and each one's height.
   const std::vector<cv::Point>& heads() const { return heads_; }
   const std::vector<float>& heights() const { return head_height_; }

@@ -178,25 +178,45 @@ void MapCandidateDetector::fill(PersonCandidate& cand, const Region& g, double l
   cand.color.bins.assign(cand.color.bins.size(), 0.0f);
 }
 
-void MapCandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
-                                  std::vector<PersonCandidate>& out) {
-  likelihood_.compute(maps);
+// A split that made no one: a head whose region failed θ_min beside a higher head whose
+// region failed too (within ζ_R, the prominence test's reach) took cells the higher one
+// needed — near a camera tilted up, a tall person's near shoulder or arm stands out of
+// their plan view as a second maximum 0.3 m below the crown and 0.3 m in front of it, and
+// the person's cells, shared between the two, make neither a candidate. Such lower heads are
+// dropped and the greedy pass runs again, so the person's cells count once, whole. Splits
+// where a side was accepted are kept (two people, one of them only partly in view).
+bool MapCandidateDetector::dropFailedSplits(double cell) {
+  const auto& heads = heads_.heads();
+  const auto& heights = heads_.heights();
+  const double reach2 = std::pow(options_.likelihood.zeta_r / cell, 2);
+  if (ws_.drop.capacity() < heads.capacity()) ws_.drop.reserve(heads.capacity());  // once
+  ws_.drop.assign(heads.size(), 0);
+  bool any = false;
+  for (size_t j = 0; j < heads.size(); ++j) {
+    if (ws_.head_owner[j] != kRejected) continue;
+    for (size_t i = 0; i < heads.size() && !ws_.drop[j]; ++i) {
+      if (i == j || ws_.head_owner[i] != kRejected || ws_.drop[i]) continue;
+      if (heights[i] < heights[j] || (heights[i] == heights[j] && i > j)) continue;
+      const double dx = heads[i].x - heads[j].x, dy = heads[i].y - heads[j].y;
+      if (dx * dx + dy * dy <= reach2) ws_.drop[j] = 1, any = true;
+    }
+  }
+  if (any) heads_.erase(ws_.drop);
+  return any;
+}
+
+int MapCandidateDetector::greedyPass(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
+                                     std::vector<PersonCandidate>& out) {
   const cv::Mat& occ = likelihood_.occupancy();  // O as the likelihood used it
   const int cols = occ.cols;
-  const double cell = maps.grid.cell;
-  regions_.cell = cell;
-  const int r = likelihood_.windowCells(cell) / 2;
+  const int r = likelihood_.windowCells(maps.grid.cell) / 2;
   maps.likelihood.copyTo(ws_.l);
-  if (options_.separate_heads)
-    heads_.find(maps.height, maps.occupancy, cell, options_);
-  else
-    heads_.clear();
   const auto& heads = heads_.heads();
   if (ws_.head_owner.capacity() < heads.capacity()) ws_.head_owner.reserve(heads.capacity());
   ws_.head_owner.assign(heads.size(), kNone);
   regions_.cell_label.create(occ.rows, cols, CV_16SC1);
   fillMat(regions_.cell_label, static_cast<short>(kNone));
-  paintOwners(r + options_.head_peak_radius / cell);
+  paintOwners(r + options_.head_peak_radius / maps.grid.cell);
   orderCells();
   auto& top_cell = regions_.top_cell;
   if (top_cell.capacity() < static_cast<size_t>(options_.max_candidates))
@@ -231,6 +251,20 @@ void MapCandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& cam
     fill(out[static_cast<size_t>(n)], g, lv, maps.grid, camera_xy);
     ++n;
   }
+  return n;
+}
+
+void MapCandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
+                                  std::vector<PersonCandidate>& out) {
+  likelihood_.compute(maps);
+  regions_.cell = maps.grid.cell;
+  if (options_.separate_heads)
+    heads_.find(maps.height, maps.occupancy, maps.grid.cell, options_);
+  else
+    heads_.clear();
+  int n = greedyPass(maps, camera_xy, out);
+  if (options_.rejoin_failed_splits && dropFailedSplits(maps.grid.cell))
+    n = greedyPass(maps, camera_xy, out);
   if (ws_.spare.capacity() < static_cast<size_t>(options_.max_candidates))
     ws_.spare.reserve(static_cast<size_t>(options_.max_candidates));
   resizeReusing(out, static_cast<size_t>(n), ws_.spare);

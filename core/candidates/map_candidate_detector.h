@@ -56,8 +56,12 @@ class MapCandidateDetector {
     cv::Mat owner_d2;                    // squared distance (cells²) to that head
     std::vector<int> order;              // cells with L ≥ θ_min, highest L first
     std::vector<int> head_owner;         // per head: the candidate that claimed it, or a mark
+    std::vector<char> drop;              // per head: dropped by dropFailedSplits()
     std::vector<PersonCandidate> spare;  // candidates no longer in `out`, buffers kept
   };
+  int greedyPass(PlanViewMaps& maps, const Eigen::Vector2d& camera_xy,
+                 std::vector<PersonCandidate>& out);
+  bool dropFailedSplits(double cell);
   void paintOwners(double own);
   void orderCells();
   int owner(int y, int x) const { return ws_.owner.at<short>(y, x); }

@@ -83,6 +83,15 @@ class TestHeedEvalRun : public QObject {
                     "candidate rate at 2.5 m, subject 1");
   }
 
+  // Subject 2 (1.88 m) at 1 m, side-on to the tilted camera: an arm forward made a second
+  // head peak, the person's cells were shared between two heads and neither share made θ_min
+  // (96.0 % of frames with a candidate); a split of which neither side is a person is undone
+  // (CandidateOptions::rejoin_failed_splits): 100 %. Red at 98 %.
+  void candidates_tallSubjectAtOneMetre_notSplitByAnArm() {
+    firstRowAtLeast({"candidates-at-distance", "--set", "d=1", "--set", "subject=2"}, 98.0,
+                    "candidate rate at 1 m, subject 2");
+  }
+
   // Subject 1's 16-px face at 2.5 m is the hardest of Table II's: 72.4 % of frames verified
   // with the cascade upscale target at 32 px, 90.2 % at 40 (FaceVerifierOptions::min_face_px),
   // and the table's 2.5 m goal rests on it.

@@ -1,7 +1,8 @@
 // Person candidates (core/README.md §4) on synthetic scenes rendered by ray casting: a person-sized
 // column gives one candidate at its centre, two columns 0.7 m apart give two, two people
 // closer than ζ_R are told apart by their heads, a single person is never split (also close
-// to a camera tilted up at them, which sees only their upper body), the head is measured on
+// to a camera tilted up at them, which sees only their upper body; a split that left neither
+// side a person is undone), the head is measured on
 // the head and not on stray points beside it, and thin or wall-like things give none.
 #include <QtTest>
 
@@ -9,6 +10,7 @@
 #include <numbers>
 
 #include "core/candidates/candidate_detector.h"
+#include "core/candidates/map_candidate_detector.h"
 #include "core/geometry/frames.h"
 #include "core/maps/plan_view_builder.h"
 #include "perception_scene.h"
@@ -189,6 +191,68 @@ class TestCandidates : public QObject {
     const Run r = detect(heed::test::person(x, y, height, {60, 60, 200}), {}, 1.0, tilt, 320);
     QCOMPARE(r.candidates.size(), size_t(1));
     QVERIFY((r.candidates[0].base - Eigen::Vector2d(x, y)).norm() < 0.1);
+  }
+
+  void failedSplit_ofOnePerson_isRejoined() {
+    // A dumped Table I miss at 1 m (subject 2, 1.88 m, side-on near the tilted camera), as
+    // plan-view maps: the person's cells hold ~0.32 m² with the crown at 1.88 m; a solid
+    // maximum of 1.59 m 0.35 m in front of it (their near arm) stands 0.5 m above the
+    // saddle between, so it passes for a second head. The two heads shared the person's
+    // cells and neither share made θ_min (L 0.38 and 0.30): no candidate. A split where
+    // neither side is a person is undone (rejoin_failed_splits): one candidate, all the cells.
+    PlanViewMaps maps;
+    maps.grid.x_min = 0, maps.grid.x_max = 3, maps.grid.y_min = -1.5, maps.grid.y_max = 1.5;
+    maps.occupancy = cv::Mat::zeros(maps.grid.rows(), maps.grid.cols(), CV_32FC1);
+    maps.height = cv::Mat(maps.occupancy.size(), CV_32FC1, cv::Scalar(0.5));
+    auto paint = [&](Eigen::Vector2d at, double radius, double top, double slope, double o) {
+      for (int r = 0; r < maps.occupancy.rows; ++r)
+        for (int c = 0; c < maps.occupancy.cols; ++c) {
+          const double d = (maps.grid.cellCentre(r, c) - at).norm();
+          if (d > radius) continue;
+          maps.occupancy.at<float>(r, c) += static_cast<float>(o);
+          maps.height.at<float>(r, c) =
+              std::max<float>(maps.height.at<float>(r, c), static_cast<float>(top - slope * d));
+        }
+    };
+    // Stereo sees the side facing the camera: most of the person's O lies on their near
+    // surface, between the crown and the arm; the head's cells carry little of it.
+    const Eigen::Vector2d crown(0.97, 0.10), front(0.84, 0.06), arm(0.65, -0.04);
+    paint(crown, 0.09, 1.88, 1.5, 0.02 / 29);  // cells of a disk: ~π(r/δ)²
+    paint(front, 0.12, 1.35, 0.0, 0.25 / 50);
+    paint(arm, 0.06, 1.59, 0.5, 0.05 / 13);
+    double total = 0;
+    for (int r = 0; r < maps.occupancy.rows; ++r)
+      for (int c = 0; c < maps.occupancy.cols; ++c) total += maps.occupancy.at<float>(r, c);
+    auto run = [&](bool rejoin) {
+      CandidateOptions o;
+      o.rejoin_failed_splits = rejoin;
+      auto d = MapCandidateDetector::create(o);
+      PlanViewMaps m = maps;
+      std::vector<PersonCandidate> out;
+      d->detect(m, Eigen::Vector2d::Zero(), out);
+      qInfo("rejoin %d: %zu head(s), %zu candidate(s)", rejoin, d->headPeaks().size(), out.size());
+      for (const auto& c : out)
+        qInfo("  (%.2f, %.2f) OR %.3f HR %.2f L %.2f", c.base.x(), c.base.y(), c.occupancy_region,
+              c.height_region, c.likelihood);
+      return out;
+    };
+    const auto kept = run(false);
+    const auto rejoined = run(true);
+    QCOMPARE(kept.size(), size_t(0));  // the miss, as dumped
+    QCOMPARE(rejoined.size(), size_t(1));
+    const auto& c = rejoined[0];
+    QVERIFY2(std::abs(c.occupancy_region - total) < 1e-3,
+             qPrintable(QString("OR %1 of %2").arg(c.occupancy_region).arg(total)));
+    QVERIFY(std::abs(c.height_region - 1.88) < 0.02);
+    QVERIFY(c.likelihood >= 0.4);
+    // Two people side by side, each a person on their own, stay two (rule unchanged).
+    PlanViewMaps two = maps;
+    two.occupancy.setTo(0);
+    two.height.setTo(0.5);
+    maps = two;
+    paint({2.0, 0.19}, 0.15, 1.75, 1.5, 0.45 / 81);
+    paint({2.0, -0.19}, 0.15, 1.70, 1.5, 0.45 / 81);
+    QCOMPARE(run(true).size(), size_t(2));
   }
 
   void headWidth_ignoresStrayPointsBesideTheHead() {

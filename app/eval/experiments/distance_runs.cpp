@@ -35,6 +35,32 @@ long countFalseCandidates(const core::PerceptionResult& r, const robot::sim::Fra
 }
 
 namespace {
+// The likelihood map's best cell within the candidate gate of the truth, with the occupancy
+// and height there: why no candidate came (L under θ_min, or no occupancy at all).
+void logLikelihoodNearTruth(std::ostream& log, const core::PlanViewMaps& maps,
+                            const Eigen::Vector2d& truth) {
+  if (maps.likelihood.empty()) return;
+  const int reach = static_cast<int>(std::ceil(kCandidateGate / maps.grid.cell));
+  int row = 0, col = 0;
+  if (!maps.grid.toCell(truth, row, col)) return;
+  float best = -1, occ_sum = 0;
+  int best_r = row, best_c = col;
+  for (int r = std::max(0, row - reach); r <= std::min(maps.likelihood.rows - 1, row + reach); ++r)
+    for (int c = std::max(0, col - reach); c <= std::min(maps.likelihood.cols - 1, col + reach);
+         ++c) {
+      if ((maps.grid.cellCentre(r, c) - truth).norm() > kCandidateGate) continue;
+      occ_sum += maps.occupancy.ptr<float>(r)[c];
+      if (maps.likelihood.ptr<float>(r)[c] > best) {
+        best = maps.likelihood.ptr<float>(r)[c];
+        best_r = r;
+        best_c = c;
+      }
+    }
+  log << "near truth: best L " << best << " at " << maps.grid.cellCentre(best_r, best_c).transpose()
+      << " H " << maps.height.ptr<float>(best_r)[best_c] << " raw O within gate " << occ_sum
+      << "\n";
+}
+
 // --dump DIR: the left image of a missed frame with the candidates (green), head ROIs and
 // rectangles and the truth (red, face magenta), and a line of numbers per candidate.
 void dumpMissedFrame(const std::string& dir, const std::string& scenario,
@@ -56,6 +82,7 @@ void dumpMissedFrame(const std::string& dir, const std::string& scenario,
   log << "truth pos " << p.pos_base.transpose() << " height " << p.height << " d " << p.distance
       << " visible " << view.visible_fraction << " face_px " << view.face_size_px << " ptu "
       << f.frame.ptu.pan << " " << f.frame.ptu.tilt << "\n";
+  logLikelihoodNearTruth(log, f.result.maps, p.pos_base.head<2>());
   for (const auto& c : f.result.candidates)
     log << "cand " << c.base.transpose() << " OR " << c.occupancy_region << " HR "
         << c.height_region << " L " << c.likelihood << " head_sized " << c.head_sized << " head_w "
