@@ -103,7 +103,10 @@ void CandidateDescriber::gatherPixels(const CandidateRegions& regions, const cv:
       PixelStats& s = stats_[static_cast<size_t>(c)];
       s.u0 = std::min(s.u0, u), s.u1 = std::max(s.u1, u);
       s.v0 = std::min(s.v0, v), s.v1 = std::max(s.v1, v);
-      if (hts[u] < cands[static_cast<size_t>(c)].height_region - options_.head_band) continue;
+      // Above HR lie only points of cells cut off by the band (LikelihoodOptions::max_height):
+      // a wall's smear over the head, not the head.
+      const double hr = cands[static_cast<size_t>(c)].height_region;
+      if (hts[u] < hr - options_.head_band || hts[u] > hr + 1e-3) continue;
       const cv::Point t = regions.top_cell[static_cast<size_t>(c)];
       const int row = cells[u] / map_cols, col = cells[u] - row * map_cols;
       if (std::abs(row - t.y) > reach || std::abs(col - t.x) > reach) continue;

@@ -233,7 +233,7 @@ int MapCandidateDetector::greedyPass(PlanViewMaps& maps, const Eigen::Vector2d& 
       l = kSuppressed;
       continue;
     }
-    const Region g = grow(c, anchor, r, occ, maps.height);
+    const Region g = grow(c, anchor, r, occ, likelihood_.height());
     const double lv = likelihood_.likelihood(g.occupancy, g.height);
     suppress(c, anchor, r);
     suppress(g.centre, anchor, r);
@@ -259,7 +259,7 @@ void MapCandidateDetector::detect(PlanViewMaps& maps, const Eigen::Vector2d& cam
   likelihood_.compute(maps);
   regions_.cell = maps.grid.cell;
   if (options_.separate_heads)
-    heads_.find(maps.height, maps.occupancy, maps.grid.cell, options_);
+    heads_.find(likelihood_.height(), maps.occupancy, maps.grid.cell, options_);
   else
     heads_.clear();
   int n = greedyPass(maps, camera_xy, out);

@@ -16,6 +16,9 @@ Status LikelihoodOptions::validate() const {
   if (!std::isfinite(sigma_o) || sigma_o <= 0)
     return makeError("likelihood: sigma_o must be finite and > 0 m² (got " +
                      std::to_string(sigma_o) + ")");
+  if (!std::isfinite(max_height) || max_height <= 0)
+    return makeError("likelihood: max_height must be finite and > 0 m (got " +
+                     std::to_string(max_height) + ")");
   if (!std::isfinite(mu_h))
     return makeError("likelihood: mu_h must be finite (got " + std::to_string(mu_h) + ")");
   if (!std::isfinite(sigma_h) || sigma_h <= 0)
@@ -63,6 +66,18 @@ void LikelihoodMap::correctForVisibility(const PlanViewMaps& maps) {
   occ_ = corrected_;
 }
 
+void LikelihoodMap::capHeight(const PlanViewMaps& maps) {
+  // H'(c) = H(c) below max_height, else the band's floor h_min (no height).
+  maps.height.copyTo(hgt_);
+  const float cap = static_cast<float>(options_.max_height);
+  const float floor = static_cast<float>(maps.h_min);
+  for (int y = 0; y < hgt_.rows; ++y) {
+    float* h = hgt_.ptr<float>(y);
+    for (int x = 0; x < hgt_.cols; ++x)
+      if (h[x] >= cap) h[x] = floor;
+  }
+}
+
 void LikelihoodMap::compute(PlanViewMaps& maps) {
   const int k = windowCells(maps.grid.cell);
   occ_ = maps.occupancy;
@@ -70,7 +85,8 @@ void LikelihoodMap::compute(PlanViewMaps& maps) {
       maps.visible_low.size() == maps.occupancy.size() && maps.visible_low.type() == CV_32FC1)
     correctForVisibility(maps);
   ops_.regionSum(occ_, k, or_);
-  ops_.regionMax(maps.height, k, hr_);
+  capHeight(maps);
+  ops_.regionMax(hgt_, k, hr_);
   maps.likelihood.create(maps.occupancy.size(), CV_32FC1);
   const float mu_o = static_cast<float>(options_.mu_o);
   const float mu_h = static_cast<float>(options_.mu_h);

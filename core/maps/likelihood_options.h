@@ -32,8 +32,15 @@ struct LikelihoodOptions {
   // cell beyond ~2 m with the default mount) are unchanged.
   bool visibility_correction = true;
   double min_visible_fraction = 0.3;
-  double mu_h = 1.5;     // m
-  double sigma_h = 0.5;  // m
+  // A cell whose highest point reaches max_height is cut off by the height band rather than
+  // topped by a person (no one is 2.25 m tall): a wall, or the smear SGBM makes of a far
+  // person's disparity over the textureless wall above their head, which carries their depth
+  // and so lands in their own cells up to h_max = 2.3 m. Such a cell counts for OR but gives
+  // no height to HR (nor to head peaks). At 5 m that smear put HR at 2.3 m in nearly every
+  // missed Table I frame (L ≈ 0.15–0.28 for OR 0.2–0.45 m²). ≥ h_max turns it off.
+  double max_height = 2.25;  // m
+  double mu_h = 1.5;         // m
+  double sigma_h = 0.5;      // m
   Status validate() const;
 };
 

@@ -92,6 +92,15 @@ class TestHeedEvalRun : public QObject {
                     "candidate rate at 1 m, subject 2");
   }
 
+  // Subject 0 at 5 m: SGBM smears the person's disparity over the wall above their head, so
+  // their cells reached the band's top (HR 2.3 m) and L fell under θ_min: 78.7 % with a
+  // candidate; cells cut off by the band give no height (LikelihoodOptions::max_height):
+  // 96.9 %. Red at 93 %.
+  void candidates_farSubjectAtFiveMetres_heightNotTheWallSmear() {
+    firstRowAtLeast({"candidates-at-distance", "--set", "d=5", "--set", "subject=0"}, 93.0,
+                    "candidate rate at 5 m, subject 0");
+  }
+
   // Subject 1's 16-px face at 2.5 m is the hardest of Table II's: 72.4 % of frames verified
   // with the cascade upscale target at 32 px, 90.2 % at 40 (FaceVerifierOptions::min_face_px),
   // and the table's 2.5 m goal rests on it.

@@ -255,6 +255,34 @@ class TestCandidates : public QObject {
     QCOMPARE(run(true).size(), size_t(2));
   }
 
+  void farPerson_smearAboveTheHead_heightIsTheirs() {
+    // At 5 m SGBM smears a person's disparity over the textureless wall above their head: points
+    // at their depth, in their cells, up to the band's top (h_max 2.3 m). Made here by a thin
+    // panel standing on the head. Such cells give no height (LikelihoodOptions::max_height):
+    // HR is the person's, and the head is measured on the head, not on the panel.
+    const double x = 5.0, y = 0.2, height = 1.68;
+    auto scene = heed::test::person(x, y, height, {60, 160, 60});
+    scene.push_back(heed::test::box(x - 0.12, y - 0.06, height - 0.02, x - 0.11, y + 0.06, 2.6,
+                                    {150, 150, 150}));
+    const Run r = detect(scene);
+    CandidateOptions off;
+    off.likelihood.max_height = 2.4;  // above h_max: every cell's top counts
+    const Run plain = detect(scene, off);
+    qInfo("person at 5 m under a smear: HR %.2f L %.2f head %.2f m; without the cap %zu cand.%s",
+          r.candidates.empty() ? 0 : r.candidates[0].height_region,
+          r.candidates.empty() ? 0 : r.candidates[0].likelihood,
+          r.candidates.empty() ? 0 : r.candidates[0].head_width, plain.candidates.size(),
+          plain.candidates.empty()
+              ? ""
+              : qPrintable(QString(", HR %1").arg(plain.candidates[0].height_region)));
+    QCOMPARE(r.candidates.size(), size_t(1));
+    const auto& c = r.candidates[0];
+    QVERIFY2(std::abs(c.height_region - height) < 0.05,
+             qPrintable(QString::number(c.height_region)));
+    QVERIFY(c.head_sized);
+    QVERIFY(plain.candidates.empty() || plain.candidates[0].height_region > 2.2);
+  }
+
   void headWidth_ignoresStrayPointsBesideTheHead() {
     // Stray points in the head band (what stereo makes of a textureless wall behind a near
     // person): small specks around the head, inside the candidate's region. They are no

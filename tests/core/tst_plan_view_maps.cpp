@@ -237,6 +237,32 @@ class TestPlanViewMaps : public QObject {
     QVERIFY(LikelihoodMap::create(o).message().find("sigma_o") != std::string::npos);
   }
 
+  void likelihood_cellCutOffByTheBand_givesNoHeight() {
+    // A person's O at μh, and in their region one cell topped at the band's h_max (a wall's
+    // smear above the head): it counts for OR, not for HR.
+    PlanViewMaps maps;
+    maps.grid = PlanViewGeometry{};
+    maps.occupancy = cv::Mat::zeros(200, 200, CV_32FC1);
+    maps.height = cv::Mat(200, 200, CV_32FC1, cv::Scalar(0.5));
+    LikelihoodOptions o;
+    maps.occupancy.at<float>(100, 100) = static_cast<float>(o.mu_o) - 0.01f;
+    maps.height.at<float>(100, 100) = static_cast<float>(o.mu_h);
+    maps.occupancy.at<float>(100, 101) = 0.01f;
+    maps.height.at<float>(100, 101) = 2.3f;
+    auto capped = LikelihoodMap::create(o);
+    capped->compute(maps);
+    QVERIFY(std::abs(maps.likelihood.at<float>(100, 100) - 1.0f) < 1e-5);
+    QCOMPARE(capped->regionHeight().at<float>(100, 100), static_cast<float>(o.mu_h));
+    QCOMPARE(capped->height().at<float>(100, 101), 0.5f);  // the band's floor
+    o.max_height = 2.4;                                    // above h_max: off
+    auto plain = LikelihoodMap::create(o);
+    plain->compute(maps);
+    QCOMPARE(plain->regionHeight().at<float>(100, 100), 2.3f);
+    QVERIFY(maps.likelihood.at<float>(100, 100) < 0.3f);  // (2.3 − 1.5)/0.5 = 1.6σ
+    o.max_height = 0;
+    QVERIFY(LikelihoodMap::create(o).message().find("max_height") != std::string::npos);
+  }
+
   void visibleLow_isWhereTheColumnEntersTheImage() {
     // Camera 1 m up, tilted up 19.3°, 320x240: the image's lower edge meets the floor
     // nowhere in the map, so every column is seen only from some height up; that height is
