@@ -37,7 +37,7 @@ cv::Rect CandidateDescriber::headRoi(const Eigen::Vector2d& base, double top,
   return {ix0, iy0, static_cast<int>(std::ceil(x1)) - ix0, static_cast<int>(std::ceil(y1)) - iy0};
 }
 
-bool CandidateDescriber::headColumns(int i, int width, PixelStats& s) const {
+bool CandidateDescriber::headColumns(int i, int width, double fraction, PixelStats& s) const {
   // The head is the dense run of columns at the top: starting from the column holding the
   // most head points, extend left and right while columns hold at least
   // head_column_fraction of that count (gaps of up to kGap columns bridged). Stray points
@@ -48,8 +48,7 @@ bool CandidateDescriber::headColumns(int i, int width, PixelStats& s) const {
   const float* dep = col_depth_.data() + static_cast<size_t>(i) * width;
   const int peak = static_cast<int>(std::max_element(cnt, cnt + width) - cnt);
   if (cnt[peak] <= 0) return false;
-  const int need =
-      std::max(1, static_cast<int>(std::ceil(options_.head_column_fraction * cnt[peak])));
+  const int need = std::max(1, static_cast<int>(std::ceil(fraction * cnt[peak])));
   auto extend = [&](int step) {
     int last = peak;
     for (int u = peak + step, gap = 0; u >= 0 && u < width; u += step) {
@@ -66,6 +65,26 @@ bool CandidateDescriber::headColumns(int i, int width, PixelStats& s) const {
   s.hn = 0;
   for (int u = s.hu0; u <= s.hu1; ++u) s.hz += dep[u], s.hn += cnt[u];
   return s.hn > 0;
+}
+
+// The head's width from its run of columns (headColumns), and whether it is head-sized. A
+// sparse head — black hair, on which stereo matches little, so that one column at the
+// silhouette holds most of the head band's points — gives a dense run a few columns wide
+// (0.01–0.09 m at 3 m): a run under head_width_min is measured again over the columns holding
+// any head point (gaps bridged as before). Stray points beside a head still sit beyond the
+// bridged gaps, and a run wider than head_width_max still fails.
+void CandidateDescriber::measureHead(int i, int width, const PinholeIntrinsics& k, PixelStats& s,
+                                     PersonCandidate& cand) const {
+  auto measure = [&](double fraction) {
+    if (!headColumns(i, width, fraction, s)) return false;
+    cand.head_width = (s.hu1 - s.hu0 + 1) * (s.hz / s.hn) / k.fx;
+    cand.head_rect = cv::Rect(s.hu0, s.hv0, s.hu1 - s.hu0 + 1, s.hv1 - s.hv0 + 1);
+    return true;
+  };
+  if (!measure(options_.head_column_fraction)) return;
+  if (cand.head_width < options_.head_width_min && options_.sparse_head_fallback) measure(0);
+  cand.head_sized =
+      cand.head_width >= options_.head_width_min && cand.head_width <= options_.head_width_max;
 }
 
 // Labels each pixel with its candidate and gathers per candidate its box and head points.
@@ -138,12 +157,7 @@ void CandidateDescriber::describe(const CandidateRegions& regions, const cv::Mat
     cand.head_roi = headRoi(cand.base, cand.height_region, k, camera_to_base);
     if (s.u1 < 0) continue;  // no pixel (built from points)
     cand.bbox = cv::Rect(s.u0, s.v0, s.u1 - s.u0 + 1, s.v1 - s.v0 + 1);
-    if (s.hn > 0 && headColumns(i, width, s)) {
-      cand.head_width = (s.hu1 - s.hu0 + 1) * (s.hz / s.hn) / k.fx;
-      cand.head_rect = cv::Rect(s.hu0, s.hv0, s.hu1 - s.hu0 + 1, s.hv1 - s.hv0 + 1);
-      cand.head_sized =
-          cand.head_width >= options_.head_width_min && cand.head_width <= options_.head_width_max;
-    }
+    if (s.hn > 0) measureHead(i, width, k, s, cand);
     if (colour) {
       cv::Mat m = mask_(cand.bbox);
       cv::compare(pixel_label_(cand.bbox), cv::Scalar(i), m, cv::CMP_EQ);

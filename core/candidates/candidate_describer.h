@@ -44,7 +44,11 @@ class CandidateDescriber {
   void gatherPixels(const CandidateRegions& regions, const cv::Mat& depth, double depth_scale,
                     const cv::Mat& pixel_cells, const cv::Mat& pixel_heights,
                     const std::vector<PersonCandidate>& candidates);
-  bool headColumns(int i, int width, PixelStats& s) const;
+  // The head's run of columns: those holding at least `fraction` of the fullest column's
+  // head points (at least one point).
+  bool headColumns(int i, int width, double fraction, PixelStats& s) const;
+  void measureHead(int i, int width, const PinholeIntrinsics& k, PixelStats& s,
+                   PersonCandidate& cand) const;
 
   CandidateOptions options_;
   std::vector<PixelStats> stats_;

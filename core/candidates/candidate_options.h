@@ -46,6 +46,9 @@ struct CandidateOptions {
   // 0.4–0.8 m and fail the head-size check below.
   double head_reach = 0.20;  // m
   double head_column_fraction = 0.25;
+  // A run narrower than head_width_min is measured again over every column holding a head
+  // point (a sparse head: black hair gives stereo few points; candidate_describer.cpp).
+  bool sparse_head_fallback = true;
   double head_width_min = 0.10;  // m
   double head_width_max = 0.35;  // m
   ColorModelOptions color;

@@ -7,6 +7,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "core/candidates/candidate_detector.h"
@@ -26,8 +27,10 @@ struct Run {
   Eigen::Isometry3d cam;
 };
 
+// `spoil`, if set, edits the rendered depth (CV_32FC1, 0 = no depth) before the maps are built.
 Run detect(const std::vector<Shape>& scene, CandidateOptions co = {}, double cam_height = 1.0,
-           double tilt = 0, int width = 640) {
+           double tilt = 0, int width = 640,
+           const std::function<void(cv::Mat&, const Run&)>& spoil = {}) {
   Run r;
   r.k = heed::test::intrinsics(width, width * 3 / 4);
   CameraMount m;
@@ -37,6 +40,7 @@ Run detect(const std::vector<Shape>& scene, CandidateOptions co = {}, double cam
   r.cam = cameraToBase(m, ptu);
   cv::Mat depth;
   heed::test::render(scene, r.k, r.cam, depth, r.bgr);
+  if (spoil) spoil(depth, r);
   auto b = PlanViewBuilder::create({});
   PlanViewMaps maps;
   if (!b->build(depth, 1.0, r.k, r.cam, 0, maps).ok()) return r;
@@ -281,6 +285,38 @@ class TestCandidates : public QObject {
              qPrintable(QString::number(c.height_region)));
     QVERIFY(c.head_sized);
     QVERIFY(plain.candidates.empty() || plain.candidates[0].height_region > 2.2);
+  }
+
+  void sparseHead_blackHair_isStillHeadSized() {
+    // Stereo matches little on black hair: of the head band's pixels only the silhouette's
+    // edge column and one pixel in six elsewhere keep a depth. The dense run around the
+    // fullest column is then a column or two wide (under head_width_min = 0.10 m, so no face
+    // check ran: Table II at 3 m, subject 1 with subject 2's face, 66.7 %); the run over the
+    // columns holding any head point is the head (sparse_head_fallback).
+    const double x = 3.0, y = 0.1, height = 1.60;
+    const auto scene = heed::test::person(x, y, height, {200, 60, 60});
+    auto spoil = [&](cv::Mat& depth, const Run& r) {
+      const cv::Point top = project(r, {x, y, height}), low = project(r, {x, y, height - 0.2});
+      int edge = -1;
+      for (int v = top.y; v <= low.y; ++v)
+        for (int u = 0; u < depth.cols; ++u) {
+          float& z = depth.at<float>(v, u);
+          if (z <= 0 || std::abs(z - x) > 0.3) continue;
+          if (edge < 0) edge = u;  // the head's left silhouette
+          if (u != edge && (u + v) % 6 != 0) z = 0;
+        }
+    };
+    const Run r = detect(scene, {}, 1.0, 0, 320, spoil);
+    CandidateOptions dense;
+    dense.sparse_head_fallback = false;
+    const Run d = detect(scene, dense, 1.0, 0, 320, spoil);
+    QCOMPARE(r.candidates.size(), size_t(1));
+    QCOMPARE(d.candidates.size(), size_t(1));
+    qInfo("sparse head at 3 m: %.3f m wide (head-sized %d); dense run only %.3f m",
+          r.candidates[0].head_width, r.candidates[0].head_sized, d.candidates[0].head_width);
+    QVERIFY(!d.candidates[0].head_sized);  // the miss
+    QVERIFY2(r.candidates[0].head_sized && r.candidates[0].head_width > 0.15,
+             qPrintable(QString::number(r.candidates[0].head_width)));
   }
 
   void headWidth_ignoresStrayPointsBesideTheHead() {
