@@ -109,6 +109,16 @@ class TestHeedEvalRun : public QObject {
                     "face rate at 2.5 m, subject 1");
   }
 
+  // Subject 1 at 3 m wearing subject 2's face and black hair (people.inc swap1): stereo
+  // matches little on the hair, the head's dense run of columns was 0.01–0.09 m wide and no
+  // face check ran (66.7 %); a narrow run is measured again over every column holding a head
+  // point (CandidateOptions::sparse_head_fallback): 86.7 %. Red at 80 %.
+  void faces_swappedBlackHairAtThreeMetres_headSizedAndVerified() {
+    firstRowAtLeast(
+        {"faces-at-distance", "--set", "d=3", "--set", "subject=1", "--set", "dress=swap"}, 80.0,
+        "face rate at 3 m, subject 1, faces and clothes swapped");
+  }
+
   // The same row with every subject's face and clothes swapped (people.inc swapK): subject 1
   // wears subject 2's face there. Measured 99.1 %; red 3 points below.
   void faces_swappedFacesAndClothes_subjectOneAtTwoAndAHalfMetres_verified() {
