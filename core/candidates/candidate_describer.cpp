@@ -39,8 +39,8 @@ cv::Rect CandidateDescriber::headRoi(const Eigen::Vector2d& base, double top,
 
 bool CandidateDescriber::headColumns(int i, int width, double fraction, PixelStats& s) const {
   // The head is the dense run of columns at the top: starting from the column holding the
-  // most head points, extend left and right while columns hold at least
-  // head_column_fraction of that count (gaps of up to kGap columns bridged). Stray points
+  // most head points, extend left and right while columns hold at least `fraction` of that
+  // count, and at least one point (gaps of up to kGap columns bridged). Stray points
   // (stereo mismatches on a textureless wall, flying pixels at depth edges) sit in sparse
   // columns and do not widen it. Fills hu0, hu1, hz (summed depth) and hn of `s`.
   constexpr int kGap = 2;

@@ -187,16 +187,15 @@ void MapCandidateDetector::fill(PersonCandidate& cand, const Region& g, double l
 // where a side was accepted are kept (two people, one of them only partly in view).
 bool MapCandidateDetector::dropFailedSplits(double cell) {
   const auto& heads = heads_.heads();
-  const auto& heights = heads_.heights();
   const double reach2 = std::pow(options_.likelihood.zeta_r / cell, 2);
   if (ws_.drop.capacity() < heads.capacity()) ws_.drop.reserve(heads.capacity());  // once
   ws_.drop.assign(heads.size(), 0);
   bool any = false;
-  for (size_t j = 0; j < heads.size(); ++j) {
+  // Heads come highest first, so the higher heads of head j are those before it.
+  for (size_t j = 1; j < heads.size(); ++j) {
     if (ws_.head_owner[j] != kRejected) continue;
-    for (size_t i = 0; i < heads.size() && !ws_.drop[j]; ++i) {
-      if (i == j || ws_.head_owner[i] != kRejected || ws_.drop[i]) continue;
-      if (heights[i] < heights[j] || (heights[i] == heights[j] && i > j)) continue;
+    for (size_t i = 0; i < j && !ws_.drop[j]; ++i) {
+      if (ws_.head_owner[i] != kRejected || ws_.drop[i]) continue;
       const double dx = heads[i].x - heads[j].x, dy = heads[i].y - heads[j].y;
       if (dx * dx + dy * dy <= reach2) ws_.drop[j] = 1, any = true;
     }

@@ -67,14 +67,14 @@ void LikelihoodMap::correctForVisibility(const PlanViewMaps& maps) {
 }
 
 void LikelihoodMap::capHeight(const PlanViewMaps& maps) {
-  // H'(c) = H(c) below max_height, else the band's floor h_min (no height).
-  maps.height.copyTo(hgt_);
+  // H'(c) = H(c) below max_height, else the band's floor h_min (no height); one pass.
+  hgt_.create(maps.height.size(), CV_32FC1);
   const float cap = static_cast<float>(options_.max_height);
   const float floor = static_cast<float>(maps.h_min);
   for (int y = 0; y < hgt_.rows; ++y) {
-    float* h = hgt_.ptr<float>(y);
-    for (int x = 0; x < hgt_.cols; ++x)
-      if (h[x] >= cap) h[x] = floor;
+    const float* in = maps.height.ptr<float>(y);
+    float* out = hgt_.ptr<float>(y);
+    for (int x = 0; x < hgt_.cols; ++x) out[x] = in[x] >= cap ? floor : in[x];
   }
 }
 
