@@ -25,6 +25,13 @@ std::string resourcesDir() {
 
 std::string resourcePath(const std::string& relative) { return resourcesDir() + "/" + relative; }
 
-std::string interestFile() { return resourcePath("fuzzy/interest.fll"); }
+std::string interestFile() { return interestFile(""); }
+
+std::string interestFile(const std::string& name_or_path, const std::string& res) {
+  if (name_or_path.empty() || name_or_path == "approach")
+    return res + "/fuzzy/interest_approach.fll";
+  if (name_or_path == "paper") return res + "/fuzzy/interest.fll";
+  return name_or_path;
+}
 
 }  // namespace heed::app

@@ -11,7 +11,12 @@ namespace heed::app {
 std::string resourcesDir();
 // resourcesDir() + "/" + relative, e.g. resourcePath("fuzzy/interest.fll").
 std::string resourcePath(const std::string& relative);
-// The interest rule base every tool's perception pipeline uses.
+// The interest rule base every tool's perception pipeline uses by default:
+// fuzzy/interest_approach.fll, the fuzzy paper's rules and the person's approach speed.
 std::string interestFile();
+// An interest rule base by name, in the resources folder `res`: "approach" or empty (the
+// default above), "paper" (fuzzy/interest.fll: the fuzzy paper's 27 rules alone), or the path
+// of an FLL file, returned as it is.
+std::string interestFile(const std::string& name_or_path, const std::string& res = resourcesDir());
 
 }  // namespace heed::app

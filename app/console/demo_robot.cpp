@@ -1,5 +1,7 @@
 #include "app/console/demo_robot.h"
 
+#include "app/common/resource_dir.h"
+
 #include "robot/devices/replay_devices.h"
 #include "robot/server/robot_runtime.h"
 #include "robot/server/robot_server.h"
@@ -24,7 +26,7 @@ core::Result<std::unique_ptr<DemoRobot>> DemoRobot::start(const std::string& sou
   robot::RobotServerOptions o;
   o.security.curve = false;
   o.security.allow_plaintext_on_loopback = true;
-  o.perception.interest_file = res + "/fuzzy/interest.fll";
+  o.perception.interest_file = app::interestFile("", res);
   o.align_fll = res + "/fuzzy/align_robot_to_ptu.fll";
   const bool sim = dev->world != nullptr;
   auto server = robot::RobotServer::create(std::move(*dev), o);

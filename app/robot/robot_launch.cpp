@@ -113,7 +113,7 @@ core::Result<hr::RobotServerOptions> serverOptions(const RobotCommandLine& cl,
   o.security = *sec;
   o.telemetry_endpoint = cl.telemetry;
   o.command_endpoint = cl.commands;
-  o.perception.interest_file = cl.interest.empty() ? res + "/fuzzy/interest.fll" : cl.interest;
+  o.perception.interest_file = app::interestFile(cl.interest, res);
   core::parseCandidateSource(cl.detector, o.perception.detector);  // checked by the option
   o.align_fll = cl.align.empty() ? res + "/fuzzy/align_robot_to_ptu.fll" : cl.align;
   o.control_rate = cl.control_rate;

@@ -10,6 +10,7 @@ namespace {
 
 constexpr const char* kInputs[] = {"Distance", "Angle", "Attention"};
 constexpr const char* kOutput = "Interest";
+constexpr const char* kApproach = "Approach";  // optional
 
 }  // namespace
 
@@ -57,7 +58,7 @@ struct Scratch {
 
 // Fills r in place (its trace keeps its strings' and vectors' buffers).
 void evaluateInto(const fuzzy::Engine& e, Scratch& s, double x, double y, double attention,
-                  InterestReport& r) {
+                  double approach, InterestReport& r) {
   r.distance = std::hypot(x, y);
   r.angle_deg = std::atan2(y, x) * 180.0 / std::numbers::pi;
   r.attention_known = attention >= 0;
@@ -66,6 +67,8 @@ void evaluateInto(const fuzzy::Engine& e, Scratch& s, double x, double y, double
   s.inputs[e.inputIndex("Distance")] = r.distance;
   s.inputs[e.inputIndex("Angle")] = r.angle_deg;
   s.inputs[e.inputIndex("Attention")] = r.attention;
+  r.approach = approach;
+  if (const int a = e.inputIndex(kApproach); a >= 0) s.inputs[a] = approach;
   s.outputs.assign(e.outputCount(), 0.0);
   e.evaluate(s.inputs, s.outputs, s.ws, &r.trace);
   r.interest = s.outputs[e.outputIndex("Interest")];
@@ -73,19 +76,20 @@ void evaluateInto(const fuzzy::Engine& e, Scratch& s, double x, double y, double
 
 }  // namespace
 
-InterestReport InterestEstimator::evaluateOne(double x, double y, double attention) const {
+InterestReport InterestEstimator::evaluateOne(double x, double y, double attention,
+                                              double approach) const {
   InterestReport r;
-  evaluateOne(x, y, attention, r);
+  evaluateOne(x, y, attention, r, approach);
   return r;
 }
 
-void InterestEstimator::evaluateOne(double x, double y, double attention,
-                                    InterestReport& out) const {
+void InterestEstimator::evaluateOne(double x, double y, double attention, InterestReport& out,
+                                    double approach) const {
   thread_local Scratch scratch;
   std::uint64_t version = 0;
   const auto engine = system_.snapshot(version);
   out.track_id = 0;
-  evaluateInto(*engine, scratch, x, y, attention, out);
+  evaluateInto(*engine, scratch, x, y, attention, approach, out);
   out.system_version = version;
 }
 
@@ -97,7 +101,7 @@ void InterestEstimator::evaluate(std::vector<Track>& tracks,
   for (Track& t : tracks) {
     if (t.state != TrackState::Confirmed) continue;
     InterestReport& r = out.emplace_back();
-    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
+    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, t.approach, r);
     r.track_id = t.id;
     r.system_version = version;
     t.interest = r.interest;
@@ -119,7 +123,7 @@ void InterestEstimator::evaluateFrame(std::vector<Track>& tracks, std::vector<In
         out.emplace_back();
     }
     InterestReport& r = out[n++];
-    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, r);
+    evaluateInto(*engine, scratch, t.base.x(), t.base.y(), t.attention, t.approach, r);
     r.track_id = t.id;
     r.system_version = version;
     t.interest = r.interest;

@@ -10,6 +10,9 @@
 // a person ranked by position alone — nearer and more central is more interesting — instead
 // of silently scoring 0 or full interest.
 //
+// A rule base may also have an input Approach (m/s toward the robot, Track::approach); it is
+// given the track's speed toward the robot (resources/fuzzy/interest_approach.fll uses it).
+//
 // Threading: evaluate() is const and may run on any thread while another edits system();
 // each call works on one engine snapshot with thread_local scratch memory. Evaluating into
 // reports that already hold a trace of the same engine allocates nothing (evaluateFrame).
@@ -39,9 +42,10 @@ class InterestEstimator {
   void evaluateFrame(std::vector<Track>& tracks, std::vector<InterestReport>& out,
                      std::vector<InterestReport>* spare = nullptr) const;
   // One person, without a track: the inputs and the trace.
-  InterestReport evaluateOne(double x, double y, double attention) const;
+  InterestReport evaluateOne(double x, double y, double attention, double approach = 0) const;
   // The same into `out`, reusing its trace's buffers (track_id = 0).
-  void evaluateOne(double x, double y, double attention, InterestReport& out) const;
+  void evaluateOne(double x, double y, double attention, InterestReport& out,
+                   double approach = 0) const;
 
   fuzzy::FuzzySystem& system() { return system_; }
   const fuzzy::FuzzySystem& system() const { return system_; }

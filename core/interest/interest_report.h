@@ -13,6 +13,7 @@ struct InterestReport {
   double angle_deg = 0;  // deg, + = left
   double attention = 0;  // input used (see InterestEstimator for the no-evidence rule)
   bool attention_known = false;
+  double approach = 0;               // m/s toward the robot (an input only if the rule base has it)
   double interest = 0;               // crisp ∈ [0, 1]
   std::uint64_t system_version = 0;  // FuzzySystem::version() of the rule base used
   fuzzy::FuzzyTrace trace;

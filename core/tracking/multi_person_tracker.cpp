@@ -394,13 +394,19 @@ void MultiPersonTracker::startTracks(const std::vector<PersonCandidate>& candida
     }
 }
 
-// 6. Base-link positions of predicted tracks, and PersonTracked for every person.
+// 6. Base-link positions of predicted tracks, each person's speed toward the robot, and
+// PersonTracked for every person.
 void MultiPersonTracker::report(double now, const Eigen::Vector3d* pose,
                                 std::vector<TrackEvent>& events) {
+  const Eigen::Vector2d robot =
+      pose ? Eigen::Vector2d((*pose)(0), (*pose)(1)) : Eigen::Vector2d::Zero();
   for (size_t t = 0; t < tracks_.size(); ++t) {
     Track& tr = tracks_[t];
     if (pose && !tr.matched)
       tr.base = odomToBase2D({(*pose)(0), (*pose)(1), (*pose)(2)}, tr.x.head<2>());
+    const Eigen::Vector2d to_robot = robot - tr.x.head<2>();
+    const double d = to_robot.norm();
+    tr.approach = d > 1e-6 ? tr.x.tail<2>().dot(to_robot) / d : 0.0;
     if (isPerson(tr))
       events.push_back({TrackEventType::PersonTracked, tr.id, now, tr.x.head<2>(), predicted_[t],
                         tr.sigma(), tr.matched});

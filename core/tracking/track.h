@@ -36,7 +36,10 @@ struct Track {
   cv::Rect head_roi;                     // last head ROI (px)
   double attention = -1;                 // FaceAttention ∈ [0,1]; < 0 = no evidence yet
   double interest = -1;                  // crisp interest ∈ [0,1]; < 0 = not evaluated
-  double sigma() const;                  // largest position standard deviation (m)
+  // m/s, the person's own speed toward the robot: the Kalman velocity along the line from
+  // the person to the robot (+ = coming nearer, − = leaving; the robot's motion is not in it).
+  double approach = 0;
+  double sigma() const;  // largest position standard deviation (m)
 };
 
 enum class TrackEventType { PersonDetected, PersonTracked, PersonLost };

@@ -259,6 +259,7 @@ std::string encodePerception(const core::PerceptionResult& r) {
     p->set_angle_deg(i.angle_deg);
     p->set_attention(i.attention);
     p->set_attention_known(i.attention_known);
+    p->set_approach(i.approach);
     p->set_interest(i.interest);
     p->set_system_version(i.system_version);
     toPb(i.trace, p->mutable_trace());
@@ -372,6 +373,7 @@ core::InterestReport interestFromPb(const heed::v1::InterestReport& p) {
   i.angle_deg = p.angle_deg();
   i.attention = p.attention();
   i.attention_known = p.attention_known();
+  i.approach = p.approach();
   i.interest = p.interest();
   i.system_version = p.system_version();
   i.trace = fromPb(p.trace());

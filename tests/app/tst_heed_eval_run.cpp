@@ -243,28 +243,42 @@ class TestHeedEvalRun : public QObject {
     QVERIFY2(idsw <= 18, qPrintable(QString("%1 identity switches").arg(idsw)));
   }
 
-  // Interest with both classes, run 0 of interest-classes (deterministic): the interested
-  // person ranked first in 77.0 % of the frames where someone else is confirmed too, AUROC
-  // 0.782; three points less turns this red. --dump writes the run's interest-over-time PNG.
+  // Interest with both classes, run 0 of interest-classes (deterministic), with the shipped
+  // rule base (interest_approach.fll): the interested person ranked first in 98.5 % of the
+  // frames where someone else is confirmed too, AUROC 0.989; the paper's rule base on the same
+  // tracks 80.3 % and 0.840. Three points less on either turns this red, and so does the
+  // approach rule base no longer beating the paper's by 10 points. --dump writes the run's
+  // interest-over-time PNG.
   void interestClasses_runZero_rankingAndAurocHold() {
     const QString dir =
         QDir::temp().filePath("heed_interest_plot_%1").arg(QCoreApplication::applicationPid());
     QDir(dir).removeRecursively();
     const Run r = runEval({"run", "interest-classes", "--set", "run=0", "--json", "--dump", dir});
-    QVERIFY2(r.exit_code == 0 || r.exit_code == 1, r.err.constData());  // 1: goals not met
+    QVERIFY2(r.exit_code == 0, r.err.constData());  // both goals met
     const QJsonObject ex = onlyExperiment(r);
     QCOMPARE(ex.value("status").toString(), QString("ok"));
-    const QJsonObject t = ex.value("tables").toObject().value("summary").toObject();
-    double first = -1, area = -1;
+    const QJsonObject t = ex.value("tables").toObject().value("rule_bases").toObject();
+    QCOMPARE(t.value("columns").toArray().at(1).toString(), QString("approach"));
+    QCOMPARE(t.value("columns").toArray().at(2).toString(), QString("paper"));
+    double first = -1, area = -1, first_paper = -1, area_paper = -1;
     for (const auto& v : t.value("rows").toArray()) {
       const QJsonArray row = v.toArray();
-      if (row.at(0).toString() == "ranked first, % of those frames") first = row.at(1).toDouble();
-      if (row.at(0).toString() == "AUROC interest vs wants-to-interact")
+      if (row.at(0).toString() == "ranked first with >= 2 confirmed, %") {
+        first = row.at(1).toDouble();
+        first_paper = row.at(2).toDouble();
+      }
+      if (row.at(0).toString() == "AUROC interest vs wants-to-interact") {
         area = row.at(1).toDouble();
+        area_paper = row.at(2).toDouble();
+      }
     }
-    qInfo("interest-classes run 0: ranked first %.1f %%, AUROC %.3f", first, area);
-    QVERIFY2(first >= 77.3, qPrintable(QString("ranked first %1 %").arg(first)));
-    QVERIFY2(area >= 0.810, qPrintable(QString("AUROC %1").arg(area)));
+    qInfo("interest-classes run 0: ranked first %.1f %% (paper's rules %.1f %%), AUROC %.3f (%.3f)",
+          first, first_paper, area, area_paper);
+    QVERIFY2(first >= 95.5, qPrintable(QString("ranked first %1 %").arg(first)));
+    QVERIFY2(area >= 0.959, qPrintable(QString("AUROC %1").arg(area)));
+    QVERIFY2(first_paper >= 77.3, qPrintable(QString("paper: ranked first %1 %").arg(first_paper)));
+    QVERIFY2(area_paper >= 0.810, qPrintable(QString("paper: AUROC %1").arg(area_paper)));
+    QVERIFY(first >= first_paper + 10);
     const cv::Mat plot = cv::imread((dir + "/interest-classes_run0_interest.png").toStdString());
     QVERIFY2(!plot.empty(), "the interest plot was not written");
     QCOMPARE(plot.cols, 960);

@@ -111,12 +111,12 @@ class TestInstall : public QObject {
     const QString dir = QString(HEED_SHARED_DATA) + "/rgbd/five_people/";
     if (!QFileInfo::exists(dir + "color.png"))
       HEED_MISSING_DATA("HEED_SHARED_DATA/rgbd/five_people is missing");
-    const QString fll = prefix_.filePath("share/heed/fuzzy/interest.fll");
+    const QString fll = prefix_.filePath("share/heed/fuzzy/interest_approach.fll");
     QVERIFY(QFile::rename(fll, fll + ".away"));
     const ToolRun r = runIn(work_.path(), prefix_.filePath("bin/heed-eval"), frameArgs(dir));
     QVERIFY(QFile::rename(fll + ".away", fll));
     QVERIFY2(r.exit_code != 0, qPrintable(report(r)));
-    QVERIFY2(r.err.contains("share/heed/fuzzy/interest.fll"), r.err.constData());
+    QVERIFY2(r.err.contains("share/heed/fuzzy/interest_approach.fll"), r.err.constData());
   }
 
   // `cpack -G DEB`: the robot-side package `heed` (robot server, tools, resources) needs no Qt,

@@ -58,7 +58,9 @@ class TestConsoleEndToEnd : public QObject {
         }(),
         5000);
     QTRY_VERIFY_WITH_TIMEOUT(window_->inspector()->rules()->activeRules() > 0, 5000);
-    QVERIFY(window_->inspector()->rules()->ruleCount() == 27);
+    // The shipped rule base: the paper's 27 rules, 18 of them for a person not approaching,
+    // and 18 for one who approaches (resources/fuzzy/interest_approach.fll).
+    QVERIFY(window_->inspector()->rules()->ruleCount() == 45);
   }
 
   void lookForPersonButton_reachesTheRobot() {

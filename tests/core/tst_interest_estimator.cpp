@@ -51,6 +51,8 @@ class TstInterestEstimator : public QObject {
   void noAttentionEvidence_neutralAttentionFlagged();
   void inputs_distanceAndAngleFromBaseLink();
   void fromText_missingVariable_refused();
+  void approachRuleBase_walkingUp_outranksAStandingOnlooker();
+  void approachRuleBase_standing_ratesAsThePaper();
   void systemEdit_removingRequiredVariable_refused();
 };
 
@@ -242,6 +244,49 @@ void TstInterestEstimator::systemEdit_removingRequiredVariable_refused() {
   QCOMPARE(QString::fromStdString(s.message()),
            QString("the interest rule base needs an input variable 'Attention'"));
   QCOMPARE(interest(est, 1.0, 0, 0.9), before);
+}
+
+// interest_approach.fll: a person walking up from 4 m (no face attention yet) against one
+// standing 2.4 m away 25° to the side looking at the robot — the paper's rules rate the first
+// lower, the approach puts them above; a person who walks up with their back turned is not
+// raised.
+void TstInterestEstimator::approachRuleBase_walkingUp_outranksAStandingOnlooker() {
+  auto a = InterestEstimator::fromFile(heed::test::interestApproachFll());
+  QVERIFY2(a, a ? "" : a.message().c_str());
+  const auto paper = make();
+  const auto rate = [](const InterestEstimator& e, double d, double deg, double att, double v) {
+    const double r = deg * std::numbers::pi / 180.0;
+    return e.evaluateOne(d * std::cos(r), d * std::sin(r), att, v).interest;
+  };
+  const double onlooker = rate(*a, 2.4, -25, 0.9, 0.0);
+  const double walker = rate(*a, 4.0, 5, -1, 0.45);
+  const double walker_paper = rate(paper, 4.0, 5, -1, 0.45);
+  qInfo("walking up from 4 m: %.3f (paper %.3f); onlooker at 2.4 m, 25°: %.3f (paper %.3f)", walker,
+        walker_paper, onlooker, rate(paper, 2.4, -25, 0.9, 0.0));
+  QVERIFY(walker_paper < onlooker);
+  QVERIFY(walker > onlooker + 0.05);
+  QVERIFY(rate(*a, 1.5, 0, 0.1, 0.45) <= rate(paper, 1.5, 0, 0.1, 0.0) + 1e-9);
+  const InterestReport r = a->evaluateOne(4.0, 0.0, -1, 0.45);
+  QCOMPARE(r.approach, 0.45);
+  QCOMPARE(int(r.trace.inputs.size()), 4);
+}
+
+// Not approaching (standing or leaving), the approach rule base gives the paper's ratings.
+void TstInterestEstimator::approachRuleBase_standing_ratesAsThePaper() {
+  auto a = InterestEstimator::fromFile(heed::test::interestApproachFll());
+  QVERIFY(a);
+  const auto paper = make();
+  double worst = 0;
+  for (double d : {0.8, 1.5, 2.5, 3.5, 5.0})
+    for (double deg : {-60.0, -15.0, 0.0, 20.0, 45.0})
+      for (double att : {0.1, 0.5, 0.9})
+        for (double v : {0.0, -0.4}) {
+          const double r = deg * std::numbers::pi / 180.0;
+          const double x = d * std::cos(r), y = d * std::sin(r);
+          worst = std::max(worst, std::abs(a->evaluateOne(x, y, att, v).interest -
+                                           paper.evaluateOne(x, y, att).interest));
+        }
+  QVERIFY2(worst < 1e-9, qPrintable(QString("largest difference %1").arg(worst)));
 }
 
 QTEST_APPLESS_MAIN(TstInterestEstimator)

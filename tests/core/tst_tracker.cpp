@@ -487,6 +487,35 @@ class TestTracker : public QObject {
     QVERIFY(t.tracks().empty());
   }
 
+  // Track::approach, the input of interest_approach.fll: the person's own speed toward the
+  // robot. Walking at the robot 0.45 m/s reads about +0.45, walking away about −0.45,
+  // crossing in front about 0; a robot driving toward a standing person does not make them
+  // approach.
+  void approach_towardAwayAcrossAndMovingRobot() {
+    const ColorModel c = clothes(40, 160, 40);
+    const auto walk = [&](Eigen::Vector2d start, Eigen::Vector2d v, double robot_speed) {
+      MultiPersonTracker t;
+      std::vector<TrackEvent> ev;
+      for (int k = 0; k <= 30; ++k) {
+        const Eigen::Vector3d pose(robot_speed * k * kDt, 0.0, 0.0);
+        PersonCandidate cand = candidate(start + v * (k * kDt), c, true);
+        cand.base = cand.odom - pose.head<2>();
+        t.update(k * kDt, {cand}, ev, pose);
+      }
+      return t.tracks().at(0).approach;
+    };
+    const double toward = walk({4.0, 0.5}, {-0.45, -0.05}, 0);
+    const double away = walk({1.5, 0.2}, {0.45, 0.05}, 0);
+    const double across = walk({2.6, 1.0}, {0.0, -0.6}, 0);  // ends at y = −0.8
+    const double robot_moves = walk({4.0, 0.0}, {0.0, 0.0}, 0.4);
+    qInfo("approach: toward %.3f, away %.3f, across %.3f, robot driving %.3f m/s", toward, away,
+          across, robot_moves);
+    QVERIFY(std::abs(toward - 0.45) < 0.06);
+    QVERIFY(std::abs(away + 0.45) < 0.06);
+    QVERIFY(std::abs(across) < 0.25);  // radial part of a crossing at ±17°: ≤ 0.18 m/s
+    QVERIFY(std::abs(robot_moves) < 0.05);
+  }
+
   void predictedTrack_basePositionFromRobotPose() {
     MultiPersonTracker t;
     std::vector<TrackEvent> ev;

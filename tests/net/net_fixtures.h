@@ -107,6 +107,7 @@ inline core::PerceptionResult perceptionResult(long frame, double stamp, int tra
   ir.angle_deg = 12.5;
   ir.attention = 0.75;
   ir.attention_known = true;
+  ir.approach = 0.35;
   ir.interest = 0.6;
   core::fuzzy::InputTrace in;
   in.variable = "distance";

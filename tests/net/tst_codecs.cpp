@@ -115,6 +115,7 @@ class TestCodecs : public QObject {
     QCOMPARE(tr.rules[0].firing, 0.5);
     QCOMPARE(tr.outputs[0].aggregated, r.interest[0].trace.outputs[0].aggregated);
     QCOMPARE(d->interest[0].angle_deg, 12.5);
+    QCOMPARE(d->interest[0].approach, 0.35);
     QCOMPARE(d->timings.total, 21.0);
     QCOMPARE(d->background_frames, -1);  // likelihood source: no background status on the wire
     QVERIFY(!d->background_registering);

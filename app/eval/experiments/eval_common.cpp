@@ -101,7 +101,7 @@ std::vector<ScenarioParams> plannedRuns(const robot::sim::Scenario& scenario,
 core::PerceptionOptions perceptionOptionsFor(const robot::sim::Scenario& scenario,
                                              const RunSettings& settings) {
   core::PerceptionOptions o;
-  o.interest_file = interestFile();
+  o.interest_file = interestFile(settings.interest);
   o.mount = scenario.camera.mount;
   const core::StereoCalibration calib = robot::sim::SimWorld::stereoCalibration(scenario.camera);
   // Disparity search wide enough for someone 0.6 m from the camera.

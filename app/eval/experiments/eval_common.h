@@ -62,6 +62,8 @@ struct RunSettings {
   // (the fuzzy paper's objects above a background height map; every run then starts with
   // its registration, the people entering only after it).
   std::string detector = "likelihood";
+  // --interest: the interest rule base, a name or an FLL file (app::interestFile(name)).
+  std::string interest = "approach";
 };
 
 // One experiment's result: its tables and goals, printed as text or JSON.

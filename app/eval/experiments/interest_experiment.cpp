@@ -72,13 +72,13 @@ struct InterestScratch {
   std::vector<core::InterestReport> reports;
 };
 
-// Interest per confirmed track: the pipeline's when it reports it, else the default rule
-// base evaluated here on its tracks.
+// Interest per confirmed track: the pipeline's when it reports it (and `own` is set), else
+// `estimator`'s, evaluated here on the pipeline's tracks.
 std::map<int, double> frameInterest(const FrameContext& f, const core::InterestEstimator& estimator,
-                                    InterestScratch& scratch, InterestRun& ir) {
+                                    bool own, InterestScratch& scratch, InterestRun& ir) {
   std::map<int, double> interest;
-  for (const auto& r : f.result.interest) interest[r.track_id] = r.interest;
-  if (!f.result.interest.empty()) {
+  if (own && !f.result.interest.empty()) {
+    for (const auto& r : f.result.interest) interest[r.track_id] = r.interest;
     ir.pipeline_interest = true;
     return interest;
   }
@@ -121,10 +121,10 @@ void scoreInterested(const FrameContext& f, const std::vector<const core::Track*
   }
 }
 
-void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator,
+void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator, bool own,
                 InterestScratch& scratch, InterestRun& ir) {
   const auto& people = f.truth.world.people;
-  std::map<int, double> interest = frameInterest(f, estimator, scratch, ir);
+  std::map<int, double> interest = frameInterest(f, estimator, own, scratch, ir);
   std::vector<const core::Track*> confirmed;
   for (const auto& t : f.result.tracks)
     if (t.state == core::TrackState::Confirmed && interest.count(t.id)) confirmed.push_back(&t);
@@ -144,14 +144,18 @@ void scoreFrame(const FrameContext& f, const core::InterestEstimator& estimator,
   }
 }
 
+// One run. `other` is the rule base compared with the run's own on the same tracks; its
+// scores go to `alt`.
 InterestRun interestRun(const std::string& path, const robot::sim::Scenario& sc,
                         const robot::sim::ScenarioParams& params, const RunSettings& settings,
-                        const core::InterestEstimator& estimator) {
+                        const core::InterestEstimator& estimator,
+                        const core::InterestEstimator& other, InterestRun& alt) {
   InterestRun ir;
   RunHooks hooks = ptuHooks(ptuPolicyFor(sc, settings), sc, settings);
   InterestScratch scratch;
   hooks.after = [&](const FrameContext& f) {
-    scoreFrame(f, estimator, scratch, ir);
+    scoreFrame(f, estimator, true, scratch, ir);
+    scoreFrame(f, other, false, scratch, alt);
     return true;
   };
   auto out = simulateRun(path, params, settings, hooks, 1, 4.0);
@@ -256,6 +260,36 @@ ReportTable timelineTable(const InterestRun& all, const robot::sim::Scenario& sc
   return tl;
 }
 
+double contestedPct(const InterestRun& r) {
+  return r.contested ? 100.0 * r.contested_first / r.contested : NAN;
+}
+
+// The run's own rule base beside the other one, evaluated on the same tracks.
+ReportTable comparisonTable(const InterestRun& own, const std::string& own_name,
+                            const InterestRun& other, const std::string& other_name) {
+  ReportTable t;
+  t.name = "rule_bases";
+  t.title = "rule bases on the same tracks";
+  t.columns = {"measure", own_name, other_name};
+  t.rows.push_back({Cell::str("ranked first with >= 2 confirmed, %"),
+                    Cell::num(contestedPct(own), 1), Cell::num(contestedPct(other), 1)});
+  t.rows.push_back({Cell::str("AUROC interest vs wants-to-interact"),
+                    Cell::num(auroc(own.scores, own.labels), 3),
+                    Cell::num(auroc(other.scores, other.labels), 3)});
+  for (const auto& [n, v] : own.per_person) {
+    auto it = other.per_person.find(n);
+    t.rows.push_back({Cell::str("mean interest of " + n), Cell::num(mean(v), 3),
+                      Cell::num(it != other.per_person.end() ? mean(it->second) : NAN, 3)});
+  }
+  return t;
+}
+
+// "approach" for the shipped default, "paper", or the file's name.
+std::string ruleBaseName(const std::string& interest) {
+  if (interest.empty()) return "approach";
+  return interest.substr(interest.find_last_of('/') + 1);
+}
+
 std::string interestProtocol(bool pipeline_interest) {
   return std::string(
              "PTU as the scenario sets it; confirmed tracks matched one-to-one to people within "
@@ -274,19 +308,24 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
                              const RunSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   ExperimentReport rep = newReport(sc, "interest — who wants to interact", "");
-  auto estimator = core::InterestEstimator::fromFile(interestFile());
-  if (!estimator) {
+  const std::string own_name = ruleBaseName(settings.interest);
+  const std::string other_name = own_name == "paper" ? "approach" : "paper";
+  auto estimator = core::InterestEstimator::fromFile(interestFile(settings.interest));
+  auto other = core::InterestEstimator::fromFile(interestFile(other_name));
+  if (!estimator || !other) {
     rep.status = "error";
-    rep.message = "interest rule base: " + estimator.message();
+    rep.message = "interest rule base: " + (!estimator ? estimator.message() : other.message());
     return rep;
   }
   const auto runs = plannedRuns(sc, settings);
-  std::vector<InterestRun> slots(runs.size());
+  std::vector<InterestRun> slots(runs.size()), alt_slots(runs.size());
   std::vector<std::function<void()>> tasks;
   for (size_t i = 0; i < runs.size(); ++i)
-    tasks.push_back([&, i] { slots[i] = interestRun(path, sc, runs[i], settings, *estimator); });
+    tasks.push_back([&, i] {
+      slots[i] = interestRun(path, sc, runs[i], settings, *estimator, *other, alt_slots[i]);
+    });
   const auto thrown = runParallel(settings.jobs, tasks);
-  InterestRun all;
+  InterestRun all, alt;
   std::string first_error;
   for (size_t i = 0; i < slots.size(); ++i) {
     const std::string err = !thrown[i].empty() ? thrown[i] : slots[i].error;
@@ -297,6 +336,7 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
     rep.runs++;
     rep.frames += slots[i].frames;
     addRun(slots[i], all);
+    addRun(alt_slots[i], alt);
   }
   rep.protocol = interestProtocol(all.pipeline_interest);
   const double first_pct =
@@ -307,10 +347,10 @@ ExperimentReport runInterest(const std::string& path, const robot::sim::Scenario
   rep.tables.push_back(summaryTable(all, first_pct, first_view_pct, area, first_error));
   rep.tables.push_back(perPersonTable(all));
   rep.tables.push_back(timelineTable(all, sc));
+  rep.tables.push_back(comparisonTable(all, own_name, alt, other_name));
   // Not in core/README.md §11: our own bar for "the first must get the highest interest".
-  const double contested_pct = all.contested ? 100.0 * all.contested_first / all.contested : NAN;
   rep.goals.push_back(
-      specGoal("ranked first with >= 2 confirmed (own target)", contested_pct, 90, "%", true));
+      specGoal("ranked first with >= 2 confirmed (own target)", contestedPct(all), 95, "%", true));
   rep.goals.push_back(specGoal("AUROC x100 (own target)", 100 * area, 90, "", true));
   if (rep.runs == 0) {
     rep.status = "error";
