@@ -25,6 +25,8 @@ Status FaceCheckScheduleOptions::validate() const {
   if (max_per_frame < 0)
     return makeError("face_schedule.max_per_frame: must be >= 0 (0 = no limit), got " +
                      std::to_string(max_per_frame));
+  if (!seconds(away_speed))
+    return makeError("face_schedule.away_speed: must be a finite speed >= 0 (m/s; 0 = off)");
   if (!(std::isfinite(recheck_radius) && recheck_radius > 0))
     return makeError("face_schedule.recheck_radius: must be a finite distance > 0 (m)");
   return {};
@@ -81,10 +83,11 @@ void FaceCheckSchedule::plan(double stamp, const std::vector<PersonCandidate>& c
                                std::max(o_.tentative_interval, o_.tentative_max_interval));
     const double dt = stamp - t.last_seen;
     const Eigen::Vector2d predicted = t.x.head<2>() + dt * t.x.tail<2>();
+    const bool walking_away = o_.away_speed > 0 && t.approach < -o_.away_speed;
     for (std::size_t i = 0; i < cands.size(); ++i) {
       if ((cands[i].odom - predicted).squaredNorm() > r2) continue;
       wait_[i] = std::min(wait_[i], stamp - last);
-      if (stamp - last < interval) skip_[i] = 1;
+      if (stamp - last < interval || walking_away) skip_[i] = 1;
     }
   }
   // Longest wait first; ties (e.g. two unknown candidates) keep the detector's order.

@@ -6,7 +6,9 @@
 // tentative_max_interval; at most max_per_frame runs per frame (longest wait first) and
 // max_per_second on average (a token bucket holding one run). recheck_interval = 0 turns all
 // of it off: every head-sized candidate is checked every frame (what a per-frame detection
-// rate, the papers' Table II, measures).
+// rate, the papers' Table II, measures). A person walking away from the robot faster than
+// away_speed (Track::approach) shows it the back of their head, where the cascade, which finds
+// frontal faces, finds nothing: their candidate waits until they stop or turn.
 // Whoever runs the pipeline may change the options while it runs (setOptions, validated);
 // the per-track history is kept. Threading: one thread at a time, like the pipeline.
 #include <cstddef>
@@ -25,6 +27,7 @@ struct FaceCheckScheduleOptions {
   double recheck_radius = 0.4;          // m, candidate to predicted track position
   int max_per_frame = 1;                // 0 = no limit
   double max_per_second = 4.0;          // 0 = no limit
+  double away_speed = 0.25;             // m/s walking away: not checked; 0 = off
   bool enabled() const { return recheck_interval > 0; }
   Status validate() const;  // names the offending field
 };

@@ -43,7 +43,10 @@ void RobotServer::Impl::addFaceScheduleParameters() {
       {"perception.face_schedule.max_per_frame", T::Int, 0, 50, "", nullptr, &O::max_per_frame,
        "cascade runs per frame at most (0: no limit)"},
       {"perception.face_schedule.max_per_second", T::Double, 0, 200, "Hz", &O::max_per_second,
-       nullptr, "cascade runs per second on average at most (0: no limit)"}};
+       nullptr, "cascade runs per second on average at most (0: no limit)"},
+      {"perception.face_schedule.away_speed", T::Double, 0, 5, "m/s", &O::away_speed, nullptr,
+       "a person walking away faster than this shows the back of their head: not checked (0: "
+       "off)"}};
   PDetectorTracker* det = pdetector.get();
   for (const auto& f : fields) {
     const Field field = f;

@@ -93,6 +93,7 @@ class TstFuzzyliteAgreement : public QObject {
 void TstFuzzyliteAgreement::files() {
   QTest::addColumn<QString>("file");
   QTest::newRow("interest") << "interest.fll";
+  QTest::newRow("interest_approach") << "interest_approach.fll";
   QTest::newRow("align_robot_to_ptu") << "align_robot_to_ptu.fll";
 }
 

@@ -112,14 +112,51 @@ class TestPipelineFaceSchedule : public QObject {
     QVERIFY(without > with);
   }
 
+  // A tentative person walking away from the robot (Track::approach −0.45 m/s) shows the back
+  // of their head: their candidate is not checked, while one standing, or walking up, beside
+  // them is; with away_speed 0 the rule is off. A second of frames, no budget, no checks
+  // recorded (so every frame is due).
+  void walkingAway_notChecked_standingAndApproachingAre() {
+    const auto checks = [](double approach, double away_speed) {
+      core::FaceCheckScheduleOptions o;
+      o.away_speed = away_speed;
+      o.max_per_frame = 0;
+      o.max_per_second = 0;
+      core::FaceCheckSchedule s(o);
+      core::Track t;
+      t.id = 7;
+      t.x = Eigen::Vector4d(3.0, 0.0, -approach, 0.0);  // robot at the origin
+      t.approach = approach;
+      core::PersonCandidate c;
+      c.odom = {3.0, 0.0};
+      int n = 0;
+      for (int k = 0; k < 15; ++k) {
+        t.last_seen = k / 15.0;
+        s.plan(k / 15.0, {c}, {t});
+        for (size_t i : s.order()) n += s.next(i) == core::FaceCheckSchedule::Decision::Check;
+      }
+      return n;
+    };
+    const int away = checks(-0.45, 0.25), standing = checks(0.0, 0.25), toward = checks(0.45, 0.25),
+              away_rule_off = checks(-0.45, 0.0);
+    qInfo("checks in 1 s: walking away %d, standing %d, walking up %d, walking away (rule off) %d",
+          away, standing, toward, away_rule_off);
+    QCOMPARE(away, 0);
+    QVERIFY(standing >= 3);
+    QCOMPARE(toward, standing);
+    QCOMPARE(away_rule_off, standing);
+  }
+
   void budget_invalid_refusedWithReason() {
-    core::PerceptionOptions rate, per_frame, backoff;
+    core::PerceptionOptions rate, per_frame, backoff, away;
     rate.face_schedule.max_per_second = -1;
     per_frame.face_schedule.max_per_frame = -2;
     backoff.face_schedule.tentative_max_interval = std::nan("");
+    away.face_schedule.away_speed = -0.1;
     for (const auto& [o, name] : {std::pair{&rate, "face_schedule.max_per_second"},
                                   std::pair{&per_frame, "face_schedule.max_per_frame"},
-                                  std::pair{&backoff, "face_schedule.tentative_max_interval"}}) {
+                                  std::pair{&backoff, "face_schedule.tentative_max_interval"},
+                                  std::pair{&away, "face_schedule.away_speed"}}) {
       const auto s = o->validate();
       QVERIFY(!s.ok());
       QVERIFY2(s.message().find(name) != std::string::npos, s.message().c_str());
