@@ -27,11 +27,13 @@ struct StereoOptions {
   // gives no disparity in the leftmost min_disparity + num_disparities columns (their match
   // could lie left of the right image): people at the image's left edge had no points.
   // Padding by p columns gives columns [nd − p, nd) disparities up to p, i.e. the far part of
-  // the range, at (width + p) / width of the matching time. −1 = num_disparities / 4 (at
-  // 320×240 and 64 disparities: 16 columns, people beyond 2.1 m; Table I at 2.5 m 94 → 100 %,
-  // +4 % pipeline time, README "Accuracy"); 0 = none (plain SGBM).
+  // the range, at (width + p) / width of the matching time. −1 = num_disparities / 2 (at
+  // 320×240 and 64 disparities: 32 columns, people beyond 1.0 m). A quarter (16 columns,
+  // people beyond 2.1 m) took Table I at 2.5 m from 94 to 100 %; half took the crowd's MOTA
+  // from 68.4 to 73.0 % (people 20–30° to the left had no points; README "Accuracy").
+  // 0 = none (plain SGBM).
   int pad_left = -1;
-  int padColumns() const { return pad_left < 0 ? num_disparities / 4 : pad_left; }
+  int padColumns() const { return pad_left < 0 ? num_disparities / 2 : pad_left; }
   Status validate() const;
 };
 

@@ -243,7 +243,7 @@ class TestHeedEvalRun : public QObject {
     QVERIFY(row.at(column(t, "closest to P0 m")).toDouble() >= 0.45);
   }
 
-  // The crowd's first 30 s (seed 707, deterministic): MOTA 72.7 %, IDF1 71.2 %, 13 identity
+  // The crowd's first 30 s (seed 707, deterministic): MOTA 76.6 %, IDF1 72.8 %, 17 identity
   // switches. Three points of either, or three more switches, turn this red.
   void crowd_thirtySeconds_motaIdf1AndSwitchesHold() {
     const QJsonArray row = crowdRow(30, "tentative+confirmed");
@@ -251,28 +251,29 @@ class TestHeedEvalRun : public QObject {
     const double mota = row.at(0).toDouble(), idf1 = row.at(1).toDouble();
     const int idsw = row.at(2).toInt();
     qInfo("crowd, 30 s: MOTA %.1f %%, IDF1 %.1f %%, IDSW %d", mota, idf1, idsw);
-    QVERIFY2(mota >= 69.7, qPrintable(QString("MOTA %1 %").arg(mota)));
-    QVERIFY2(idf1 >= 68.2, qPrintable(QString("IDF1 %1 %").arg(idf1)));
-    QVERIFY2(idsw <= 16, qPrintable(QString("%1 identity switches").arg(idsw)));
+    QVERIFY2(mota >= 73.6, qPrintable(QString("MOTA %1 %").arg(mota)));
+    QVERIFY2(idf1 >= 69.8, qPrintable(QString("IDF1 %1 %").arg(idf1)));
+    QVERIFY2(idsw <= 20, qPrintable(QString("%1 identity switches").arg(idsw)));
   }
 
   // The crowd's first 90 s, confirmed tracks only (what the console lists as people): recall
-  // 23.7 %, IDF1 31.4 %. It was 14.5 / 20.5 % while people walking away from the robot took
-  // face checks from the budget (the backs of their heads, where no face can be found); three
-  // points less turns this red.
+  // 22.8 %, IDF1 26.1 %. Before people walking away from the robot were left out of the face
+  // checks (the backs of their heads, where no face can be found) it was 14.5 / 20.5 % (with
+  // the narrower stereo pad of then: 23.7 / 31.4 % with the rule); three points less turns
+  // this red.
   void crowd_ninetySeconds_confirmedRecallHolds() {
     const QJsonArray row = crowdRow(90, "confirmed only");
     QVERIFY(!row.isEmpty());
     const double idf1 = row.at(1).toDouble(), recall = row.at(3).toDouble();
     qInfo("crowd, 90 s, confirmed only: recall %.1f %%, IDF1 %.1f %%", recall, idf1);
-    QVERIFY2(recall >= 20.7, qPrintable(QString("recall %1 %").arg(recall)));
-    QVERIFY2(idf1 >= 28.4, qPrintable(QString("IDF1 %1 %").arg(idf1)));
+    QVERIFY2(recall >= 19.8, qPrintable(QString("recall %1 %").arg(recall)));
+    QVERIFY2(idf1 >= 23.1, qPrintable(QString("IDF1 %1 %").arg(idf1)));
   }
 
   // Interest with both classes, run 0 of interest-classes (deterministic), with the shipped
-  // rule base (interest_approach.fll): the interested person ranked first in 98.5 % of the
-  // frames where someone else is confirmed too, AUROC 0.989; the paper's rule base on the same
-  // tracks 80.3 % and 0.840. Three points less on either turns this red, and so does the
+  // rule base (interest_approach.fll): the interested person ranked first in 96.6 % of the
+  // frames where someone else is confirmed too, AUROC 0.965; the paper's rule base on the same
+  // tracks 79.5 % and 0.812. Three points less on either turns this red, and so does the
   // approach rule base no longer beating the paper's by 10 points. --dump writes the run's
   // interest-over-time PNG.
   void interestClasses_runZero_rankingAndAurocHold() {
@@ -300,10 +301,10 @@ class TestHeedEvalRun : public QObject {
     }
     qInfo("interest-classes run 0: ranked first %.1f %% (paper's rules %.1f %%), AUROC %.3f (%.3f)",
           first, first_paper, area, area_paper);
-    QVERIFY2(first >= 95.5, qPrintable(QString("ranked first %1 %").arg(first)));
-    QVERIFY2(area >= 0.959, qPrintable(QString("AUROC %1").arg(area)));
-    QVERIFY2(first_paper >= 77.3, qPrintable(QString("paper: ranked first %1 %").arg(first_paper)));
-    QVERIFY2(area_paper >= 0.810, qPrintable(QString("paper: AUROC %1").arg(area_paper)));
+    QVERIFY2(first >= 93.6, qPrintable(QString("ranked first %1 %").arg(first)));
+    QVERIFY2(area >= 0.935, qPrintable(QString("AUROC %1").arg(area)));
+    QVERIFY2(first_paper >= 76.5, qPrintable(QString("paper: ranked first %1 %").arg(first_paper)));
+    QVERIFY2(area_paper >= 0.782, qPrintable(QString("paper: AUROC %1").arg(area_paper)));
     QVERIFY(first >= first_paper + 10);
     const cv::Mat plot = cv::imread((dir + "/interest-classes_run0_interest.png").toStdString());
     QVERIFY2(!plot.empty(), "the interest plot was not written");

@@ -168,7 +168,7 @@ class TestStereo : public QObject {
         "%.1f%% (no pad / pad %d / pad %d); the rest bad-2px %.2f%% / %.2f%%; whole image %.2f%% / "
         "%.2f%% / %.2f%%",
         nd, 100 * valid_none, 100 * valid_full, 100 * valid_auto, strip_none, strip_full,
-        strip_auto, nd, nd / 4, rest_none, rest_full, all_none, all_full, all_auto);
+        strip_auto, nd, nd / 2, rest_none, rest_full, all_none, all_full, all_auto);
     QVERIFY(valid_none < 0.01);  // SGBM's own blind strip
     QVERIFY(valid_full > 0.5);
     QVERIFY(valid_auto > valid_none);
