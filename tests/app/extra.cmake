@@ -1,5 +1,5 @@
 # The tool tests (tests/app) run the tools: build them first.
-foreach(t app_tst_heed_eval_run app_tst_heed_eval_jobs)
+foreach(t app_tst_heed_eval_run app_tst_heed_eval_crowd app_tst_heed_eval_jobs)
   if(TARGET ${t} AND TARGET heed-eval)
     add_dependencies(${t} heed-eval)
   endif()
