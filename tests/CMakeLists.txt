@@ -15,8 +15,12 @@ function(heed_add_tests layer)
       HEED_RESOURCES_DIR="${CMAKE_SOURCE_DIR}/resources"
       HEED_BINARY_DIR="${CMAKE_BINARY_DIR}")
     add_test(NAME ${layer}.${unit} COMMAND ${target})
+    # Qt Test's watchdog (300 s by default) was seen to fire on an executable's total time
+    # (tst_heed_eval_run under AddressSanitizer: 435 s in all, 13 s in the function it
+    # stopped), so it is set just under CTest's own TIMEOUT, which stays the hang guard.
     set_tests_properties(${layer}.${unit} PROPERTIES
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600 LABELS ${layer})
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=590000" TIMEOUT 600
+      LABELS ${layer})
   endforeach()
 endfunction()
 
