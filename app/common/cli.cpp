@@ -1,5 +1,7 @@
 #include "app/common/cli.h"
 
+#include "app/common/resource_dir.h"
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -133,6 +135,14 @@ CLI::Validator nameEqualsValue() {
         return {};
       },
       "NAME=VALUE");
+}
+
+CLI::Option* addInterestOption(CLI::App& app, std::string& rule_base) {
+  return app
+      .add_option("--interest", rule_base,
+                  "interest rule base: 'approach' (default: the fuzzy paper's rules and the "
+                  "person's speed toward the robot), 'paper' (its 27 rules alone) or an FLL file")
+      ->check(CLI::IsMember(interestRuleBases()) | CLI::ExistingFile);
 }
 
 }  // namespace heed::app

@@ -30,4 +30,8 @@ CLI::Validator strictlyBetween(double lo, double hi);  // lo < v < hi
 CLI::Validator positive();                             // v > 0
 CLI::Validator nameEqualsValue();                      // NAME=VALUE with a non-empty NAME
 
+// --interest RULEBASE, as heed-robot and heed-eval take it: a shipped rule base's name
+// (interestRuleBases()) or an existing FLL file; app::interestFile() resolves it.
+CLI::Option* addInterestOption(CLI::App& app, std::string& rule_base);
+
 }  // namespace heed::app

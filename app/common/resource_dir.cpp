@@ -25,6 +25,11 @@ std::string resourcesDir() {
 
 std::string resourcePath(const std::string& relative) { return resourcesDir() + "/" + relative; }
 
+const std::vector<std::string>& interestRuleBases() {
+  static const std::vector<std::string> names{"approach", "paper"};
+  return names;
+}
+
 std::string interestFile() { return interestFile(""); }
 
 std::string interestFile(const std::string& name_or_path, const std::string& res) {

@@ -4,6 +4,7 @@
 // where share/heed links to the source tree's resources/), or the folder named by the
 // environment variable HEED_RESOURCES. The core never looks for them: the tools pass paths.
 #include <string>
+#include <vector>
 
 namespace heed::app {
 
@@ -11,6 +12,8 @@ namespace heed::app {
 std::string resourcesDir();
 // resourcesDir() + "/" + relative, e.g. resourcePath("fuzzy/interest.fll").
 std::string resourcePath(const std::string& relative);
+// The shipped interest rule bases by name, the default first: "approach", "paper".
+const std::vector<std::string>& interestRuleBases();
 // The interest rule base every tool's perception pipeline uses by default:
 // fuzzy/interest_approach.fll, the fuzzy paper's rules and the person's approach speed.
 std::string interestFile();

@@ -138,9 +138,7 @@ void addTableOptions(CLI::App& cmd, RunSettings& s) {
                  "likelihood map) or 'background' (the fuzzy paper: objects above a background "
                  "height map registered before the people enter)")
       ->check(CLI::IsMember({"likelihood", "background"}));
-  cmd.add_option("--interest", s.interest,
-                 "the interest rule base: 'approach' (default: the fuzzy paper's rules and the "
-                 "person's speed toward the robot), 'paper' (its 27 rules alone) or an FLL file");
+  heed::app::addInterestOption(cmd, s.interest);
   cmd.add_option(
       "--dump", s.dump_dir,
       "Tables I/II: write up to 10 missed frames per run (image + numbers) to DIR; crowd: one "

@@ -1,5 +1,7 @@
 #include "app/robot/robot_options.h"
 
+#include "app/common/cli.h"
+
 namespace heed::app::robot {
 
 namespace {
@@ -71,10 +73,7 @@ void defineService(CLI::App& app, RobotCommandLine& cl, CLI::Option* sim) {
   app.add_option("--record", cl.record, "record the session to this .mcap file");
   app.add_option("--skill", cl.skill,
                  "start this skill at launch (LookForPerson, FacePerson, FollowPerson, Interact)");
-  app.add_option("--interest", cl.interest,
-                 "interest rule base: 'approach' (default: the fuzzy paper's rules and the "
-                 "person's speed toward the robot), 'paper' (its 27 rules alone) or an FLL file")
-      ->check(CLI::IsMember({"approach", "paper"}) | CLI::ExistingFile);
+  addInterestOption(app, cl.interest);
   app.add_option("--detector", cl.detector,
                  "where person candidates come from: 'likelihood' (the likelihood map) or "
                  "'background' (objects above a background height map registered over the first "

@@ -63,7 +63,7 @@ struct RunSettings {
   // its registration, the people entering only after it).
   std::string detector = "likelihood";
   // --interest: the interest rule base, a name or an FLL file (app::interestFile(name)).
-  std::string interest = "approach";
+  std::string interest;  // empty: the default
 };
 
 // One experiment's result: its tables and goals, printed as text or JSON.

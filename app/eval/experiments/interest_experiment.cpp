@@ -284,9 +284,9 @@ ReportTable comparisonTable(const InterestRun& own, const std::string& own_name,
   return t;
 }
 
-// "approach" for the shipped default, "paper", or the file's name.
+// A shipped rule base's name (empty: the default), or the file's name.
 std::string ruleBaseName(const std::string& interest) {
-  if (interest.empty()) return "approach";
+  if (interest.empty()) return interestRuleBases().front();
   return interest.substr(interest.find_last_of('/') + 1);
 }
 
